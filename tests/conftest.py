@@ -8,12 +8,35 @@ taken from flexmbd's own output.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import flexmbd as fm
 import numpy as np
 import pytest
+import reliability
 from flexmbd.examples import SEED_AREA, SEED_SECOND_MOMENT
+from hypothesis import HealthCheck, settings
 from scipy.optimize import brentq
+
+# Property-based tests: fixed seed (derandomized), no example database, bounded example counts set per test.
+settings.register_profile(
+    "flexmbd",
+    derandomize=True,
+    database=None,
+    deadline=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+settings.load_profile("flexmbd")
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """After a full, passing run, docs/reliability.md is rewritten from what the reliability tests tallied."""
+    config = session.config
+    whole_suite = [Path(a).resolve() for a in config.args] == [Path(__file__).resolve().parent]
+    full = whole_suite and not config.option.keyword and not config.option.markexpr
+    if exitstatus == 0 and reliability.LEDGER and full:
+        reliability.write_document()
 
 G = 9.81  # m/s²
 
