@@ -14,10 +14,9 @@ pub enum Error {
     /// The solver options are invalid.
     #[error("solver option '{option}': {message}")]
     Options { option: String, message: String },
-    /// The solver could not continue.
-    #[error(
-        "solver failed at t = {time:.6e} s with step size h = {step:.3e} s (residual norm {residual:.3e}): {message}"
-    )]
+    /// The solver could not continue: `message` names the criterion that failed and its value;
+    /// `residual` is the last residual norm (NaN where none applies).
+    #[error("solver failed at t = {time:.6e} s with step size h = {step:.3e} s: {message}")]
     Solver {
         time: f64,
         step: f64,

@@ -7,6 +7,7 @@
 pub mod element;
 pub mod error;
 pub mod math;
+pub mod memory;
 pub mod model;
 pub mod solver;
 pub mod system;

@@ -238,8 +238,18 @@ fn results_dict<'py>(py: Python<'py>, r: Results) -> PyResult<Bound<'py, PyDict>
     s.set_item("newton_iterations", r.stats.newton_iterations)?;
     s.set_item("jacobian_evaluations", r.stats.jacobian_evaluations)?;
     s.set_item("smallest_step", r.stats.smallest_step)?;
+    s.set_item("energy_error", r.stats.energy_error)?;
+    s.set_item("largest_constraint_violation", r.stats.largest_constraint_violation)?;
+    s.set_item("warnings", r.warnings)?;
     d.set_item("stats", s)?;
     Ok(d)
+}
+
+/// Refuses `elements` beam elements for `item` when they cannot fit in memory (`ModelError` with
+/// the estimate), before the model description is built.
+#[pyfunction]
+fn check_elements(item: &str, elements: f64) -> PyResult<()> {
+    flexmbd_core::memory::check_elements(item, elements).map_err(|e| to_py_err(&e))
 }
 
 /// Time integration. Returns (results, error): results up to the last converged output in every
@@ -312,6 +322,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(modal, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(beam_stress, m)?)?;
+    m.add_function(wrap_pyfunction!(check_elements, m)?)?;
     fatigue::register(m)?;
     let py = m.py();
     m.add("FlexmbdError", py.get_type::<FlexmbdError>())?;

@@ -11,6 +11,7 @@
 
 use super::linear::SparseLu;
 use super::options::DynamicOptions;
+use super::quality::QualityWatch;
 use super::results::{Results, SolverStats};
 use crate::error::{Error, Result};
 use crate::system::{Energies, MatrixCoefficients, System};
@@ -73,6 +74,47 @@ struct Integrator<'a> {
     last_rate: f64,
     /// Largest |λ| of the accepted states, the scale of the multipliers' tolerance.
     multiplier_scale: f64,
+    /// Why the last rejected step failed.
+    failure: NewtonFailure,
+}
+
+/// The criterion a Newton iteration failed on.
+#[derive(Clone, Copy, Debug, Default)]
+enum NewtonFailure {
+    #[default]
+    None,
+    /// The residual became NaN or infinite.
+    NotFinite,
+    /// The iteration matrix could not be factorized.
+    Singular,
+    /// The scaled correction grew with a current iteration matrix.
+    Diverged { error: f64, rate: f64 },
+    /// The corrections stayed above the tolerance (estimated remaining error, must be ≤ 0.1).
+    Increments { error: f64, rate: f64 },
+    /// The corrections were small but a constraint residual stayed above its tolerance [m].
+    Constraints { residual: f64, tolerance: f64 },
+}
+
+impl std::fmt::Display for NewtonFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NewtonFailure::None => write!(f, "no failure"),
+            NewtonFailure::NotFinite => write!(f, "the residual became NaN or infinite"),
+            NewtonFailure::Singular => write!(f, "the iteration matrix is singular"),
+            NewtonFailure::Diverged { error, rate } => write!(
+                f,
+                "the iteration diverged: the correction grew by a factor {rate:.3} per iteration to {error:.3e} times the tolerance with a current iteration matrix"
+            ),
+            NewtonFailure::Increments { error, rate } => write!(
+                f,
+                "the last correction was {error:.3e} times the tolerance (relative_tolerance·|q| + absolute_tolerance), contracting by a factor {rate:.3} per iteration, not small enough to accept"
+            ),
+            NewtonFailure::Constraints { residual, tolerance } => write!(
+                f,
+                "the corrections converged but a constraint residual stayed at {residual:.3e}, above constraint_tolerance = {tolerance:.3e}"
+            ),
+        }
+    }
 }
 
 impl<'a> Integrator<'a> {
@@ -198,7 +240,12 @@ impl<'a> Integrator<'a> {
             if increment_converged {
                 // the increments are small enough: accept once the constraints hold too
                 sys.constraint_values(&next.q, t, &mut self.r[n..]);
-                if self.r[n..].iter().all(|x| x.abs() <= constraint_tolerance) {
+                let residual = self.r[n..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                self.failure = NewtonFailure::Constraints {
+                    residual,
+                    tolerance: constraint_tolerance,
+                };
+                if residual <= constraint_tolerance {
                     for i in 0..n {
                         next.a[i] = ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i])
                             / (1.0 - g.alpha_m);
@@ -212,12 +259,14 @@ impl<'a> Integrator<'a> {
             }
             self.last_residual = self.r.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !self.last_residual.is_finite() {
+                self.failure = NewtonFailure::NotFinite;
                 return None;
             }
             self.stats.newton_iterations += 1;
             if refresh {
                 if !self.factorize(&next.q, &next.v, &next.lambda, t, coefficients) {
                     self.factored_for = None;
+                    self.failure = NewtonFailure::Singular;
                     return None;
                 }
                 self.factored_for = Some(h);
@@ -227,6 +276,7 @@ impl<'a> Integrator<'a> {
                 self.last_rate = 0.5;
             }
             if self.lu.solve_in_place(&mut self.r).is_err() {
+                self.failure = NewtonFailure::Singular;
                 return None;
             }
             for i in 0..n {
@@ -262,8 +312,10 @@ impl<'a> Integrator<'a> {
                 self.last_rate = rate.clamp(0.01, 1.0);
             }
             if rate >= 1.0 && error > 1.0 && fresh && modified && !previous_error.is_infinite() {
+                self.failure = NewtonFailure::Diverged { error, rate };
                 return None; // diverging even with a current iteration matrix
             }
+            self.failure = NewtonFailure::Increments { error, rate };
             // a reused matrix that converges slowly, or not within a few iterations, is rebuilt
             if !fresh && (rate > 0.5 || iteration >= 3) {
                 refresh = true;
@@ -327,7 +379,17 @@ pub fn simulate(
             ..Results::default()
         },
     };
-    if let Err(e) = opts.validate() {
+    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
+    let state = if opts.record_state {
+        3 * system.ndof + system.ncon
+    } else {
+        0
+    };
+    let per_row = 8 + state + recorder.results.sensor_columns.len() + 3 * system.constraints.len();
+    if let Err(e) = opts
+        .validate()
+        .and_then(|()| crate::memory::check_outputs(outputs, per_row))
+    {
         return (recorder.results, Err(e));
     }
     let mut integrator = Integrator {
@@ -345,6 +407,7 @@ pub fn simulate(
         last_residual: 0.0,
         last_rate: 0.5,
         multiplier_scale: 0.0,
+        failure: NewtonFailure::None,
     };
     let mut state = match integrator.initial_state() {
         Ok(s) => s,
@@ -361,6 +424,7 @@ pub fn simulate(
         (0.0, 0.0)
     };
     recorder.record(&state, work);
+    let mut watch = QualityWatch::new(&recorder.results.energies[0]);
 
     let output_interval = opts.output_interval.unwrap_or(opts.dt);
     let min_step = opts.min_step.unwrap_or(opts.dt / 1024.0);
@@ -396,6 +460,16 @@ pub fn simulate(
                 if state.t == output_time {
                     recorder.record(&state, work);
                     next_output += 1;
+                    let r = &recorder.results;
+                    let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
+                    if let Err(message) = watch.observe(state.t, &e, phi) {
+                        break Err(Error::Solver {
+                            time: state.t,
+                            step: h,
+                            residual: f64::NAN,
+                            message,
+                        });
+                    }
                 }
                 easy_steps += 1;
                 if h_nominal < opts.dt && easy_steps >= 4 {
@@ -417,8 +491,8 @@ pub fn simulate(
                         step: h,
                         residual: integrator.last_residual,
                         message: format!(
-                            "Newton's method did not converge in {} iterations and the step cannot be reduced below the minimum {min_step:.3e} s",
-                            opts.newton.max_iterations
+                            "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",
+                            opts.newton.max_iterations, integrator.failure
                         ),
                     });
                 }
@@ -429,6 +503,12 @@ pub fn simulate(
     if recorder.results.times.last() != Some(&state.t) {
         recorder.record(&state, work);
     }
-    recorder.results.stats = integrator.stats;
+    let mut stats = integrator.stats;
+    stats.energy_error = watch.energy_error();
+    stats.largest_constraint_violation = watch.largest_violation();
+    if outcome.is_ok() {
+        recorder.results.warnings = watch.warnings(opts, &stats);
+    }
+    recorder.results.stats = stats;
     (recorder.results, outcome)
 }

@@ -5,6 +5,7 @@ pub mod generalized_alpha;
 pub mod linear;
 pub mod modal;
 pub mod options;
+pub mod quality;
 pub mod results;
 pub mod static_equilibrium;
 

@@ -11,6 +11,10 @@ pub struct SolverStats {
     /// Iteration-matrix evaluations, each followed by a numeric LU factorization.
     pub jacobian_evaluations: usize,
     pub smallest_step: f64,
+    /// Largest relative drift of the energy balance, signed (see [`super::quality`]).
+    pub energy_error: f64,
+    /// Largest constraint residual max |Φ| at an output.
+    pub largest_constraint_violation: f64,
 }
 
 /// Everything recorded at the output times [SI units].
@@ -34,6 +38,9 @@ pub struct Results {
     /// max |Φ_i| over all constraint rows at each output.
     pub constraint_violation: Vec<f64>,
     pub stats: SolverStats,
+    /// What a completed run says about its own quality (energy drift, a collapsed step,
+    /// constraint drift); empty when all is well.
+    pub warnings: Vec<String>,
 }
 
 impl Results {
@@ -65,6 +72,7 @@ impl Results {
             energies: self.energies.get(first..).map_or(Vec::new(), <[Energies]>::to_vec),
             constraint_violation: rows(&self.constraint_violation, 1),
             stats: self.stats,
+            warnings: self.warnings.clone(),
         }
     }
 }

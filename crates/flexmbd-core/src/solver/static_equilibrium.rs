@@ -88,7 +88,8 @@ pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolut
                         step: ds,
                         residual,
                         message: format!(
-                            "static equilibrium not found: Newton did not converge at load factor {:.4} even with increment {:.2e}; the structure may be unstable or unconstrained",
+                            "static equilibrium not found: Newton did not converge within {} iterations at load factor {:.4} (last residual norm {residual:.3e}) even with load increment {:.2e}; the structure may be unstable or unconstrained",
+                            opts.newton.max_iterations,
                             target,
                             2.0 * ds
                         ),

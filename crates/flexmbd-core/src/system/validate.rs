@@ -314,6 +314,38 @@ impl Builder<'_> {
         Ok(())
     }
 
+    /// A driver must start where the coordinate is: q_i(0) = f(0), within the joint tolerance for
+    /// positions and 1e-9 (relative to 1) for angles and slopes, as joints must coincide.
+    fn starts_on_driver(&self, item: &str, dof: usize, c: &CoordinateSpec, f0: f64) -> Result<()> {
+        let positional = matches!(
+            c,
+            CoordinateSpec::Body {
+                coordinate: BodyCoordinate::X | BodyCoordinate::Y,
+                ..
+            } | CoordinateSpec::BeamNode {
+                coordinate: NodeCoordinate::X | NodeCoordinate::Y,
+                ..
+            }
+        );
+        let (tolerance, unit) = if positional {
+            (self.position_tolerance, "m")
+        } else {
+            (1e-9 * self.q0[dof].abs().max(1.0), "(rad or slope)")
+        };
+        let q = self.q0[dof];
+        if (q - f0).abs() > tolerance {
+            return Err(Error::model(
+                item,
+                "function",
+                format!(
+                    "the prescribed value at t = 0 is {f0:.6} but the coordinate starts at {q:.6}, {:.3e} {unit} away; the driver must start from the initial configuration (shift the function or the body)",
+                    (q - f0).abs()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     fn relative_angle(&self, a: &Marker, b: &Marker) -> f64 {
         let (da, db) = (a.kinematics(&self.q0).direction, b.kinematics(&self.q0).direction);
         cross(db, da).atan2(db.dot(&da))
@@ -408,8 +440,10 @@ impl Builder<'_> {
                 coordinate, function, ..
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let dof = self.coordinate(item, coordinate)?;
+                self.starts_on_driver(item, dof, coordinate, function.value(0.0))?;
                 ConstraintKind::Prescribed {
-                    dof: self.coordinate(item, coordinate)?,
+                    dof,
                     function: function.clone(),
                 }
             }
@@ -651,6 +685,8 @@ pub(super) fn build(spec: &ModelSpec) -> Result<Parts> {
         v0: Vec::new(),
         position_tolerance: 0.0,
     };
+    let elements: usize = spec.beams.iter().map(|beam| beam.element_lengths.len()).sum();
+    crate::memory::check_elements("model", elements as f64)?;
     for beam in &spec.beams {
         b.beam(beam)?;
     }

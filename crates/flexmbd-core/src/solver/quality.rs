@@ -1,0 +1,230 @@
+//! The run's watch on its own quality, so that a result is never a silent wrong answer: the
+//! energy balance, the smallest step taken and the constraint residuals, checked at every output.
+//!
+//! The balance E = T + U + V_g + V_s − W_ext + D (kinetic, strain, gravity and spring energy, work
+//! of loads and drivers, energy dissipated by damping) is constant for the exact solution. Its
+//! drift is measured against the largest energy exchanged so far,
+//! S = max_t max(T, |U|, |V_s|, |V_g − V_g(0)|, |W_ext|, D). Generalized-α with ρ∞ < 1 only
+//! removes energy, by well under 0.1 % of S on a resolved run (the seed case: 5e-7 at dt = 1e-4,
+//! 6e-4 at dt = 1e-3 with ρ∞ = 0.5); a drift beyond [`ENERGY_WARNING`] of S is reported, and a
+//! growth beyond [`ENERGY_FAILURE`] of S — energy the model cannot have — stops the run.
+
+use super::options::DynamicOptions;
+use super::results::SolverStats;
+use crate::system::Energies;
+
+/// Relative energy drift |E − E(0)|/S above which a completed run carries a warning.
+pub const ENERGY_WARNING: f64 = 0.01;
+/// Relative energy growth (E − E(0))/S above which the run stops as unstable.
+pub const ENERGY_FAILURE: f64 = 0.5;
+/// A run whose smallest step fell below this fraction of `dt` carries a warning.
+pub const STEP_WARNING: f64 = 1e-3;
+/// A constraint residual above this multiple of `constraint_tolerance` at an output is reported.
+pub const CONSTRAINT_WARNING: f64 = 100.0;
+
+/// Running extremes of the quality measures over the outputs of one run.
+#[derive(Clone, Debug)]
+pub struct QualityWatch {
+    initial_balance: f64,
+    initial_gravity: f64,
+    scale: f64,
+    /// Signed drift E − E(0) [J] of largest magnitude so far, and when.
+    worst_drift: f64,
+    worst_drift_time: f64,
+    largest_violation: f64,
+    largest_violation_time: f64,
+}
+
+impl QualityWatch {
+    /// Starts from the energies of the initial state.
+    pub fn new(initial: &Energies) -> Self {
+        QualityWatch {
+            initial_balance: initial.balance(),
+            initial_gravity: initial.gravity,
+            scale: 0.0,
+            worst_drift: 0.0,
+            worst_drift_time: 0.0,
+            largest_violation: 0.0,
+            largest_violation_time: 0.0,
+        }
+    }
+
+    /// Takes in one output; `Err` with the reason when the energy has grown beyond
+    /// [`ENERGY_FAILURE`] of the scale.
+    pub fn observe(&mut self, t: f64, e: &Energies, violation: f64) -> Result<(), String> {
+        if violation > self.largest_violation || violation.is_nan() {
+            self.largest_violation = violation;
+            self.largest_violation_time = t;
+        }
+        let exchanged = [
+            e.kinetic,
+            e.strain.abs(),
+            e.spring.abs(),
+            (e.gravity - self.initial_gravity).abs(),
+            e.external_work.abs(),
+            e.dissipated,
+        ];
+        self.scale = exchanged.iter().fold(self.scale, |m, x| m.max(*x));
+        let drift = e.balance() - self.initial_balance;
+        // round-off of the energies themselves, which may carry a large constant part (V_g)
+        let magnitude = e.kinetic + e.strain.abs() + e.gravity.abs() + e.spring.abs();
+        let noise = 1e-9 * (magnitude + e.external_work.abs() + e.dissipated) + 1e-12;
+        if !drift.is_finite() {
+            return Err(format!(
+                "the energy balance became {drift} (the state is no longer finite)"
+            ));
+        }
+        if drift.abs() <= noise || self.scale == 0.0 {
+            return Ok(());
+        }
+        if drift.abs() > self.worst_drift.abs() {
+            self.worst_drift = drift;
+            self.worst_drift_time = t;
+        }
+        let relative = drift / self.scale;
+        if relative > ENERGY_FAILURE {
+            return Err(format!(
+                "the integration is unstable: the total energy T + U + V − W + D grew by {drift:.4e} J since t = 0, {:.1} % of the largest energy exchanged ({:.4e} J), energy the model cannot have; reduce dt or lower rho_inf",
+                100.0 * relative,
+                self.scale
+            ));
+        }
+        Ok(())
+    }
+
+    /// Signed largest relative energy drift (E − E(0))/S over the run so far, S the largest energy
+    /// exchanged over the run; 0 when within round-off.
+    pub fn energy_error(&self) -> f64 {
+        if self.scale > 0.0 {
+            self.worst_drift / self.scale
+        } else {
+            0.0
+        }
+    }
+
+    /// Largest constraint residual max |Φ| seen at an output.
+    pub fn largest_violation(&self) -> f64 {
+        self.largest_violation
+    }
+
+    /// What a completed run must say about its own quality (empty when all is well).
+    pub fn warnings(&self, opts: &DynamicOptions, stats: &SolverStats) -> Vec<String> {
+        let mut warnings = Vec::new();
+        let drift = self.energy_error();
+        if drift.abs() > ENERGY_WARNING {
+            let (verb, advice) = if drift > 0.0 {
+                ("grew", "reduce dt")
+            } else {
+                (
+                    "fell",
+                    "reduce dt, or raise rho_inf towards 1 if numerical damping is not wanted",
+                )
+            };
+            warnings.push(format!(
+                "energy balance: the total energy {verb} by {:.2} % of the largest energy exchanged ({:.4e} J, at t = {:.6} s), beyond the {:.0} % the solver accepts; {advice}",
+                100.0 * drift.abs(),
+                self.worst_drift.abs(),
+                self.worst_drift_time,
+                100.0 * ENERGY_WARNING
+            ));
+        }
+        if stats.steps > 0 && stats.smallest_step < STEP_WARNING * opts.dt {
+            warnings.push(format!(
+                "step size: the step had to be cut to {:.3e} s ({:.1e} of dt = {:.3e} s) after {} rejected steps; the motion there may be unresolved",
+                stats.smallest_step,
+                stats.smallest_step / opts.dt,
+                opts.dt,
+                stats.rejected_steps
+            ));
+        }
+        let limit = CONSTRAINT_WARNING * opts.newton.constraint_tolerance;
+        if self.largest_violation > limit || self.largest_violation.is_nan() {
+            warnings.push(format!(
+                "constraints: a residual reached {:.3e} at t = {:.6} s, above {CONSTRAINT_WARNING} × constraint_tolerance = {limit:.3e}",
+                self.largest_violation, self.largest_violation_time
+            ));
+        }
+        warnings
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn energies(kinetic: f64, gravity: f64) -> Energies {
+        Energies {
+            kinetic,
+            gravity,
+            ..Energies::default()
+        }
+    }
+
+    fn options() -> DynamicOptions {
+        DynamicOptions::new(1.0, 1e-3)
+    }
+
+    #[test]
+    fn an_exchange_of_energy_that_balances_is_not_reported() {
+        let mut w = QualityWatch::new(&energies(0.0, 10.0));
+        for k in 0..100 {
+            let t = k as f64 / 100.0;
+            let ke = 5.0 * (1.0 - (6.0 * t).cos());
+            assert!(w.observe(t, &energies(ke, 10.0 - ke), 0.0).is_ok());
+        }
+        assert!(w
+            .warnings(
+                &options(),
+                &SolverStats {
+                    steps: 100,
+                    smallest_step: 1e-3,
+                    ..Default::default()
+                }
+            )
+            .is_empty());
+        assert_eq!(w.energy_error(), 0.0);
+    }
+
+    #[test]
+    fn a_loss_of_two_percent_is_a_warning() {
+        let mut w = QualityWatch::new(&energies(0.0, 10.0));
+        assert!(w.observe(0.5, &energies(4.9, 5.0), 0.0).is_ok()); // 0.1 J lost of 5 J exchanged
+        assert!((w.energy_error() + 0.02).abs() < 1e-12);
+        let warnings = w.warnings(
+            &options(),
+            &SolverStats {
+                steps: 1,
+                smallest_step: 1e-3,
+                ..Default::default()
+            },
+        );
+        assert_eq!(warnings.len(), 1);
+        assert!(warnings[0].contains("fell by 2.00 %"), "{}", warnings[0]);
+    }
+
+    #[test]
+    fn energy_the_model_cannot_have_stops_the_run() {
+        let mut w = QualityWatch::new(&energies(0.0, 9.5));
+        assert!(w.observe(0.1, &energies(1.0, 8.5), 0.0).is_ok());
+        let e = w.observe(0.2, &energies(3.9e6, 8.0), 0.0).unwrap_err();
+        assert!(e.contains("unstable"), "{e}");
+    }
+
+    #[test]
+    fn a_collapsed_step_and_drifting_constraints_are_warnings() {
+        let w = QualityWatch {
+            largest_violation: 1e-6,
+            ..QualityWatch::new(&energies(0.0, 0.0))
+        };
+        let stats = SolverStats {
+            steps: 10,
+            rejected_steps: 3423,
+            smallest_step: 8e-12,
+            ..Default::default()
+        };
+        let warnings = w.warnings(&options(), &stats);
+        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert!(warnings[0].contains("3423 rejected steps"));
+        assert!(warnings[1].contains("constraints"));
+    }
+}
