@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 from collections import Counter
+from pathlib import Path
 
 import flexmbd as fm
 import numpy as np
@@ -177,3 +180,168 @@ def test_cli_writes_a_table_and_a_json_summary(tmp_path) -> None:
     assert summary["units"].startswith("SI") and summary["beams"]["FB"]["element"] == 0
     bad = CliRunner().invoke(app, ["fatigue", str(path), "--sn", "eurocode3:-5"])
     assert bad.exit_code == 2 and "--sn" in bad.output and "Traceback" not in bad.output
+
+
+# --- regression tests of input handling ------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory) -> Path:
+    """A results file of the seed example over 0.1 s (steel, E = 207 GPa)."""
+    path = tmp_path_factory.mktemp("fatigue") / "seed.h5"
+    seed_model(8).simulate(0.1, fm.SolverOptions(dt=1e-4, output_interval=1e-3), results_file=path)
+    return path
+
+
+def _fatigue_cli(*args: str):
+    return CliRunner().invoke(app, ["fatigue", *args])
+
+
+def test_sn_parameters_without_units_gave_a_huge_damage_without_warning(short_run, tmp_path) -> None:
+    """`--sn basquin:900,-0.09` (meant in MPa) gave a damage of 3.7e60 with exit 0 and no word of warning, and
+    `--sn "basquin:900 MPa,-0.09"` was refused although model files accept units."""
+    with_unit = fatigue.parse_sn_curve("basquin:900 MPa,-0.09")
+    assert with_unit.range_at(2e6) == pytest.approx(fatigue.SNCurve.basquin(900e6, -0.09).range_at(2e6), rel=1e-12)
+    assert fatigue.parse_sn_curve("eurocode3:71 N/mm^2;cutoff=30 MPa").range_at(2e6) == pytest.approx(71e6)
+    assert fatigue.parse_mean_stress("goodman:1.2 GPa") == fatigue.MeanStress.goodman(1.2e9)
+    out = tmp_path / "summary.json"
+    run = _fatigue_cli(str(short_run), "--sn", "basquin:900,-0.09", "--mean-stress", "none", "--json", str(out))
+    assert run.exit_code == 0, run.output
+    assert "warning" in run.stderr and "458.2 Pa" in run.stderr and "MPa" in run.stderr
+    warnings = json.loads(out.read_text())["beams"]["FB"]["warnings"]
+    assert len(warnings) == 1 and "2e6 cycles" in warnings[0]
+    good = _fatigue_cli(str(short_run), "--sn", "basquin:900 MPa,-0.09", "--json", str(out))
+    assert good.exit_code == 0 and "warning" not in good.stderr, good.output
+    assert json.loads(out.read_text())["beams"]["FB"]["warnings"] == []
+    assert fatigue.plausibility_warnings(with_unit, fatigue.MeanStress.goodman(1200.0), 2.07e11)[0].startswith(
+        "the goodman ultimate strength is 1200 Pa"
+    )
+
+
+@pytest.mark.parametrize(
+    ("option", "text", "expected"),
+    [
+        ("--mean-stress", "goodman:0", "ultimate strength = 0"),
+        ("--mean-stress", "goodman:nan", "'nan'; expected a number in Pa"),
+        ("--mean-stress", "walker:5", "0 <= gamma <= 1"),
+        ("--mean-stress", "goodman", "needs its ultimate strength"),
+        ("--mean-stress", "gerber:-3 MPa", "ultimate strength = -3000000"),
+        ("--mean-stress", "swt:2", "takes no value"),
+        ("--mean-stress", "goodman:1200 m", "not a unit of pressure"),
+        ("--sn", "basquin", "takes 2 value(s)"),
+        ("--sn", "eurocode3:nan", "'nan'; expected a number in Pa"),
+        ("--sn", "eurocode3:0", "reference stress = 0"),
+        ("--sn", "haibach:1,2", "takes 4 value(s)"),
+        ("--sn", "eurocode3:71 MPa;limit=2 MPa", "expected a plain number"),
+        ("--sn", "eurocode3:71e6;cutof=1", "unknown curve option 'cutof'"),
+    ],
+)
+def test_option_mistakes_were_reported_as_internal_errors(option: str, text: str, expected: str) -> None:
+    """Mistakes in --mean-stress and --sn (goodman:0, goodman:nan, walker:5, bare goodman) ended in "internal error,
+    please report it" with exit 1 instead of exit 2 naming the mistake and what is allowed."""
+    sn = [] if option == "--sn" else ["--sn", "eurocode3:71e6"]
+    run = _fatigue_cli("no-such-file.h5", *sn, option, text)
+    assert run.exit_code == 2, run.output
+    message = " ".join(run.stderr.replace("│", " ").split())
+    assert f"{option} '{text}'" in message and expected in message, message
+    assert any(allowed in message for allowed in ("e.g.", "expected", "write", "use")), message
+    assert "internal error" not in message and isinstance(run.exception, SystemExit)
+
+
+def test_internal_error_path_of_the_console_script_is_not_taken_for_a_bad_mean_stress(tmp_path) -> None:
+    """The console script turned `--mean-stress goodman:0` into "internal error, please report it" (exit 1)."""
+    run = subprocess.run(
+        [
+            str(Path(sys.executable).parent / "flexmbd"),
+            "fatigue",
+            str(tmp_path / "x.h5"),
+            "--sn",
+            "eurocode3:71e6",
+            "--mean-stress",
+            "goodman:0",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 2 and "internal error" not in run.stderr, run.stderr
+    assert "ultimate strength = 0" in " ".join(run.stderr.replace("│", " ").split())
+
+
+def test_check_passed_a_model_file_whose_fatigue_failed_only_after_the_run(tmp_path) -> None:
+    """`flexmbd check` passed `[fatigue] mean_stress = "goodman:0"`; the run failed only after the whole
+    simulation. Units in [fatigue] strings were refused."""
+    seed = (Path(__file__).resolve().parent.parent / "examples" / "seed" / "seed.toml").read_text()
+    assert 'sn = "eurocode3:160e6"' in seed and 'mean_stress = "none"' in seed
+    bad = tmp_path / "bad.toml"
+    bad.write_text(seed.replace('mean_stress = "none"', 'mean_stress = "goodman:0"'))
+    run = CliRunner().invoke(app, ["check", str(bad)])
+    assert run.exit_code == 2 and "fatigue.mean_stress" in run.output and "goodman:0" in run.output, run.output
+    with_units = tmp_path / "units.toml"
+    with_units.write_text(
+        seed.replace('sn = "eurocode3:160e6"', 'sn = "eurocode3:160 MPa"').replace(
+            'mean_stress = "none"', 'mean_stress = "goodman:1.2 GPa"'
+        )
+    )
+    assert CliRunner().invoke(app, ["check", str(with_units)]).exit_code == 0
+
+
+def test_count_cycles_of_samples_near_the_float_limit_returned_an_infinite_range() -> None:
+    """`count_cycles([0, 1e308, -1e308, 0])` returned a range of inf."""
+    with pytest.raises(fatigue.FatigueInputError, match=r"sample 1 of the signal is 1e308, beyond ±8\.988e307"):
+        fatigue.count_cycles([0, 1e308, -1e308, 0])
+    edge = fatigue.count_cycles([0, 8.98e307, -8.98e307, 0], residue="repeat")
+    assert np.isfinite(edge.range).all() and np.isfinite(edge.mean).all()
+
+
+def test_pushing_a_2d_array_raised_a_raw_type_error() -> None:
+    """`RainflowCounter().push` of a 2-D array raised numpy's TypeError instead of saying what is needed."""
+    counter = fatigue.RainflowCounter()
+    for bad, got in ((np.zeros((2, 3)), "shape (2, 3)"), ("abc", "'abc'"), (5.0, "shape ()"), ([[1], [2, 3]], "[[1]")):
+        with pytest.raises(fatigue.FatigueInputError, match="a 1-D sequence of finite stresses") as e:
+            counter.push(bad)
+        assert got in str(e.value)
+    counter.push([0.0, 1.0, 0.0])  # the counter is still usable
+    assert list(counter.finish("repeat").range) == [1.0]
+
+
+@pytest.mark.parametrize("correction", [fatigue.MeanStress.goodman(1e9), fatigue.MeanStress.gerber(1e9)])
+def test_goodman_with_a_mean_above_the_ultimate_strength_returned_infinity(correction, short_run) -> None:
+    """A Goodman or Gerber correction with the mean stress above the ultimate strength returned an infinite range
+    (and an infinite damage) silently."""
+    with pytest.raises(fatigue.FatigueInputError, match=r"mean stress 1\.5e9 Pa .* ultimate strength 1e9 Pa"):
+        correction.equivalent_range([100e6], [1.5e9])
+    cycles = fatigue.Cycles(*(np.array(v) for v in ([100e6], [1e9], [1.0], [0], [1])))
+    with pytest.raises(fatigue.FatigueInputError, match="fails statically"):
+        fatigue.miner_damage(cycles, fatigue.SNCurve.eurocode3(71e6), correction)
+    run = _fatigue_cli(str(short_run), "--sn", "eurocode3:71 MPa", "--mean-stress", f"{correction.kind}:1")
+    message = " ".join(run.stderr.split())
+    assert run.exit_code == 2 and "FB at s = " in message and "ultimate strength 1e0 Pa" in message, run.output
+
+
+def test_fatigue_input_error_was_not_a_flexmbd_error() -> None:
+    """`FatigueInputError` was a plain ValueError, so `except flexmbd.FlexmbdError` missed it."""
+    assert issubclass(fatigue.FatigueInputError, fm.FlexmbdError)
+    assert issubclass(fatigue.FatigueInputError, ValueError)
+    with pytest.raises(fm.FlexmbdError):
+        fatigue.SNCurve.eurocode3(-1.0)
+
+
+def test_cycles_to_failure_refused_floats_and_lists() -> None:
+    """`SNCurve.cycles_to_failure(1e8)` raised a raw TypeError: it took only float64 numpy arrays."""
+    curve = fatigue.SNCurve.eurocode3(71e6)
+    n = curve.cycles_to_failure(71e6)
+    assert isinstance(n, float) and n == pytest.approx(2e6, rel=1e-12)
+    assert curve.cycles_to_failure([[71e6, 0.0]]).shape == (1, 2)
+    with pytest.raises(fatigue.FatigueInputError, match=r"stress range -1 Pa \(element 1"):
+        curve.cycles_to_failure([1e8, -1.0])
+
+
+def test_fully_reversed_smallest_range_was_halved_to_zero() -> None:
+    """The equivalent range of a fully reversed cycle of range 5e-324 Pa (and of any range under "none" with a
+    mean) came back as 0, because σ_a = Δσ/2 rounds to zero; found by the fuzz tests."""
+    tiny = np.array([5e-324, 5e-324])
+    for correction in (fatigue.MeanStress(), fatigue.MeanStress.goodman(1e9), fatigue.MeanStress.walker(0.3)):
+        np.testing.assert_array_equal(correction.equivalent_range(tiny, np.zeros(2)), tiny)
+    np.testing.assert_array_equal(fatigue.MeanStress().equivalent_range(tiny, np.array([1e6, -1e6])), tiny)
+    np.testing.assert_array_equal(
+        fatigue.MeanStress.walker(0.0).equivalent_range(tiny, np.array([1e6, 0.0])), [2e6, tiny[1]]
+    )

@@ -12,19 +12,25 @@
   fully reversed range (no benefit from compressive means for Goodman/Gerber/Soderberg/Morrow; σ_max ≤ 0 does no
   damage for SWT/Walker).
 - ``miner_damage``, ``damage_equivalent_range``, ``DutyCycle``; ``assess_beam`` for every point of a beam.
+- ``parse_sn_curve`` / ``parse_mean_stress``: the short text forms of the CLI and model files; a stress is a plain
+  number in Pa or a number with its unit ("900 MPa").
 
-The numerics are in the Rust crate flexmbd-fatigue.
+Every invalid input raises ``FatigueInputError`` (a ``FlexmbdError`` and a ``ValueError``) naming the value and what
+is allowed. The numerics are in the Rust crate flexmbd-fatigue.
 """
 
 from __future__ import annotations
 
 import math
+import re
+import reprlib
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from . import _core
+from .units import DIMENSIONLESS, PRESSURE, Dimension, to_si
 
 if TYPE_CHECKING:
     from .results import SimulationResult
@@ -35,6 +41,30 @@ DutyCycle = _core.DutyCycle
 FatigueInputError = _core.FatigueInputError
 
 Residue = Literal["half_cycles", "repeat", "discard", "return"]
+
+#: Plausible stresses of a curve or a strength, as fractions of Young's modulus (see ``plausibility_warnings``).
+PLAUSIBLE_FRACTION_OF_E = (1e-5, 2e-2)
+
+
+def quoted(text: str, limit: int = 80) -> str:
+    """``text`` in quotes for a message, cut to ``limit`` characters."""
+    return repr(text if len(text) <= limit else text[:limit] + "…")
+
+
+def _vector(values: Any, what: str, kind: str = "stresses [Pa]") -> np.ndarray:
+    """``values`` as a contiguous 1-D float64 array, or ``FatigueInputError`` saying what is needed."""
+    try:
+        raw = np.asarray(values)
+        array = np.ascontiguousarray(raw, dtype=np.float64) if raw.dtype.kind in "biufO" else None
+    except (TypeError, ValueError):
+        array = None
+    if array is None:
+        got = reprlib.repr(values)
+    elif raw.ndim == 1:
+        return array
+    else:
+        got = f"an array of shape {raw.shape}"
+    raise FatigueInputError(f"{what}: a 1-D sequence of finite {kind} is needed, got {got}")
 
 
 @dataclass(frozen=True)
@@ -68,11 +98,9 @@ class Cycles:
 
 
 def count_cycles(signal: np.ndarray, *, hysteresis: float = 0.0, residue: Residue = "half_cycles") -> Cycles:
-    """Rainflow cycles of a signal (Pa); a non-finite sample raises ``FatigueInputError`` naming its index."""
-    values = np.ascontiguousarray(signal, dtype=np.float64)
-    if values.ndim != 1:
-        raise FatigueInputError(f"the signal must be one-dimensional, got shape {values.shape}")
-    return Cycles._from_core(_core.rainflow(values, float(hysteresis), residue))
+    """Rainflow cycles of a signal (Pa); a non-finite sample, or one beyond ±8.99e307 (where ranges overflow),
+    raises ``FatigueInputError`` naming its index."""
+    return Cycles._from_core(_core.rainflow(_vector(signal, "the signal"), float(hysteresis), residue))
 
 
 class RainflowCounter:
@@ -82,7 +110,8 @@ class RainflowCounter:
         self._inner = RainflowCounterCore(float(hysteresis))
 
     def push(self, chunk: np.ndarray) -> None:
-        self._inner.push(np.ascontiguousarray(chunk, dtype=np.float64))
+        """Appends the next samples [Pa]; a rejected chunk leaves the counter unchanged."""
+        self._inner.push(_vector(chunk, "the chunk"))
 
     def finish(self, residue: Residue = "half_cycles") -> Cycles:
         return Cycles._from_core(self._inner.finish(residue))
@@ -94,6 +123,9 @@ class MeanStress:
 
     kind: Literal["none", "goodman", "gerber", "soderberg", "morrow", "swt", "walker"] = "none"
     parameter: float | None = None
+
+    def __post_init__(self) -> None:
+        _core.check_mean_stress(self.kind, self.parameter)
 
     @classmethod
     def goodman(cls, ultimate: float) -> MeanStress:
@@ -121,8 +153,7 @@ class MeanStress:
 
     def equivalent_range(self, stress_range: np.ndarray, mean: np.ndarray) -> np.ndarray:
         """Equivalent fully reversed ranges [Pa] of (range, mean) pairs."""
-        r = np.ascontiguousarray(stress_range, dtype=np.float64)
-        m = np.ascontiguousarray(mean, dtype=np.float64)
+        r, m = _vector(stress_range, "the ranges"), _vector(mean, "the means")
         return _core.equivalent_ranges(r, m, self.kind, self.parameter)
 
 
@@ -139,27 +170,32 @@ class Damage:
         return float("inf") if self.total == 0 else 1.0 / self.total
 
     def life_hours(self, history_duration: float) -> float:
-        """Life in hours for a history lasting ``history_duration`` [s]."""
+        """Life in hours for a history lasting ``history_duration`` [s] (finite, > 0)."""
+        if not (math.isfinite(history_duration) and history_duration > 0):
+            raise FatigueInputError(f"history duration {history_duration} s: expected a finite duration > 0 s")
         return self.life_repeats * history_duration / 3600.0
 
 
 def miner_damage(cycles: Cycles, curve: SNCurve, mean_stress: MeanStress | None = None) -> Damage:
     """D = Σ nᵢ / Nᵢ with Nᵢ from the curve at each cycle's (mean-corrected) range."""
     ms = mean_stress or MeanStress()
-    total, per_cycle = _core.miner_damage(cycles.range, cycles.mean, cycles.count, curve, ms.kind, ms.parameter)
+    r, m = _vector(cycles.range, "the cycle ranges"), _vector(cycles.mean, "the cycle means")
+    n = _vector(cycles.count, "the cycle counts", "counts")
+    total, per_cycle = _core.miner_damage(r, m, n, curve, ms.kind, ms.parameter)
     return Damage(total, per_cycle)
 
 
 def damage_equivalent_range(cycles: Cycles, m: float, n_eq: float) -> float:
     """(Σ nᵢ Δσᵢᵐ / N_eq)^(1/m) [Pa]: the constant range that does the same damage in N_eq cycles for slope m."""
-    return _core.damage_equivalent_range(cycles.range, cycles.count, float(m), float(n_eq))
+    r, n = _vector(cycles.range, "the cycle ranges"), _vector(cycles.count, "the cycle counts", "counts")
+    return _core.damage_equivalent_range(r, n, float(m), float(n_eq))
 
 
 @dataclass(frozen=True)
 class BeamFatigue:
     """Damage at every evaluation point of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibre_y`` (2) [m],
     ``damage`` (n_points, 2) per repeat of the history, and ``hot_spots``: the points sorted by damage, worst first,
-    as (damage, arc length, element, fibre) tuples."""
+    as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values."""
 
     beam: str
     arc_length: np.ndarray
@@ -168,6 +204,7 @@ class BeamFatigue:
     damage: np.ndarray
     history_duration: float
     hot_spots: list[tuple[float, float, int, str]]
+    warnings: tuple[str, ...] = ()
 
     @property
     def worst(self) -> tuple[float, float, int, str]:
@@ -181,8 +218,8 @@ class BeamFatigue:
         return self.life_repeats() * self.history_duration / 3600.0
 
     def to_dict(self) -> dict[str, Any]:
-        """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s] and the
-        hot spots as plain data (arc lengths in m)."""
+        """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the
+        hot spots as plain data (arc lengths in m) and the warnings."""
         d, s, element, fibre = self.worst
         life = self.life_repeats()
         return {
@@ -194,6 +231,7 @@ class BeamFatigue:
             "life_hours": self.life_hours() if math.isfinite(life) else None,
             "history_duration_s": self.history_duration,
             "hot_spots": [{"damage": h[0], "arc_length": h[1], "element": h[2], "fibre": h[3]} for h in self.hot_spots],
+            "warnings": list(self.warnings),
         }
 
 
@@ -208,63 +246,157 @@ def assess_beam(
     hysteresis: float = 0.0,
 ) -> BeamFatigue:
     """Damage per repeat of the simulated history at ``points_per_element`` points of every element and both outer
-    fibres (needs the full state). ``residue="repeat"`` treats the run as one repeat of a duty cycle."""
+    fibres (needs the full state). ``residue="repeat"`` treats the run as one repeat of a duty cycle. A point that
+    cannot be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
+    beams = result._model.beams
+    if beam not in beams:
+        raise FatigueInputError(f"no beam named {quoted(beam)}; defined: {', '.join(beams) or 'none'}")
     table = result.stress_along(beam, points_per_element, ("top", "bottom"))
     stress = table.stress  # (n_t, n_points, 2)
+    points = table.points
+    fibres = ("top", "bottom")
     damage = np.zeros(stress.shape[1:])
     for p in range(stress.shape[1]):
         for f in range(2):
-            cycles = count_cycles(stress[:, p, f], hysteresis=hysteresis, residue=residue)
-            damage[p, f] = miner_damage(cycles, curve, mean_stress).total
-    points = table.points
+            try:
+                cycles = count_cycles(stress[:, p, f], hysteresis=hysteresis, residue=residue)
+                damage[p, f] = miner_damage(cycles, curve, mean_stress).total
+            except FatigueInputError as e:
+                where = f"{beam} at s = {points.arc_length[p]:.6g} m, {fibres[f]} fibre"
+                raise FatigueInputError(f"{where}: {e}") from None
     order = np.argsort(damage, axis=None)[::-1]
-    fibres = ("top", "bottom")
     hot = [
         (float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
         for k in order[:10]
     ]
     duration = float(result.t[-1] - result.t[0])
-    return BeamFatigue(beam, points.arc_length, points.element, table.fibres, damage, duration, hot)
+    warnings = plausibility_warnings(curve, mean_stress or MeanStress(), beams[beam].material.youngs_modulus)
+    return BeamFatigue(beam, points.arc_length, points.element, table.fibres, damage, duration, hot, tuple(warnings))
+
+
+def plausibility_warnings(curve: SNCurve, mean_stress: MeanStress, youngs_modulus: float) -> list[str]:
+    """Warnings (not errors) for stresses implausible for a material of Young's modulus E [Pa]: the curve's range
+    at 2·10⁶ cycles and the strength of a Goodman, Gerber, Soderberg or Morrow correction should lie within
+    [1e-5 E, 2e-2 E] (about 2 MPa … 4 GPa for steel); outside, a plain number was most likely meant in MPa."""
+    low, high = (fraction * youngs_modulus for fraction in PLAUSIBLE_FRACTION_OF_E)
+    checked = [("the S–N curve's stress range at 2e6 cycles", curve.range_at(2e6))]
+    if mean_stress.kind in _STRENGTHS:
+        name, _, _ = _CORRECTIONS[mean_stress.kind]
+        checked.append((f"the {mean_stress.kind} {name}", mean_stress.parameter))
+    return [
+        f"{what} is {value:.4g} Pa, outside the plausible {low:.3g} … {high:.3g} Pa (1e-5 E … 2e-2 E for "
+        f"E = {youngs_modulus:.4g} Pa); a plain number is in Pa, so a value meant in MPa needs its unit, e.g. "
+        "'900 MPa'"
+        for what, value in checked
+        if not low <= value <= high
+    ]
+
+
+# One number of a short form: a plain number, or a number followed by a unit such as MPa, N/mm^2 or ksi; small
+# integer powers only, so that no text can make pint evaluate a huge power.
+_NUMBER = r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
+_FACTOR = r"[^\W\d_]+(?: *(?:\*\*|\^) *[+-]?[0-9]{1,2})?"
+_TOKEN = re.compile(rf" *(?P<number>{_NUMBER}) *(?P<unit>{_FACTOR}(?: *[*/] *{_FACTOR})*)? *")
+
+# Curve name → (constructor, its parameters as (name, dimension), an example).
+_CURVES: dict[str, tuple[Any, tuple[tuple[str, Dimension], ...], str]] = {
+    "eurocode3": (SNCurve.eurocode3, (("detail category", PRESSURE),), "eurocode3:71 MPa"),
+    "iiw": (SNCurve.iiw_steel, (("FAT class", PRESSURE),), "iiw:90 MPa"),
+    "basquin": (SNCurve.basquin, (("sigma_f", PRESSURE), ("exponent b", DIMENSIONLESS)), "basquin:900 MPa,-0.09"),
+    "haibach": (
+        SNCurve.haibach,
+        (("range", PRESSURE), ("cycles", DIMENSIONLESS), ("slope m", DIMENSIONLESS), ("knee cycles", DIMENSIONLESS)),
+        "haibach:100 MPa,2e6,3,5e6",
+    ),
+}
+# Correction → (its parameter, the parameter's dimension, an example); None for those without a parameter.
+_CORRECTIONS: dict[str, tuple[str, Dimension, str] | None] = {
+    "none": None,
+    "goodman": ("ultimate strength", PRESSURE, "goodman:1200 MPa"),
+    "gerber": ("ultimate strength", PRESSURE, "gerber:1200 MPa"),
+    "soderberg": ("yield strength", PRESSURE, "soderberg:350 MPa"),
+    "morrow": ("fatigue strength coefficient", PRESSURE, "morrow:1.5 GPa"),
+    "swt": None,
+    "walker": ("exponent gamma (0 to 1)", DIMENSIONLESS, "walker:0.5"),
+}
+_STRENGTHS = ("goodman", "gerber", "soderberg", "morrow")
+
+
+def _value(text: str, dimension: Dimension, what: str) -> float:
+    """One number of a short form in SI: a plain number (taken as SI), or for a stress a number with its unit."""
+    stress = dimension is PRESSURE
+    allowed = "a number in Pa or a number with a unit of stress, e.g. '900 MPa'" if stress else "a plain number"
+    match = _TOKEN.fullmatch(text) if len(text) <= 80 else None
+    if match is None or (match["unit"] and not stress):
+        shown = quoted(text.strip()) if text.strip() else "empty"
+        raise FatigueInputError(f"{what} is {shown}; expected {allowed}")
+    try:
+        return to_si(text.strip() if match["unit"] else float(match["number"]), dimension)
+    except ValueError as e:
+        raise FatigueInputError(f"{what} is {quoted(text.strip())}: {e}") from None
 
 
 def parse_sn_curve(text: str) -> SNCurve:
-    """An S–N curve from its short text form (stresses in Pa): ``eurocode3:71e6`` (detail category),
-    ``iiw:90e6`` (FAT class), ``basquin:SIGMA_F,B``, ``haibach:RANGE,CYCLES,M,KNEE``; an optional ``;cutoff=RANGE``
-    or ``;limit=CYCLES`` may follow. ``ValueError`` says what is allowed."""
+    """An S–N curve from its short text form: ``eurocode3:DETAIL_CATEGORY``, ``iiw:FAT``, ``basquin:SIGMA_F,B``,
+    ``haibach:RANGE,CYCLES,M,KNEE``; an optional ``;cutoff=RANGE`` or ``;limit=CYCLES`` may follow. A stress is a
+    plain number in Pa or a number with its unit (``eurocode3:71 MPa``). ``FatigueInputError`` (a ``ValueError``)
+    says what is wrong and what is allowed."""
+    if not isinstance(text, str):
+        raise FatigueInputError(f"an S–N curve is a text such as 'eurocode3:71 MPa', got {reprlib.repr(text)}")
     head, *options = text.split(";")
     kind, _, args = head.partition(":")
-    makers = {
-        "eurocode3": (1, SNCurve.eurocode3),
-        "iiw": (1, SNCurve.iiw_steel),
-        "basquin": (2, SNCurve.basquin),
-        "haibach": (4, SNCurve.haibach),
-    }
-    if kind not in makers:
-        raise ValueError(f"unknown curve '{kind}'; use eurocode3, iiw, basquin or haibach")
-    values = [float(v) for v in args.split(",")] if args else []
-    arity, make = makers[kind]
-    if len(values) != arity:
-        raise ValueError(f"'{kind}' takes {arity} number(s), got {len(values)}")
-    curve = make(*values)
+    kind = kind.strip()
+    if kind not in _CURVES:
+        examples = ", ".join(repr(example) for _, _, example in _CURVES.values())
+        raise FatigueInputError(f"unknown S–N curve {quoted(kind)}; use one of {examples}")
+    make, parameters, example = _CURVES[kind]
+    values = args.split(",") if args.strip() else []
+    if len(values) != len(parameters):
+        names = ", ".join(name for name, _ in parameters)
+        raise FatigueInputError(
+            f"'{kind}' takes {len(parameters)} value(s) ({names}), got {len(values)}; write e.g. '{example}'"
+        )
+    numbers = [_value(v, dim, f"the {kind} {name}") for v, (name, dim) in zip(values, parameters, strict=True)]
+    try:
+        curve = make(*numbers)
+    except FatigueInputError as e:
+        raise FatigueInputError(f"{e}; write e.g. '{example}'") from None
     for option in options:
         key, _, value = option.partition("=")
-        if key == "cutoff":
-            curve = curve.with_cutoff(float(value))
-        elif key == "limit":
-            curve = curve.with_endurance_limit_at(float(value))
+        if key.strip() == "cutoff":
+            curve = curve.with_cutoff(_value(value, PRESSURE, "the cut-off range"))
+        elif key.strip() == "limit":
+            curve = curve.with_endurance_limit_at(_value(value, DIMENSIONLESS, "the endurance limit (cycles)"))
         else:
-            raise ValueError(f"unknown curve option '{key}'; use cutoff=RANGE or limit=CYCLES")
+            raise FatigueInputError(
+                f"unknown curve option {quoted(key.strip())}; use ';cutoff=RANGE' or ';limit=CYCLES'"
+            )
     return curve
 
 
 def parse_mean_stress(text: str) -> MeanStress:
     """A mean-stress correction from its short text form: ``none``, ``goodman:ULTIMATE``, ``gerber:ULTIMATE``,
-    ``soderberg:YIELD``, ``morrow:SIGMA_F``, ``swt``, ``walker:GAMMA`` (stresses in Pa)."""
-    kind, _, value = text.partition(":")
-    allowed = ("none", "goodman", "gerber", "soderberg", "morrow", "swt", "walker")
-    if kind not in allowed:
-        raise ValueError(f"unknown correction '{kind}'; use one of {', '.join(allowed)}")
+    ``soderberg:YIELD``, ``morrow:SIGMA_F``, ``swt``, ``walker:GAMMA``. A strength is a plain number in Pa or a
+    number with its unit (``goodman:1200 MPa``). ``FatigueInputError`` (a ``ValueError``) says what is wrong and
+    what is allowed."""
+    if not isinstance(text, str):
+        raise FatigueInputError(
+            f"a mean-stress correction is a text such as 'goodman:1200 MPa', got {reprlib.repr(text)}"
+        )
+    kind, colon, value = text.partition(":")
+    kind = kind.strip()
+    if kind not in _CORRECTIONS:
+        raise FatigueInputError(f"unknown mean-stress correction {quoted(kind)}; use one of {', '.join(_CORRECTIONS)}")
+    spec = _CORRECTIONS[kind]
+    if spec is None:
+        if colon:
+            raise FatigueInputError(f"'{kind}' takes no value, got {quoted(value)}; write just '{kind}'")
+        return MeanStress(kind)  # type: ignore[arg-type]
+    name, dimension, example = spec
+    if not value.strip():
+        raise FatigueInputError(f"'{kind}' needs its {name}; write e.g. '{example}'")
+    parameter = _value(value, dimension, f"the {kind} {name}")
     try:
-        return MeanStress(kind, float(value) if value else None)  # type: ignore[arg-type]
-    except ValueError:
-        raise ValueError(f"'{value}' is not a number") from None
+        return MeanStress(kind, parameter)  # type: ignore[arg-type]
+    except FatigueInputError as e:
+        raise FatigueInputError(f"{e}; write e.g. '{example}'") from None

@@ -35,7 +35,9 @@ impl DamageResult {
 ///
 /// # Errors
 /// [`FatigueError::InvalidParameter`] for a cycle with a negative or non-finite range or count,
-/// a non-finite mean, or invalid correction parameters.
+/// a non-finite mean, or invalid correction parameters; the errors of
+/// [`MeanStressCorrection::equivalent_range`]; [`FatigueError::Overflow`] for a damage beyond f64
+/// (a range so large that N underflows to zero).
 pub fn miner_damage(
     cycles: &[Cycle],
     curve: &SnCurve,
@@ -43,16 +45,31 @@ pub fn miner_damage(
 ) -> Result<DamageResult, FatigueError> {
     let per_cycle = cycles
         .iter()
-        .map(|cycle| {
+        .enumerate()
+        .map(|(i, cycle)| {
             let count = non_negative("cycle count", cycle.count)?;
             let range = correction.equivalent_range(StressRange(cycle.range), cycle.mean)?;
-            Ok(count / curve.cycles_to_failure(range))
+            let damage = if count == 0.0 {
+                0.0
+            } else {
+                count / curve.cycles_to_failure(range)
+            };
+            finite(damage, || {
+                format!("damage of cycle {i} (equivalent range {:e} Pa, count {count})", range.0)
+            })
         })
         .collect::<Result<Vec<f64>, FatigueError>>()?;
-    Ok(DamageResult {
-        total: per_cycle.iter().fold(0.0, |d, n| d + n),
-        per_cycle,
-    })
+    let total = finite(per_cycle.iter().fold(0.0, |d, n| d + n), || "total damage".into())?;
+    Ok(DamageResult { total, per_cycle })
+}
+
+/// `Ok(value)` if finite, else [`FatigueError::Overflow`] for the quantity `what` describes.
+fn finite(value: f64, what: impl FnOnce() -> String) -> Result<f64, FatigueError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(FatigueError::Overflow { quantity: what() })
+    }
 }
 
 /// Damage-equivalent range Δσ_eq = (Σ n_i Δσ_i^m / N_eq)^{1/m}: the constant range that, applied
@@ -61,7 +78,7 @@ pub fn miner_damage(
 ///
 /// # Errors
 /// [`FatigueError::InvalidParameter`] unless `m` and `n_eq` are finite and positive and every
-/// range and count finite and non-negative.
+/// range and count finite and non-negative; [`FatigueError::Overflow`] for a result beyond f64.
 pub fn damage_equivalent_range(cycles: &[Cycle], m: f64, n_eq: f64) -> Result<StressRange, FatigueError> {
     let m = positive("S-N slope", m)?;
     let n_eq = positive("equivalent cycles", n_eq)?;
@@ -75,7 +92,10 @@ pub fn damage_equivalent_range(cycles: &[Cycle], m: f64, n_eq: f64) -> Result<St
     }
     // Scaled by the largest range so that Δσ^m cannot overflow.
     let sum: f64 = cycles.iter().map(|c| c.count * (c.range / largest).powf(m)).sum();
-    Ok(StressRange(largest * (sum / n_eq).powf(m.recip())))
+    let range = finite(largest * (sum / n_eq).powf(m.recip()), || {
+        "damage-equivalent range".into()
+    })?;
+    Ok(StressRange(range))
 }
 
 /// One block of a [`DutyCycle`]: a history repeated a number of times.

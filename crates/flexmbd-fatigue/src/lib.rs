@@ -35,7 +35,7 @@ pub use error::FatigueError;
 pub use mean_stress::MeanStressCorrection;
 pub use rainflow::{
     count_cycles, count_cycles_with_residue, turning_points, Cycle, RainflowCounter, RainflowOptions, Residue,
-    ResiduePolicy,
+    ResiduePolicy, MAX_SAMPLE,
 };
 pub use sn_curve::SnCurve;
 pub use stress::{StressAmplitude, StressRange};

@@ -4,7 +4,7 @@
 //! All formulas are written in amplitudes, σ_a = Δσ/2 and σ_max = σ_m + σ_a, giving the
 //! equivalent fully reversed amplitude σ_ar; the result is the range 2σ_ar. A zero range (no
 //! cycle) maps to zero whatever the mean, and a fully reversed cycle (σ_m = 0) is returned
-//! unchanged by every correction.
+//! unchanged, exactly, by every correction.
 
 use crate::error::{non_negative, positive, FatigueError};
 use crate::stress::StressRange;
@@ -49,13 +49,15 @@ impl MeanStressCorrection {
     ///
     /// Goodman, Gerber, Soderberg and Morrow take no benefit from a compressive mean: σ_m < 0
     /// is treated as σ_m = 0 (σ_ar = σ_a; in particular Gerber's parabola, even in σ_m, is not
-    /// allowed to penalise compression). A mean at or beyond the limiting strength gives an
-    /// infinite range (failure). SWT and Walker use σ_max, so compressive means do reduce the
-    /// range; σ_max ≤ 0 (a cycle entirely in compression) gives zero (no damage).
+    /// allowed to penalise compression). A tensile mean at or beyond their limiting strength is
+    /// static failure, reported as an error. SWT and Walker use σ_max, so compressive means do
+    /// reduce the range; σ_max ≤ 0 (a cycle entirely in compression) gives zero (no damage).
     ///
     /// # Errors
     /// [`FatigueError::InvalidParameter`] for a negative or non-finite range, a non-finite
-    /// mean, a non-positive or non-finite strength, or γ outside [0, 1].
+    /// mean or invalid parameters (see [`validate`](Self::validate));
+    /// [`FatigueError::StaticFailure`] for a cycle of non-zero range whose mean reaches the
+    /// limiting strength; [`FatigueError::Overflow`] if the equivalent range exceeds f64.
     pub fn equivalent_range(&self, range: StressRange, mean: f64) -> Result<StressRange, FatigueError> {
         self.validate()?;
         let range = non_negative("stress range", range.0)?;
@@ -66,36 +68,43 @@ impl MeanStressCorrection {
                 expected: "a finite value",
             });
         }
-        if range == 0.0 {
-            return Ok(StressRange(0.0));
+        if range == 0.0 || mean == 0.0 {
+            // No cycle, or a fully reversed one: exact even where σ_a = Δσ/2 rounds to zero.
+            return Ok(StressRange(range));
         }
-        let amplitude = 0.5 * range;
         let tensile = mean.max(0.0);
+        // Goodman to Morrow scale σ_a by a factor, so they scale Δσ by it.
         let equivalent = match *self {
-            Self::None => amplitude,
-            Self::Goodman { ultimate: limit }
-            | Self::Soderberg { yield_strength: limit }
-            | Self::Morrow { sigma_f_prime: limit } => {
-                if mean >= limit {
-                    f64::INFINITY
-                } else {
-                    amplitude / (1.0 - tensile / limit)
-                }
+            Self::None => range,
+            Self::Goodman { ultimate } => {
+                range / (1.0 - below_strength("Goodman", tensile, "ultimate strength", ultimate)?)
             }
             Self::Gerber { ultimate } => {
-                if mean >= ultimate {
-                    f64::INFINITY
-                } else {
-                    amplitude / (1.0 - (tensile / ultimate).powi(2))
-                }
+                range / (1.0 - below_strength("Gerber", tensile, "ultimate strength", ultimate)?.powi(2))
             }
-            Self::Swt => walker(amplitude, mean, 0.5),
-            Self::Walker { gamma } => walker(amplitude, mean, gamma),
+            Self::Soderberg { yield_strength } => {
+                range / (1.0 - below_strength("Soderberg", tensile, "yield strength", yield_strength)?)
+            }
+            Self::Morrow { sigma_f_prime } => {
+                range / (1.0 - below_strength("Morrow", tensile, "fatigue strength coefficient", sigma_f_prime)?)
+            }
+            Self::Swt => 2.0 * walker(0.5 * range, mean, 0.5),
+            Self::Walker { gamma } => 2.0 * walker(0.5 * range, mean, gamma),
         };
-        Ok(StressRange(2.0 * equivalent))
+        if equivalent.is_finite() {
+            Ok(StressRange(equivalent))
+        } else {
+            Err(FatigueError::Overflow {
+                quantity: format!("equivalent range of the cycle of range {range:e} Pa and mean {mean:e} Pa"),
+            })
+        }
     }
 
-    fn validate(&self) -> Result<(), FatigueError> {
+    /// Checks the parameters: strengths finite and > 0, Walker's γ in [0, 1].
+    ///
+    /// # Errors
+    /// [`FatigueError::InvalidParameter`] naming the parameter.
+    pub fn validate(&self) -> Result<(), FatigueError> {
         match *self {
             Self::None | Self::Swt => Ok(()),
             Self::Goodman { ultimate } | Self::Gerber { ultimate } => positive("ultimate strength", ultimate).map(drop),
@@ -111,13 +120,36 @@ impl MeanStressCorrection {
     }
 }
 
-/// σ_max^{1−γ} σ_a^γ for σ_a > 0, written σ_a (σ_max/σ_a)^{1−γ} so that σ_m = 0 is exact;
-/// zero for σ_max ≤ 0.
+/// σ_m/σ_limit of a tensile mean below the limiting strength; static failure at or above it.
+fn below_strength(
+    correction: &'static str,
+    tensile_mean: f64,
+    strength_name: &'static str,
+    strength: f64,
+) -> Result<f64, FatigueError> {
+    if tensile_mean < strength {
+        Ok(tensile_mean / strength)
+    } else {
+        Err(FatigueError::StaticFailure {
+            correction,
+            mean: tensile_mean,
+            strength_name,
+            strength,
+        })
+    }
+}
+
+/// σ_max^{1−γ} σ_a^γ, written σ_a (σ_max/σ_a)^{1−γ} so that σ_m = 0 is exact (as the product
+/// of powers when σ_max/σ_a overflows, e.g. for an amplitude that rounds to zero); zero for
+/// σ_max ≤ 0.
 fn walker(amplitude: f64, mean: f64, gamma: f64) -> f64 {
     let maximum = mean + amplitude;
+    let ratio = maximum / amplitude;
     if maximum <= 0.0 {
         0.0
+    } else if ratio.is_finite() {
+        amplitude * ratio.powf(1.0 - gamma)
     } else {
-        amplitude * (maximum / amplitude).powf(1.0 - gamma)
+        maximum.powf(1.0 - gamma) * amplitude.powf(gamma)
     }
 }

@@ -99,10 +99,11 @@ pub struct Residue {
 ///
 /// # Errors
 /// [`FatigueError::NonFiniteSample`] for a NaN or infinite sample,
+/// [`FatigueError::SampleTooLarge`] for a sample beyond ±[`MAX_SAMPLE`],
 /// [`FatigueError::InvalidParameter`] for a negative or non-finite `hysteresis`.
 pub fn turning_points(signal: &[f64], hysteresis: f64) -> Result<(Vec<f64>, Vec<usize>), FatigueError> {
     let mut reversals = Reversals::new(non_negative("hysteresis", hysteresis)?);
-    check_finite(signal, 0)?;
+    check_samples(signal, 0)?;
     let mut values = Vec::new();
     let mut indices = Vec::new();
     let mut keep = |(value, index): Point| {
@@ -175,10 +176,10 @@ impl RainflowCounter {
     /// Appends the next samples of the signal.
     ///
     /// # Errors
-    /// [`FatigueError::NonFiniteSample`], with the index counted over all chunks; the chunk is
-    /// then rejected whole and the counter is left unchanged.
+    /// [`FatigueError::NonFiniteSample`] or [`FatigueError::SampleTooLarge`], with the index
+    /// counted over all chunks; the chunk is then rejected whole and the counter is left unchanged.
     pub fn push_chunk(&mut self, chunk: &[f64]) -> Result<(), FatigueError> {
-        check_finite(chunk, self.samples)?;
+        check_samples(chunk, self.samples)?;
         for (offset, &x) in chunk.iter().enumerate() {
             if let Some(p) = self.reversals.push(x, self.samples + offset) {
                 push_turning_point(&mut self.stack, &mut self.start, p, &mut self.cycles, false);
@@ -216,8 +217,17 @@ impl RainflowCounter {
     }
 }
 
-fn check_finite(samples: &[f64], first_index: usize) -> Result<(), FatigueError> {
-    match samples.iter().position(|x| !x.is_finite()) {
+/// Largest magnitude of a sample, half of `f64::MAX`: the range and the sum of any two samples
+/// within ±`MAX_SAMPLE` stay finite.
+pub const MAX_SAMPLE: f64 = f64::MAX / 2.0;
+
+/// `Ok` if every sample is finite and within ±[`MAX_SAMPLE`].
+fn check_samples(samples: &[f64], first_index: usize) -> Result<(), FatigueError> {
+    match samples.iter().position(|x| x.is_nan() || x.abs() > MAX_SAMPLE) {
+        Some(i) if samples[i].is_finite() => Err(FatigueError::SampleTooLarge {
+            index: first_index + i,
+            value: samples[i],
+        }),
         Some(i) => Err(FatigueError::NonFiniteSample {
             index: first_index + i,
             value: samples[i],

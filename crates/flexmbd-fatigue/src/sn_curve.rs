@@ -33,7 +33,8 @@ impl SnCurve {
     /// # Errors
     /// [`FatigueError::InvalidParameter`] for a non-positive or non-finite stress, cycle number,
     /// slope or knee, or knees not strictly increasing; [`FatigueError::SegmentCount`] for
-    /// no slope or a wrong number of knees.
+    /// no slope or a wrong number of knees; [`FatigueError::Overflow`] for a knee stress beyond
+    /// f64.
     pub fn new(
         reference: impl Into<StressRange>,
         reference_cycles: f64,
@@ -82,6 +83,11 @@ impl SnCurve {
             };
             ln_knee_ranges[k] = from_range + (from_cycles - ln_knees[k]) / slopes[k + 1];
         }
+        if ln_knee_ranges.iter().any(|x| !x.is_finite()) {
+            return Err(FatigueError::Overflow {
+                quantity: "stress at a knee of the S-N curve (a slope is too close to zero)".into(),
+            });
+        }
         let segments = slopes
             .iter()
             .enumerate()
@@ -101,19 +107,21 @@ impl SnCurve {
     /// of slope m = −1/b through σ_a = σ′_f at N = 1/2.
     ///
     /// # Errors
-    /// [`FatigueError::InvalidParameter`] unless σ′_f > 0 and b < 0, both finite.
+    /// [`FatigueError::InvalidParameter`] unless σ′_f > 0 and b < 0, both finite, and the slope
+    /// −1/b finite.
     pub fn basquin(sigma_f_prime: f64, b: f64) -> Result<Self, FatigueError> {
-        if !(b.is_finite() && b < 0.0) {
+        let m = -1.0 / b;
+        if !(b.is_finite() && b < 0.0 && m.is_finite()) {
             return Err(FatigueError::InvalidParameter {
                 name: "Basquin exponent b",
                 value: b,
-                expected: "a finite value < 0",
+                expected: "a finite value < 0 (and not so close to 0 that -1/b overflows)",
             });
         }
         Self::new(
             StressAmplitude(positive("sigma_f_prime", sigma_f_prime)?),
             0.5,
-            &[-1.0 / b],
+            &[m],
             &[],
         )
     }

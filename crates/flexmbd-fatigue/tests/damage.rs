@@ -1,5 +1,5 @@
 use flexmbd_fatigue::{
-    damage_equivalent_range, miner_damage, Cycle, DutyCycle, MeanStressCorrection, SnCurve, StressRange,
+    damage_equivalent_range, miner_damage, Cycle, DutyCycle, FatigueError, MeanStressCorrection, SnCurve, StressRange,
 };
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -49,10 +49,25 @@ fn miner_applies_the_mean_stress_correction() {
     let goodman = MeanStressCorrection::Goodman { ultimate: 500e6 };
     let result = miner_damage(&[cycle(200e6, 50e6, 1.0)], &two_slope(), &goodman).unwrap();
     assert!(close(result.total, 1.0 / 729_000.0 * 8.0, 1e-12));
-    // Mean at the ultimate: immediate failure.
-    let result = miner_damage(&[cycle(10e6, 500e6, 0.5)], &two_slope(), &goodman).unwrap();
-    assert_eq!(result.total, f64::INFINITY);
-    assert_eq!(result.life_repeats(), 0.0);
+    // Mean at the ultimate: static failure, an error rather than an infinite damage.
+    let result = miner_damage(&[cycle(10e6, 500e6, 0.5)], &two_slope(), &goodman);
+    assert!(matches!(result, Err(FatigueError::StaticFailure { .. })), "{result:?}");
+}
+
+#[test]
+fn miner_damage_of_a_range_far_beyond_any_material_is_an_overflow_error() {
+    // N underflows to 0 at 1e300 Pa: the damage would be infinite.
+    let result = miner_damage(&[cycle(1e300, 0.0, 1.0)], &two_slope(), &MeanStressCorrection::None);
+    assert!(matches!(result, Err(FatigueError::Overflow { .. })), "{result:?}");
+    // A zero count does no damage however large the range.
+    let zero = miner_damage(&[cycle(1e300, 0.0, 0.0)], &two_slope(), &MeanStressCorrection::None).unwrap();
+    assert_eq!(zero.total, 0.0);
+}
+
+#[test]
+fn damage_equivalent_range_overflow_is_an_error() {
+    let result = damage_equivalent_range(&[cycle(1e300, 0.0, 1.0)], 1.0, 1e-300);
+    assert!(matches!(result, Err(FatigueError::Overflow { .. })), "{result:?}");
 }
 
 #[test]

@@ -84,12 +84,26 @@ fn compressive_mean() {
 }
 
 #[test]
-fn mean_at_or_beyond_the_strength_is_failure() {
+fn mean_at_or_beyond_the_strength_is_static_failure() {
     for (correction, limit) in [(ALL[1], 500e6), (ALL[2], 500e6), (ALL[3], 350e6), (ALL[4], 900e6)] {
-        assert_eq!(eq(correction, 10e6, limit), f64::INFINITY);
-        assert_eq!(eq(correction, 10e6, 2.0 * limit), f64::INFINITY);
+        for mean in [limit, 2.0 * limit] {
+            match correction.equivalent_range(StressRange(10e6), mean) {
+                Err(FatigueError::StaticFailure {
+                    mean: m, strength: s, ..
+                }) => assert_eq!((m, s), (mean, limit)),
+                other => panic!("{correction:?} at mean {mean}: expected static failure, got {other:?}"),
+            }
+        }
         assert!(eq(correction, 10e6, 0.999 * limit).is_finite());
     }
+    let message = ALL[1]
+        .equivalent_range(StressRange(10e6), 600e6)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("6e8 Pa") && message.contains("ultimate strength 5e8 Pa") && message.contains("Goodman"),
+        "{message}"
+    );
     // A zero range is no cycle, whatever the mean.
     for correction in ALL {
         assert_eq!(eq(correction, 0.0, 1e9), 0.0);
@@ -120,4 +134,34 @@ fn invalid_parameters_are_errors() {
     assert!(none.equivalent_range(StressRange(-1.0), 0.0).is_err());
     assert!(none.equivalent_range(StressRange(f64::NAN), 0.0).is_err());
     assert!(none.equivalent_range(range, f64::NAN).is_err());
+}
+
+#[test]
+fn goodman_just_below_the_ultimate_strength_overflows_to_an_error_not_infinity() {
+    // 1 − σ_m/σ_u ≈ 1e-16 and a huge range: the equivalent range exceeds f64.
+    let goodman = MeanStressCorrection::Goodman { ultimate: 1.0 };
+    let result = goodman.equivalent_range(StressRange(1e300), 1.0 - f64::EPSILON / 2.0);
+    assert!(matches!(result, Err(FatigueError::Overflow { .. })), "{result:?}");
+}
+
+#[test]
+fn walker_with_a_tiny_amplitude_and_a_large_mean_stays_finite() {
+    // σ_max/σ_a overflows, σ_max^(1−γ) σ_a^γ does not.
+    let amplitude = 1e-300;
+    let range = eq(MeanStressCorrection::Swt, 2.0 * amplitude, 1e10);
+    assert!(close(range, 2.0 * (1e10_f64 * amplitude).sqrt()), "{range}");
+    // The smallest range has an amplitude that rounds to zero: γ = 0 gives σ_ar = σ_max, not NaN.
+    let tiny = f64::from_bits(1);
+    assert_eq!(eq(MeanStressCorrection::Walker { gamma: 0.0 }, tiny, 1e6), 2e6);
+    assert_eq!(eq(MeanStressCorrection::Swt, tiny, 1e6), 0.0);
+}
+
+#[test]
+fn fully_reversed_smallest_range_is_unchanged() {
+    // σ_a = Δσ/2 rounds to zero for the smallest subnormal range; the range must still come back exactly.
+    let tiny = f64::from_bits(1);
+    for correction in ALL {
+        assert_eq!(eq(correction, tiny, 0.0), tiny, "{correction:?}");
+    }
+    assert_eq!(eq(MeanStressCorrection::None, tiny, 1e6), tiny);
 }

@@ -2,7 +2,7 @@ use std::collections::BTreeMap;
 
 use flexmbd_fatigue::{
     count_cycles, count_cycles_with_residue, turning_points, Cycle, FatigueError, RainflowCounter, RainflowOptions,
-    ResiduePolicy,
+    ResiduePolicy, MAX_SAMPLE,
 };
 
 const POLICIES: [ResiduePolicy; 4] = [
@@ -429,4 +429,31 @@ fn cycle_indices_point_at_the_turning_points() {
             }
         }
     }
+}
+
+#[test]
+fn samples_whose_range_overflows_are_an_error_not_an_infinite_range() {
+    // 1e308 − (−1e308) is beyond f64: refused, naming the sample.
+    let signal = [0.0, 1e308, -1e308, 0.0];
+    match count_cycles(&signal, &RainflowOptions::default()) {
+        Err(FatigueError::SampleTooLarge { index: 1, value }) => assert_eq!(value, 1e308),
+        other => panic!("expected the sample at index 1 to be refused, got {other:?}"),
+    }
+    let message = count_cycles(&signal, &RainflowOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(message.contains("sample 1") && message.contains("1e308"), "{message}");
+    // The largest allowed samples give finite ranges and means under every policy.
+    for policy in POLICIES {
+        let cycles = count(&[0.0, MAX_SAMPLE, -MAX_SAMPLE, MAX_SAMPLE, 0.0], policy);
+        assert!(
+            cycles.iter().all(|c| c.range.is_finite() && c.mean.is_finite()),
+            "{cycles:?}"
+        );
+    }
+    let mut counter = RainflowCounter::new(0.0).unwrap();
+    assert!(matches!(
+        counter.push_chunk(&[1.0, -f64::MAX]),
+        Err(FatigueError::SampleTooLarge { index: 1, .. })
+    ));
 }

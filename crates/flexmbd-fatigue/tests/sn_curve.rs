@@ -166,3 +166,25 @@ fn invalid_parameters_are_errors() {
     let message = ok(&[3.0, 5.0, 7.0], &[1e7, 1e6]).unwrap_err().to_string();
     assert!(message.contains("knee"), "{message}");
 }
+
+#[test]
+fn basquin_exponent_so_close_to_zero_that_the_slope_overflows_is_an_error() {
+    for b in [-1e-320, f64::NEG_INFINITY] {
+        assert!(
+            matches!(
+                SnCurve::basquin(900e6, b),
+                Err(FatigueError::InvalidParameter {
+                    name: "Basquin exponent b",
+                    ..
+                })
+            ),
+            "b = {b}"
+        );
+    }
+}
+
+#[test]
+fn slope_so_small_that_a_knee_stress_overflows_is_an_error() {
+    let result = SnCurve::new(StressRange(100e6), 1e6, &[1e-320, 3.0], &[1e7]);
+    assert!(matches!(result, Err(FatigueError::Overflow { .. })), "{result:?}");
+}

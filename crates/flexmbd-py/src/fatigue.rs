@@ -1,24 +1,61 @@
 //! Bindings of flexmbd-fatigue: rainflow counting (one-shot and streaming), S–N curves, mean-stress
 //! corrections, Miner damage and duty cycles. Stresses in Pa. Signals come in as numpy arrays
-//! without copying.
+//! without copying. Every invalid input raises `FatigueInputError`, a `FlexmbdError` and a
+//! `ValueError`.
 
 use fatigue::{Cycle, MeanStressCorrection, ResiduePolicy, SnCurve, StressRange};
 use flexmbd_fatigue as fatigue;
-use numpy::{PyArray1, PyReadonlyArray1};
-use pyo3::create_exception;
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLikeDyn, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyTuple, PyType};
 
-create_exception!(
-    _core,
-    FatigueInputError,
-    PyValueError,
-    "Invalid fatigue input (names the value and what is allowed)."
-);
+static FATIGUE_INPUT_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+
+/// The class `FatigueInputError(FlexmbdError, ValueError)`, made on first use.
+fn fatigue_input_error(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
+    let ty = FATIGUE_INPUT_ERROR.get_or_try_init(py, || -> PyResult<Py<PyType>> {
+        let bases = PyTuple::new(
+            py,
+            [py.get_type::<crate::FlexmbdError>(), py.get_type::<PyValueError>()],
+        )?;
+        let namespace = PyDict::new(py);
+        namespace.set_item("__module__", "flexmbd._core")?;
+        namespace.set_item(
+            "__doc__",
+            "Invalid fatigue input (the message names the value and what is allowed).",
+        )?;
+        let made = py.get_type::<PyType>().call1(("FatigueInputError", bases, namespace))?;
+        Ok(made.cast_into::<PyType>()?.unbind())
+    })?;
+    Ok(ty.bind(py))
+}
+
+/// A `FatigueInputError` with `message`.
+fn input_error(message: impl Into<String>) -> PyErr {
+    let message = message.into();
+    Python::attach(|py| match fatigue_input_error(py) {
+        Ok(ty) => PyErr::from_type(ty.clone(), message),
+        Err(e) => e,
+    })
+}
 
 fn err(e: fatigue::FatigueError) -> PyErr {
-    FatigueInputError::new_err(e.to_string())
+    input_error(e.to_string())
+}
+
+/// `text` cut to 80 characters for a message.
+fn truncated(text: &str) -> String {
+    match text.char_indices().nth(80) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_string(),
+    }
+}
+
+/// `text` quoted for a message, cut to 80 characters.
+fn echo(text: &str) -> String {
+    format!("'{}'", truncated(text))
 }
 
 fn residue_policy(name: &str) -> PyResult<ResiduePolicy> {
@@ -27,8 +64,9 @@ fn residue_policy(name: &str) -> PyResult<ResiduePolicy> {
         "repeat" => Ok(ResiduePolicy::Repeat),
         "discard" => Ok(ResiduePolicy::Discard),
         "return" => Ok(ResiduePolicy::Return),
-        other => Err(FatigueInputError::new_err(format!(
-            "residue '{other}' is not allowed; use 'half_cycles', 'repeat', 'discard' or 'return'"
+        other => Err(input_error(format!(
+            "residue {} is not allowed; use 'half_cycles', 'repeat', 'discard' or 'return'",
+            echo(other)
         ))),
     }
 }
@@ -93,7 +131,7 @@ impl RainflowCounter {
         let counter = self
             .inner
             .as_mut()
-            .ok_or_else(|| FatigueInputError::new_err("the counter is finished"))?;
+            .ok_or_else(|| input_error("the counter is finished: make a new RainflowCounter"))?;
         counter.push_chunk(chunk.as_slice()?).map_err(err)
     }
 
@@ -103,7 +141,7 @@ impl RainflowCounter {
         let counter = self
             .inner
             .take()
-            .ok_or_else(|| FatigueInputError::new_err("the counter is finished"))?;
+            .ok_or_else(|| input_error("the counter is finished: make a new RainflowCounter"))?;
         let (cycles, rest) = counter.finish_with_residue(policy);
         cycles_dict(py, &cycles, &rest)
     }
@@ -185,19 +223,29 @@ impl SnCurvePy {
         })
     }
 
-    /// Cycles to failure N for each stress RANGE [Pa] (∞ below a cut-off).
-    fn cycles_to_failure<'py>(
-        &self,
-        py: Python<'py>,
-        ranges: PyReadonlyArray1<'py, f64>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(PyArray1::from_iter(
-            py,
-            ranges
-                .as_slice()?
-                .iter()
-                .map(|&r| self.inner.cycles_to_failure(StressRange(r))),
-        ))
+    /// Cycles to failure N for a stress RANGE [Pa] or an array of them (∞ below a cut-off or for a
+    /// zero range): a float for a float, else an array of the same shape.
+    fn cycles_to_failure<'py>(&self, py: Python<'py>, ranges: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let ranges = ranges
+            .extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()
+            .map_err(|_| {
+                let text = ranges.repr().map(|r| r.to_string()).unwrap_or_default();
+                input_error(format!(
+                    "stress ranges must be numbers in Pa (a float or an array of floats), got {}",
+                    truncated(&text)
+                ))
+            })?;
+        let ranges = ranges.as_array();
+        if let Some((index, &r)) = ranges.iter().enumerate().find(|(_, r)| !(r.is_finite() && **r >= 0.0)) {
+            return Err(input_error(format!(
+                "stress range {r} Pa (element {index}, counted flat): expected a finite range >= 0 Pa"
+            )));
+        }
+        let n = ranges.mapv(|r| self.inner.cycles_to_failure(StressRange(r)));
+        match n.first() {
+            Some(&value) if n.ndim() == 0 => Ok(value.into_pyobject(py)?.into_any()),
+            _ => Ok(n.into_pyarray(py).into_any()),
+        }
     }
 
     /// The stress range [Pa] at N cycles.
@@ -216,30 +264,58 @@ impl SnCurvePy {
 }
 
 fn correction(kind: &str, parameter: Option<f64>) -> PyResult<MeanStressCorrection> {
-    let need = |name: &str| {
-        parameter.ok_or_else(|| FatigueInputError::new_err(format!("mean-stress correction '{kind}' needs its {name}")))
-    };
-    Ok(match kind {
-        "none" => MeanStressCorrection::None,
-        "goodman" => MeanStressCorrection::Goodman { ultimate: need("ultimate strength")? },
-        "gerber" => MeanStressCorrection::Gerber { ultimate: need("ultimate strength")? },
-        "soderberg" => MeanStressCorrection::Soderberg { yield_strength: need("yield strength")? },
-        "morrow" => MeanStressCorrection::Morrow { sigma_f_prime: need("fatigue strength coefficient")? },
-        "swt" => MeanStressCorrection::Swt,
-        "walker" => MeanStressCorrection::Walker { gamma: need("exponent gamma")? },
-        other => {
-            return Err(FatigueInputError::new_err(format!(
-                "mean-stress correction '{other}' is not allowed; use none, goodman, gerber, soderberg, morrow, swt or walker"
+    let need =
+        |name: &str| parameter.ok_or_else(|| input_error(format!("mean-stress correction '{kind}' needs its {name}")));
+    let c = match kind {
+        "none" | "swt" if parameter.is_some() => {
+            return Err(input_error(format!(
+                "mean-stress correction '{kind}' takes no parameter, got {}",
+                parameter.unwrap_or_default()
             )))
         }
-    })
+        "none" => MeanStressCorrection::None,
+        "goodman" => MeanStressCorrection::Goodman {
+            ultimate: need("ultimate strength [Pa]")?,
+        },
+        "gerber" => MeanStressCorrection::Gerber {
+            ultimate: need("ultimate strength [Pa]")?,
+        },
+        "soderberg" => MeanStressCorrection::Soderberg {
+            yield_strength: need("yield strength [Pa]")?,
+        },
+        "morrow" => MeanStressCorrection::Morrow {
+            sigma_f_prime: need("fatigue strength coefficient [Pa]")?,
+        },
+        "swt" => MeanStressCorrection::Swt,
+        "walker" => MeanStressCorrection::Walker {
+            gamma: need("exponent gamma (0 to 1)")?,
+        },
+        other => {
+            return Err(input_error(format!(
+                "mean-stress correction {} is not allowed; use none, goodman, gerber, soderberg, morrow, swt or walker",
+                echo(other)
+            )))
+        }
+    };
+    c.validate().map_err(err)?;
+    Ok(c)
+}
+
+/// Checks a mean-stress correction: `kind` and its parameter (a strength [Pa], γ for Walker).
+#[pyfunction]
+#[pyo3(signature = (kind, parameter=None))]
+pub fn check_mean_stress(kind: &str, parameter: Option<f64>) -> PyResult<()> {
+    correction(kind, parameter).map(drop)
 }
 
 fn cycles_from(range: &[f64], mean: &[f64], count: &[f64]) -> PyResult<Vec<Cycle>> {
     if range.len() != mean.len() || range.len() != count.len() {
-        return Err(FatigueInputError::new_err(
-            "range, mean and count must have the same length",
-        ));
+        return Err(input_error(format!(
+            "range, mean and count must have the same length, got {}, {} and {}",
+            range.len(),
+            mean.len(),
+            count.len()
+        )));
     }
     Ok((0..range.len())
         .map(|i| Cycle {
@@ -285,7 +361,11 @@ pub fn equivalent_ranges<'py>(
     let c = correction(correction_kind, correction_parameter)?;
     let (r, m) = (range.as_slice()?, mean.as_slice()?);
     if r.len() != m.len() {
-        return Err(FatigueInputError::new_err("range and mean must have the same length"));
+        return Err(input_error(format!(
+            "range and mean must have the same length, got {} and {}",
+            r.len(),
+            m.len()
+        )));
     }
     let out = r
         .iter()
@@ -356,9 +436,10 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(miner_damage, m)?)?;
     m.add_function(wrap_pyfunction!(equivalent_ranges, m)?)?;
     m.add_function(wrap_pyfunction!(damage_equivalent_range, m)?)?;
+    m.add_function(wrap_pyfunction!(check_mean_stress, m)?)?;
     m.add_class::<RainflowCounter>()?;
     m.add_class::<SnCurvePy>()?;
     m.add_class::<DutyCycle>()?;
-    m.add("FatigueInputError", m.py().get_type::<FatigueInputError>())?;
+    m.add("FatigueInputError", fatigue_input_error(m.py())?)?;
     Ok(())
 }
