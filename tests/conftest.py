@@ -38,6 +38,7 @@ def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
     if exitstatus == 0 and reliability.LEDGER and full:
         reliability.write_document()
 
+
 G = 9.81  # m/s²
 
 # Seed case (SPEC §4): wire clamped at x = 0 with a rigid body welded at its free end.
@@ -58,6 +59,25 @@ def report(name: str, **values: float) -> None:
     """Prints measured quantities (visible with ``pytest -s``)."""
     text = ", ".join(f"{k} = {v:.6g}" for k, v in values.items())
     print(f"\n[{name}] {text}")
+
+
+def energy_drift(result: fm.SimulationResult) -> float:
+    """Largest |E − E(0)| over the largest energy exchanged, recomputed from the recorded energies."""
+    e = result.energies
+    exchanged = np.concatenate(
+        [
+            e.kinetic,
+            np.abs(e.strain),
+            np.abs(e.spring),
+            np.abs(e.gravity - e.gravity[0]),
+            np.abs(e.external_work),
+            e.dissipated,
+        ]
+    )
+    scale = float(exchanged.max())
+    drift = float(np.max(np.abs(e.balance - e.balance[0])))
+    floor = 1e-9 * float(np.max(np.abs(e.kinetic) + np.abs(e.strain) + np.abs(e.gravity) + np.abs(e.spring))) + 1e-12
+    return 0.0 if drift <= floor or scale == 0.0 else drift / scale
 
 
 # --- builders -------------------------------------------------------------------------------------------------

@@ -208,13 +208,14 @@ def test_solver_error_keeps_results_and_says_where() -> None:
     number = r"([-+]?[0-9.]+(?:e[-+]?[0-9]+)?)"
     time_match = re.search(rf"t = {number} s", message)
     step_match = re.search(rf"h = {number} s", message)
-    residual_match = re.search(rf"residual[^0-9]*{number}", message)
-    assert time_match and step_match and residual_match, message
+    # the criterion that failed, with its value
+    criterion_match = re.search(rf"last correction was {number} times the tolerance", message)
+    assert time_match and step_match and criterion_match, message
     # the failure is where the drive leaves the crank's reach (x = 0.5 m at t = 0.4 s), not before 0.39 s
     assert 0.39 < results.t[-1] <= 0.4
     assert float(time_match.group(1)) == pytest.approx(results.t[-1], rel=1e-5)
     assert float(step_match.group(1)) >= min_step
-    assert math.isfinite(float(residual_match.group(1)))
+    assert float(criterion_match.group(1)) > 1.0
     assert results.q.shape[0] == len(results.t)
 
 

@@ -2,7 +2,18 @@
 simulation. SI units throughout (m, kg, s, N, Pa, rad)."""
 
 from ._core import __version__
-from .errors import FlexmbdError, InternalError, ModelError, OptionsError, SolverError
+from .errors import (
+    FlexmbdError,
+    InternalError,
+    ModelError,
+    OptionsError,
+    OutputError,
+    QualityWarning,
+    ResultsFileError,
+    ResultsWriteError,
+    SolverError,
+    UnfinishedRunWarning,
+)
 from .markers import BeamPoint, BodyPoint, Ground
 from .model import Model
 from .options import NewtonSettings, SolverOptions, StaticOptions
@@ -25,7 +36,11 @@ __all__ = [
     "ModelError",
     "NewtonSettings",
     "OptionsError",
+    "OutputError",
+    "QualityWarning",
     "Ramp",
+    "ResultsFileError",
+    "ResultsWriteError",
     "Section",
     "SimulationResult",
     "SolverError",
@@ -33,6 +48,7 @@ __all__ = [
     "StaticOptions",
     "StaticResult",
     "Tabulated",
+    "UnfinishedRunWarning",
     "__version__",
     "circular_section",
     "hollow_circular_section",

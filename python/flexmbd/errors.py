@@ -3,13 +3,59 @@
 - ``ModelError`` (a ``ValueError``): the model is invalid; the message names the item and the parameter.
 - ``OptionsError`` (a ``ValueError``): a solver option is out of range.
 - ``SolverError`` (a ``FlexmbdError``): the solver could not continue; the message gives the time, the step size
-  and the residual norm. When raised by ``Model.simulate`` it carries ``.results``, everything computed up to the
-  last converged output.
+  and the criterion that failed with its value. When raised by ``Model.simulate`` it carries ``.results``,
+  everything computed up to the last converged output.
 - ``InternalError``: an unexpected failure inside flexmbd (please report it).
 
 A run stopped with Ctrl-C raises ``KeyboardInterrupt`` carrying ``.results`` in the same way.
+
+A run that completed but whose own quality checks failed (energy balance, a collapsed step, constraint drift) emits a
+``QualityWarning`` per finding; its result has ``status == "completed_with_warnings"`` and the findings in
+``.warnings``.
+
+Files (``flexmbd.results_file``, ``flexmbd.job``, ``flexmbd.sweep``):
+
+- ``ResultsFileError`` (a ``FlexmbdError`` and a ``ValueError``): a results file that cannot be read (not HDF5,
+  truncated, not in flexmbd's format, a damaged record, a missing dataset); the message names the file and the fault.
+- ``ResultsWriteError`` (a ``FlexmbdError`` and an ``OSError``): a results file could not be written (disk full,
+  file-size limit, I/O error); the file keeps every output written before, and the message says up to when. Raised
+  by ``Model.simulate`` with ``.results`` like ``SolverError``.
+- ``OutputError`` (a ``FlexmbdError`` and a ``ValueError``): an output directory that cannot be used (it is a file,
+  or it cannot be created or written); raised before anything is computed.
+- ``UnfinishedRunWarning``: a results file read back was left by a run that did not finish (killed or still running).
 """
 
 from ._core import FlexmbdError, InternalError, ModelError, OptionsError, SolverError
 
-__all__ = ["FlexmbdError", "InternalError", "ModelError", "OptionsError", "SolverError"]
+__all__ = [
+    "FlexmbdError",
+    "InternalError",
+    "ModelError",
+    "OptionsError",
+    "OutputError",
+    "QualityWarning",
+    "ResultsFileError",
+    "ResultsWriteError",
+    "SolverError",
+    "UnfinishedRunWarning",
+]
+
+
+class QualityWarning(UserWarning):
+    """A completed run did not pass its own quality checks; the result may be inaccurate (see the message)."""
+
+
+class ResultsFileError(FlexmbdError, ValueError):
+    """A results file that cannot be read; the message names the file and what is wrong with it."""
+
+
+class ResultsWriteError(FlexmbdError, OSError):
+    """A results file could not be written; it keeps every output written before (the message says up to when)."""
+
+
+class OutputError(FlexmbdError, ValueError):
+    """An output directory that cannot be used: the message names it and says why."""
+
+
+class UnfinishedRunWarning(UserWarning):
+    """A results file of a run that did not finish (killed or still running): it holds the outputs written so far."""

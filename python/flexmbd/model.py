@@ -12,6 +12,7 @@ import functools
 import itertools
 import json
 import math
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,7 +22,7 @@ import numpy as np
 
 from . import _core
 from .encoding import decode, encode
-from .errors import ModelError
+from .errors import ModelError, QualityWarning
 from .markers import BeamPoint, BodyPoint, Ground, Marker
 from .options import SolverOptions, StaticOptions
 from .results import ModalResult, SimulationResult, StaticResult, raise_with_results
@@ -193,6 +194,7 @@ class Model:
                 f"{owner}: parameter 'elements' = {elements!r} must be an integer ≥ {len(pts) - 1} "
                 "(at least one element per segment)"
             )
+        _core.check_elements(name, float(elements + sum(b.elements for b in self.beams.values())))
         lengths = [math.dist(a, b) for a, b in itertools.pairwise(pts)]
         for i, seg_len in enumerate(lengths):
             if seg_len <= 0.0:
@@ -579,6 +581,12 @@ class Model:
         y = {"top": section.fibre_top, "bottom": section.fibre_bottom}.get(fibre) if isinstance(fibre, str) else fibre
         if y is None:
             raise ModelError(f"{owner}: parameter 'fibre' = {fibre!r} must be a number [m], 'top' or 'bottom'")
+        y = _number(owner, "fibre", y)
+        if not section.fibre_bottom * (1 + 1e-12) <= y <= section.fibre_top * (1 + 1e-12):
+            raise ModelError(
+                f"{owner}: parameter 'fibre' = {fibre!r} m lies outside the section of beam '{beam}'; allowed are "
+                f"y from {section.fibre_bottom} m (bottom) to {section.fibre_top} m (top)"
+            )
         if curvature not in ("exact", "small_strain"):
             raise ModelError(f"{owner}: parameter 'curvature' = {curvature!r} must be 'exact' or 'small_strain'")
         self._sensors.append(
@@ -588,7 +596,7 @@ class Model:
                     "type": "beam_stress",
                     "beam": seg_marker["beam"],
                     "arc_length": seg_marker["arc_length"],
-                    "fibre": _number(owner, "fibre", y),
+                    "fibre": y,
                     "curvature": curvature,
                 },
             }
@@ -684,6 +692,13 @@ class Model:
         raw = _core.modal(self.to_json(), list(map(float, q)), list(map(float, lam)), int(n_modes))
         return ModalResult(raw, layout["ndof"])
 
+    def check_simulation(self, t_end: float, options: SolverOptions | None = None) -> None:
+        """Checks, without running it, that ``simulate(t_end, options)`` can start: the model, the options' ranges
+        and the memory its outputs need; raises ``ModelError`` or ``OptionsError`` otherwise."""
+        options = options or SolverOptions()
+        t_end = _number("simulate", "t_end", t_end, minimum=0.0)
+        _core.check_run(self.to_json(), json.dumps(options.to_spec(t_end)))
+
     def simulate(
         self,
         t_end: float,
@@ -709,9 +724,13 @@ class Model:
         if writer:
             writer.append(raw, first=raw["delivered"])
             status = (
-                "completed" if error is None else ("interrupted" if isinstance(error, KeyboardInterrupt) else "failed")
+                result.status
+                if error is None
+                else ("interrupted" if isinstance(error, KeyboardInterrupt) else "failed")
             )
-            writer.close(status, "" if error is None else str(error), result.stats)
+            writer.close(status, "; ".join(result.warnings) if error is None else str(error), result.stats)
         if error is not None:
             raise_with_results(error, result)
+        for finding in result.warnings:
+            warnings.warn(f"simulate: {finding}", QualityWarning, stacklevel=2)
         return result

@@ -14,6 +14,10 @@ if TYPE_CHECKING:
     from .model import Model
 
 
+#: statuses of a run that reached its end time (the second: its own quality checks found problems)
+COMPLETED = ("completed", "completed_with_warnings")
+
+
 def joint_rows(layout: dict[str, Any]) -> dict[str, int]:
     """Index of each joint among the constraints (order of the reaction triples)."""
     return {name: k for k, name in enumerate(sorted(layout["joints"], key=lambda n: layout["joints"][n][0]))}
@@ -142,7 +146,8 @@ class SimulationResult(_StateAccess, StressAccess):
     ``q``, ``v``, ``a`` (n_out, ndof) and ``lam`` (n_out, ncon) if the full state was recorded (else None);
     ``sensors`` maps column names to arrays; ``reactions`` maps joint names to (n_out, 3) arrays (Fx, Fy [N],
     Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
-    ``stats`` (steps, rejected steps, Newton iterations, iteration-matrix evaluations, smallest step).
+    ``stats`` (steps, rejected steps, Newton iterations, iteration-matrix evaluations, smallest step [s], largest
+    relative energy drift ``energy_error``, largest constraint residual, ``warnings``); ``warnings`` and ``status``.
     """
 
     def __init__(self, model: Model, layout: dict[str, Any], raw: dict[str, Any]) -> None:
@@ -165,8 +170,11 @@ class SimulationResult(_StateAccess, StressAccess):
         )
         self.constraint_violation: np.ndarray = raw["constraint_violation"]
         self.stats: dict[str, Any] = raw["stats"]
-        #: "completed", or how a run read back from a results file ended ("failed", "interrupted", "running")
-        self.status = "completed"
+        #: what the run said about its own quality (energy balance, a collapsed step, constraint drift)
+        self.warnings: list[str] = list(self.stats.get("warnings", []))
+        #: "completed", "completed_with_warnings", or how a run read back from a results file ended ("failed",
+        #: "interrupted", "running")
+        self.status = "completed_with_warnings" if self.warnings else "completed"
 
     def _states(self) -> np.ndarray:
         if self.q is None:

@@ -252,6 +252,18 @@ fn check_elements(item: &str, elements: f64) -> PyResult<()> {
     flexmbd_core::memory::check_elements(item, elements).map_err(|e| to_py_err(&e))
 }
 
+/// Checks that a simulation with these options can run on the model (option ranges, memory for the
+/// outputs) without starting it.
+#[pyfunction]
+fn check_run(model_json: &str, options_json: &str) -> PyResult<()> {
+    guarded("check_run", || {
+        let system = parse_model(model_json)?;
+        let opts: DynamicOptions =
+            serde_json::from_str(options_json).map_err(|e| OptionsError::new_err(e.to_string()))?;
+        solver::check_run(&system, &opts).map_err(|e| to_py_err(&e))
+    })
+}
+
 /// Time integration. Returns (results, error): results up to the last converged output in every
 /// case, and None or the exception the run ended with. About every 0.2 s of wall time the run
 /// checks for Ctrl-C, calls `progress(t)` if given, and passes the outputs added since the last
@@ -323,6 +335,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(beam_stress, m)?)?;
     m.add_function(wrap_pyfunction!(check_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(check_run, m)?)?;
     fatigue::register(m)?;
     let py = m.py();
     m.add("FlexmbdError", py.get_type::<FlexmbdError>())?;

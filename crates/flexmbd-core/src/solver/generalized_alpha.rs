@@ -359,6 +359,20 @@ impl Recorder<'_> {
     }
 }
 
+/// Checks that `opts` can run on `system` before anything is computed: the options' ranges and
+/// the memory the outputs will need.
+pub fn check_run(system: &System, opts: &DynamicOptions) -> Result<()> {
+    opts.validate()?;
+    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
+    let state = if opts.record_state {
+        3 * system.ndof + system.ncon
+    } else {
+        0
+    };
+    let per_row = 8 + state + system.sensor_width() + 3 * system.constraints.len();
+    crate::memory::check_outputs(outputs, per_row)
+}
+
 /// Integrates from the initial state to `opts.t_end`.
 ///
 /// `observer(t, results)` is called after every step with the outputs so far and stops the run (as [`Error::Interrupted`]) when it
@@ -379,17 +393,7 @@ pub fn simulate(
             ..Results::default()
         },
     };
-    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
-    let state = if opts.record_state {
-        3 * system.ndof + system.ncon
-    } else {
-        0
-    };
-    let per_row = 8 + state + recorder.results.sensor_columns.len() + 3 * system.constraints.len();
-    if let Err(e) = opts
-        .validate()
-        .and_then(|()| crate::memory::check_outputs(outputs, per_row))
-    {
+    if let Err(e) = check_run(system, opts) {
         return (recorder.results, Err(e));
     }
     let mut integrator = Integrator {

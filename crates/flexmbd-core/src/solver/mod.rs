@@ -9,7 +9,7 @@ pub mod quality;
 pub mod results;
 pub mod static_equilibrium;
 
-pub use generalized_alpha::simulate;
+pub use generalized_alpha::{check_run, simulate};
 pub use modal::{modal_analysis, ModalResult};
 pub use options::{DynamicOptions, NewtonOptions, StaticOptions};
 pub use results::{Results, SolverStats};

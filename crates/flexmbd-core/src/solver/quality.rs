@@ -6,8 +6,10 @@
 //! drift is measured against the largest energy exchanged so far,
 //! S = max_t max(T, |U|, |V_s|, |V_g − V_g(0)|, |W_ext|, D). Generalized-α with ρ∞ < 1 only
 //! removes energy, by well under 0.1 % of S on a resolved run (the seed case: 5e-7 at dt = 1e-4,
-//! 6e-4 at dt = 1e-3 with ρ∞ = 0.5); a drift beyond [`ENERGY_WARNING`] of S is reported, and a
-//! growth beyond [`ENERGY_FAILURE`] of S — energy the model cannot have — stops the run.
+//! 6e-4 at dt = 1e-3 with ρ∞ = 0.5); a drift beyond [`ENERGY_WARNING`] of S is reported (a loss
+//! beyond [`DAMPED_ENERGY_WARNING`] when numerical damping is asked for). Since
+//! D ≥ 0, T + U + V − W can never exceed its initial value: a growth beyond [`ENERGY_FAILURE`] of
+//! S — energy the model cannot have, whatever the accuracy of D — stops the run.
 
 use super::options::DynamicOptions;
 use super::results::SolverStats;
@@ -15,6 +17,11 @@ use crate::system::Energies;
 
 /// Relative energy drift |E − E(0)|/S above which a completed run carries a warning.
 pub const ENERGY_WARNING: f64 = 0.01;
+/// Relative energy loss accepted with numerical damping (ρ∞ < 1), which is meant to remove the
+/// energy of frequencies the step does not resolve: the seed case with a 30 g tip body loses
+/// 1.4 % over 3 s at dt = 1e-4 (1.0 % at 5e-5, 0.7 % at 2.5e-5) while its tip motion agrees to
+/// 1e-5.
+pub const DAMPED_ENERGY_WARNING: f64 = 0.02;
 /// Relative energy growth (E − E(0))/S above which the run stops as unstable.
 pub const ENERGY_FAILURE: f64 = 0.5;
 /// A run whose smallest step fell below this fraction of `dt` carries a warning.
@@ -31,6 +38,8 @@ pub struct QualityWatch {
     /// Signed drift E − E(0) [J] of largest magnitude so far, and when.
     worst_drift: f64,
     worst_drift_time: f64,
+    /// Dissipated energy D [J] when the worst drift was seen.
+    dissipated_at_worst: f64,
     largest_violation: f64,
     largest_violation_time: f64,
 }
@@ -44,6 +53,7 @@ impl QualityWatch {
             scale: 0.0,
             worst_drift: 0.0,
             worst_drift_time: 0.0,
+            dissipated_at_worst: 0.0,
             largest_violation: 0.0,
             largest_violation_time: 0.0,
         }
@@ -80,12 +90,14 @@ impl QualityWatch {
         if drift.abs() > self.worst_drift.abs() {
             self.worst_drift = drift;
             self.worst_drift_time = t;
+            self.dissipated_at_worst = e.dissipated;
         }
-        let relative = drift / self.scale;
-        if relative > ENERGY_FAILURE {
+        let created = (drift - e.dissipated) / self.scale;
+        if created > ENERGY_FAILURE {
             return Err(format!(
-                "the integration is unstable: the total energy T + U + V − W + D grew by {drift:.4e} J since t = 0, {:.1} % of the largest energy exchanged ({:.4e} J), energy the model cannot have; reduce dt or lower rho_inf",
-                100.0 * relative,
+                "the integration is unstable: the energy T + U + V − W grew by {:.4e} J since t = 0, {:.1} % of the largest energy exchanged ({:.4e} J), energy the model cannot have; reduce dt or lower rho_inf",
+                drift - e.dissipated,
+                100.0 * created,
                 self.scale
             ));
         }
@@ -111,13 +123,23 @@ impl QualityWatch {
     pub fn warnings(&self, opts: &DynamicOptions, stats: &SolverStats) -> Vec<String> {
         let mut warnings = Vec::new();
         let drift = self.energy_error();
-        if drift.abs() > ENERGY_WARNING {
-            let (verb, advice) = if drift > 0.0 {
+        let accepted = if drift < 0.0 && opts.rho_inf < 1.0 {
+            DAMPED_ENERGY_WARNING
+        } else {
+            ENERGY_WARNING
+        };
+        if drift.abs() > accepted {
+            let (verb, advice) = if drift > 0.0 && self.dissipated_at_worst > 0.5 * self.worst_drift {
+                (
+                    "grew",
+                    "most of it is energy counted as dissipated by damping that the step does not resolve (stiff damping, or initial velocities the joints had to correct); reduce dt",
+                )
+            } else if drift > 0.0 {
                 ("grew", "reduce dt")
             } else {
                 (
                     "fell",
-                    "reduce dt, or raise rho_inf towards 1 if numerical damping is not wanted",
+                    "numerical damping (rho_inf < 1) or an unresolved motion removed it; reduce dt, or raise rho_inf towards 1 if numerical damping is not wanted",
                 )
             };
             warnings.push(format!(
@@ -125,7 +147,7 @@ impl QualityWatch {
                 100.0 * drift.abs(),
                 self.worst_drift.abs(),
                 self.worst_drift_time,
-                100.0 * ENERGY_WARNING
+                100.0 * accepted
             ));
         }
         if stats.steps > 0 && stats.smallest_step < STEP_WARNING * opts.dt {
@@ -186,20 +208,26 @@ mod tests {
     }
 
     #[test]
-    fn a_loss_of_two_percent_is_a_warning() {
+    fn a_loss_of_two_percent_is_a_warning_without_numerical_damping() {
         let mut w = QualityWatch::new(&energies(0.0, 10.0));
         assert!(w.observe(0.5, &energies(4.9, 5.0), 0.0).is_ok()); // 0.1 J lost of 5 J exchanged
         assert!((w.energy_error() + 0.02).abs() < 1e-12);
-        let warnings = w.warnings(
-            &options(),
-            &SolverStats {
-                steps: 1,
-                smallest_step: 1e-3,
-                ..Default::default()
-            },
-        );
+        let stats = SolverStats {
+            steps: 1,
+            smallest_step: 1e-3,
+            ..Default::default()
+        };
+        let undamped = DynamicOptions {
+            rho_inf: 1.0,
+            ..options()
+        };
+        let warnings = w.warnings(&undamped, &stats);
         assert_eq!(warnings.len(), 1);
         assert!(warnings[0].contains("fell by 2.00 %"), "{}", warnings[0]);
+        // with numerical damping (ρ∞ = 0.9) up to 2 % may go
+        assert!(w.warnings(&options(), &stats).is_empty());
+        assert!(w.observe(0.6, &energies(4.8, 5.0), 0.0).is_ok());
+        assert_eq!(w.warnings(&options(), &stats).len(), 1);
     }
 
     #[test]
@@ -208,6 +236,27 @@ mod tests {
         assert!(w.observe(0.1, &energies(1.0, 8.5), 0.0).is_ok());
         let e = w.observe(0.2, &energies(3.9e6, 8.0), 0.0).unwrap_err();
         assert!(e.contains("unstable"), "{e}");
+    }
+
+    #[test]
+    fn dissipation_that_the_step_overestimates_is_a_warning_not_a_failure() {
+        let mut w = QualityWatch::new(&energies(5e-4, 0.0));
+        let e = Energies {
+            kinetic: 3.6e-3,
+            dissipated: 0.1157,
+            ..Energies::default()
+        };
+        assert!(w.observe(5e-3, &e, 0.0).is_ok());
+        let warnings = w.warnings(
+            &options(),
+            &SolverStats {
+                steps: 10,
+                smallest_step: 1e-3,
+                ..Default::default()
+            },
+        );
+        assert_eq!(warnings.len(), 1);
+        assert!(warnings[0].contains("dissipated by damping"), "{}", warnings[0]);
     }
 
     #[test]
