@@ -345,3 +345,17 @@ def test_fully_reversed_smallest_range_was_halved_to_zero() -> None:
     np.testing.assert_array_equal(
         fatigue.MeanStress.walker(0.0).equivalent_range(tiny, np.array([1e6, 0.0])), [2e6, tiny[1]]
     )
+
+
+def test_reversals_of_a_tiny_amplitude_are_counted():
+    """A reversal of amplitude 3.9e-216 Pa, below where a product of differences underflows, is still two half
+    cycles of that range."""
+    cycles = fatigue.count_cycles([0.0, 3.910822588432614e-216, 0.0], residue="half_cycles")
+    assert list(cycles.range) == [3.910822588432614e-216] * 2 and list(cycles.count) == [0.5, 0.5]
+
+
+def test_a_hysteresis_that_is_not_a_number_raised_a_raw_value_error():
+    """``count_cycles(..., hysteresis="abc")`` raised Python's own ValueError from float()."""
+    for call in (lambda: fatigue.count_cycles([1.0, 2.0, 1.0], hysteresis="abc"), lambda: fatigue.RainflowCounter([])):
+        with pytest.raises(fatigue.FatigueInputError, match=r"hysteresis .*a stress range ≥ 0 \[Pa\] is needed"):
+            call()

@@ -111,8 +111,16 @@ def test_count_cycles(signal: list[float], residue: str) -> None:
         return
     assert not bad.size
     _check_cycles(cycles)
-    half, full = _rainflow_package(x)
     ours = _multiset(cycles.range, cycles.mean, cycles.count)
+    steps = np.abs(np.diff(x))
+    if np.any((steps > 0) & (steps < 1e-150)):
+        # the package finds reversals from products of successive differences, which underflow below ~1e-154:
+        # such signals are checked by their turning points alone
+        if residue == "half_cycles":
+            assert 2 * cycles.count.sum() == max(_turning_point_count(x) - 1, 0)
+        tally("fatigue: count_cycles", "right answer", what)
+        return
+    half, full = _rainflow_package(x)
     if residue == "half_cycles":
         assert ours == half
         assert 2 * cycles.count.sum() == max(_turning_point_count(x) - 1, 0)

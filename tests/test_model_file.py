@@ -3,15 +3,21 @@ the API builds by hand; unit strings convert to the SI values worked out by hand
 
 from __future__ import annotations
 
+import json
 import math
+import re
+import time
 from pathlib import Path
+from typing import Any
 
 import flexmbd as fm
 import pytest
+from flexmbd.cli import app
 from flexmbd.examples import seed_model
 from flexmbd.model_file import ModelFileError, load_model_file
-from flexmbd.units import Angle, PositiveInertia, PositiveLength, PositivePressure, Velocity
+from flexmbd.units import Angle, AngularVelocity, Frequency, PositiveInertia, PositiveLength, PositivePressure, Velocity
 from pydantic import TypeAdapter, ValidationError
+from typer.testing import CliRunner
 
 ROOT = Path(__file__).resolve().parents[1]
 SEED_FILE = ROOT / "examples" / "seed" / "seed.toml"
@@ -175,3 +181,216 @@ def test_a_bad_override_is_reported_as_the_override():
     with pytest.raises(ModelFileError, match=r"field 'solver.dt'.*set by --set solver.dt=-1") as e:
         load_model_file(SEED_FILE, ["solver.dt=-1"])
     assert e.value.line is None and e.value.field == "solver.dt"
+
+
+# --- regressions: check accepted what run refused ------------------------------------------------------------------
+SHORT_RUN = ["--set", "solver.t_end=0.002", "--set", "report.times=[0.001]", "--no-report"]
+
+
+def _check_and_run(path: Path, tmp_path: Path, *sets: str) -> tuple[Any, Any]:
+    """``flexmbd check`` and a short ``flexmbd run`` of ``path`` with the overrides ``sets``."""
+    overrides = [a for s in sets for a in ("--set", s)]
+    checked = CliRunner().invoke(app, ["check", str(path), *overrides, *SHORT_RUN[:-1]])
+    ran = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path / "out"), *overrides, *SHORT_RUN])
+    return checked, ran
+
+
+def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
+    """``check`` passed solver.dt > solver.t_end, which the run then refused as an unexpected solver option error."""
+    checked, ran = _check_and_run(SEED_FILE, tmp_path, "solver.dt=0.01")
+    for result in (checked, ran):
+        assert result.exit_code == 2, (result.stderr, result.exception)
+        assert "field 'solver.dt': dt = 0.01 s must not be larger than t_end = 0.002 s" in result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    ("path", "override", "says"),
+    [
+        (SEED_FILE, "solver.newton.relative_tolerance=1", "field 'solver.newton.relative_tolerance'"),
+        (SEED_FILE, "solver.newton.absolute_tolerance=inf", "field 'solver.newton.absolute_tolerance'"),
+        (SEED_FILE, "solver.newton.max_iterations=99999999999999999999", "less than or equal to 1000"),
+        (SEED_FILE, "solver.min_step=0.01", "min_step = 0.01 s must not be larger than dt = 0.0001 s"),
+        (
+            FILES / "all_items.toml",
+            'report.mesh_study={beam = "arm", elements = [1], sensor = "tip_x"}',
+            "the mesh study's run with 1 elements in beam 'arm' cannot be built: field 'beam.arm'",
+        ),
+        (
+            FILES / "all_items.toml",
+            'report.mesh_study={beam = "spring_strip", elements = [2], sensor = "tip_x"}',
+            "field 'sensor.strip_stress.at.element', line 169: element = 3 is not allowed",
+        ),
+    ],
+    ids=["relative_tolerance_1", "tolerance_inf", "huge_iterations", "min_step", "too_few_elements", "sensor_element"],
+)
+def test_check_refuses_what_run_refused(tmp_path: Path, path: Path, override: str, says: str):
+    """Solver options out of the solver's range and mesh-study runs that cannot be built passed ``check`` but made
+    ``run`` fail with an internal error."""
+    checked, ran = _check_and_run(path, tmp_path, override)
+    for result in (checked, ran):
+        assert result.exit_code == 2 and isinstance(result.exception, SystemExit), (result.stderr, result.exception)
+        assert says in result.stderr and result.stderr.count("\n") == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_beam_name_with_a_dot_and_an_equals_sign_runs_its_mesh_study(tmp_path: Path):
+    """A beam named "wire.v2=thin" broke the mesh study, whose runs are made with the override
+    ``beam.<name>.elements=N``; such names now work in every override form."""
+    path = FILES / "dotted_name.toml"
+    result = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path), "--no-report"])
+    assert result.exit_code == 0, (result.stderr, result.exception)
+    assert (tmp_path / "mesh_study" / "elements_1.h5").is_file() and (
+        tmp_path / "mesh_study" / "elements_3.h5"
+    ).is_file()
+    for override in ("beam.wire.v2=thin.elements=4", 'beam."wire.v2=thin".elements=4', "beam.elements=4"):
+        loaded = load_model_file(path, [override])
+        assert loaded.spec.beam["wire.v2=thin"].elements == 4
+        assert loaded.overrides == ['beam."wire.v2=thin".elements=4']
+    with pytest.raises(ModelFileError, match=r"field 'beam.wire.v2=thin.elements'.*set by --set beam.\"wire"):
+        load_model_file(path, ["beam.wire.v2=thin.elements=0"])
+
+
+def test_duplicate_sensor_columns_are_refused(tmp_path: Path):
+    """A stress sensor named "tip_x" next to the position sensor "tip" (column tip_x) passed ``check`` and failed
+    the run writing the results file."""
+    path = tmp_path / "twice.toml"
+    path.write_text(SEED_FILE.read_text().replace("[sensor.sigma_e1_mid_top]", "[sensor.tip_x]"))
+    checked, ran = _check_and_run(path, tmp_path)
+    for result in (checked, ran):
+        assert result.exit_code == 2, (result.stderr, result.exception)
+        assert "field 'sensor.tip_x': the sensor column 'tip_x' is made by sensors 'tip', 'tip_x'" in result.stderr
+
+
+# --- regressions: angles and cycles --------------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("written", "hertz"),
+    [("16 rad/s", 16 / (2 * math.pi)), ("16 Hz", 16.0), ("960 rpm", 16.0), (16, 16.0), ("0.5 kHz", 500.0)],
+)
+def test_an_angular_frequency_is_not_taken_as_hertz(written, hertz):
+    """``frequency = "16 rad/s"`` in a harmonic function was taken as 16 Hz (pint reads the radian as 1)."""
+    value = written if isinstance(written, int) else f'"{written}"'
+    loaded = load_model_file(FILES / "all_items.toml", [f"joint.drive.x.frequency={value}"])
+    assert loaded.spec.joint["drive"].x.frequency == pytest.approx(hertz, rel=1e-14)
+
+
+@pytest.mark.parametrize(
+    ("written", "rad_per_s"),
+    [("1 Hz", 2 * math.pi), ("60 rpm", 2 * math.pi), ("2 rad/s", 2.0), ("90 deg/s", math.pi / 2), ("2 1/s", 2.0)],
+)
+def test_a_hertz_as_angular_velocity_is_a_cycle_per_second(written, rad_per_s):
+    """An angular velocity of "1 Hz" was taken as 1 rad/s; a hertz counts cycles, 2π rad, everywhere."""
+    assert TypeAdapter(AngularVelocity).validate_python(written) == pytest.approx(rad_per_s, rel=1e-14)
+
+
+def test_a_frequency_with_a_squared_angle_is_refused():
+    """A frequency in rad²/s was taken as Hz, the angle ignored."""
+    with pytest.raises(ValidationError, match="rad \\*\\* 2 / s, which is not a unit of frequency"):
+        TypeAdapter(Frequency).validate_python("16 rad^2/s")
+
+
+# --- regressions: values echoed in messages, input that hung or crashed --------------------------------------------
+def test_a_huge_bad_value_is_echoed_cut_short():
+    """A 1 MB bad value was echoed whole in the error message."""
+    for override in (
+        "material.steel.youngs_modulus=" + "x" * 1_000_000,
+        f"report.times=[{', '.join(['5'] * 200_000)}]",
+    ):
+        with pytest.raises(ModelFileError) as e:
+            load_model_file(SEED_FILE, [override]).prepare()
+        assert len(str(e.value)) < 600 and "…" in str(e.value), str(e.value)[:1000]
+
+
+def test_a_stress_fibre_outside_the_section_is_refused():
+    """A stress fibre at y = 1.5 mm on a ±0.5 mm section was accepted and gave the stress of no material point."""
+    model = seed_model(8)
+    with pytest.raises(fm.ModelError, match=r"sensor 'outside'.*'fibre' = 0.0015 m.*from -0.0005 m .*to 0.0005 m"):
+        model.add_stress_sensor("outside", "FB", 0.1, 1.5e-3)
+    model.add_stress_sensor("surface", "FB", 0.1, 0.5e-3)  # the outer fibre itself is allowed
+    with pytest.raises(ModelFileError, match=r"line 58, field 'sensor.sigma_e1_mid_top': .*'fibre' = 0.0015 m") as e:
+        load_model_file(SEED_FILE, ['sensor.sigma_e1_mid_top.fibre="1.5 mm"']).build()
+    assert e.value.line == 58
+
+
+@pytest.mark.parametrize(
+    ("text", "says"),
+    [
+        ("9**9**9 m", "a power takes a number of at most three digits"),
+        ("2**99999999 m", "a power takes a number of at most three digits"),
+        ("x" * 10_000, "is too long for a quantity (10000 characters, at most 200)"),
+        ("1,5 mm", "decimals take a point"),
+        ("9" * 190 + "**2 m", "is too large"),
+    ],
+    ids=["power_tower", "huge_power", "long_text", "decimal_comma", "overflow"],
+)
+def test_a_quantity_string_that_hung_or_was_misread_is_refused(text, says):
+    """pint evaluated "9**9**9" exactly and parsed long text for minutes (a hang), read "1,5 mm" as 15 mm, and a
+    product beyond the float range raised OverflowError (an internal error)."""
+    start = time.perf_counter()
+    with pytest.raises(ValidationError, match=re.escape(says)):
+        TypeAdapter(PositiveLength).validate_python(text)
+    assert time.perf_counter() - start < 1.0
+
+
+HUGE = "0x" + "f" * 5000  # an integer too long to print in decimal (Python converts at most 4300 digits)
+
+
+@pytest.mark.parametrize(
+    ("path", "override", "says"),
+    [
+        (SEED_FILE, f"beam.FB.elements={HUGE}", "field 'beam.FB': its values overflow the floating-point range"),
+        (FILES / "all_items.toml", f"joint.rod_end.node={HUGE}", "node = <int too large to print> is not allowed"),
+        (SEED_FILE, "beam.FB.points=[[-1e308, 0], [1e308, 0]]", "give a length beyond the floating-point range"),
+        (SEED_FILE, "beam.FB.points=[[0, 0], [1e308, 0]]", "its values overflow the floating-point range"),
+        (SEED_FILE, 'section.wire={shape = "circular", diameter = 1e300}', "the section is too large"),
+        (SEED_FILE, "solver.dt=1e-300", "divides t_end = 3.0 s into 3e+300 steps; at most 1e+09 are allowed"),
+        (SEED_FILE, "solver.output_interval=1e-300", "output_interval = 1e-300 s divides t_end"),
+    ],
+    ids=["elements", "node", "infinite_length", "length_times_elements", "section", "dt", "output_interval"],
+)
+def test_values_that_overflowed_or_hung_are_refused(path, override, says):
+    """A step count beyond any run hung it; an element count, length or section beyond the float range raised
+    OverflowError or ValueError from the model's arithmetic or from printing the value (an internal error)."""
+    with pytest.raises(ModelFileError, match=re.escape(says)):
+        load_model_file(path, [override]).prepare()
+
+
+def test_an_integer_too_long_for_python_is_a_toml_error(tmp_path: Path):
+    """A 5000-digit integer made the TOML reader raise a plain ValueError, reported as an internal error."""
+    path = tmp_path / "long.toml"
+    path.write_text(SEED_FILE.read_text().replace("elements = 8", "elements = " + "9" * 5000))
+    with pytest.raises(ModelFileError, match=r"line 36: not valid TOML: a number has more than 4300 digits"):
+        load_model_file(path)
+    with pytest.raises(ModelFileError, match="Input should be a valid string; got <int too large to print>"):
+        load_model_file(SEED_FILE, [f"title={HUGE}"])
+
+
+def test_names_and_paths_are_shown_as_text_not_markup(tmp_path: Path):
+    """``check`` printed names and the file's path as console markup: a file in a directory named "[" (its path
+    holding "[/x]") crashed it with a MarkupError, and a beam named "[bold]" was shown without its name."""
+    path = tmp_path / "[" / "x].toml"
+    path.parent.mkdir()
+    path.write_text((FILES / "dotted_name.toml").read_text().replace("wire.v2=thin", "[bold]"))
+    result = CliRunner().invoke(app, ["check", str(path)])
+    assert result.exit_code == 0, (result.stderr, result.exception)
+    assert "[bold] (2 elements" in result.stdout and f"{path}:valid" in "".join(result.stdout.split())  # title wraps
+
+
+@pytest.mark.parametrize("name", [".", "..", "a/b", "a,b", "a\nb"])
+def test_names_that_break_the_outputs_are_refused(tmp_path: Path, name: str):
+    """A sensor named "." passed ``check`` and failed the run writing the results file (its datasets are named
+    after the sensor columns); "/" nests them, "," splits the CSV header and a newline splits the message."""
+    path = tmp_path / "name.toml"
+    path.write_text((FILES / "dotted_name.toml").read_text().replace("[sensor.tip]", f"[sensor.{json.dumps(name)}]"))
+    with pytest.raises(ModelFileError, match=r"line 20, field .*is not allowed as a name; a name is text without '/'"):
+        load_model_file(path)
+
+
+def test_a_line_break_in_a_value_or_key_stays_on_one_line(tmp_path: Path):
+    """A value or an unknown key holding a line break was echoed as is, splitting the message into two paragraphs."""
+    path = tmp_path / "break.toml"
+    path.write_text(SEED_FILE.read_text().replace('mass = "20 g"', 'mass = "20 g"\n"a\\nb" = 1'))
+    for where, overrides in ((path, []), (SEED_FILE, ['material.steel.youngs_modulus="a\\nb"'])):
+        with pytest.raises(ModelFileError) as e:
+            load_model_file(where, overrides)
+        assert "\n" not in str(e.value) and "'a\\nb'" in str(e.value), str(e.value)

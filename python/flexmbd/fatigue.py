@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _core
-from .units import DIMENSIONLESS, PRESSURE, Dimension, to_si
+from .units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
 
 if TYPE_CHECKING:
     from .results import SimulationResult
@@ -44,11 +44,6 @@ Residue = Literal["half_cycles", "repeat", "discard", "return"]
 
 #: Plausible stresses of a curve or a strength, as fractions of Young's modulus (see ``plausibility_warnings``).
 PLAUSIBLE_FRACTION_OF_E = (1e-5, 2e-2)
-
-
-def quoted(text: str, limit: int = 80) -> str:
-    """``text`` in quotes for a message, cut to ``limit`` characters."""
-    return repr(text if len(text) <= limit else text[:limit] + "…")
 
 
 def _vector(values: Any, what: str, kind: str = "stresses [Pa]") -> np.ndarray:
@@ -65,6 +60,15 @@ def _vector(values: Any, what: str, kind: str = "stresses [Pa]") -> np.ndarray:
     else:
         got = f"an array of shape {raw.shape}"
     raise FatigueInputError(f"{what}: a 1-D sequence of finite {kind} is needed, got {got}")
+
+
+def _hysteresis(value: Any) -> float:
+    """The hysteresis gate [Pa] as a float, or ``FatigueInputError`` saying what is needed (its range is checked
+    by the core)."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise FatigueInputError(f"hysteresis {shown(value)}: a stress range ≥ 0 [Pa] is needed") from None
 
 
 @dataclass(frozen=True)
@@ -100,14 +104,14 @@ class Cycles:
 def count_cycles(signal: np.ndarray, *, hysteresis: float = 0.0, residue: Residue = "half_cycles") -> Cycles:
     """Rainflow cycles of a signal (Pa); a non-finite sample, or one beyond ±8.99e307 (where ranges overflow),
     raises ``FatigueInputError`` naming its index."""
-    return Cycles._from_core(_core.rainflow(_vector(signal, "the signal"), float(hysteresis), residue))
+    return Cycles._from_core(_core.rainflow(_vector(signal, "the signal"), _hysteresis(hysteresis), residue))
 
 
 class RainflowCounter:
     """Streaming rainflow counter: ``push`` chunks, then ``finish``; gives exactly ``count_cycles`` of the whole."""
 
     def __init__(self, hysteresis: float = 0.0) -> None:
-        self._inner = RainflowCounterCore(float(hysteresis))
+        self._inner = RainflowCounterCore(_hysteresis(hysteresis))
 
     def push(self, chunk: np.ndarray) -> None:
         """Appends the next samples [Pa]; a rejected chunk leaves the counter unchanged."""
@@ -250,7 +254,7 @@ def assess_beam(
     cannot be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
     beams = result._model.beams
     if beam not in beams:
-        raise FatigueInputError(f"no beam named {quoted(beam)}; defined: {', '.join(beams) or 'none'}")
+        raise FatigueInputError(f"no beam named {shown(beam)}; defined: {', '.join(beams) or 'none'}")
     table = result.stress_along(beam, points_per_element, ("top", "bottom"))
     stress = table.stress  # (n_t, n_points, 2)
     points = table.points
@@ -328,12 +332,12 @@ def _value(text: str, dimension: Dimension, what: str) -> float:
     allowed = "a number in Pa or a number with a unit of stress, e.g. '900 MPa'" if stress else "a plain number"
     match = _TOKEN.fullmatch(text) if len(text) <= 80 else None
     if match is None or (match["unit"] and not stress):
-        shown = quoted(text.strip()) if text.strip() else "empty"
-        raise FatigueInputError(f"{what} is {shown}; expected {allowed}")
+        given = shown(text.strip()) if text.strip() else "empty"
+        raise FatigueInputError(f"{what} is {given}; expected {allowed}")
     try:
         return to_si(text.strip() if match["unit"] else float(match["number"]), dimension)
     except ValueError as e:
-        raise FatigueInputError(f"{what} is {quoted(text.strip())}: {e}") from None
+        raise FatigueInputError(f"{what} is {shown(text.strip())}: {e}") from None
 
 
 def parse_sn_curve(text: str) -> SNCurve:
@@ -348,7 +352,7 @@ def parse_sn_curve(text: str) -> SNCurve:
     kind = kind.strip()
     if kind not in _CURVES:
         examples = ", ".join(repr(example) for _, _, example in _CURVES.values())
-        raise FatigueInputError(f"unknown S–N curve {quoted(kind)}; use one of {examples}")
+        raise FatigueInputError(f"unknown S–N curve {shown(kind)}; use one of {examples}")
     make, parameters, example = _CURVES[kind]
     values = args.split(",") if args.strip() else []
     if len(values) != len(parameters):
@@ -369,7 +373,7 @@ def parse_sn_curve(text: str) -> SNCurve:
             curve = curve.with_endurance_limit_at(_value(value, DIMENSIONLESS, "the endurance limit (cycles)"))
         else:
             raise FatigueInputError(
-                f"unknown curve option {quoted(key.strip())}; use ';cutoff=RANGE' or ';limit=CYCLES'"
+                f"unknown curve option {shown(key.strip())}; use ';cutoff=RANGE' or ';limit=CYCLES'"
             )
     return curve
 
@@ -386,11 +390,11 @@ def parse_mean_stress(text: str) -> MeanStress:
     kind, colon, value = text.partition(":")
     kind = kind.strip()
     if kind not in _CORRECTIONS:
-        raise FatigueInputError(f"unknown mean-stress correction {quoted(kind)}; use one of {', '.join(_CORRECTIONS)}")
+        raise FatigueInputError(f"unknown mean-stress correction {shown(kind)}; use one of {', '.join(_CORRECTIONS)}")
     spec = _CORRECTIONS[kind]
     if spec is None:
         if colon:
-            raise FatigueInputError(f"'{kind}' takes no value, got {quoted(value)}; write just '{kind}'")
+            raise FatigueInputError(f"'{kind}' takes no value, got {shown(value)}; write just '{kind}'")
         return MeanStress(kind)  # type: ignore[arg-type]
     name, dimension, example = spec
     if not value.strip():

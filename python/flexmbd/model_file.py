@@ -14,27 +14,34 @@ Named items are tables keyed by their name: ``[material.steel]``, ``[section.wir
 
 from __future__ import annotations
 
+import collections
 import copy
+import itertools
+import json
+import math
 import re
+import sys
 import tomllib
 import typing
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from annotated_types import Ge, Gt, Le
+from annotated_types import Ge, Gt, Le, Lt
 from pydantic import (
+    AfterValidator,
     BaseModel,
     BeforeValidator,
     ConfigDict,
     Field,
     Strict,
     ValidationError,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
 
 from . import time_functions as tf
-from .errors import ModelError
+from .errors import ModelError, OptionsError
 from .markers import BeamPoint, BodyPoint, Ground, Marker
 from .model import Model
 from .options import NewtonSettings, SolverOptions
@@ -72,12 +79,28 @@ from .units import (
     PositiveTime,
     Time,
     Velocity,
+    clipped,
+    shown,
     to_si,
 )
 
-Count = Annotated[int, Strict(), Ge(1)]
+MAX_STEPS = 1e9  # time steps of a run: t_end / min(dt, output_interval)
+Elements = Annotated[int, Strict(), Ge(1)]
 Flag = Annotated[bool, Strict()]
 Name = Annotated[str, Field(min_length=1)]
+
+
+def _item_name(name: str) -> str:
+    """A name of an item: it becomes part of sensor columns (CSV headers) and of paths in the results file."""
+    if name in (".", "..") or re.search(r"[\x00-\x1f\x7f/,]", name):
+        raise ValueError(
+            f"{shown(name)} is not allowed as a name; a name is text without '/', ',' or control characters, "
+            "and not '.' or '..'"
+        )
+    return name
+
+
+ItemName = Annotated[Name, AfterValidator(_item_name)]
 Point = tuple[Length, Length]
 
 
@@ -101,12 +124,15 @@ COLLECTIONS = ("material", "section", "beam", "rigid_body", "joint", "load", "sp
 
 class ModelFileError(ModelError):
     """A model file (or an override of it) is invalid: ``path`` of the file, ``line`` (None when unknown or the
-    value came from an override), ``field`` (dotted), and the message naming the bad value and what is allowed."""
+    value came from an override), ``field`` (dotted), and ``reason``, the message naming the bad value and what is
+    allowed."""
 
     def __init__(self, message: str, *, path: str = "", line: int | None = None, field: str = "") -> None:
-        where = ", ".join(p for p in (path, f"line {line}" if line else "", f"field '{field}'" if field else "") if p)
+        where = ", ".join(
+            p for p in (path, f"line {line}" if line else "", f"field {shown(field)}" if field else "") if p
+        )
         super().__init__(f"{where}: {message}" if where else message)
-        self.path, self.line, self.field = path, line, field
+        self.path, self.line, self.field, self.reason = path, line, field, message
 
 
 class _Table(BaseModel):
@@ -138,7 +164,7 @@ class RampFunction(_Table):
 
 
 class HarmonicFunction(_Table):
-    """f(t) = offset + amplitude·sin(2π·frequency·t + phase)."""
+    """f(t) = offset + amplitude·sin(2π·frequency·t + phase), frequency in Hz ("16 rad/s" is 16/(2π) Hz)."""
 
     kind: Literal["harmonic"]
     amplitude: Number
@@ -159,7 +185,7 @@ class TabulatedFunction(_Table):
         if len(self.times) != len(self.values):
             raise ValueError(f"times has {len(self.times)} entries but values has {len(self.values)}")
         if any(b <= a for a, b in zip(self.times, self.times[1:], strict=False)):
-            raise ValueError(f"times = {self.times} must be strictly increasing")
+            raise ValueError(f"times = {shown(self.times)} must be strictly increasing")
         return self
 
 
@@ -185,9 +211,9 @@ class MarkerTable(_Table):
     """A point on the ground, on a rigid body or on a beam (exactly one of ``ground``, ``body``, ``beam``)."""
 
     ground: Point | None = None
-    body: Name | None = None
+    body: ItemName | None = None
     local: Point | None = None
-    beam: Name | None = None
+    beam: ItemName | None = None
     s: ArcLength | None = None
     element: Annotated[int, Strict(), Ge(0)] | None = None
     xi: Annotated[Number, Ge(0), Le(1)] | None = None
@@ -273,14 +299,20 @@ class BeamTable(_Table):
     """A beam along the polyline ``points``, meshed into ``elements`` ANCF elements."""
 
     points: Annotated[list[Point], Field(min_length=2)]
-    elements: Count
-    section: Name
-    material: Name
+    elements: Elements
+    section: ItemName
+    material: ItemName
     damping_beta: NonNegativeTime = 0.0
     axial_strain: Literal["engineering", "green"] = "engineering"
     curvature: Literal["material", "geometric"] = "material"
     axial_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
     bending_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
+
+    @model_validator(mode="after")
+    def _finite_length(self) -> BeamTable:
+        if not math.isfinite(sum(itertools.starmap(math.dist, itertools.pairwise(self.points)))):
+            raise ValueError(f"points = {shown(self.points)} give a length beyond the floating-point range (1.8e308 m)")
+        return self
 
 
 class RigidBodyTable(_Table):
@@ -325,7 +357,7 @@ class PrescribedMotion(_Table):
     """x(t), y(t) [m] and θ(t) [rad] of a rigid body's centre of mass (at least one)."""
 
     type: Literal["prescribed_motion"]
-    body: Name
+    body: ItemName
     x: TimeFunction | None = None
     y: TimeFunction | None = None
     theta: TimeFunction | None = None
@@ -341,7 +373,7 @@ class PrescribedNode(_Table):
     """One coordinate of a beam node (numbered from 0 along the beam) as a function of time [m or –]."""
 
     type: Literal["prescribed_node"]
-    beam: Name
+    beam: ItemName
     node: Annotated[int, Strict(), Ge(0)]
     coordinate: Literal["x", "y", "slope_x", "slope_y"]
     function: TimeFunction
@@ -375,7 +407,7 @@ class DistributedLoad(_Table):
     """f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
 
     type: Literal["distributed"]
-    beam: Name
+    beam: ItemName
     load: tuple[LineLoad, LineLoad]
     function: TimeFunction | None = None
 
@@ -433,7 +465,7 @@ class ReactionSensor(_Table):
     """A joint's reaction on its first marker's body: columns NAME_fx, NAME_fy [N], NAME_mz [N·m]."""
 
     type: Literal["reaction"]
-    joint: Name
+    joint: ItemName
 
 
 SensorTable = Annotated[KinematicSensor | StrainSensor | StressSensor | ReactionSensor, Field(discriminator="type")]
@@ -441,11 +473,11 @@ SensorTable = Annotated[KinematicSensor | StrainSensor | StressSensor | Reaction
 
 # --- run settings -------------------------------------------------------------------------------------------------
 class NewtonTable(_Table):
-    relative_tolerance: Annotated[float, Gt(0), Le(1)] = 1e-8
-    absolute_tolerance: Annotated[float, Gt(0)] = 1e-10
-    multiplier_tolerance: Annotated[float, Gt(0), Le(1)] | None = None
+    relative_tolerance: Annotated[Number, Gt(0), Lt(1)] = 1e-8
+    absolute_tolerance: Annotated[Number, Gt(0)] = 1e-10
+    multiplier_tolerance: Annotated[Number, Gt(0), Lt(1)] | None = None
     constraint_tolerance: Annotated[Length, Gt(0)] = 1e-11
-    max_iterations: Count = 12
+    max_iterations: Annotated[int, Strict(), Ge(1), Le(1000)] = 12
     modified: Flag = True
 
 
@@ -453,11 +485,34 @@ class SolverTable(_Table):
     """Generalized-α time integration from t = 0 to ``t_end``."""
 
     t_end: PositiveTime
-    dt: PositiveTime = 1e-4
+    dt: PositiveTime = Field(1e-4, validate_default=True)
     rho_inf: Annotated[Number, Ge(0), Le(1)] = 0.9
     output_interval: PositiveTime | None = None
     min_step: PositiveTime | None = None
     newton: NewtonTable = NewtonTable()
+
+    @field_validator("dt", "output_interval")
+    @classmethod
+    def _steps(cls, step: float | None, info: ValidationInfo) -> float | None:
+        t_end = info.data.get("t_end")
+        if step is None or t_end is None:
+            return step
+        if info.field_name == "dt" and step > t_end:
+            raise ValueError(f"dt = {step} s must not be larger than t_end = {t_end} s")
+        if t_end / step > MAX_STEPS:  # the steps also end at every output
+            raise ValueError(
+                f"{info.field_name} = {step} s divides t_end = {t_end} s into {t_end / step:.3g} steps; at most "
+                f"{MAX_STEPS:.0e} are allowed"
+            )
+        return step
+
+    @field_validator("min_step")
+    @classmethod
+    def _min_step(cls, min_step: float | None, info: ValidationInfo) -> float | None:
+        dt = info.data.get("dt")
+        if min_step is not None and dt is not None and min_step > dt:
+            raise ValueError(f"min_step = {min_step} s must not be larger than dt = {dt} s")
+        return min_step
 
     def options(self, record_state: bool) -> SolverOptions:
         newton = NewtonSettings(**self.newton.model_dump())
@@ -474,9 +529,9 @@ class SolverTable(_Table):
 class MeshStudyTable(_Table):
     """The model re-run with ``beam`` meshed into each of ``elements``; ``sensor`` (a sensor column) compared."""
 
-    beam: Name
-    elements: Annotated[list[Count], Field(min_length=1)]
-    sensor: Name
+    beam: ItemName
+    elements: Annotated[list[Elements], Field(min_length=1)]
+    sensor: ItemName
 
 
 class ReportTable(_Table):
@@ -489,13 +544,14 @@ class ReportTable(_Table):
     points_per_element: Annotated[int, Strict(), Ge(2), Le(50)] = 5
     frames: Annotated[int, Strict(), Ge(2), Le(1000)] = 100
     modes: Annotated[int, Strict(), Ge(0), Le(50)] = 3
-    paraview_stride: Annotated[int, Strict(), Ge(1)] = 1
+    paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] = 1
     mesh_study: MeshStudyTable | None = None
 
 
 class FatigueTable(_Table):
     """Fatigue of ``beam`` per repeat of the simulated history: S–N curve and mean-stress correction in the short
-    forms of ``flexmbd.fatigue.parse_sn_curve`` / ``parse_mean_stress`` (stresses in Pa)."""
+    forms of ``flexmbd.fatigue.parse_sn_curve`` / ``parse_mean_stress``, checked here as the CLI checks them
+    (a stress is a plain number in Pa or a number with its unit, "eurocode3:71 MPa")."""
 
     beam: Name
     sn: Name
@@ -506,7 +562,10 @@ class FatigueTable(_Table):
     def _curve(cls, text: str) -> str:
         from .fatigue import parse_sn_curve
 
-        parse_sn_curve(text)
+        try:
+            parse_sn_curve(text)
+        except ValueError as e:
+            raise ValueError(f"{shown(text)}: {e}") from None
         return text
 
     @field_validator("mean_stress")
@@ -514,7 +573,10 @@ class FatigueTable(_Table):
     def _correction(cls, text: str) -> str:
         from .fatigue import parse_mean_stress
 
-        parse_mean_stress(text)
+        try:
+            parse_mean_stress(text)
+        except ValueError as e:
+            raise ValueError(f"{shown(text)}: {e}") from None
         return text
 
 
@@ -525,14 +587,14 @@ class ModelFile(_Table):
     description: str = ""
     assumptions: list[str] = []
     gravity: tuple[Acceleration, Acceleration] = (0.0, -9.81)
-    material: dict[Name, MaterialTable] = {}
-    section: dict[Name, SectionTable] = {}
-    beam: dict[Name, BeamTable] = {}
-    rigid_body: dict[Name, RigidBodyTable] = {}
-    joint: dict[Name, JointTable] = {}
-    load: dict[Name, LoadTable] = {}
-    spring: dict[Name, SpringTable] = {}
-    sensor: dict[Name, SensorTable] = {}
+    material: dict[ItemName, MaterialTable] = {}
+    section: dict[ItemName, SectionTable] = {}
+    beam: dict[ItemName, BeamTable] = {}
+    rigid_body: dict[ItemName, RigidBodyTable] = {}
+    joint: dict[ItemName, JointTable] = {}
+    load: dict[ItemName, LoadTable] = {}
+    spring: dict[ItemName, SpringTable] = {}
+    sensor: dict[ItemName, SensorTable] = {}
     solver: SolverTable
     report: ReportTable = ReportTable()
     fatigue: FatigueTable | None = None
@@ -547,7 +609,6 @@ class LoadedModel:
         self, path: str, data: dict[str, Any], spec: ModelFile, overrides: list[str], lines: SourceLines
     ) -> None:
         self.path, self.data, self.spec, self.overrides, self._lines = path, data, spec, overrides, lines
-        self._overridden = {o.partition("=")[0] for o in overrides}
 
     def variant(self, override: str) -> LoadedModel:
         """This model with one more ``key=value`` override (e.g. another mesh)."""
@@ -555,12 +616,43 @@ class LoadedModel:
         applied = apply_override(data, override, self.path)
         return _validated(self.path, data, [*self.overrides, applied], self._lines)
 
+    def mesh_variant(self, elements: int) -> LoadedModel:
+        """This model with the mesh study's beam meshed into ``elements`` elements."""
+        study = self.spec.report.mesh_study
+        assert study is not None, "the file defines no mesh study"
+        return self.variant(f"beam.{study.beam}.elements={elements}")
+
+    def prepare(self) -> Model:
+        """Everything ``flexmbd run`` does before it simulates, so that ``flexmbd check`` refuses what the run would:
+        the model, the solver options and the model of every mesh-study run; ``ModelFileError`` at the first
+        problem."""
+        model = self.build()
+        try:
+            model.check_simulation(self.spec.solver.t_end, self.spec.solver.options(record_state=True))
+        except OptionsError as e:
+            raise self.error(("solver",), str(e)) from None
+        study = self.spec.report.mesh_study
+        if study is None:
+            return model
+        for n in study.elements:
+            try:
+                self.mesh_variant(n).build()
+            except ModelFileError as e:
+                where = f"field {shown(e.field)}" + (f", line {e.line}" if e.line else "")
+                raise self.error(
+                    ("report", "mesh_study", "elements"),
+                    f"the mesh study's run with {n} elements in beam {shown(study.beam)} cannot be built: "
+                    f"{where}: {e.reason}",
+                ) from None
+        return model
+
     def error(self, field: tuple[str | int, ...], message: str) -> ModelFileError:
         """An error at ``field`` (a path into the document), located in the file or in the override."""
         dotted = ".".join(map(str, field))
-        for key in self._overridden:
+        for override in self.overrides:
+            key = _override_field(override)
             if dotted == key or dotted.startswith(key + "."):  # the value at fault came from the override
-                return ModelFileError(message + f" (set by --set {key})", path=self.path, field=dotted)
+                return ModelFileError(f"{message} (set by --set {clipped(override)})", path=self.path, field=dotted)
         return ModelFileError(message, path=self.path, line=self._lines.find(field), field=dotted)
 
     def build(self) -> Model:
@@ -568,12 +660,22 @@ class LoadedModel:
         at the item concerned."""
         spec = self.spec
         model = Model(gravity=spec.gravity)
+        for name, section in spec.section.items():
+            try:
+                _section(section)
+            except ModelError as e:
+                raise self.error(("section", name), str(e)) from None
+            except OverflowError:
+                raise self.error(
+                    ("section", name), "the section is too large: its second moment of area overflows (> 1.8e308 m⁴)"
+                ) from None
         for name, beam in spec.beam.items():
             for key, known in (("section", spec.section), ("material", spec.material)):
                 if getattr(beam, key) not in known:
+                    ref = shown(getattr(beam, key))
                     raise self.error(
                         ("beam", name, key),
-                        f"no {key} named '{getattr(beam, key)}'; defined: {_names(known)} (add a [{key}.NAME] table)",
+                        f"no {key} named {ref}; defined: {_names(known)} (add a [{key}.NAME] table)",
                     )
         steps = [
             *(("beam", n, self._add_beam) for n in spec.beam),
@@ -590,6 +692,10 @@ class LoadedModel:
                 raise
             except ModelError as e:
                 raise self.error((kind, name), str(e)) from None
+            except ArithmeticError as e:  # e.g. a length times the element count beyond the float range
+                raise self.error(
+                    (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
+                ) from None
         try:
             layout = model.assemble()
         except ModelError as e:
@@ -598,7 +704,16 @@ class LoadedModel:
             if kinds:
                 raise self.error((kinds[0], item.group(1)), str(e)) from None  # type: ignore[union-attr]
             raise ModelFileError(str(e), path=self.path) from None
-        self._check_run_settings(model, layout["sensor_columns"])
+        columns = layout["sensor_columns"]
+        twice = [c for c, n in collections.Counter(columns).items() if n > 1]
+        if twice:  # the results file keeps one dataset per column
+            owners = [n for n in spec.sensor if twice[0] == n or twice[0].startswith(f"{n}_")]
+            raise self.error(
+                ("sensor", owners[-1]),
+                f"the sensor column {shown(twice[0])} is made by sensors {_names(owners)}; sensor columns must be "
+                "unique (rename one of the sensors)",
+            )
+        self._check_run_settings(model, columns)
         return model
 
     # builders of the items
@@ -608,18 +723,19 @@ class LoadedModel:
         if m.body is not None:
             if m.body not in model.rigid_bodies:
                 raise self.error(
-                    (*field, "body"), f"no rigid body named '{m.body}'; defined: {_names(model.rigid_bodies)}"
+                    (*field, "body"), f"no rigid body named {shown(m.body)}; defined: {_names(model.rigid_bodies)}"
                 )
             return BodyPoint(m.body, m.local or (0.0, 0.0), m.angle or 0.0)
         assert m.beam is not None
         if m.beam not in model.beams:
-            raise self.error((*field, "beam"), f"no beam named '{m.beam}'; defined: {_names(model.beams)}")
+            raise self.error((*field, "beam"), f"no beam named {shown(m.beam)}; defined: {_names(model.beams)}")
         beam = model.beams[m.beam]
         if m.element is not None:
             if m.element >= beam.elements:
                 raise self.error(
                     (*field, "element"),
-                    f"element = {m.element} is not allowed; beam '{m.beam}' has elements 0 … {beam.elements - 1}",
+                    f"element = {shown(m.element)} is not allowed; beam {shown(m.beam)} has elements 0 … "
+                    f"{beam.elements - 1}",
                 )
             return BeamPoint(m.beam, _element_arc_length(model, m.beam, m.element, m.xi or 0.0))
         s = {"start": 0.0, "end": beam.length}.get(m.s, m.s)  # type: ignore[arg-type]
@@ -657,7 +773,7 @@ class LoadedModel:
         if isinstance(j, PrescribedMotion):
             if j.body not in model.rigid_bodies:
                 raise self.error(
-                    (*field, "body"), f"no rigid body named '{j.body}'; defined: {_names(model.rigid_bodies)}"
+                    (*field, "body"), f"no rigid body named {shown(j.body)}; defined: {_names(model.rigid_bodies)}"
                 )
             model.add_prescribed_motion(
                 name, j.body, x=_time_function(j.x), y=_time_function(j.y), theta=_time_function(j.theta)
@@ -665,11 +781,12 @@ class LoadedModel:
             return
         if isinstance(j, PrescribedNode):
             if j.beam not in model.beams:
-                raise self.error((*field, "beam"), f"no beam named '{j.beam}'; defined: {_names(model.beams)}")
+                raise self.error((*field, "beam"), f"no beam named {shown(j.beam)}; defined: {_names(model.beams)}")
             if j.node > model.beams[j.beam].elements:
                 raise self.error(
                     (*field, "node"),
-                    f"node = {j.node} is not allowed; beam '{j.beam}' has nodes 0 … {model.beams[j.beam].elements}",
+                    f"node = {shown(j.node)} is not allowed; beam {shown(j.beam)} has nodes 0 … "
+                    f"{model.beams[j.beam].elements}",
                 )
             model.add_prescribed_node(name, j.beam, j.node, j.coordinate, _time_function(j.function))
             return
@@ -683,7 +800,9 @@ class LoadedModel:
         f = _time_function(load.function)
         if isinstance(load, DistributedLoad):
             if load.beam not in model.beams:
-                raise self.error(("load", name, "beam"), f"no beam named '{load.beam}'; defined: {_names(model.beams)}")
+                raise self.error(
+                    ("load", name, "beam"), f"no beam named {shown(load.beam)}; defined: {_names(model.beams)}"
+                )
             model.add_distributed_load(name, load.beam, load.load, function=f)
             return
         at = self._marker(model, ("load", name, "at"), load.at)
@@ -703,7 +822,7 @@ class LoadedModel:
         if isinstance(s, ReactionSensor):
             if s.joint not in self.spec.joint:
                 raise self.error(
-                    ("sensor", name, "joint"), f"no joint named '{s.joint}'; defined: {_names(self.spec.joint)}"
+                    ("sensor", name, "joint"), f"no joint named {shown(s.joint)}; defined: {_names(self.spec.joint)}"
                 )
             model.add_reaction_sensor(name, s.joint)
             return
@@ -723,20 +842,25 @@ class LoadedModel:
         if study is not None:
             if study.beam not in model.beams:
                 raise self.error(
-                    ("report", "mesh_study", "beam"), f"no beam named '{study.beam}'; defined: {_names(model.beams)}"
+                    ("report", "mesh_study", "beam"),
+                    f"no beam named {shown(study.beam)}; defined: {_names(model.beams)}",
                 )
             if study.sensor not in columns:
                 raise self.error(
                     ("report", "mesh_study", "sensor"),
-                    f"no sensor column named '{study.sensor}'; the model's sensor columns are {_names(columns)}",
+                    f"no sensor column named {shown(study.sensor)}; the model's sensor columns are {_names(columns)}",
                 )
         fatigue = self.spec.fatigue
         if fatigue is not None and fatigue.beam not in model.beams:
-            raise self.error(("fatigue", "beam"), f"no beam named '{fatigue.beam}'; defined: {_names(model.beams)}")
+            raise self.error(
+                ("fatigue", "beam"), f"no beam named {shown(fatigue.beam)}; defined: {_names(model.beams)}"
+            )
         times = self.spec.report.times or []
         late = [t for t in times if t > self.spec.solver.t_end]
         if late:
-            raise self.error(("report", "times"), f"times {late} s lie after solver.t_end = {self.spec.solver.t_end} s")
+            raise self.error(
+                ("report", "times"), f"times {shown(late)} s lie after solver.t_end = {self.spec.solver.t_end} s"
+            )
 
 
 def _overlap(field: str, key: str) -> bool:
@@ -747,7 +871,7 @@ def _overlap(field: str, key: str) -> bool:
 
 def _names(items: Any) -> str:
     names = sorted(items)
-    return ", ".join(f"'{n}'" for n in names) if names else "none"
+    return ", ".join(map(shown, names)) if names else "none"
 
 
 def _element_arc_length(model: Model, beam: str, element: int, xi: float) -> float:
@@ -765,6 +889,15 @@ def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> L
     read as TOML (``12``, ``"207 GPa"``, ``[0, 0.4]``) or, failing that, as a string. ``ModelFileError`` on any
     problem."""
     name = str(path)
+    text, data = read_toml(path, "a model file needs at least a [solver] table with t_end and the model's items")
+    applied = [apply_override(data, o, name) for o in overrides]
+    return _validated(name, data, applied, SourceLines(text))
+
+
+def read_toml(path: str | Path, needs: str) -> tuple[str, dict[str, Any]]:
+    """The text and the parsed document of a TOML file; ``ModelFileError`` naming the file (and the line) when it
+    cannot be read or is not TOML. ``needs`` says what an empty file lacks."""
+    name = str(path)
     try:
         raw = Path(path).read_bytes()
     except OSError as e:
@@ -772,22 +905,22 @@ def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> L
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
-        raise ModelFileError("not a text file (not UTF-8); a model file is TOML text", path=name) from None
+        raise ModelFileError("not a text file (not UTF-8); the file must be TOML text", path=name) from None
     if not text.strip():
-        raise ModelFileError(
-            "the file is empty; a model file needs at least a [solver] table with t_end and the model's items",
-            path=name,
-        )
+        raise ModelFileError(f"the file is empty; {needs}", path=name)
     try:
-        data = tomllib.loads(text)
+        return text, tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         message = str(e)
         found = re.search(r"\(at line (\d+), column \d+\)", message)
         line = int(found.group(1)) if found else None
         reason = re.sub(r"\s*\(at line \d+, column \d+\)", "", message) or "invalid TOML"
         raise ModelFileError(f"not valid TOML: {reason}", path=name, line=line) from None
-    applied = [apply_override(data, o, name) for o in overrides]
-    return _validated(name, data, applied, SourceLines(text))
+    except ValueError:  # an integer with more digits than Python reads
+        limit = sys.get_int_max_str_digits()
+        long = re.search(rf"\d{{{limit + 1},}}", text)
+        line = text.count("\n", 0, long.start()) + 1 if long else None
+        raise ModelFileError(f"not valid TOML: a number has more than {limit} digits", path=name, line=line) from None
 
 
 def _validated(path: str, data: dict[str, Any], applied: list[str], lines: SourceLines) -> LoadedModel:
@@ -798,15 +931,46 @@ def _validated(path: str, data: dict[str, Any], applied: list[str], lines: Sourc
     return LoadedModel(path, data, spec, applied, lines)
 
 
+def _override_parts(data: dict[str, Any], override: str) -> tuple[list[str], str] | None:
+    """The key of ``key=value`` as its parts, and the value text (None without '='). An item name is matched
+    against the names in ``data`` first, so that a name with '.' or '=' needs no quotes (``beam.a.b.elements=4``
+    sets the elements of beam 'a.b'); a key part may also be quoted as in TOML (``beam."a.b".elements=4``)."""
+    kind, dot, rest = override.partition(".")
+    items = data.get(kind.strip()) if dot and kind.strip() in COLLECTIONS else None
+    for name in sorted(items, key=len, reverse=True) if isinstance(items, dict) else ():
+        for written in (name, json.dumps(name, ensure_ascii=False), f"'{name}'"):
+            if rest.startswith(f"{written}."):
+                key, eq, text = rest[len(written) + 1 :].partition("=")
+                if eq:
+                    return [kind.strip(), name, *_split_key(key)], text
+    found = re.fullmatch(rf"((?:{_STRING}|[^=\"'])*)=(.*)", override, re.DOTALL)
+    return (list(_split_key(found.group(1))), found.group(2)) if found else None
+
+
+def _override_field(override: str) -> str:
+    """The dotted field that an applied override (as ``apply_override`` returns it) sets."""
+    found = re.match(rf"(?:{_STRING}|[^=\"'])*", override)
+    return ".".join(_split_key(found.group() if found else override))
+
+
+def _written_key(part: str) -> str:
+    """A key part as written in an override: quoted if it holds '.', '=' or quotes."""
+    return json.dumps(part, ensure_ascii=False) if re.search(r"[.=\"']", part) else part
+
+
 def apply_override(data: dict[str, Any], override: str, path: str = "") -> str:
-    """Sets ``key=value`` in the document ``data`` in place; returns it with the item name filled in."""
-    key, eq, text = override.partition("=")
-    parts = [p.strip() for p in key.split(".")]
-    if not eq or not all(parts):
-        raise ModelFileError(f"--set {override!r} is not of the form key=value (e.g. beam.FB.elements=12)", path=path)
+    """Sets ``key=value`` in the document ``data`` in place; returns it with the item name filled in (and quoted
+    if it holds '.' or '=')."""
+    split = _override_parts(data, override)
+    if split is None or not all(split[0]):
+        raise ModelFileError(
+            f"--set {shown(override)} is not of the form key=value (e.g. beam.FB.elements=12)", path=path
+        )
+    parts, text = split
+    override = shown(override)
     try:
         value = tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
+    except ValueError:  # not TOML (or a number TOML cannot hold): the text itself
         value = text.strip()
     node: Any = data
     full: list[str] = []
@@ -815,7 +979,7 @@ def apply_override(data: dict[str, Any], override: str, path: str = "") -> str:
             # the item name left out: there must be exactly one item of this kind
             if len(node) != 1:
                 raise ModelFileError(
-                    f"--set {override!r}: no {full[0]} named '{part}'; defined: {_names(node)}", path=path
+                    f"--set {override}: no {full[0]} named {shown(part)}; defined: {_names(node)}", path=path
                 )
             only = next(iter(node))
             node = node[only]
@@ -823,13 +987,13 @@ def apply_override(data: dict[str, Any], override: str, path: str = "") -> str:
         full.append(part)
         if i == len(parts) - 1:
             if not isinstance(node, dict):
-                raise ModelFileError(f"--set {override!r}: '{'.'.join(full[:-1])}' is not a table", path=path)
+                raise ModelFileError(f"--set {override}: {shown('.'.join(full[:-1]))} is not a table", path=path)
             node[part] = value
         else:
             node = node.setdefault(part, {}) if isinstance(node, dict) else None
             if not isinstance(node, dict):
-                raise ModelFileError(f"--set {override!r}: '{'.'.join(full)}' is not a table", path=path)
-    return f"{'.'.join(full)}={text}"
+                raise ModelFileError(f"--set {override}: {shown('.'.join(full))} is not a table", path=path)
+    return f"{'.'.join(map(_written_key, full))}={text}"
 
 
 # --- error locations ----------------------------------------------------------------------------------------------
@@ -890,8 +1054,14 @@ def _without_comment(line: str) -> str:
 
 
 def _split_key(key: str) -> tuple[str, ...]:
-    """The parts of a dotted TOML key (bare or quoted)."""
-    return tuple(p.strip().strip("\"'") for p in re.findall(rf"{_STRING}|[^.]+", key.strip()))
+    """The parts of a dotted TOML key (bare or quoted); an empty part stays empty."""
+    parts = [""]
+    for token in re.findall(rf"{_STRING}|[^.\"']+|.", key):
+        if token == ".":
+            parts.append("")
+        else:
+            parts[-1] += token.strip()
+    return tuple(p[1:-1] if len(p) > 1 and p[0] == p[-1] and p[0] in "\"'" else p for p in parts)
 
 
 def _unwrap(annotation: Any) -> Any:
@@ -946,6 +1116,8 @@ def _walk(loc: tuple[str | int, ...], root: type[BaseModel]) -> tuple[tuple[str 
 
 def _explain(error: dict[str, Any], root: type[BaseModel]) -> tuple[tuple[str | int, ...], str]:
     loc = tuple(error["loc"])
+    if loc[-1:] == ("[key]",):  # the name of an item
+        loc = loc[:-1]
     field, _ = _walk(loc, root)
     kind, value = error["type"], error.get("input")
     if kind == "missing":
@@ -954,18 +1126,18 @@ def _explain(error: dict[str, Any], root: type[BaseModel]) -> tuple[tuple[str | 
         _, parent = _walk(loc[:-1], root)
         parent = _unwrap(parent)
         allowed = list(parent.model_fields) if isinstance(parent, type) and issubclass(parent, BaseModel) else []
-        return field, f"unknown field '{field[-1]}'; the fields allowed here are {', '.join(allowed)}"
+        return field, f"unknown field {shown(field[-1])}; the fields allowed here are {', '.join(allowed)}"
     if kind in ("union_tag_not_found", "union_tag_invalid"):
         tag = error["ctx"]["discriminator"].strip("'")
         tags = ", ".join(f"'{t}'" for t in _tables(_walk(loc, root)[1]))
         if kind == "union_tag_not_found":
             return field, f"the table needs {tag} = one of {tags}"
-        return (*field, tag), f"{tag} = {error['ctx']['tag']!r} is not allowed; use one of {tags}"
+        return (*field, tag), f"{tag} = {shown(error['ctx']['tag'])} is not allowed; use one of {tags}"
     message = error["msg"].removeprefix("Value error, ")
     if kind in ("model_type", "dict_type") and not isinstance(value, dict):
         message = "expected a table"
-    shown = repr(value) if not isinstance(value, dict) else "a table"
-    return field, f"{message}; got {shown}" if "got" not in message and kind != "value_error" else message
+    got = shown(value) if not isinstance(value, dict) else "a table"
+    return field, f"{message}; got {got}" if "got" not in message and kind != "value_error" else message
 
 
 def validation_error(
@@ -978,8 +1150,8 @@ def validation_error(
     dotted = ".".join(map(str, field))
     others = sorted({".".join(map(str, f)) for f, _ in explained[1:]} - {dotted})
     if others:
-        message += f". Further problems in: {', '.join(others[:5])}{' …' if len(others) > 5 else ''}"
+        message += f". Further problems in: {', '.join(map(shown, others[:5]))}{' …' if len(others) > 5 else ''}"
     for override in applied:
-        if _overlap(dotted, override.partition("=")[0]):
-            return ModelFileError(f"{message} (set by --set {override})", path=path, field=dotted)
+        if _overlap(dotted, _override_field(override)):
+            return ModelFileError(f"{message} (set by --set {clipped(override)})", path=path, field=dotted)
     return ModelFileError(message, path=path, line=lines.find(field), field=dotted)

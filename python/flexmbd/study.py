@@ -29,7 +29,6 @@ import hashlib
 import itertools
 import json
 import re
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -38,7 +37,7 @@ import numpy as np
 from annotated_types import Ge, Le
 from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, field_validator, model_validator
 
-from .model_file import FatigueTable, ModelFileError, SourceLines, load_model_file, validation_error
+from .model_file import FatigueTable, ModelFileError, SourceLines, load_model_file, read_toml, validation_error
 
 # sensor statistics a study can collect: name → function of the column's history
 STATISTICS = {
@@ -180,13 +179,7 @@ def load_study(path: str | Path) -> Study:
     """Reads and validates a study file and its base model file; ``ModelFileError`` naming the file, line and field
     on any problem, including a case whose overrides make the model invalid for every case (checked on the first)."""
     path = Path(path)
-    try:
-        text = path.read_text()
-        data = tomllib.loads(text)
-    except (OSError, UnicodeDecodeError) as e:
-        raise ModelFileError(f"cannot read the study file: {e}", path=str(path)) from None
-    except tomllib.TOMLDecodeError as e:
-        raise ModelFileError(f"not valid TOML: {e}", path=str(path)) from None
+    text, data = read_toml(path, "a study file needs a [study] table naming its model and a [parameters] table")
     try:
         spec = StudyFile.model_validate(data)
     except ValidationError as e:

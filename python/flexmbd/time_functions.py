@@ -43,7 +43,8 @@ class Ramp(_TimeFunction):
 
 @dataclass(frozen=True, kw_only=True)
 class Harmonic(_TimeFunction):
-    """f(t) = offset + amplitude·sin(2π·frequency·t + phase); frequency in Hz, phase in rad."""
+    """f(t) = offset + amplitude·sin(2π·frequency·t + phase); frequency in Hz (cycles per second, not the angular
+    frequency ω = 2π·frequency in rad/s), phase in rad."""
 
     kind: ClassVar[str] = "harmonic"
     amplitude: float

@@ -1,6 +1,11 @@
 """Physical quantities in input files. A plain number is in SI units; a string carries its own unit ("207 GPa",
 "1 mm", "20 g", "90 deg") and is converted to SI with pint. A unit of the wrong dimension is an error.
 
+Angles are told from cycles, which pint does not do (it takes the radian as a plain number): a frequency (cycles per
+second, Hz) written with an angle per time counts 2π rad as one cycle ("16 rad/s" is 16/(2π) Hz, "960 rpm" is
+16 Hz), and a hertz in any other quantity is one cycle, 2π rad, per second ("1 Hz" as an angular velocity is
+2π rad/s).
+
 Each quantity type below is a pydantic type annotation: ``Annotated[float, ...]`` that accepts a number or a
 quantity string and validates to the SI value as a float.
 """
@@ -9,20 +14,42 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from dataclasses import dataclass
 from typing import Annotated, Any
 
 from annotated_types import Ge, Gt, Lt
 from pydantic import BeforeValidator
 
+SHOWN = 80  # characters of an input value echoed in a message
+LONGEST = 200  # characters of a quantity string (pint's parser slows down on long text)
+# a power of a unit: a number of at most three digits, not raised again (pint evaluates "9**9**9" exactly)
+_POWER = re.compile(r"(?:\*\*|\^)(?!\s*[-+]?\d{1,3}(?:\.\d+)?(?!\s*(?:\*\*|\^|\d|\.)))")
+
+
+def clipped(text: str, limit: int = SHOWN) -> str:
+    """``text`` cut to ``limit`` characters with "…"."""
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def shown(value: Any, limit: int = SHOWN) -> str:
+    """``repr(value)`` for a message: on one line, cut to ``limit`` characters with "…"."""
+    try:
+        text = repr(value)
+    except ValueError:  # an integer with more digits than Python converts to text
+        text = f"<{type(value).__name__} too large to print>"
+    return clipped(text, limit)
+
 
 @dataclass(frozen=True)
 class Dimension:
-    """A physical dimension: its name, the SI unit values are converted to, and an example for messages."""
+    """A physical dimension: its name, the SI unit values are converted to, and an example for messages;
+    ``cycles`` for a frequency, whose SI unit (Hz) counts cycles rather than radians."""
 
     name: str
     si_unit: str
     example: str
+    cycles: bool = False
 
 
 @functools.cache
@@ -43,24 +70,48 @@ def to_si(value: Any, dimension: Dimension) -> float:
     )
     if isinstance(value, bool) or not isinstance(value, int | float | str):
         raise ValueError(f"expected {allowed}")
-    if isinstance(value, str):
-        ureg = registry()
-        try:
-            quantity = ureg.Quantity(value)
-        except Exception:  # pint's parser raises several unrelated types for malformed text
-            raise ValueError(f"'{value}' is not a quantity; expected {allowed}") from None
-        if not isinstance(quantity, ureg.Quantity):  # a bare number written as a string
-            quantity = ureg.Quantity(float(quantity), "dimensionless")
-        target = ureg.Unit(dimension.si_unit)
-        if quantity.dimensionality != target.dimensionality:
-            unit = f"{quantity.units:~}"
-            problem = f"is in {unit}, which is not a unit of {dimension.name}" if unit else "has no unit"
-            raise ValueError(f"'{value}' {problem}; expected {allowed}")
-        value = float(quantity.to(target).magnitude)
-    number = float(value)
+    try:
+        number = _magnitude(value, dimension) if isinstance(value, str) else float(value)
+    except OverflowError:
+        raise ValueError(f"{shown(value)} is too large; expected {allowed}") from None
+    except ValueError as e:
+        raise ValueError(f"{shown(value)} {e}; expected {allowed}") from None
+    except Exception:  # pint fails in several unrelated types on unusual units
+        raise ValueError(f"{shown(value)} is not a quantity; expected {allowed}") from None
     if not math.isfinite(number):
-        raise ValueError(f"{value!r} is not finite; expected {allowed}")
+        raise ValueError(f"{shown(value)} is not finite; expected {allowed}")
     return number
+
+
+def _magnitude(text: str, dimension: Dimension) -> float:
+    """The magnitude of a quantity string in the SI unit of ``dimension``; ``ValueError`` saying what is wrong with
+    the text, ``OverflowError`` if it does not fit a float."""
+    if len(text) > LONGEST:
+        raise ValueError(f"is too long for a quantity ({len(text)} characters, at most {LONGEST})")
+    if "," in text:
+        raise ValueError("is not a quantity (decimals take a point: '1.5 mm')")
+    if _POWER.search(text):
+        raise ValueError("is not a quantity (a power takes a number of at most three digits: 'mm^4')")
+    ureg = registry()
+    try:
+        quantity = ureg.Quantity(text)
+    except OverflowError:
+        raise
+    except Exception:  # pint's parser raises several unrelated types for malformed text
+        raise ValueError("is not a quantity") from None
+    target = ureg.Unit(dimension.si_unit)
+    if quantity.dimensionality != target.dimensionality:
+        unit = f"{quantity.units:~}"
+        raise ValueError(f"is in {unit}, which is not a unit of {dimension.name}" if unit else "has no unit")
+    angle = dict(quantity.to_root_units().unit_items()).get("radian", 0)
+    if dimension.cycles:
+        if angle not in (0, 1):
+            raise ValueError(f"is in {quantity.units:~}, which is not a unit of {dimension.name}")
+        quantity = quantity / ureg.turn**angle  # 2π rad per cycle
+    else:
+        hertz = sum(power for name, power in quantity.unit_items() if name.endswith("hertz"))
+        quantity = quantity * ureg.turn**hertz  # a hertz is a cycle per second
+    return float(quantity.to(target).magnitude)
 
 
 def quantity(dimension: Dimension) -> Any:
@@ -74,7 +125,7 @@ SECOND_MOMENT = Dimension("second moment of area", "m^4", "0.04909 mm^4")
 MASS = Dimension("mass", "kg", "20 g")
 INERTIA = Dimension("moment of inertia", "kg*m^2", "1.58e-6 kg*m^2")
 TIME = Dimension("time", "s", "1 ms")
-FREQUENCY = Dimension("frequency", "Hz", "5 Hz")
+FREQUENCY = Dimension("frequency", "Hz", "5 Hz", cycles=True)
 PRESSURE = Dimension("pressure (modulus, stress)", "Pa", "207 GPa")
 DENSITY = Dimension("density", "kg/m^3", "7850 kg/m^3")
 ANGLE = Dimension("angle", "rad", "90 deg")
