@@ -143,3 +143,44 @@ def test_an_internal_error_is_one_paragraph_with_exit_1(monkeypatch, capsys):
         cli.entry()
     assert stop.value.code == 1
     assert capsys.readouterr().err == "error: internal error, please report it: RuntimeError: disk on fire\n"
+
+
+@pytest.mark.parametrize(
+    "title",
+    [
+        "two\nlines",
+        "a title\n[solver]\nt_end = 1",
+        "carriage\rreturn and\ttab",
+        "control \x00\x07\x1b\x7f characters",
+        "unicode line\u2028separator",
+    ],
+    ids=["newline", "injected table", "carriage return", "control characters", "line separator"],
+)
+def test_a_multiline_title_kept_model_toml_from_parsing(tmp_path: Path, title: str):
+    """The title was pasted unescaped into model.toml's first comment: a line break ended the comment and the rest
+    was read as TOML (a syntax error, or keys that were never run)."""
+    import tomllib
+
+    from flexmbd.job import recorded_model
+    from flexmbd.model_file import load_model_file
+
+    loaded = load_model_file(SEED_FILE, [f"title={json.dumps(title)}", f"description={json.dumps(title)}"])
+    assert loaded.spec.title == title
+    text = recorded_model(loaded)
+    assert tomllib.loads(text) == loaded.data
+    assert text.splitlines()[0].startswith("# ") and text.count("\n# --set ") == 2
+
+
+def test_the_recorded_model_of_a_run_parses_back_to_the_data_run(tmp_path: Path):
+    """Through a real run: model.toml in the run directory reads back as exactly the document that was run."""
+    import tomllib
+
+    from flexmbd.model_file import load_model_file
+
+    overrides = ['title="first line\nsecond = 2"', "solver.t_end=0.12", "report.times=[0.1]"]
+    args = [a for o in overrides for a in ("--set", o)] + ["--set", "report.mesh_study.elements=[2]"]
+    result = CliRunner().invoke(app, ["run", str(SEED_FILE), "--out", str(tmp_path), "--no-report", *args])
+    assert result.exit_code == 0, result.output
+    loaded = load_model_file(SEED_FILE, [*overrides, "report.mesh_study.elements=[2]"])
+    assert tomllib.loads((tmp_path / "model.toml").read_text()) == loaded.data
+    assert "second" not in tomllib.loads((tmp_path / "model.toml").read_text())

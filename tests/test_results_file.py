@@ -48,7 +48,7 @@ def test_outputs_are_written_while_the_run_goes_on(tmp_path) -> None:
     seen: list[int] = []
 
     def look(_: float) -> None:
-        with h5py.File(path, "r", locking=False) as f:
+        with h5py.File(path, "r", swmr=True, locking=False) as f:
             seen.append(f["t"].shape[0])
 
     model = _seed_with_stress(64)
@@ -77,6 +77,54 @@ def test_an_interrupted_run_leaves_a_valid_file(tmp_path) -> None:
     assert 0 < read.t[-1] < 100.0
     np.testing.assert_array_equal(read.t, partial.t)
     np.testing.assert_array_equal(read.sensors["tip_y"], partial.sensors["tip_y"])
+    with h5py.File(path) as f:  # the file says why (it used to hold an empty message)
+        assert f.attrs["message"] == "interrupted by the user (Ctrl-C)"
+
+
+def test_an_interrupt_inside_a_chunk_write_loses_no_output(tmp_path, monkeypatch) -> None:
+    """Ctrl-C (or SIGTERM) arriving while a chunk was being written left that chunk in some datasets only, and the
+    final write skipped it; now the final write completes it and every dataset has every output."""
+    from flexmbd.results_file import ResultsWriter
+
+    path = tmp_path / "cut.h5"
+    put, calls = ResultsWriter._put, []
+
+    def put_then_interrupt(self, name, values):
+        calls.append(name)
+        if len(calls) == 40:  # part-way through the second chunk: some datasets written, t not
+            raise KeyboardInterrupt
+        put(self, name, values)
+
+    monkeypatch.setattr(ResultsWriter, "_put", put_then_interrupt)
+    with pytest.raises(KeyboardInterrupt) as info:
+        _seed_with_stress(64).simulate(
+            100.0, fm.SolverOptions(dt=1e-4, output_interval=1e-3), progress=lambda t: None, results_file=path
+        )
+    partial = info.value.results
+    _, read = fm.read_results(path)
+    assert read.status == "interrupted" and len(calls) > 40
+    np.testing.assert_array_equal(read.t, partial.t)
+    np.testing.assert_array_equal(read.q, partial.q)
+    np.testing.assert_array_equal(read.reactions["clamp"], partial.reactions["clamp"])
+    np.testing.assert_array_equal(read.energies.kinetic, partial.energies.kinetic)
+
+
+def test_a_file_being_written_is_read_up_to_its_last_chunk(tmp_path) -> None:
+    """While the run goes on, read_results gives the outputs written so far, with status "running" and a warning."""
+    path = tmp_path / "live.h5"
+    reads: list[fm.SimulationResult] = []
+
+    def look(_: float) -> None:
+        with pytest.warns(fm.UnfinishedRunWarning, match="did not finish"):
+            reads.append(fm.read_results(path)[1])
+
+    result = _seed_with_stress(64).simulate(
+        1.0, fm.SolverOptions(dt=1e-4, output_interval=1e-3), progress=look, results_file=path
+    )
+    live = [r for r in reads if 0 < len(r.t) < len(result.t)]
+    assert live and all(r.status == "running" for r in reads)
+    for read in live:
+        np.testing.assert_array_equal(read.q, result.q[: len(read.t)])
 
 
 def test_sensors_csv_has_t_and_every_sensor_column(tmp_path) -> None:

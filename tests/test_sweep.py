@@ -149,8 +149,8 @@ def test_an_existing_cluster_is_used_by_its_address(tmp_path):
 
 
 def test_an_interrupted_study_keeps_the_table_of_ended_cases(tmp_path):
-    """Ctrl-C (here raised from the progress callback after the first case ends) leaves a table of the ended cases;
-    the same call then resumes."""
+    """Ctrl-C (here raised from the progress callback after the first case ends) leaves a table of the ended cases,
+    including any that ended while the cluster closed (its row file is there); the same call then resumes."""
     study = load_study(_study(tmp_path, ["10 g", "20 g", "30 g"]))
 
     def interrupt(_ended: int, _total: int, row: dict | None) -> None:
@@ -160,7 +160,44 @@ def test_an_interrupted_study_keeps_the_table_of_ended_cases(tmp_path):
     with pytest.raises(KeyboardInterrupt):
         run_study(study, tmp_path / "out", workers=1, progress=interrupt)
     table = pd.read_parquet(tmp_path / "out" / "results.parquet")
-    assert len(table) == 1 and table["status"].iloc[0] == "completed"
+    ended = sorted(p.parent.name for p in (tmp_path / "out" / "cases").glob("*/row.json"))
+    assert list(table["case"]) == ended and 1 <= len(ended) < 3 and set(table["status"]) == {"completed"}
     resumed = run_study(study, tmp_path / "out", workers=1)
     assert resumed.reused >= 1 and resumed.ran + resumed.reused == 3
     assert list(resumed.table["status"]) == ["completed"] * 3
+
+
+def test_a_case_running_elsewhere_is_waited_for_not_run_twice(tmp_path):
+    """Two runs of one case (a sweep started again while a killed one's task still ran on a cluster) wrote the same
+    results file at once; now the second waits for the first's lock and takes the row it wrote."""
+    import fcntl
+    import threading
+
+    from flexmbd.sweep import LOCK_FILE, ROW_FILE, run_case
+
+    study = load_study(_study(tmp_path, ["20 g"]))
+    (case,) = study.cases
+    directory = tmp_path / "out" / "cases" / case.name
+    directory.mkdir(parents=True)
+    rows: list[dict] = []
+    with open(directory / LOCK_FILE, "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)  # the other run holds the case
+        waiting = threading.Thread(
+            target=lambda: rows.append(run_case(str(study.model_path), case, str(directory), study.spec.collect))
+        )
+        waiting.start()
+        waiting.join(1.0)
+        assert waiting.is_alive() and not (directory / "results.h5").exists()
+        other = {"case": case.name, "key": case.key, "status": "completed", "error": "", "wall_time": 1.0}
+        (directory / ROW_FILE).write_text(json.dumps(other))  # the other run ends
+    waiting.join(60)
+    assert rows == [other] and not (directory / "results.h5").exists()
+
+
+def test_a_study_file_with_a_number_too_long_for_python_is_a_clear_error(tmp_path):
+    """A 5000-digit integer in a study file escaped as a ValueError ("internal error") from flexmbd sweep."""
+    study = tmp_path / "study.toml"
+    study.write_text(f"[study]\nmodel = 'x.toml'\n\n[parameters]\n'beam.elements' = [{'9' * 5000}]\n")
+    result = CliRunner().invoke(app, ["sweep", str(study), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2, result.output
+    assert "study.toml" in result.output and "more than 4300 digits" in result.output and "line 5" in result.output

@@ -1,7 +1,9 @@
 """The ``flexmbd`` command: ``run``, ``check``, ``report``, ``fatigue``. SI units throughout.
 
-Exit codes: 0 success; 2 bad input (a one-paragraph message naming the file, line and field); 1 solver failure
-(partial results saved, the message says where it stopped); 130 interrupted with Ctrl-C (partial results saved).
+Exit codes: 0 success; 2 bad input (a one-paragraph message naming the file, line and field, or an output directory
+that cannot be used); 1 solver failure or a file that could not be written, e.g. on a full disk (partial results
+saved, the message says where it stopped and what was kept); 130 interrupted with Ctrl-C and 143 terminated by
+SIGTERM (partial results saved).
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     help="Planar flexible multibody dynamics with ANCF beams.",
 )
-EXIT_SOLVER, EXIT_INPUT, EXIT_INTERRUPTED = 1, 2, 130
+EXIT_SOLVER, EXIT_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED = 1, 2, 130, 143
 Overrides = Annotated[
     list[str] | None,
     typer.Option("--set", help="override a value of the model file, e.g. --set beam.elements=12 (repeatable)"),
@@ -32,17 +34,30 @@ Overrides = Annotated[
 
 
 def _fail(message: str, code: int = EXIT_INPUT) -> typer.Exit:
-    typer.echo(f"error: {message}", err=True)
+    """The message on stderr in one paragraph (line breaks from a file or a library's error become spaces)."""
+    typer.echo(f"error: {' '.join(message.splitlines())}", err=True)
     return typer.Exit(code)
 
 
+def _interrupt_code(sigterm_received: bool) -> int:
+    return EXIT_TERMINATED if sigterm_received else EXIT_INTERRUPTED
+
+
+def _warning(
+    message: Warning | str, category: type[Warning], filename: str, lineno: int, file: object = None, line: object = ""
+) -> None:
+    """Warnings (a run that did not finish, a quality finding) in one paragraph, without the source line."""
+    typer.echo(f"warning: {' '.join(str(message).splitlines())}", err=True)
+
+
 def _load(model_file: Path, overrides: list[str] | None):
-    """The validated model file and its model, or exit code 2 with the reason."""
+    """The validated model file and its model, checked as far as a run goes before it simulates (the same for
+    ``run`` and ``check``), or exit code 2 with the reason."""
     from .model_file import ModelFileError, load_model_file
 
     try:
         loaded = load_model_file(model_file, overrides or ())
-        model = loaded.build()
+        model = loaded.prepare()
     except ModelFileError as e:
         raise _fail(str(e)) from None
     return loaded, model
@@ -92,6 +107,9 @@ class _ProgressBars:
 def entry() -> None:
     """The console script: the app, with an unexpected failure reported in one paragraph (exit code 1) instead of a
     traceback; user mistakes exit with 2 and their own message before this."""
+    import warnings
+
+    warnings.showwarning = _warning
     try:
         app(prog_name="flexmbd")
     except Exception as e:
@@ -113,16 +131,29 @@ def run(
 ) -> None:
     """Simulates a model file into DIR: results.h5 (full state), sensors.csv, the mesh study, run.json and the
     report (report.html with figures, ParaView files, summary.json)."""
-    from .job import run_model_file
+    from .errors import OutputError
+    from .job import run_model_file, sigterm_interrupts
+    from .results_file import INTERRUPTED
 
     loaded, _ = _load(model_file, overrides)
     console = Console(stderr=True)
     bars = _ProgressBars(console)
-    with bars.shown():
-        outcome = run_model_file(loaded, out, report=report, progress=bars)
+    try:
+        with sigterm_interrupts() as sigterm, bars.shown():
+            outcome = run_model_file(loaded, out, report=report, progress=bars)
+    except OutputError as e:
+        raise _fail(str(e)) from None
+    except KeyboardInterrupt as e:  # outside a simulation: while its files or the report were written
+        message = f"{e or INTERRUPTED} while the files were written; those written by then are kept in {out}/"
+        raise _fail(message, _interrupt_code(sigterm.received)) from None
     where = f"results in {out}/" + (f", report {outcome.report}" if outcome.report else "")
+    interrupted = _interrupt_code(sigterm.received)
+    if outcome.write_errors:
+        kept = ", ".join(outcome.saved) or "nothing"
+        code = interrupted if outcome.status == "interrupted" else EXIT_SOLVER
+        raise _fail(f"{'; '.join(outcome.write_errors.values())}. Kept in {out}/: {kept}", code)
     if outcome.status == "interrupted":
-        raise _fail(f"{outcome.message}; everything computed so far is saved: {where}", EXIT_INTERRUPTED)
+        raise _fail(f"{outcome.message}; everything computed so far is saved: {where}", interrupted)
     if outcome.status == "failed":
         raise _fail(f"the simulation failed: {outcome.message}. Outputs up to then are saved: {where}", EXIT_SOLVER)
     if outcome.failed_variants:
@@ -131,6 +162,12 @@ def run(
     if outcome.report_error:
         raise _fail(
             f"the report could not be built ({outcome.report_error}); the results are saved in {out}/", EXIT_SOLVER
+        )
+    if outcome.warned:
+        raise _fail(
+            f"the simulation completed, but its own quality checks failed: {outcome.message}. Treat the results "
+            f"with care: {where}",
+            EXIT_SOLVER,
         )
     typer.echo(f"completed: {where}")
 
@@ -141,10 +178,12 @@ def check(
     overrides: Overrides = None,
 ) -> None:
     """Validates a model file (exit code 2 with the reason when it is invalid) and summarises the model."""
+    from rich.text import Text
+
     loaded, model = _load(model_file, overrides)
     layout = model.assemble()
     solver = loaded.spec.solver
-    table = Table(title=f"{model_file}: valid", show_header=False)
+    table = Table(title=Text(f"{model_file}: valid"), show_header=False)
     for key, value in (
         ("beams", ", ".join(f"{b.name} ({b.elements} elements, {b.length:g} m)" for b in model.beams.values())),
         ("rigid bodies", ", ".join(model.rigid_bodies) or "none"),
@@ -153,7 +192,7 @@ def check(
         ("sensor columns", ", ".join(layout["sensor_columns"]) or "none"),
         ("simulation", f"{solver.t_end:g} s in steps of {solver.dt:g} s ({solver.t_end / solver.dt:.0f} steps)"),
     ):
-        table.add_row(key, value)
+        table.add_row(key, Text(value))  # names are text, not markup
     Console().print(table)
 
 
@@ -169,6 +208,8 @@ def sweep(
 ) -> None:
     """Runs a parameter study on Dask: every case's results file, results.parquet/.csv (one row per case) and the
     study figures. Re-running into the same DIR skips the cases that have ended."""
+    from .errors import OutputError
+    from .job import sigterm_interrupts
     from .model_file import ModelFileError
     from .study import load_study
     from .sweep import run_study
@@ -187,7 +228,7 @@ def sweep(
         console=console,
     )
     try:
-        with progress:
+        with sigterm_interrupts() as sigterm, progress:
             task = progress.add_task("cases", total=len(study.cases), last="")
 
             def advance(ended: int, total: int, row: dict | None) -> None:
@@ -197,15 +238,23 @@ def sweep(
             outcome = run_study(
                 study, out, scheduler=scheduler, workers=workers, retry_failed=retry_failed, progress=advance
             )
-    except KeyboardInterrupt:
+    except OutputError as e:
+        raise _fail(str(e)) from None
+    except KeyboardInterrupt as e:
         raise _fail(
-            f"interrupted; the cases that ended are in {out}/results.csv; run the same command to resume",
-            EXIT_INTERRUPTED,
+            f"{e or 'interrupted'}; the cases that ended are in {out}/results.csv; run the same command to resume",
+            _interrupt_code(sigterm.received),
         ) from None
     summary = f"{len(study.cases)} cases ({outcome.ran} run now, {outcome.reused} reused); table {out}/results.csv"
     if outcome.failed:
         raise _fail(
             f"{len(outcome.failed)} case(s) did not complete: {', '.join(outcome.failed)}. {summary}", EXIT_SOLVER
+        )
+    if outcome.warned:
+        raise _fail(
+            f"{len(outcome.warned)} case(s) completed but failed their own quality checks (see their 'error' "
+            f"column): {', '.join(outcome.warned)}. {summary}",
+            EXIT_SOLVER,
         )
     typer.echo(f"completed: {summary}")
 
@@ -225,37 +274,40 @@ def report_command(run_dir: Annotated[Path, typer.Argument(help="a directory wri
 
 
 def parse_sn_curve(text: str):
-    """``--sn`` as an S–N curve (see ``flexmbd.fatigue.parse_sn_curve``)."""
+    """``--sn`` as an S–N curve (see ``flexmbd.fatigue.parse_sn_curve``); exit code 2 with the reason."""
     from .fatigue import parse_sn_curve as parse
+    from .units import shown
 
     try:
         return parse(text)
     except ValueError as e:
-        raise typer.BadParameter(f"--sn {text!r}: {e}") from None
+        raise typer.BadParameter(f"--sn {shown(text)}: {e}") from None
 
 
 def parse_mean_stress(text: str):
-    """``--mean-stress`` as a correction (see ``flexmbd.fatigue.parse_mean_stress``)."""
+    """``--mean-stress`` as a correction (see ``flexmbd.fatigue.parse_mean_stress``); exit code 2 with the reason."""
     from .fatigue import parse_mean_stress as parse
+    from .units import shown
 
     try:
         return parse(text)
     except ValueError as e:
-        raise typer.BadParameter(f"--mean-stress {text!r}: {e}") from None
+        raise typer.BadParameter(f"--mean-stress {shown(text)}: {e}") from None
 
 
 @app.command()
 def fatigue(
     results: Annotated[Path, typer.Argument(help="a results file (.h5) written with the full state")],
-    sn: Annotated[str, typer.Option("--sn", help="S–N curve, e.g. eurocode3:71e6 or basquin:900e6,-0.09")],
-    mean_stress: Annotated[str, typer.Option("--mean-stress", help="e.g. goodman:1.2e9")] = "none",
+    sn: Annotated[str, typer.Option("--sn", help="S–N curve, e.g. 'eurocode3:71 MPa' or 'basquin:900 MPa,-0.09'")],
+    mean_stress: Annotated[str, typer.Option("--mean-stress", help="e.g. 'goodman:1200 MPa' (numbers: Pa)")] = "none",
     points_per_element: Annotated[int, typer.Option(min=2, help="evaluation points per element")] = 5,
     residue: Annotated[str, typer.Option(help="half_cycles, repeat, discard")] = "repeat",
     json_out: Annotated[Path | None, typer.Option("--json", help="write the summary as JSON")] = None,
 ) -> None:
     """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the run
-    and in hours of this duty)."""
-    from .fatigue import assess_beam
+    and in hours of this duty). Stresses implausible for a beam's material are warned about on stderr and in the
+    JSON summary."""
+    from .fatigue import FatigueInputError, assess_beam
     from .results_file import read_results
 
     curve = parse_sn_curve(sn)
@@ -284,9 +336,14 @@ def fatigue(
     for col in ("beam", "worst damage / repeat", "at s [m]", "element", "fibre", "life [repeats]", "life [h]"):
         table.add_column(col)
     for name in model.beams:
-        beam = assess_beam(
-            result, name, curve, mean_stress=correction, points_per_element=points_per_element, residue=residue
-        )  # type: ignore[arg-type]
+        try:
+            beam = assess_beam(
+                result, name, curve, mean_stress=correction, points_per_element=points_per_element, residue=residue
+            )  # type: ignore[arg-type]
+        except FatigueInputError as e:
+            raise _fail(f"fatigue of {results}: {e}") from None
+        for warning in beam.warnings:
+            typer.echo(f"warning: beam {name}: {warning}", err=True)
         d, s, element, fibre = beam.worst
         summary["beams"][name] = beam.to_dict()
         table.add_row(

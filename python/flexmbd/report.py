@@ -7,6 +7,9 @@ Reads (the contract with the job runner, docs/report.md): ``results.h5`` (the ma
 wall time [s], t_end [s], report settings, mesh study, fatigue settings), ``model.toml``. Writes
 ``figures/*.png``, ``figures/motion.gif``, ``paraview/beams.pvd`` with its ``.vtu`` files, ``summary.json`` and
 ``report.html``. Values are SI (m, s, N, Pa, J, Hz); stresses are also given in MPa.
+
+A run directory is input like any file: ``run.json`` is checked against the tables of the model file before it is
+used (a damaged one raises ``ValueError`` naming the field), and nothing read executes code.
 """
 
 from __future__ import annotations
@@ -25,9 +28,10 @@ from . import figures
 from .fatigue import assess_beam, count_cycles, parse_mean_stress, parse_sn_curve
 from .job import RUN_FORMAT, RUN_VERSION
 from .model import Model
+from .model_file import FatigueTable, ReportTable
 from .paraview import write_vtk_series
 from .results import SimulationResult
-from .results_file import read_results
+from .results_file import UNFINISHED, read_results
 
 SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
 REPORT_DEFAULTS = {"times": None, "points_per_element": 5, "frames": 100, "modes": 3, "paraview_stride": 1}
@@ -43,7 +47,8 @@ th { background: #f2f2f2; }
 figure { margin: 1rem 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: .9rem; color: #444; }
 .status { padding: .6rem 1rem; border-radius: .3rem; }
-.completed { background: #e8f5e9; } .failed, .interrupted { background: #fdecea; border: 1px solid #e57373; }
+.completed { background: #e8f5e9; }
+.failed, .interrupted, .running { background: #fdecea; border: 1px solid #e57373; }
 pre { background: #f7f7f7; padding: .6rem; overflow-x: auto; font-size: .8rem; }
 """
 
@@ -71,11 +76,60 @@ class Picture:
     caption: str
 
 
+def _check_table(table: type[ReportTable | FatigueTable], value: Any, where: str) -> None:
+    from pydantic import ValidationError
+
+    try:
+        table.model_validate(value)
+    except ValidationError as e:
+        problems = "; ".join(f"{'.'.join(map(str, (where, *err['loc'])))}: {err['msg']}" for err in e.errors())
+        raise ValueError(problems) from None
+
+
+def _check_run(run: dict[str, Any]) -> None:
+    """ValueError naming the first field of ``run.json`` that is not what the job runner writes."""
+    kinds: dict[str, Any] = {"title": str, "description": str, "model_file": str, "status": str, "message": str}
+    kinds |= {"wall_time": float | int, "t_end": float | int, "assumptions": list, "overrides": list}
+    for key, kind in kinds.items():
+        value = run.get(key)
+        if value is not None and (not isinstance(value, kind) or isinstance(value, bool)):
+            raise ValueError(f"{key} = {str(value)[:40]!r} is not what flexmbd run writes")
+    for key in ("assumptions", "overrides"):
+        if not all(isinstance(item, str) for item in run.get(key) or []):
+            raise ValueError(f"{key} must be a list of text")
+    _check_table(ReportTable, run.get("report") or {}, "report")
+    fatigue = run.get("fatigue")
+    if isinstance(fatigue, dict):  # mean_stress may be null: the report reads it as "none"
+        fatigue = {**fatigue, "mean_stress": fatigue.get("mean_stress") or "none"}
+    if fatigue is not None:
+        _check_table(FatigueTable, fatigue, "fatigue")
+    study = run.get("mesh_study")
+    if study is None:
+        return
+    named = isinstance(study, dict) and all(isinstance(study.get(k), str) for k in ("beam", "sensor"))
+    if not named or not isinstance(study.get("runs"), list):
+        raise ValueError("mesh_study must be null or {beam, sensor, runs}")
+    for entry in study["runs"]:
+        fields = isinstance(entry, dict) and isinstance(entry.get("elements"), int)
+        fields = fields and all(isinstance(entry.get(k), str) for k in ("results", "status", "message"))
+        # the results of a mesh study are in the run directory: a path out of it is not one flexmbd wrote
+        if not fields or Path(entry["results"]).is_absolute() or ".." in Path(entry["results"]).parts:
+            raise ValueError(f"mesh_study.runs: {str(entry)[:60]!r} is not a run written by flexmbd run")
+
+
 def read_run(run_dir: Path) -> dict[str, Any]:
-    """``run_dir/run.json`` with the report settings completed by their defaults."""
-    run = json.loads((run_dir / "run.json").read_text())
-    if run.get("format") != RUN_FORMAT or run.get("version") != RUN_VERSION:
-        raise ValueError(f"{run_dir / 'run.json'}: not a {RUN_FORMAT} version {RUN_VERSION} file")
+    """``run_dir/run.json``, checked, with the report settings completed by their defaults."""
+    path = run_dir / "run.json"
+    try:
+        run = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+        raise ValueError(f"{path}: not valid JSON ({e})") from None
+    if not isinstance(run, dict) or run.get("format") != RUN_FORMAT or run.get("version") != RUN_VERSION:
+        raise ValueError(f"{path}: not a {RUN_FORMAT} version {RUN_VERSION} file")
+    try:
+        _check_run(run)
+    except ValueError as e:
+        raise ValueError(f"{path}: {e}") from None
     run["report"] = {**REPORT_DEFAULTS, **(run.get("report") or {})}
     return run
 
@@ -411,8 +465,15 @@ def _run_section(run: dict[str, Any], numbers: dict[str, Any], run_dir: Path) ->
     status = numbers["status"]
     message = f": {escape(numbers['message'])}" if numbers["message"] else ""
     reached = f"outputs up to t = {numbers['t_last']:.6g} s of t_end = {_text(numbers['t_end'])} s"
-    html = f'<p class="status {escape(status)}" id="status"><b>Run {escape(status)}</b>{message} ({reached}).</p>\n'
-    if status != "completed":
+    # run.json as written at the start: killed or running
+    shown = UNFINISHED if status == "running" else status.replace("_", " ")
+    html = f'<p class="status {escape(status)}" id="status"><b>Run {escape(shown)}</b>{message} ({reached}).</p>\n'
+    if status == "running":
+        html += "<p>The figures and numbers below come from the outputs written before the run stopped.</p>\n"
+    elif status == "completed_with_warnings":
+        html += "<p>The run reached its end, but its own quality checks found the problems above: treat its numbers "
+        html += "with care.</p>\n"
+    elif status != "completed":
         html += "<p>The figures and numbers below come from the partial results up to the last converged output.</p>\n"
     html += f"<p>{escape(run.get('description', ''))}</p>\n"
     html += f"<p>Model file: <code>{escape(str(run.get('model_file', '')))}</code>"
@@ -427,7 +488,8 @@ def _run_section(run: dict[str, Any], numbers: dict[str, Any], run_dir: Path) ->
 
 
 def _solver_section(numbers: dict[str, Any]) -> str:
-    rows = [*numbers["solver"].items(), ("outputs", numbers["outputs"]), ("wall time [s]", numbers["wall_time"])]
+    stats = [(k, v) for k, v in numbers["solver"].items() if k != "warnings"]  # the warnings head the report
+    rows = [*stats, ("outputs", numbers["outputs"]), ("wall time [s]", numbers["wall_time"])]
     return "<h2>Solver statistics</h2>\n" + _table(("quantity", "value"), rows)
 
 

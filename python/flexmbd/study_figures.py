@@ -14,6 +14,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from pandas.api.types import is_numeric_dtype
 
+from .results import COMPLETED
+
 RESPONSE_EXCLUDED = ("wall_time",)
 
 
@@ -32,7 +34,7 @@ def responses(table: Any, parameters: list[str]) -> list[str]:
 def sensitivity(table: Any, parameters: list[str]) -> Any:
     """Spearman ρ of every numeric parameter (rows) with every response (columns) over the completed cases; NaN
     where a column does not vary."""
-    done = table[table["status"] == "completed"]
+    done = table[table["status"].isin(COMPLETED)]
     numeric = [p for p in parameters if is_numeric_dtype(done[p])]
     ranks = done[numeric + responses(done, parameters)].rank()
     return ranks.corr().loc[numeric, responses(done, parameters)]
@@ -47,7 +49,7 @@ def write_study_figures(table: Any, parameters: list[str], directory: Path) -> l
     ``sensitivity.png`` (|ρ| per parameter, the most influential first, one group per response), plus
     ``sensitivity.csv``. Returns the files written."""
     directory.mkdir(parents=True, exist_ok=True)
-    done = table[table["status"] == "completed"]
+    done = table[table["status"].isin(COMPLETED)]
     written = []
     numeric = [p for p in parameters if is_numeric_dtype(table[p])]
     if done.empty or not numeric:

@@ -10,15 +10,25 @@ The output directory receives:
 - ``figures/``: each response against each parameter, and the sensitivity ranking (``sensitivity.csv`` too).
 
 Running the same study into the same directory again skips every case that has ended with the same overrides
-(failed ones too, unless ``retry_failed``).
+(failed ones too, unless ``retry_failed``), also after the sweep was killed: a case has ended when its row file
+exists, and the table is rebuilt from the row files. A case whose worker process dies (killed, out of memory) is
+run once more on another worker, then recorded as failed ("worker died"). A case runs under a lock on its directory,
+so a second run of it (a sweep started again while the tasks of a killed one still run on an external cluster)
+waits for the first and takes its row.
+
+Nothing read back executes code: row files are JSON, and a damaged one (not JSON, not a row of this case) makes
+the case run again.
 """
 
 from __future__ import annotations
 
+import fcntl
+import itertools
 import json
 import logging
 import os
 import time
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -27,9 +37,13 @@ from typing import Any
 
 import numpy as np
 
+from .job import output_directory
+from .results import COMPLETED
+from .results_file import written_whole
 from .study import STATISTICS, Case, CollectTable, Study
 
-ROW_FILE = "row.json"
+ROW_FILE, LOCK_FILE = "row.json", ".lock"
+ALLOWED_FAILURES = 1  # a local cluster runs a case whose worker died once more, then records it as failed
 
 
 def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
@@ -74,22 +88,47 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
     return row
 
 
-def run_case(model_path: str, case: Case, case_dir: str, spec: CollectTable) -> dict[str, Any]:
+@contextmanager
+def _case_lock(directory: Path) -> Iterator[None]:
+    """Held while the case in ``directory`` runs (released by the system when the process dies)."""
+    with open(directory / LOCK_FILE, "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
+
+
+def _write_row(directory: Path, row: dict[str, Any]) -> None:
+    with written_whole(directory / ROW_FILE) as partial:
+        partial.write_text(json.dumps(row))
+
+
+def run_case(
+    model_path: str, case: Case, case_dir: str, spec: CollectTable, retry_failed: bool = False
+) -> dict[str, Any]:
     """Runs one case (in a Dask worker) into ``case_dir`` and returns its row; never raises: a model or solver
     error becomes ``status`` "invalid" or "failed" with the message in ``error``. The row is also written to
-    ``case_dir/row.json``, last, so that a row file means the case has ended."""
-    from .errors import ModelError, SolverError
+    ``case_dir/row.json``, last, so that a row file means the case has ended. If another run of the case holds
+    its directory, this one waits and returns that run's row."""
+    directory = Path(case_dir)
+    directory.mkdir(parents=True, exist_ok=True)
+    with _case_lock(directory):
+        ended = _finished_row(case, directory, retry_failed)
+        return ended if ended is not None else _run_case(model_path, case, directory, spec)
+
+
+def _run_case(model_path: str, case: Case, directory: Path, spec: CollectTable) -> dict[str, Any]:
+    from .errors import ModelError, QualityWarning, SolverError
     from .model_file import load_model_file
 
     start = time.perf_counter()
     row: dict[str, Any] = {"case": case.name, "key": case.key, "status": "completed", "error": "", **case.values}
-    directory = Path(case_dir)
-    directory.mkdir(parents=True, exist_ok=True)
     try:
         loaded = load_model_file(model_path, case.overrides)
         model = loaded.build()
         options = loaded.spec.solver.options(record_state=True)
-        result = model.simulate(loaded.spec.solver.t_end, options, results_file=directory / "results.h5")
+        with warnings.catch_warnings():  # the findings go into the row
+            warnings.simplefilter("ignore", QualityWarning)
+            result = model.simulate(loaded.spec.solver.t_end, options, results_file=directory / "results.h5")
+        row.update(status=result.status, error="; ".join(result.warnings))
         row.update(collect(result, spec))
     except ModelError as e:
         row.update(status="invalid", error=str(e))
@@ -98,9 +137,7 @@ def run_case(model_path: str, case: Case, case_dir: str, spec: CollectTable) -> 
     except Exception as e:  # a case must never take the study down; the message says what went wrong
         row.update(status="failed", error=f"{type(e).__name__}: {e}")
     row["wall_time"] = time.perf_counter() - start
-    partial = directory / f"{ROW_FILE}.partial"
-    partial.write_text(json.dumps(row))
-    partial.replace(directory / ROW_FILE)
+    _write_row(directory, row)
     return row
 
 
@@ -115,37 +152,85 @@ class SweepOutcome:
 
     @property
     def failed(self) -> list[str]:
-        return [str(c) for c in self.table.loc[self.table["status"] != "completed", "case"]]
+        return [str(c) for c in self.table.loc[~self.table["status"].isin(COMPLETED), "case"]]
+
+    @property
+    def warned(self) -> list[str]:
+        """The cases that completed but whose own quality checks found problems (in their ``error``)."""
+        return [str(c) for c in self.table.loc[self.table["status"] == "completed_with_warnings", "case"]]
+
+
+def _plain(value: Any) -> bool:
+    """A value a row holds: a number, text, null, or a list of them (a parameter such as report.times)."""
+    if isinstance(value, list):
+        return all(_plain(v) for v in value)
+    return isinstance(value, str | int | float | bool | None)
 
 
 def _finished_row(case: Case, directory: Path, retry_failed: bool) -> dict[str, Any] | None:
-    path = directory / ROW_FILE
-    if not path.is_file():
+    """The row of an ended case, or None if the case must run: no row file, a damaged one, or one written for
+    other overrides (or for a failed case, with ``retry_failed``)."""
+    try:
+        row = json.loads((directory / ROW_FILE).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError):  # missing, or not JSON: the case runs again
         return None
-    row = json.loads(path.read_text())
-    if row.get("key") != case.key or (retry_failed and row.get("status") != "completed"):
+    if not (isinstance(row, dict) and all(_plain(v) for v in row.values())):
+        return None
+    if row.get("case") != case.name or row.get("key") != case.key or not isinstance(row.get("status"), str):
+        return None
+    if retry_failed and row["status"] not in COMPLETED:
         return None
     return row
+
+
+def _worker_died(case: Case, cases_dir: Path, error: Exception) -> dict[str, Any]:
+    """The row of a case whose worker died on every try (or that the cluster lost), kept like a failed case."""
+    from dask.distributed import KilledWorker
+
+    if isinstance(error, KilledWorker):
+        tries = error.allowed_failures + 1
+        reason = f"worker died: the process running the case ended (killed, out of memory or crashed), {tries} times"
+    else:
+        reason = f"the cluster lost the case: {type(error).__name__}: {' '.join(str(error).splitlines())}"
+    row = {"case": case.name, "key": case.key, "status": "failed", "error": reason, **case.values}
+    _write_row(cases_dir / case.name, row)
+    return row
+
+
+def _write_table(table: Any, out: Path) -> None:
+    """results.parquet and results.csv, each always whole."""
+    for name, write in (("results.parquet", table.to_parquet), ("results.csv", table.to_csv)):
+        with written_whole(out / name) as partial:
+            write(partial, index=False)
 
 
 @contextmanager
 def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
     """A client of the cluster at ``scheduler``, or of a local cluster of ``workers`` processes (one thread each;
-    default: one per core) that lives as long as the context."""
+    default: one per core) that lives as long as the context. The local scheduler runs a case whose worker died
+    ``ALLOWED_FAILURES`` more times, and logs nothing below CRITICAL: the table and the command report the cases."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
         with Client(scheduler) as client:
             yield client
         return
-    n = workers or os.cpu_count() or 1
     with (
         LocalCluster(
-            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR
+            n_workers=_local_workers(workers),
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.CRITICAL,
+            scheduler_kwargs={"allowed_failures": ALLOWED_FAILURES},
         ) as cluster,
         Client(cluster) as client,
     ):
         yield client
+
+
+def _local_workers(workers: int | None) -> int:
+    return workers or os.cpu_count() or 1
 
 
 def run_study(
@@ -160,13 +245,14 @@ def run_study(
 ) -> SweepOutcome:
     """Runs every case of ``study`` not already ended in ``out`` on Dask, then writes the table and (with
     ``figures``) the figures. ``progress(ended, total, row)`` is called once the reused cases are known (row None)
-    and as each case ends."""
+    and as each case ends. A local cluster is handed one case per worker at a time: when a worker dies, Dask counts
+    a failure against every case the worker holds, so it then holds only the one it runs."""
     import pandas as pd
     from dask.distributed import as_completed
 
-    out = Path(out)
+    out = output_directory(out)
     cases_dir = out / "cases"
-    cases_dir.mkdir(parents=True, exist_ok=True)
+    cases_dir.mkdir(exist_ok=True)
     rows: dict[str, dict[str, Any]] = {}
     todo = []
     for case in study.cases:
@@ -181,25 +267,38 @@ def run_study(
         if todo:
             with dask_client(scheduler, workers) as client:
                 model, collected = str(study.model_path), study.spec.collect
-                futures = {
-                    client.submit(run_case, model, case, str(cases_dir / case.name), collected, pure=False): case
-                    for case in todo
-                }
-                for future in as_completed(futures):
-                    case = futures[future]
+                futures: dict[Any, Case] = {}
+
+                def submit(case: Case) -> Any:
+                    future = client.submit(
+                        run_case, model, case, str(cases_dir / case.name), collected, retry_failed, pure=False
+                    )
+                    futures[future] = case
+                    return future
+
+                waiting = iter(todo)
+                slots = len(todo) if scheduler else _local_workers(workers)
+                running = as_completed([submit(case) for case in itertools.islice(waiting, slots)])
+                for future in running:
+                    case = futures.pop(future)
                     try:
                         row = future.result()
-                    except Exception as e:  # the worker itself died (killed, out of memory)
-                        row = {"case": case.name, "key": case.key, "status": "failed", "error": f"worker lost: {e}"}
-                        row.update(case.values)
+                    except Exception as e:  # run_case never raises: the worker died, or the cluster lost the task
+                        row = _worker_died(case, cases_dir, e)
                     rows[case.name] = row
+                    following = next(waiting, None)
+                    if following is not None:
+                        running.add(submit(following))
                     if progress:
                         progress(len(rows), len(study.cases), row)
-    finally:  # also when interrupted: the table holds every case that has ended
+    finally:  # also when interrupted: the table holds every case that has ended, also those not yet reported
+        for case in study.cases:
+            ended = rows.get(case.name) or _finished_row(case, cases_dir / case.name, retry_failed)
+            if ended is not None:
+                rows[case.name] = ended
         table = pd.DataFrame([rows[c.name] for c in study.cases if c.name in rows])
         table = table.drop(columns="key", errors="ignore")
-        table.to_parquet(out / "results.parquet", index=False)
-        table.to_csv(out / "results.csv", index=False)
+        _write_table(table, out)
     if figures:
         from .study_figures import write_study_figures
 
