@@ -73,29 +73,23 @@ def test_a_results_file_carries_the_warnings(tmp_path) -> None:
     assert stored.warnings == result.warnings
 
 
+def _wire_from(x0: float) -> fm.Model:
+    """A free steel wire of 0.4 m from (x0, 0) along +x, without gravity."""
+    model = fm.Model(gravity=(0.0, 0.0))
+    steel = fm.Material(youngs_modulus=2.07e11, density=7850.0)
+    model.add_beam("wire", [(x0, 0.0), (x0 + 0.4, 0.0)], 4, fm.circular_section(1e-3), steel)
+    return model
+
+
 def test_a_driver_that_does_not_start_at_the_initial_configuration_is_refused() -> None:
     """A beam node prescribed at x = 0.5 m that starts at −0.3 m was accepted and the beam silently stretched
     76-fold at t = 0."""
-    model = fm.Model(gravity=(0.0, 0.0))
-    model.add_beam(
-        "wire",
-        [(-0.3, 0.0), (0.1, 0.0)],
-        4,
-        fm.circular_section(1e-3),
-        fm.Material(youngs_modulus=2.07e11, density=7850.0),
-    )
+    model = _wire_from(-0.3)
     model.add_prescribed_node("pull", "wire", 0, "x", fm.Constant(0.5))
     with pytest.raises(fm.ModelError, match=r"pull.*starts at -0\.300000, 8\.000e-1 m away"):
         model.assemble()
     # the same driver shifted to start where the node is, and a body driver that starts on its body, are accepted
-    model = fm.Model(gravity=(0.0, 0.0))
-    model.add_beam(
-        "wire",
-        [(-0.3, 0.0), (0.1, 0.0)],
-        4,
-        fm.circular_section(1e-3),
-        fm.Material(youngs_modulus=2.07e11, density=7850.0),
-    )
+    model = _wire_from(-0.3)
     model.add_prescribed_node("pull", "wire", 0, "x", fm.Ramp(start_time=0.0, end_time=1.0, start_value=-0.3))
     model.add_rigid_body("slider", 1.0, 0.01, (0.0, 1.0), angle=0.2)
     model.add_prescribed_motion(
