@@ -62,7 +62,8 @@ def report(name: str, **values: float) -> None:
 
 
 def energy_drift(result: fm.SimulationResult) -> float:
-    """Largest |E − E(0)| over the largest energy exchanged, recomputed from the recorded energies."""
+    """Signed largest drift E − E(0) of the energy balance over the largest energy exchanged, recomputed from the
+    recorded energies (0 within round-off)."""
     e = result.energies
     exchanged = np.concatenate(
         [
@@ -75,9 +76,16 @@ def energy_drift(result: fm.SimulationResult) -> float:
         ]
     )
     scale = float(exchanged.max())
-    drift = float(np.max(np.abs(e.balance - e.balance[0])))
+    drift = e.balance - e.balance[0]
+    worst = float(drift[np.argmax(np.abs(drift))])
     floor = 1e-9 * float(np.max(np.abs(e.kinetic) + np.abs(e.strain) + np.abs(e.gravity) + np.abs(e.spring))) + 1e-12
-    return 0.0 if drift <= floor or scale == 0.0 else drift / scale
+    return 0.0 if abs(worst) <= floor or scale == 0.0 else worst / scale
+
+
+def accepted_energy_drift(drift: float, rho_inf: float) -> bool:
+    """The documented rule (docs/engine.md): a gain, or a loss without numerical damping, up to 1 % of the energy
+    exchanged; a loss up to 2 % with numerical damping (ρ∞ < 1)."""
+    return -drift <= (0.02 if rho_inf < 1.0 else 0.01) and drift <= 0.01
 
 
 # --- builders -------------------------------------------------------------------------------------------------

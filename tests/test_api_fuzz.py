@@ -13,7 +13,7 @@ import warnings
 
 import flexmbd as fm
 import numpy as np
-from conftest import energy_drift
+from conftest import accepted_energy_drift, energy_drift
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from reliability import tally
@@ -143,7 +143,9 @@ def test_random_valid_models_simulate_or_fail_clearly(case: tuple[fm.Model, floa
         assert values is not None and np.all(np.isfinite(values)), f"{name} holds NaN or inf in a completed run"
     drift = energy_drift(result)
     violation = float(result.constraint_violation.max())
-    trustworthy = drift <= 0.01 and violation <= 100 * options.newton.constraint_tolerance
+    trustworthy = (
+        accepted_energy_drift(drift, options.rho_inf) and violation <= 100 * options.newton.constraint_tolerance
+    )
     if trustworthy:
         tally(TARGET, "completed, energy and constraints checked", WHAT)
     else:

@@ -31,7 +31,7 @@ def test_an_unresolved_free_beam_run_is_not_a_plain_success() -> None:
     options = fm.SolverOptions(dt=1e-3, rho_inf=0.9, output_interval=1e-2, min_step=1e-13, record_state=False)
     with pytest.warns(fm.QualityWarning) as caught:
         result = model.simulate(1.0, options)
-    drift = energy_drift(result)
+    drift = abs(energy_drift(result))
     print(f"\n[unresolved run] drift {drift:.3f}, {result.stats['rejected_steps']} rejected, {result.warnings}")
     assert drift > 0.01  # the recorded energies themselves show the run is not trustworthy
     assert result.status == "completed_with_warnings"
@@ -57,7 +57,7 @@ def test_a_resolved_run_passes_its_own_checks(seed_run: tuple[fm.Model, fm.Simul
     _, result = seed_run
     assert result.status == "completed" and result.warnings == []
     assert abs(result.stats["energy_error"]) < 1e-5
-    assert energy_drift(result) == pytest.approx(abs(result.stats["energy_error"]), rel=1e-6, abs=1e-12)
+    assert energy_drift(result) == pytest.approx(result.stats["energy_error"], rel=1e-6, abs=1e-12)
     assert result.stats["largest_constraint_violation"] == pytest.approx(result.constraint_violation.max())
 
 
