@@ -317,7 +317,8 @@ def fatigue(
     try:
         model, result = read_results(results)
     except (OSError, ValueError) as e:
-        raise typer.BadParameter(f"{results}: {e}", param_hint="RESULTS") from None
+        message = str(e) if str(results) in str(e) else f"{results}: {e}"  # the file named once
+        raise typer.BadParameter(message, param_hint="RESULTS") from None
     if result.q is None:
         raise typer.BadParameter(
             f"{results}: the run kept no full state (record_state=False); stresses cannot be evaluated",
