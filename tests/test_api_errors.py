@@ -227,3 +227,41 @@ def test_solver_statistics_respect_min_step() -> None:
     stats = info.value.results.stats  # type: ignore[attr-defined]
     print(f"\n[solver stats] {stats}")
     assert stats["smallest_step"] >= min_step
+
+
+def test_every_flexmbd_exception_is_a_flexmbd_error() -> None:
+    """``except flexmbd.FlexmbdError`` missed ModelError, OptionsError and the model-file and fatigue errors."""
+    from flexmbd.errors import FatigueInputError, ResultsFileError
+    from flexmbd.model_file import ModelFileError
+
+    for error, also in (
+        (fm.ModelError, ValueError),
+        (fm.OptionsError, ValueError),
+        (fm.SolverError, RuntimeError),
+        (fm.InternalError, RuntimeError),
+        (FatigueInputError, ValueError),
+        (ModelFileError, ValueError),
+        (ResultsFileError, ValueError),
+    ):
+        assert issubclass(error, fm.FlexmbdError) and issubclass(error, also), error
+
+
+def test_the_core_error_fields_travel_as_attributes() -> None:
+    """The item, parameter, option, time, step size and residual reach Python as attributes, not only as text."""
+    model = fm.Model(gravity=(0.0, 0.0))
+    model.add_rigid_body("a", 1.0, 0.1, (0.0, 0.0))
+    model.add_rigid_body("b", 1.0, 0.1, (1.0, 0.0))
+    model.add_revolute("pin", fm.BodyPoint("a"), fm.BodyPoint("b"))
+    with pytest.raises(fm.ModelError) as model_error:
+        model.assemble()
+    assert (model_error.value.item, model_error.value.parameter) == ("pin", "b")
+    with pytest.raises(fm.OptionsError) as options_error:
+        _unreachable_drive().simulate(1e6, fm.SolverOptions(dt=1e-6))
+    assert options_error.value.option == "output_interval"
+    with pytest.raises(fm.SolverError) as solver_error:
+        _unreachable_drive().simulate(1.0, fm.SolverOptions(dt=1e-3, min_step=1e-5))
+    e = solver_error.value
+    assert e.time == pytest.approx(e.results.t[-1]) and 1e-5 <= e.step < 1e-3  # type: ignore[attr-defined]
+    stated = re.search(r"at t = ([-+0-9.e]+) s with step size h = ([-+0-9.e]+) s", str(e))
+    assert stated and float(stated.group(1)) == pytest.approx(e.time, rel=1e-6)
+    assert float(stated.group(2)) == pytest.approx(e.step, rel=1e-3) and math.isfinite(e.residual)

@@ -361,3 +361,16 @@ def test_the_sigterm_handler_raises_once_and_is_restored():
         signal.raise_signal(signal.SIGTERM)  # ignored
     assert seen.received and isinstance(info.value, Terminated)
     assert signal.getsignal(signal.SIGTERM) is before
+
+
+def test_a_sigterm_swallowed_where_it_landed_still_stops_the_run(tmp_path: Path):
+    """The SIGTERM handler's exception landed in a weakref callback, where Python ignores exceptions, and the run
+    went on to its end with exit 0."""
+    from flexmbd.job import SignalSeen, run_model_file
+
+    loaded = load_model_file(SEED_FILE, ["solver.t_end=24"])
+    seen = SignalSeen(received=True)  # the handler ran, its exception was swallowed
+    outcome = run_model_file(loaded, tmp_path, report=False, progress=seen.checked(lambda label, t_end: print))
+    assert (outcome.status, outcome.message) == ("interrupted", "terminated by SIGTERM")
+    _, result = fm.read_results(tmp_path / "results.h5")
+    assert 0 < result.t[-1] < 24

@@ -140,7 +140,7 @@ def run(
     bars = _ProgressBars(console)
     try:
         with sigterm_interrupts() as sigterm, bars.shown():
-            outcome = run_model_file(loaded, out, report=report, progress=bars)
+            outcome = run_model_file(loaded, out, report=report, progress=sigterm.checked(bars))
     except OutputError as e:
         raise _fail(str(e)) from None
     except KeyboardInterrupt as e:  # outside a simulation: while its files or the report were written

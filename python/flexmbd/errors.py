@@ -1,11 +1,14 @@
-"""Exceptions raised by flexmbd.
+"""Exceptions raised by flexmbd, one tree under ``FlexmbdError``; the core raises these same classes, with the
+fields of its error as attributes.
 
-- ``ModelError`` (a ``ValueError``): the model is invalid; the message names the item and the parameter.
-- ``OptionsError`` (a ``ValueError``): a solver option is out of range.
-- ``SolverError`` (a ``FlexmbdError``): the solver could not continue; the message gives the time, the step size
-  and the criterion that failed with its value. When raised by ``Model.simulate`` it carries ``.results``,
-  everything computed up to the last converged output.
+- ``ModelError`` (a ``ValueError``): the model is invalid; the message and ``item``, ``parameter`` name the item
+  and the parameter.
+- ``OptionsError`` (a ``ValueError``): a solver option is out of range (``option``).
+- ``SolverError`` (a ``RuntimeError``): the solver could not continue; the message gives the time, the step size
+  and the criterion that failed with its value (``time``, ``step``, ``residual``). When raised by
+  ``Model.simulate`` it carries ``.results``, everything computed up to the last converged output.
 - ``InternalError``: an unexpected failure inside flexmbd (please report it).
+- ``FatigueInputError`` (a ``ValueError``): invalid input to the fatigue functions.
 
 A run stopped with Ctrl-C raises ``KeyboardInterrupt`` carrying ``.results`` in the same way.
 
@@ -25,9 +28,8 @@ Files (``flexmbd.results_file``, ``flexmbd.job``, ``flexmbd.sweep``):
 - ``UnfinishedRunWarning``: a results file read back was left by a run that did not finish (killed or still running).
 """
 
-from ._core import FlexmbdError, InternalError, ModelError, OptionsError, SolverError
-
 __all__ = [
+    "FatigueInputError",
     "FlexmbdError",
     "InternalError",
     "ModelError",
@@ -39,6 +41,46 @@ __all__ = [
     "SolverError",
     "UnfinishedRunWarning",
 ]
+
+
+class FlexmbdError(Exception):
+    """Base class of every flexmbd exception: ``except flexmbd.FlexmbdError`` catches them all."""
+
+
+class ModelError(FlexmbdError, ValueError):
+    """The model is invalid: ``item`` names the beam, body, joint, load, spring or sensor and ``parameter`` its field
+    (each None when the check is not about one)."""
+
+    def __init__(self, message: str, *, item: str | None = None, parameter: str | None = None) -> None:
+        super().__init__(message)
+        self.item, self.parameter = item, parameter
+
+
+class OptionsError(FlexmbdError, ValueError):
+    """A solver option is invalid: ``option`` names it (None when not known)."""
+
+    def __init__(self, message: str, *, option: str | None = None) -> None:
+        super().__init__(message)
+        self.option = option
+
+
+class SolverError(FlexmbdError, RuntimeError):
+    """The solver could not continue: at ``time`` [s] with step size ``step`` [s]; ``residual`` is the last residual
+    norm (NaN where none applies). Raised by ``Model.simulate`` with ``.results``."""
+
+    def __init__(
+        self, message: str, *, time: float | None = None, step: float | None = None, residual: float | None = None
+    ) -> None:
+        super().__init__(message)
+        self.time, self.step, self.residual = time, step, residual
+
+
+class InternalError(FlexmbdError, RuntimeError):
+    """An unexpected failure inside flexmbd (a bug: please report it with the message)."""
+
+
+class FatigueInputError(FlexmbdError, ValueError):
+    """Invalid fatigue input; the message names the value and what is allowed."""
 
 
 class QualityWarning(UserWarning):

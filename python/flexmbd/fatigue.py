@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _core
+from .errors import FatigueInputError
 from .units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
 
 if TYPE_CHECKING:
@@ -38,7 +39,6 @@ if TYPE_CHECKING:
 SNCurve = _core.SNCurve
 RainflowCounterCore = _core.RainflowCounter
 DutyCycle = _core.DutyCycle
-FatigueInputError = _core.FatigueInputError
 
 Residue = Literal["half_cycles", "repeat", "discard", "return"]
 

@@ -56,6 +56,23 @@ class SignalSeen:
 
     received: bool = False
 
+    def checked(self, progress: ProgressFactory) -> ProgressFactory:
+        """``progress`` whose callbacks raise ``Terminated`` once SIGTERM has arrived. The handler raises where the
+        signal lands, but there Python may swallow it (in a weakref callback or a finalizer); a progress callback,
+        called by the core about every 0.2 s, is a place where it always stops the run."""
+
+        def factory(label: str, t_end: float) -> Callable[[float], None]:
+            update = progress(label, t_end)
+
+            def checked_update(t: float) -> None:
+                if self.received:
+                    raise Terminated(TERMINATED)
+                update(t)
+
+            return checked_update
+
+        return factory
+
 
 @contextmanager
 def sigterm_interrupts() -> Iterator[SignalSeen]:

@@ -698,11 +698,10 @@ class LoadedModel:
                 ) from None
         try:
             layout = model.assemble()
-        except ModelError as e:
-            item = re.search(r"model item '([^']+)'", str(e))
-            kinds = [k for k in COLLECTIONS if item and item.group(1) in getattr(spec, k)]
+        except ModelError as e:  # the core names the item at fault
+            kinds = [k for k in COLLECTIONS if e.item is not None and e.item in getattr(spec, k)]
             if kinds:
-                raise self.error((kinds[0], item.group(1)), str(e)) from None  # type: ignore[union-attr]
+                raise self.error((kinds[0], str(e.item)), str(e)) from None
             raise ModelFileError(str(e), path=self.path) from None
         columns = layout["sensor_columns"]
         twice = [c for c, n in collections.Counter(columns).items() if n > 1]

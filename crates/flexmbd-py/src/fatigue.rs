@@ -6,39 +6,12 @@
 use fatigue::{Cycle, MeanStressCorrection, ResiduePolicy, SnCurve, StressRange};
 use flexmbd_fatigue as fatigue;
 use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLikeDyn, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyTuple, PyType};
-
-static FATIGUE_INPUT_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
-
-/// The class `FatigueInputError(FlexmbdError, ValueError)`, made on first use.
-fn fatigue_input_error(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
-    let ty = FATIGUE_INPUT_ERROR.get_or_try_init(py, || -> PyResult<Py<PyType>> {
-        let bases = PyTuple::new(
-            py,
-            [py.get_type::<crate::FlexmbdError>(), py.get_type::<PyValueError>()],
-        )?;
-        let namespace = PyDict::new(py);
-        namespace.set_item("__module__", "flexmbd._core")?;
-        namespace.set_item(
-            "__doc__",
-            "Invalid fatigue input (the message names the value and what is allowed).",
-        )?;
-        let made = py.get_type::<PyType>().call1(("FatigueInputError", bases, namespace))?;
-        Ok(made.cast_into::<PyType>()?.unbind())
-    })?;
-    Ok(ty.bind(py))
-}
+use pyo3::types::PyDict;
 
 /// A `FatigueInputError` with `message`.
 fn input_error(message: impl Into<String>) -> PyErr {
-    let message = message.into();
-    Python::attach(|py| match fatigue_input_error(py) {
-        Ok(ty) => PyErr::from_type(ty.clone(), message),
-        Err(e) => e,
-    })
+    crate::errors::fatigue_input_error(message)
 }
 
 fn err(e: fatigue::FatigueError) -> PyErr {
@@ -440,6 +413,5 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<RainflowCounter>()?;
     m.add_class::<SnCurvePy>()?;
     m.add_class::<DutyCycle>()?;
-    m.add("FatigueInputError", fatigue_input_error(m.py())?)?;
     Ok(())
 }

@@ -1,7 +1,8 @@
 //! Python bindings of flexmbd-core, imported as `flexmbd._core`. Models and options cross as
 //! JSON text (the core's serde types), results come back as dicts of numpy arrays. Core errors
-//! become `ModelError`, `OptionsError`, `SolverError` or `KeyboardInterrupt`; a panic becomes an
-//! `InternalError` and never aborts the interpreter.
+//! become the `ModelError`, `OptionsError`, `SolverError` of `flexmbd.errors` (with their fields as
+//! attributes) or `KeyboardInterrupt`; a panic becomes an `InternalError` and never aborts the
+//! interpreter.
 
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
 use flexmbd_core::model::ModelSpec;
@@ -9,39 +10,15 @@ use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
 use flexmbd_core::system::System;
 use flexmbd_core::Error;
 use numpy::PyArray1;
-use pyo3::create_exception;
-use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
+mod errors;
 mod fatigue;
 
-create_exception!(_core, FlexmbdError, PyRuntimeError, "Base class of flexmbd errors.");
-create_exception!(
-    _core,
-    ModelError,
-    PyValueError,
-    "The model is invalid (names the item and the parameter)."
-);
-create_exception!(_core, OptionsError, PyValueError, "A solver option is invalid.");
-create_exception!(_core, SolverError, FlexmbdError, "The solver could not continue.");
-create_exception!(
-    _core,
-    InternalError,
-    FlexmbdError,
-    "An unexpected internal failure (a bug in flexmbd)."
-);
-
-fn to_py_err(e: &Error) -> PyErr {
-    match e {
-        Error::Model { .. } => ModelError::new_err(e.to_string()),
-        Error::Options { .. } => OptionsError::new_err(e.to_string()),
-        Error::Solver { .. } => SolverError::new_err(e.to_string()),
-        Error::Interrupted { .. } => PyKeyboardInterrupt::new_err(e.to_string()),
-    }
-}
+use errors::{internal_error, model_error, options_error};
 
 /// Runs `f`, turning a panic into an `InternalError` with its message.
 fn guarded<T>(what: &str, f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
@@ -53,15 +30,15 @@ fn guarded<T>(what: &str, f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
                 .cloned()
                 .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
                 .unwrap_or_default();
-            Err(InternalError::new_err(format!("internal error in {what}: {msg}")))
+            Err(internal_error(format!("internal error in {what}: {msg}")))
         }
     }
 }
 
 fn parse_model(model_json: &str) -> PyResult<System> {
     let spec: ModelSpec =
-        serde_json::from_str(model_json).map_err(|e| ModelError::new_err(format!("model description: {e}")))?;
-    System::new(&spec).map_err(|e| to_py_err(&e))
+        serde_json::from_str(model_json).map_err(|e| model_error(format!("model description: {e}")))?;
+    System::new(&spec).map_err(|e| errors::from_core(&e))
 }
 
 fn array<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
@@ -111,11 +88,10 @@ fn check_model<'py>(py: Python<'py>, model_json: &str) -> PyResult<Bound<'py, Py
 fn solve_static<'py>(py: Python<'py>, model_json: &str, options_json: &str) -> PyResult<Bound<'py, PyDict>> {
     guarded("solve_static", || {
         let system = parse_model(model_json)?;
-        let opts: StaticOptions =
-            serde_json::from_str(options_json).map_err(|e| OptionsError::new_err(e.to_string()))?;
+        let opts: StaticOptions = serde_json::from_str(options_json).map_err(|e| options_error(e.to_string()))?;
         let sol = py
             .detach(|| solver::solve_static(&system, &opts))
-            .map_err(|e| to_py_err(&e))?;
+            .map_err(|e| errors::from_core(&e))?;
         let mut reactions = Vec::new();
         system.reactions(&sol.coordinates, &sol.multipliers, &mut reactions);
         let d = PyDict::new(py);
@@ -140,7 +116,7 @@ fn modal<'py>(
     guarded("modal", || {
         let system = parse_model(model_json)?;
         if coordinates.len() != system.ndof || multipliers.len() != system.ncon {
-            return Err(OptionsError::new_err(format!(
+            return Err(options_error(format!(
                 "modal: {} coordinates and {} multipliers given; the model has {} and {}",
                 coordinates.len(),
                 multipliers.len(),
@@ -150,7 +126,7 @@ fn modal<'py>(
         }
         let m = py
             .detach(|| solver::modal_analysis(&system, &coordinates, &multipliers, n_modes))
-            .map_err(|e| to_py_err(&e))?;
+            .map_err(|e| errors::from_core(&e))?;
         let d = PyDict::new(py);
         d.set_item("frequencies", array(py, m.frequencies))?;
         d.set_item("angular_frequencies", array(py, m.angular_frequencies))?;
@@ -178,24 +154,24 @@ fn beam_stress<'py>(
     guarded("beam_stress", || {
         let system = parse_model(model_json)?;
         let kind: StressCurvature = serde_json::from_value(serde_json::Value::String(curvature.into()))
-            .map_err(|_| OptionsError::new_err(format!("curvature '{curvature}' must be 'exact' or 'small_strain'")))?;
+            .map_err(|_| options_error(format!("curvature '{curvature}' must be 'exact' or 'small_strain'")))?;
         let bi = system
             .beams
             .iter()
             .position(|b| b.name == beam)
-            .ok_or_else(|| ModelError::new_err(format!("no beam named '{beam}'")))?;
+            .ok_or_else(|| model_error(format!("no beam named '{beam}'")))?;
         let n_el = system.beams[bi].elements.len();
         if elements.len() != xi.len()
             || elements.iter().any(|&e| e >= n_el)
             || xi.iter().any(|x| !(0.0..=1.0).contains(x))
         {
-            return Err(OptionsError::new_err(format!(
+            return Err(options_error(format!(
                 "points must pair element indices below {n_el} with ξ in [0, 1]"
             )));
         }
         let points: Vec<(usize, f64)> = elements.into_iter().zip(xi).collect();
         if system.ndof == 0 || !states.len().is_multiple_of(system.ndof) {
-            return Err(OptionsError::new_err(format!(
+            return Err(options_error(format!(
                 "states must hold whole rows of {} coordinates",
                 system.ndof
             )));
@@ -249,7 +225,7 @@ fn results_dict<'py>(py: Python<'py>, r: Results) -> PyResult<Bound<'py, PyDict>
 /// the estimate), before the model description is built.
 #[pyfunction]
 fn check_elements(item: &str, elements: f64) -> PyResult<()> {
-    flexmbd_core::memory::check_elements(item, elements).map_err(|e| to_py_err(&e))
+    flexmbd_core::memory::check_elements(item, elements).map_err(|e| errors::from_core(&e))
 }
 
 /// Checks that a simulation with these options can run on the model (option ranges, memory for the
@@ -258,9 +234,8 @@ fn check_elements(item: &str, elements: f64) -> PyResult<()> {
 fn check_run(model_json: &str, options_json: &str) -> PyResult<()> {
     guarded("check_run", || {
         let system = parse_model(model_json)?;
-        let opts: DynamicOptions =
-            serde_json::from_str(options_json).map_err(|e| OptionsError::new_err(e.to_string()))?;
-        solver::check_run(&system, &opts).map_err(|e| to_py_err(&e))
+        let opts: DynamicOptions = serde_json::from_str(options_json).map_err(|e| options_error(e.to_string()))?;
+        solver::check_run(&system, &opts).map_err(|e| errors::from_core(&e))
     })
 }
 
@@ -279,8 +254,7 @@ fn simulate<'py>(
 ) -> PyResult<(Bound<'py, PyDict>, Option<PyErr>)> {
     guarded("simulate", || {
         let system = parse_model(model_json)?;
-        let opts: DynamicOptions =
-            serde_json::from_str(options_json).map_err(|e| OptionsError::new_err(e.to_string()))?;
+        let opts: DynamicOptions = serde_json::from_str(options_json).map_err(|e| options_error(e.to_string()))?;
         let mut callback_error: Option<PyErr> = None;
         let mut delivered = 0usize;
         let (results, status) = py.detach(|| {
@@ -319,7 +293,7 @@ fn simulate<'py>(
         let error = match status {
             Ok(()) => None,
             Err(Error::Interrupted { .. }) if callback_error.is_some() => callback_error,
-            Err(e) => Some(to_py_err(&e)),
+            Err(e) => Some(errors::from_core(&e)),
         };
         let d = results_dict(py, results)?;
         d.set_item("delivered", delivered)?;
@@ -337,12 +311,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check_elements, m)?)?;
     m.add_function(wrap_pyfunction!(check_run, m)?)?;
     fatigue::register(m)?;
-    let py = m.py();
-    m.add("FlexmbdError", py.get_type::<FlexmbdError>())?;
-    m.add("ModelError", py.get_type::<ModelError>())?;
-    m.add("OptionsError", py.get_type::<OptionsError>())?;
-    m.add("SolverError", py.get_type::<SolverError>())?;
-    m.add("InternalError", py.get_type::<InternalError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
