@@ -322,6 +322,14 @@ impl<'a> Integrator<'a> {
             }
             previous_error = error;
         }
+        if increment_converged {
+            // the last correction was small enough: what failed is the constraints
+            sys.constraint_values(&next.q, t, &mut self.r[n..]);
+            self.failure = NewtonFailure::Constraints {
+                residual: self.r[n..].iter().fold(0.0f64, |m, x| m.max(x.abs())),
+                tolerance: constraint_tolerance,
+            };
+        }
         None
     }
 }
