@@ -359,3 +359,11 @@ def test_a_hysteresis_that_is_not_a_number_raised_a_raw_value_error():
     for call in (lambda: fatigue.count_cycles([1.0, 2.0, 1.0], hysteresis="abc"), lambda: fatigue.RainflowCounter([])):
         with pytest.raises(fatigue.FatigueInputError, match=r"hysteresis .*a stress range ≥ 0 \[Pa\] is needed"):
             call()
+
+
+def test_a_steep_basquin_curve_whose_range_underflows_is_zero_not_nan():
+    """basquin:1,-52 has a range of 1 Pa × (2·10⁶)⁻⁵² at 10⁶ cycles, below the smallest float: 0, and its life at
+    any range is finite or unlimited, never NaN."""
+    curve = fatigue.parse_sn_curve("basquin:1,-52")
+    assert curve.range_at(1e6) == 0.0
+    assert not math.isnan(curve.cycles_to_failure(1e8))

@@ -407,17 +407,21 @@ def _cli_outcome(parse, text: str, option: str):
         return None
 
 
+def _model_file_accepts(**fields: str) -> bool:
+    """Whether a model file's [fatigue] table with these fields passes validation."""
+    try:
+        FatigueTable(beam="FB", **fields)
+    except ValidationError:
+        return False
+    return True
+
+
 @settings(max_examples=500)
 @given(text=sn_texts)
 def test_parse_sn_curve(text: str) -> None:
     what = "random text and the short forms with random numbers, units and options, through the CLI and model files"
     curve = _cli_outcome(cli.parse_sn_curve, text, "--sn")
-    try:
-        FatigueTable(beam="FB", sn=text)
-        accepted_by_model_file = True
-    except ValidationError:
-        accepted_by_model_file = False
-    assert accepted_by_model_file == (curve is not None and text != "")
+    assert _model_file_accepts(sn=text) == (curve is not None and text != "")
     if curve is None:
         tally("fatigue: parse_sn_curve", "clear error", what)
         return
@@ -429,7 +433,8 @@ def test_parse_sn_curve(text: str) -> None:
         except ValueError:
             expected = to_si(token, PRESSURE)
         assert curve.range_at(2e6) == pytest.approx(expected, rel=1e-12)
-    assert 0 < curve.range_at(1e6) and not math.isnan(curve.cycles_to_failure(1e8))
+    # ≥ 0, not > 0: a steep curve's range may round to 0 (basquin:1,-52 gives 1 Pa × (2·10⁶)⁻⁵² < 5e-324 Pa)
+    assert 0 <= curve.range_at(1e6) < math.inf and not math.isnan(curve.cycles_to_failure(1e8))
     tally("fatigue: parse_sn_curve", "right answer", what)
 
 
@@ -457,12 +462,7 @@ mean_stress_texts = st.one_of(st.text(max_size=30), mean_stress_short_forms())
 def test_parse_mean_stress(text: str) -> None:
     what = "random text and kind:value forms with random numbers and units, through the CLI and model files"
     correction = _cli_outcome(cli.parse_mean_stress, text, "--mean-stress")
-    try:
-        FatigueTable(beam="FB", sn="eurocode3:71e6", mean_stress=text)
-        accepted_by_model_file = True
-    except ValidationError:
-        accepted_by_model_file = False
-    assert accepted_by_model_file == (correction is not None and text != "")
+    assert _model_file_accepts(sn="eurocode3:71e6", mean_stress=text) == (correction is not None and text != "")
     if correction is None:
         tally("fatigue: parse_mean_stress", "clear error", what)
         return

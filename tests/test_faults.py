@@ -143,14 +143,21 @@ def test_sigkill_during_a_run_leaves_a_readable_results_file(tmp_path: Path):
     assert "Run did not finish (killed or still running)" in (directory / "report.html").read_text()
 
 
+def _signal_during_run(out: Path, signum: int, delay: float) -> tuple[subprocess.Popen, str]:
+    """A long `flexmbd run` of the seed example into ``out`` sent ``signum`` ``delay`` s after its results file
+    appeared; the ended process and its stderr."""
+    process = _start("run", str(SEED_FILE), "--out", str(out), "--no-report", *LONG)
+    _wait_for(lambda: (out / "results.h5").exists(), "the results file")
+    time.sleep(delay)
+    process.send_signal(signum)
+    _, stderr = process.communicate(timeout=TIMEOUT)
+    return process, stderr
+
+
 def test_sigterm_saves_everything_like_ctrl_c_with_exit_143(tmp_path: Path):
     """SIGTERM (timeout, batch schedulers, docker stop) used to leave status "running" and no sensors.csv or
     run.json."""
-    process = _start("run", str(SEED_FILE), "--out", str(tmp_path), "--no-report", *LONG)
-    _wait_for(lambda: (tmp_path / "results.h5").exists(), "the results file")
-    time.sleep(0.8)
-    process.send_signal(signal.SIGTERM)
-    _, stderr = process.communicate(timeout=TIMEOUT)
+    process, stderr = _signal_during_run(tmp_path, signal.SIGTERM, 0.8)
     assert process.returncode == 143, stderr
     assert "terminated by SIGTERM" in _one_paragraph_error(stderr)
     _, result = fm.read_results(tmp_path / "results.h5")
@@ -166,11 +173,7 @@ def test_sigterm_saves_everything_like_ctrl_c_with_exit_143(tmp_path: Path):
 
 def test_ctrl_c_leaves_the_reason_in_the_results_file(tmp_path: Path):
     """The results file of a run interrupted with Ctrl-C had an empty message."""
-    process = _start("run", str(SEED_FILE), "--out", str(tmp_path), "--no-report", *LONG)
-    _wait_for(lambda: (tmp_path / "results.h5").exists(), "the results file")
-    time.sleep(0.5)
-    process.send_signal(signal.SIGINT)
-    _, stderr = process.communicate(timeout=TIMEOUT)
+    process, stderr = _signal_during_run(tmp_path, signal.SIGINT, 0.5)
     assert process.returncode == 130, stderr
     assert "interrupted by the user (Ctrl-C)" in _one_paragraph_error(stderr)
     with h5py.File(tmp_path / "results.h5") as f:
