@@ -14,8 +14,8 @@ import time
 
 import flexmbd as fm
 import numpy as np
-from flexmbd import fatigue
 from flexmbd.examples import seed_model
+from flexmbd.post import fatigue
 
 
 def best_of(n: int, f) -> float:

@@ -13,8 +13,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from flexmbd.study import load_study
-from flexmbd.sweep import dask_client, run_study
+from flexmbd.study.study import load_study
+from flexmbd.study.sweep import dask_client, run_study
 
 STUDY = Path(__file__).resolve().parents[1] / "examples" / "seed" / "tip_mass_study.toml"
 

@@ -232,7 +232,7 @@ def test_solver_statistics_respect_min_step() -> None:
 def test_every_flexmbd_exception_is_a_flexmbd_error() -> None:
     """``except flexmbd.FlexmbdError`` missed ModelError, OptionsError and the model-file and fatigue errors."""
     from flexmbd.errors import FatigueInputError, ResultsFileError
-    from flexmbd.model_file import ModelFileError
+    from flexmbd.io.model_file import ModelFileError
 
     for error, also in (
         (fm.ModelError, ValueError),

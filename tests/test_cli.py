@@ -14,7 +14,7 @@ import h5py
 import numpy as np
 import pytest
 from flexmbd.cli import app
-from flexmbd.results_file import read_results
+from flexmbd.io.results_file import read_results
 from typer.testing import CliRunner
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -161,8 +161,8 @@ def test_a_multiline_title_kept_model_toml_from_parsing(tmp_path: Path, title: s
     was read as TOML (a syntax error, or keys that were never run)."""
     import tomllib
 
+    from flexmbd.io.model_file import load_model_file
     from flexmbd.job import recorded_model
-    from flexmbd.model_file import load_model_file
 
     loaded = load_model_file(SEED_FILE, [f"title={json.dumps(title)}", f"description={json.dumps(title)}"])
     assert loaded.spec.title == title
@@ -175,7 +175,7 @@ def test_the_recorded_model_of_a_run_parses_back_to_the_data_run(tmp_path: Path)
     """Through a real run: model.toml in the run directory reads back as exactly the document that was run."""
     import tomllib
 
-    from flexmbd.model_file import load_model_file
+    from flexmbd.io.model_file import load_model_file
 
     overrides = ['title="first line\nsecond = 2"', "solver.t_end=0.12", "report.times=[0.1]"]
     args = [a for o in overrides for a in ("--set", o)] + ["--set", "report.mesh_study.elements=[2]"]

@@ -14,9 +14,9 @@ import flexmbd as fm
 import numpy as np
 import pytest
 import rainflow
-from flexmbd import fatigue
 from flexmbd.cli import app
 from flexmbd.examples import seed_model
+from flexmbd.post import fatigue
 from typer.testing import CliRunner
 
 

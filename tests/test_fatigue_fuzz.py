@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 import rainflow
 import typer
-from flexmbd import cli, fatigue
-from flexmbd.model_file import FatigueTable
+from flexmbd import cli
+from flexmbd.io.model_file import FatigueTable
+from flexmbd.post import fatigue
 from flexmbd.units import PRESSURE, to_si
 from hypothesis import given, settings
 from hypothesis import strategies as st

@@ -23,7 +23,7 @@ import pandas as pd
 import psutil
 import pytest
 from conftest import report
-from flexmbd.model_file import load_model_file
+from flexmbd.io.model_file import load_model_file
 from reliability import tally
 
 ROOT = Path(__file__).resolve().parents[1]

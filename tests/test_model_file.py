@@ -14,7 +14,7 @@ import flexmbd as fm
 import pytest
 from flexmbd.cli import app
 from flexmbd.examples import seed_model
-from flexmbd.model_file import ModelFileError, load_model_file
+from flexmbd.io.model_file import ModelFileError, load_model_file
 from flexmbd.units import Angle, AngularVelocity, Frequency, PositiveInertia, PositiveLength, PositivePressure, Velocity
 from pydantic import TypeAdapter, ValidationError
 from typer.testing import CliRunner

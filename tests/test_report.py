@@ -29,11 +29,11 @@ from conftest import (
     seed_section,
     steel,
 )
-from flexmbd import figures
 from flexmbd.examples import SEED_SECOND_MOMENT, seed_model
-from flexmbd.model_file import load_model_file
-from flexmbd.paraview import write_vtk_series
-from flexmbd.report import write_report
+from flexmbd.io.model_file import load_model_file
+from flexmbd.io.paraview import write_vtk_series
+from flexmbd.report import figures
+from flexmbd.report.report import write_report
 from PIL import Image
 
 OPTIONS = fm.SolverOptions(dt=1e-3, rho_inf=0.9, output_interval=5e-3, record_state=True)

@@ -11,10 +11,10 @@ import numpy as np
 import pandas as pd
 import pytest
 from flexmbd.cli import app
-from flexmbd.fatigue import SNCurve, assess_beam
-from flexmbd.results_file import read_results
-from flexmbd.study import load_study
-from flexmbd.sweep import run_study
+from flexmbd.io.results_file import read_results
+from flexmbd.post.fatigue import SNCurve, assess_beam
+from flexmbd.study.study import load_study
+from flexmbd.study.sweep import run_study
 from typer.testing import CliRunner
 
 SEED_FILE = Path(__file__).resolve().parents[1] / "examples" / "seed" / "seed.toml"
@@ -173,7 +173,7 @@ def test_a_case_running_elsewhere_is_waited_for_not_run_twice(tmp_path):
     import fcntl
     import threading
 
-    from flexmbd.sweep import LOCK_FILE, ROW_FILE, run_case
+    from flexmbd.study.sweep import LOCK_FILE, ROW_FILE, run_case
 
     study = load_study(_study(tmp_path, ["20 g"]))
     (case,) = study.cases

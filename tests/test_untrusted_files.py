@@ -23,8 +23,8 @@ import h5py
 import numpy as np
 import pytest
 from flexmbd.cli import app
-from flexmbd.study import load_study
-from flexmbd.sweep import run_study
+from flexmbd.study.study import load_study
+from flexmbd.study.sweep import run_study
 from reliability import tally
 from typer.testing import CliRunner
 
@@ -268,7 +268,7 @@ def test_no_reader_unpickles_or_evaluates(tmp_path: Path):
     """What flexmbd reads back (results files, run.json, model.toml, study rows) goes through JSON, TOML and HDF5
     numbers only: no module loads pickles or evaluates text (the study tables results.parquet/.csv are written,
     never read)."""
-    sources = sorted((ROOT / "python" / "flexmbd").glob("*.py"))
+    sources = sorted((ROOT / "python" / "flexmbd").rglob("*.py"))
     assert len(sources) > 10
     forbidden = re.compile(r"\bpickle\b|\beval\(|\bexec\(|allow_pickle|read_pickle|np\.load\(|read_parquet|read_csv")
     for source in sources:

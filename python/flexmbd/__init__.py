@@ -1,8 +1,8 @@
 """flexmbd: planar flexible multibody dynamics with ANCF beams — motion, dynamic stress and fatigue from one
 simulation. SI units throughout (m, kg, s, N, Pa, rad)."""
 
-from ._core import __version__
-from .errors import (
+from flexmbd._core import __version__
+from flexmbd.errors import (
     FlexmbdError,
     InternalError,
     ModelError,
@@ -14,13 +14,13 @@ from .errors import (
     SolverError,
     UnfinishedRunWarning,
 )
-from .markers import BeamPoint, BodyPoint, Ground
-from .model import Model
-from .options import NewtonSettings, SolverOptions, StaticOptions
-from .results import ModalResult, SimulationResult, StaticResult
-from .results_file import read_results
-from .sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
-from .time_functions import Constant, Harmonic, Ramp, Tabulated
+from flexmbd.io.results_file import read_results
+from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
+from flexmbd.model.model import Model
+from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
+from flexmbd.model.sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
+from flexmbd.model.time_functions import Constant, Harmonic, Ramp, Tabulated
+from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 
 __all__ = [
     "BeamPoint",

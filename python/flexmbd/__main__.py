@@ -1,5 +1,5 @@
 """``python -m flexmbd`` is the ``flexmbd`` command."""
 
-from .cli import entry
+from flexmbd.cli import entry
 
 entry()

@@ -53,7 +53,7 @@ def _warning(
 def _load(model_file: Path, overrides: list[str] | None):
     """The validated model file and its model, checked as far as a run goes before it simulates (the same for
     ``run`` and ``check``), or exit code 2 with the reason."""
-    from .model_file import ModelFileError, load_model_file
+    from flexmbd.io.model_file import ModelFileError, load_model_file
 
     try:
         loaded = load_model_file(model_file, overrides or ())
@@ -131,9 +131,9 @@ def run(
 ) -> None:
     """Simulates a model file into DIR: results.h5 (full state), sensors.csv, the mesh study, run.json and the
     report (report.html with figures, ParaView files, summary.json)."""
-    from .errors import OutputError
-    from .job import run_model_file, sigterm_interrupts
-    from .results_file import INTERRUPTED
+    from flexmbd.errors import OutputError
+    from flexmbd.io.results_file import INTERRUPTED
+    from flexmbd.job import run_model_file, sigterm_interrupts
 
     loaded, _ = _load(model_file, overrides)
     console = Console(stderr=True)
@@ -208,11 +208,11 @@ def sweep(
 ) -> None:
     """Runs a parameter study on Dask: every case's results file, results.parquet/.csv (one row per case) and the
     study figures. Re-running into the same DIR skips the cases that have ended."""
-    from .errors import OutputError
-    from .job import sigterm_interrupts
-    from .model_file import ModelFileError
-    from .study import load_study
-    from .sweep import run_study
+    from flexmbd.errors import OutputError
+    from flexmbd.io.model_file import ModelFileError
+    from flexmbd.job import sigterm_interrupts
+    from flexmbd.study.study import load_study
+    from flexmbd.study.sweep import run_study
 
     try:
         study = load_study(study_file)
@@ -262,7 +262,7 @@ def sweep(
 @app.command("report")
 def report_command(run_dir: Annotated[Path, typer.Argument(help="a directory written by flexmbd run")]) -> None:
     """(Re)builds DIR/report.html, its figures, ParaView files and summary.json from a run directory."""
-    from .report import write_report
+    from flexmbd.report.report import write_report
 
     if not (run_dir / "run.json").is_file() or not (run_dir / "results.h5").is_file():
         raise _fail(f"{run_dir}: not a run directory (it needs run.json and results.h5 written by 'flexmbd run')")
@@ -274,9 +274,9 @@ def report_command(run_dir: Annotated[Path, typer.Argument(help="a directory wri
 
 
 def parse_sn_curve(text: str):
-    """``--sn`` as an S–N curve (see ``flexmbd.fatigue.parse_sn_curve``); exit code 2 with the reason."""
-    from .fatigue import parse_sn_curve as parse
-    from .units import shown
+    """``--sn`` as an S–N curve (see ``flexmbd.post.fatigue.parse_sn_curve``); exit code 2 with the reason."""
+    from flexmbd.post.fatigue import parse_sn_curve as parse
+    from flexmbd.units import shown
 
     try:
         return parse(text)
@@ -285,9 +285,9 @@ def parse_sn_curve(text: str):
 
 
 def parse_mean_stress(text: str):
-    """``--mean-stress`` as a correction (see ``flexmbd.fatigue.parse_mean_stress``); exit code 2 with the reason."""
-    from .fatigue import parse_mean_stress as parse
-    from .units import shown
+    """``--mean-stress`` as a correction (``flexmbd.post.fatigue.parse_mean_stress``); exit code 2 with the reason."""
+    from flexmbd.post.fatigue import parse_mean_stress as parse
+    from flexmbd.units import shown
 
     try:
         return parse(text)
@@ -307,8 +307,8 @@ def fatigue(
     """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the run
     and in hours of this duty). Stresses implausible for a beam's material are warned about on stderr and in the
     JSON summary."""
-    from .fatigue import FatigueInputError, assess_beam
-    from .results_file import read_results
+    from flexmbd.io.results_file import read_results
+    from flexmbd.post.fatigue import FatigueInputError, assess_beam
 
     curve = parse_sn_curve(sn)
     correction = parse_mean_stress(mean_stress)

@@ -16,7 +16,7 @@ A run that completed but whose own quality checks failed (energy balance, a coll
 ``QualityWarning`` per finding; its result has ``status == "completed_with_warnings"`` and the findings in
 ``.warnings``.
 
-Files (``flexmbd.results_file``, ``flexmbd.job``, ``flexmbd.sweep``):
+Files (``flexmbd.io.results_file``, ``flexmbd.job``, ``flexmbd.study.sweep``):
 
 - ``ResultsFileError`` (a ``FlexmbdError`` and a ``ValueError``): a results file that cannot be read (not HDF5,
   truncated, not in flexmbd's format, a damaged record, a missing dataset); the message names the file and the fault.

@@ -8,9 +8,9 @@ gravity, no damping. Assumptions where the paper is silent (each a parameter): l
 
 from __future__ import annotations
 
-from .markers import BeamPoint, BodyPoint
-from .model import Model
-from .sections import Material, Section
+from flexmbd.model.markers import BeamPoint, BodyPoint
+from flexmbd.model.model import Model
+from flexmbd.model.sections import Material, Section
 
 SEED_AREA = 785.4e-9
 SEED_SECOND_MOMENT = 4.909e-14

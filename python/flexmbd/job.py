@@ -5,7 +5,7 @@ The directory receives (layout in ``docs/report.md``):
 - ``model.toml``: the model file as run, overrides applied;
 - ``run.json``: how the run went and what the report needs, written first with status "running" and again when the
   run has ended;
-- ``results.h5``: the main simulation with the full state (``flexmbd.results_file``), written while it runs;
+- ``results.h5``: the main simulation with the full state (``flexmbd.io.results_file``), written while it runs;
 - ``sensors.csv``: ``t`` [s] and one column per sensor column;
 - ``mesh_study/elements_N.h5``: the mesh study's runs (sensors only), if the file defines one;
 - ``report.html`` with ``figures/``, ``paraview/`` and ``summary.json``, unless the report is switched off.
@@ -31,11 +31,11 @@ from typing import Any
 
 import tomli_w
 
-from .errors import OutputError, QualityWarning, ResultsWriteError, SolverError
-from .model import Model
-from .model_file import LoadedModel
-from .results import COMPLETED, SimulationResult
-from .results_file import INTERRUPTED, write_sensors_csv, written_whole
+from flexmbd.errors import OutputError, QualityWarning, ResultsWriteError, SolverError
+from flexmbd.io.model_file import LoadedModel
+from flexmbd.io.results_file import INTERRUPTED, write_sensors_csv, written_whole
+from flexmbd.model.model import Model
+from flexmbd.post.results import COMPLETED, SimulationResult
 
 # progress(label, t_end) → a callback called with the simulated time t [s]
 ProgressFactory = Callable[[str, float], Callable[[float], None]]
@@ -282,7 +282,7 @@ def run_model_file(
         if (out / name).is_file()
     ]
     if report and spec.report.enabled and outcome.status != "interrupted" and not outcome.write_errors:
-        from .report import write_report
+        from flexmbd.report.report import write_report
 
         try:
             outcome.report = write_report(out)

@@ -15,10 +15,10 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from . import _core
+from flexmbd import _core
 
 if TYPE_CHECKING:
-    from .model import Beam, Model
+    from flexmbd.model.model import Beam, Model
 
 Fibre = float | Literal["top", "bottom"]
 Curvature = Literal["exact", "small_strain"]

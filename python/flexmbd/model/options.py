@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .errors import OptionsError
+from flexmbd.errors import OptionsError
 
 
 def _check(name: str, value: float, ok: bool, allowed: str) -> None:

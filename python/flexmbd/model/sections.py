@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .errors import ModelError
+from flexmbd.errors import ModelError
 
 
 def _positive(owner: str, name: str, value: float) -> float:

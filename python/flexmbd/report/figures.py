@@ -22,9 +22,9 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 if TYPE_CHECKING:
-    from .fatigue import BeamFatigue, Cycles
-    from .model import Model
-    from .results import SimulationResult
+    from flexmbd.model.model import Model
+    from flexmbd.post.fatigue import BeamFatigue, Cycles
+    from flexmbd.post.results import SimulationResult
 
 MPA = 1e-6  # MPa per Pa
 DPI = 110

@@ -40,19 +40,19 @@ from pydantic import (
     model_validator,
 )
 
-from . import time_functions as tf
-from .errors import ModelError, OptionsError
-from .markers import BeamPoint, BodyPoint, Ground, Marker
-from .model import Model
-from .options import NewtonSettings, SolverOptions
-from .sections import (
+from flexmbd.errors import ModelError, OptionsError
+from flexmbd.model import time_functions as tf
+from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
+from flexmbd.model.model import Model
+from flexmbd.model.options import NewtonSettings, SolverOptions
+from flexmbd.model.sections import (
     Material,
     Section,
     circular_section,
     hollow_circular_section,
     rectangular_section,
 )
-from .units import (
+from flexmbd.units import (
     LENGTH,
     Acceleration,
     Angle,
@@ -550,7 +550,7 @@ class ReportTable(_Table):
 
 class FatigueTable(_Table):
     """Fatigue of ``beam`` per repeat of the simulated history: S–N curve and mean-stress correction in the short
-    forms of ``flexmbd.fatigue.parse_sn_curve`` / ``parse_mean_stress``, checked here as the CLI checks them
+    forms of ``flexmbd.post.fatigue.parse_sn_curve`` / ``parse_mean_stress``, checked here as the CLI checks them
     (a stress is a plain number in Pa or a number with its unit, "eurocode3:71 MPa")."""
 
     beam: Name
@@ -560,7 +560,7 @@ class FatigueTable(_Table):
     @field_validator("sn")
     @classmethod
     def _curve(cls, text: str) -> str:
-        from .fatigue import parse_sn_curve
+        from flexmbd.post.fatigue import parse_sn_curve
 
         try:
             parse_sn_curve(text)
@@ -571,7 +571,7 @@ class FatigueTable(_Table):
     @field_validator("mean_stress")
     @classmethod
     def _correction(cls, text: str) -> str:
-        from .fatigue import parse_mean_stress
+        from flexmbd.post.fatigue import parse_mean_stress
 
         try:
             parse_mean_stress(text)

@@ -43,13 +43,13 @@ from typing import TYPE_CHECKING, Any
 import h5py
 import numpy as np
 
-from . import __version__
-from .errors import ResultsFileError, ResultsWriteError, UnfinishedRunWarning
-from .results import SimulationResult, joint_rows
-from .units import shown
+from flexmbd._core import __version__
+from flexmbd.errors import ResultsFileError, ResultsWriteError, UnfinishedRunWarning
+from flexmbd.post.results import SimulationResult, joint_rows
+from flexmbd.units import shown
 
 if TYPE_CHECKING:
-    from .model import Model
+    from flexmbd.model.model import Model
 
 FORMAT, VERSION = "flexmbd-results", 1
 ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipated")
@@ -312,7 +312,7 @@ def _dataset(f: h5py.File, name: str, row: tuple[int, ...]) -> np.ndarray:
 
 def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float]:
     """The model, the results, the status and t_end of an open results file; ValueError naming the fault."""
-    from .model import Model
+    from flexmbd.model.model import Model
 
     found = f.attrs.get("format")
     if found != FORMAT:

@@ -20,14 +20,14 @@ from typing import Any, Literal, TypeVar
 
 import numpy as np
 
-from . import _core
-from .encoding import decode, encode
-from .errors import ModelError, QualityWarning
-from .markers import BeamPoint, BodyPoint, Ground, Marker
-from .options import SolverOptions, StaticOptions
-from .results import ModalResult, SimulationResult, StaticResult, raise_with_results
-from .sections import Material, Section
-from .time_functions import Constant, TimeFunction
+from flexmbd import _core
+from flexmbd.errors import ModelError, QualityWarning
+from flexmbd.model.encoding import decode, encode
+from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
+from flexmbd.model.options import SolverOptions, StaticOptions
+from flexmbd.model.sections import Material, Section
+from flexmbd.model.time_functions import Constant, TimeFunction
+from flexmbd.post.results import ModalResult, SimulationResult, StaticResult, raise_with_results
 
 Vector = tuple[float, float]
 
@@ -708,11 +708,11 @@ class Model:
     ) -> SimulationResult:
         """Integrates from the initial state (released at rest unless velocities were given) to ``t_end`` [s] with
         generalized-α. ``progress(t)`` is called about five times a second if given. With ``results_file`` the
-        outputs are written to that HDF5 file while the run goes on (see ``flexmbd.results_file``). The GIL is
+        outputs are written to that HDF5 file while the run goes on (see ``flexmbd.io.results_file``). The GIL is
         released during the run; Ctrl-C stops it and raises ``KeyboardInterrupt`` with ``.results``. A solver
         failure raises ``SolverError`` with ``.results`` up to the last converged output; the results file then
         holds the same outputs and says how the run ended."""
-        from .results_file import ResultsWriter
+        from flexmbd.io.results_file import ResultsWriter
 
         options = options or SolverOptions()
         t_end = _number("simulate", "t_end", t_end, minimum=0.0)

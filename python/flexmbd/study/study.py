@@ -37,7 +37,14 @@ import numpy as np
 from annotated_types import Ge, Le
 from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, field_validator, model_validator
 
-from .model_file import FatigueTable, ModelFileError, SourceLines, load_model_file, read_toml, validation_error
+from flexmbd.io.model_file import (
+    FatigueTable,
+    ModelFileError,
+    SourceLines,
+    load_model_file,
+    read_toml,
+    validation_error,
+)
 
 # sensor statistics a study can collect: name → function of the column's history
 STATISTICS = {
@@ -137,7 +144,7 @@ def si_value(value: Any) -> float | int | str:
         return value
     if not re.match(r"^\s*[-+]?(\d|\.\d)", value):
         return value
-    from .units import registry
+    from flexmbd.units import registry
 
     try:
         quantity = registry().Quantity(value).to_base_units()

@@ -6,10 +6,10 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-from .errors import ModelError
-from .markers import BeamPoint, BodyPoint, Ground
-from .sections import Material, Section
-from .time_functions import Constant, Harmonic, Ramp, Tabulated
+from flexmbd.errors import ModelError
+from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
+from flexmbd.model.sections import Material, Section
+from flexmbd.model.time_functions import Constant, Harmonic, Ramp, Tabulated
 
 _TYPES = {
     cls.__name__: cls for cls in (Ground, BodyPoint, BeamPoint, Section, Material, Constant, Ramp, Harmonic, Tabulated)

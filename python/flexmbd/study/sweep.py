@@ -37,10 +37,10 @@ from typing import Any
 
 import numpy as np
 
-from .job import output_directory
-from .results import COMPLETED
-from .results_file import written_whole
-from .study import STATISTICS, Case, CollectTable, Study
+from flexmbd.io.results_file import written_whole
+from flexmbd.job import output_directory
+from flexmbd.post.results import COMPLETED
+from flexmbd.study.study import STATISTICS, Case, CollectTable, Study
 
 ROW_FILE, LOCK_FILE = "row.json", ".lock"
 ALLOWED_FAILURES = 1  # a local cluster runs a case whose worker died once more, then records it as failed
@@ -70,7 +70,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
         for name in stats.statistics:
             row[f"{stats.column}_{name}"] = float(STATISTICS[name](values))
     if spec.fatigue is not None:
-        from .fatigue import assess_beam, parse_mean_stress, parse_sn_curve
+        from flexmbd.post.fatigue import assess_beam, parse_mean_stress, parse_sn_curve
 
         f = spec.fatigue
         beam = assess_beam(result, f.beam, parse_sn_curve(f.sn), mean_stress=parse_mean_stress(f.mean_stress))
@@ -116,8 +116,8 @@ def run_case(
 
 
 def _run_case(model_path: str, case: Case, directory: Path, spec: CollectTable) -> dict[str, Any]:
-    from .errors import ModelError, QualityWarning, SolverError
-    from .model_file import load_model_file
+    from flexmbd.errors import ModelError, QualityWarning, SolverError
+    from flexmbd.io.model_file import load_model_file
 
     start = time.perf_counter()
     row: dict[str, Any] = {"case": case.name, "key": case.key, "status": "completed", "error": "", **case.values}
@@ -300,7 +300,7 @@ def run_study(
         table = table.drop(columns="key", errors="ignore")
         _write_table(table, out)
     if figures:
-        from .study_figures import write_study_figures
+        from flexmbd.study.figures import write_study_figures
 
         write_study_figures(table, list(study.spec.parameters), out / "figures")
     return SweepOutcome(table, len(todo), len(study.cases) - len(todo), out)

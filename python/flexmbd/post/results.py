@@ -8,10 +8,10 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
 
-from .stress import BeamPoints, StressAccess, grid
+from flexmbd.post.stress import BeamPoints, StressAccess, grid
 
 if TYPE_CHECKING:
-    from .model import Model
+    from flexmbd.model.model import Model
 
 
 #: statuses of a run that reached its end time (the second: its own quality checks found problems)
@@ -190,7 +190,7 @@ class SimulationResult(_StateAccess, StressAccess):
 
     def to_csv(self, path: str | Path) -> None:
         """Writes the sensors as CSV: column ``t`` [s] and one column per sensor column (SI units)."""
-        from .results_file import write_sensors_csv
+        from flexmbd.io.results_file import write_sensors_csv
 
         write_sensors_csv(self, path)
 

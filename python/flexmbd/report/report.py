@@ -24,14 +24,14 @@ from typing import Any
 
 import numpy as np
 
-from . import figures
-from .fatigue import assess_beam, count_cycles, parse_mean_stress, parse_sn_curve
-from .job import RUN_FORMAT, RUN_VERSION
-from .model import Model
-from .model_file import FatigueTable, ReportTable
-from .paraview import write_vtk_series
-from .results import SimulationResult
-from .results_file import UNFINISHED, read_results
+from flexmbd.io.model_file import FatigueTable, ReportTable
+from flexmbd.io.paraview import write_vtk_series
+from flexmbd.io.results_file import UNFINISHED, read_results
+from flexmbd.job import RUN_FORMAT, RUN_VERSION
+from flexmbd.model.model import Model
+from flexmbd.post.fatigue import assess_beam, count_cycles, parse_mean_stress, parse_sn_curve
+from flexmbd.post.results import SimulationResult
+from flexmbd.report import figures
 
 SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
 REPORT_DEFAULTS = {"times": None, "points_per_element": 5, "frames": 100, "modes": 3, "paraview_stride": 1}

@@ -29,12 +29,12 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
-from . import _core
-from .errors import FatigueInputError
-from .units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
+from flexmbd import _core
+from flexmbd.errors import FatigueInputError
+from flexmbd.units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
 
 if TYPE_CHECKING:
-    from .results import SimulationResult
+    from flexmbd.post.results import SimulationResult
 
 SNCurve = _core.SNCurve
 RainflowCounterCore = _core.RainflowCounter

@@ -20,7 +20,7 @@ import meshio
 import numpy as np
 
 if TYPE_CHECKING:
-    from .results import SimulationResult
+    from flexmbd.post.results import SimulationResult
 
 SERIES = "beams"
 

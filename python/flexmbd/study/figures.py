@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from pandas.api.types import is_numeric_dtype
 
-from .results import COMPLETED
+from flexmbd.post.results import COMPLETED
 
 RESPONSE_EXCLUDED = ("wall_time",)
 

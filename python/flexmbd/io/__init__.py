@@ -1,0 +1,1 @@
+"""Files: model files (TOML), results files (HDF5), sensor tables (CSV) and ParaView series. SI units."""

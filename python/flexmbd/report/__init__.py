@@ -1,0 +1,1 @@
+"""The run report: figures, summary and the HTML page built from a run directory."""
