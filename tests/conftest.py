@@ -205,12 +205,12 @@ def element_blocks(nodes: np.ndarray) -> np.ndarray:
     return np.stack([a[..., 0:2], a[..., 2:4], b[..., 0:2], b[..., 2:4]], axis=-2)
 
 
-def segment_nodes(model: fm.Model, coordinates: np.ndarray, segment: str) -> np.ndarray:
-    """Nodes (n, 4) of one element chain (a beam segment) located through the assembled layout."""
-    first, n_el = model.assemble()["beams"][segment]
-    return np.asarray(coordinates)[..., first : first + 4 * (n_el + 1)].reshape(
-        *np.shape(coordinates)[:-1], n_el + 1, 4
-    )
+def segment_nodes(model: fm.Model, coordinates: np.ndarray, beam: str, segment: int) -> np.ndarray:
+    """Nodes (n, 4) of segment ``segment`` of a beam (its own nodes: a corner's node belongs to both segments)."""
+    dofs = model.assemble().node_dofs(beam, distinct=False)
+    first = sum(n + 1 for _, _, n in model.beams[beam].segments[:segment])
+    elements = model.beams[beam].segments[segment][2]
+    return np.asarray(coordinates)[..., dofs[first : first + elements + 1, None] + np.arange(4)]
 
 
 # --- linear vibration of a clamped–free Euler–Bernoulli beam with a tip body --------------------------------------

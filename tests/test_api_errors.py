@@ -158,8 +158,8 @@ def test_invalid_solver_options(options: dict[str, float], parameter: str) -> No
     with pytest.raises(fm.OptionsError) as info:
         fm.SolverOptions(**options)
     message = str(info.value)
-    assert f"'{parameter}'" in message
-    assert repr(options[parameter]) in message
+    assert f"'{parameter}'" in message and info.value.option == parameter
+    assert f"{options[parameter]:g}".lower() in message.lower()
 
 
 def test_keyboard_interrupt_keeps_results() -> None:

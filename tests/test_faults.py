@@ -59,8 +59,7 @@ def _one_paragraph_error(stderr: str) -> str:
 def _check_consistent(model: fm.Model, result: fm.SimulationResult) -> None:
     """Every dataset has the same rows: the tip sensor equals the beam's end node in the stored state, and t is the
     output grid of 1 ms."""
-    first, elements = model.assemble()["beams"]["FB"]
-    end = first + 4 * elements
+    end = model.assemble().node_dofs("FB")[-1]
     np.testing.assert_allclose(result.sensors["tip_x"], result.q[:, end], rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(result.sensors["tip_y"], result.q[:, end + 1], rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(result.t, 1e-3 * np.arange(len(result.t)), atol=1e-9)

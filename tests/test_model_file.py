@@ -341,7 +341,7 @@ HUGE = "0x" + "f" * 5000  # an integer too long to print in decimal (Python conv
         (SEED_FILE, f"beam.FB.elements={HUGE}", "field 'beam.FB': its values overflow the floating-point range"),
         (FILES / "all_items.toml", f"joint.rod_end.node={HUGE}", "node = <int too large to print> is not allowed"),
         (SEED_FILE, "beam.FB.points=[[-1e308, 0], [1e308, 0]]", "give a length beyond the floating-point range"),
-        (SEED_FILE, "beam.FB.points=[[0, 0], [1e308, 0]]", "its values overflow the floating-point range"),
+        (SEED_FILE, "beam.FB.points=[[0, 0], [1e308, 0]]", "element count overflows the floating-point range"),
         (SEED_FILE, 'section.wire={shape = "circular", diameter = 1e300}', "the section is too large"),
         (SEED_FILE, "solver.dt=1e-300", "divides t_end = 3.0 s into 3e+300 steps; at most 1e+09 are allowed"),
         (SEED_FILE, "solver.output_interval=1e-300", "output_interval = 1e-300 s divides t_end"),

@@ -79,9 +79,9 @@ def _momentum_balance(model: fm.Model, result: fm.SimulationResult) -> tuple[np.
     """Clamp reaction (F, M about the origin) required by Newton–Euler for the whole seed system (beam + tip body):
     F = dP/dt − Σ m g, M = dH_O/dt − Σ r × m g, with dP/dt = ∫ρA r̈ ds + m a_c, dH_O/dt = ∫ρA r × r̈ ds + m r_c × a_c
     + J θ̈ (the velocity terms of dH/dt vanish). Internal elastic and weld forces cancel."""
-    layout = model.assemble()
-    first, n_el = layout["beams"]["FB"]
-    body = layout["rigid_bodies"]["RB"]
+    system = model.assemble()
+    first, n_el = system.node_dofs("FB")[0], model.beams["FB"].elements
+    body = system.rigid_bodies["RB"]
     rho_a = SEED_BEAM_MASS / SEED_LENGTH
     s1, s2 = hermite_integrals(SEED_LENGTH / n_el)
     q = element_blocks(result.q[:, first : first + 4 * (n_el + 1)].reshape(-1, n_el + 1, 4))
@@ -130,7 +130,7 @@ def test_seed_clamp_reaction_obeys_newton_euler() -> None:
     # The weld's first marker is the beam tip, which is also the tip body's centre of mass. The body receives the
     # opposite of the weld's reaction on the beam, so that reaction is −(m_t a_c − m_t g) and, about the tip point,
     # −J θ̈ (the tip body's Newton–Euler equations).
-    first = model.assemble()["rigid_bodies"]["RB"]
+    first = model.assemble().rigid_bodies["RB"]
     body_acc = result.a[:, first : first + 3]
     weld = result.reactions["weld"]
     expected = np.column_stack(

@@ -84,7 +84,7 @@ def test_an_interrupted_run_leaves_a_valid_file(tmp_path) -> None:
 def test_an_interrupt_inside_a_chunk_write_loses_no_output(tmp_path, monkeypatch) -> None:
     """Ctrl-C (or SIGTERM) arriving while a chunk was being written left that chunk in some datasets only, and the
     final write skipped it; now the final write completes it and every dataset has every output."""
-    from flexmbd.io.results_file import ResultsWriter
+    from flexmbd.io.results_writer import ResultsWriter
 
     path = tmp_path / "cut.h5"
     put, calls = ResultsWriter._put, []

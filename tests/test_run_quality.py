@@ -95,7 +95,7 @@ def test_a_driver_that_does_not_start_at_the_initial_configuration_is_refused() 
     model.add_prescribed_motion(
         "drive", "slider", y=fm.Constant(1.0), theta=fm.Harmonic(amplitude=0.1, frequency=1.0, offset=0.2)
     )
-    assert model.assemble()["ncon"] == 3
+    assert model.assemble().ncon == 3
     with pytest.raises(fm.ModelError, match=r"drive\.theta.*starts at 0\.200000"):
         bad = fm.Model(gravity=(0.0, 0.0))
         bad.add_rigid_body("slider", 1.0, 0.01, (0.0, 1.0), angle=0.2)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import flexmbd as fm
@@ -114,9 +115,8 @@ def test_polyline_corner_keeps_its_angle() -> None:
     model.add_beam("L", [(0.0, 0.0), (0.2, 0.0), (0.2, -0.2)], 8, fm.circular_section(1e-3), steel())
     model.add_clamp("clamp", fm.BeamPoint("L", 0.0))
     result = model.solve_static(fm.StaticOptions(load_steps=4, newton=TIGHT_NEWTON))
-    before_segment, after_segment = (seg.name for seg in model.beams["L"].segments)
-    before = segment_nodes(model, result.coordinates, before_segment)[-1]
-    after = segment_nodes(model, result.coordinates, after_segment)[0]
+    before = segment_nodes(model, result.coordinates, "L", 0)[-1]
+    after = segment_nodes(model, result.coordinates, "L", 1)[0]
     t0 = before[2:4] / np.linalg.norm(before[2:4])
     t1 = after[2:4] / np.linalg.norm(after[2:4])
     angle = math.atan2(t0[0] * t1[1] - t0[1] * t1[0], float(t0 @ t1))
@@ -131,7 +131,7 @@ def test_polyline_corner_keeps_its_angle() -> None:
     # the beam's own node list runs continuously through the corner
     nodes = result.beam_nodes("L")
     assert nodes.shape == (model.beams["L"].elements + 1, 4)
-    corner_index = model.beams["L"].segments[0].elements
+    corner_index = model.beams["L"].segments[0][2]
     assert np.allclose(nodes[corner_index, :2], before[:2], rtol=0.0, atol=1e-12)
 
 
@@ -166,7 +166,10 @@ def test_follower_tension_with_tip_moment_loops_as_the_exact_solution() -> None:
     model = cantilever(length, 64, section, material)
     model.add_moment("M", fm.BeamPoint("beam", length), moment)
     model.add_force("T", fm.BeamPoint("beam", length), (tension, 0.0), follower=True)
-    tip = model.solve_static(fm.StaticOptions(newton=TIGHT_NEWTON)).beam_nodes("beam")[-1]
+    # the static solver's own iteration limit (25): the loop is hard enough that 12 iterations at 1e-12 may not
+    # suffice at some load factor, depending on round-off
+    newton = dataclasses.replace(TIGHT_NEWTON, max_iterations=25)
+    tip = model.solve_static(fm.StaticOptions(newton=newton)).beam_nodes("beam")[-1]
     error = float(np.linalg.norm(tip[:2] - exact_tip)) / length
     turned = math.degrees(math.atan2(tip[3], tip[2])) % 360.0
     report("follower tension + moment", tip_angle_deg=math.degrees(tip_angle), turned_deg=turned, error_over_L=error)

@@ -99,9 +99,9 @@ def test_stretched_arc_curvature_ratio() -> None:
     section = fm.circular_section(DIAMETER)
     n, radius, stretch = 16, 0.3, 1.01
     model = cantilever(LENGTH, n, section, steel(youngs_modulus=E))
-    layout = model.assemble()
-    first, _ = layout["beams"]["beam"]
-    q = np.array(layout["q0"])
+    system = model.assemble()
+    first = system.node_dofs("beam")[0]
+    q = np.array(system.q0)
     for i, s_ref in enumerate(np.linspace(0.0, LENGTH, n + 1)):
         phi = stretch * s_ref / radius
         q[first + 4 * i : first + 4 * i + 4] = [
@@ -112,11 +112,11 @@ def test_stretched_arc_curvature_ratio() -> None:
         ]
     state = fm.StaticResult(
         model,
-        layout,
+        system,
         {
             "coordinates": q,
-            "multipliers": np.zeros(layout["ncon"]),
-            "reactions": np.zeros(3),
+            "multipliers": np.zeros(system.ncon),
+            "reactions": np.zeros((1, 3)),
             "load_increments": 0,
             "newton_iterations": 0,
         },

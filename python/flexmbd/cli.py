@@ -132,7 +132,7 @@ def run(
     """Simulates a model file into DIR: results.h5 (full state), sensors.csv, the mesh study, run.json and the
     report (report.html with figures, ParaView files, summary.json)."""
     from flexmbd.errors import OutputError
-    from flexmbd.io.results_file import INTERRUPTED
+    from flexmbd.io.results_format import INTERRUPTED
     from flexmbd.job import run_model_file, sigterm_interrupts
 
     loaded, _ = _load(model_file, overrides)
@@ -181,15 +181,15 @@ def check(
     from rich.text import Text
 
     loaded, model = _load(model_file, overrides)
-    layout = model.assemble()
+    system = model.assemble()
     solver = loaded.spec.solver
     table = Table(title=Text(f"{model_file}: valid"), show_header=False)
     for key, value in (
         ("beams", ", ".join(f"{b.name} ({b.elements} elements, {b.length:g} m)" for b in model.beams.values())),
         ("rigid bodies", ", ".join(model.rigid_bodies) or "none"),
         ("joints", ", ".join(loaded.spec.joint) or "none"),
-        ("coordinates / constraints", f"{layout['ndof']} / {layout['ncon']}"),
-        ("sensor columns", ", ".join(layout["sensor_columns"]) or "none"),
+        ("coordinates / constraints", f"{system.ndof} / {system.ncon}"),
+        ("sensor columns", ", ".join(column for column, *_ in system.sensor_columns) or "none"),
         ("simulation", f"{solver.t_end:g} s in steps of {solver.dt:g} s ({solver.t_end / solver.dt:.0f} steps)"),
     ):
         table.add_row(key, Text(value))  # names are text, not markup

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import signal
+import sys
 import tempfile
 import time
 import unicodedata
@@ -33,13 +34,15 @@ import tomli_w
 
 from flexmbd.errors import OutputError, QualityWarning, ResultsWriteError, SolverError
 from flexmbd.io.model_file import LoadedModel
-from flexmbd.io.results_file import INTERRUPTED, write_sensors_csv, written_whole
+from flexmbd.io.results_format import INTERRUPTED, written_whole
+from flexmbd.io.run_record import RUN_FORMAT, RUN_VERSION
+from flexmbd.io.sensors_csv import write_sensors_csv
 from flexmbd.model.model import Model
 from flexmbd.post.results import COMPLETED, SimulationResult
 
 # progress(label, t_end) → a callback called with the simulated time t [s]
 ProgressFactory = Callable[[str, float], Callable[[float], None]]
-RUN_FORMAT, RUN_VERSION = "flexmbd-run", 1
+
 TERMINATED = "terminated by SIGTERM"
 # files of an earlier run into the same directory, which must not pass for this run's
 STALE = ("results.h5", "sensors.csv", "summary.json", "report.html")
@@ -78,8 +81,14 @@ class SignalSeen:
 def sigterm_interrupts() -> Iterator[SignalSeen]:
     """While active, SIGTERM raises ``Terminated`` (the core runs Python's signal handlers about every 0.2 s, so a
     simulation stops as for Ctrl-C); further SIGTERMs are ignored while what was computed is saved. The previous
-    handler is restored on exit. Main thread only (a rule of Python's signal handlers)."""
+    handler is restored on exit. Main thread only (a rule of Python's signal handlers). Where Python swallows the
+    exception (a weakref callback, a finalizer) it is not printed: the next progress call stops the run instead."""
     seen = SignalSeen()
+    unraisable = sys.unraisablehook
+
+    def quiet(report: Any) -> None:
+        if not isinstance(report.exc_value, Terminated):
+            unraisable(report)
 
     def handler(_signum: int, _frame: Any) -> None:
         seen.received = True
@@ -87,10 +96,12 @@ def sigterm_interrupts() -> Iterator[SignalSeen]:
         raise Terminated(TERMINATED)
 
     previous = signal.signal(signal.SIGTERM, handler)
+    sys.unraisablehook = quiet
     try:
         yield seen
     finally:
         signal.signal(signal.SIGTERM, previous)
+        sys.unraisablehook = unraisable
 
 
 def output_directory(out: str | Path) -> Path:

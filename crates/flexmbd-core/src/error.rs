@@ -2,33 +2,50 @@
 
 use thiserror::Error;
 
+/// Errors of model checking, option checking and solving.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// The model is invalid: `item` names the beam, body, joint, … and `parameter` the field.
     #[error("model item '{item}', parameter '{parameter}': {message}")]
     Model {
+        /// Name of the offending model item.
         item: String,
+        /// Name of the offending field of the item.
         parameter: String,
+        /// What is wrong and what is allowed.
         message: String,
     },
     /// The solver options are invalid.
     #[error("solver option '{option}': {message}")]
-    Options { option: String, message: String },
+    Options {
+        /// Name of the offending option.
+        option: String,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
     /// The solver could not continue: `message` names the criterion that failed and its value;
     /// `residual` is the last residual norm (NaN where none applies).
     #[error("solver failed at t = {time:.6e} s with step size h = {step:.3e} s: {message}")]
     Solver {
+        /// Time t at which the solver failed [s].
         time: f64,
+        /// Step size h of the failed step [s].
         step: f64,
+        /// Last residual norm (NaN where none applies).
         residual: f64,
+        /// The criterion that failed and its value.
         message: String,
     },
     /// The run was stopped on request (Ctrl-C).
     #[error("interrupted at t = {time:.6e} s")]
-    Interrupted { time: f64 },
+    Interrupted {
+        /// Time t reached when the run stopped [s].
+        time: f64,
+    },
 }
 
 impl Error {
+    /// A [`Error::Model`] for field `parameter` of model item `item`.
     pub fn model(item: impl Into<String>, parameter: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Model {
             item: item.into(),
@@ -37,6 +54,7 @@ impl Error {
         }
     }
 
+    /// A [`Error::Options`] for solver option `option`.
     pub fn options(option: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Options {
             option: option.into(),
@@ -45,4 +63,5 @@ impl Error {
     }
 }
 
+/// Result with the crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;

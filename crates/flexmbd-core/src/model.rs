@@ -13,16 +13,22 @@ pub struct ModelSpec {
     /// Gravitational acceleration [m/s²].
     #[serde(default = "default_gravity")]
     pub gravity: [f64; 2],
+    /// Flexible beams.
     #[serde(default)]
     pub beams: Vec<BeamSpec>,
+    /// Rigid bodies.
     #[serde(default)]
     pub rigid_bodies: Vec<RigidBodySpec>,
+    /// Joints and prescribed motions.
     #[serde(default)]
     pub joints: Vec<JointSpec>,
+    /// External loads.
     #[serde(default)]
     pub loads: Vec<LoadSpec>,
+    /// Spring–dampers.
     #[serde(default)]
     pub springs: Vec<SpringSpec>,
+    /// Quantities recorded at every output time.
     #[serde(default)]
     pub sensors: Vec<SensorSpec>,
 }
@@ -31,17 +37,22 @@ fn default_gravity() -> [f64; 2] {
     [0.0, -9.81]
 }
 
-/// A flexible beam: a chain of planar ANCF elements sharing nodes.
+/// A flexible beam along a polyline, meshed with planar ANCF elements.
 ///
-/// Node i has the coordinates [x, y, ∂x/∂s, ∂y/∂s] (m, m, –, –) in the reference
-/// (stress-free) shape; element i joins node i and i + 1 and has the undeformed length
-/// `element_lengths[i]` [m].
+/// The reference (stress-free) centre line runs through `points` [m]. Collinear points are merged;
+/// each remaining straight run (segment) gets `elements` × its share of the length elements
+/// (rounded, at least one; the longest takes the remainder), and at an interior corner the
+/// segments are welded rigidly (a corner keeps its angle; the element's slope is continuous).
+/// Markers address a beam point by its reference arc length s from the first point.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BeamSpec {
+    /// Unique name of the beam.
     pub name: String,
-    pub nodes: Vec<[f64; 4]>,
-    pub element_lengths: Vec<f64>,
+    /// Points of the reference centre line [m], at least two.
+    pub points: Vec<[f64; 2]>,
+    /// Number of elements along the whole beam, at least one per polyline segment.
+    pub elements: usize,
     /// Young's modulus E [Pa].
     pub youngs_modulus: f64,
     /// Density ρ [kg/m³].
@@ -53,24 +64,22 @@ pub struct BeamSpec {
     /// Stiffness-proportional damping β [s] (Kelvin–Voigt, σ_d = β E ε̇).
     #[serde(default)]
     pub damping_beta: f64,
+    /// Axial strain measure of the elements.
     #[serde(default)]
     pub axial_strain: AxialStrain,
+    /// Curvature measure of the elements' bending energy.
     #[serde(default)]
     pub curvature: CurvatureMeasure,
+    /// Gauss points of the axial and bending terms.
     #[serde(default)]
     pub integration: BeamIntegration,
-    /// Initial nodal coordinates if different from the reference shape.
-    #[serde(default)]
-    pub initial_nodes: Option<Vec<[f64; 4]>>,
-    /// Initial nodal velocities [m/s, m/s, 1/s, 1/s]; zero if absent.
-    #[serde(default)]
-    pub initial_velocities: Option<Vec<[f64; 4]>>,
 }
 
 /// A planar rigid body with coordinates [x, y, θ] of its centre of mass.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RigidBodySpec {
+    /// Unique name of the body.
     pub name: String,
     /// Mass m [kg].
     pub mass: f64,
@@ -92,30 +101,43 @@ pub struct RigidBodySpec {
 pub enum MarkerSpec {
     /// A fixed point of the ground; `angle` [rad] is its reference direction.
     Ground {
+        /// Position of the point [m].
         position: [f64; 2],
+        /// Reference direction [rad].
         #[serde(default)]
         angle: f64,
     },
     /// A point of a rigid body given in body coordinates [m]; `angle` [rad] is the
     /// marker's direction relative to the body.
     Body {
+        /// Name of the rigid body.
         body: String,
+        /// Point in body coordinates, relative to the centre of mass [m].
         #[serde(default)]
         local: [f64; 2],
+        /// Direction relative to the body [rad].
         #[serde(default)]
         angle: f64,
     },
     /// The centre-line point of a beam at reference arc length s [m] from its first node; its
     /// direction is the beam's tangent r′.
-    Beam { beam: String, arc_length: f64 },
+    Beam {
+        /// Name of the beam.
+        beam: String,
+        /// Reference arc length s from the beam's first point [m].
+        arc_length: f64,
+    },
 }
 
 /// Which coordinate a driver prescribes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BodyCoordinate {
+    /// x of the centre of mass [m].
     X,
+    /// y of the centre of mass [m].
     Y,
+    /// Orientation θ [rad].
     Theta,
 }
 
@@ -123,9 +145,13 @@ pub enum BodyCoordinate {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum NodeCoordinate {
+    /// Position x [m].
     X,
+    /// Position y [m].
     Y,
+    /// Slope ∂x/∂s (dimensionless).
     SlopeX,
+    /// Slope ∂y/∂s (dimensionless).
     SlopeY,
 }
 
@@ -133,13 +159,21 @@ pub enum NodeCoordinate {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "of", rename_all = "snake_case", deny_unknown_fields)]
 pub enum CoordinateSpec {
+    /// A coordinate of a rigid body.
     Body {
+        /// Name of the rigid body.
         body: String,
+        /// Which of its coordinates.
         coordinate: BodyCoordinate,
     },
+    /// Node `node` of a beam, numbered from 0 along the whole beam (a corner node is the last
+    /// node of the segment before it).
     BeamNode {
+        /// Name of the beam.
         beam: String,
+        /// Node number along the beam, from 0.
         node: usize,
+        /// Which of the node's coordinates.
         coordinate: NodeCoordinate,
     },
 }
@@ -149,33 +183,71 @@ pub enum CoordinateSpec {
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum JointSpec {
     /// Pin: the two marker points coincide.
-    Revolute { name: String, a: MarkerSpec, b: MarkerSpec },
+    Revolute {
+        /// Unique name of the joint.
+        name: String,
+        /// First marker; the reaction is reported on its body.
+        a: MarkerSpec,
+        /// Second marker.
+        b: MarkerSpec,
+    },
     /// Weld (a clamp when one side is ground): points coincide and the relative orientation
     /// keeps its initial value; for a beam marker the slope direction is held, its stretch is free.
-    Fixed { name: String, a: MarkerSpec, b: MarkerSpec },
+    Fixed {
+        /// Unique name of the joint.
+        name: String,
+        /// First marker; the reaction is reported on its body.
+        a: MarkerSpec,
+        /// Second marker.
+        b: MarkerSpec,
+    },
     /// Slider: b moves along the axis of a (direction `axis_angle` [rad] in a's frame), the
     /// relative orientation is held. Markers on rigid bodies or ground.
     Prismatic {
+        /// Unique name of the joint.
         name: String,
+        /// Marker whose axis b slides along.
         a: MarkerSpec,
+        /// Marker that slides.
         b: MarkerSpec,
+        /// Direction of the axis in a's frame [rad].
         #[serde(default)]
         axis_angle: f64,
     },
+    /// Clamp: the marker's point and direction are held where they are initially.
+    Clamp {
+        /// Unique name of the joint.
+        name: String,
+        /// The clamped marker.
+        marker: MarkerSpec,
+    },
+    /// Pin to the ground: the marker's point is held where it is initially.
+    PinToGround {
+        /// Unique name of the joint.
+        name: String,
+        /// The pinned marker.
+        marker: MarkerSpec,
+    },
     /// Prescribed motion q_i(t) = f(t) of one coordinate (m or rad, or – for slopes).
     Prescribed {
+        /// Unique name of the joint.
         name: String,
+        /// The prescribed coordinate.
         coordinate: CoordinateSpec,
+        /// Its value f(t) (m or rad, or – for slopes).
         function: TimeFunction,
     },
 }
 
 impl JointSpec {
+    /// Name of the joint.
     pub fn name(&self) -> &str {
         match self {
             JointSpec::Revolute { name, .. }
             | JointSpec::Fixed { name, .. }
             | JointSpec::Prismatic { name, .. }
+            | JointSpec::Clamp { name, .. }
+            | JointSpec::PinToGround { name, .. }
             | JointSpec::Prescribed { name, .. } => name,
         }
     }
@@ -188,33 +260,47 @@ pub enum LoadSpec {
     /// Point force [N] at a marker: in the global frame, or with `follower` in the marker's
     /// frame (for a beam: x along the tangent, y along the left normal).
     Force {
+        /// Unique name of the load.
         name: String,
+        /// Point of application.
         marker: MarkerSpec,
+        /// Force F₀ [N], scaled by `function`.
         force: [f64; 2],
+        /// Whether F₀ is given in the marker's frame and turns with it.
         #[serde(default)]
         follower: bool,
+        /// Time scale factor f(t) (dimensionless).
         #[serde(default)]
         function: TimeFunction,
     },
     /// Point moment about e_z [N·m] at a marker (work-conjugate to the marker's rotation).
     Moment {
+        /// Unique name of the load.
         name: String,
+        /// Point of application.
         marker: MarkerSpec,
+        /// Moment M₀ about e_z [N·m], scaled by `function`.
         moment: f64,
+        /// Time scale factor f(t) (dimensionless).
         #[serde(default)]
         function: TimeFunction,
     },
     /// Uniform load along a whole beam [N/m] per unit reference length, global frame.
     Distributed {
+        /// Unique name of the load.
         name: String,
+        /// Name of the loaded beam.
         beam: String,
+        /// Load w₀ per unit reference length [N/m], global frame, scaled by `function`.
         load: [f64; 2],
+        /// Time scale factor f(t) (dimensionless).
         #[serde(default)]
         function: TimeFunction,
     },
 }
 
 impl LoadSpec {
+    /// Name of the load.
     pub fn name(&self) -> &str {
         match self {
             LoadSpec::Force { name, .. } | LoadSpec::Moment { name, .. } | LoadSpec::Distributed { name, .. } => name,
@@ -229,30 +315,43 @@ pub enum SpringSpec {
     /// Axial spring–damper: force k (L − L₀) + c L̇ along the line between the points;
     /// k [N/m], c [N·s/m], L₀ [m] (initial distance when absent).
     Translational {
+        /// Unique name of the spring.
         name: String,
+        /// First end.
         a: MarkerSpec,
+        /// Second end.
         b: MarkerSpec,
+        /// Stiffness k [N/m].
         stiffness: f64,
+        /// Damping c [N·s/m].
         #[serde(default)]
         damping: f64,
+        /// Rest length L₀ [m]; the initial distance when absent.
         #[serde(default)]
         rest_length: Option<f64>,
     },
     /// Torsional spring–damper: moment k (φ_b − φ_a − φ₀) + c (φ̇_b − φ̇_a);
     /// k [N·m/rad], c [N·m·s/rad], φ₀ [rad] (initial relative angle when absent).
     Rotational {
+        /// Unique name of the spring.
         name: String,
+        /// First end.
         a: MarkerSpec,
+        /// Second end.
         b: MarkerSpec,
+        /// Stiffness k [N·m/rad].
         stiffness: f64,
+        /// Damping c [N·m·s/rad].
         #[serde(default)]
         damping: f64,
+        /// Rest angle φ₀ [rad]; the initial relative angle when absent.
         #[serde(default)]
         rest_angle: Option<f64>,
     },
 }
 
 impl SpringSpec {
+    /// Name of the spring.
     pub fn name(&self) -> &str {
         match self {
             SpringSpec::Translational { name, .. } | SpringSpec::Rotational { name, .. } => name,
@@ -264,7 +363,9 @@ impl SpringSpec {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SensorSpec {
+    /// Unique name of the sensor, the prefix of its column names.
     pub name: String,
+    /// What it measures.
     pub quantity: SensorQuantity,
 }
 
@@ -273,38 +374,76 @@ pub struct SensorSpec {
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SensorQuantity {
     /// Position (x, y) [m] of a marker point.
-    Position { marker: MarkerSpec },
+    Position {
+        /// The observed marker.
+        marker: MarkerSpec,
+    },
     /// Velocity (vx, vy) [m/s] of a marker point.
-    Velocity { marker: MarkerSpec },
+    Velocity {
+        /// The observed marker.
+        marker: MarkerSpec,
+    },
     /// Acceleration (ax, ay) [m/s²] of a marker point.
-    Acceleration { marker: MarkerSpec },
+    Acceleration {
+        /// The observed marker.
+        marker: MarkerSpec,
+    },
     /// Section state of a beam at arc length s relative to the reference shape: axial strain ε [–],
     /// curvature κ [1/m] (exact, Eq. 16), axial force N = EAε [N] and bending moment M = EIκ [N·m].
-    BeamStrain { beam: String, arc_length: f64 },
+    BeamStrain {
+        /// Name of the beam.
+        beam: String,
+        /// Reference arc length s [m].
+        arc_length: f64,
+    },
     /// Reaction of a joint on its first marker's body: (Fx, Fy, Mz) [N, N, N·m].
-    Reaction { joint: String },
+    Reaction {
+        /// Name of the joint.
+        joint: String,
+    },
     /// Fibre stress σ = E(ε − yκ) [Pa] (relative to the reference shape) of a beam at arc length s [m]
     /// and fibre y [m] along the left normal; one column named like the sensor.
     BeamStress {
+        /// Name of the beam.
         beam: String,
+        /// Reference arc length s [m].
         arc_length: f64,
+        /// Fibre distance y from the centre line along the left normal [m].
         fibre: f64,
+        /// Curvature used in the stress recovery.
         #[serde(default)]
         curvature: StressCurvature,
     },
 }
 
 impl SensorQuantity {
-    /// Names of the columns this sensor produces, as suffixes of the sensor name ("" for the
-    /// sensor name itself).
-    pub fn columns(&self) -> &'static [&'static str] {
+    /// The quantity's type, as named in a model description ("position", "beam_stress", …).
+    pub fn kind(&self) -> &'static str {
         match self {
-            SensorQuantity::Position { .. } => &["x", "y"],
-            SensorQuantity::Velocity { .. } => &["vx", "vy"],
-            SensorQuantity::Acceleration { .. } => &["ax", "ay"],
-            SensorQuantity::BeamStrain { .. } => &["strain", "curvature", "axial_force", "bending_moment"],
-            SensorQuantity::Reaction { .. } => &["fx", "fy", "mz"],
-            SensorQuantity::BeamStress { .. } => &[""],
+            SensorQuantity::Position { .. } => "position",
+            SensorQuantity::Velocity { .. } => "velocity",
+            SensorQuantity::Acceleration { .. } => "acceleration",
+            SensorQuantity::BeamStrain { .. } => "beam_strain",
+            SensorQuantity::Reaction { .. } => "reaction",
+            SensorQuantity::BeamStress { .. } => "beam_stress",
+        }
+    }
+
+    /// The columns this sensor produces: suffix of the sensor name ("" for the sensor name
+    /// itself) and SI unit.
+    pub fn columns(&self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            SensorQuantity::Position { .. } => &[("x", "m"), ("y", "m")],
+            SensorQuantity::Velocity { .. } => &[("vx", "m/s"), ("vy", "m/s")],
+            SensorQuantity::Acceleration { .. } => &[("ax", "m/s²"), ("ay", "m/s²")],
+            SensorQuantity::BeamStrain { .. } => &[
+                ("strain", "–"),
+                ("curvature", "1/m"),
+                ("axial_force", "N"),
+                ("bending_moment", "N·m"),
+            ],
+            SensorQuantity::Reaction { .. } => &[("fx", "N"), ("fy", "N"), ("mz", "N·m")],
+            SensorQuantity::BeamStress { .. } => &[("", "Pa")],
         }
     }
 }

@@ -7,25 +7,41 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum TimeFunction {
     /// f(t) = value.
-    Constant { value: f64 },
+    Constant {
+        /// The constant value.
+        value: f64,
+    },
     /// Linear from `start_value` at `start_time` to `end_value` at `end_time`, constant outside.
     Ramp {
+        /// Time at which the ramp starts [s].
         start_time: f64,
+        /// Time at which the ramp ends [s], after `start_time`.
         end_time: f64,
+        /// Value up to `start_time`.
         start_value: f64,
+        /// Value from `end_time` on.
         end_value: f64,
     },
     /// f(t) = offset + amplitude · sin(2π frequency t + phase); frequency in Hz, phase in rad.
     Harmonic {
+        /// Amplitude of the sine.
         amplitude: f64,
+        /// Frequency [Hz].
         frequency: f64,
+        /// Phase at t = 0 [rad].
         #[serde(default)]
         phase: f64,
+        /// Constant offset (mean value).
         #[serde(default)]
         offset: f64,
     },
     /// Piecewise linear through (times[i], values[i]), constant beyond the ends.
-    Tabulated { times: Vec<f64>, values: Vec<f64> },
+    Tabulated {
+        /// Sample times [s], strictly increasing.
+        times: Vec<f64>,
+        /// Values at `times`, one per time.
+        values: Vec<f64>,
+    },
 }
 
 impl Default for TimeFunction {
@@ -79,6 +95,7 @@ impl TimeFunction {
         }
     }
 
+    /// f(t).
     pub fn value(&self, t: f64) -> f64 {
         self.evaluate(t).0
     }

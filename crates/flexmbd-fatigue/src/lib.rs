@@ -23,6 +23,8 @@
 //! # Ok::<(), flexmbd_fatigue::FatigueError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod damage;
 pub mod error;
 pub mod mean_stress;

@@ -26,7 +26,7 @@ import typing
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from annotated_types import Ge, Gt, Le, Lt
+from annotated_types import Ge, Le
 from pydantic import (
     AfterValidator,
     BaseModel,
@@ -44,7 +44,7 @@ from flexmbd.errors import ModelError, OptionsError
 from flexmbd.model import time_functions as tf
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
 from flexmbd.model.model import Model
-from flexmbd.model.options import NewtonSettings, SolverOptions
+from flexmbd.model.options import DEFAULTS, NewtonSettings, SolverOptions
 from flexmbd.model.sections import (
     Material,
     Section,
@@ -472,23 +472,29 @@ SensorTable = Annotated[KinematicSensor | StrainSensor | StressSensor | Reaction
 
 
 # --- run settings -------------------------------------------------------------------------------------------------
+_DYNAMIC = DEFAULTS["dynamic"]
+_NEWTON = _DYNAMIC["newton"]
+
+
 class NewtonTable(_Table):
-    relative_tolerance: Annotated[Number, Gt(0), Lt(1)] = 1e-8
-    absolute_tolerance: Annotated[Number, Gt(0)] = 1e-10
-    multiplier_tolerance: Annotated[Number, Gt(0), Lt(1)] | None = None
-    constraint_tolerance: Annotated[Length, Gt(0)] = 1e-11
-    max_iterations: Annotated[int, Strict(), Ge(1), Le(1000)] = 12
-    modified: Flag = True
+    """Newton settings; defaults and ranges are the core's (``flexmbd.model.options``)."""
+
+    relative_tolerance: Number = _NEWTON["relative_tolerance"]
+    absolute_tolerance: Number = _NEWTON["absolute_tolerance"]
+    multiplier_tolerance: Number | None = _NEWTON["multiplier_tolerance"]
+    constraint_tolerance: Length = _NEWTON["constraint_tolerance"]
+    max_iterations: Annotated[int, Strict(), Ge(1), Le(1000)] = _NEWTON["max_iterations"]
+    modified: Flag = _NEWTON["modified"]
 
 
 class SolverTable(_Table):
     """Generalized-α time integration from t = 0 to ``t_end``."""
 
     t_end: PositiveTime
-    dt: PositiveTime = Field(1e-4, validate_default=True)
-    rho_inf: Annotated[Number, Ge(0), Le(1)] = 0.9
-    output_interval: PositiveTime | None = None
-    min_step: PositiveTime | None = None
+    dt: PositiveTime = Field(_DYNAMIC["dt"], validate_default=True)
+    rho_inf: Number = _DYNAMIC["rho_inf"]
+    output_interval: PositiveTime | None = _DYNAMIC["output_interval"]
+    min_step: PositiveTime | None = _DYNAMIC["min_step"]
     newton: NewtonTable = NewtonTable()
 
     @field_validator("dt", "output_interval")
@@ -629,8 +635,8 @@ class LoadedModel:
         model = self.build()
         try:
             model.check_simulation(self.spec.solver.t_end, self.spec.solver.options(record_state=True))
-        except OptionsError as e:
-            raise self.error(("solver",), str(e)) from None
+        except OptionsError as e:  # the core names the option
+            raise self.error(("solver", *(e.option or "").split(".")), str(e)) from None
         study = self.spec.report.mesh_study
         if study is None:
             return model
@@ -697,13 +703,13 @@ class LoadedModel:
                     (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
                 ) from None
         try:
-            layout = model.assemble()
+            system = model.assemble()
         except ModelError as e:  # the core names the item at fault
             kinds = [k for k in COLLECTIONS if e.item is not None and e.item in getattr(spec, k)]
             if kinds:
                 raise self.error((kinds[0], str(e.item)), str(e)) from None
             raise ModelFileError(str(e), path=self.path) from None
-        columns = layout["sensor_columns"]
+        columns = [column for column, *_ in system.sensor_columns]
         twice = [c for c, n in collections.Counter(columns).items() if n > 1]
         if twice:  # the results file keeps one dataset per column
             owners = [n for n in spec.sensor if twice[0] == n or twice[0].startswith(f"{n}_")]
@@ -736,7 +742,7 @@ class LoadedModel:
                     f"element = {shown(m.element)} is not allowed; beam {shown(m.beam)} has elements 0 … "
                     f"{beam.elements - 1}",
                 )
-            return BeamPoint(m.beam, _element_arc_length(model, m.beam, m.element, m.xi or 0.0))
+            return BeamPoint(m.beam, beam.geometry.arc_length(m.element, m.xi or 0.0))
         s = {"start": 0.0, "end": beam.length}.get(m.s, m.s)  # type: ignore[arg-type]
         if not 0.0 <= float(s) <= beam.length * (1 + 1e-12):  # type: ignore[arg-type]
             raise self.error(
@@ -871,15 +877,6 @@ def _overlap(field: str, key: str) -> bool:
 def _names(items: Any) -> str:
     names = sorted(items)
     return ", ".join(map(shown, names)) if names else "none"
-
-
-def _element_arc_length(model: Model, beam: str, element: int, xi: float) -> float:
-    """Arc length [m] of local coordinate ξ of element ``element`` (numbered from 0 along the whole beam)."""
-    for seg in model.beams[beam].segments:
-        if element < seg.elements:
-            return seg.start_arc_length + (element + xi) * seg.length / seg.elements
-        element -= seg.elements
-    raise AssertionError("element checked against the beam's element count")
 
 
 def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> LoadedModel:

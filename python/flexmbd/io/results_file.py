@@ -9,7 +9,7 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - ``model`` attribute ``json``: the model's declarations (``Model.to_dict``), enough to rebuild and re-run it;
 - ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``;
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>``; ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
-  Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated>`` [J]; ``constraint_violation``;
+  Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J]; ``constraint_violation``;
   and with the full state ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon).
 
 Crash consistency. The file is created as ``NAME.partial`` with every dataset, switched to HDF5's single-writer /
@@ -36,212 +36,26 @@ import json
 import os
 import re
 import warnings
-from collections.abc import Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import h5py
 import numpy as np
 
-from flexmbd._core import __version__
-from flexmbd.errors import ResultsFileError, ResultsWriteError, UnfinishedRunWarning
-from flexmbd.post.results import SimulationResult, joint_rows
+from flexmbd.errors import ResultsFileError, UnfinishedRunWarning
+from flexmbd.io.results_format import (
+    ENERGIES,
+    FORMAT,
+    READ_ATTEMPTS,
+    SIGNATURE,
+    STATE,
+    UNFINISHED,
+    VERSION,
+    hdf5_reason,
+)
+from flexmbd.model.model import Model
+from flexmbd.post.results import SimulationResult
 from flexmbd.units import shown
-
-if TYPE_CHECKING:
-    from flexmbd.model.model import Model
-
-FORMAT, VERSION = "flexmbd-results", 1
-ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipated")
-STATE = ("q", "v", "a", "lambda")
-INTERRUPTED = "interrupted by the user (Ctrl-C)"
-UNFINISHED = "did not finish (killed or still running)"
-# HDF5's exceptions for a failed write (disk full, file-size limit, I/O error): OSError from writes, RuntimeError
-# from flushes and closes
-WRITE_FAILURES = (OSError, RuntimeError)
-SIGNATURE = b"\x89HDF\r\n\x1a\n"
-# HDF5 retries a metadata read that fails its checksum, for a writer may be changing it; its default of 100 tries
-# in SWMR mode, with waits doubling up to 36 s, makes a damaged file take about 40 minutes to fail; 30 tries take
-# about 1 s in all
-READ_ATTEMPTS = 30
-
-
-def _partial(path: Path) -> Path:
-    """Where a file is written before it is complete enough to bear its name."""
-    return path.with_name(path.name + ".partial")
-
-
-def _hdf5_reason(error: BaseException) -> str:
-    """The system's reason in HDF5's multi-line message ("File too large (errno 27)"), else its first line."""
-    text = str(error)
-    found = re.search(r"errno = (\d+), error message = '([^']*)'", text)
-    if found:
-        return f"{found.group(2)} (errno {found.group(1)})"
-    return text.splitlines()[0] if text else type(error).__name__
-
-
-def _abandon(file: h5py.File | None) -> None:
-    """Closes a file whose last write failed. HDF5 still holds the changes it could not write and would try again on
-    closing, fail, and leave h5py printing errors at exit (or crash it); pointing the file's descriptor at
-    /dev/null first lets the close succeed while the file on disk keeps what its last successful flush wrote."""
-    if file is None or not file.id.valid:
-        return
-    try:
-        null = os.open(os.devnull, os.O_RDWR)
-        os.dup2(null, file.id.get_vfd_handle())
-        os.close(null)
-        file.close()
-    except WRITE_FAILURES:  # nothing more can be done for this handle; the file on disk is already as it stays
-        pass
-
-
-class ResultsWriter:
-    """Creates the file and appends outputs (the dicts the core hands over) as they come. A failed write raises
-    ``ResultsWriteError`` and stops all further writing; the file keeps the outputs written before."""
-
-    def __init__(self, path: str | Path, model: Model, layout: dict[str, Any], options_json: str, t_end: float) -> None:
-        self.path = Path(path)
-        self._model, self._layout = model, layout
-        self._joints = joint_rows(layout)
-        self._columns = list(layout["sensor_columns"])
-        self._written = 0  # rows written to every dataset and flushed
-        self._t_written = 0.0  # the time of the last of them [s]
-        self._failure = ""  # why writing stopped
-        self._complete: dict[str, Any] | None = None  # the whole results, once the core has handed them over
-        ndof, ncon = layout["ndof"], layout["ncon"]
-        recorded = json.loads(options_json).get("record_state", True)
-        self._state_widths = {k: w for k, w in zip(STATE, (ndof, ndof, ndof, ncon), strict=True) if recorded and w}
-        partial = _partial(self.path)
-        self._file: h5py.File | None = None
-        self._sets: dict[str, h5py.Dataset] = {}
-        try:
-            self.path.unlink(missing_ok=True)  # a file left by an earlier run must not pass for this one's
-            # no file lock, so the file can be looked at while the run goes on (it is flushed after every chunk)
-            self._file = f = h5py.File(partial, "w", libver="latest", locking=False)
-            f.attrs.update(
-                {
-                    "format": FORMAT,
-                    "version": VERSION,
-                    "flexmbd_version": __version__,
-                    "units": "SI",
-                    "status": "running",
-                    "message": "",
-                    "t_end": t_end,
-                }
-            )
-            f.create_group("model").attrs["json"] = json.dumps(model.to_dict())
-            f.create_group("solver").attrs["options_json"] = options_json
-            self._create("t", (), np.nan)
-            for column in self._columns:
-                self._create(f"sensors/{column}", ())
-            for joint in self._joints:
-                self._create(f"reactions/{joint}", (3,))
-            for name in ENERGIES:
-                self._create(f"energies/{name}", ())
-            self._create("constraint_violation", ())
-            for key, width in self._state_widths.items():
-                self._create(f"state/{key}", (width,))
-            f.swmr_mode = True  # every object exists: from here on the file stays valid whenever writing stops
-            partial.replace(self.path)
-        except WRITE_FAILURES as e:
-            self._stop(e)
-            with contextlib.suppress(OSError):
-                partial.unlink(missing_ok=True)
-            raise ResultsWriteError(f"cannot create the results file {self.path}: {self._failure}") from None
-
-    def _create(self, name: str, row: tuple[int, ...], fill: float = 0.0) -> None:
-        assert self._file is not None
-        # kept open: closing a dataset flushes it, and a failure there could not be caught
-        self._sets[name] = self._file.create_dataset(
-            name, shape=(0, *row), maxshape=(None, *row), dtype="f8", chunks=(1024, *row), fillvalue=fill
-        )
-
-    def _stop(self, error: BaseException) -> None:
-        self._failure = _hdf5_reason(error)
-        _abandon(self._file)
-
-    def _saved(self) -> str:
-        if not self._written:
-            return "it holds no outputs"
-        return f"it keeps the outputs up to t = {self._t_written:.6g} s and opens with flexmbd.read_results"
-
-    def _error(self) -> ResultsWriteError:
-        """The failure, with the run's results so far when the core has handed them all over."""
-        error = ResultsWriteError(f"cannot write the results file {self.path}: {self._failure}; {self._saved()}")
-        if self._complete is not None:
-            error.results = SimulationResult(self._model, self._layout, self._complete)  # type: ignore[attr-defined]
-        return error
-
-    def _rows(self, raw: dict[str, Any], start: int) -> dict[str, np.ndarray]:
-        """Rows ``start:`` of ``raw`` per dataset, ``t`` last."""
-        total = len(raw["t"])
-        rows: dict[str, np.ndarray] = {}
-        sensors = raw["sensors"].reshape(total, len(self._columns))
-        for k, column in enumerate(self._columns):
-            rows[f"sensors/{column}"] = sensors[start:, k]
-        reactions = raw["reactions"].reshape(total, len(self._joints), 3)
-        for joint, k in self._joints.items():
-            rows[f"reactions/{joint}"] = reactions[start:, k, :]
-        for name in ENERGIES:
-            rows[f"energies/{name}"] = raw[name][start:]
-        rows["constraint_violation"] = raw["constraint_violation"][start:]
-        for key, width in self._state_widths.items():
-            rows[f"state/{key}"] = raw[key].reshape(total, width)[start:]
-        rows["t"] = raw["t"][start:]
-        return rows
-
-    def append(self, raw: dict[str, Any], first: int = 0) -> None:
-        """Appends the outputs of a core results dict not yet in the file: those after the last time written. They
-        are found by time, not from ``first`` (the outputs the core had handed over before), so that the outputs of
-        a call stopped part-way (Ctrl-C, SIGTERM) are written by the next one; the final call gets the whole results
-        (they carry ``delivered``)."""
-        if "delivered" in raw:
-            self._complete = raw
-        if self._failure:
-            return
-        assert self._file is not None
-        start = int(np.searchsorted(raw["t"], self._t_written, side="right")) if self._written else 0
-        n = len(raw["t"]) - start
-        if n <= 0:
-            return
-        rows = self._rows(raw, start)
-        t = rows.pop("t")
-        try:
-            for name, values in rows.items():
-                self._put(name, values)
-            self._file.flush()  # every other dataset holds the rows before t does
-            self._put("t", t)
-            self._file.flush()
-        except WRITE_FAILURES as e:
-            self._stop(e)
-            raise self._error() from None
-        # both stored after every call, so no signal handler can run between them
-        self._written, self._t_written = self._written + n, float(t[-1])
-
-    def _put(self, name: str, values: np.ndarray) -> None:
-        d = self._sets[name]
-        d.resize(self._written + len(values), axis=0)
-        d[self._written :] = values
-
-    def close(self, status: str, message: str, stats: dict[str, Any]) -> None:
-        """Closes the file and records how the run ended; ``ResultsWriteError`` (with the results) if writing failed
-        at any point, the file then keeping the outputs written before."""
-        if self._failure:
-            raise self._error()
-        assert self._file is not None
-        final: h5py.File | None = None
-        try:
-            self._file.close()
-            final = h5py.File(self.path, "r+", libver="latest", locking=False)  # attributes cannot change in SWMR
-            final.attrs["status"] = status
-            final.attrs["message"] = message or (INTERRUPTED if status == "interrupted" else "")
-            final["solver"].attrs["stats_json"] = json.dumps(stats)
-            final.close()
-        except WRITE_FAILURES as e:
-            self._failure = _hdf5_reason(e)
-            _abandon(self._file)
-            _abandon(final)
-            raise self._error() from None
 
 
 def _unclosed(path: Path) -> bool:
@@ -273,7 +87,7 @@ def _reason_to_open(error: Exception) -> str:
     truncated = re.search(r"eof = (\d+).*stored_eof = (\d+)", text)
     if truncated:
         return f"the file is truncated: {truncated.group(1)} of its {truncated.group(2)} bytes are there"
-    return f"cannot be opened as HDF5: {_hdf5_reason(error)}"
+    return f"cannot be opened as HDF5: {hdf5_reason(error)}"
 
 
 def _shown(value: Any) -> str:
@@ -312,8 +126,6 @@ def _dataset(f: h5py.File, name: str, row: tuple[int, ...]) -> np.ndarray:
 
 def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float]:
     """The model, the results, the status and t_end of an open results file; ValueError naming the fault."""
-    from flexmbd.model.model import Model
-
     found = f.attrs.get("format")
     if found != FORMAT:
         raise ValueError(f"a valid HDF5 file but not a flexmbd results file (format attribute {_shown(found)})")
@@ -326,16 +138,16 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     record = _json_record(f["model"] if "model" in f else f, "json", "model record")
     try:
         model = Model.from_dict(record)
-        layout = model.assemble()
+        system = model.assemble()
     except (AttributeError, KeyError, TypeError, ValueError, RecursionError) as e:
         detail = f"no {e}" if isinstance(e, KeyError) else str(e)
         raise ValueError(f"the model record (model/json) does not describe a valid model: {detail}") from None
     stats = _json_record(f["solver"] if "solver" in f else f, "stats_json", "solver statistics", default="{}")
     if not isinstance(stats, dict):
         raise ValueError("the solver statistics (solver/stats_json) are not a JSON object")
-    ndof, ncon = layout["ndof"], layout["ncon"]
-    joints = joint_rows(layout)
-    columns = list(layout["sensor_columns"])
+    ndof, ncon = system.ndof, system.ncon
+    joints = system.joints
+    columns = [column for column, *_ in system.sensor_columns]
     data = {"t": _dataset(f, "t", ())}
     for c in columns:
         data[f"sensors/{c}"] = _dataset(f, f"sensors/{c}", ())
@@ -354,21 +166,18 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     n = min(int(broken[0]) if broken.size else len(t), *(len(v) for v in data.values()))
     data = {k: v[:n] for k, v in data.items()}
     raw: dict[str, Any] = {
-        "ndof": ndof,
-        "ncon": ncon,
         "t": data["t"],
-        "sensor_columns": columns,
-        "sensors": np.column_stack([data[f"sensors/{c}"] for c in columns]).ravel() if columns else np.zeros(0),
-        "reactions": np.stack([data[f"reactions/{j}"] for j in joints], axis=1).ravel() if joints else np.zeros(0),
+        "sensors": np.column_stack([data[f"sensors/{c}"] for c in columns]) if columns else np.zeros((n, 0)),
+        "reactions": np.stack([data[f"reactions/{j}"] for j in joints], axis=1) if joints else np.zeros((n, 0, 3)),
         "constraint_violation": data["constraint_violation"],
         "stats": stats,
     }
     for name in ENERGIES:
         raw[name] = data[f"energies/{name}"]
-    for key in STATE:
-        raw[key] = data[f"state/{key}"].ravel() if f"state/{key}" in data else np.zeros(0)
+    for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
+        raw[key] = data.get(f"state/{key}", np.zeros((n if "state/q" in data else 0, width)))
     try:
-        result = SimulationResult(model, layout, raw)
+        result = SimulationResult(model, system, raw)
     except (TypeError, ValueError) as e:
         raise ValueError(f"the solver statistics (solver/stats_json) are damaged: {e}") from None
     result.status = status
@@ -393,7 +202,7 @@ def read_results(path: str | Path) -> tuple[Model, SimulationResult]:
         with f:
             model, result, status, t_end = _read(f, path)
     except (ValueError, KeyError, OSError, RuntimeError) as e:  # but ValueError: HDF5 could not read a damaged part
-        text = e.args[0] if isinstance(e, ValueError) and e.args else f"damaged or truncated: {_hdf5_reason(e)}"
+        text = e.args[0] if isinstance(e, ValueError) and e.args else f"damaged or truncated: {hdf5_reason(e)}"
         raise ResultsFileError(f"{path}: {text}") from None
     if status == "running":
         reached = f"up to t = {result.t[-1]:.6g} s" if len(result.t) else "none"
@@ -403,24 +212,3 @@ def read_results(path: str | Path) -> tuple[Model, SimulationResult]:
             stacklevel=2,
         )
     return model, result
-
-
-@contextlib.contextmanager
-def written_whole(path: Path) -> Iterator[Path]:
-    """A temporary path beside ``path`` to write to, renamed to ``path`` when the block ends without an error and
-    removed otherwise: a file of that name is always whole, also if the process is killed while writing."""
-    partial = _partial(path)
-    try:
-        yield partial
-        partial.replace(path)
-    finally:
-        partial.unlink(missing_ok=True)
-
-
-def write_sensors_csv(result: SimulationResult, path: str | Path) -> None:
-    """Sensors as CSV: a ``t`` column [s] and one column per sensor column, 17 significant digits (exact); always
-    whole (``written_whole``)."""
-    names = list(result.sensors)
-    table = np.column_stack([result.t, *(result.sensors[c] for c in names)])
-    with written_whole(Path(path)) as partial:
-        np.savetxt(partial, table, delimiter=",", header=",".join(["t", *names]), comments="", fmt="%.17g")

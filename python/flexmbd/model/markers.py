@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from flexmbd.model.handles import Beam, name_of
+
 
 @dataclass(frozen=True)
 class Ground:
@@ -29,6 +31,10 @@ class BeamPoint:
 
     beam: str
     arc_length: float
+
+    def __init__(self, beam: str | Beam, arc_length: float) -> None:
+        object.__setattr__(self, "beam", name_of(beam))
+        object.__setattr__(self, "arc_length", arc_length)
 
 
 Marker = Ground | BodyPoint | BeamPoint

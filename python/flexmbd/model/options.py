@@ -1,22 +1,27 @@
-"""Solver options as frozen keyword-only dataclasses with range checks (SI units)."""
+"""Solver options as frozen keyword-only dataclasses (SI units). Their defaults and their ranges are the core's
+(``_core.option_defaults``, ``_core.check_options``): a value out of range raises ``OptionsError`` naming it."""
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from flexmbd import _core
 from flexmbd.errors import OptionsError
 
+DEFAULTS: dict[str, Any] = _core.option_defaults()
+_DYNAMIC, _STATIC = DEFAULTS["dynamic"], DEFAULTS["static"]
+_NEWTON = _DYNAMIC["newton"]
 
-def _check(name: str, value: float, ok: bool, allowed: str) -> None:
-    if not ok:
-        raise OptionsError(f"option '{name}' = {value!r} is not allowed; {allowed}")
 
-
-def _positive(name: str, value: float | None) -> None:
-    if value is not None:
-        _check(name, value, isinstance(value, int | float) and math.isfinite(value) and value > 0, "it must be > 0")
+def _checked(kind: str, settings: dict[str, Any]) -> None:
+    """The core's range check of the options; a value of the wrong type is named too."""
+    try:
+        _core.check_options(kind, settings)
+    except OptionsError:
+        raise
+    except (TypeError, ValueError, OverflowError) as e:
+        raise OptionsError(f"solver options: {e}") from None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -28,40 +33,19 @@ class NewtonSettings:
     ``constraint_tolerance`` (m).
     ``modified`` keeps the factorized iteration matrix while convergence is fast."""
 
-    relative_tolerance: float = 1e-8
-    absolute_tolerance: float = 1e-10
-    multiplier_tolerance: float | None = None
-    constraint_tolerance: float = 1e-11
-    max_iterations: int = 12
-    modified: bool = True
+    relative_tolerance: float = _NEWTON["relative_tolerance"]
+    absolute_tolerance: float = _NEWTON["absolute_tolerance"]
+    multiplier_tolerance: float | None = _NEWTON["multiplier_tolerance"]
+    constraint_tolerance: float = _NEWTON["constraint_tolerance"]
+    max_iterations: int = _NEWTON["max_iterations"]
+    modified: bool = _NEWTON["modified"]
 
     def __post_init__(self) -> None:
-        _check("relative_tolerance", self.relative_tolerance, 0 < self.relative_tolerance < 1, "it must be in (0, 1)")
-        _positive("absolute_tolerance", self.absolute_tolerance)
-        if self.multiplier_tolerance is not None:
-            _check(
-                "multiplier_tolerance",
-                self.multiplier_tolerance,
-                0 < self.multiplier_tolerance < 1,
-                "it must be in (0, 1)",
-            )
-        _positive("constraint_tolerance", self.constraint_tolerance)
-        _check(
-            "max_iterations",
-            self.max_iterations,
-            isinstance(self.max_iterations, int) and self.max_iterations >= 1,
-            "it must be an integer ≥ 1",
-        )
+        _checked("newton", self.to_spec())
 
     def to_spec(self) -> dict[str, Any]:
-        return {
-            "relative_tolerance": self.relative_tolerance,
-            "absolute_tolerance": self.absolute_tolerance,
-            "multiplier_tolerance": self.multiplier_tolerance,
-            "constraint_tolerance": self.constraint_tolerance,
-            "max_iterations": self.max_iterations,
-            "modified": self.modified,
-        }
+        """The settings as the core reads them."""
+        return asdict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -74,34 +58,24 @@ class SolverOptions:
     energies are always kept); min_step: smallest step the step control may use [s] (None: dt/1024).
     """
 
-    dt: float = 1e-4
-    rho_inf: float = 0.9
-    output_interval: float | None = None
-    record_state: bool = True
-    min_step: float | None = None
-    newton: NewtonSettings = NewtonSettings()
+    dt: float = _DYNAMIC["dt"]
+    rho_inf: float = _DYNAMIC["rho_inf"]
+    output_interval: float | None = _DYNAMIC["output_interval"]
+    record_state: bool = _DYNAMIC["record_state"]
+    min_step: float | None = _DYNAMIC["min_step"]
+    newton: NewtonSettings = field(default_factory=NewtonSettings)
 
     def __post_init__(self) -> None:
-        _positive("dt", self.dt)
-        _check(
-            "rho_inf",
-            self.rho_inf,
-            isinstance(self.rho_inf, int | float) and 0 <= self.rho_inf <= 1,
-            "it must be in [0, 1]",
-        )
-        _positive("output_interval", self.output_interval)
-        _positive("min_step", self.min_step)
+        if not isinstance(self.newton, NewtonSettings):
+            raise OptionsError(f"option 'newton' = {self.newton!r} must be a NewtonSettings")
+        _checked("dynamic", self._settings())
+
+    def _settings(self) -> dict[str, Any]:
+        return {**{k: v for k, v in asdict(self).items() if k != "newton"}, "newton": self.newton.to_spec()}
 
     def to_spec(self, t_end: float) -> dict[str, Any]:
-        return {
-            "t_end": t_end,
-            "dt": self.dt,
-            "rho_inf": self.rho_inf,
-            "output_interval": self.output_interval,
-            "record_state": self.record_state,
-            "min_step": self.min_step,
-            "newton": self.newton.to_spec(),
-        }
+        """The options of a run to ``t_end`` [s] as the core reads them."""
+        return {"t_end": t_end, **self._settings()}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -109,24 +83,16 @@ class StaticOptions:
     """Static equilibrium: loads applied in ``load_steps`` equal increments to start with (halved on failure down to
     ``min_load_increment``), evaluated at ``time`` [s]."""
 
-    load_steps: int = 1
-    min_load_increment: float = 1e-4
-    time: float = 0.0
-    newton: NewtonSettings = NewtonSettings(max_iterations=25)
+    load_steps: int = _STATIC["load_steps"]
+    min_load_increment: float = _STATIC["min_load_increment"]
+    time: float = _STATIC["time"]
+    newton: NewtonSettings = field(default_factory=lambda: NewtonSettings(**_STATIC["newton"]))
 
     def __post_init__(self) -> None:
-        _check(
-            "load_steps",
-            self.load_steps,
-            isinstance(self.load_steps, int) and self.load_steps >= 1,
-            "it must be an integer ≥ 1",
-        )
-        _check("min_load_increment", self.min_load_increment, 0 < self.min_load_increment <= 1, "it must be in (0, 1]")
+        if not isinstance(self.newton, NewtonSettings):
+            raise OptionsError(f"option 'newton' = {self.newton!r} must be a NewtonSettings")
+        _checked("static", self.to_spec())
 
     def to_spec(self) -> dict[str, Any]:
-        return {
-            "load_steps": self.load_steps,
-            "min_load_increment": self.min_load_increment,
-            "time": self.time,
-            "newton": self.newton.to_spec(),
-        }
+        """The options as the core reads them."""
+        return {**{k: v for k, v in asdict(self).items() if k != "newton"}, "newton": self.newton.to_spec()}

@@ -18,7 +18,8 @@ import numpy as np
 from flexmbd import _core
 
 if TYPE_CHECKING:
-    from flexmbd.model.model import Beam, Model
+    from flexmbd.model.handles import Beam
+    from flexmbd.model.model import Model
 
 Fibre = float | Literal["top", "bottom"]
 Curvature = Literal["exact", "small_strain"]
@@ -60,78 +61,28 @@ def fibre_position(beam: Beam, fibre: Fibre) -> float:
     return float(fibre)
 
 
-def grid(beam: Beam, points_per_element: int) -> BeamPoints:
-    """``points_per_element`` equally spaced points per element, both ends included (element ends appear twice,
-    once for each element, so stress jumps show)."""
-    if points_per_element < 2:
-        raise ValueError("points_per_element must be at least 2 (both element ends)")
-    xi = np.linspace(0.0, 1.0, points_per_element)
-    elements, xis, arcs = [], [], []
-    first = 0
-    for seg in beam.segments:
-        le = seg.length / seg.elements
-        for k in range(seg.elements):
-            elements += [first + k] * len(xi)
-            xis += list(xi)
-            arcs += list(seg.start_arc_length + (k + xi) * le)
-        first += seg.elements
-    return BeamPoints(np.array(elements), np.array(xis), np.array(arcs))
-
-
-def at_arc_lengths(beam: Beam, arc_lengths: np.ndarray) -> BeamPoints:
-    """The points at reference arc lengths s [m] (an element boundary belongs to the element before it)."""
-    elements, xis = [], []
-    for s in np.atleast_1d(arc_lengths):
-        seg, local = beam.locate(float(s))
-        first = sum(g.elements for g in beam.segments[: beam.segments.index(seg)])
-        le = seg.length / seg.elements
-        k = min(int(local / le), seg.elements - 1)
-        elements.append(first + k)
-        xis.append(min(max(local / le - k, 0.0), 1.0))
-    return BeamPoints(np.array(elements), np.array(xis), np.atleast_1d(np.asarray(arc_lengths, dtype=float)))
-
-
 def evaluate(
-    model: Model,
-    beam_name: str,
+    system: _core.System,
+    beam: str,
     points: BeamPoints,
     fibres: list[float],
     states: np.ndarray,
     curvature: Curvature = "exact",
 ) -> SectionTable:
-    """Section quantities and stresses of a beam at ``points`` for every row of ``states`` (n_states, ndof)."""
-    beam = model.beams[beam_name]
-    spec = model.to_json()
-    states = np.atleast_2d(states)
-    n_states = states.shape[0]
-    flat = [float(v) for v in states.ravel()]
-    n_points, n_fibres = len(points.element), len(fibres)
-    out = {k: np.empty((n_states, n_points)) for k in ("strain", "curvature", "axial_force", "bending_moment")}
-    out |= {k: np.empty((n_states, n_points, n_fibres)) for k in ("stress", "bending_stress")}
-    first = 0
-    for seg in beam.segments:
-        mask = (points.element >= first) & (points.element < first + seg.elements)
-        if mask.any():
-            raw = _core.beam_stress(
-                spec,
-                seg.name,
-                [int(e - first) for e in points.element[mask]],
-                [float(x) for x in points.xi[mask]],
-                fibres,
-                flat,
-                curvature,
-            )
-            n = int(mask.sum())
-            for key, values in out.items():
-                values[:, mask] = raw[key].reshape(n_states, n, *values.shape[2:])
-        first += seg.elements
-    return SectionTable(points, np.array(fibres), **out)
+    """Section quantities and stresses of a beam at ``points`` for every row of ``states`` (n_states, ndof), in one
+    call of the compiled system."""
+    states = np.ascontiguousarray(np.atleast_2d(states), dtype=float)
+    fibre_array = np.asarray(fibres, dtype=float)
+    raw = system.section(beam, points.element, points.xi, fibre_array, states, curvature)
+    return SectionTable(points, fibre_array, **raw)
 
 
 class StressAccess:
-    """Stress post-processing of a solution; needs ``_model`` and ``_states()`` (n_states, ndof) and ``times``."""
+    """Stress post-processing of a solution; needs ``_model``, its compiled ``_system``, ``_states()``
+    (n_states, ndof) and ``_times()``."""
 
     _model: Model
+    _system: _core.System
 
     def _states(self) -> np.ndarray:
         raise NotImplementedError
@@ -150,8 +101,12 @@ class StressAccess:
         curvature: Curvature = "exact",
     ) -> SectionTable:
         """Section quantities and fibre stresses at arc lengths s [m] of a beam for every output."""
-        points = at_arc_lengths(self._model.beams[beam], np.atleast_1d(arc_lengths))
-        return evaluate(self._model, beam, points, self._fibres(beam, fibres), self._states(), curvature)
+        s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
+        points = BeamPoints(*self._system.locate(beam, s), s)
+        return self._evaluate(beam, points, fibres, curvature)
+
+    def _evaluate(self, beam: str, points: BeamPoints, fibres: tuple[Fibre, ...], curvature: Curvature) -> SectionTable:
+        return evaluate(self._system, beam, points, self._fibres(beam, fibres), self._states(), curvature)
 
     def section_at(
         self,
@@ -163,13 +118,9 @@ class StressAccess:
     ) -> SectionTable:
         """Section quantities and fibre stresses at local coordinate ξ ∈ [0, 1] of element ``element`` (numbered
         from 0 along the whole beam) for every output."""
-        b = self._model.beams[beam]
-        if not (0 <= element < b.elements and 0.0 <= xi <= 1.0):
-            raise ValueError(f"element {element} must be in 0 … {b.elements - 1} and ξ = {xi} in [0, 1]")
-        ends = grid(b, 2).arc_length
-        start, length = float(ends[2 * element]), float(ends[2 * element + 1] - ends[2 * element])
-        points = BeamPoints(np.array([element]), np.array([xi]), np.array([start + xi * length]))
-        return evaluate(self._model, beam, points, self._fibres(beam, fibres), self._states(), curvature)
+        e, x = np.array([element], dtype=np.int64), np.array([xi], dtype=float)
+        points = BeamPoints(e, x, self._system.arc_lengths(beam, e, x))
+        return self._evaluate(beam, points, fibres, curvature)
 
     def fibre_stress(
         self, beam: str, arc_length: float, fibre: Fibre = "top", curvature: Curvature = "exact"
@@ -186,8 +137,8 @@ class StressAccess:
     ) -> SectionTable:
         """Everything along a beam, ``points_per_element`` points per element, at every output (paper Fig. 9, 10:
         index the time axis)."""
-        points = grid(self._model.beams[beam], points_per_element)
-        return evaluate(self._model, beam, points, self._fibres(beam, fibres), self._states(), curvature)
+        points = BeamPoints(*self._system.grid(beam, points_per_element))
+        return self._evaluate(beam, points, fibres, curvature)
 
     def stress_envelope(
         self,
@@ -205,15 +156,10 @@ class StressAccess:
     ) -> SectionTable:
         """Values at the Barlow points ξ = ½ ∓ 1/(2√3) of every element, the most accurate stresses of the
         element."""
-        b = self._model.beams[beam]
-        everything = grid(b, 2)
-        elements = np.repeat(np.arange(b.elements), 2)
-        xi = np.tile(BARLOW_POINTS, b.elements)
-        le = np.repeat([seg.length / seg.elements for seg in b.segments for _ in range(seg.elements)], 2)
-        arcs = everything.arc_length + (xi - everything.xi) * le
-        return evaluate(
-            self._model, beam, BeamPoints(elements, xi, arcs), self._fibres(beam, fibres), self._states(), curvature
-        )
+        n = self._model.beams[beam].elements
+        elements, xi = np.repeat(np.arange(n, dtype=np.int64), 2), np.tile(BARLOW_POINTS, n)
+        points = BeamPoints(elements, xi, self._system.arc_lengths(beam, elements, xi))
+        return self._evaluate(beam, points, fibres, curvature)
 
     def stress_jumps(
         self, beam: str, fibres: tuple[Fibre, ...] = ("top", "bottom"), curvature: Curvature = "exact"

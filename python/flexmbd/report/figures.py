@@ -29,25 +29,11 @@ if TYPE_CHECKING:
 MPA = 1e-6  # MPa per Pa
 DPI = 110
 
-# column suffixes and units of each sensor quantity (see Model.add_*sensor)
-SENSOR_COLUMNS = {
-    "position": (("_x", "m"), ("_y", "m")),
-    "velocity": (("_vx", "m/s"), ("_vy", "m/s")),
-    "acceleration": (("_ax", "m/s²"), ("_ay", "m/s²")),
-    "beam_strain": (("_strain", "–"), ("_curvature", "1/m"), ("_axial_force", "N"), ("_bending_moment", "N·m")),
-    "beam_stress": (("", "Pa"),),
-    "reaction": (("_fx", "N"), ("_fy", "N"), ("_mz", "N·m")),
-}
-
 
 def sensor_columns(model: Model) -> dict[str, tuple[str, str, str]]:
-    """Every sensor column of a model → (sensor name, quantity, SI unit), in the order of the declarations."""
-    out = {}
-    for sensor in model.to_spec()["sensors"]:
-        kind = sensor["quantity"]["type"]
-        for suffix, unit in SENSOR_COLUMNS[kind]:
-            out[sensor["name"] + suffix] = (sensor["name"], kind, unit)
-    return out
+    """Every sensor column of a model → (sensor name, quantity, SI unit), in the order of the declarations (the
+    core's columns)."""
+    return {column: (sensor, kind, unit) for column, sensor, kind, unit in model.assemble().sensor_columns}
 
 
 def stress_sensor_columns(model: Model) -> list[str]:

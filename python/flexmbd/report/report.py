@@ -26,8 +26,9 @@ import numpy as np
 
 from flexmbd.io.model_file import FatigueTable, ReportTable
 from flexmbd.io.paraview import write_vtk_series
-from flexmbd.io.results_file import UNFINISHED, read_results
-from flexmbd.job import RUN_FORMAT, RUN_VERSION
+from flexmbd.io.results_file import read_results
+from flexmbd.io.results_format import UNFINISHED
+from flexmbd.io.run_record import RUN_FORMAT, RUN_VERSION
 from flexmbd.model.model import Model
 from flexmbd.post.fatigue import assess_beam, count_cycles, parse_mean_stress, parse_sn_curve
 from flexmbd.post.results import SimulationResult
@@ -162,7 +163,7 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
     deformation (largest node displacement), the first natural frequencies about the unloaded initial state,
     model size and solver statistics. SI units."""
     settings = run["report"]
-    layout = model.assemble()
+    system = model.assemble()
     displacement = figures.largest_node_displacement(result)
     k = int(np.argmax(displacement))
     columns = deflection_columns(model, run)
@@ -170,7 +171,7 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
     if columns:
         deflection = {"columns": columns, "unit": figures.sensor_columns(model)[columns[0]][2]}
         deflection |= largest_change(result, columns)
-    modes = min(settings["modes"], layout["ndof"] - layout["ncon"])  # no more than the degrees of freedom
+    modes = min(settings["modes"], system.ndof - system.ncon)  # no more than the degrees of freedom
     return {
         "format": SUMMARY_FORMAT,
         "version": SUMMARY_VERSION,
@@ -182,8 +183,8 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "t_end": run.get("t_end"),
         "t_last": float(result.t[-1]),
         "outputs": len(result.t),
-        "ndof": layout["ndof"],
-        "ncon": layout["ncon"],
+        "ndof": system.ndof,
+        "ncon": system.ncon,
         "max_stress": result.max_stress(settings["points_per_element"]) if model.beams else None,
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.t[k])},

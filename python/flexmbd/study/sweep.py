@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from flexmbd.io.results_file import written_whole
+from flexmbd.io.results_format import written_whole
 from flexmbd.job import output_directory
 from flexmbd.post.results import COMPLETED
 from flexmbd.study.study import STATISTICS, Case, CollectTable, Study

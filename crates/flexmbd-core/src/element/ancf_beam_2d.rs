@@ -62,12 +62,16 @@ pub struct BeamProperties {
 /// one 2-vector of nodal coordinates).
 #[derive(Clone, Copy, Debug)]
 pub struct HermiteShape {
+    /// Shape functions S1…S4 at ξ.
     pub s: [f64; 4],
+    /// First derivatives dS/dx [1/m, –, 1/m, –].
     pub sx: [f64; 4],
+    /// Second derivatives d²S/dx² [1/m², 1/m, 1/m², 1/m].
     pub sxx: [f64; 4],
 }
 
 impl HermiteShape {
+    /// Shape functions at ξ ∈ [0, 1] of an element of length `l` [m].
     pub fn at(xi: f64, l: f64) -> Self {
         let (x2, x3) = (xi * xi, xi * xi * xi);
         HermiteShape {
@@ -101,12 +105,15 @@ impl HermiteShape {
         )
     }
 
+    /// Position r = S e [m].
     pub fn position(&self, e: &Vec8) -> Vec2 {
         Self::combine(&self.s, e)
     }
+    /// Slope r′ = S′ e (dimensionless).
     pub fn slope(&self, e: &Vec8) -> Vec2 {
         Self::combine(&self.sx, e)
     }
+    /// Second derivative r″ = S″ e [1/m].
     pub fn second_derivative(&self, e: &Vec8) -> Vec2 {
         Self::combine(&self.sxx, e)
     }
@@ -223,8 +230,11 @@ impl Default for BeamIntegration {
 /// its derivatives ∂Q/∂e (tangent stiffness) and ∂Q/∂ė (damping matrix).
 #[derive(Clone, Debug, Default)]
 pub struct ElementForces {
+    /// Generalized force Q = ∂U/∂e plus damping (N on positions, N·m on slopes).
     pub force: Vec8,
+    /// Tangent stiffness ∂Q/∂e; filled only when the tangent is requested.
     pub stiffness: Mat8,
+    /// Damping matrix ∂Q/∂ė; filled only when the tangent is requested.
     pub damping: Mat8,
 }
 
@@ -233,8 +243,11 @@ pub struct ElementForces {
 pub struct AncfBeam2d {
     /// Undeformed length l [m].
     pub length: f64,
+    /// Section stiffness, mass and damping.
     pub properties: BeamProperties,
+    /// Axial strain measure.
     pub strain: AxialStrain,
+    /// Curvature measure of the bending energy.
     pub curvature: CurvatureMeasure,
     /// Reference (stress-free) nodal coordinates.
     pub reference: Vec8,

@@ -19,13 +19,18 @@ use crate::system::{Energies, MatrixCoefficients, System};
 /// The method's coefficients for a spectral radius ρ∞.
 #[derive(Clone, Copy, Debug)]
 pub struct GeneralizedAlpha {
+    /// α_m = (2ρ∞ − 1)/(ρ∞ + 1).
     pub alpha_m: f64,
+    /// α_f = ρ∞/(ρ∞ + 1).
     pub alpha_f: f64,
+    /// γ = ½ + α_f − α_m.
     pub gamma: f64,
+    /// β = ¼(γ + ½)².
     pub beta: f64,
 }
 
 impl GeneralizedAlpha {
+    /// The coefficients for spectral radius `rho_inf` ρ∞ ∈ [0, 1].
     pub fn new(rho_inf: f64) -> Self {
         let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
         let alpha_f = rho_inf / (rho_inf + 1.0);

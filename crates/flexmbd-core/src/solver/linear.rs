@@ -35,10 +35,12 @@ impl SparsityPattern {
         SparsityPattern { n, col_ptr, row_idx }
     }
 
+    /// Dimension n of the matrix.
     pub fn dim(&self) -> usize {
         self.n
     }
 
+    /// Number of stored entries.
     pub fn nnz(&self) -> usize {
         self.row_idx.len()
     }
@@ -88,6 +90,7 @@ pub struct SparseLu {
 }
 
 impl SparseLu {
+    /// Symbolic factorization and buffers for matrices with `pattern`.
     pub fn new(pattern: &SparsityPattern) -> Self {
         let symbolic_pattern = SymbolicSparseColMat::new_checked(
             pattern.n,

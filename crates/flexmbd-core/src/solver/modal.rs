@@ -15,6 +15,7 @@ pub struct ModalResult {
     pub angular_frequencies: Vec<f64>,
     /// f = ω/2π [Hz].
     pub frequencies: Vec<f64>,
+    /// Mode shapes φ, mass-normalized (φᵀ M φ = 1), one ndof vector per frequency.
     pub mode_shapes: Vec<Vec<f64>>,
 }
 

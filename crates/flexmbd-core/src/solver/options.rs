@@ -12,8 +12,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NewtonOptions {
+    /// Relative tolerance rtol of the coordinates, in (0, 1).
     pub relative_tolerance: f64,
+    /// Absolute tolerance atol of the coordinates (m, rad or –).
     pub absolute_tolerance: f64,
+    /// Iteration limit per time step or load increment.
     pub max_iterations: usize,
     /// Estimated error of the multipliers (reactions) relative to the largest one seen; None:
     /// max(100 × `relative_tolerance`, 1e-9).
@@ -40,6 +43,7 @@ impl Default for NewtonOptions {
 }
 
 impl NewtonOptions {
+    /// Checks the ranges of the settings.
     pub fn validate(&self) -> Result<()> {
         if !(self.relative_tolerance > 0.0 && self.relative_tolerance < 1.0) {
             return Err(Error::options(
@@ -104,6 +108,7 @@ pub struct DynamicOptions {
     /// End time [s].
     pub t_end: f64,
     /// Nominal step size h [s].
+    #[serde(default = "default_dt")]
     pub dt: f64,
     /// Spectral radius at infinite frequency ρ∞ ∈ [0, 1] (1: no numerical damping).
     #[serde(default = "default_rho")]
@@ -117,10 +122,14 @@ pub struct DynamicOptions {
     /// Smallest step size the step control may use [s]; None: dt / 2¹⁰.
     #[serde(default)]
     pub min_step: Option<f64>,
+    /// Newton settings.
     #[serde(default)]
     pub newton: NewtonOptions,
 }
 
+fn default_dt() -> f64 {
+    1e-4
+}
 fn default_rho() -> f64 {
     0.9
 }
@@ -129,6 +138,7 @@ fn yes() -> bool {
 }
 
 impl DynamicOptions {
+    /// The settings of a run to `t_end` [s] with nominal step `dt` [s], every other setting at its default.
     pub fn new(t_end: f64, dt: f64) -> Self {
         DynamicOptions {
             t_end,
@@ -141,6 +151,12 @@ impl DynamicOptions {
         }
     }
 
+    /// The settings of a run to `t_end` [s] with every other setting at its default.
+    pub fn until(t_end: f64) -> Self {
+        Self::new(t_end, default_dt())
+    }
+
+    /// Checks every setting and that the step fits in the run.
     pub fn validate(&self) -> Result<()> {
         if !(self.t_end > 0.0 && self.t_end.is_finite()) {
             return Err(Error::options(
@@ -148,11 +164,19 @@ impl DynamicOptions {
                 format!("{} s must be a finite time > 0", self.t_end),
             ));
         }
-        if !(self.dt > 0.0 && self.dt <= self.t_end) {
+        if self.dt > self.t_end {
             return Err(Error::options(
                 "dt",
-                format!("{} s must be > 0 and ≤ t_end = {} s", self.dt, self.t_end),
+                format!("{} s must not be larger than t_end = {} s", self.dt, self.t_end),
             ));
+        }
+        self.validate_settings()
+    }
+
+    /// Checks the settings that do not depend on the end time.
+    pub fn validate_settings(&self) -> Result<()> {
+        if !(self.dt > 0.0 && self.dt.is_finite()) {
+            return Err(Error::options("dt", format!("{} s must be > 0", self.dt)));
         }
         if !(0.0..=1.0).contains(&self.rho_inf) {
             return Err(Error::options("rho_inf", format!("{} is not in [0, 1]", self.rho_inf)));
@@ -200,6 +224,7 @@ impl Default for StaticOptions {
 }
 
 impl StaticOptions {
+    /// Checks the ranges of the settings.
     pub fn validate(&self) -> Result<()> {
         if self.load_steps == 0 {
             return Err(Error::options("load_steps", "must be at least 1"));

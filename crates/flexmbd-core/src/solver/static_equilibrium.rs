@@ -10,9 +10,13 @@ use crate::system::{MatrixCoefficients, System};
 /// A static equilibrium: coordinates, multipliers and solver statistics.
 #[derive(Clone, Debug)]
 pub struct StaticSolution {
+    /// Coordinates q of the equilibrium.
     pub coordinates: Vec<f64>,
+    /// Lagrange multipliers λ.
     pub multipliers: Vec<f64>,
+    /// Converged load increments.
     pub load_increments: usize,
+    /// Newton iterations of the converged increments.
     pub newton_iterations: usize,
 }
 

@@ -18,27 +18,53 @@ type Row16 = SVector<f64, MAX_LOCAL>;
 /// ∂²(a × b)/∂a∂b.
 const CROSS_HESSIAN: Matrix2<f64> = Matrix2::new(0.0, 1.0, -1.0, 0.0);
 
+/// The equations of one joint or driver; d is a marker's direction, p its point, R a rotation.
 #[derive(Clone, Debug)]
 pub enum ConstraintKind {
     /// p_a − p_b = 0.
-    Revolute { a: Marker, b: Marker },
+    Revolute {
+        /// First marker; the reaction is reported on its body.
+        a: Marker,
+        /// Second marker.
+        b: Marker,
+    },
     /// p_a − p_b = 0 and d_a × R(β) d_b = 0.
-    Fixed { a: Marker, b: Marker, relative_angle: f64 },
+    Fixed {
+        /// First marker; the reaction is reported on its body.
+        a: Marker,
+        /// Second marker.
+        b: Marker,
+        /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
+        relative_angle: f64,
+    },
     /// R(α) d_a × (p_b − p_a) − c₀ = 0 and d_a × R(β) d_b = 0.
     Prismatic {
+        /// Marker whose axis b slides along.
         a: Marker,
+        /// Marker that slides.
         b: Marker,
+        /// Angle α of the axis from a's direction [rad].
         axis_angle: f64,
+        /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
         relative_angle: f64,
+        /// Initial value c₀ = R(α) d_a × (p_b − p_a) [m].
         offset: f64,
     },
     /// q_i − f(t) = 0.
-    Prescribed { dof: usize, function: TimeFunction },
+    Prescribed {
+        /// Index i of the prescribed coordinate.
+        dof: usize,
+        /// Its value f(t) (m or rad, or – for slopes).
+        function: TimeFunction,
+    },
 }
 
+/// A joint or driver of the assembled system with its rows and coordinates.
 #[derive(Clone, Debug)]
 pub struct Constraint {
+    /// Name of the joint (`beam:cornerK` for the weld at a beam's K-th corner).
     pub name: String,
+    /// Its equations.
     pub kind: ConstraintKind,
     /// First row of this constraint among all constraint rows.
     pub row: usize,
@@ -110,6 +136,7 @@ fn rotation(beta: f64) -> Matrix2<f64> {
 }
 
 impl ConstraintKind {
+    /// Number of constraint rows (1 to 3).
     pub fn rows(&self) -> usize {
         match self {
             ConstraintKind::Revolute { .. } => 2,

@@ -6,22 +6,30 @@ use crate::math::{perp, rotate, Vec2};
 use crate::time_function::TimeFunction;
 use nalgebra::{SMatrix, SVector};
 
+/// A vector over the local coordinates of a load or spring (at most [`MAX_LOCAL`]).
 pub type LocalVector = SVector<f64, MAX_LOCAL>;
+/// A matrix over the local coordinates of a load or spring.
 pub type LocalMatrix = SMatrix<f64, MAX_LOCAL, MAX_LOCAL>;
 
+/// The generalized force of an external load.
 #[derive(Clone, Debug)]
 pub enum LoadKind {
     /// Q = J_pᵀ F, F = f(t) F₀ (global) or f(t) A(φ) F₀ (follower, marker frame).
     Force(PointForce),
     /// Q = f(t) M₀ ∂φ/∂q.
     Moment {
+        /// Point of application.
         marker: Marker,
+        /// Moment M₀ about e_z [N·m].
         moment: f64,
+        /// Time scale factor f(t).
         function: TimeFunction,
     },
     /// A constant generalized force pattern scaled by f(t) (distributed beam loads).
     Pattern {
+        /// Generalized force at f = 1 as (coordinate index, value) pairs (N on positions, N·m on slopes).
         entries: Vec<(usize, f64)>,
+        /// Time scale factor f(t).
         function: TimeFunction,
     },
 }
@@ -29,9 +37,13 @@ pub enum LoadKind {
 /// A point force F₀ [N] at a marker, scaled by f(t); a follower force turns with the marker.
 #[derive(Clone, Debug)]
 pub struct PointForce {
+    /// Point of application.
     pub marker: Marker,
+    /// Force F₀ [N], global or in the marker's frame for a follower.
     pub force: Vec2,
+    /// Whether the force turns with the marker.
     pub follower: bool,
+    /// Time scale factor f(t).
     pub function: TimeFunction,
 }
 
@@ -48,9 +60,12 @@ impl PointForce {
     }
 }
 
+/// An external load of the assembled system.
 #[derive(Clone, Debug)]
 pub struct Load {
+    /// Name of the load.
     pub name: String,
+    /// Its generalized force.
     pub kind: LoadKind,
     /// Local → global coordinate indices of the state-dependent part.
     pub dofs: Vec<usize>,
@@ -117,27 +132,43 @@ impl LoadKind {
     }
 }
 
+/// The law of a spring–damper.
 #[derive(Clone, Debug)]
 pub enum SpringKind {
+    /// Axial: force k (L − L₀) + c L̇ along the line from a's point to b's.
     Translational {
+        /// First end.
         a: Marker,
+        /// Second end.
         b: Marker,
+        /// Stiffness k [N/m].
         stiffness: f64,
+        /// Damping c [N·s/m].
         damping: f64,
+        /// Rest length L₀ [m].
         rest_length: f64,
     },
+    /// Torsional: moment k (φ_b − φ_a − φ₀) + c (φ̇_b − φ̇_a).
     Rotational {
+        /// First end.
         a: Marker,
+        /// Second end.
         b: Marker,
+        /// Stiffness k [N·m/rad].
         stiffness: f64,
+        /// Damping c [N·m·s/rad].
         damping: f64,
+        /// Rest angle φ₀ [rad].
         rest_angle: f64,
     },
 }
 
+/// A spring–damper of the assembled system.
 #[derive(Clone, Debug)]
 pub struct Spring {
+    /// Name of the spring.
     pub name: String,
+    /// Its law.
     pub kind: SpringKind,
     /// Local → global coordinate indices (marker a's, then marker b's).
     pub dofs: Vec<usize>,
@@ -145,10 +176,15 @@ pub struct Spring {
 
 /// Internal force of a spring–damper over its local coordinates with its derivatives.
 pub struct SpringForces {
+    /// Internal force f (N on positions, N·m on slopes and angles).
     pub force: LocalVector,
+    /// Stiffness ∂f/∂q, without the damping force's dependence on q.
     pub stiffness: LocalMatrix,
+    /// Damping matrix ∂f/∂q̇.
     pub damping: LocalMatrix,
+    /// Potential energy V = ½ k Δ² [J], Δ the stretch L − L₀ or twist φ_b − φ_a − φ₀.
     pub potential: f64,
+    /// Power dissipated by the damper c Δ̇² [W].
     pub dissipation_power: f64,
 }
 

@@ -12,17 +12,34 @@ pub type MarkerGradient = SVector<f64, 8>;
 /// Hessian of a marker scalar.
 pub type MarkerHessian = SMatrix<f64, 8, 8>;
 
+/// A marker resolved to the coordinates it depends on.
 #[derive(Clone, Debug)]
 pub enum Marker {
     /// Fixed point with direction angle α.
-    Ground { position: Vec2, angle: f64 },
+    Ground {
+        /// Position [m].
+        position: Vec2,
+        /// Direction angle α [rad].
+        angle: f64,
+    },
     /// p = R + A(θ) s, direction A(θ)(cos α, sin α), angle θ + α.
-    Rigid { dofs: [usize; 3], local: Vec2, angle: f64 },
+    Rigid {
+        /// Global indices of the body's coordinates [x, y, θ].
+        dofs: [usize; 3],
+        /// Point s in body coordinates, relative to the centre of mass [m].
+        local: Vec2,
+        /// Direction angle α relative to the body [rad].
+        angle: f64,
+    },
     /// p = S(ξ) e, direction r′ = S_x(ξ) e, angle φ_ref + ∠(d_ref, r′).
     Beam {
+        /// Global indices of the element's eight coordinates.
         dofs: [usize; 8],
+        /// Shape functions at the marker's ξ.
         shape: HermiteShape,
+        /// Unit tangent d_ref in the initial configuration.
         reference_direction: Vec2,
+        /// Angle φ_ref of d_ref [rad].
         reference_angle: f64,
     },
 }
@@ -30,11 +47,17 @@ pub enum Marker {
 /// Position, direction and angle of a marker with their Jacobians.
 #[derive(Clone, Debug)]
 pub struct MarkerKinematics {
+    /// Position p [m].
     pub position: Vec2,
+    /// ∂p/∂q.
     pub position_jacobian: MarkerJacobian,
+    /// Direction d: a unit vector, or the slope r′ on a beam.
     pub direction: Vec2,
+    /// ∂d/∂q.
     pub direction_jacobian: MarkerJacobian,
+    /// Angle φ of the direction [rad]; on a beam φ_ref + ∠(d_ref, r′).
     pub angle: f64,
+    /// ∂φ/∂q.
     pub angle_gradient: MarkerGradient,
 }
 
@@ -61,6 +84,7 @@ impl Marker {
         Vec8::from_fn(|i, _| q[dofs[i]])
     }
 
+    /// Position, direction and angle with their derivatives for the coordinates q.
     pub fn kinematics(&self, q: &[f64]) -> MarkerKinematics {
         match self {
             Marker::Ground { position, angle } => MarkerKinematics {

@@ -4,112 +4,111 @@
 //! Equations of motion (index-3 DAE): M q̈ + f(q, q̇) − Q_e(q, t) + Φ_qᵀ λ = 0, Φ(q, t) = 0,
 //! where f collects the elastic, damping and spring forces.
 
+mod beam;
 pub mod constraint;
 pub mod force;
 pub mod marker;
 pub mod stress;
 mod validate;
 
-use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces, StressCurvature};
+use crate::element::ancf_beam_2d::{ElementForces, StressCurvature};
 use crate::math::{Mat8, Vec2, Vec8};
 use crate::model::ModelSpec;
 use crate::solver::linear::SparsityPattern;
+pub use beam::Beam;
 use constraint::{Constraint, ConstraintJacobian};
 use force::{Load, Spring};
 use marker::Marker;
 
-/// A beam of the assembled system: its elements and where its coordinates are.
-#[derive(Clone, Debug)]
-pub struct Beam {
-    pub name: String,
-    pub elements: Vec<AncfBeam2d>,
-    pub element_dofs: Vec<[usize; 8]>,
-    /// Index of the first coordinate of node 0; node i uses first_dof + 4i … + 4i + 3.
-    pub first_dof: usize,
-    /// Reference arc length at each node [m].
-    pub node_arc_length: Vec<f64>,
-    pub youngs_modulus: f64,
-    pub area: f64,
-    pub second_moment: f64,
-}
-
-impl Beam {
-    pub fn length(&self) -> f64 {
-        *self.node_arc_length.last().expect("a beam has nodes")
-    }
-
-    /// Element and local coordinate ξ ∈ [0, 1] of the point at reference arc length s.
-    pub fn locate(&self, s: f64) -> Option<(usize, f64)> {
-        let total = self.length();
-        let tol = 1e-12 * total;
-        if !(s >= -tol && s <= total + tol) {
-            return None;
-        }
-        let s = s.clamp(0.0, total);
-        let i = (self.node_arc_length.partition_point(|&x| x <= s).max(1) - 1).min(self.elements.len() - 1);
-        let xi = (s - self.node_arc_length[i]) / self.elements[i].length;
-        Some((i, xi.clamp(0.0, 1.0)))
-    }
-
-    pub fn element_coordinates(&self, element: usize, q: &[f64]) -> Vec8 {
-        let dofs = &self.element_dofs[element];
-        Vec8::from_fn(|i, _| q[dofs[i]])
-    }
-}
-
 /// A rigid body of the assembled system with coordinates [x, y, θ] at `first_dof`.
 #[derive(Clone, Debug)]
 pub struct RigidBody {
+    /// Name of the body.
     pub name: String,
+    /// Index of its x coordinate; y and θ follow.
     pub first_dof: usize,
+    /// Mass m [kg].
     pub mass: f64,
+    /// Moment of inertia about the centre of mass J [kg·m²].
     pub inertia: f64,
 }
 
+/// What a sensor of the assembled system evaluates.
 #[derive(Clone, Debug)]
 pub enum SensorKind {
+    /// Position of a marker point [m].
     Position(Marker),
+    /// Velocity of a marker point [m/s].
     Velocity(Marker),
+    /// Acceleration of a marker point [m/s²].
     Acceleration(Marker),
+    /// Section state of a beam: ε − ε₀, κ − κ₀, axial force and bending moment.
     BeamStrain {
+        /// Index of the beam in [`System::beams`].
         beam: usize,
+        /// Element of the beam.
         element: usize,
+        /// Local coordinate ξ ∈ [0, 1] in the element.
         xi: f64,
     },
+    /// Reaction (F_x, F_y, M_z) of a joint on its first marker's body.
     Reaction {
+        /// Index of the joint in [`System::constraints`].
         constraint: usize,
     },
+    /// Fibre stress σ = E(ε − ε₀ − y(κ − κ₀)) [Pa] of a beam.
     BeamStress {
+        /// Index of the beam in [`System::beams`].
         beam: usize,
+        /// Element and local coordinate ξ ∈ [0, 1] of the point.
         point: (usize, f64),
+        /// Fibre distance y from the centre line along the left normal [m].
         fibre: f64,
+        /// Curvature used in the stress recovery.
         curvature: StressCurvature,
     },
 }
 
+/// A sensor of the assembled system and the columns it writes.
 #[derive(Clone, Debug)]
 pub struct Sensor {
+    /// Name of the sensor.
     pub name: String,
+    /// Column names: `<name>_<suffix>`, or the sensor name alone for a one-column quantity.
     pub columns: Vec<String>,
+    /// SI unit of each column.
+    pub units: Vec<&'static str>,
+    /// The quantity's type (see [`crate::model::SensorQuantity::kind`]).
+    pub quantity: &'static str,
+    /// What it evaluates.
     pub kind: SensorKind,
 }
 
 /// Coefficients of the iteration matrix c_M M + c_C ∂f/∂q̇ + c_K ∂(f − Q_e + Φ_qᵀλ)/∂q.
 #[derive(Clone, Copy, Debug)]
 pub struct MatrixCoefficients {
+    /// Coefficient c_M of the mass matrix.
     pub mass: f64,
+    /// Coefficient c_C of the damping matrix ∂f/∂q̇.
     pub damping: f64,
+    /// Coefficient c_K of the tangent stiffness.
     pub stiffness: f64,
 }
 
 /// Energies at one instant [J]; work and dissipation accumulated since t = 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Energies {
+    /// Kinetic energy T = ½ q̇ᵀ M q̇.
     pub kinetic: f64,
+    /// Strain energy U of the beams.
     pub strain: f64,
+    /// Gravitational potential energy V_g (zero at q = 0).
     pub gravity: f64,
+    /// Potential energy V_s of the springs.
     pub spring: f64,
+    /// Work W_ext done by loads and drivers since t = 0.
     pub external_work: f64,
+    /// Energy D dissipated by damping since t = 0.
     pub dissipated: f64,
 }
 
@@ -123,20 +122,31 @@ impl Energies {
 /// The assembled planar multibody system.
 #[derive(Clone, Debug)]
 pub struct System {
+    /// Number of generalized coordinates.
     pub ndof: usize,
+    /// Number of constraint rows (and Lagrange multipliers).
     pub ncon: usize,
+    /// Beams.
     pub beams: Vec<Beam>,
+    /// Rigid bodies.
     pub rigid_bodies: Vec<RigidBody>,
+    /// Joints and drivers, each with its constraint rows.
     pub constraints: Vec<Constraint>,
+    /// External loads.
     pub loads: Vec<Load>,
+    /// Spring–dampers.
     pub springs: Vec<Spring>,
+    /// Sensors, in the order of their columns.
     pub sensors: Vec<Sensor>,
+    /// Gravitational acceleration g [m/s²].
     pub gravity: Vec2,
-    /// Initial coordinates and velocities.
+    /// Initial coordinates q₀.
     pub q0: Vec<f64>,
+    /// Initial velocities q̇₀.
     pub v0: Vec<f64>,
     gravity_force: Vec<f64>,
     element_mass: Vec<Vec<Mat8>>,
+    /// Sparsity pattern of the iteration matrix (ndof + ncon rows).
     pub pattern: SparsityPattern,
     mass_values: Vec<f64>,
     element_map: Vec<Vec<[usize; 64]>>,

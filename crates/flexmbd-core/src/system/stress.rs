@@ -10,8 +10,11 @@ use crate::element::ancf_beam_2d::{CentreLineStrain, StressCurvature};
 /// [state][point] (and [state][point][fibre] for stresses). SI units.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StressTable {
+    /// Number of states (rows of coordinates evaluated).
     pub states: usize,
+    /// Number of points (element, ξ).
     pub points: usize,
+    /// Number of fibres y per point.
     pub fibres: usize,
     /// Centre-line axial strain ε − ε₀ [–].
     pub strain: Vec<f64>,

@@ -5,13 +5,12 @@ use crate::solver::{solve_static, StaticOptions};
 
 /// Straight beam along +x from the origin, clamped at x = 0.
 pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment: f64, density: f64) -> ModelSpec {
-    let l = length / n as f64;
     ModelSpec {
         gravity: [0.0, 0.0],
         beams: vec![BeamSpec {
             name: "beam".into(),
-            nodes: (0..=n).map(|i| [i as f64 * l, 0.0, 1.0, 0.0]).collect(),
-            element_lengths: vec![l; n],
+            points: vec![[0.0, 0.0], [length, 0.0]],
+            elements: n,
             youngs_modulus: e,
             density,
             area,
@@ -20,8 +19,6 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             axial_strain: Default::default(),
             curvature: Default::default(),
             integration: Default::default(),
-            initial_nodes: None,
-            initial_velocities: None,
         }],
         joints: vec![JointSpec::Fixed {
             name: "clamp".into(),

@@ -7,6 +7,7 @@ use super::marker::Marker;
 use super::{Beam, RigidBody, Sensor, SensorKind};
 use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties, HermiteShape};
 use crate::error::{Error, Result};
+use crate::geometry::BeamGeometry;
 use crate::math::{cross, Vec2, Vec8};
 use crate::model::{
     BodyCoordinate, CoordinateSpec, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NodeCoordinate, SensorQuantity,
@@ -92,50 +93,7 @@ struct Builder<'a> {
 impl Builder<'_> {
     fn beam(&mut self, b: &crate::model::BeamSpec) -> Result<()> {
         let item = b.name.as_str();
-        let n_el = b.element_lengths.len();
-        if n_el == 0 {
-            return Err(Error::model(
-                item,
-                "element_lengths",
-                "a beam needs at least one element",
-            ));
-        }
-        if b.nodes.len() != n_el + 1 {
-            return Err(Error::model(
-                item,
-                "nodes",
-                format!(
-                    "{} nodes given for {n_el} elements; a beam of n elements has n + 1 nodes",
-                    b.nodes.len()
-                ),
-            ));
-        }
-        for (i, &l) in b.element_lengths.iter().enumerate() {
-            positive(item, &format!("element_lengths[{i}]"), l)?;
-        }
-        let check_nodes = |field: &str, nodes: &[[f64; 4]], slopes_nonzero: bool| -> Result<()> {
-            if nodes.len() != n_el + 1 {
-                return Err(Error::model(
-                    item,
-                    field,
-                    format!("{} entries given; the beam has {} nodes", nodes.len(), n_el + 1),
-                ));
-            }
-            for (i, n) in nodes.iter().enumerate() {
-                for (k, v) in n.iter().enumerate() {
-                    finite(item, &format!("{field}[{i}][{k}]"), *v)?;
-                }
-                if slopes_nonzero && n[2] == 0.0 && n[3] == 0.0 {
-                    return Err(Error::model(
-                        item,
-                        format!("{field}[{i}]"),
-                        "the slope vector (entries 2, 3) must not be zero",
-                    ));
-                }
-            }
-            Ok(())
-        };
-        check_nodes("nodes", &b.nodes, true)?;
+        let geometry = BeamGeometry::new(item, &b.points, b.elements)?;
         let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
         let rho = positive(item, "density", b.density)?;
         let a = positive(item, "area", b.area)?;
@@ -160,37 +118,33 @@ impl Builder<'_> {
             damping_beta: beta,
         };
         let first_dof = self.q0.len();
-        let initial = b.initial_nodes.as_ref().unwrap_or(&b.nodes);
-        check_nodes("initial_nodes", initial, true)?;
-        let zero = vec![[0.0; 4]; n_el + 1];
-        let velocities = b.initial_velocities.as_ref().unwrap_or(&zero);
-        check_nodes("initial_velocities", velocities, false)?;
-        for (n, v) in initial.iter().zip(velocities) {
+        let nodes = geometry.reference_nodes();
+        for n in &nodes {
             self.q0.extend_from_slice(n);
-            self.v0.extend_from_slice(v);
         }
-        let mut elements = Vec::with_capacity(n_el);
-        let mut element_dofs = Vec::with_capacity(n_el);
-        let mut node_arc_length = vec![0.0];
-        for (i, &l) in b.element_lengths.iter().enumerate() {
-            let reference = Vec8::from_iterator(b.nodes[i].iter().chain(&b.nodes[i + 1]).copied());
-            elements.push(AncfBeam2d::new(
-                l,
-                props,
-                b.axial_strain,
-                b.curvature,
-                b.integration,
-                &reference,
-            ));
-            element_dofs.push(core::array::from_fn(|k| first_dof + 4 * i + k));
-            node_arc_length.push(node_arc_length[i] + l);
-        }
+        self.v0.resize(self.q0.len(), 0.0);
+        let (elements, element_dofs) = (0..geometry.elements())
+            .map(|el| {
+                let [n0, n1] = geometry.element_nodes(el);
+                let reference = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
+                let element = AncfBeam2d::new(
+                    geometry.element_length(el),
+                    props,
+                    b.axial_strain,
+                    b.curvature,
+                    b.integration,
+                    &reference,
+                );
+                let dofs: [usize; 8] = core::array::from_fn(|k| first_dof + 4 * if k < 4 { n0 } else { n1 } + k % 4);
+                (element, dofs)
+            })
+            .unzip();
         self.beams.push(Beam {
             name: b.name.clone(),
+            geometry,
             elements,
             element_dofs,
             first_dof,
-            node_arc_length,
             youngs_modulus: e,
             area: a,
             second_moment: i2,
@@ -240,19 +194,7 @@ impl Builder<'_> {
     }
 
     fn locate(&self, item: &str, parameter: &str, beam: usize, s: f64) -> Result<(usize, f64)> {
-        let b = &self.beams[beam];
-        finite(item, parameter, s)?;
-        b.locate(s).ok_or_else(|| {
-            Error::model(
-                item,
-                parameter,
-                format!(
-                    "{s} m is outside beam '{}', whose arc length runs from 0 to {} m",
-                    b.name,
-                    b.length()
-                ),
-            )
-        })
+        self.beams[beam].geometry.locate_for(item, parameter, s)
     }
 
     fn marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
@@ -277,24 +219,64 @@ impl Builder<'_> {
             }
             MarkerSpec::Beam { beam, arc_length } => {
                 let bi = self.beam_index(item, &format!("{parameter}.beam"), beam)?;
-                let (el, xi) = self.locate(item, &format!("{parameter}.arc_length"), bi, *arc_length)?;
-                let b = &self.beams[bi];
-                let shape = HermiteShape::at(xi, b.elements[el].length);
-                let d0 = shape.slope(&b.element_coordinates(el, &self.q0));
-                if d0.norm() == 0.0 {
-                    return Err(Error::model(
-                        item,
-                        parameter,
-                        "the beam's initial slope at this point is zero",
-                    ));
-                }
-                Ok(Marker::Beam {
-                    dofs: b.element_dofs[el],
-                    shape,
-                    reference_direction: d0.normalize(),
-                    reference_angle: d0.y.atan2(d0.x),
-                })
+                let point = self.locate(item, &format!("{parameter}.arc_length"), bi, *arc_length)?;
+                self.beam_point(item, parameter, bi, point)
             }
+        }
+    }
+
+    /// The marker at the point (element, ξ) of beam `beam`; its direction is the beam's tangent.
+    fn beam_point(&self, item: &str, parameter: &str, beam: usize, (el, xi): (usize, f64)) -> Result<Marker> {
+        let b = &self.beams[beam];
+        let shape = HermiteShape::at(xi, b.elements[el].length);
+        let d0 = shape.slope(&b.element_coordinates(el, &self.q0));
+        if d0.norm() == 0.0 {
+            return Err(Error::model(
+                item,
+                parameter,
+                "the beam's initial slope at this point is zero",
+            ));
+        }
+        Ok(Marker::Beam {
+            dofs: b.element_dofs[el],
+            shape,
+            reference_direction: d0.normalize(),
+            reference_angle: d0.y.atan2(d0.x),
+        })
+    }
+
+    /// The welds that keep the corners of beam `beam`: the end of each segment to the start of
+    /// the next, named `beam:cornerK` (K = 1, 2, … along the beam).
+    fn corners(&self, beam: usize, row: &mut usize) -> Result<Vec<Constraint>> {
+        let b = &self.beams[beam];
+        let mut out = Vec::new();
+        for (k, w) in b.geometry.segments.windows(2).enumerate() {
+            let name = format!("{}:corner{}", b.name, k + 1);
+            let a = self.beam_point(&name, "a", beam, (w[0].first_element + w[0].elements - 1, 1.0))?;
+            let c = self.beam_point(&name, "b", beam, (w[1].first_element, 0.0))?;
+            let relative_angle = self.relative_angle(&a, &c);
+            let dofs = a.dofs().iter().chain(c.dofs()).copied().collect();
+            out.push(Constraint {
+                name,
+                kind: ConstraintKind::Fixed {
+                    a,
+                    b: c,
+                    relative_angle,
+                },
+                row: *row,
+                dofs,
+            });
+            *row += 3;
+        }
+        Ok(out)
+    }
+
+    /// A ground marker where marker `m` is initially: its point and, for a clamp, its direction.
+    fn ground_at(&self, m: &Marker) -> Marker {
+        let k = m.kinematics(&self.q0);
+        Marker::Ground {
+            position: k.position,
+            angle: k.direction.y.atan2(k.direction.x),
         }
     }
 
@@ -364,7 +346,8 @@ impl Builder<'_> {
             }
             CoordinateSpec::BeamNode { beam, node, coordinate } => {
                 let b = &self.beams[self.beam_index(item, "coordinate.beam", beam)?];
-                let n_nodes = b.elements.len() + 1;
+                let nodes = b.geometry.distinct_nodes();
+                let n_nodes = nodes.len();
                 if *node >= n_nodes {
                     return Err(Error::model(
                         item,
@@ -376,7 +359,7 @@ impl Builder<'_> {
                     ));
                 }
                 Ok(b.first_dof
-                    + 4 * node
+                    + 4 * nodes[*node]
                     + match coordinate {
                         NodeCoordinate::X => 0,
                         NodeCoordinate::Y => 1,
@@ -411,6 +394,23 @@ impl Builder<'_> {
                 self.coincident(item, &a, &b)?;
                 let relative_angle = self.relative_angle(&a, &b);
                 ConstraintKind::Fixed { a, b, relative_angle }
+            }
+            JointSpec::Clamp { marker, .. } | JointSpec::PinToGround { marker, .. } => {
+                let a = self.marker(item, "marker", marker)?;
+                if a.dofs().is_empty() {
+                    return Err(Error::model(
+                        item,
+                        "marker",
+                        "the marker is on the ground already; a joint needs at least one moving body",
+                    ));
+                }
+                let b = self.ground_at(&a);
+                if matches!(j, JointSpec::Clamp { .. }) {
+                    let relative_angle = self.relative_angle(&a, &b);
+                    ConstraintKind::Fixed { a, b, relative_angle }
+                } else {
+                    ConstraintKind::Revolute { a, b }
+                }
             }
             JointSpec::Prismatic { a, b, axis_angle, .. } => {
                 let (ma, mb) = pair(a, b)?;
@@ -640,13 +640,12 @@ impl Builder<'_> {
                     .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
             },
         };
+        let columns = s.quantity.columns();
         Ok(Sensor {
             name: s.name.clone(),
-            columns: s
-                .quantity
-                .columns()
+            columns: columns
                 .iter()
-                .map(|c| {
+                .map(|(c, _)| {
                     if c.is_empty() {
                         s.name.clone()
                     } else {
@@ -654,6 +653,8 @@ impl Builder<'_> {
                     }
                 })
                 .collect(),
+            units: columns.iter().map(|&(_, u)| u).collect(),
+            quantity: s.quantity.kind(),
             kind,
         })
     }
@@ -685,7 +686,7 @@ pub(super) fn build(spec: &ModelSpec) -> Result<Parts> {
         v0: Vec::new(),
         position_tolerance: 0.0,
     };
-    let elements: usize = spec.beams.iter().map(|beam| beam.element_lengths.len()).sum();
+    let elements: usize = spec.beams.iter().map(|beam| beam.elements).sum();
     crate::memory::check_elements("model", elements as f64)?;
     for beam in &spec.beams {
         b.beam(beam)?;
@@ -694,7 +695,7 @@ pub(super) fn build(spec: &ModelSpec) -> Result<Parts> {
         b.rigid_body(body)?;
     }
     let extent = b.beams.iter().flat_map(|beam| {
-        (0..=beam.elements.len()).flat_map(move |i| [beam.first_dof + 4 * i, beam.first_dof + 4 * i + 1])
+        (0..beam.geometry.nodes()).flat_map(move |i| [beam.first_dof + 4 * i, beam.first_dof + 4 * i + 1])
     });
     let extent = extent
         .chain(b.rigid_bodies.iter().flat_map(|r| [r.first_dof, r.first_dof + 1]))
@@ -703,6 +704,9 @@ pub(super) fn build(spec: &ModelSpec) -> Result<Parts> {
     b.position_tolerance = 1e-9 * extent;
     let mut constraints = Vec::new();
     let mut row = 0;
+    for beam in 0..b.beams.len() {
+        constraints.extend(b.corners(beam, &mut row)?);
+    }
     for j in &b.spec.joints {
         let c = b.joint(j, row)?;
         row += c.kind.rows();

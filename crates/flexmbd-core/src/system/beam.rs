@@ -1,0 +1,62 @@
+//! A beam of the assembled system: its reference geometry, its elements and where their
+//! coordinates are.
+
+use crate::element::ancf_beam_2d::{AncfBeam2d, HermiteShape};
+use crate::geometry::BeamGeometry;
+use crate::math::{Vec2, Vec8};
+
+/// A beam of the assembled system. Node j of the beam (see [`BeamGeometry`]) has the coordinates
+/// first_dof + 4j … first_dof + 4j + 3: x, y [m], ∂x/∂s, ∂y/∂s [–].
+#[derive(Clone, Debug)]
+pub struct Beam {
+    /// Name of the beam.
+    pub name: String,
+    /// Segments, corners and the map from arc length to element.
+    pub geometry: BeamGeometry,
+    /// Elements in order along the beam.
+    pub elements: Vec<AncfBeam2d>,
+    /// The eight coordinates of each element: its first node's, then its second's.
+    pub element_dofs: Vec<[usize; 8]>,
+    /// Index of the first coordinate of node 0.
+    pub first_dof: usize,
+    /// Young's modulus E [Pa].
+    pub youngs_modulus: f64,
+    /// Cross-section area A [m²].
+    pub area: f64,
+    /// Second moment of area I [m⁴].
+    pub second_moment: f64,
+}
+
+impl Beam {
+    /// Reference length [m].
+    pub fn length(&self) -> f64 {
+        self.geometry.length()
+    }
+
+    /// Element and local coordinate ξ ∈ [0, 1] of the point at reference arc length s [m].
+    pub fn locate(&self, s: f64) -> Option<(usize, f64)> {
+        self.geometry.locate(s)
+    }
+
+    /// The element's eight coordinates out of the system's coordinates q.
+    pub fn element_coordinates(&self, element: usize, q: &[f64]) -> Vec8 {
+        let dofs = &self.element_dofs[element];
+        Vec8::from_fn(|i, _| q[dofs[i]])
+    }
+
+    /// First coordinate of each node numbered along the beam (0 … elements; at a corner, the
+    /// node of the segment before it).
+    pub fn node_dofs(&self) -> Vec<usize> {
+        self.geometry
+            .distinct_nodes()
+            .into_iter()
+            .map(|n| self.first_dof + 4 * n)
+            .collect()
+    }
+
+    /// Centre-line position r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m] at the point
+    /// (element, ξ) for the coordinates q of the whole system.
+    pub fn position(&self, (element, xi): (usize, f64), q: &[f64]) -> Vec2 {
+        HermiteShape::at(xi, self.elements[element].length).position(&self.element_coordinates(element, q))
+    }
+}

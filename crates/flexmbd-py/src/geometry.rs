@@ -1,0 +1,72 @@
+//! `_core.BeamGeometry`: a beam's polyline meshed as the core meshes it, so a model can check a
+//! beam point when it is declared.
+
+use crate::errors;
+use flexmbd_core::geometry::BeamGeometry as Geometry;
+use pyo3::prelude::*;
+
+/// The reference geometry of a beam: segments, corners and the map from arc length to element.
+#[pyclass(name = "BeamGeometry", module = "flexmbd._core", frozen)]
+pub struct BeamGeometry {
+    geometry: Geometry,
+}
+
+#[pymethods]
+impl BeamGeometry {
+    /// Meshes the polyline `points` [m] of beam `name` with `elements` elements in all;
+    /// `ModelError` naming the beam and the parameter otherwise.
+    #[new]
+    fn new(name: &str, points: Vec<[f64; 2]>, elements: usize) -> PyResult<Self> {
+        let geometry = Geometry::new(name, &points, elements).map_err(|e| errors::from_core(&e))?;
+        Ok(BeamGeometry { geometry })
+    }
+
+    /// Reference length [m].
+    #[getter]
+    fn length(&self) -> f64 {
+        self.geometry.length()
+    }
+
+    /// Number of elements.
+    #[getter]
+    fn elements(&self) -> usize {
+        self.geometry.elements()
+    }
+
+    /// The straight segments: (start arc length [m], length [m], elements).
+    #[getter]
+    fn segments(&self) -> Vec<(f64, f64, usize)> {
+        self.geometry
+            .segments
+            .iter()
+            .map(|s| (s.start_arc_length, s.length, s.elements))
+            .collect()
+    }
+
+    /// (element, ξ) of the point at arc length s [m]; `ModelError` naming `item` and `parameter`
+    /// when it lies outside the beam.
+    fn locate(&self, item: &str, parameter: &str, arc_length: f64) -> PyResult<(usize, f64)> {
+        self.geometry
+            .locate_for(item, parameter, arc_length)
+            .map_err(|e| errors::from_core(&e))
+    }
+
+    /// Reference position (x, y) [m] of the point at arc length s [m]; `ModelError` when it lies
+    /// outside the beam.
+    fn position(&self, arc_length: f64) -> PyResult<(f64, f64)> {
+        let (element, xi) = self.locate(&self.geometry.name, "arc_length", arc_length)?;
+        let (p, _) = self.geometry.pose(element, xi);
+        Ok((p.x, p.y))
+    }
+
+    /// Reference arc length [m] of the point ξ of element `element`.
+    fn arc_length(&self, element: usize, xi: f64) -> PyResult<f64> {
+        if element >= self.geometry.elements() || !(0.0..=1.0).contains(&xi) {
+            return Err(errors::options_error(format!(
+                "element {element} must be in 0 … {} and ξ = {xi} in [0, 1]",
+                self.geometry.elements() - 1
+            )));
+        }
+        Ok(self.geometry.arc_length(element, xi))
+    }
+}

@@ -1,0 +1,45 @@
+//! The results of a simulation as a dict of numpy arrays, one row per output time (moved, not
+//! copied, out of the core's vectors).
+
+use flexmbd_core::solver::Results;
+use numpy::{IntoPyArray, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// Keys `t` (n,), `q`, `v`, `a` (n, ndof) and `lambda` (n, ncon) (zero rows unless the state was
+/// recorded), `sensors` (n, columns), `reactions` (n, joints, 3), the energies and their
+/// `balance` (n,), `constraint_violation` (n,) and `stats`.
+pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult<Bound<'py, PyDict>> {
+    let n = r.len();
+    let d = PyDict::new(py);
+    let state_rows = if r.coordinates.is_empty() { 0 } else { n };
+    let columns = r.sensor_columns.len();
+    d.set_item("t", r.times.into_pyarray(py))?;
+    d.set_item("q", r.coordinates.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
+    d.set_item("v", r.velocities.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
+    d.set_item("a", r.accelerations.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
+    d.set_item("lambda", r.multipliers.into_pyarray(py).reshape([state_rows, r.ncon])?)?;
+    d.set_item("sensors", r.sensors.into_pyarray(py).reshape([n, columns])?)?;
+    d.set_item("reactions", r.reactions.into_pyarray(py).reshape([n, joints, 3])?)?;
+    let e = &r.energies;
+    let series = |f: fn(&flexmbd_core::system::Energies) -> f64| e.iter().map(f).collect::<Vec<_>>();
+    d.set_item("kinetic", series(|x| x.kinetic).into_pyarray(py))?;
+    d.set_item("strain", series(|x| x.strain).into_pyarray(py))?;
+    d.set_item("gravity", series(|x| x.gravity).into_pyarray(py))?;
+    d.set_item("spring", series(|x| x.spring).into_pyarray(py))?;
+    d.set_item("external_work", series(|x| x.external_work).into_pyarray(py))?;
+    d.set_item("dissipated", series(|x| x.dissipated).into_pyarray(py))?;
+    d.set_item("balance", series(|x| x.balance()).into_pyarray(py))?;
+    d.set_item("constraint_violation", r.constraint_violation.into_pyarray(py))?;
+    let s = PyDict::new(py);
+    s.set_item("steps", r.stats.steps)?;
+    s.set_item("rejected_steps", r.stats.rejected_steps)?;
+    s.set_item("newton_iterations", r.stats.newton_iterations)?;
+    s.set_item("jacobian_evaluations", r.stats.jacobian_evaluations)?;
+    s.set_item("smallest_step", r.stats.smallest_step)?;
+    s.set_item("energy_error", r.stats.energy_error)?;
+    s.set_item("largest_constraint_violation", r.stats.largest_constraint_violation)?;
+    s.set_item("warnings", r.warnings)?;
+    d.set_item("stats", s)?;
+    Ok(d)
+}

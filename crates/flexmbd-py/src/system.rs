@@ -1,0 +1,442 @@
+//! `_core.System`: a model compiled once (validated, meshed, its sparsity pattern and element
+//! matrices built) and then called with numpy arrays by the solvers and the post-processing.
+
+use crate::errors::{self, model_error, options_error};
+use crate::{guarded, results::results_dict};
+use flexmbd_core::element::ancf_beam_2d::StressCurvature;
+use flexmbd_core::model::ModelSpec;
+use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
+use flexmbd_core::system::{Beam, System};
+use flexmbd_core::Error;
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::borrow::Cow;
+use std::time::{Duration, Instant};
+
+/// Points of a beam as numpy arrays: element numbers and ξ.
+type Points<'py> = (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
+
+/// A model (a dict of the core's model description, SI units) validated and assembled once.
+#[pyclass(name = "System", module = "flexmbd._core", frozen)]
+pub struct CompiledSystem {
+    system: System,
+}
+
+/// The options of kind `T` out of a dict; an `OptionsError` naming the problem otherwise.
+pub fn options<T: for<'de> serde::Deserialize<'de>>(options: &Bound<'_, PyAny>) -> PyResult<T> {
+    pythonize::depythonize(options).map_err(|e| options_error(format!("solver options: {e}")))
+}
+
+/// A contiguous view of a 2-d array of states, one row of coordinates each.
+fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, ndof: usize) -> PyResult<Cow<'a, [f64]>> {
+    let shape = states.as_array().dim();
+    if shape.1 != ndof {
+        return Err(options_error(format!(
+            "states have {} coordinates per row; the model has {ndof}",
+            shape.1
+        )));
+    }
+    Ok(match states.as_slice() {
+        Ok(s) => Cow::Borrowed(s),
+        Err(_) => Cow::Owned(states.as_array().iter().copied().collect()),
+    })
+}
+
+impl CompiledSystem {
+    fn beam(&self, name: &str) -> PyResult<&Beam> {
+        self.system.beams.iter().find(|b| b.name == name).ok_or_else(|| {
+            let known: Vec<&str> = self.system.beams.iter().map(|b| b.name.as_str()).collect();
+            model_error(format!("no beam named '{name}'; beams are {known:?}"))
+        })
+    }
+
+    /// The points (element, ξ) of a beam, checked against its elements.
+    fn points(
+        beam: &Beam,
+        element: &PyReadonlyArray1<'_, i64>,
+        xi: &PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Vec<(usize, f64)>> {
+        let (element, xi) = (element.as_array(), xi.as_array());
+        let n_el = beam.elements.len() as i64;
+        if element.len() != xi.len()
+            || element.iter().any(|&e| !(0..n_el).contains(&e))
+            || xi.iter().any(|x| !(0.0..=1.0).contains(x))
+        {
+            return Err(options_error(format!(
+                "points must pair element numbers 0 … {} of beam '{}' with ξ in [0, 1]",
+                n_el - 1,
+                beam.name
+            )));
+        }
+        Ok(element.iter().zip(xi.iter()).map(|(&e, &x)| (e as usize, x)).collect())
+    }
+}
+
+#[pymethods]
+impl CompiledSystem {
+    /// Validates and assembles `model` (the core's model description as a dict, SI units);
+    /// `ModelError` naming the item and parameter otherwise.
+    #[new]
+    fn new(model: &Bound<'_, PyAny>) -> PyResult<Self> {
+        guarded("System", || {
+            let spec: ModelSpec =
+                pythonize::depythonize(model).map_err(|e| model_error(format!("model description: {e}")))?;
+            let system = System::new(&spec).map_err(|e| errors::from_core(&e))?;
+            Ok(CompiledSystem { system })
+        })
+    }
+
+    /// Number of coordinates.
+    #[getter]
+    fn ndof(&self) -> usize {
+        self.system.ndof
+    }
+
+    /// Number of constraint rows (Lagrange multipliers).
+    #[getter]
+    fn ncon(&self) -> usize {
+        self.system.ncon
+    }
+
+    /// Stored entries of the iteration matrix.
+    #[getter]
+    fn nnz(&self) -> usize {
+        self.system.pattern.nnz()
+    }
+
+    /// Initial coordinates q₀.
+    #[getter]
+    fn q0<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.system.q0)
+    }
+
+    /// Names of the joints in the order of their reactions (corner welds `beam:cornerK` first).
+    #[getter]
+    fn joints(&self) -> Vec<String> {
+        self.system.constraints.iter().map(|c| c.name.clone()).collect()
+    }
+
+    /// Every sensor column: (column name, sensor name, quantity type, SI unit).
+    #[getter]
+    fn sensor_columns(&self) -> Vec<(String, String, &'static str, &'static str)> {
+        self.system
+            .sensors
+            .iter()
+            .flat_map(|s| {
+                s.columns
+                    .iter()
+                    .zip(&s.units)
+                    .map(|(c, &u)| (c.clone(), s.name.clone(), s.quantity, u))
+            })
+            .collect()
+    }
+
+    /// First coordinate (x) of each rigid body, by name; (x, y, θ) follow.
+    #[getter]
+    fn rigid_bodies<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for r in &self.system.rigid_bodies {
+            d.set_item(&r.name, r.first_dof)?;
+        }
+        Ok(d)
+    }
+
+    /// First coordinate of each node of a beam, each holding x, y [m], ∂x/∂s, ∂y/∂s: with
+    /// `distinct`, the nodes numbered along the beam (0 … elements; at a corner, the node of the
+    /// segment before it), else every segment's nodes (a corner's twice).
+    #[pyo3(signature = (beam, distinct=true))]
+    fn node_dofs<'py>(&self, py: Python<'py>, beam: &str, distinct: bool) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let b = self.beam(beam)?;
+        let dofs: Vec<i64> = if distinct {
+            b.node_dofs().into_iter().map(|d| d as i64).collect()
+        } else {
+            (0..b.geometry.nodes()).map(|n| (b.first_dof + 4 * n) as i64).collect()
+        };
+        Ok(dofs.into_pyarray(py))
+    }
+
+    /// `per_element` equally spaced points of every element of a beam, both ends included:
+    /// (element, ξ, arc length s [m]).
+    #[allow(clippy::type_complexity)]
+    fn grid<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        per_element: usize,
+    ) -> PyResult<(
+        Bound<'py, PyArray1<i64>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+    )> {
+        if per_element < 2 {
+            return Err(options_error(
+                "points_per_element must be at least 2 (both element ends)",
+            ));
+        }
+        let b = self.beam(beam)?;
+        let points = b.geometry.grid(per_element);
+        let arcs: Vec<f64> = points.iter().map(|&(e, x)| b.geometry.arc_length(e, x)).collect();
+        Ok((
+            points.iter().map(|p| p.0 as i64).collect::<Vec<_>>().into_pyarray(py),
+            points.iter().map(|p| p.1).collect::<Vec<_>>().into_pyarray(py),
+            arcs.into_pyarray(py),
+        ))
+    }
+
+    /// (element, ξ) of the points at reference arc lengths s [m] of a beam; `ModelError` for a
+    /// point outside it.
+    fn locate<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        arc_lengths: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Points<'py>> {
+        let b = self.beam(beam)?;
+        let points = arc_lengths
+            .as_array()
+            .iter()
+            .map(|&s| b.geometry.locate_for(beam, "arc_length", s))
+            .collect::<Result<Vec<_>, Error>>()
+            .map_err(|e| errors::from_core(&e))?;
+        Ok((
+            points.iter().map(|p| p.0 as i64).collect::<Vec<_>>().into_pyarray(py),
+            points.iter().map(|p| p.1).collect::<Vec<_>>().into_pyarray(py),
+        ))
+    }
+
+    /// Reference arc lengths s [m] of the points (element, ξ) of a beam.
+    fn arc_lengths<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        element: PyReadonlyArray1<'py, i64>,
+        xi: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let b = self.beam(beam)?;
+        let points = Self::points(b, &element, &xi)?;
+        Ok(points
+            .iter()
+            .map(|&(e, x)| b.geometry.arc_length(e, x))
+            .collect::<Vec<_>>()
+            .into_pyarray(py))
+    }
+
+    /// Centre-line positions r(ξ) [m] of a beam at the points (element, ξ) for every row of
+    /// `states`: (n_states, n_points, 2).
+    fn centre_line<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        element: PyReadonlyArray1<'py, i64>,
+        xi: PyReadonlyArray1<'py, f64>,
+        states: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let b = self.beam(beam)?;
+        let points = Self::points(b, &element, &xi)?;
+        let q = rows(&states, self.system.ndof)?;
+        let n_states = q.len() / self.system.ndof.max(1);
+        let mut out = Vec::with_capacity(n_states * points.len() * 2);
+        for q in q.chunks_exact(self.system.ndof) {
+            for &p in &points {
+                let r = b.position(p, q);
+                out.extend_from_slice(&[r.x, r.y]);
+            }
+        }
+        out.into_pyarray(py).reshape([n_states, points.len(), 2])
+    }
+
+    /// Section quantities and fibre stresses of a beam at the points (element, ξ) and fibres
+    /// y [m] for every row of `states`; `curvature` is "exact" (Eq. 16) or "small_strain"
+    /// (Eq. 17). Arrays (n_states, n_points) and (n_states, n_points, n_fibres).
+    #[allow(clippy::too_many_arguments)]
+    fn section<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        element: PyReadonlyArray1<'py, i64>,
+        xi: PyReadonlyArray1<'py, f64>,
+        fibres: PyReadonlyArray1<'py, f64>,
+        states: PyReadonlyArray2<'py, f64>,
+        curvature: &str,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        guarded("section", || {
+            let kind = match curvature {
+                "exact" => StressCurvature::Exact,
+                "small_strain" => StressCurvature::SmallStrain,
+                other => {
+                    return Err(options_error(format!(
+                        "curvature '{other}' must be 'exact' or 'small_strain'"
+                    )))
+                }
+            };
+            let bi = self.system.beams.iter().position(|b| b.name == beam);
+            let b = self.beam(beam)?;
+            let points = Self::points(b, &element, &xi)?;
+            let fibres = fibres.as_array().to_vec();
+            let q = rows(&states, self.system.ndof)?;
+            let bi = bi.expect("found above");
+            let t = py.detach(|| self.system.beam_stress(bi, &points, &fibres, &q, kind));
+            let (s, p, f) = (t.states, t.points, t.fibres);
+            let d = PyDict::new(py);
+            d.set_item("strain", t.strain.into_pyarray(py).reshape([s, p])?)?;
+            d.set_item("curvature", t.curvature.into_pyarray(py).reshape([s, p])?)?;
+            d.set_item("axial_force", t.axial_force.into_pyarray(py).reshape([s, p])?)?;
+            d.set_item("bending_moment", t.bending_moment.into_pyarray(py).reshape([s, p])?)?;
+            d.set_item("stress", t.stress.into_pyarray(py).reshape([s, p, f])?)?;
+            d.set_item("bending_stress", t.bending_stress.into_pyarray(py).reshape([s, p, f])?)?;
+            Ok(d)
+        })
+    }
+
+    /// Reactions (F_x, F_y, M_z) [N, N, N·m] of every joint on its first marker's body at each row
+    /// of `states` and `multipliers`: (n_states, n_joints, 3).
+    fn reactions<'py>(
+        &self,
+        py: Python<'py>,
+        states: PyReadonlyArray2<'py, f64>,
+        multipliers: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let q = rows(&states, self.system.ndof)?;
+        let lam = rows(&multipliers, self.system.ncon)?;
+        let n_states = q.len() / self.system.ndof.max(1);
+        let mut out = Vec::new();
+        for (q, lam) in q
+            .chunks_exact(self.system.ndof)
+            .zip(lam.chunks_exact(self.system.ncon.max(1)))
+        {
+            self.system.reactions(q, lam, &mut out);
+        }
+        out.into_pyarray(py)
+            .reshape([n_states, self.system.constraints.len(), 3])
+    }
+
+    /// Static equilibrium: dict with `coordinates`, `multipliers`, `reactions` (n_joints, 3),
+    /// `load_increments`, `newton_iterations`.
+    fn solve_static<'py>(&self, py: Python<'py>, options: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+        guarded("solve_static", || {
+            let opts: StaticOptions = self::options(options)?;
+            let sol = py
+                .detach(|| solver::solve_static(&self.system, &opts))
+                .map_err(|e| errors::from_core(&e))?;
+            let mut reactions = Vec::new();
+            self.system
+                .reactions(&sol.coordinates, &sol.multipliers, &mut reactions);
+            let d = PyDict::new(py);
+            d.set_item(
+                "reactions",
+                reactions.into_pyarray(py).reshape([self.system.constraints.len(), 3])?,
+            )?;
+            d.set_item("coordinates", sol.coordinates.into_pyarray(py))?;
+            d.set_item("multipliers", sol.multipliers.into_pyarray(py))?;
+            d.set_item("load_increments", sol.load_increments)?;
+            d.set_item("newton_iterations", sol.newton_iterations)?;
+            Ok(d)
+        })
+    }
+
+    /// Modal analysis about (q, λ): dict with `frequencies` [Hz], `angular_frequencies` [rad/s]
+    /// and mass-normalized `mode_shapes` (n_modes, ndof).
+    fn modal<'py>(
+        &self,
+        py: Python<'py>,
+        coordinates: PyReadonlyArray1<'py, f64>,
+        multipliers: PyReadonlyArray1<'py, f64>,
+        n_modes: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        guarded("modal", || {
+            let (q, lam) = (coordinates.as_array().to_vec(), multipliers.as_array().to_vec());
+            if q.len() != self.system.ndof || lam.len() != self.system.ncon {
+                return Err(options_error(format!(
+                    "modal: {} coordinates and {} multipliers given; the model has {} and {}",
+                    q.len(),
+                    lam.len(),
+                    self.system.ndof,
+                    self.system.ncon
+                )));
+            }
+            let m = py
+                .detach(|| solver::modal_analysis(&self.system, &q, &lam, n_modes))
+                .map_err(|e| errors::from_core(&e))?;
+            let shapes = Array2::from_shape_vec((m.frequencies.len(), self.system.ndof), m.mode_shapes.concat())
+                .map_err(|e| errors::internal_error(e.to_string()))?;
+            let d = PyDict::new(py);
+            d.set_item("frequencies", m.frequencies.into_pyarray(py))?;
+            d.set_item("angular_frequencies", m.angular_frequencies.into_pyarray(py))?;
+            d.set_item("mode_shapes", PyArray2::from_owned_array(py, shapes))?;
+            Ok(d)
+        })
+    }
+
+    /// Checks that a simulation with these options (a dict, SI units) can run: the options'
+    /// ranges and the memory for the outputs.
+    fn check_run(&self, options: &Bound<'_, PyAny>) -> PyResult<()> {
+        guarded("check_run", || {
+            let opts: DynamicOptions = self::options(options)?;
+            solver::check_run(&self.system, &opts).map_err(|e| errors::from_core(&e))
+        })
+    }
+
+    /// Time integration with generalized-α. Returns (results, error): the results up to the last
+    /// converged output in every case, and None or the exception the run ended with. About every
+    /// 0.2 s of wall time the run checks for Ctrl-C, calls `progress(t)` if given, and passes the
+    /// outputs added since the last call to `on_outputs(dict)` if given (the keys of the results).
+    #[pyo3(signature = (options, progress=None, on_outputs=None))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        options: &Bound<'py, PyAny>,
+        progress: Option<Py<PyAny>>,
+        on_outputs: Option<Py<PyAny>>,
+    ) -> PyResult<(Bound<'py, PyDict>, Option<PyErr>)> {
+        guarded("simulate", || {
+            let opts: DynamicOptions = self::options(options)?;
+            let mut callback_error: Option<PyErr> = None;
+            let mut delivered = 0usize;
+            let system = &self.system;
+            let joints = system.constraints.len();
+            let (results, status) = py.detach(|| {
+                let mut last = Instant::now();
+                let mut observer = |t: f64, so_far: &Results| {
+                    if last.elapsed() < Duration::from_millis(200) {
+                        return true;
+                    }
+                    last = Instant::now();
+                    Python::attach(|py| {
+                        let outcome = py
+                            .check_signals()
+                            .and_then(|_| match &progress {
+                                Some(cb) => cb.call1(py, (t,)).map(|_| ()),
+                                None => Ok(()),
+                            })
+                            .and_then(|_| match &on_outputs {
+                                Some(cb) if so_far.len() > delivered => {
+                                    let chunk = results_dict(py, so_far.tail(delivered), joints)?;
+                                    delivered = so_far.len();
+                                    cb.call1(py, (chunk,)).map(|_| ())
+                                }
+                                _ => Ok(()),
+                            });
+                        match outcome {
+                            Ok(()) => true,
+                            Err(e) => {
+                                callback_error = Some(e);
+                                false
+                            }
+                        }
+                    })
+                };
+                solver::simulate(system, &opts, &mut observer)
+            });
+            let error = match status {
+                Ok(()) => None,
+                Err(Error::Interrupted { .. }) if callback_error.is_some() => callback_error,
+                Err(e) => Some(errors::from_core(&e)),
+            };
+            let d = results_dict(py, results, joints)?;
+            d.set_item("delivered", delivered)?;
+            Ok((d, error))
+        })
+    }
+}

@@ -1,0 +1,67 @@
+"""The results file's format (see ``flexmbd.io.results_file`` for its layout) and the HDF5 handling its writer and
+reader share. All values SI."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import h5py
+
+FORMAT, VERSION = "flexmbd-results", 1
+ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipated", "balance")
+STATE = ("q", "v", "a", "lambda")
+INTERRUPTED = "interrupted by the user (Ctrl-C)"
+UNFINISHED = "did not finish (killed or still running)"
+# HDF5's exceptions for a failed write (disk full, file-size limit, I/O error): OSError from writes, RuntimeError
+# from flushes and closes
+WRITE_FAILURES = (OSError, RuntimeError)
+SIGNATURE = b"\x89HDF\r\n\x1a\n"
+# HDF5 retries a metadata read that fails its checksum, for a writer may be changing it; its default of 100 tries
+# in SWMR mode, with waits doubling up to 36 s, makes a damaged file take about 40 minutes to fail; 30 tries take
+# about 1 s in all
+READ_ATTEMPTS = 30
+
+
+def partial_path(path: Path) -> Path:
+    """Where a file is written before it is complete enough to bear its name."""
+    return path.with_name(path.name + ".partial")
+
+
+def hdf5_reason(error: BaseException) -> str:
+    """The system's reason in HDF5's multi-line message ("File too large (errno 27)"), else its first line."""
+    text = str(error)
+    found = re.search(r"errno = (\d+), error message = '([^']*)'", text)
+    if found:
+        return f"{found.group(2)} (errno {found.group(1)})"
+    return text.splitlines()[0] if text else type(error).__name__
+
+
+def abandon(file: h5py.File | None) -> None:
+    """Closes a file whose last write failed. HDF5 still holds the changes it could not write and would try again on
+    closing, fail, and leave h5py printing errors at exit (or crash it); pointing the file's descriptor at
+    /dev/null first lets the close succeed while the file on disk keeps what its last successful flush wrote."""
+    if file is None or not file.id.valid:
+        return
+    try:
+        null = os.open(os.devnull, os.O_RDWR)
+        os.dup2(null, file.id.get_vfd_handle())
+        os.close(null)
+        file.close()
+    except WRITE_FAILURES:  # nothing more can be done for this handle; the file on disk is already as it stays
+        pass
+
+
+@contextlib.contextmanager
+def written_whole(path: Path) -> Iterator[Path]:
+    """A temporary path beside ``path`` to write to, renamed to ``path`` when the block ends without an error and
+    removed otherwise: a file of that name is always whole, also if the process is killed while writing."""
+    partial = partial_path(path)
+    try:
+        yield partial
+        partial.replace(path)
+    finally:
+        partial.unlink(missing_ok=True)

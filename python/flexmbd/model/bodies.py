@@ -1,0 +1,95 @@
+"""Declaring beams and rigid bodies (SI units: m, kg, kg·m², rad, s)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Literal
+
+from flexmbd import _core
+from flexmbd.errors import ModelError
+from flexmbd.model import checks
+from flexmbd.model.declarations import Declarations, declared
+from flexmbd.model.handles import Beam, RigidBody
+from flexmbd.model.sections import Material, Section
+
+
+class Bodies(Declarations):
+    """The ``add_beam`` and ``add_rigid_body`` declarations."""
+
+    @declared
+    def add_beam(
+        self,
+        name: str,
+        points: Sequence[Sequence[float]],
+        elements: int,
+        section: Section,
+        material: Material,
+        *,
+        damping_beta: float = 0.0,
+        axial_strain: Literal["engineering", "green"] = "engineering",
+        curvature: Literal["material", "geometric"] = "material",
+        axial_points: int = 3,
+        bending_points: int = 3,
+    ) -> Beam:
+        """Adds a beam along the polyline ``points`` [m] meshed into ``elements`` ANCF elements in all (distributed
+        over the straight segments by length, at least one each; at a corner the segments are welded). Markers
+        address its points by the reference arc length s [m] from the first point. ``damping_beta`` [s] is
+        stiffness-proportional (Kelvin–Voigt) damping, σ_d = β E ε̇. ``axial_strain``: ε = |r′| − 1 or Green
+        ½(r′·r′ − 1); ``curvature``: (r′ × r″)/|r′|² (material) or /|r′|³ (geometric); Gauss points for the axial
+        and bending terms."""
+        self._claim("beam", name)
+        owner = f"beam '{name}'"
+        if not isinstance(section, Section):
+            raise ModelError(f"{owner}: parameter 'section' must be a Section, got {section!r}")
+        if not isinstance(material, Material):
+            raise ModelError(f"{owner}: parameter 'material' must be a Material, got {material!r}")
+        pts = tuple(checks.vector(owner, f"points[{i}]", p) for i, p in enumerate(points))
+        if not isinstance(elements, int) or isinstance(elements, bool) or elements < 0:
+            raise ModelError(
+                f"{owner}: parameter 'elements' = {elements!r} must be an integer ≥ {max(1, len(pts) - 1)} "
+                "(at least one element per segment)"
+            )
+        _core.check_elements(name, float(elements + sum(b.elements for b in self.beams.values())))
+        for key, value, allowed in (
+            ("axial_strain", axial_strain, ("engineering", "green")),
+            ("curvature", curvature, ("material", "geometric")),
+        ):
+            if value not in allowed:
+                raise ModelError(f"{owner}: parameter '{key}' = {value!r} is not allowed; use one of {allowed}")
+        beam = Beam(name, pts, section, material, _core.BeamGeometry(name, [list(p) for p in pts], elements))
+        self.beams[name] = beam
+        self._beam_options[name] = {
+            "damping_beta": checks.number(owner, "damping_beta", damping_beta, minimum=0.0),
+            "axial_strain": axial_strain,
+            "curvature": curvature,
+            "integration": {"axial_points": axial_points, "bending_points": bending_points},
+        }
+        return beam
+
+    @declared
+    def add_rigid_body(
+        self,
+        name: str,
+        mass: float,
+        inertia: float,
+        position: Sequence[float],
+        *,
+        angle: float = 0.0,
+        velocity: Sequence[float] = (0.0, 0.0, 0.0),
+    ) -> RigidBody:
+        """Adds a rigid body of mass m [kg] and inertia J [kg·m²] about its centre of mass at ``position`` [m],
+        orientation ``angle`` [rad], initial velocity (vx, vy, ω) [m/s, m/s, rad/s]."""
+        self._claim("rigid body", name)
+        owner = f"rigid body '{name}'"
+        vel = [checks.number(owner, f"velocity[{i}]", v) for i, v in enumerate(velocity)]
+        if len(vel) != 3:
+            raise ModelError(f"{owner}: parameter 'velocity' must have three entries (vx, vy, ω)")
+        self.rigid_bodies[name] = {
+            "name": name,
+            "mass": checks.number(owner, "mass", mass),
+            "inertia": checks.number(owner, "inertia", inertia),
+            "position": list(checks.vector(owner, "position", position)),
+            "angle": checks.number(owner, "angle", angle),
+            "velocity": vel,
+        }
+        return RigidBody(name)

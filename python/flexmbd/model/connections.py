@@ -1,0 +1,220 @@
+"""Declaring joints, drivers, loads and springs between markers (SI units: m, rad, N, N·m, N/m, s)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any, Literal
+
+from flexmbd.errors import ModelError
+from flexmbd.model import checks
+from flexmbd.model.declarations import Declarations, declared
+from flexmbd.model.handles import Beam, Joint, Load, Spring
+from flexmbd.model.markers import Marker
+from flexmbd.model.time_functions import TimeFunction
+
+
+class Connections(Declarations):
+    """The joint, driver, load and spring declarations."""
+
+    def _joint(self, kind: str, name: str, **markers_and_extra: Any) -> Joint:
+        self._claim("joint", name)
+        owner = f"joint '{name}'"
+        spec: dict[str, Any] = {"type": kind, "name": name}
+        for key, value in markers_and_extra.items():
+            spec[key] = self._marker(name, owner, value) if key in ("a", "b", "marker") else value
+        self._joints.append(spec)
+        return Joint(name)
+
+    @declared
+    def add_revolute(self, name: str, a: Marker, b: Marker) -> Joint:
+        """Pin joint: the points of markers a and b coincide (they must coincide initially)."""
+        return self._joint("revolute", name, a=a, b=b)
+
+    @declared
+    def add_weld(self, name: str, a: Marker, b: Marker) -> Joint:
+        """Weld: points coincide and the relative orientation keeps its initial value (for a beam marker the slope
+        direction turns with the other side; its stretch stays free)."""
+        return self._joint("fixed", name, a=a, b=b)
+
+    @declared
+    def add_clamp(self, name: str, marker: Marker) -> Joint:
+        """Clamp a beam point or body to the ground where it is: position and direction held."""
+        return self._joint("clamp", name, marker=marker)
+
+    @declared
+    def add_pin_to_ground(self, name: str, marker: Marker) -> Joint:
+        """Pin a beam point or body point to the ground where it is."""
+        return self._joint("pin_to_ground", name, marker=marker)
+
+    @declared
+    def add_prismatic(self, name: str, a: Marker, b: Marker, *, axis_angle: float = 0.0) -> Joint:
+        """Slider: b moves along the axis through a at ``axis_angle`` [rad] in a's frame; no relative rotation.
+        Markers on rigid bodies or the ground."""
+        angle = checks.number(f"joint '{name}'", "axis_angle", axis_angle)
+        return self._joint("prismatic", name, a=a, b=b, axis_angle=angle)
+
+    @declared
+    def add_prescribed_motion(
+        self,
+        name: str,
+        body: str,
+        *,
+        x: TimeFunction | None = None,
+        y: TimeFunction | None = None,
+        theta: TimeFunction | None = None,
+    ) -> list[Joint]:
+        """Prescribes x(t), y(t) [m] and/or θ(t) [rad] of a rigid body's centre of mass; one driver
+        ``name.x`` / ``name.y`` / ``name.theta`` per given function."""
+        if body not in self.rigid_bodies:
+            raise ModelError(f"driver '{name}': no rigid body named '{body}'; known: {sorted(self.rigid_bodies)}")
+        names = []
+        for coord, f in (("x", x), ("y", y), ("theta", theta)):
+            if f is not None:
+                driver = self._claim("joint", f"{name}.{coord}")
+                self._joints.append(
+                    {
+                        "type": "prescribed",
+                        "name": driver,
+                        "coordinate": {"of": "body", "body": str(body), "coordinate": coord},
+                        "function": checks.function(f, f"driver '{driver}'"),
+                    }
+                )
+                names.append(Joint(driver))
+        if not names:
+            raise ModelError(f"driver '{name}': give at least one of x, y, theta")
+        return names
+
+    @declared
+    def add_prescribed_node(
+        self,
+        name: str,
+        beam: str | Beam,
+        node: int,
+        coordinate: Literal["x", "y", "slope_x", "slope_y"],
+        function: TimeFunction,
+    ) -> Joint:
+        """Prescribes one coordinate of a beam node (numbered from 0 along the beam; at a corner, the node of the
+        segment before it) as a function of time."""
+        b = self._beam(f"driver '{name}'", beam)
+        self._claim("joint", name)
+        self._joints.append(
+            {
+                "type": "prescribed",
+                "name": name,
+                "coordinate": {"of": "beam_node", "beam": b.name, "node": node, "coordinate": coordinate},
+                "function": checks.function(function, f"driver '{name}'"),
+            }
+        )
+        return Joint(name)
+
+    @declared
+    def add_force(
+        self,
+        name: str,
+        marker: Marker,
+        force: Sequence[float],
+        *,
+        follower: bool = False,
+        function: TimeFunction | None = None,
+    ) -> Load:
+        """Point force F(t) = f(t)·force [N], in the global frame or, with ``follower``, in the marker's frame
+        (for a beam: x along the tangent, y along the left normal)."""
+        self._claim("load", name)
+        owner = f"load '{name}'"
+        self._loads.append(
+            {
+                "type": "force",
+                "name": name,
+                "marker": self._marker(name, owner, marker),
+                "force": list(checks.vector(owner, "force", force)),
+                "follower": bool(follower),
+                "function": checks.function(function, owner),
+            }
+        )
+        return Load(name)
+
+    @declared
+    def add_moment(self, name: str, marker: Marker, moment: float, *, function: TimeFunction | None = None) -> Load:
+        """Point moment M(t) = f(t)·moment [N·m] about e_z."""
+        self._claim("load", name)
+        owner = f"load '{name}'"
+        self._loads.append(
+            {
+                "type": "moment",
+                "name": name,
+                "marker": self._marker(name, owner, marker),
+                "moment": checks.number(owner, "moment", moment),
+                "function": checks.function(function, owner),
+            }
+        )
+        return Load(name)
+
+    @declared
+    def add_distributed_load(
+        self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | None = None
+    ) -> Load:
+        """Uniform load f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
+        self._claim("load", name)
+        owner = f"load '{name}'"
+        b = self._beam(owner, beam)
+        self._loads.append(
+            {
+                "type": "distributed",
+                "name": name,
+                "beam": b.name,
+                "load": list(checks.vector(owner, "load", load)),
+                "function": checks.function(function, owner),
+            }
+        )
+        return Load(name)
+
+    @declared
+    def add_spring(
+        self,
+        name: str,
+        a: Marker,
+        b: Marker,
+        stiffness: float,
+        *,
+        damping: float = 0.0,
+        rest_length: float | None = None,
+    ) -> Spring:
+        """Translational spring–damper between two points: k [N/m], c [N·s/m], rest length [m] (initial distance
+        if None)."""
+        owner = f"spring '{name}'"
+        rest = None if rest_length is None else checks.number(owner, "rest_length", rest_length, minimum=0)
+        return self._spring("translational", name, a, b, stiffness, damping, rest_length=rest)
+
+    @declared
+    def add_torsion_spring(
+        self,
+        name: str,
+        a: Marker,
+        b: Marker,
+        stiffness: float,
+        *,
+        damping: float = 0.0,
+        rest_angle: float | None = None,
+    ) -> Spring:
+        """Rotational spring–damper M = k(φ_b − φ_a − φ₀) + c(φ̇_b − φ̇_a): k [N·m/rad], c [N·m·s/rad], rest angle
+        φ₀ [rad] (initial relative angle if None)."""
+        rest = None if rest_angle is None else checks.number(f"spring '{name}'", "rest_angle", rest_angle)
+        return self._spring("rotational", name, a, b, stiffness, damping, rest_angle=rest)
+
+    def _spring(
+        self, kind: str, name: str, a: Marker, b: Marker, stiffness: float, damping: float, **rest: float | None
+    ) -> Spring:
+        self._claim("spring", name)
+        owner = f"spring '{name}'"
+        self._springs.append(
+            {
+                "type": kind,
+                "name": name,
+                "a": self._marker(name, owner, a),
+                "b": self._marker(name, owner, b),
+                "stiffness": checks.number(owner, "stiffness", stiffness, minimum=0),
+                "damping": checks.number(owner, "damping", damping, minimum=0),
+                **rest,
+            }
+        )
+        return Spring(name)

@@ -1,0 +1,87 @@
+"""What the ``add_*`` methods return: a handle that says what the item is and works wherever its name does."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from flexmbd import _core
+from flexmbd.model.checks import Vector
+from flexmbd.model.sections import Material, Section
+
+
+class Handle(str):
+    """The name of a declared item, typed by what the item is."""
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({str.__repr__(self)})"
+
+
+class RigidBody(Handle):
+    """A rigid body."""
+
+    __slots__ = ()
+
+
+class Joint(Handle):
+    """A joint or a driver."""
+
+    __slots__ = ()
+
+
+class Load(Handle):
+    """A force, moment or distributed load."""
+
+    __slots__ = ()
+
+
+class Spring(Handle):
+    """A translational or rotational spring–damper."""
+
+    __slots__ = ()
+
+
+class Sensor(Handle):
+    """A sensor."""
+
+    __slots__ = ()
+
+
+@dataclass(frozen=True)
+class Beam:
+    """A declared beam: its polyline ``points`` [m], section, material and the core's meshing of it (segments,
+    corners, arc length → element)."""
+
+    name: str
+    points: tuple[Vector, ...]
+    section: Section
+    material: Material
+    geometry: _core.BeamGeometry = field(repr=False, compare=False)
+
+    def __str__(self) -> str:
+        return self.name
+
+    @property
+    def length(self) -> float:
+        """Reference length [m]."""
+        return self.geometry.length
+
+    @property
+    def elements(self) -> int:
+        """Number of elements along the whole beam."""
+        return self.geometry.elements
+
+    @property
+    def segments(self) -> list[tuple[float, float, int]]:
+        """The straight segments: (start arc length [m], length [m], elements)."""
+        return self.geometry.segments
+
+    def position(self, arc_length: float) -> Vector:
+        """Reference position [m] of the centre-line point at arc length s [m]."""
+        return self.geometry.position(float(arc_length))
+
+
+def name_of(item: str | Beam) -> str:
+    """The name of an item given by its handle or its name."""
+    return item.name if isinstance(item, Beam) else str(item)

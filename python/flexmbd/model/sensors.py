@@ -1,0 +1,93 @@
+"""Declaring sensors: quantities recorded at every output (SI units; the columns and their units come from the
+core, ``Model.assemble().sensor_columns``)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from flexmbd.errors import ModelError
+from flexmbd.model import checks
+from flexmbd.model.declarations import Declarations, declared
+from flexmbd.model.handles import Beam, Sensor
+from flexmbd.model.markers import BeamPoint, Marker
+
+
+class Sensors(Declarations):
+    """The ``add_*sensor`` declarations."""
+
+    @declared
+    def add_sensor(
+        self, name: str, quantity: Literal["position", "velocity", "acceleration"], marker: Marker
+    ) -> Sensor:
+        """Records a marker point's position [m], velocity [m/s] or acceleration [m/s²] at every output as columns
+        ``name_x``/``name_y`` (``_vx``/``_vy``, ``_ax``/``_ay``)."""
+        self._claim("sensor", name)
+        if quantity not in ("position", "velocity", "acceleration"):
+            raise ModelError(f"sensor '{name}': quantity {quantity!r} must be position, velocity or acceleration")
+        marker_spec = self._marker(name, f"sensor '{name}'", marker)
+        self._sensors.append({"name": name, "quantity": {"type": quantity, "marker": marker_spec}})
+        return Sensor(name)
+
+    @declared
+    def add_strain_sensor(self, name: str, beam: str | Beam, arc_length: float) -> Sensor:
+        """Records the section state of a beam at arc length s [m] relative to its reference shape: axial strain ε [–],
+        curvature κ [1/m] (exact, Eq. 16), axial force N = EAε [N] and bending moment M = EIκ [N·m], as columns
+        ``name_strain``, ``name_curvature``, ``name_axial_force``, ``name_bending_moment``."""
+        self._claim("sensor", name)
+        point = self._marker(name, f"sensor '{name}'", BeamPoint(beam, arc_length))
+        self._sensors.append(
+            {
+                "name": name,
+                "quantity": {"type": "beam_strain", "beam": point["beam"], "arc_length": point["arc_length"]},
+            }
+        )
+        return Sensor(name)
+
+    @declared
+    def add_stress_sensor(
+        self,
+        name: str,
+        beam: str | Beam,
+        arc_length: float,
+        fibre: float | str = "top",
+        *,
+        curvature: Literal["exact", "small_strain"] = "exact",
+    ) -> Sensor:
+        """Records the fibre stress σ = E(ε − yκ) [Pa] of a beam at arc length s [m] and fibre y [m] along the left
+        normal (or ``"top"``/``"bottom"``, the section's outer fibres) as column ``name``; curvature by Eq. 16
+        (``"exact"``) or Eq. 17 (``"small_strain"``)."""
+        self._claim("sensor", name)
+        owner = f"sensor '{name}'"
+        point = self._marker(name, owner, BeamPoint(beam, arc_length))
+        section = self.beams[point["beam"]].section
+        y = {"top": section.fibre_top, "bottom": section.fibre_bottom}.get(fibre) if isinstance(fibre, str) else fibre
+        if y is None:
+            raise ModelError(f"{owner}: parameter 'fibre' = {fibre!r} must be a number [m], 'top' or 'bottom'")
+        y = checks.number(owner, "fibre", y)
+        if not section.fibre_bottom * (1 + 1e-12) <= y <= section.fibre_top * (1 + 1e-12):
+            raise ModelError(
+                f"{owner}: parameter 'fibre' = {fibre!r} m lies outside the section of beam '{point['beam']}'; allowed "
+                f"are y from {section.fibre_bottom} m (bottom) to {section.fibre_top} m (top)"
+            )
+        if curvature not in ("exact", "small_strain"):
+            raise ModelError(f"{owner}: parameter 'curvature' = {curvature!r} must be 'exact' or 'small_strain'")
+        self._sensors.append(
+            {
+                "name": name,
+                "quantity": {
+                    "type": "beam_stress",
+                    "beam": point["beam"],
+                    "arc_length": point["arc_length"],
+                    "fibre": y,
+                    "curvature": curvature,
+                },
+            }
+        )
+        return Sensor(name)
+
+    @declared
+    def add_reaction_sensor(self, name: str, joint: str) -> Sensor:
+        """Records a joint's reaction on its first marker's body (Fx, Fy [N], Mz [N·m]) as ``name_fx/fy/mz``."""
+        self._claim("sensor", name)
+        self._sensors.append({"name": name, "quantity": {"type": "reaction", "joint": str(joint)}})
+        return Sensor(name)
