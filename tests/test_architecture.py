@@ -97,3 +97,12 @@ def test_lower_layers_do_not_import_higher_ones() -> None:
         for target in targets:
             above = [k for k, prefix in enumerate(order) if target.startswith(prefix) and k > layer]
             assert not above or (module, target) in allowed_upwards, f"{module} imports {target} from a layer above"
+
+
+def test_every_study_statistic_has_its_function() -> None:
+    """The study file's statistic names (a Literal type) and the functions computing them are the same set."""
+    import typing
+
+    from flexmbd.study.study import STATISTICS, Statistic
+
+    assert list(typing.get_args(Statistic)) == list(STATISTICS)

@@ -15,6 +15,7 @@ from flexmbd.errors import (
     UnfinishedRunWarning,
 )
 from flexmbd.io.results_file import read_results
+from flexmbd.model.handles import Beam, Joint, Load, RigidBody, Sensor, Spring
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
@@ -23,6 +24,7 @@ from flexmbd.model.time_functions import Constant, Harmonic, Ramp, Tabulated
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 
 __all__ = [
+    "Beam",
     "BeamPoint",
     "BodyPoint",
     "Constant",
@@ -30,6 +32,8 @@ __all__ = [
     "Ground",
     "Harmonic",
     "InternalError",
+    "Joint",
+    "Load",
     "Material",
     "ModalResult",
     "Model",
@@ -41,10 +45,13 @@ __all__ = [
     "Ramp",
     "ResultsFileError",
     "ResultsWriteError",
+    "RigidBody",
     "Section",
+    "Sensor",
     "SimulationResult",
     "SolverError",
     "SolverOptions",
+    "Spring",
     "StaticOptions",
     "StaticResult",
     "Tabulated",

@@ -19,6 +19,8 @@ __all__ = [
     "check_options",
     "damage_equivalent_range",
     "equivalent_ranges",
+    "life_hours",
+    "life_repeats",
     "miner_damage",
     "option_defaults",
     "rainflow",
@@ -101,6 +103,8 @@ def equivalent_ranges(
 ) -> _Floats: ...
 def damage_equivalent_range(range: _Floats, count: _Floats, m: float, n_eq: float) -> float: ...
 def check_mean_stress(kind: str, parameter: float | None = None) -> None: ...
+def life_repeats(damage: float) -> float: ...
+def life_hours(damage: float, history_duration: float) -> float: ...
 
 @final
 class RainflowCounter:

@@ -13,12 +13,15 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, cast
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
+
+if TYPE_CHECKING:
+    from flexmbd.post.fatigue import Residue
 
 app = typer.Typer(
     add_completion=False,
@@ -314,6 +317,7 @@ def fatigue(
     correction = parse_mean_stress(mean_stress)
     if residue not in ("half_cycles", "repeat", "discard"):
         raise typer.BadParameter(f"--residue {residue!r}: use half_cycles, repeat or discard")
+    policy = cast("Residue", residue)  # one of the policies offered, checked just above
     try:
         model, result = read_results(results)
     except (OSError, ValueError) as e:
@@ -339,8 +343,8 @@ def fatigue(
     for name in model.beams:
         try:
             beam = assess_beam(
-                result, name, curve, mean_stress=correction, points_per_element=points_per_element, residue=residue
-            )  # type: ignore[arg-type]
+                result, name, curve, mean_stress=correction, points_per_element=points_per_element, residue=policy
+            )
         except FatigueInputError as e:
             raise _fail(f"fatigue of {results}: {e}") from None
         for warning in beam.warnings:

@@ -114,9 +114,15 @@ def _magnitude(text: str, dimension: Dimension) -> float:
     return float(quantity.to(target).magnitude)
 
 
+def si(dimension: Dimension) -> BeforeValidator:
+    """The pydantic validator of a quantity of ``dimension``: a number or a quantity string to its SI value."""
+    return BeforeValidator(functools.partial(to_si, dimension=dimension))
+
+
 def quantity(dimension: Dimension) -> Any:
-    """The pydantic type of a quantity of ``dimension``."""
-    return Annotated[float, BeforeValidator(functools.partial(to_si, dimension=dimension))]
+    """The pydantic type of a quantity of ``dimension`` (made at run time: for annotations write
+    ``Annotated[float, si(dimension)]``, which type checkers read as ``float``)."""
+    return Annotated[float, si(dimension)]
 
 
 LENGTH = Dimension("length", "m", "1 mm")
@@ -141,28 +147,28 @@ ROTATIONAL_STIFFNESS = Dimension("rotational stiffness", "N*m/rad", "0.2 N*m/rad
 ROTATIONAL_DAMPING = Dimension("rotational damping", "N*m*s/rad", "0.01 N*m*s/rad")
 DIMENSIONLESS = Dimension("dimensionless number", "dimensionless", "0.5")
 
-Length = quantity(LENGTH)
+Length = Annotated[float, si(LENGTH)]
 PositiveLength = Annotated[Length, Gt(0)]
 NegativeLength = Annotated[Length, Lt(0)]
-PositiveArea = Annotated[quantity(AREA), Gt(0)]
-PositiveSecondMoment = Annotated[quantity(SECOND_MOMENT), Gt(0)]
-PositiveMass = Annotated[quantity(MASS), Gt(0)]
-PositiveInertia = Annotated[quantity(INERTIA), Gt(0)]
-Time = quantity(TIME)
+PositiveArea = Annotated[float, si(AREA), Gt(0)]
+PositiveSecondMoment = Annotated[float, si(SECOND_MOMENT), Gt(0)]
+PositiveMass = Annotated[float, si(MASS), Gt(0)]
+PositiveInertia = Annotated[float, si(INERTIA), Gt(0)]
+Time = Annotated[float, si(TIME)]
 NonNegativeTime = Annotated[Time, Ge(0)]
 PositiveTime = Annotated[Time, Gt(0)]
-Frequency = quantity(FREQUENCY)
-PositivePressure = Annotated[quantity(PRESSURE), Gt(0)]
-PositiveDensity = Annotated[quantity(DENSITY), Gt(0)]
-Angle = quantity(ANGLE)
-Velocity = quantity(VELOCITY)
-AngularVelocity = quantity(ANGULAR_VELOCITY)
-Acceleration = quantity(ACCELERATION)
-Force = quantity(FORCE)
-Moment = quantity(MOMENT)
-LineLoad = quantity(LINE_LOAD)
-NonNegativeStiffness = Annotated[quantity(STIFFNESS), Ge(0)]
-NonNegativeDamping = Annotated[quantity(DAMPING), Ge(0)]
-NonNegativeRotationalStiffness = Annotated[quantity(ROTATIONAL_STIFFNESS), Ge(0)]
-NonNegativeRotationalDamping = Annotated[quantity(ROTATIONAL_DAMPING), Ge(0)]
-Number = quantity(DIMENSIONLESS)
+Frequency = Annotated[float, si(FREQUENCY)]
+PositivePressure = Annotated[float, si(PRESSURE), Gt(0)]
+PositiveDensity = Annotated[float, si(DENSITY), Gt(0)]
+Angle = Annotated[float, si(ANGLE)]
+Velocity = Annotated[float, si(VELOCITY)]
+AngularVelocity = Annotated[float, si(ANGULAR_VELOCITY)]
+Acceleration = Annotated[float, si(ACCELERATION)]
+Force = Annotated[float, si(FORCE)]
+Moment = Annotated[float, si(MOMENT)]
+LineLoad = Annotated[float, si(LINE_LOAD)]
+NonNegativeStiffness = Annotated[float, si(STIFFNESS), Ge(0)]
+NonNegativeDamping = Annotated[float, si(DAMPING), Ge(0)]
+NonNegativeRotationalStiffness = Annotated[float, si(ROTATIONAL_STIFFNESS), Ge(0)]
+NonNegativeRotationalDamping = Annotated[float, si(ROTATIONAL_DAMPING), Ge(0)]
+Number = Annotated[float, si(DIMENSIONLESS)]

@@ -8,6 +8,7 @@
 pub mod element;
 pub mod error;
 pub mod geometry;
+pub mod linalg;
 pub mod math;
 pub mod memory;
 pub mod model;

@@ -404,7 +404,31 @@ impl DutyCycle {
     }
 }
 
+/// Life in repeats of a history that does Miner damage D per repeat: 1/D (infinite for D = 0).
+#[pyfunction]
+pub fn life_repeats(damage: f64) -> f64 {
+    fatigue::DamageResult {
+        total: damage,
+        per_cycle: Vec::new(),
+    }
+    .life_repeats()
+}
+
+/// Life in hours, (1/D) T/3600, of a history lasting T = `history_duration` [s] that does damage D.
+#[pyfunction]
+pub fn life_hours(damage: f64, history_duration: f64) -> PyResult<f64> {
+    fatigue::DamageResult {
+        total: damage,
+        per_cycle: Vec::new(),
+    }
+    .life_hours(history_duration)
+    .map_err(err)
+}
+
+/// Adds the fatigue functions and classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(life_repeats, m)?)?;
+    m.add_function(wrap_pyfunction!(life_hours, m)?)?;
     m.add_function(wrap_pyfunction!(rainflow, m)?)?;
     m.add_function(wrap_pyfunction!(miner_damage, m)?)?;
     m.add_function(wrap_pyfunction!(equivalent_ranges, m)?)?;

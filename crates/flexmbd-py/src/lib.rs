@@ -5,6 +5,8 @@
 //! attributes) or `KeyboardInterrupt`; a panic becomes an `InternalError` and never aborts the
 //! interpreter.
 
+#![warn(missing_docs)]
+
 use pyo3::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

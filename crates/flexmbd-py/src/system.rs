@@ -396,6 +396,7 @@ impl CompiledSystem {
             let mut delivered = 0usize;
             let system = &self.system;
             let joints = system.constraints.len();
+            let started = Instant::now();
             let (results, status) = py.detach(|| {
                 let mut last = Instant::now();
                 let mut observer = |t: f64, so_far: &Results| {
@@ -434,7 +435,11 @@ impl CompiledSystem {
                 Err(Error::Interrupted { .. }) if callback_error.is_some() => callback_error,
                 Err(e) => Some(errors::from_core(&e)),
             };
+            let wall_time = started.elapsed().as_secs_f64();
             let d = results_dict(py, results, joints)?;
+            if let Some(stats) = d.get_item("stats")? {
+                stats.set_item("wall_time", wall_time)?;
+            }
             d.set_item("delivered", delivered)?;
             Ok((d, error))
         })

@@ -171,13 +171,11 @@ class Damage:
     @property
     def life_repeats(self) -> float:
         """Life in repeats of the history, 1/D (∞ for no damage)."""
-        return float("inf") if self.total == 0 else 1.0 / self.total
+        return _core.life_repeats(self.total)
 
     def life_hours(self, history_duration: float) -> float:
         """Life in hours for a history lasting ``history_duration`` [s] (finite, > 0)."""
-        if not (math.isfinite(history_duration) and history_duration > 0):
-            raise FatigueInputError(f"history duration {history_duration} s: expected a finite duration > 0 s")
-        return self.life_repeats * history_duration / 3600.0
+        return _core.life_hours(self.total, float(history_duration))
 
 
 def miner_damage(cycles: Cycles, curve: SNCurve, mean_stress: MeanStress | None = None) -> Damage:
@@ -215,11 +213,12 @@ class BeamFatigue:
         return self.hot_spots[0]
 
     def life_repeats(self) -> float:
-        d = self.worst[0]
-        return float("inf") if d == 0 else 1.0 / d
+        """Life in repeats of the history at the worst point, 1/D (∞ for no damage)."""
+        return _core.life_repeats(self.worst[0])
 
     def life_hours(self) -> float:
-        return self.life_repeats() * self.history_duration / 3600.0
+        """Life in hours at the worst point, (1/D) T/3600 with T the history's duration."""
+        return _core.life_hours(self.worst[0], self.history_duration)
 
     def to_dict(self) -> dict[str, Any]:
         """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the
@@ -285,8 +284,10 @@ def plausibility_warnings(curve: SNCurve, mean_stress: MeanStress, youngs_modulu
     low, high = (fraction * youngs_modulus for fraction in PLAUSIBLE_FRACTION_OF_E)
     checked = [("the S–N curve's stress range at 2e6 cycles", curve.range_at(2e6))]
     if mean_stress.kind in _STRENGTHS:
-        name, _, _ = _CORRECTIONS[mean_stress.kind]
-        checked.append((f"the {mean_stress.kind} {name}", mean_stress.parameter))
+        spec, strength = _CORRECTIONS[mean_stress.kind], mean_stress.parameter
+        assert spec is not None and strength is not None  # MeanStress refuses a strength correction without one
+        name, _, _ = spec
+        checked.append((f"the {mean_stress.kind} {name}", strength))
     return [
         f"{what} is {value:.4g} Pa, outside the plausible {low:.3g} … {high:.3g} Pa (1e-5 E … 2e-2 E for "
         f"E = {youngs_modulus:.4g} Pa); a plain number is in Pa, so a value meant in MPa needs its unit, e.g. "

@@ -34,6 +34,10 @@ class _StateAccess:
         """The model that was solved."""
         return self._model
 
+    def _states(self) -> np.ndarray:
+        """The coordinates of every state (n_states, ndof); each result defines it."""
+        raise NotImplementedError
+
     def _beam_nodes(self, q: np.ndarray, beam: str) -> np.ndarray:
         first = self._system.node_dofs(beam)
         return q[..., first[:, None] + np.arange(4)]

@@ -55,7 +55,7 @@ def max_deformation_index(result: SimulationResult) -> int:
     return int(np.argmax(largest_node_displacement(result)))
 
 
-def output_indices(result: SimulationResult, times: Sequence[float]) -> np.ndarray:
+def output_indices(result: SimulationResult, times: Sequence[float] | np.ndarray) -> np.ndarray:
     """The outputs nearest to the given times [s], each once, in time order."""
     return np.unique(np.abs(result.t[None, :] - np.asarray(times, dtype=float)[:, None]).argmin(axis=1))
 
@@ -65,10 +65,10 @@ def evenly_spaced_outputs(result: SimulationResult, count: int) -> np.ndarray:
     return np.unique(np.linspace(0, len(result.t) - 1, min(count, len(result.t))).round().astype(int))
 
 
-def _figure(rows: int = 1, size: tuple[float, float] = (7.0, 4.2), **subplots: object) -> tuple[Figure, np.ndarray]:
+def _figure(rows: int = 1, size: tuple[float, float] = (7.0, 4.2), sharex: bool = False) -> tuple[Figure, np.ndarray]:
     fig = Figure(figsize=size, layout="constrained")
     FigureCanvasAgg(fig)
-    return fig, fig.subplots(rows, 1, squeeze=False, **subplots).ravel()
+    return fig, fig.subplots(rows, 1, squeeze=False, sharex=sharex).ravel()
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
@@ -128,7 +128,7 @@ def stress_sensor_history(result: SimulationResult, path: str | Path) -> Path:
 
 def stress_distribution(
     result: SimulationResult,
-    times: Sequence[float],
+    times: Sequence[float] | np.ndarray,
     path: str | Path,
     *,
     points_per_element: int = 5,
@@ -232,11 +232,13 @@ def motion_animation(
     # blitting: the still parts are drawn once, each frame redraws only the moving artists (a full redraw per
     # frame, as matplotlib.animation's writers do, made the seed model's GIF four to five times slower)
     fig.set_dpi(dpi)
-    fig.canvas.draw()
-    background = fig.canvas.copy_from_bbox(fig.bbox)
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg)  # attached by _figure; blitting and the pixels need Agg
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
     images = []
     for i in indices:
-        fig.canvas.restore_region(background)
+        canvas.restore_region(background)
         for beam, line in lines.items():
             xy, sigma = shapes[beam][i], stress[beam][i]
             line.set_segments(np.stack([xy[:-1], xy[1:]], axis=1))
@@ -246,7 +248,7 @@ def motion_animation(
         ax.set_title(f"t = {t[i]:.3f} s")
         for artist in moving:
             fig.draw_artist(artist)
-        images.append(Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3]))
+        images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3]))
     span = float(t[indices[-1]] - t[indices[0]])
     fps = float(np.clip(len(indices) / span if span > 0 else 1.0, 1.0, 50.0))
     path = Path(path)

@@ -50,7 +50,7 @@ def write_study_figures(table: Any, parameters: list[str], directory: Path) -> l
     ``sensitivity.csv``. Returns the files written."""
     directory.mkdir(parents=True, exist_ok=True)
     done = table[table["status"].isin(COMPLETED)]
-    written = []
+    written: list[Path] = []
     numeric = [p for p in parameters if is_numeric_dtype(table[p])]
     if done.empty or not numeric:
         return written

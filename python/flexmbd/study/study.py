@@ -29,6 +29,7 @@ import hashlib
 import itertools
 import json
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -47,7 +48,8 @@ from flexmbd.io.model_file import (
 )
 
 # sensor statistics a study can collect: name → function of the column's history
-STATISTICS = {
+Statistic = Literal["min", "max", "mean", "std", "rms", "range", "abs_max", "final"]
+STATISTICS: dict[Statistic, Callable[[np.ndarray], Any]] = {
     "min": np.min,
     "max": np.max,
     "mean": np.mean,
@@ -87,7 +89,7 @@ class StudyTable(_Table):
 
 class SensorStatistics(_Table):
     column: str
-    statistics: Annotated[list[Literal[tuple(STATISTICS)]], Field(min_length=1)] = ["min", "max"]  # type: ignore[valid-type]
+    statistics: Annotated[list[Statistic], Field(min_length=1)] = ["min", "max"]
 
 
 class CollectTable(_Table):
@@ -161,7 +163,7 @@ def _grid_values(r: Range) -> list[Any]:
     lo, hi = si_value(r.start), si_value(r.stop)
     if r.count is None:
         raise ValueError("a range in a grid study needs count = NUMBER of values")
-    values = np.linspace(float(lo), float(hi), r.count)  # type: ignore[arg-type]
+    values = np.linspace(float(lo), float(hi), r.count)
     return [round(v) for v in values] if isinstance(lo, int) and isinstance(hi, int) else values.tolist()
 
 
@@ -172,7 +174,7 @@ def _latin_hypercube(parameters: dict[str, Any], samples: int, seed: int) -> lis
     columns: dict[str, list[Any]] = {}
     for key, value in parameters.items():
         if isinstance(value, Range):
-            lo, hi = float(si_value(value.start)), float(si_value(value.stop))  # type: ignore[arg-type]
+            lo, hi = float(si_value(value.start)), float(si_value(value.stop))
             u = (rng.permutation(samples) + rng.random(samples)) / samples
             points = lo + u * (hi - lo)
             integer = isinstance(si_value(value.start), int) and isinstance(si_value(value.stop), int)

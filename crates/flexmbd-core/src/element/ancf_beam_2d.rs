@@ -1,7 +1,7 @@
 //! Planar gradient-deficient ANCF beam element (Euler–Bernoulli, "ANCF cable").
 //!
 //! Nodal coordinates in the global frame, e = [r_A, r'_A, r_B, r'_B] ∈ R⁸, position
-//! r(x) = S(x) e with the cubic Hermite functions (ξ = x/l)
+//! r(x) = S(x) e with the cubic Hermite functions of [`HermiteShape`] (ξ = x/l)
 //! S1 = 1 − 3ξ² + 2ξ³, S2 = l(ξ − 2ξ² + ξ³), S3 = 3ξ² − 2ξ³, S4 = l(−ξ² + ξ³).
 //!
 //! Elastic line energy (Gerstmayr & Irschik 2008):
@@ -10,6 +10,7 @@
 //! ε₀ and κ₀ are the values in the reference shape, so a pre-curved element is stress-free there.
 //! The axial and bending terms are integrated with separate Gauss rules.
 
+pub use super::hermite::HermiteShape;
 use crate::math::{cross, gauss_legendre_unit, perp, Mat8, Vec2, Vec8};
 use nalgebra::{Matrix2, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
@@ -56,67 +57,6 @@ pub struct BeamProperties {
     pub mass_per_length: f64,
     /// Stiffness-proportional (Kelvin–Voigt) damping coefficient β [s]: σ_d = β E ε̇.
     pub damping_beta: f64,
-}
-
-/// Hermite shape functions of one element at ξ: values, d/dx and d²/dx² (scalars; each acts on
-/// one 2-vector of nodal coordinates).
-#[derive(Clone, Copy, Debug)]
-pub struct HermiteShape {
-    /// Shape functions S1…S4 at ξ.
-    pub s: [f64; 4],
-    /// First derivatives dS/dx [1/m, –, 1/m, –].
-    pub sx: [f64; 4],
-    /// Second derivatives d²S/dx² [1/m², 1/m, 1/m², 1/m].
-    pub sxx: [f64; 4],
-}
-
-impl HermiteShape {
-    /// Shape functions at ξ ∈ [0, 1] of an element of length `l` [m].
-    pub fn at(xi: f64, l: f64) -> Self {
-        let (x2, x3) = (xi * xi, xi * xi * xi);
-        HermiteShape {
-            s: [
-                1.0 - 3.0 * x2 + 2.0 * x3,
-                l * (xi - 2.0 * x2 + x3),
-                3.0 * x2 - 2.0 * x3,
-                l * (-x2 + x3),
-            ],
-            sx: [
-                (-6.0 * xi + 6.0 * x2) / l,
-                1.0 - 4.0 * xi + 3.0 * x2,
-                (6.0 * xi - 6.0 * x2) / l,
-                -2.0 * xi + 3.0 * x2,
-            ],
-            sxx: [
-                (-6.0 + 12.0 * xi) / (l * l),
-                (-4.0 + 6.0 * xi) / l,
-                (6.0 - 12.0 * xi) / (l * l),
-                (-2.0 + 6.0 * xi) / l,
-            ],
-        }
-    }
-
-    /// Σ_i w_i e_i for scalar weights w and the four nodal 2-vectors of e.
-    #[inline]
-    pub fn combine(w: &[f64; 4], e: &Vec8) -> Vec2 {
-        Vec2::new(
-            w[0] * e[0] + w[1] * e[2] + w[2] * e[4] + w[3] * e[6],
-            w[0] * e[1] + w[1] * e[3] + w[2] * e[5] + w[3] * e[7],
-        )
-    }
-
-    /// Position r = S e [m].
-    pub fn position(&self, e: &Vec8) -> Vec2 {
-        Self::combine(&self.s, e)
-    }
-    /// Slope r′ = S′ e (dimensionless).
-    pub fn slope(&self, e: &Vec8) -> Vec2 {
-        Self::combine(&self.sx, e)
-    }
-    /// Second derivative r″ = S″ e [1/m].
-    pub fn second_derivative(&self, e: &Vec8) -> Vec2 {
-        Self::combine(&self.sxx, e)
-    }
 }
 
 /// Centre-line strain measures at one point of the element.

@@ -9,12 +9,14 @@
 //! equations are scaled by 1/β′ (β′ = (1 − α_m)/(β h² (1 − α_f))) and the multipliers by β′,
 //! which keeps the iteration matrix well conditioned as h → 0.
 
-use super::linear::SparseLu;
+use super::newton_failure::NewtonFailure;
 use super::options::DynamicOptions;
 use super::quality::QualityWatch;
+use super::recorder::Recorder;
 use super::results::{Results, SolverStats};
 use crate::error::{Error, Result};
-use crate::system::{Energies, MatrixCoefficients, System};
+use crate::linalg::SparseLu;
+use crate::system::{MatrixCoefficients, System};
 
 /// The method's coefficients for a spectral radius ρ∞.
 #[derive(Clone, Copy, Debug)]
@@ -64,6 +66,13 @@ struct State {
     lambda: Vec<f64>,
 }
 
+impl State {
+    /// Appends this state to the outputs; `work` as in [`Recorder::record`].
+    fn record(&self, recorder: &mut Recorder, work: (f64, f64)) {
+        recorder.record(self.t, &self.q, &self.v, &self.acc, &self.lambda, work);
+    }
+}
+
 struct Integrator<'a> {
     system: &'a System,
     opts: &'a DynamicOptions,
@@ -81,45 +90,6 @@ struct Integrator<'a> {
     multiplier_scale: f64,
     /// Why the last rejected step failed.
     failure: NewtonFailure,
-}
-
-/// The criterion a Newton iteration failed on.
-#[derive(Clone, Copy, Debug, Default)]
-enum NewtonFailure {
-    #[default]
-    None,
-    /// The residual became NaN or infinite.
-    NotFinite,
-    /// The iteration matrix could not be factorized.
-    Singular,
-    /// The scaled correction grew with a current iteration matrix.
-    Diverged { error: f64, rate: f64 },
-    /// The corrections stayed above the tolerance (estimated remaining error, must be ≤ 0.1).
-    Increments { error: f64, rate: f64 },
-    /// The corrections were small but a constraint residual stayed above its tolerance [m].
-    Constraints { residual: f64, tolerance: f64 },
-}
-
-impl std::fmt::Display for NewtonFailure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            NewtonFailure::None => write!(f, "no failure"),
-            NewtonFailure::NotFinite => write!(f, "the residual became NaN or infinite"),
-            NewtonFailure::Singular => write!(f, "the iteration matrix is singular"),
-            NewtonFailure::Diverged { error, rate } => write!(
-                f,
-                "the iteration diverged: the correction grew by a factor {rate:.3} per iteration to {error:.3e} times the tolerance with a current iteration matrix"
-            ),
-            NewtonFailure::Increments { error, rate } => write!(
-                f,
-                "the last correction was {error:.3e} times the tolerance (relative_tolerance·|q| + absolute_tolerance), contracting by a factor {rate:.3} per iteration, not small enough to accept"
-            ),
-            NewtonFailure::Constraints { residual, tolerance } => write!(
-                f,
-                "the corrections converged but a constraint residual stayed at {residual:.3e}, above constraint_tolerance = {tolerance:.3e}"
-            ),
-        }
-    }
 }
 
 impl<'a> Integrator<'a> {
@@ -151,8 +121,8 @@ impl<'a> Integrator<'a> {
             ),
         };
         let mut rhs = vec![0.0; n + m];
+        let mut phi = vec![0.0; m];
         for _ in 0..10 {
-            let mut phi = vec![0.0; m];
             s.constraint_values(&q, 0.0, &mut phi);
             if phi.iter().all(|x| x.abs() <= 1e-13) {
                 break;
@@ -211,20 +181,16 @@ impl<'a> Integrator<'a> {
         })
     }
 
-    /// One step of size h from `s` to `t = s.t + h` (given exactly); None when Newton fails.
-    fn step(&mut self, s: &State, h: f64, t: f64) -> Option<State> {
+    /// One step of size h from `s` to `t = s.t + h` (given exactly) into `next`, whose vectors
+    /// are overwritten (it holds the new state when the step is accepted); false when Newton fails.
+    fn step(&mut self, s: &State, next: &mut State, h: f64, t: f64) -> bool {
         let sys = self.system;
         let (n, m) = (sys.ndof, sys.ncon);
         let g = self.method;
         let (bp, gp) = g.derivatives(h);
-        let mut next = State {
-            t,
-            q: vec![0.0; n],
-            v: vec![0.0; n],
-            acc: s.acc.clone(),
-            a: vec![0.0; n],
-            lambda: s.lambda.clone(),
-        };
+        next.t = t;
+        next.acc.copy_from_slice(&s.acc);
+        next.lambda.copy_from_slice(&s.lambda);
         for i in 0..n {
             let a_new = (s.acc[i] - g.alpha_m * s.a[i]) / (1.0 - g.alpha_m);
             next.q[i] = s.q[i] + h * s.v[i] + h * h * ((0.5 - g.beta) * s.a[i] + g.beta * a_new);
@@ -255,7 +221,7 @@ impl<'a> Integrator<'a> {
                         next.a[i] = ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i])
                             / (1.0 - g.alpha_m);
                     }
-                    return Some(next);
+                    return true;
                 }
             }
             sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
@@ -265,14 +231,14 @@ impl<'a> Integrator<'a> {
             self.last_residual = self.r.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !self.last_residual.is_finite() {
                 self.failure = NewtonFailure::NotFinite;
-                return None;
+                return false;
             }
             self.stats.newton_iterations += 1;
             if refresh {
                 if !self.factorize(&next.q, &next.v, &next.lambda, t, coefficients) {
                     self.factored_for = None;
                     self.failure = NewtonFailure::Singular;
-                    return None;
+                    return false;
                 }
                 self.factored_for = Some(h);
                 fresh = true;
@@ -282,7 +248,7 @@ impl<'a> Integrator<'a> {
             }
             if self.lu.solve_in_place(&mut self.r).is_err() {
                 self.failure = NewtonFailure::Singular;
-                return None;
+                return false;
             }
             for i in 0..n {
                 let d = self.r[i];
@@ -318,7 +284,7 @@ impl<'a> Integrator<'a> {
             }
             if rate >= 1.0 && error > 1.0 && fresh && modified && !previous_error.is_infinite() {
                 self.failure = NewtonFailure::Diverged { error, rate };
-                return None; // diverging even with a current iteration matrix
+                return false; // diverging even with a current iteration matrix
             }
             self.failure = NewtonFailure::Increments { error, rate };
             // a reused matrix that converges slowly, or not within a few iterations, is rebuilt
@@ -335,40 +301,7 @@ impl<'a> Integrator<'a> {
                 tolerance: constraint_tolerance,
             };
         }
-        None
-    }
-}
-
-/// Output buffer that appends one row per output time.
-struct Recorder<'a> {
-    system: &'a System,
-    record_state: bool,
-    results: Results,
-}
-
-impl Recorder<'_> {
-    /// Appends the state `s`; `work` = (work of loads and drivers, dissipated energy) since t = 0.
-    fn record(&mut self, s: &State, work: (f64, f64)) {
-        let sys = self.system;
-        let energies = Energies {
-            external_work: work.0,
-            dissipated: work.1,
-            ..sys.energies(&s.q, &s.v)
-        };
-        let r = &mut self.results;
-        r.times.push(s.t);
-        if self.record_state {
-            r.coordinates.extend_from_slice(&s.q);
-            r.velocities.extend_from_slice(&s.v);
-            r.accelerations.extend_from_slice(&s.acc);
-            r.multipliers.extend_from_slice(&s.lambda);
-        }
-        sys.record_sensors(&s.q, &s.v, &s.acc, &s.lambda, &mut r.sensors);
-        sys.reactions(&s.q, &s.lambda, &mut r.reactions);
-        r.energies.push(energies);
-        let mut phi = vec![0.0; sys.ncon];
-        sys.constraint_values(&s.q, s.t, &mut phi);
-        r.constraint_violation.push(phi.iter().fold(0.0, |m, x| m.max(x.abs())));
+        false
     }
 }
 
@@ -396,16 +329,7 @@ pub fn simulate(
     opts: &DynamicOptions,
     observer: &mut dyn FnMut(f64, &Results) -> bool,
 ) -> (Results, Result<()>) {
-    let mut recorder = Recorder {
-        system,
-        record_state: opts.record_state,
-        results: Results {
-            ndof: system.ndof,
-            ncon: system.ncon,
-            sensor_columns: system.sensors.iter().flat_map(|s| s.columns.iter().cloned()).collect(),
-            ..Results::default()
-        },
-    };
+    let mut recorder = Recorder::new(system, opts.record_state);
     if let Err(e) = check_run(system, opts) {
         return (recorder.results, Err(e));
     }
@@ -433,14 +357,17 @@ pub fn simulate(
     let largest = |l: &[f64]| l.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     integrator.multiplier_scale = largest(&state.lambda);
     let work_terms = system.has_work_terms();
+    // workspaces of the step loop, allocated once: the next state and the loads' Q_e
+    let mut next = state.clone();
+    let mut load_forces = vec![0.0; system.ndof];
     // (work of loads and drivers, dissipated energy) since t = 0, trapezoidal rule per step
     let mut work = (0.0, 0.0);
     let mut power = if work_terms {
-        system.powers(&state.q, &state.v, &state.lambda, 0.0)
+        system.powers_with(&state.q, &state.v, &state.lambda, 0.0, &mut load_forces)
     } else {
         (0.0, 0.0)
     };
-    recorder.record(&state, work);
+    state.record(&mut recorder, work);
     let mut watch = QualityWatch::new(&recorder.results.energies[0]);
 
     let output_interval = opts.output_interval.unwrap_or(opts.dt);
@@ -462,63 +389,61 @@ pub fn simulate(
         } else {
             (h_nominal, state.t + h_nominal)
         };
-        match integrator.step(&state, h, t_next) {
-            Some(next) => {
-                integrator.stats.steps += 1;
-                integrator.stats.smallest_step = integrator.stats.smallest_step.min(h);
-                if work_terms {
-                    let p = system.powers(&next.q, &next.v, &next.lambda, next.t);
-                    work.0 += 0.5 * h * (power.0 + p.0);
-                    work.1 += 0.5 * h * (power.1 + p.1);
-                    power = p;
-                }
-                integrator.multiplier_scale = integrator.multiplier_scale.max(largest(&next.lambda));
-                state = next;
-                if state.t == output_time {
-                    recorder.record(&state, work);
-                    next_output += 1;
-                    let r = &recorder.results;
-                    let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
-                    if let Err(message) = watch.observe(state.t, &e, phi) {
-                        break Err(Error::Solver {
-                            time: state.t,
-                            step: h,
-                            residual: f64::NAN,
-                            message,
-                        });
-                    }
-                }
-                easy_steps += 1;
-                if h_nominal < opts.dt && easy_steps >= 4 {
-                    h_nominal = (2.0 * h_nominal).min(opts.dt);
-                    easy_steps = 0;
-                }
-                if !observer(state.t, &recorder.results) {
-                    break Err(Error::Interrupted { time: state.t });
-                }
+        if integrator.step(&state, &mut next, h, t_next) {
+            integrator.stats.steps += 1;
+            integrator.stats.smallest_step = integrator.stats.smallest_step.min(h);
+            if work_terms {
+                let p = system.powers_with(&next.q, &next.v, &next.lambda, next.t, &mut load_forces);
+                work.0 += 0.5 * h * (power.0 + p.0);
+                work.1 += 0.5 * h * (power.1 + p.1);
+                power = p;
             }
-            None => {
-                integrator.stats.rejected_steps += 1;
-                integrator.factored_for = None;
-                easy_steps = 0;
-                h_nominal = 0.5 * h;
-                if h_nominal < min_step {
+            integrator.multiplier_scale = integrator.multiplier_scale.max(largest(&next.lambda));
+            // the accepted state becomes the current one; the old one is the next step's workspace
+            std::mem::swap(&mut state, &mut next);
+            if state.t == output_time {
+                state.record(&mut recorder, work);
+                next_output += 1;
+                let r = &recorder.results;
+                let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
+                if let Err(message) = watch.observe(state.t, &e, phi) {
                     break Err(Error::Solver {
                         time: state.t,
                         step: h,
-                        residual: integrator.last_residual,
-                        message: format!(
-                            "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",
-                            opts.newton.max_iterations, integrator.failure
-                        ),
+                        residual: f64::NAN,
+                        message,
                     });
                 }
+            }
+            easy_steps += 1;
+            if h_nominal < opts.dt && easy_steps >= 4 {
+                h_nominal = (2.0 * h_nominal).min(opts.dt);
+                easy_steps = 0;
+            }
+            if !observer(state.t, &recorder.results) {
+                break Err(Error::Interrupted { time: state.t });
+            }
+        } else {
+            integrator.stats.rejected_steps += 1;
+            integrator.factored_for = None;
+            easy_steps = 0;
+            h_nominal = 0.5 * h;
+            if h_nominal < min_step {
+                break Err(Error::Solver {
+                    time: state.t,
+                    step: h,
+                    residual: integrator.last_residual,
+                    message: format!(
+                        "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",
+                        opts.newton.max_iterations, integrator.failure
+                    ),
+                });
             }
         }
     };
     // the last converged state is always kept, even between output times
     if recorder.results.times.last() != Some(&state.t) {
-        recorder.record(&state, work);
+        state.record(&mut recorder, work);
     }
     let mut stats = integrator.stats;
     stats.energy_error = watch.energy_error();

@@ -1,11 +1,12 @@
-//! Solvers: sparse linear algebra, static equilibrium, generalized-α time integration and
-//! modal analysis.
+//! Solvers: static equilibrium, generalized-α time integration and modal analysis, on the
+//! sparse linear algebra of [`crate::linalg`].
 
 pub mod generalized_alpha;
-pub mod linear;
 pub mod modal;
+mod newton_failure;
 pub mod options;
 pub mod quality;
+mod recorder;
 pub mod results;
 pub mod static_equilibrium;
 

@@ -2,9 +2,9 @@
 //! analytic tangent, applying the loads in increments of the load factor s ∈ (0, 1] that are
 //! halved when an increment fails and doubled again after easy ones.
 
-use super::linear::SparseLu;
 use super::options::StaticOptions;
 use crate::error::{Error, Result};
+use crate::linalg::SparseLu;
 use crate::system::{MatrixCoefficients, System};
 
 /// A static equilibrium: coordinates, multipliers and solver statistics.

@@ -1,7 +1,8 @@
 //! A beam of the assembled system: its reference geometry, its elements and where their
 //! coordinates are.
 
-use crate::element::ancf_beam_2d::{AncfBeam2d, HermiteShape};
+use crate::element::ancf_beam_2d::AncfBeam2d;
+use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
 

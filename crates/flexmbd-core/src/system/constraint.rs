@@ -301,7 +301,7 @@ impl ConstraintKind {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::element::ancf_beam_2d::HermiteShape;
+    use crate::element::hermite::HermiteShape;
 
     fn beam_marker(first: usize, xi: f64) -> Marker {
         Marker::Beam {

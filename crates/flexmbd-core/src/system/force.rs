@@ -285,7 +285,7 @@ impl Spring {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::element::ancf_beam_2d::HermiteShape;
+    use crate::element::hermite::HermiteShape;
 
     fn beam_marker() -> Marker {
         Marker::Beam {

@@ -1,7 +1,7 @@
 //! Markers resolved to coordinates: a point with a direction and an angle, with their
 //! Jacobians and Hessian–vector products with respect to the marker's own coordinates.
 
-use crate::element::ancf_beam_2d::HermiteShape;
+use crate::element::hermite::HermiteShape;
 use crate::math::{cross, perp, rotate, Vec2, Vec8};
 use nalgebra::{Matrix2, SMatrix, SVector};
 

@@ -1,6 +1,7 @@
-//! Sparse direct solution of the Newton systems: a fixed sparsity pattern in compressed
-//! column form, assembled through precomputed value indices, and faer's sparse LU with the
-//! symbolic factorization (fill-reducing ordering, elimination structure) computed once.
+//! Sparse linear algebra below the system and the solvers: a fixed sparsity pattern in
+//! compressed column form, assembled through precomputed value indices, and the direct solution
+//! of the Newton systems with faer's sparse LU, the symbolic factorization (fill-reducing
+//! ordering, elimination structure) computed once.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};

@@ -1,0 +1,62 @@
+//! Output recorder of a time integration: appends one row per output time to the [`Results`]
+//! (time, optionally the state q, q̇, q̈, λ, the sensor values, the joint reactions, the
+//! energies of the balance T + U + V_g + V_s − W_ext + D and the constraint residual max |Φ_i|).
+//! Its workspaces are sized once, so recording allocates only when a result vector grows.
+
+use super::results::Results;
+use crate::system::{Energies, System};
+
+/// Output buffer that appends one row per output time.
+pub(super) struct Recorder<'a> {
+    system: &'a System,
+    record_state: bool,
+    /// The outputs recorded so far.
+    pub(super) results: Results,
+    /// Workspace for M q̇ (ndof).
+    mass_times_velocity: Vec<f64>,
+    /// Workspace for Φ(q, t) (ncon).
+    constraint_values: Vec<f64>,
+}
+
+impl<'a> Recorder<'a> {
+    /// An empty recorder for `system`; with `record_state` the full state is kept at each output.
+    pub(super) fn new(system: &'a System, record_state: bool) -> Self {
+        Recorder {
+            system,
+            record_state,
+            results: Results {
+                ndof: system.ndof,
+                ncon: system.ncon,
+                sensor_columns: system.sensors.iter().flat_map(|s| s.columns.iter().cloned()).collect(),
+                ..Results::default()
+            },
+            mass_times_velocity: vec![0.0; system.ndof],
+            constraint_values: vec![0.0; system.ncon],
+        }
+    }
+
+    /// Appends the state (q, q̇, q̈, λ) at time `t`; `work` = (work of loads and drivers,
+    /// dissipated energy) since t = 0.
+    pub(super) fn record(&mut self, t: f64, q: &[f64], v: &[f64], acc: &[f64], lambda: &[f64], work: (f64, f64)) {
+        let sys = self.system;
+        let energies = Energies {
+            external_work: work.0,
+            dissipated: work.1,
+            ..sys.energies_with(q, v, &mut self.mass_times_velocity)
+        };
+        let r = &mut self.results;
+        r.times.push(t);
+        if self.record_state {
+            r.coordinates.extend_from_slice(q);
+            r.velocities.extend_from_slice(v);
+            r.accelerations.extend_from_slice(acc);
+            r.multipliers.extend_from_slice(lambda);
+        }
+        sys.record_sensors(q, v, acc, lambda, &mut r.sensors);
+        sys.reactions(q, lambda, &mut r.reactions);
+        r.energies.push(energies);
+        let phi = &mut self.constraint_values;
+        sys.constraint_values(q, t, phi);
+        r.constraint_violation.push(phi.iter().fold(0.0, |m, x| m.max(x.abs())));
+    }
+}

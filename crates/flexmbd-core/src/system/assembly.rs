@@ -1,0 +1,387 @@
+//! Assembly of the equations of motion M q̈ + f(q, q̇) − s Q_e(q, t) + Φ_qᵀ λ = 0, Φ(q, t) = 0:
+//! the sparsity pattern of the iteration matrix with the maps from element, constraint, load
+//! and spring blocks to its value array, the constant mass matrix, the residual, the iteration
+//! matrix [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] and the constraint rows' values, Jacobian
+//! products, time derivatives and reactions.
+
+use super::constraint::ConstraintJacobian;
+use super::System;
+use crate::element::ancf_beam_2d::ElementForces;
+use crate::linalg::SparsityPattern;
+use crate::math::{Mat8, Vec8};
+
+/// Coefficients of the iteration matrix c_M M + c_C ∂f/∂q̇ + c_K ∂(f − Q_e + Φ_qᵀλ)/∂q.
+#[derive(Clone, Copy, Debug)]
+pub struct MatrixCoefficients {
+    /// Coefficient c_M of the mass matrix.
+    pub mass: f64,
+    /// Coefficient c_C of the damping matrix ∂f/∂q̇.
+    pub damping: f64,
+    /// Coefficient c_K of the tangent stiffness.
+    pub stiffness: f64,
+}
+
+/// Value indices of the dense block dofs × dofs, row-major.
+fn block_map(pattern: &SparsityPattern, dofs: &[usize]) -> Vec<usize> {
+    let mut map = Vec::with_capacity(dofs.len() * dofs.len());
+    for &r in dofs {
+        for &c in dofs {
+            map.push(pattern.index(r, c));
+        }
+    }
+    map
+}
+
+/// The (row, column) pairs of the dense block dofs × dofs.
+fn block_entries(dofs: &[usize]) -> impl Iterator<Item = (usize, usize)> + '_ {
+    dofs.iter().flat_map(move |&r| dofs.iter().map(move |&c| (r, c)))
+}
+
+impl System {
+    /// The system from its validated parts: the sparsity pattern of the iteration matrix, the
+    /// value indices of every block, the mass matrix values and the gravity force.
+    pub(super) fn assemble(p: super::build::SystemParts) -> Self {
+        let ndof = p.q0.len();
+        let ncon: usize = p.constraints.iter().map(|c| c.kind.rows()).sum();
+        let mut entries: Vec<(usize, usize)> = Vec::new();
+        for beam in &p.beams {
+            for dofs in &beam.element_dofs {
+                entries.extend(block_entries(dofs));
+            }
+        }
+        for body in &p.rigid_bodies {
+            let dofs: Vec<usize> = (body.first_dof..body.first_dof + 3).collect();
+            entries.extend(block_entries(&dofs));
+        }
+        for c in &p.constraints {
+            for i in 0..c.kind.rows() {
+                for &d in &c.dofs {
+                    entries.push((ndof + c.row + i, d));
+                    entries.push((d, ndof + c.row + i));
+                }
+            }
+            entries.extend(block_entries(&c.dofs));
+        }
+        for l in &p.loads {
+            entries.extend(block_entries(&l.dofs));
+        }
+        for s in &p.springs {
+            entries.extend(block_entries(&s.dofs));
+        }
+        let pattern = SparsityPattern::new(ndof + ncon, entries);
+
+        let element_map: Vec<Vec<[usize; 64]>> = p
+            .beams
+            .iter()
+            .map(|b| {
+                b.element_dofs
+                    .iter()
+                    .map(|d| block_map(&pattern, d).try_into().expect("8×8 block"))
+                    .collect()
+            })
+            .collect();
+        let element_mass: Vec<Vec<Mat8>> = p
+            .beams
+            .iter()
+            .map(|b| b.elements.iter().map(|e| e.mass_matrix()).collect())
+            .collect();
+        let mut mass_values = vec![0.0; pattern.nnz()];
+        for (bi, beam) in p.beams.iter().enumerate() {
+            for ei in 0..beam.elements.len() {
+                for (k, &idx) in element_map[bi][ei].iter().enumerate() {
+                    mass_values[idx] += element_mass[bi][ei][(k / 8, k % 8)];
+                }
+            }
+        }
+        for body in &p.rigid_bodies {
+            let d = body.first_dof;
+            mass_values[pattern.index(d, d)] += body.mass;
+            mass_values[pattern.index(d + 1, d + 1)] += body.mass;
+            mass_values[pattern.index(d + 2, d + 2)] += body.inertia;
+        }
+        let constraint_rows_map = p
+            .constraints
+            .iter()
+            .map(|c| {
+                (0..c.kind.rows())
+                    .flat_map(|i| c.dofs.iter().map(move |&d| (ndof + c.row + i, d)))
+                    .map(|(r, d)| pattern.index(r, d))
+                    .collect()
+            })
+            .collect();
+        let constraint_cols_map = p
+            .constraints
+            .iter()
+            .map(|c| {
+                (0..c.kind.rows())
+                    .flat_map(|i| c.dofs.iter().map(move |&d| (d, ndof + c.row + i)))
+                    .map(|(d, r)| pattern.index(d, r))
+                    .collect()
+            })
+            .collect();
+        let constraint_hessian_map = p.constraints.iter().map(|c| block_map(&pattern, &c.dofs)).collect();
+        let load_map = p.loads.iter().map(|l| block_map(&pattern, &l.dofs)).collect();
+        let spring_map = p.springs.iter().map(|s| block_map(&pattern, &s.dofs)).collect();
+
+        let mut gravity_force = vec![0.0; ndof];
+        for beam in &p.beams {
+            for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+                let q = el.distributed_load(p.gravity * el.properties.mass_per_length);
+                for i in 0..8 {
+                    gravity_force[dofs[i]] += q[i];
+                }
+            }
+        }
+        for body in &p.rigid_bodies {
+            gravity_force[body.first_dof] += body.mass * p.gravity.x;
+            gravity_force[body.first_dof + 1] += body.mass * p.gravity.y;
+        }
+        System {
+            ndof,
+            ncon,
+            beams: p.beams,
+            rigid_bodies: p.rigid_bodies,
+            constraints: p.constraints,
+            loads: p.loads,
+            springs: p.springs,
+            sensors: p.sensors,
+            gravity: p.gravity,
+            q0: p.q0,
+            v0: p.v0,
+            gravity_force,
+            element_mass,
+            pattern,
+            mass_values,
+            element_map,
+            constraint_rows_map,
+            constraint_cols_map,
+            constraint_hessian_map,
+            load_map,
+            spring_map,
+        }
+    }
+
+    /// y += M x.
+    pub fn mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
+        for (bi, beam) in self.beams.iter().enumerate() {
+            for (ei, dofs) in beam.element_dofs.iter().enumerate() {
+                let xe = Vec8::from_fn(|i, _| x[dofs[i]]);
+                let f = self.element_mass[bi][ei] * xe;
+                for i in 0..8 {
+                    y[dofs[i]] += f[i];
+                }
+            }
+        }
+        for body in &self.rigid_bodies {
+            let d = body.first_dof;
+            y[d] += body.mass * x[d];
+            y[d + 1] += body.mass * x[d + 1];
+            y[d + 2] += body.inertia * x[d + 2];
+        }
+    }
+
+    /// Adds s·Q_e(q, t) (gravity and loads) to `out`.
+    pub fn add_external_forces(&self, q: &[f64], t: f64, s: f64, out: &mut [f64]) {
+        for (o, g) in out.iter_mut().zip(&self.gravity_force) {
+            *o += s * g;
+        }
+        for load in &self.loads {
+            load.kind.add_force(q, t, s, out);
+        }
+    }
+
+    /// Residual r = [M q̈ + f(q, q̇) − s Q_e + Φ_qᵀ λ ; Φ(q, t)], `acc` = None for statics.
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        acc: Option<&[f64]>,
+        lambda: &[f64],
+        t: f64,
+        load_factor: f64,
+        r: &mut [f64],
+    ) {
+        r.fill(0.0);
+        let (rq, rc) = r.split_at_mut(self.ndof);
+        if let Some(a) = acc {
+            self.mass_mul_add(a, rq);
+        }
+        let mut ef = ElementForces::default();
+        for beam in &self.beams {
+            for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+                let e = Vec8::from_fn(|i, _| q[dofs[i]]);
+                let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
+                el.evaluate(&e, &ed, false, &mut ef);
+                for i in 0..8 {
+                    rq[dofs[i]] += ef.force[i];
+                }
+            }
+        }
+        for s in &self.springs {
+            let sf = s.evaluate(q, v);
+            for (i, &d) in s.dofs.iter().enumerate() {
+                rq[d] += sf.force[i];
+            }
+        }
+        for (o, g) in rq.iter_mut().zip(&self.gravity_force) {
+            *o -= load_factor * g;
+        }
+        for load in &self.loads {
+            load.kind.add_force(q, t, -load_factor, rq);
+        }
+        let mut phi = [0.0; 3];
+        let mut jac = ConstraintJacobian::zeros();
+        for c in &self.constraints {
+            let m = c.kind.rows();
+            c.kind.evaluate(q, t, &mut phi, &mut jac);
+            rc[c.row..c.row + m].copy_from_slice(&phi[..m]);
+            for (j, &d) in c.dofs.iter().enumerate() {
+                for i in 0..m {
+                    rq[d] += jac[(i, j)] * lambda[c.row + i];
+                }
+            }
+        }
+    }
+
+    /// Writes the iteration matrix into `values` (pattern order):
+    /// [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] with C = ∂f/∂q̇ and K = ∂(f − s Q_e + Φ_qᵀλ)/∂q.
+    #[allow(clippy::too_many_arguments)]
+    pub fn iteration_matrix(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        lambda: &[f64],
+        t: f64,
+        load_factor: f64,
+        c: MatrixCoefficients,
+        values: &mut [f64],
+    ) {
+        if c.mass != 0.0 {
+            for (o, m) in values.iter_mut().zip(&self.mass_values) {
+                *o = c.mass * m;
+            }
+        } else {
+            values.fill(0.0);
+        }
+        let tangent = c.stiffness != 0.0 || c.damping != 0.0;
+        if tangent {
+            let mut ef = ElementForces::default();
+            for (bi, beam) in self.beams.iter().enumerate() {
+                for (ei, (el, dofs)) in beam.elements.iter().zip(&beam.element_dofs).enumerate() {
+                    let e = Vec8::from_fn(|i, _| q[dofs[i]]);
+                    let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
+                    el.evaluate(&e, &ed, true, &mut ef);
+                    let damped = el.properties.damping_beta != 0.0;
+                    for (k, &idx) in self.element_map[bi][ei].iter().enumerate() {
+                        let (r, col) = (k / 8, k % 8);
+                        values[idx] += c.stiffness * ef.stiffness[(r, col)];
+                        if damped {
+                            values[idx] += c.damping * ef.damping[(r, col)];
+                        }
+                    }
+                }
+            }
+            for (s, map) in self.springs.iter().zip(&self.spring_map) {
+                let sf = s.evaluate(q, v);
+                let n = s.dofs.len();
+                for (k, &idx) in map.iter().enumerate() {
+                    let (r, col) = (k / n, k % n);
+                    values[idx] += c.stiffness * sf.stiffness[(r, col)] + c.damping * sf.damping[(r, col)];
+                }
+            }
+            if c.stiffness != 0.0 {
+                for (l, map) in self.loads.iter().zip(&self.load_map) {
+                    if !l.kind.depends_on_state() {
+                        continue;
+                    }
+                    let k = l.kind.stiffness(q, t, load_factor);
+                    let n = l.dofs.len();
+                    for (kk, &idx) in map.iter().enumerate() {
+                        values[idx] -= c.stiffness * k[(kk / n, kk % n)];
+                    }
+                }
+            }
+        }
+        let mut phi = [0.0; 3];
+        let mut jac = ConstraintJacobian::zeros();
+        for (ci, con) in self.constraints.iter().enumerate() {
+            let m = con.kind.rows();
+            let n = con.dofs.len();
+            con.kind.evaluate(q, t, &mut phi, &mut jac);
+            for i in 0..m {
+                for j in 0..n {
+                    values[self.constraint_rows_map[ci][i * n + j]] += jac[(i, j)];
+                    values[self.constraint_cols_map[ci][i * n + j]] += jac[(i, j)];
+                }
+            }
+            if c.stiffness != 0.0 {
+                let h = con.kind.hessian(q, &lambda[con.row..con.row + m]);
+                for (k, &idx) in self.constraint_hessian_map[ci].iter().enumerate() {
+                    values[idx] += c.stiffness * h[(k / n, k % n)];
+                }
+            }
+        }
+    }
+
+    /// Φ_t and Φ_tt of every constraint row.
+    pub fn constraint_time_derivatives(&self, t: f64, phi_t: &mut [f64], phi_tt: &mut [f64]) {
+        phi_t.fill(0.0);
+        phi_tt.fill(0.0);
+        for c in &self.constraints {
+            let (d1, d2) = c.kind.time_derivatives(t);
+            phi_t[c.row] = d1;
+            phi_tt[c.row] = d2;
+        }
+    }
+
+    /// (Φ_q q̇)_q q̇ for every constraint row (the velocity-squared term of Φ̈).
+    pub fn constraint_convective_term(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        for c in &self.constraints {
+            let m = c.kind.rows();
+            let n = c.dofs.len();
+            for i in 0..m {
+                let mut unit = [0.0; 3];
+                unit[i] = 1.0;
+                let h = c.kind.hessian(q, &unit[..m]);
+                let mut s = 0.0;
+                for r in 0..n {
+                    for k in 0..n {
+                        s += v[c.dofs[r]] * h[(r, k)] * v[c.dofs[k]];
+                    }
+                }
+                out[c.row + i] = s;
+            }
+        }
+    }
+
+    /// Φ_q x for every constraint row.
+    pub fn constraint_jacobian_mul(&self, q: &[f64], t: f64, x: &[f64], out: &mut [f64]) {
+        let mut phi = [0.0; 3];
+        let mut jac = ConstraintJacobian::zeros();
+        for c in &self.constraints {
+            c.kind.evaluate(q, t, &mut phi, &mut jac);
+            for i in 0..c.kind.rows() {
+                out[c.row + i] = c.dofs.iter().enumerate().map(|(j, &d)| jac[(i, j)] * x[d]).sum();
+            }
+        }
+    }
+
+    /// Φ(q, t) for every constraint row.
+    pub fn constraint_values(&self, q: &[f64], t: f64, out: &mut [f64]) {
+        let mut phi = [0.0; 3];
+        let mut jac = ConstraintJacobian::zeros();
+        for c in &self.constraints {
+            let m = c.kind.rows();
+            c.kind.evaluate(q, t, &mut phi, &mut jac);
+            out[c.row..c.row + m].copy_from_slice(&phi[..m]);
+        }
+    }
+
+    /// Reaction (F_x, F_y, M_z) of every constraint on its first marker's body.
+    pub fn reactions(&self, q: &[f64], lambda: &[f64], out: &mut Vec<f64>) {
+        for c in &self.constraints {
+            out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()]));
+        }
+    }
+}

@@ -1,0 +1,341 @@
+//! Construction of a system's parts from a [`ModelSpec`]: beams and their elements, rigid bodies,
+//! markers, then (in [`joints`]) the welds at beam corners and the joints, (in [`forces`]) the
+//! loads and spring–dampers, and the sensors. Every model value is checked as it is built; an
+//! error names the item and the parameter, the value found and what is allowed.
+
+mod forces;
+mod joints;
+
+use super::checks::{finite, non_negative, positive, unique};
+use super::constraint::Constraint;
+use super::force::{Load, Spring};
+use super::marker::Marker;
+use super::{Beam, RigidBody, Sensor, SensorKind};
+use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
+use crate::element::hermite::HermiteShape;
+use crate::error::{Error, Result};
+use crate::geometry::BeamGeometry;
+use crate::math::{Vec2, Vec8};
+use crate::model::{MarkerSpec, ModelSpec, SensorQuantity};
+
+/// The parts of a system built from a model, before assembly; coordinates are numbered beams
+/// first, then rigid bodies, and constraint rows corner welds first, then joints.
+pub(super) struct SystemParts {
+    pub beams: Vec<Beam>,
+    pub rigid_bodies: Vec<RigidBody>,
+    pub constraints: Vec<Constraint>,
+    pub loads: Vec<Load>,
+    pub springs: Vec<Spring>,
+    pub sensors: Vec<Sensor>,
+    pub gravity: Vec2,
+    pub q0: Vec<f64>,
+    pub v0: Vec<f64>,
+}
+
+/// Builds the parts in order, so that markers and joints can refer to the beams and bodies
+/// already built and to their initial coordinates q₀.
+struct PartsBuilder<'a> {
+    spec: &'a ModelSpec,
+    beams: Vec<Beam>,
+    rigid_bodies: Vec<RigidBody>,
+    q0: Vec<f64>,
+    v0: Vec<f64>,
+    /// Tolerance for "coincident" joint points [m].
+    position_tolerance: f64,
+}
+
+impl PartsBuilder<'_> {
+    /// Adds beam `b`: its nodes' coordinates (initially at rest) and its elements.
+    fn add_beam(&mut self, b: &crate::model::BeamSpec) -> Result<()> {
+        let item = b.name.as_str();
+        let geometry = BeamGeometry::new(item, &b.points, b.elements)?;
+        let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
+        let rho = positive(item, "density", b.density)?;
+        let a = positive(item, "area", b.area)?;
+        let i2 = positive(item, "second_moment", b.second_moment)?;
+        let beta = non_negative(item, "damping_beta", b.damping_beta)?;
+        for (field, n) in [
+            ("integration.axial_points", b.integration.axial_points),
+            ("integration.bending_points", b.integration.bending_points),
+        ] {
+            if !(1..=5).contains(&n) {
+                return Err(Error::model(
+                    item,
+                    field,
+                    format!("{n} is not allowed; use 1 to 5 Gauss points"),
+                ));
+            }
+        }
+        let props = BeamProperties {
+            axial_stiffness: e * a,
+            bending_stiffness: e * i2,
+            mass_per_length: rho * a,
+            damping_beta: beta,
+        };
+        let first_dof = self.q0.len();
+        let nodes = geometry.reference_nodes();
+        for n in &nodes {
+            self.q0.extend_from_slice(n);
+        }
+        self.v0.resize(self.q0.len(), 0.0);
+        let (elements, element_dofs) = (0..geometry.elements())
+            .map(|el| {
+                let [n0, n1] = geometry.element_nodes(el);
+                let reference = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
+                let element = AncfBeam2d::new(
+                    geometry.element_length(el),
+                    props,
+                    b.axial_strain,
+                    b.curvature,
+                    b.integration,
+                    &reference,
+                );
+                let dofs: [usize; 8] = core::array::from_fn(|k| first_dof + 4 * if k < 4 { n0 } else { n1 } + k % 4);
+                (element, dofs)
+            })
+            .unzip();
+        self.beams.push(Beam {
+            name: b.name.clone(),
+            geometry,
+            elements,
+            element_dofs,
+            first_dof,
+            youngs_modulus: e,
+            area: a,
+            second_moment: i2,
+        });
+        Ok(())
+    }
+
+    /// Adds rigid body `r` with its initial coordinates and velocities.
+    fn add_rigid_body(&mut self, r: &crate::model::RigidBodySpec) -> Result<()> {
+        let item = r.name.as_str();
+        let mass = positive(item, "mass", r.mass)?;
+        let inertia = positive(item, "inertia", r.inertia)?;
+        for (k, v) in r.position.iter().enumerate() {
+            finite(item, &format!("position[{k}]"), *v)?;
+        }
+        finite(item, "angle", r.angle)?;
+        for (k, v) in r.velocity.iter().enumerate() {
+            finite(item, &format!("velocity[{k}]"), *v)?;
+        }
+        let first_dof = self.q0.len();
+        self.q0.extend_from_slice(&[r.position[0], r.position[1], r.angle]);
+        self.v0.extend_from_slice(&r.velocity);
+        self.rigid_bodies.push(RigidBody {
+            name: r.name.clone(),
+            first_dof,
+            mass,
+            inertia,
+        });
+        Ok(())
+    }
+
+    /// Index of the beam named `name`, for the error of `item`'s `parameter`.
+    fn beam_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
+        self.beams.iter().position(|b| b.name == name).ok_or_else(|| {
+            let known: Vec<&str> = self.beams.iter().map(|b| b.name.as_str()).collect();
+            Error::model(item, parameter, format!("no beam named '{name}'; beams are {known:?}"))
+        })
+    }
+
+    /// Index of the rigid body named `name`, for the error of `item`'s `parameter`.
+    fn body_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
+        self.rigid_bodies.iter().position(|b| b.name == name).ok_or_else(|| {
+            let known: Vec<&str> = self.rigid_bodies.iter().map(|b| b.name.as_str()).collect();
+            Error::model(
+                item,
+                parameter,
+                format!("no rigid body named '{name}'; rigid bodies are {known:?}"),
+            )
+        })
+    }
+
+    /// The point (element, ξ) at reference arc length `s` of beam `beam`.
+    fn locate(&self, item: &str, parameter: &str, beam: usize, s: f64) -> Result<(usize, f64)> {
+        self.beams[beam].geometry.locate_for(item, parameter, s)
+    }
+
+    /// The marker that `m` declares, its numbers checked.
+    fn resolve_marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
+        match m {
+            MarkerSpec::Ground { position, angle } => Ok(Marker::Ground {
+                position: Vec2::new(
+                    finite(item, &format!("{parameter}.position[0]"), position[0])?,
+                    finite(item, &format!("{parameter}.position[1]"), position[1])?,
+                ),
+                angle: finite(item, &format!("{parameter}.angle"), *angle)?,
+            }),
+            MarkerSpec::Body { body, local, angle } => {
+                let b = &self.rigid_bodies[self.body_index(item, &format!("{parameter}.body"), body)?];
+                Ok(Marker::Rigid {
+                    dofs: [b.first_dof, b.first_dof + 1, b.first_dof + 2],
+                    local: Vec2::new(
+                        finite(item, &format!("{parameter}.local[0]"), local[0])?,
+                        finite(item, &format!("{parameter}.local[1]"), local[1])?,
+                    ),
+                    angle: finite(item, &format!("{parameter}.angle"), *angle)?,
+                })
+            }
+            MarkerSpec::Beam { beam, arc_length } => {
+                let bi = self.beam_index(item, &format!("{parameter}.beam"), beam)?;
+                let point = self.locate(item, &format!("{parameter}.arc_length"), bi, *arc_length)?;
+                self.beam_marker(item, parameter, bi, point)
+            }
+        }
+    }
+
+    /// The marker at the point (element, ξ) of beam `beam`; its direction is the beam's tangent.
+    fn beam_marker(&self, item: &str, parameter: &str, beam: usize, (el, xi): (usize, f64)) -> Result<Marker> {
+        let b = &self.beams[beam];
+        let shape = HermiteShape::at(xi, b.elements[el].length);
+        let d0 = shape.slope(&b.element_coordinates(el, &self.q0));
+        if d0.norm() == 0.0 {
+            return Err(Error::model(
+                item,
+                parameter,
+                "the beam's initial slope at this point is zero",
+            ));
+        }
+        Ok(Marker::Beam {
+            dofs: b.element_dofs[el],
+            shape,
+            reference_direction: d0.normalize(),
+            reference_angle: d0.y.atan2(d0.x),
+        })
+    }
+
+    /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
+    fn sensor(&self, s: &crate::model::SensorSpec, constraints: &[Constraint]) -> Result<Sensor> {
+        let item = s.name.as_str();
+        let kind = match &s.quantity {
+            SensorQuantity::Position { marker } => {
+                SensorKind::Position(self.resolve_marker(item, "quantity.marker", marker)?)
+            }
+            SensorQuantity::Velocity { marker } => {
+                SensorKind::Velocity(self.resolve_marker(item, "quantity.marker", marker)?)
+            }
+            SensorQuantity::Acceleration { marker } => {
+                SensorKind::Acceleration(self.resolve_marker(item, "quantity.marker", marker)?)
+            }
+            SensorQuantity::BeamStrain { beam, arc_length } => {
+                let bi = self.beam_index(item, "quantity.beam", beam)?;
+                let (element, xi) = self.locate(item, "quantity.arc_length", bi, *arc_length)?;
+                SensorKind::BeamStrain { beam: bi, element, xi }
+            }
+            SensorQuantity::BeamStress {
+                beam,
+                arc_length,
+                fibre,
+                curvature,
+            } => {
+                let bi = self.beam_index(item, "quantity.beam", beam)?;
+                let (element, xi) = self.locate(item, "quantity.arc_length", bi, *arc_length)?;
+                SensorKind::BeamStress {
+                    beam: bi,
+                    point: (element, xi),
+                    fibre: finite(item, "quantity.fibre", *fibre)?,
+                    curvature: *curvature,
+                }
+            }
+            SensorQuantity::Reaction { joint } => SensorKind::Reaction {
+                constraint: constraints
+                    .iter()
+                    .position(|c| &c.name == joint)
+                    .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
+            },
+        };
+        let columns = s.quantity.columns();
+        Ok(Sensor {
+            name: s.name.clone(),
+            columns: columns
+                .iter()
+                .map(|(c, _)| {
+                    if c.is_empty() {
+                        s.name.clone()
+                    } else {
+                        format!("{}_{c}", s.name)
+                    }
+                })
+                .collect(),
+            units: columns.iter().map(|&(_, u)| u).collect(),
+            quantity: s.quantity.kind(),
+            kind,
+        })
+    }
+}
+
+/// Validates `spec` and builds the system's parts: beams, then rigid bodies, then the welds at
+/// the beams' corners and the joints in order of their rows, loads, springs and sensors.
+pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
+    let gravity = Vec2::new(
+        finite("model", "gravity[0]", spec.gravity[0])?,
+        finite("model", "gravity[1]", spec.gravity[1])?,
+    );
+    unique("beams", spec.beams.iter().map(|b| b.name.as_str()))?;
+    unique("rigid bodies", spec.rigid_bodies.iter().map(|b| b.name.as_str()))?;
+    unique("joints", spec.joints.iter().map(|j| j.name()))?;
+    unique("loads", spec.loads.iter().map(|l| l.name()))?;
+    unique("springs", spec.springs.iter().map(|s| s.name()))?;
+    unique("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
+    if spec.beams.is_empty() && spec.rigid_bodies.is_empty() {
+        return Err(Error::model(
+            "model",
+            "beams",
+            "the model has no beams and no rigid bodies",
+        ));
+    }
+    let mut b = PartsBuilder {
+        spec,
+        beams: Vec::new(),
+        rigid_bodies: Vec::new(),
+        q0: Vec::new(),
+        v0: Vec::new(),
+        position_tolerance: 0.0,
+    };
+    let elements: usize = spec.beams.iter().map(|beam| beam.elements).sum();
+    crate::memory::check_elements("model", elements as f64)?;
+    for beam in &spec.beams {
+        b.add_beam(beam)?;
+    }
+    for body in &spec.rigid_bodies {
+        b.add_rigid_body(body)?;
+    }
+    let extent = b.beams.iter().flat_map(|beam| {
+        (0..beam.geometry.nodes()).flat_map(move |i| [beam.first_dof + 4 * i, beam.first_dof + 4 * i + 1])
+    });
+    let extent = extent
+        .chain(b.rigid_bodies.iter().flat_map(|r| [r.first_dof, r.first_dof + 1]))
+        .map(|d| b.q0[d].abs())
+        .fold(1.0, f64::max);
+    b.position_tolerance = 1e-9 * extent;
+    let mut constraints = Vec::new();
+    let mut row = 0;
+    for beam in 0..b.beams.len() {
+        constraints.extend(b.corner_welds(beam, &mut row)?);
+    }
+    for j in &b.spec.joints {
+        let c = b.joint_constraint(j, row)?;
+        row += c.kind.rows();
+        constraints.push(c);
+    }
+    let loads = b.spec.loads.iter().map(|l| b.load(l)).collect::<Result<Vec<_>>>()?;
+    let springs = b.spec.springs.iter().map(|s| b.spring(s)).collect::<Result<Vec<_>>>()?;
+    let sensors = b
+        .spec
+        .sensors
+        .iter()
+        .map(|s| b.sensor(s, &constraints))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(SystemParts {
+        beams: b.beams,
+        rigid_bodies: b.rigid_bodies,
+        constraints,
+        loads,
+        springs,
+        sensors,
+        gravity,
+        q0: b.q0,
+        v0: b.v0,
+    })
+}

@@ -1,0 +1,153 @@
+//! Loads (point forces, moments, distributed beam loads) and spring–dampers of a model as the
+//! system's generalized forces, with the coordinates their state-dependent parts couple.
+
+use super::PartsBuilder;
+use crate::error::{Error, Result};
+use crate::math::Vec2;
+use crate::model::{LoadSpec, SpringSpec};
+use crate::system::checks::{finite, non_negative};
+use crate::system::force::{Load, LoadKind, PointForce, Spring, SpringKind};
+use crate::system::marker::Marker;
+
+impl PartsBuilder<'_> {
+    /// The load that `l` declares (the state-dependent part keeps its coordinates).
+    pub(super) fn load(&self, l: &LoadSpec) -> Result<Load> {
+        let item = l.name();
+        let moving = |m: Marker| -> Result<Marker> {
+            if m.dofs().is_empty() {
+                Err(Error::model(
+                    item,
+                    "marker",
+                    "a load on the ground has no effect; attach it to a body or a beam",
+                ))
+            } else {
+                Ok(m)
+            }
+        };
+        let (kind, dofs) = match l {
+            LoadSpec::Force {
+                marker,
+                force,
+                follower,
+                function,
+                ..
+            } => {
+                function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let m = moving(self.resolve_marker(item, "marker", marker)?)?;
+                let f = Vec2::new(finite(item, "force[0]", force[0])?, finite(item, "force[1]", force[1])?);
+                let dofs = m.dofs().to_vec();
+                (
+                    LoadKind::Force(PointForce {
+                        marker: m,
+                        force: f,
+                        follower: *follower,
+                        function: function.clone(),
+                    }),
+                    dofs,
+                )
+            }
+            LoadSpec::Moment {
+                marker,
+                moment,
+                function,
+                ..
+            } => {
+                function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let m = moving(self.resolve_marker(item, "marker", marker)?)?;
+                let dofs = m.dofs().to_vec();
+                (
+                    LoadKind::Moment {
+                        marker: m,
+                        moment: finite(item, "moment", *moment)?,
+                        function: function.clone(),
+                    },
+                    dofs,
+                )
+            }
+            LoadSpec::Distributed {
+                beam, load, function, ..
+            } => {
+                function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let b = &self.beams[self.beam_index(item, "beam", beam)?];
+                let w = Vec2::new(finite(item, "load[0]", load[0])?, finite(item, "load[1]", load[1])?);
+                let mut entries = Vec::new();
+                for (el, dofs) in b.elements.iter().zip(&b.element_dofs) {
+                    let q = el.distributed_load(w);
+                    entries.extend(dofs.iter().zip(q.iter()).map(|(&d, &v)| (d, v)));
+                }
+                (
+                    LoadKind::Pattern {
+                        entries,
+                        function: function.clone(),
+                    },
+                    Vec::new(),
+                )
+            }
+        };
+        let dofs = if kind.depends_on_state() { dofs } else { Vec::new() };
+        Ok(Load {
+            name: item.to_string(),
+            kind,
+            dofs,
+        })
+    }
+
+    /// The spring–damper that `s` declares; the rest length or angle defaults to the initial one.
+    pub(super) fn spring(&self, s: &SpringSpec) -> Result<Spring> {
+        let item = s.name();
+        let kind = match s {
+            SpringSpec::Translational {
+                a,
+                b,
+                stiffness,
+                damping,
+                rest_length,
+                ..
+            } => {
+                let (a, b) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
+                let initial = (b.kinematics(&self.q0).position - a.kinematics(&self.q0).position).norm();
+                SpringKind::Translational {
+                    stiffness: non_negative(item, "stiffness", *stiffness)?,
+                    damping: non_negative(item, "damping", *damping)?,
+                    rest_length: match rest_length {
+                        Some(l) => non_negative(item, "rest_length", *l)?,
+                        None => initial,
+                    },
+                    a,
+                    b,
+                }
+            }
+            SpringSpec::Rotational {
+                a,
+                b,
+                stiffness,
+                damping,
+                rest_angle,
+                ..
+            } => {
+                let (a, b) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
+                let initial = b.kinematics(&self.q0).angle - a.kinematics(&self.q0).angle;
+                SpringKind::Rotational {
+                    stiffness: non_negative(item, "stiffness", *stiffness)?,
+                    damping: non_negative(item, "damping", *damping)?,
+                    rest_angle: match rest_angle {
+                        Some(x) => finite(item, "rest_angle", *x)?,
+                        None => initial,
+                    },
+                    a,
+                    b,
+                }
+            }
+        };
+        let dofs = match &kind {
+            SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => {
+                a.dofs().iter().chain(b.dofs()).copied().collect()
+            }
+        };
+        Ok(Spring {
+            name: item.to_string(),
+            kind,
+            dofs,
+        })
+    }
+}

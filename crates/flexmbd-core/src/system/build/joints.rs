@@ -1,0 +1,234 @@
+//! Joints of a model as constraint rows: revolute, fixed, prismatic, clamp, pin to the ground
+//! and prescribed motion, and the welds that keep a polyline beam's corners. Joint points must
+//! coincide and drivers must start from the initial configuration.
+
+use super::PartsBuilder;
+use crate::error::{Error, Result};
+use crate::math::cross;
+use crate::model::{BodyCoordinate, CoordinateSpec, JointSpec, MarkerSpec, NodeCoordinate};
+use crate::system::checks::finite;
+use crate::system::constraint::{Constraint, ConstraintKind};
+use crate::system::marker::Marker;
+
+impl PartsBuilder<'_> {
+    /// The welds that keep the corners of beam `beam`: the end of each segment to the start of
+    /// the next, named `beam:cornerK` (K = 1, 2, … along the beam).
+    pub(super) fn corner_welds(&self, beam: usize, row: &mut usize) -> Result<Vec<Constraint>> {
+        let b = &self.beams[beam];
+        let mut out = Vec::new();
+        for (k, w) in b.geometry.segments.windows(2).enumerate() {
+            let name = format!("{}:corner{}", b.name, k + 1);
+            let a = self.beam_marker(&name, "a", beam, (w[0].first_element + w[0].elements - 1, 1.0))?;
+            let c = self.beam_marker(&name, "b", beam, (w[1].first_element, 0.0))?;
+            let relative_angle = self.relative_angle(&a, &c);
+            let dofs = a.dofs().iter().chain(c.dofs()).copied().collect();
+            out.push(Constraint {
+                name,
+                kind: ConstraintKind::Fixed {
+                    a,
+                    b: c,
+                    relative_angle,
+                },
+                row: *row,
+                dofs,
+            });
+            *row += 3;
+        }
+        Ok(out)
+    }
+
+    /// A ground marker where marker `m` is initially: its point and, for a clamp, its direction.
+    fn ground_marker_at(&self, m: &Marker) -> Marker {
+        let k = m.kinematics(&self.q0);
+        Marker::Ground {
+            position: k.position,
+            angle: k.direction.y.atan2(k.direction.x),
+        }
+    }
+
+    /// Markers `a` and `b` of joint `item` must coincide in the initial configuration.
+    fn check_coincident(&self, item: &str, a: &Marker, b: &Marker) -> Result<()> {
+        let (pa, pb) = (a.kinematics(&self.q0).position, b.kinematics(&self.q0).position);
+        let gap = (pa - pb).norm();
+        if gap > self.position_tolerance {
+            return Err(Error::model(
+                item,
+                "b",
+                format!(
+                    "the joint's points are {gap:.3e} m apart in the initial configuration (a at ({:.6}, {:.6}), b at ({:.6}, {:.6})); they must coincide",
+                    pa.x, pa.y, pb.x, pb.y
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// A driver must start where the coordinate is: q_i(0) = f(0), within the joint tolerance for
+    /// positions and 1e-9 (relative to 1) for angles and slopes, as joints must coincide.
+    fn check_driver_start(&self, item: &str, dof: usize, c: &CoordinateSpec, f0: f64) -> Result<()> {
+        let positional = matches!(
+            c,
+            CoordinateSpec::Body {
+                coordinate: BodyCoordinate::X | BodyCoordinate::Y,
+                ..
+            } | CoordinateSpec::BeamNode {
+                coordinate: NodeCoordinate::X | NodeCoordinate::Y,
+                ..
+            }
+        );
+        let (tolerance, unit) = if positional {
+            (self.position_tolerance, "m")
+        } else {
+            (1e-9 * self.q0[dof].abs().max(1.0), "(rad or slope)")
+        };
+        let q = self.q0[dof];
+        if (q - f0).abs() > tolerance {
+            return Err(Error::model(
+                item,
+                "function",
+                format!(
+                    "the prescribed value at t = 0 is {f0:.6} but the coordinate starts at {q:.6}, {:.3e} {unit} away; the driver must start from the initial configuration (shift the function or the body)",
+                    (q - f0).abs()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
+    fn relative_angle(&self, a: &Marker, b: &Marker) -> f64 {
+        let (da, db) = (a.kinematics(&self.q0).direction, b.kinematics(&self.q0).direction);
+        cross(db, da).atan2(db.dot(&da))
+    }
+
+    /// Index of the coordinate that driver `item` prescribes.
+    fn coordinate_index(&self, item: &str, c: &CoordinateSpec) -> Result<usize> {
+        match c {
+            CoordinateSpec::Body { body, coordinate } => {
+                let b = &self.rigid_bodies[self.body_index(item, "coordinate.body", body)?];
+                Ok(b.first_dof
+                    + match coordinate {
+                        BodyCoordinate::X => 0,
+                        BodyCoordinate::Y => 1,
+                        BodyCoordinate::Theta => 2,
+                    })
+            }
+            CoordinateSpec::BeamNode { beam, node, coordinate } => {
+                let b = &self.beams[self.beam_index(item, "coordinate.beam", beam)?];
+                let nodes = b.geometry.distinct_nodes();
+                let n_nodes = nodes.len();
+                if *node >= n_nodes {
+                    return Err(Error::model(
+                        item,
+                        "coordinate.node",
+                        format!(
+                            "node {node} does not exist; beam '{beam}' has nodes 0 to {}",
+                            n_nodes - 1
+                        ),
+                    ));
+                }
+                Ok(b.first_dof
+                    + 4 * nodes[*node]
+                    + match coordinate {
+                        NodeCoordinate::X => 0,
+                        NodeCoordinate::Y => 1,
+                        NodeCoordinate::SlopeX => 2,
+                        NodeCoordinate::SlopeY => 3,
+                    })
+            }
+        }
+    }
+
+    /// The constraint of joint `j`, its rows starting at `row`.
+    pub(super) fn joint_constraint(&self, j: &JointSpec, row: usize) -> Result<Constraint> {
+        let item = j.name();
+        let pair = |a: &MarkerSpec, b: &MarkerSpec| -> Result<(Marker, Marker)> {
+            let (ma, mb) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
+            if ma.dofs().is_empty() && mb.dofs().is_empty() {
+                return Err(Error::model(
+                    item,
+                    "a",
+                    "both markers are on the ground; a joint needs at least one moving body",
+                ));
+            }
+            Ok((ma, mb))
+        };
+        let kind = match j {
+            JointSpec::Revolute { a, b, .. } => {
+                let (a, b) = pair(a, b)?;
+                self.check_coincident(item, &a, &b)?;
+                ConstraintKind::Revolute { a, b }
+            }
+            JointSpec::Fixed { a, b, .. } => {
+                let (a, b) = pair(a, b)?;
+                self.check_coincident(item, &a, &b)?;
+                let relative_angle = self.relative_angle(&a, &b);
+                ConstraintKind::Fixed { a, b, relative_angle }
+            }
+            JointSpec::Clamp { marker, .. } | JointSpec::PinToGround { marker, .. } => {
+                let a = self.resolve_marker(item, "marker", marker)?;
+                if a.dofs().is_empty() {
+                    return Err(Error::model(
+                        item,
+                        "marker",
+                        "the marker is on the ground already; a joint needs at least one moving body",
+                    ));
+                }
+                let b = self.ground_marker_at(&a);
+                if matches!(j, JointSpec::Clamp { .. }) {
+                    let relative_angle = self.relative_angle(&a, &b);
+                    ConstraintKind::Fixed { a, b, relative_angle }
+                } else {
+                    ConstraintKind::Revolute { a, b }
+                }
+            }
+            JointSpec::Prismatic { a, b, axis_angle, .. } => {
+                let (ma, mb) = pair(a, b)?;
+                for (field, m) in [("a", &ma), ("b", &mb)] {
+                    if matches!(m, Marker::Beam { .. }) {
+                        return Err(Error::model(
+                            item,
+                            field,
+                            "a prismatic joint connects rigid bodies or the ground, not beam points",
+                        ));
+                    }
+                }
+                let axis_angle = finite(item, "axis_angle", *axis_angle)?;
+                let (ka, kb) = (ma.kinematics(&self.q0), mb.kinematics(&self.q0));
+                let axis = crate::math::rotate(axis_angle, ka.direction);
+                let offset = cross(axis, kb.position - ka.position);
+                let relative_angle = self.relative_angle(&ma, &mb);
+                ConstraintKind::Prismatic {
+                    a: ma,
+                    b: mb,
+                    axis_angle,
+                    relative_angle,
+                    offset,
+                }
+            }
+            JointSpec::Prescribed {
+                coordinate, function, ..
+            } => {
+                function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let dof = self.coordinate_index(item, coordinate)?;
+                self.check_driver_start(item, dof, coordinate, function.value(0.0))?;
+                ConstraintKind::Prescribed {
+                    dof,
+                    function: function.clone(),
+                }
+            }
+        };
+        let dofs = match &kind {
+            ConstraintKind::Revolute { a, b }
+            | ConstraintKind::Fixed { a, b, .. }
+            | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
+            ConstraintKind::Prescribed { dof, .. } => vec![*dof],
+        };
+        Ok(Constraint {
+            name: item.to_string(),
+            kind,
+            row,
+            dofs,
+        })
+    }
+}

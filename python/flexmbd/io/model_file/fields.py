@@ -1,0 +1,110 @@
+"""The value types of model-file fields (numbers with units, names, points), the base of every table, the error a
+model file raises and the dotted paths that locate a field. SI units."""
+
+from __future__ import annotations
+
+import re
+from typing import Annotated, Any
+
+from annotated_types import Ge
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    Strict,
+)
+
+from flexmbd.errors import ModelError
+from flexmbd.units import (
+    LENGTH,
+    Length,
+    shown,
+    to_si,
+)
+
+MAX_STEPS = 1e9  # time steps of a run: t_end / min(dt, output_interval)
+Elements = Annotated[int, Strict(), Ge(1)]
+Flag = Annotated[bool, Strict()]
+Name = Annotated[str, Field(min_length=1)]
+
+
+def _item_name(name: str) -> str:
+    """A name of an item: it becomes part of sensor columns (CSV headers) and of paths in the results file."""
+    if name in (".", "..") or re.search(r"[\x00-\x1f\x7f/,]", name):
+        raise ValueError(
+            f"{shown(name)} is not allowed as a name; a name is text without '/', ',' or control characters, "
+            "and not '.' or '..'"
+        )
+    return name
+
+
+ItemName = Annotated[Name, AfterValidator(_item_name)]
+Point = tuple[Length, Length]
+
+
+def _or_length(words: tuple[str, ...]) -> Any:
+    def validate(value: Any) -> Any:
+        if isinstance(value, str) and value in words:
+            return value
+        try:
+            return to_si(value, LENGTH)
+        except ValueError as e:
+            raise ValueError(f"{e}, or one of {', '.join(repr(w) for w in words)}") from None
+
+    return Annotated[float | str, BeforeValidator(validate)]
+
+
+ArcLength = _or_length(("start", "end"))
+FibrePosition = _or_length(("top", "bottom"))
+# the collections of named items, in the order they are built
+COLLECTIONS = ("material", "section", "beam", "rigid_body", "joint", "load", "spring", "sensor")
+
+
+class ModelFileError(ModelError):
+    """A model file (or an override of it) is invalid: ``path`` of the file, ``line`` (None when unknown or the
+    value came from an override), ``field`` (dotted), and ``reason``, the message naming the bad value and what is
+    allowed."""
+
+    def __init__(self, message: str, *, path: str = "", line: int | None = None, field: str = "") -> None:
+        where = ", ".join(
+            p for p in (path, f"line {line}" if line else "", f"field {shown(field)}" if field else "") if p
+        )
+        super().__init__(f"{where}: {message}" if where else message)
+        self.path, self.line, self.field, self.reason = path, line, field, message
+
+
+class Table(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def overlap(field: str, key: str) -> bool:
+    """Whether one dotted path lies within the other (a schema error may sit above an override that created keys:
+    ``beam.FB.typo.x=1`` fails at ``beam.FB.typo``)."""
+    return field == key or field.startswith(key + ".") or key.startswith(field + ".")
+
+
+def listed(items: Any) -> str:
+    names = sorted(items)
+    return ", ".join(map(shown, names)) if names else "none"
+
+
+TOML_STRING = r"\"(?:[^\"\\]|\\.)*\"|'[^']*'"
+
+
+def split_key(key: str) -> tuple[str, ...]:
+    """The parts of a dotted TOML key (bare or quoted); an empty part stays empty."""
+    parts = [""]
+    for token in re.findall(rf"{TOML_STRING}|[^.\"']+|.", key):
+        if token == ".":
+            parts.append("")
+        else:
+            parts[-1] += token.strip()
+    return tuple(p[1:-1] if len(p) > 1 and p[0] == p[-1] and p[0] in "\"'" else p for p in parts)
+
+
+def override_field(override: str) -> str:
+    """The dotted field that an applied override (as ``apply_override`` returns it) sets."""
+    found = re.match(rf"(?:{TOML_STRING}|[^=\"'])*", override)
+    return ".".join(split_key(found.group() if found else override))

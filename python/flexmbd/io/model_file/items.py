@@ -1,0 +1,388 @@
+"""The tables of a model file's items: time functions, markers, materials, sections, beams, rigid bodies, joints,
+loads, springs and sensors (values SI or strings with units)."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable
+from typing import Annotated, Literal, overload
+
+from annotated_types import Ge, Le
+from pydantic import (
+    Field,
+    Strict,
+    model_validator,
+)
+
+from flexmbd.io.model_file.fields import ArcLength, Elements, FibrePosition, Flag, ItemName, Point, Table
+from flexmbd.model import time_functions as tf
+from flexmbd.model.sections import (
+    Section,
+    circular_section,
+    hollow_circular_section,
+    rectangular_section,
+)
+from flexmbd.units import (
+    Angle,
+    AngularVelocity,
+    Force,
+    Frequency,
+    Length,
+    LineLoad,
+    Moment,
+    NegativeLength,
+    NonNegativeDamping,
+    NonNegativeRotationalDamping,
+    NonNegativeRotationalStiffness,
+    NonNegativeStiffness,
+    NonNegativeTime,
+    Number,
+    PositiveArea,
+    PositiveDensity,
+    PositiveInertia,
+    PositiveLength,
+    PositiveMass,
+    PositivePressure,
+    PositiveSecondMoment,
+    Time,
+    Velocity,
+    shown,
+)
+
+
+# --- time functions ---------------------------------------------------------------------------------------------
+class ConstantFunction(Table):
+    """f(t) = value."""
+
+    kind: Literal["constant"]
+    value: Number = 1.0
+
+
+class RampFunction(Table):
+    """Linear from start_value at start_time to end_value at end_time [s], constant outside."""
+
+    kind: Literal["ramp"]
+    start_time: Time
+    end_time: Time
+    start_value: Number = 0.0
+    end_value: Number = 1.0
+
+    @model_validator(mode="after")
+    def _increasing(self) -> RampFunction:
+        if self.end_time <= self.start_time:
+            raise ValueError(f"end_time = {self.end_time} s must be later than start_time = {self.start_time} s")
+        return self
+
+
+class HarmonicFunction(Table):
+    """f(t) = offset + amplitude·sin(2π·frequency·t + phase), frequency in Hz ("16 rad/s" is 16/(2π) Hz)."""
+
+    kind: Literal["harmonic"]
+    amplitude: Number
+    frequency: Annotated[Frequency, Ge(0)]
+    phase: Angle = 0.0
+    offset: Number = 0.0
+
+
+class TabulatedFunction(Table):
+    """Piecewise linear through (times[i], values[i]), times strictly increasing [s]."""
+
+    kind: Literal["tabulated"]
+    times: Annotated[list[Time], Field(min_length=1)]
+    values: Annotated[list[Number], Field(min_length=1)]
+
+    @model_validator(mode="after")
+    def _table(self) -> TabulatedFunction:
+        if len(self.times) != len(self.values):
+            raise ValueError(f"times has {len(self.times)} entries but values has {len(self.values)}")
+        if any(b <= a for a, b in zip(self.times, self.times[1:], strict=False)):
+            raise ValueError(f"times = {shown(self.times)} must be strictly increasing")
+        return self
+
+
+TimeFunction = Annotated[
+    ConstantFunction | RampFunction | HarmonicFunction | TabulatedFunction, Field(discriminator="kind")
+]
+
+
+@overload
+def _time_function(f: TimeFunction) -> tf.TimeFunction: ...
+@overload
+def _time_function(f: None) -> None: ...
+def _time_function(f: TimeFunction | None) -> tf.TimeFunction | None:
+    if f is None:
+        return None
+    fields = f.model_dump(exclude={"kind"})
+    return {
+        "constant": tf.Constant,
+        "ramp": tf.Ramp,
+        "harmonic": tf.Harmonic,
+        "tabulated": tf.Tabulated,
+    }[f.kind](**fields)
+
+
+# --- markers ------------------------------------------------------------------------------------------------------
+class MarkerTable(Table):
+    """A point on the ground, on a rigid body or on a beam (exactly one of ``ground``, ``body``, ``beam``)."""
+
+    ground: Point | None = None
+    body: ItemName | None = None
+    local: Point | None = None
+    beam: ItemName | None = None
+    s: ArcLength | None = None
+    element: Annotated[int, Strict(), Ge(0)] | None = None
+    xi: Annotated[Number, Ge(0), Le(1)] | None = None
+    angle: Angle | None = None
+
+    @model_validator(mode="after")
+    def _one_place(self) -> MarkerTable:
+        places = [k for k in ("ground", "body", "beam") if getattr(self, k) is not None]
+        if len(places) != 1:
+            raise ValueError(
+                f"a marker names exactly one of ground = [x, y], body = NAME or beam = NAME; this one has "
+                f"{', '.join(places) or 'none'}"
+            )
+        if self.beam is not None:
+            if self.local is not None or self.angle is not None:
+                raise ValueError("a beam marker takes s or element and xi, not local or angle")
+            if (self.s is None) == (self.element is None) or (self.element is None) != (self.xi is None):
+                raise ValueError("a beam marker takes either s (arc length) or both element and xi")
+        elif self.s is not None or self.element is not None or self.xi is not None:
+            raise ValueError("s, element and xi belong to beam markers only")
+        if self.ground is not None and self.local is not None:
+            raise ValueError("a ground marker takes ground = [x, y] and angle, not local")
+        return self
+
+
+# --- materials, sections, bodies ----------------------------------------------------------------------------------
+class MaterialTable(Table):
+    """Linear elastic material."""
+
+    youngs_modulus: PositivePressure
+    density: PositiveDensity
+
+
+class CircularSectionTable(Table):
+    shape: Literal["circular"]
+    diameter: PositiveLength
+
+
+class HollowCircularSectionTable(Table):
+    shape: Literal["hollow_circular"]
+    outer_diameter: PositiveLength
+    inner_diameter: PositiveLength
+
+    @model_validator(mode="after")
+    def _wall(self) -> HollowCircularSectionTable:
+        if self.inner_diameter >= self.outer_diameter:
+            inner, outer = self.inner_diameter, self.outer_diameter
+            raise ValueError(f"inner_diameter = {inner} m must be smaller than outer_diameter = {outer} m")
+        return self
+
+
+class RectangularSectionTable(Table):
+    shape: Literal["rectangular"]
+    width: PositiveLength
+    height: PositiveLength
+
+
+class GeneralSectionTable(Table):
+    shape: Literal["general"]
+    area: PositiveArea
+    second_moment: PositiveSecondMoment
+    fibre_top: PositiveLength
+    fibre_bottom: NegativeLength
+
+
+SectionTable = Annotated[
+    CircularSectionTable | HollowCircularSectionTable | RectangularSectionTable | GeneralSectionTable,
+    Field(discriminator="shape"),
+]
+
+
+def _section(table: SectionTable) -> Section:
+    fields = table.model_dump(exclude={"shape"})
+    makers: dict[str, Callable[..., Section]] = {
+        "circular": circular_section,
+        "hollow_circular": hollow_circular_section,
+        "rectangular": rectangular_section,
+        "general": Section,
+    }
+    return makers[table.shape](**fields)
+
+
+class BeamTable(Table):
+    """A beam along the polyline ``points``, meshed into ``elements`` ANCF elements."""
+
+    points: Annotated[list[Point], Field(min_length=2)]
+    elements: Elements
+    section: ItemName
+    material: ItemName
+    damping_beta: NonNegativeTime = 0.0
+    axial_strain: Literal["engineering", "green"] = "engineering"
+    curvature: Literal["material", "geometric"] = "material"
+    axial_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
+    bending_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
+
+    @model_validator(mode="after")
+    def _finite_length(self) -> BeamTable:
+        if not math.isfinite(sum(itertools.starmap(math.dist, itertools.pairwise(self.points)))):
+            raise ValueError(f"points = {shown(self.points)} give a length beyond the floating-point range (1.8e308 m)")
+        return self
+
+
+class RigidBodyTable(Table):
+    mass: PositiveMass
+    inertia: PositiveInertia
+    position: Point
+    angle: Angle = 0.0
+    velocity: tuple[Velocity, Velocity, AngularVelocity] = (0.0, 0.0, 0.0)
+
+
+# --- joints -------------------------------------------------------------------------------------------------------
+class ClampJoint(Table):
+    type: Literal["clamp"]
+    at: MarkerTable
+
+
+class PinToGroundJoint(Table):
+    type: Literal["pin_to_ground"]
+    at: MarkerTable
+
+
+class RevoluteJoint(Table):
+    type: Literal["revolute"]
+    a: MarkerTable
+    b: MarkerTable
+
+
+class WeldJoint(Table):
+    type: Literal["weld"]
+    a: MarkerTable
+    b: MarkerTable
+
+
+class PrismaticJoint(Table):
+    type: Literal["prismatic"]
+    a: MarkerTable
+    b: MarkerTable
+    axis_angle: Angle = 0.0
+
+
+class PrescribedMotion(Table):
+    """x(t), y(t) [m] and θ(t) [rad] of a rigid body's centre of mass (at least one)."""
+
+    type: Literal["prescribed_motion"]
+    body: ItemName
+    x: TimeFunction | None = None
+    y: TimeFunction | None = None
+    theta: TimeFunction | None = None
+
+    @model_validator(mode="after")
+    def _any(self) -> PrescribedMotion:
+        if self.x is None and self.y is None and self.theta is None:
+            raise ValueError("give at least one of x, y, theta")
+        return self
+
+
+class PrescribedNode(Table):
+    """One coordinate of a beam node (numbered from 0 along the beam) as a function of time [m or –]."""
+
+    type: Literal["prescribed_node"]
+    beam: ItemName
+    node: Annotated[int, Strict(), Ge(0)]
+    coordinate: Literal["x", "y", "slope_x", "slope_y"]
+    function: TimeFunction
+
+
+JointTable = Annotated[
+    ClampJoint | PinToGroundJoint | RevoluteJoint | WeldJoint | PrismaticJoint | PrescribedMotion | PrescribedNode,
+    Field(discriminator="type"),
+]
+
+
+# --- loads, springs, sensors --------------------------------------------------------------------------------------
+class ForceLoad(Table):
+    """F(t) = f(t)·force [N], global or, with ``follower``, in the marker's frame."""
+
+    type: Literal["force"]
+    at: MarkerTable
+    force: tuple[Force, Force]
+    follower: Flag = False
+    function: TimeFunction | None = None
+
+
+class MomentLoad(Table):
+    type: Literal["moment"]
+    at: MarkerTable
+    moment: Moment
+    function: TimeFunction | None = None
+
+
+class DistributedLoad(Table):
+    """f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
+
+    type: Literal["distributed"]
+    beam: ItemName
+    load: tuple[LineLoad, LineLoad]
+    function: TimeFunction | None = None
+
+
+LoadTable = Annotated[ForceLoad | MomentLoad | DistributedLoad, Field(discriminator="type")]
+
+
+class TranslationalSpring(Table):
+    type: Literal["translational"]
+    a: MarkerTable
+    b: MarkerTable
+    stiffness: NonNegativeStiffness
+    damping: NonNegativeDamping = 0.0
+    rest_length: Annotated[Length, Ge(0)] | None = None
+
+
+class RotationalSpring(Table):
+    type: Literal["rotational"]
+    a: MarkerTable
+    b: MarkerTable
+    stiffness: NonNegativeRotationalStiffness
+    damping: NonNegativeRotationalDamping = 0.0
+    rest_angle: Angle | None = None
+
+
+SpringTable = Annotated[TranslationalSpring | RotationalSpring, Field(discriminator="type")]
+
+
+class KinematicSensor(Table):
+    """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay)."""
+
+    type: Literal["position", "velocity", "acceleration"]
+    at: MarkerTable
+
+
+class StrainSensor(Table):
+    """ε, κ [1/m], N [N], M [N·m] at a beam point: columns NAME_strain, NAME_curvature, NAME_axial_force,
+    NAME_bending_moment."""
+
+    type: Literal["strain"]
+    at: MarkerTable
+
+
+class StressSensor(Table):
+    """Fibre stress σ = E(ε − yκ) [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"):
+    column NAME."""
+
+    type: Literal["stress"]
+    at: MarkerTable
+    fibre: FibrePosition = "top"
+    curvature: Literal["exact", "small_strain"] = "exact"
+
+
+class ReactionSensor(Table):
+    """A joint's reaction on its first marker's body: columns NAME_fx, NAME_fy [N], NAME_mz [N·m]."""
+
+    type: Literal["reaction"]
+    joint: ItemName
+
+
+SensorTable = Annotated[KinematicSensor | StrainSensor | StressSensor | ReactionSensor, Field(discriminator="type")]

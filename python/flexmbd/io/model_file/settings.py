@@ -1,0 +1,169 @@
+"""The tables of a run's settings (solver, report, mesh study, fatigue) and of the whole model file. SI units; the
+solver's defaults and ranges are the core's."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from annotated_types import Ge, Le
+from pydantic import (
+    Field,
+    Strict,
+    ValidationInfo,
+    field_validator,
+)
+
+from flexmbd.io.model_file.fields import MAX_STEPS, Elements, Flag, ItemName, Name, Table
+from flexmbd.io.model_file.items import (
+    BeamTable,
+    JointTable,
+    LoadTable,
+    MaterialTable,
+    RigidBodyTable,
+    SectionTable,
+    SensorTable,
+    SpringTable,
+)
+from flexmbd.model.options import DEFAULTS, NewtonSettings, SolverOptions
+from flexmbd.units import (
+    Acceleration,
+    Length,
+    NonNegativeTime,
+    Number,
+    PositiveTime,
+    shown,
+)
+
+# --- run settings -------------------------------------------------------------------------------------------------
+_DYNAMIC = DEFAULTS["dynamic"]
+_NEWTON = _DYNAMIC["newton"]
+
+
+class NewtonTable(Table):
+    """Newton settings; defaults and ranges are the core's (``flexmbd.model.options``)."""
+
+    relative_tolerance: Number = _NEWTON["relative_tolerance"]
+    absolute_tolerance: Number = _NEWTON["absolute_tolerance"]
+    multiplier_tolerance: Number | None = _NEWTON["multiplier_tolerance"]
+    constraint_tolerance: Length = _NEWTON["constraint_tolerance"]
+    max_iterations: Annotated[int, Strict(), Ge(1), Le(1000)] = _NEWTON["max_iterations"]
+    modified: Flag = _NEWTON["modified"]
+
+
+class SolverTable(Table):
+    """Generalized-α time integration from t = 0 to ``t_end``."""
+
+    t_end: PositiveTime
+    dt: PositiveTime = Field(_DYNAMIC["dt"], validate_default=True)
+    rho_inf: Number = _DYNAMIC["rho_inf"]
+    output_interval: PositiveTime | None = _DYNAMIC["output_interval"]
+    min_step: PositiveTime | None = _DYNAMIC["min_step"]
+    newton: NewtonTable = NewtonTable()
+
+    @field_validator("dt", "output_interval")
+    @classmethod
+    def _steps(cls, step: float | None, info: ValidationInfo) -> float | None:
+        t_end = info.data.get("t_end")
+        if step is None or t_end is None:
+            return step
+        if info.field_name == "dt" and step > t_end:
+            raise ValueError(f"dt = {step} s must not be larger than t_end = {t_end} s")
+        if t_end / step > MAX_STEPS:  # the steps also end at every output
+            raise ValueError(
+                f"{info.field_name} = {step} s divides t_end = {t_end} s into {t_end / step:.3g} steps; at most "
+                f"{MAX_STEPS:.0e} are allowed"
+            )
+        return step
+
+    @field_validator("min_step")
+    @classmethod
+    def _min_step(cls, min_step: float | None, info: ValidationInfo) -> float | None:
+        dt = info.data.get("dt")
+        if min_step is not None and dt is not None and min_step > dt:
+            raise ValueError(f"min_step = {min_step} s must not be larger than dt = {dt} s")
+        return min_step
+
+    def options(self, record_state: bool) -> SolverOptions:
+        newton = NewtonSettings(**self.newton.model_dump())
+        return SolverOptions(
+            dt=self.dt,
+            rho_inf=self.rho_inf,
+            output_interval=self.output_interval,
+            record_state=record_state,
+            min_step=self.min_step,
+            newton=newton,
+        )
+
+
+class MeshStudyTable(Table):
+    """The model re-run with ``beam`` meshed into each of ``elements``; ``sensor`` (a sensor column) compared."""
+
+    beam: ItemName
+    elements: Annotated[list[Elements], Field(min_length=1)]
+    sensor: ItemName
+
+
+class ReportTable(Table):
+    """What the report shows: stress distributions at ``times`` [s] (None: 6 evenly spaced), evaluated at
+    ``points_per_element`` points; ``frames`` of the animation; the first ``modes`` natural frequencies; every
+    ``paraview_stride``-th output in the ParaView series."""
+
+    enabled: Flag = True
+    times: list[NonNegativeTime] | None = None
+    points_per_element: Annotated[int, Strict(), Ge(2), Le(50)] = 5
+    frames: Annotated[int, Strict(), Ge(2), Le(1000)] = 100
+    modes: Annotated[int, Strict(), Ge(0), Le(50)] = 3
+    paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] = 1
+    mesh_study: MeshStudyTable | None = None
+
+
+class FatigueTable(Table):
+    """Fatigue of ``beam`` per repeat of the simulated history: S–N curve and mean-stress correction in the short
+    forms of ``flexmbd.post.fatigue.parse_sn_curve`` / ``parse_mean_stress``, checked here as the CLI checks them
+    (a stress is a plain number in Pa or a number with its unit, "eurocode3:71 MPa")."""
+
+    beam: Name
+    sn: Name
+    mean_stress: Name = "none"
+
+    @field_validator("sn")
+    @classmethod
+    def _curve(cls, text: str) -> str:
+        from flexmbd.post.fatigue import parse_sn_curve
+
+        try:
+            parse_sn_curve(text)
+        except ValueError as e:
+            raise ValueError(f"{shown(text)}: {e}") from None
+        return text
+
+    @field_validator("mean_stress")
+    @classmethod
+    def _correction(cls, text: str) -> str:
+        from flexmbd.post.fatigue import parse_mean_stress
+
+        try:
+            parse_mean_stress(text)
+        except ValueError as e:
+            raise ValueError(f"{shown(text)}: {e}") from None
+        return text
+
+
+class ModelFile(Table):
+    """A whole model file."""
+
+    title: str = ""
+    description: str = ""
+    assumptions: list[str] = Field(default_factory=list)
+    gravity: tuple[Acceleration, Acceleration] = (0.0, -9.81)
+    material: dict[ItemName, MaterialTable] = Field(default_factory=dict)
+    section: dict[ItemName, SectionTable] = Field(default_factory=dict)
+    beam: dict[ItemName, BeamTable] = Field(default_factory=dict)
+    rigid_body: dict[ItemName, RigidBodyTable] = Field(default_factory=dict)
+    joint: dict[ItemName, JointTable] = Field(default_factory=dict)
+    load: dict[ItemName, LoadTable] = Field(default_factory=dict)
+    spring: dict[ItemName, SpringTable] = Field(default_factory=dict)
+    sensor: dict[ItemName, SensorTable] = Field(default_factory=dict)
+    solver: SolverTable
+    report: ReportTable = ReportTable()
+    fatigue: FatigueTable | None = None

@@ -1,0 +1,136 @@
+"""The key numbers of a run (summary.json) and the run record it is built from: largest stress, tip deflection,
+deformation, natural frequencies, model size and solver statistics. SI units."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from flexmbd.io.model_file import FatigueTable, ReportTable
+from flexmbd.io.run_record import RUN_FORMAT, RUN_VERSION
+from flexmbd.model.model import Model
+from flexmbd.post.results import SimulationResult
+from flexmbd.report import figures
+
+SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
+REPORT_DEFAULTS = {"times": None, "points_per_element": 5, "frames": 100, "modes": 3, "paraview_stride": 1}
+
+
+def _check_table(table: type[ReportTable | FatigueTable], value: Any, where: str) -> None:
+    from pydantic import ValidationError
+
+    try:
+        table.model_validate(value)
+    except ValidationError as e:
+        problems = "; ".join(f"{'.'.join(map(str, (where, *err['loc'])))}: {err['msg']}" for err in e.errors())
+        raise ValueError(problems) from None
+
+
+def _check_run(run: dict[str, Any]) -> None:
+    """ValueError naming the first field of ``run.json`` that is not what the job runner writes."""
+    kinds: dict[str, Any] = {"title": str, "description": str, "model_file": str, "status": str, "message": str}
+    kinds |= {"wall_time": float | int, "t_end": float | int, "assumptions": list, "overrides": list}
+    for key, kind in kinds.items():
+        value = run.get(key)
+        if value is not None and (not isinstance(value, kind) or isinstance(value, bool)):
+            raise ValueError(f"{key} = {str(value)[:40]!r} is not what flexmbd run writes")
+    for key in ("assumptions", "overrides"):
+        if not all(isinstance(item, str) for item in run.get(key) or []):
+            raise ValueError(f"{key} must be a list of text")
+    _check_table(ReportTable, run.get("report") or {}, "report")
+    fatigue = run.get("fatigue")
+    if isinstance(fatigue, dict):  # mean_stress may be null: the report reads it as "none"
+        fatigue = {**fatigue, "mean_stress": fatigue.get("mean_stress") or "none"}
+    if fatigue is not None:
+        _check_table(FatigueTable, fatigue, "fatigue")
+    study = run.get("mesh_study")
+    if study is None:
+        return
+    named = isinstance(study, dict) and all(isinstance(study.get(k), str) for k in ("beam", "sensor"))
+    if not named or not isinstance(study.get("runs"), list):
+        raise ValueError("mesh_study must be null or {beam, sensor, runs}")
+    for entry in study["runs"]:
+        fields = isinstance(entry, dict) and isinstance(entry.get("elements"), int)
+        fields = fields and all(isinstance(entry.get(k), str) for k in ("results", "status", "message"))
+        # the results of a mesh study are in the run directory: a path out of it is not one flexmbd wrote
+        if not fields or Path(entry["results"]).is_absolute() or ".." in Path(entry["results"]).parts:
+            raise ValueError(f"mesh_study.runs: {str(entry)[:60]!r} is not a run written by flexmbd run")
+
+
+def read_run(run_dir: Path) -> dict[str, Any]:
+    """``run_dir/run.json``, checked, with the report settings completed by their defaults."""
+    path = run_dir / "run.json"
+    try:
+        run = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+        raise ValueError(f"{path}: not valid JSON ({e})") from None
+    if not isinstance(run, dict) or run.get("format") != RUN_FORMAT or run.get("version") != RUN_VERSION:
+        raise ValueError(f"{path}: not a {RUN_FORMAT} version {RUN_VERSION} file")
+    try:
+        _check_run(run)
+    except ValueError as e:
+        raise ValueError(f"{path}: {e}") from None
+    run["report"] = {**REPORT_DEFAULTS, **(run.get("report") or {})}
+    return run
+
+
+def deflection_columns(model: Model, run: dict[str, Any]) -> list[str]:
+    """The sensor columns whose change from t = 0 is the tip deflection: the mesh study's sensor, else the x and y
+    columns of the first position sensor (none if there is neither)."""
+    if run.get("mesh_study"):
+        return [run["mesh_study"]["sensor"]]
+    columns = figures.sensor_columns(model)
+    first = next((name for name, kind, _ in columns.values() if kind == "position"), None)
+    return [] if first is None else [f"{first}_x", f"{first}_y"]
+
+
+def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str, float]:
+    """The largest |c(t) − c(0)| over time of the vector of the given sensor columns (SI unit of the columns), with
+    its time [s] and the columns' values then."""
+    values = np.column_stack([result.sensors[c] for c in columns])
+    change = np.linalg.norm(values - values[0], axis=1)
+    k = int(np.argmax(change))
+    return {
+        "change": float(change[k]),
+        "time": float(result.t[k]),
+        **{c: float(values[k, j]) for j, c in enumerate(columns)},
+    }
+
+
+def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> dict[str, Any]:
+    """The numbers of ``summary.json``: maximum |σ| with where and when, the maximum tip deflection, the maximum
+    deformation (largest node displacement), the first natural frequencies about the unloaded initial state,
+    model size and solver statistics. SI units."""
+    settings = run["report"]
+    system = model.assemble()
+    displacement = figures.largest_node_displacement(result)
+    k = int(np.argmax(displacement))
+    columns = deflection_columns(model, run)
+    deflection: dict[str, Any] | None = None
+    if columns:
+        deflection = {"columns": columns, "unit": figures.sensor_columns(model)[columns[0]][2]}
+        deflection |= largest_change(result, columns)
+    modes = min(settings["modes"], system.ndof - system.ncon)  # no more than the degrees of freedom
+    return {
+        "format": SUMMARY_FORMAT,
+        "version": SUMMARY_VERSION,
+        "units": "SI (m, s, N, Pa, J, Hz)",
+        "title": run.get("title", ""),
+        "status": run.get("status", result.status),
+        "message": run.get("message", ""),
+        "wall_time": run.get("wall_time"),
+        "t_end": run.get("t_end"),
+        "t_last": float(result.t[-1]),
+        "outputs": len(result.t),
+        "ndof": system.ndof,
+        "ncon": system.ncon,
+        "max_stress": result.max_stress(settings["points_per_element"]) if model.beams else None,
+        "max_tip_deflection": deflection,
+        "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.t[k])},
+        "natural_frequencies": [float(f) for f in model.modal(modes).frequencies] if modes > 0 else [],
+        "solver": result.stats,
+    }
