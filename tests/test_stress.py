@@ -159,3 +159,22 @@ def test_seed_sensors_equal_stresses_recomputed_from_the_state() -> None:
     assert np.max(np.abs(result.sensors["sigma_e1_mid_top"])) > 1e7  # the wire is really bent
     peak = result.max_stress()
     assert peak["beam"] == "FB" and peak["abs_stress"] >= np.max(np.abs(recomputed.stress))
+
+
+def test_the_stress_along_a_beam_is_computed_once_per_solution(monkeypatch) -> None:
+    """A report asks for the stress along each beam about seven times (maximum, figures, envelope, fatigue,
+    ParaView); the solution computes it once per set of arguments and hands out read-only arrays."""
+    import flexmbd.post.stress as stress
+
+    calls = []
+    evaluate = stress.evaluate
+    monkeypatch.setattr(stress, "evaluate", lambda *args, **kwargs: calls.append(args[1]) or evaluate(*args, **kwargs))
+    result = seed_model(4).simulate(0.01, fm.SolverOptions(dt=1e-3))
+    first = result.stress_along("FB")
+    assert result.stress_along("FB") is first and result.max_stress()["beam"] == "FB"
+    result.stress_envelope("FB")
+    assert calls == ["FB"]
+    with pytest.raises(ValueError, match="read-only"):
+        first.stress[0, 0, 0] = 0.0
+    result.stress_along("FB", 3)
+    assert calls == ["FB", "FB"]

@@ -136,9 +136,18 @@ class StressAccess:
         curvature: Curvature = "exact",
     ) -> SectionTable:
         """Everything along a beam, ``points_per_element`` points per element, at every output (paper Fig. 9, 10:
-        index the time axis)."""
-        points = BeamPoints(*self._system.grid(beam, points_per_element))
-        return self._evaluate(beam, points, fibres, curvature)
+        index the time axis). Computed once per set of arguments (a solution does not change); its arrays are
+        read-only."""
+        key = (beam, points_per_element, tuple(fibres), curvature)
+        tables: dict[tuple[object, ...], SectionTable] = self.__dict__.setdefault("_stress_tables", {})
+        if key not in tables:
+            points = BeamPoints(*self._system.grid(beam, points_per_element))
+            table = self._evaluate(beam, points, fibres, curvature)
+            for values in (*vars(table).values(), *vars(table.points).values()):
+                if isinstance(values, np.ndarray):
+                    values.flags.writeable = False
+            tables[key] = table
+        return tables[key]
 
     def stress_envelope(
         self,
