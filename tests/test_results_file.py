@@ -41,6 +41,18 @@ def test_round_trip_is_bit_for_bit_and_the_model_reruns(tmp_path) -> None:
         assert f.attrs["units"] == "SI" and f.attrs["format"] == "flexmbd-results"
 
 
+def test_a_file_written_before_the_balance_was_stored_still_reads(tmp_path) -> None:
+    """Files of the same format version written before ``energies/balance`` existed hold only the six series; the
+    balance is recomputed on reading, equal to what the core records (T + U + V_g + V_s − W + D, same operations)."""
+    path = tmp_path / "old.h5"
+    result = _seed_with_stress().simulate(0.02, fm.SolverOptions(dt=1e-4, output_interval=1e-3), results_file=path)
+    with h5py.File(path, "r+") as f:
+        del f["energies/balance"]
+    _, read = fm.read_results(path)
+    np.testing.assert_array_equal(read.energies.balance, result.energies.balance)
+    np.testing.assert_array_equal(read.energies.kinetic, result.energies.kinetic)
+
+
 def test_outputs_are_written_while_the_run_goes_on(tmp_path) -> None:
     """A progress callback that opens the file during the run sees outputs already written (the core hands them
     over about every 0.2 s)."""

@@ -18,6 +18,7 @@ __all__ = [
     "check_mean_stress",
     "check_options",
     "damage_equivalent_range",
+    "energy_balance",
     "equivalent_ranges",
     "life_hours",
     "life_repeats",
@@ -85,6 +86,14 @@ class BeamGeometry:
     def arc_length(self, element: int, xi: float) -> float: ...
 
 def check_elements(item: str, elements: float) -> None: ...
+def energy_balance(
+    kinetic: _Floats,
+    strain: _Floats,
+    gravity: _Floats,
+    spring: _Floats,
+    external_work: _Floats,
+    dissipated: _Floats,
+) -> _Floats: ...
 def option_defaults() -> dict[str, Any]: ...
 def check_options(kind: str, settings: dict[str, Any]) -> None: ...
 

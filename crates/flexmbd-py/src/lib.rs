@@ -46,6 +46,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::CompiledSystem>()?;
     m.add_class::<geometry::BeamGeometry>()?;
     m.add_function(wrap_pyfunction!(check_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(results::energy_balance, m)?)?;
     m.add_function(wrap_pyfunction!(options::option_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(options::check_options, m)?)?;
     fatigue::register(m)?;

@@ -2,9 +2,45 @@
 //! copied, out of the core's vectors).
 
 use flexmbd_core::solver::Results;
-use numpy::{IntoPyArray, PyArrayMethods};
+use flexmbd_core::system::Energies;
+use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+
+/// The energy balance T + U + V_g + V_s − W_ext + D [J] of energy series [J] (a results file written
+/// before the balance was stored holds the series only).
+#[pyfunction]
+pub fn energy_balance<'py>(
+    py: Python<'py>,
+    kinetic: PyReadonlyArray1<'py, f64>,
+    strain: PyReadonlyArray1<'py, f64>,
+    gravity: PyReadonlyArray1<'py, f64>,
+    spring: PyReadonlyArray1<'py, f64>,
+    external_work: PyReadonlyArray1<'py, f64>,
+    dissipated: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let series = [&kinetic, &strain, &gravity, &spring, &external_work, &dissipated].map(|s| s.as_array());
+    let n = series[0].len();
+    if series.iter().any(|s| s.len() != n) {
+        return Err(crate::errors::options_error(
+            "the energy series must have the same length",
+        ));
+    }
+    let balance: Vec<f64> = (0..n)
+        .map(|i| {
+            Energies {
+                kinetic: series[0][i],
+                strain: series[1][i],
+                gravity: series[2][i],
+                spring: series[3][i],
+                external_work: series[4][i],
+                dissipated: series[5][i],
+            }
+            .balance()
+        })
+        .collect();
+    Ok(balance.into_pyarray(py))
+}
 
 /// Keys `t` (n,), `q`, `v`, `a` (n, ndof) and `lambda` (n, ncon) (zero rows unless the state was
 /// recorded), `sensors` (n, columns), `reactions` (n, joints, 3), the energies and their

@@ -9,8 +9,9 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - ``model`` attribute ``json``: the model's declarations (``Model.to_dict``), enough to rebuild and re-run it;
 - ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``;
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>``; ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
-  Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J]; ``constraint_violation``;
-  and with the full state ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon).
+  Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
+  recomputed for files written before it was stored); ``constraint_violation``; and with the full state
+  ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon).
 
 Crash consistency. The file is created as ``NAME.partial`` with every dataset, switched to HDF5's single-writer /
 multiple-reader mode (SWMR, ``libver="latest"``), and only then renamed to ``NAME``: in that mode HDF5 orders its
@@ -42,6 +43,7 @@ from typing import Any
 import h5py
 import numpy as np
 
+from flexmbd import _core
 from flexmbd.errors import ResultsFileError, UnfinishedRunWarning
 from flexmbd.io.results_format import (
     ENERGIES,
@@ -153,7 +155,8 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
         data[f"sensors/{c}"] = _dataset(f, f"sensors/{c}", ())
     for j in joints:
         data[f"reactions/{j}"] = _dataset(f, f"reactions/{j}", (3,))
-    for name in (*(f"energies/{e}" for e in ENERGIES), "constraint_violation"):
+    stored = [e for e in ENERGIES if e != "balance" or "energies/balance" in f]  # older files lack the balance
+    for name in (*(f"energies/{e}" for e in stored), "constraint_violation"):
         data[name] = _dataset(f, name, ())
     if "state/q" in f:
         for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
@@ -172,8 +175,10 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
         "constraint_violation": data["constraint_violation"],
         "stats": stats,
     }
-    for name in ENERGIES:
+    for name in stored:
         raw[name] = data[f"energies/{name}"]
+    if "balance" not in stored:
+        raw["balance"] = _core.energy_balance(*(raw[e] for e in ENERGIES if e != "balance"))
     for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
         raw[key] = data.get(f"state/{key}", np.zeros((n if "state/q" in data else 0, width)))
     try:
