@@ -59,6 +59,17 @@ class System:
     def section(
         self, beam: str, element: _Ints, xi: _Floats, fibres: _Floats, states: _Floats, curvature: str
     ) -> dict[str, _Floats]: ...
+    def section_forces(
+        self,
+        beam: str,
+        element: _Ints,
+        xi: _Floats,
+        coordinates: _Floats,
+        velocities: _Floats,
+        accelerations: _Floats,
+        multipliers: _Floats,
+        times: _Floats,
+    ) -> dict[str, _Floats]: ...
     def reactions(self, states: _Floats, multipliers: _Floats) -> _Floats: ...
     def solve_static(self, options: dict[str, Any]) -> dict[str, Any]: ...
     def modal(self, coordinates: _Floats, multipliers: _Floats, n_modes: int) -> dict[str, _Floats]: ...

@@ -6,6 +6,7 @@ use crate::{guarded, results::results_dict};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
 use flexmbd_core::model::ModelSpec;
 use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
+use flexmbd_core::system::section_forces::State;
 use flexmbd_core::system::{Beam, System};
 use flexmbd_core::Error;
 use numpy::ndarray::Array2;
@@ -290,6 +291,67 @@ impl CompiledSystem {
         })
     }
 
+    /// Section forces from equilibrium (axial force N [N], shear force Q [N], bending moment M
+    /// [N·m]) of a beam at the points (element, ξ) for every row of the states (q, q̇, q̈, λ, t):
+    /// arrays (n_states, n_points) under "axial_force", "shear_force", "bending_moment".
+    #[allow(clippy::too_many_arguments)]
+    fn section_forces<'py>(
+        &self,
+        py: Python<'py>,
+        beam: &str,
+        element: PyReadonlyArray1<'py, i64>,
+        xi: PyReadonlyArray1<'py, f64>,
+        coordinates: PyReadonlyArray2<'py, f64>,
+        velocities: PyReadonlyArray2<'py, f64>,
+        accelerations: PyReadonlyArray2<'py, f64>,
+        multipliers: PyReadonlyArray2<'py, f64>,
+        times: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        guarded("section_forces", || {
+            let bi = self.system.beams.iter().position(|b| b.name == beam);
+            let b = self.beam(beam)?;
+            let points = Self::points(b, &element, &xi)?;
+            let (ndof, ncon) = (self.system.ndof, self.system.ncon);
+            let (q, v, a) = (
+                rows(&coordinates, ndof)?,
+                rows(&velocities, ndof)?,
+                rows(&accelerations, ndof)?,
+            );
+            let lam = rows(&multipliers, ncon)?;
+            let t = times.as_array().to_vec();
+            let n = t.len();
+            if q.len() != n * ndof || v.len() != n * ndof || a.len() != n * ndof || lam.len() != n * ncon {
+                return Err(options_error(format!(
+                    "section_forces: {n} times need as many rows of coordinates, velocities, accelerations and multipliers"
+                )));
+            }
+            let bi = bi.expect("found above");
+            let mut out = [Vec::new(), Vec::new(), Vec::new()];
+            py.detach(|| {
+                for k in 0..n {
+                    let state = State {
+                        q: &q[k * ndof..(k + 1) * ndof],
+                        v: &v[k * ndof..(k + 1) * ndof],
+                        a: &a[k * ndof..(k + 1) * ndof],
+                        lambda: &lam[k * ncon..(k + 1) * ncon],
+                        t: t[k],
+                    };
+                    for f in self.system.section_forces(bi, &points, &state) {
+                        out[0].push(f.axial);
+                        out[1].push(f.shear);
+                        out[2].push(f.moment);
+                    }
+                }
+            });
+            let d = PyDict::new(py);
+            let p = points.len();
+            for (key, values) in ["axial_force", "shear_force", "bending_moment"].into_iter().zip(out) {
+                d.set_item(key, values.into_pyarray(py).reshape([n, p])?)?;
+            }
+            Ok(d)
+        })
+    }
+
     /// Reactions (F_x, F_y, M_z) [N, N, N·m] of every joint on its first marker's body at each row
     /// of `states` and `multipliers`: (n_states, n_joints, 3).
     fn reactions<'py>(
@@ -331,6 +393,7 @@ impl CompiledSystem {
             d.set_item("coordinates", sol.coordinates.into_pyarray(py))?;
             d.set_item("multipliers", sol.multipliers.into_pyarray(py))?;
             d.set_item("load_increments", sol.load_increments)?;
+            d.set_item("time", opts.time)?;
             d.set_item("newton_iterations", sol.newton_iterations)?;
             Ok(d)
         })

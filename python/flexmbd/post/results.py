@@ -77,13 +77,19 @@ class StaticResult(_StateAccess, StressAccess):
         self.multipliers: np.ndarray = raw["multipliers"]
         self.reactions: dict[str, np.ndarray] = dict(zip(system.joints, raw["reactions"], strict=True))
         self.load_increments: int = raw["load_increments"]
+        #: the time the loads and drivers were evaluated at [s]
+        self.time: float = raw.get("time", 0.0)
         self.newton_iterations: int = raw["newton_iterations"]
 
     def _states(self) -> np.ndarray:
         return self.coordinates[None, :]
 
     def _times(self) -> np.ndarray:
-        return np.zeros(1)
+        return np.full(1, self.time)
+
+    def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        zeros = np.zeros_like(self.coordinates)[None, :]
+        return self.coordinates[None, :], zeros, zeros, self.multipliers[None, :]
 
     def beam_nodes(self, beam: str) -> np.ndarray:
         """Nodal coordinates (n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s [–] along the whole beam (at a polyline corner,
@@ -150,6 +156,11 @@ class SimulationResult(_StateAccess, StressAccess):
 
     def _times(self) -> np.ndarray:
         return self.t
+
+    def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        if self.q is None or self.v is None or self.a is None or self.lam is None:
+            raise ValueError("the full state was not recorded; run with SolverOptions(record_state=True)")
+        return self.q, self.v, self.a, self.lam
 
     def beam_nodes(self, beam: str) -> np.ndarray:
         """Nodal coordinates over time (n_out, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s."""

@@ -77,6 +77,18 @@ def evaluate(
     return SectionTable(points, fibre_array, **raw)
 
 
+@dataclass(frozen=True)
+class SectionForceTable:
+    """Section forces from equilibrium at ``points`` for each state, (n_states, n_points): ``axial_force`` N [N],
+    ``shear_force`` Q [N] along the left normal, ``bending_moment`` M [N·m] about e_z (M = EIκ in the elastic
+    range)."""
+
+    points: BeamPoints
+    axial_force: np.ndarray
+    shear_force: np.ndarray
+    bending_moment: np.ndarray
+
+
 class StressAccess:
     """Stress post-processing of a solution; needs ``_model``, its compiled ``_system``, ``_states()``
     (n_states, ndof) and ``_times()``."""
@@ -92,6 +104,21 @@ class StressAccess:
 
     def _fibres(self, beam: str, fibres: tuple[Fibre, ...]) -> list[float]:
         return [fibre_position(self._model.beams[beam], f) for f in fibres]
+
+    def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(q, q̇, q̈, λ) of every state, one row each."""
+        raise NotImplementedError
+
+    def section_forces(self, beam: str, arc_lengths: float | np.ndarray) -> SectionForceTable:
+        """Section forces from equilibrium at arc lengths s [m] of a beam for every output: the axial force N [N],
+        shear force Q [N] and bending moment M [N·m] that the part beyond the section exerts on the part before it,
+        from the balance of the forces on the element up to the section (inertia, gravity, distributed loads and
+        the nodal forces; docs/stress.md). Continuous across element boundaries where no joint or load acts."""
+        s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
+        points = BeamPoints(*self._system.locate(beam, s), s)
+        q, v, a, lam = (np.ascontiguousarray(x, dtype=float) for x in self._motion())
+        raw = self._system.section_forces(beam, points.element, points.xi, q, v, a, lam, self._times())
+        return SectionForceTable(points, raw["axial_force"], raw["shear_force"], raw["bending_moment"])
 
     def section(
         self,

@@ -199,6 +199,7 @@ impl PartsBuilder<'_> {
         }
         Ok(Marker::Beam {
             dofs: b.element_dofs[el],
+            xi,
             shape,
             reference_direction: d0.normalize(),
             reference_angle: d0.y.atan2(d0.x),

@@ -306,6 +306,7 @@ mod tests {
     fn beam_marker(first: usize, xi: f64) -> Marker {
         Marker::Beam {
             dofs: core::array::from_fn(|i| first + i),
+            xi,
             shape: HermiteShape::at(xi, 0.25),
             reference_direction: Vec2::x(),
             reference_angle: 0.0,

@@ -29,6 +29,10 @@ pub enum LoadKind {
     Pattern {
         /// Generalized force at f = 1 as (coordinate index, value) pairs (N on positions, N·m on slopes).
         entries: Vec<(usize, f64)>,
+        /// Index of the beam the load is spread along.
+        beam: usize,
+        /// Load per unit reference length at f = 1, global frame [N/m].
+        load: Vec2,
         /// Time scale factor f(t).
         function: TimeFunction,
     },
@@ -93,7 +97,7 @@ impl LoadKind {
                     out[d] += m * k.angle_gradient[i];
                 }
             }
-            LoadKind::Pattern { entries, function } => {
+            LoadKind::Pattern { entries, function, .. } => {
                 let f = s * function.value(t);
                 for &(d, v) in entries {
                     out[d] += f * v;
@@ -290,6 +294,7 @@ mod tests {
     fn beam_marker() -> Marker {
         Marker::Beam {
             dofs: core::array::from_fn(|i| i),
+            xi: 0.7,
             shape: HermiteShape::at(0.7, 0.3),
             reference_direction: Vec2::x(),
             reference_angle: 0.0,

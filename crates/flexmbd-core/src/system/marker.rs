@@ -35,6 +35,8 @@ pub enum Marker {
     Beam {
         /// Global indices of the element's eight coordinates.
         dofs: [usize; 8],
+        /// Local coordinate ξ ∈ [0, 1] of the point in the element.
+        xi: f64,
         /// Shape functions at the marker's ξ.
         shape: HermiteShape,
         /// Unit tangent d_ref in the initial configuration.
@@ -121,6 +123,7 @@ impl Marker {
                 shape,
                 reference_direction,
                 reference_angle,
+                ..
             } => {
                 let e = Self::beam_coordinates(dofs, q);
                 let d = shape.slope(&e);
@@ -206,6 +209,7 @@ mod tests {
             },
             Marker::Beam {
                 dofs: [3, 4, 5, 6, 7, 8, 9, 10],
+                xi: 0.37,
                 shape: HermiteShape::at(0.37, 0.2),
                 reference_direction: Vec2::new(0.6, 0.8),
                 reference_angle: 0.8f64.atan2(0.6),

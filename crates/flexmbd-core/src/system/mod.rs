@@ -12,6 +12,7 @@ pub mod constraint;
 mod energy;
 pub mod force;
 pub mod marker;
+pub mod section_forces;
 mod sensor;
 pub mod stress;
 
@@ -90,4 +91,4 @@ impl System {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

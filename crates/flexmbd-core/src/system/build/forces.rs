@@ -68,7 +68,8 @@ impl PartsBuilder<'_> {
                 beam, load, function, ..
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
-                let b = &self.beams[self.beam_index(item, "beam", beam)?];
+                let bi = self.beam_index(item, "beam", beam)?;
+                let b = &self.beams[bi];
                 let w = Vec2::new(finite(item, "load[0]", load[0])?, finite(item, "load[1]", load[1])?);
                 let mut entries = Vec::new();
                 for (el, dofs) in b.elements.iter().zip(&b.element_dofs) {
@@ -78,6 +79,8 @@ impl PartsBuilder<'_> {
                 (
                     LoadKind::Pattern {
                         entries,
+                        beam: bi,
+                        load: w,
                         function: function.clone(),
                     },
                     Vec::new(),

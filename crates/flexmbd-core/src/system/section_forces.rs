@@ -1,0 +1,227 @@
+//! Section forces from equilibrium: the axial force N, shear force Q and bending moment M that the
+//! part of a beam beyond a section exerts on the part before it, from the balance of the forces on
+//! the element up to the section (docs/stress.md, "Section forces from equilibrium").
+//!
+//! For element e the generalized balance M_e q̈_e + f_e(q_e, q̇_e) − Q_e = P_e gives the forces P_e
+//! that act on the element at its nodes from outside it (neighbouring elements, joints, loads and
+//! springs at the nodes); Q_e holds gravity and distributed loads and the point forces of markers
+//! inside the element. A nodal generalized force (F, g) is the force F [N] and the moment
+//! M = r′ × g [N·m]. The section force at ξ follows from the balance of the element's part [0, ξ]:
+//!
+//!   F(ξ) = ∫₀^ξ (ρA r̈ − f) ds − F_A − Σ_{ξ_m < ξ} F_m,
+//!   M(ξ) = ∫₀^ξ (r − r_ξ) × (ρA r̈ − f) ds − M_A − (r_A − r_ξ) × F_A − Σ_{ξ_m < ξ} (M_m + (r_m − r_ξ) × F_m),
+//!
+//! with f = ρA g + the distributed loads [N/m], (F_m, M_m) the wrench of a marker inside the element
+//! at ξ_m, and N = F·t, Q = F·n (t the unit tangent, n = e_z × t). At a node both neighbouring
+//! elements give the same values (the nodal balance), unless a joint or load acts there; a marker at
+//! the section itself belongs to the part beyond it, so a loaded free end reports the load.
+
+use super::marker::Marker;
+use super::System;
+use crate::element::ancf_beam_2d::ElementForces;
+use crate::element::hermite::HermiteShape;
+use crate::math::{cross, gauss_legendre_unit, perp, Vec2, Vec8};
+use crate::system::constraint::{ConstraintJacobian, ConstraintKind};
+use crate::system::force::{LoadKind, SpringKind};
+
+/// The state the section forces are evaluated for (SI units); `lambda` are the multipliers.
+#[derive(Clone, Copy, Debug)]
+pub struct State<'a> {
+    /// Coordinates q.
+    pub q: &'a [f64],
+    /// Velocities q̇.
+    pub v: &'a [f64],
+    /// Accelerations q̈.
+    pub a: &'a [f64],
+    /// Lagrange multipliers λ.
+    pub lambda: &'a [f64],
+    /// Time t [s].
+    pub t: f64,
+}
+
+/// Axial force N [N], shear force Q [N] and bending moment M [N·m] at a section.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SectionForces {
+    /// N = F·t.
+    pub axial: f64,
+    /// Q = F·n, n = e_z × t.
+    pub shear: f64,
+    /// M about e_z.
+    pub moment: f64,
+}
+
+/// The generalized force of a marker inside an element, on the element's coordinates.
+struct InteriorForce {
+    xi: f64,
+    force: Vec8,
+}
+
+/// The generalized force `marker` receives from `local` (the attachment's forces over its
+/// coordinates, the marker's own starting at `offset`), if the marker lies inside element `dofs`.
+fn interior(marker: &Marker, dofs: &[usize; 8], local: impl Fn(usize) -> f64, offset: usize) -> Option<InteriorForce> {
+    match marker {
+        Marker::Beam { dofs: d, xi, .. } if d == dofs && *xi > 0.0 && *xi < 1.0 => Some(InteriorForce {
+            xi: *xi,
+            force: Vec8::from_fn(|i, _| local(offset + i)),
+        }),
+        _ => None,
+    }
+}
+
+impl System {
+    /// The generalized forces of the joints, loads and springs whose markers lie inside element
+    /// `element` of beam `beam` (not at its nodes).
+    fn interior_forces(&self, beam: usize, element: usize, s: &State) -> Vec<InteriorForce> {
+        let dofs = &self.beams[beam].element_dofs[element];
+        let mut out = Vec::new();
+        for load in &self.loads {
+            let marker = match &load.kind {
+                LoadKind::Force(p) => &p.marker,
+                LoadKind::Moment { marker, .. } => marker,
+                LoadKind::Pattern { .. } => continue,
+            };
+            if let Some(f) = interior(marker, dofs, |_| 0.0, 0) {
+                let mut global = vec![0.0; self.ndof];
+                load.kind.add_force(s.q, s.t, 1.0, &mut global);
+                out.push(InteriorForce {
+                    force: Vec8::from_fn(|i, _| global[dofs[i]]),
+                    ..f
+                });
+            }
+        }
+        for spring in &self.springs {
+            let (a, b) = match &spring.kind {
+                SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => (a, b),
+            };
+            let f = spring.evaluate(s.q, s.v).force;
+            out.extend(interior(a, dofs, |i| -f[i], 0));
+            out.extend(interior(b, dofs, |i| -f[i], a.dofs().len()));
+        }
+        let mut phi = [0.0; 3];
+        let mut jac = ConstraintJacobian::zeros();
+        for c in &self.constraints {
+            let (a, b) = match &c.kind {
+                ConstraintKind::Revolute { a, b }
+                | ConstraintKind::Fixed { a, b, .. }
+                | ConstraintKind::Prismatic { a, b, .. } => (a, b),
+                ConstraintKind::Prescribed { .. } => continue,
+            };
+            c.kind.evaluate(s.q, s.t, &mut phi, &mut jac);
+            let lambda = &s.lambda[c.row..c.row + c.kind.rows()];
+            let reaction = |i: usize| -(0..lambda.len()).map(|r| jac[(r, i)] * lambda[r]).sum::<f64>();
+            out.extend(interior(a, dofs, reaction, 0));
+            out.extend(interior(b, dofs, reaction, a.dofs().len()));
+        }
+        out
+    }
+
+    /// Section forces at the points (element, ξ) of beam `beam` for one state.
+    pub fn section_forces(&self, beam: usize, points: &[(usize, f64)], s: &State) -> Vec<SectionForces> {
+        let b = &self.beams[beam];
+        let mut distributed = Vec2::zeros();
+        for load in &self.loads {
+            if let LoadKind::Pattern {
+                beam: on,
+                load: w,
+                function,
+                ..
+            } = &load.kind
+            {
+                if *on == beam {
+                    distributed += w * function.value(s.t);
+                }
+            }
+        }
+        let mut forces = ElementForces::default();
+        let mut cache: Option<(usize, ElementState)> = None;
+        points
+            .iter()
+            .map(|&(element, xi)| {
+                if cache.as_ref().is_none_or(|(e, _)| *e != element) {
+                    let el = &b.elements[element];
+                    let at = |x: &[f64]| b.element_coordinates(element, x);
+                    let (q, v, a) = (at(s.q), at(s.v), at(s.a));
+                    el.evaluate(&q, &v, false, &mut forces);
+                    let rho_a = el.properties.mass_per_length;
+                    let f = self.gravity * rho_a + distributed;
+                    let mut nodal = self.element_mass[beam][element] * a + forces.force - el.distributed_load(f);
+                    let inside = self.interior_forces(beam, element, s);
+                    for m in &inside {
+                        nodal -= m.force;
+                    }
+                    cache = Some((
+                        element,
+                        ElementState {
+                            q,
+                            a,
+                            nodal,
+                            inside,
+                            rho_a,
+                            f,
+                        },
+                    ));
+                }
+                let (_, e) = cache.as_ref().expect("filled above");
+                e.section(b.elements[element].length, xi)
+            })
+            .collect()
+    }
+}
+
+/// One element's state and the forces on it, for the sections inside it.
+struct ElementState {
+    q: Vec8,
+    a: Vec8,
+    /// Forces at the nodes from outside the element: P = M q̈ + f − Q.
+    nodal: Vec8,
+    inside: Vec<InteriorForce>,
+    rho_a: f64,
+    /// Distributed force per unit reference length ρA g + loads [N/m].
+    f: Vec2,
+}
+
+/// The force [N] and moment about `about` [N·m] of a generalized force on an element's coordinates.
+fn wrench(g: &Vec8, q: &Vec8, about: Vec2) -> (Vec2, f64) {
+    let (ra, rb) = (Vec2::new(q[0], q[1]), Vec2::new(q[4], q[5]));
+    let (fa, fb) = (Vec2::new(g[0], g[1]), Vec2::new(g[4], g[5]));
+    let moment = cross(ra - about, fa)
+        + cross(Vec2::new(q[2], q[3]), Vec2::new(g[2], g[3]))
+        + cross(rb - about, fb)
+        + cross(Vec2::new(q[6], q[7]), Vec2::new(g[6], g[7]));
+    (fa + fb, moment)
+}
+
+impl ElementState {
+    fn section(&self, length: f64, xi: f64) -> SectionForces {
+        let here = HermiteShape::at(xi, length);
+        let r = here.position(&self.q);
+        let tangent = here.slope(&self.q).normalize();
+        // the forces at node A only: the nodal vector with node B's part removed
+        let at_a = Vec8::from_fn(|i, _| if i < 4 { self.nodal[i] } else { 0.0 });
+        let (mut force, mut moment) = wrench(&at_a, &self.q, r);
+        force = -force;
+        moment = -moment;
+        let (points, weights) = gauss_legendre_unit(5);
+        for (&p, &w) in points.iter().zip(weights) {
+            let shape = HermiteShape::at(p * xi, length);
+            let load = shape.position(&self.a) * self.rho_a - self.f;
+            let ds = w * xi * length;
+            force += load * ds;
+            moment += cross(shape.position(&self.q) - r, load) * ds;
+        }
+        // a marker at the section (within round-off of the arc length) belongs to the part beyond
+        for m in self.inside.iter().filter(|m| m.xi < xi - 1e-9) {
+            let (f, mz) = wrench(&m.force, &self.q, r);
+            force -= f;
+            moment -= mz;
+        }
+        SectionForces {
+            axial: force.dot(&tangent),
+            shear: force.dot(&perp(tangent)),
+            moment,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;
