@@ -46,11 +46,16 @@ fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, ndof: usize) -> PyResult<Cow<
 }
 
 impl CompiledSystem {
-    fn beam(&self, name: &str) -> PyResult<&Beam> {
-        self.system.beams.iter().find(|b| b.name == name).ok_or_else(|| {
+    /// Index of beam `name`; `ModelError` naming the beams otherwise.
+    fn beam_index(&self, name: &str) -> PyResult<usize> {
+        self.system.beams.iter().position(|b| b.name == name).ok_or_else(|| {
             let known: Vec<&str> = self.system.beams.iter().map(|b| b.name.as_str()).collect();
             model_error(format!("no beam named '{name}'; beams are {known:?}"))
         })
+    }
+
+    fn beam(&self, name: &str) -> PyResult<&Beam> {
+        Ok(&self.system.beams[self.beam_index(name)?])
     }
 
     /// The points (element, ξ) of a beam, checked against its elements.
@@ -272,12 +277,11 @@ impl CompiledSystem {
                     )))
                 }
             };
-            let bi = self.system.beams.iter().position(|b| b.name == beam);
-            let b = self.beam(beam)?;
+            let bi = self.beam_index(beam)?;
+            let b = &self.system.beams[bi];
             let points = Self::points(b, &element, &xi)?;
             let fibres = fibres.as_array().to_vec();
             let q = rows(&states, self.system.ndof)?;
-            let bi = bi.expect("found above");
             let t = py.detach(|| self.system.beam_stress(bi, &points, &fibres, &q, kind));
             let (s, p, f) = (t.states, t.points, t.fibres);
             let d = PyDict::new(py);
@@ -308,8 +312,8 @@ impl CompiledSystem {
         times: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("section_forces", || {
-            let bi = self.system.beams.iter().position(|b| b.name == beam);
-            let b = self.beam(beam)?;
+            let bi = self.beam_index(beam)?;
+            let b = &self.system.beams[bi];
             let points = Self::points(b, &element, &xi)?;
             let (ndof, ncon) = (self.system.ndof, self.system.ncon);
             let (q, v, a) = (
@@ -325,7 +329,6 @@ impl CompiledSystem {
                     "section_forces: {n} times need as many rows of coordinates, velocities, accelerations and multipliers"
                 )));
             }
-            let bi = bi.expect("found above");
             let mut out = [Vec::new(), Vec::new(), Vec::new()];
             py.detach(|| {
                 for k in 0..n {
