@@ -55,9 +55,12 @@ TIGHT_FULL_NEWTON = fm.NewtonSettings(
 )
 
 
-def report(name: str, **values: float) -> None:
-    """Prints measured quantities (visible with ``pytest -s``)."""
-    text = ", ".join(f"{k} = {v:.6g}" for k, v in values.items())
+def report(name: str, **values: float | np.ndarray) -> None:
+    """Prints measured quantities, numbers or arrays (visible with ``pytest -s``)."""
+    text = ", ".join(
+        f"{k} = {v:.6g}" if np.ndim(v) == 0 else f"{k} = {np.array2string(np.asarray(v), precision=4)}"
+        for k, v in values.items()
+    )
     print(f"\n[{name}] {text}")
 
 

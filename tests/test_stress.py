@@ -145,19 +145,27 @@ def test_drooping_cantilever_is_in_tension_on_top() -> None:
     assert root.stress[0, 0, 0] > 0.0 > root.stress[0, 0, 1]
 
 
-def test_seed_sensors_equal_stresses_recomputed_from_the_state() -> None:
-    """The stress sensors recorded during the run equal the stresses evaluated afterwards from the stored q."""
+@pytest.mark.parametrize("method", ["equilibrium", "curvature"])
+def test_seed_sensors_equal_stresses_recomputed_from_the_state(method: str) -> None:
+    """The stress and strain sensors recorded during the run equal the values evaluated afterwards from the stored
+    state (q, q̇, q̈, λ), by either method; the two methods give different stresses on this coarse mesh."""
     model = seed_model(8)
     s_mid = 0.5 * LENGTH / 8
-    model.add_stress_sensor("sigma_e1_mid_top", "FB", s_mid, "top")
-    model.add_stress_sensor("sigma_e1_mid_bottom", "FB", s_mid, "bottom")
+    model.add_stress_sensor("sigma_e1_mid_top", "FB", s_mid, "top", method=method)
+    model.add_stress_sensor("sigma_e1_mid_bottom", "FB", s_mid, "bottom", method=method)
+    model.add_strain_sensor("section", "FB", s_mid, method=method)
     result = model.simulate(0.2, fm.SolverOptions(dt=1e-4, output_interval=1e-3))
-    recomputed = result.section("FB", s_mid)
-    np.testing.assert_array_equal(result.section_at("FB", 0, 0.5).stress, recomputed.stress)
+    recomputed = result.section("FB", s_mid, method=method)
+    np.testing.assert_array_equal(result.section_at("FB", 0, 0.5, method=method).stress, recomputed.stress)
     np.testing.assert_array_equal(result.sensors["sigma_e1_mid_top"], recomputed.stress[:, 0, 0])
     np.testing.assert_array_equal(result.sensors["sigma_e1_mid_bottom"], recomputed.stress[:, 0, 1])
+    for column in ("strain", "curvature", "axial_force", "bending_moment"):
+        np.testing.assert_array_equal(result.sensors[f"section_{column}"], getattr(recomputed, column)[:, 0])
     assert np.max(np.abs(result.sensors["sigma_e1_mid_top"])) > 1e7  # the wire is really bent
-    peak = result.max_stress()
+    other = result.section("FB", s_mid, method="curvature" if method == "equilibrium" else "equilibrium")
+    assert np.abs(other.stress - recomputed.stress).max() > 1e-3 * np.abs(recomputed.stress).max()
+    np.testing.assert_array_equal(other.curvature, recomputed.curvature)  # κ is the element's either way
+    peak = result.max_stress(method=method)
     assert peak["beam"] == "FB" and peak["abs_stress"] >= np.max(np.abs(recomputed.stress))
 
 

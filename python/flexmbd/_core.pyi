@@ -31,6 +31,8 @@ __version__: str
 
 _Floats = NDArray[np.float64]
 _Ints = NDArray[np.int64]
+# q, q̇, q̈ (n, ndof), λ (n, ncon), t (n,)
+_Motion = tuple[_Floats, _Floats, _Floats, _Floats, _Floats]
 
 @final
 class System:
@@ -57,19 +59,16 @@ class System:
     def arc_lengths(self, beam: str, element: _Ints, xi: _Floats) -> _Floats: ...
     def centre_line(self, beam: str, element: _Ints, xi: _Floats, states: _Floats) -> _Floats: ...
     def section(
-        self, beam: str, element: _Ints, xi: _Floats, fibres: _Floats, states: _Floats, curvature: str
-    ) -> dict[str, _Floats]: ...
-    def section_forces(
         self,
         beam: str,
         element: _Ints,
         xi: _Floats,
-        coordinates: _Floats,
-        velocities: _Floats,
-        accelerations: _Floats,
-        multipliers: _Floats,
-        times: _Floats,
+        fibres: _Floats,
+        motion: _Motion,
+        method: str,
+        curvature: str,
     ) -> dict[str, _Floats]: ...
+    def section_forces(self, beam: str, element: _Ints, xi: _Floats, motion: _Motion) -> dict[str, _Floats]: ...
     def reactions(self, states: _Floats, multipliers: _Floats) -> _Floats: ...
     def solve_static(self, options: dict[str, Any]) -> dict[str, Any]: ...
     def modal(self, coordinates: _Floats, multipliers: _Floats, n_modes: int) -> dict[str, _Floats]: ...

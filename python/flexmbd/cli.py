@@ -22,6 +22,7 @@ from rich.table import Table
 
 if TYPE_CHECKING:
     from flexmbd.post.fatigue import Residue
+    from flexmbd.post.stress import Method
 
 app = typer.Typer(
     add_completion=False,
@@ -305,6 +306,9 @@ def fatigue(
     mean_stress: Annotated[str, typer.Option("--mean-stress", help="e.g. 'goodman:1200 MPa' (numbers: Pa)")] = "none",
     points_per_element: Annotated[int, typer.Option(min=2, help="evaluation points per element")] = 5,
     residue: Annotated[str, typer.Option(help="half_cycles, repeat, discard")] = "repeat",
+    stress_method: Annotated[
+        str, typer.Option("--stress-method", help="equilibrium (section forces) or curvature (paper Eq. 16–18)")
+    ] = "equilibrium",
     json_out: Annotated[Path | None, typer.Option("--json", help="write the summary as JSON")] = None,
 ) -> None:
     """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the run
@@ -318,6 +322,9 @@ def fatigue(
     if residue not in ("half_cycles", "repeat", "discard"):
         raise typer.BadParameter(f"--residue {residue!r}: use half_cycles, repeat or discard")
     policy = cast("Residue", residue)  # one of the policies offered, checked just above
+    if stress_method not in ("equilibrium", "curvature"):
+        raise typer.BadParameter(f"--stress-method {stress_method!r}: use equilibrium or curvature")
+    method = cast("Method", stress_method)
     try:
         model, result = read_results(results)
     except (OSError, ValueError) as e:
@@ -335,6 +342,7 @@ def fatigue(
         "mean_stress": {"kind": correction.kind, "parameter": correction.parameter},
         "points_per_element": points_per_element,
         "residue": residue,
+        "stress_method": stress_method,
         "beams": {},
     }
     table = Table(title=f"fatigue of {results}")
@@ -343,7 +351,13 @@ def fatigue(
     for name in model.beams:
         try:
             beam = assess_beam(
-                result, name, curve, mean_stress=correction, points_per_element=points_per_element, residue=policy
+                result,
+                name,
+                curve,
+                mean_stress=correction,
+                points_per_element=points_per_element,
+                residue=policy,
+                method=method,
             )
         except FatigueInputError as e:
             raise _fail(f"fatigue of {results}: {e}") from None

@@ -388,21 +388,26 @@ pub enum SensorQuantity {
         /// The observed marker.
         marker: MarkerSpec,
     },
-    /// Section state of a beam at arc length s relative to the reference shape: axial strain ε [–],
-    /// curvature κ [1/m] (exact, Eq. 16), axial force N = EAε [N] and bending moment M = EIκ [N·m].
+    /// Section state of a beam at arc length s relative to the reference shape: axial strain ε [–]
+    /// and curvature κ [1/m] (exact, Eq. 16) of the element, axial force N [N] and bending moment
+    /// M [N·m] by the stress method (from equilibrium, or EAε and EIκ).
     BeamStrain {
         /// Name of the beam.
         beam: String,
         /// Reference arc length s [m].
         arc_length: f64,
+        /// Where N and M come from.
+        #[serde(default)]
+        method: StressMethod,
     },
     /// Reaction of a joint on its first marker's body: (Fx, Fy, Mz) [N, N, N·m].
     Reaction {
         /// Name of the joint.
         joint: String,
     },
-    /// Fibre stress σ = E(ε − yκ) [Pa] (relative to the reference shape) of a beam at arc length s [m]
-    /// and fibre y [m] along the left normal; one column named like the sensor.
+    /// Fibre stress σ = N/A − yM/I [Pa] (relative to the reference shape) of a beam at arc length
+    /// s [m] and fibre y [m] along the left normal, N and M by the stress method; one column named
+    /// like the sensor.
     BeamStress {
         /// Name of the beam.
         beam: String,
@@ -410,10 +415,25 @@ pub enum SensorQuantity {
         arc_length: f64,
         /// Fibre distance y from the centre line along the left normal [m].
         fibre: f64,
-        /// Curvature used in the stress recovery.
+        /// Where N and M come from.
+        #[serde(default)]
+        method: StressMethod,
+        /// Curvature of the curvature method.
         #[serde(default)]
         curvature: StressCurvature,
     },
+}
+
+/// Where the section forces N, M of the stresses come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum StressMethod {
+    /// From the balance of the forces on the element up to the section, continuous across element
+    /// boundaries (docs/stress.md, "Section forces from equilibrium").
+    #[default]
+    Equilibrium,
+    /// From the element's deformation, N = EAε and M = EIκ (paper Eq. 16–18).
+    Curvature,
 }
 
 impl SensorQuantity {

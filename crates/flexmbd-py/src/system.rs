@@ -6,7 +6,8 @@ use crate::{guarded, results::results_dict};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
 use flexmbd_core::model::ModelSpec;
 use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
-use flexmbd_core::system::section_forces::State;
+use flexmbd_core::system::section_forces::Motion;
+use flexmbd_core::system::stress::StressMethod;
 use flexmbd_core::system::{Beam, System};
 use flexmbd_core::Error;
 use numpy::ndarray::Array2;
@@ -45,7 +46,56 @@ fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, ndof: usize) -> PyResult<Cow<
     })
 }
 
+/// States one after another as numpy arrays: q, q̇, q̈ (n, ndof), λ (n, ncon) and t (n,).
+type MotionArrays<'py> = (
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+);
+
+/// The rows of [`MotionArrays`], checked against the system.
+struct MotionRows<'a> {
+    q: Cow<'a, [f64]>,
+    v: Cow<'a, [f64]>,
+    a: Cow<'a, [f64]>,
+    lambda: Cow<'a, [f64]>,
+    t: Vec<f64>,
+}
+
+impl MotionRows<'_> {
+    fn motion(&self) -> Motion<'_> {
+        Motion {
+            q: &self.q,
+            v: &self.v,
+            a: &self.a,
+            lambda: &self.lambda,
+            t: &self.t,
+        }
+    }
+}
+
 impl CompiledSystem {
+    /// The rows of `motion`; `OptionsError` unless they fit the system and one another.
+    fn motion_rows<'a>(&self, motion: &'a MotionArrays<'_>) -> PyResult<MotionRows<'a>> {
+        let (ndof, ncon) = (self.system.ndof, self.system.ncon);
+        let rows = MotionRows {
+            q: rows(&motion.0, ndof)?,
+            v: rows(&motion.1, ndof)?,
+            a: rows(&motion.2, ndof)?,
+            lambda: rows(&motion.3, ncon)?,
+            t: motion.4.as_array().to_vec(),
+        };
+        if !rows.motion().fits(ndof, ncon) {
+            return Err(options_error(format!(
+                "{} times need as many rows of coordinates, velocities, accelerations and multipliers",
+                rows.t.len()
+            )));
+        }
+        Ok(rows)
+    }
+
     /// Index of beam `name`; `ModelError` naming the beams otherwise.
     fn beam_index(&self, name: &str) -> PyResult<usize> {
         self.system.beams.iter().position(|b| b.name == name).ok_or_else(|| {
@@ -254,8 +304,9 @@ impl CompiledSystem {
     }
 
     /// Section quantities and fibre stresses of a beam at the points (element, ξ) and fibres
-    /// y [m] for every row of `states`; `curvature` is "exact" (Eq. 16) or "small_strain"
-    /// (Eq. 17). Arrays (n_states, n_points) and (n_states, n_points, n_fibres).
+    /// y [m] for every state of `motion` (q, q̇, q̈, λ, t); `method` is "equilibrium" or
+    /// "curvature" (N = EAε, M = EIκ), `curvature` "exact" (Eq. 16) or "small_strain" (Eq. 17).
+    /// Arrays (n_states, n_points) and (n_states, n_points, n_fibres).
     #[allow(clippy::too_many_arguments)]
     fn section<'py>(
         &self,
@@ -264,11 +315,21 @@ impl CompiledSystem {
         element: PyReadonlyArray1<'py, i64>,
         xi: PyReadonlyArray1<'py, f64>,
         fibres: PyReadonlyArray1<'py, f64>,
-        states: PyReadonlyArray2<'py, f64>,
+        motion: MotionArrays<'py>,
+        method: &str,
         curvature: &str,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("section", || {
-            let kind = match curvature {
+            let method = match method {
+                "equilibrium" => StressMethod::Equilibrium,
+                "curvature" => StressMethod::Curvature,
+                other => {
+                    return Err(options_error(format!(
+                        "method '{other}' must be 'equilibrium' or 'curvature'"
+                    )))
+                }
+            };
+            let curvature = match curvature {
                 "exact" => StressCurvature::Exact,
                 "small_strain" => StressCurvature::SmallStrain,
                 other => {
@@ -278,11 +339,14 @@ impl CompiledSystem {
                 }
             };
             let bi = self.beam_index(beam)?;
-            let b = &self.system.beams[bi];
-            let points = Self::points(b, &element, &xi)?;
+            let points = Self::points(&self.system.beams[bi], &element, &xi)?;
             let fibres = fibres.as_array().to_vec();
-            let q = rows(&states, self.system.ndof)?;
-            let t = py.detach(|| self.system.beam_stress(bi, &points, &fibres, &q, kind));
+            let rows = self.motion_rows(&motion)?;
+            let motion = rows.motion();
+            let t = py.detach(|| {
+                self.system
+                    .beam_stress(bi, &points, &fibres, &motion, method, curvature)
+            });
             let (s, p, f) = (t.states, t.points, t.fibres);
             let d = PyDict::new(py);
             d.set_item("strain", t.strain.into_pyarray(py).reshape([s, p])?)?;
@@ -296,50 +360,26 @@ impl CompiledSystem {
     }
 
     /// Section forces from equilibrium (axial force N [N], shear force Q [N], bending moment M
-    /// [N·m]) of a beam at the points (element, ξ) for every row of the states (q, q̇, q̈, λ, t):
+    /// [N·m]) of a beam at the points (element, ξ) for every state of `motion` (q, q̇, q̈, λ, t):
     /// arrays (n_states, n_points) under "axial_force", "shear_force", "bending_moment".
-    #[allow(clippy::too_many_arguments)]
     fn section_forces<'py>(
         &self,
         py: Python<'py>,
         beam: &str,
         element: PyReadonlyArray1<'py, i64>,
         xi: PyReadonlyArray1<'py, f64>,
-        coordinates: PyReadonlyArray2<'py, f64>,
-        velocities: PyReadonlyArray2<'py, f64>,
-        accelerations: PyReadonlyArray2<'py, f64>,
-        multipliers: PyReadonlyArray2<'py, f64>,
-        times: PyReadonlyArray1<'py, f64>,
+        motion: MotionArrays<'py>,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("section_forces", || {
             let bi = self.beam_index(beam)?;
-            let b = &self.system.beams[bi];
-            let points = Self::points(b, &element, &xi)?;
-            let (ndof, ncon) = (self.system.ndof, self.system.ncon);
-            let (q, v, a) = (
-                rows(&coordinates, ndof)?,
-                rows(&velocities, ndof)?,
-                rows(&accelerations, ndof)?,
-            );
-            let lam = rows(&multipliers, ncon)?;
-            let t = times.as_array().to_vec();
-            let n = t.len();
-            if q.len() != n * ndof || v.len() != n * ndof || a.len() != n * ndof || lam.len() != n * ncon {
-                return Err(options_error(format!(
-                    "section_forces: {n} times need as many rows of coordinates, velocities, accelerations and multipliers"
-                )));
-            }
+            let points = Self::points(&self.system.beams[bi], &element, &xi)?;
+            let rows = self.motion_rows(&motion)?;
+            let motion = rows.motion();
+            let (ndof, ncon, n) = (self.system.ndof, self.system.ncon, motion.t.len());
             let mut out = [Vec::new(), Vec::new(), Vec::new()];
             py.detach(|| {
                 for k in 0..n {
-                    let state = State {
-                        q: &q[k * ndof..(k + 1) * ndof],
-                        v: &v[k * ndof..(k + 1) * ndof],
-                        a: &a[k * ndof..(k + 1) * ndof],
-                        lambda: &lam[k * ncon..(k + 1) * ncon],
-                        t: t[k],
-                    };
-                    for f in self.system.section_forces(bi, &points, &state) {
+                    for f in self.system.section_forces(bi, &points, &motion.state(k, ndof, ncon)) {
                         out[0].push(f.axial);
                         out[1].push(f.shear);
                         out[2].push(f.moment);

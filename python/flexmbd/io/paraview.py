@@ -5,8 +5,10 @@ set with a time axis.
 Points: ``points_per_element`` equally spaced points per element of every beam, both element ends included (the
 grid of ``stress_along``: element ends appear twice, so the stress jumps at nodes show), on the centre line r(ξ)
 of the cubic element, in the x–y plane with z = 0 [m]. Cells: a line between neighbouring points of one element.
-Point data, SI units: ``arc_length`` s [m], ``axial_strain`` ε [–], ``curvature`` κ [1/m], ``axial_force`` N [N],
-``bending_moment`` M [N·m], ``stress_top`` and ``stress_bottom`` σ [Pa] at the section's outer fibres, and
+Point data, SI units: ``arc_length`` s [m], the element's ``axial_strain`` ε [–] and ``curvature`` κ [1/m],
+``axial_force`` N [N], ``bending_moment`` M [N·m], ``stress_top`` and ``stress_bottom`` σ [Pa] at the section's
+outer fibres by the stress method (``flexmbd.post.stress``: from equilibrium by default), ``mesh_error_top`` and
+``mesh_error_bottom`` [Pa], the stress from equilibrium minus the curvature stress (the mesh-error indicator), and
 ``displacement`` r(t) − r(0) [m] (three components, z = 0).
 """
 
@@ -19,18 +21,28 @@ from typing import TYPE_CHECKING
 import meshio
 import numpy as np
 
+from flexmbd.post.stress import OUTER_FIBRES
+
 if TYPE_CHECKING:
     from flexmbd.post.results import SimulationResult
+    from flexmbd.post.stress import Method
 
 SERIES = "beams"
 
 
-def _beam_series(result: SimulationResult, points_per_element: int) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def _beam_series(
+    result: SimulationResult, points_per_element: int, method: Method
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Positions (n_out, n_points, 3) [m] and point data (n_out, n_points[, 3]) of all beams, one after another."""
     positions, data = [], []
+    fibres = OUTER_FIBRES
     for beam in result.model.beams:
         points, xy = result.centre_line(beam, points_per_element)
-        table = result.stress_along(beam, points_per_element, ("top", "bottom"))
+        table = result.stress_along(beam, points_per_element, fibres, method)
+        error = (
+            result.stress_along(beam, points_per_element, fibres, "equilibrium").stress
+            - result.stress_along(beam, points_per_element, fibres, "curvature").stress
+        )
         xyz = np.concatenate([xy, np.zeros((*xy.shape[:-1], 1))], axis=-1)
         positions.append(xyz)
         data.append(
@@ -42,6 +54,8 @@ def _beam_series(result: SimulationResult, points_per_element: int) -> tuple[np.
                 "bending_moment": table.bending_moment,
                 "stress_top": table.stress[..., 0],
                 "stress_bottom": table.stress[..., 1],
+                "mesh_error_top": error[..., 0],
+                "mesh_error_bottom": error[..., 1],
                 "displacement": xyz - xyz[0],
             }
         )
@@ -50,7 +64,12 @@ def _beam_series(result: SimulationResult, points_per_element: int) -> tuple[np.
 
 
 def write_vtk_series(
-    result: SimulationResult, directory: str | Path, *, points_per_element: int = 4, stride: int = 1
+    result: SimulationResult,
+    directory: str | Path,
+    *,
+    points_per_element: int = 4,
+    stride: int = 1,
+    method: Method = "equilibrium",
 ) -> Path:
     """Writes every ``stride``-th output as ``directory/beams_NNNNNN.vtu`` (NNNNNN the output's index) and
     ``directory/beams.pvd`` listing them with their times t [s]; returns the ``.pvd`` path (open it in ParaView).
@@ -59,7 +78,7 @@ def write_vtk_series(
         raise ValueError(f"stride = {stride} must be an integer ≥ 1")
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    positions, fields = _beam_series(result, points_per_element)
+    positions, fields = _beam_series(result, points_per_element, method)
     n_points = positions.shape[1]
     starts = np.arange(0, n_points, points_per_element)[:, None] + np.arange(points_per_element - 1)
     cells = [("line", np.stack([starts.ravel(), starts.ravel() + 1], axis=1))]

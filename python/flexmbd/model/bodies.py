@@ -50,12 +50,8 @@ class Bodies(Declarations):
                 "(at least one element per segment)"
             )
         _core.check_elements(name, float(elements + sum(b.elements for b in self.beams.values())))
-        for key, value, allowed in (
-            ("axial_strain", axial_strain, ("engineering", "green")),
-            ("curvature", curvature, ("material", "geometric")),
-        ):
-            if value not in allowed:
-                raise ModelError(f"{owner}: parameter '{key}' = {value!r} is not allowed; use one of {allowed}")
+        checks.choice(owner, "axial_strain", axial_strain, ("engineering", "green"))
+        checks.choice(owner, "curvature", curvature, ("material", "geometric"))
         beam = Beam(name, pts, section, material, _core.BeamGeometry(name, [list(p) for p in pts], elements))
         self.beams[name] = beam
         self._beam_options[name] = {

@@ -41,6 +41,13 @@ def number(owner: str, parameter: str, value: Any, *, minimum: float | None = No
     return v
 
 
+def choice(owner: str, parameter: str, value: Any, allowed: tuple[str, ...]) -> Any:
+    """One of the names ``allowed``."""
+    if value not in allowed:
+        raise ModelError(f"{owner}: parameter '{parameter}' = {value!r} is not allowed; use one of {allowed}")
+    return value
+
+
 def function(f: TimeFunction | float | None, owner: str = "time function") -> dict[str, Any]:
     """The core's description of a time function; None is f(t) = 1 and a number a constant."""
     if f is None:

@@ -11,6 +11,9 @@ from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Sensor
 from flexmbd.model.markers import BeamPoint, Marker
 
+StressMethod = Literal["equilibrium", "curvature"]
+STRESS_METHODS = ("equilibrium", "curvature")
+
 
 class Sensors(Declarations):
     """The ``add_*sensor`` declarations."""
@@ -29,18 +32,18 @@ class Sensors(Declarations):
         return Sensor(name)
 
     @declared
-    def add_strain_sensor(self, name: str, beam: str | Beam, arc_length: float) -> Sensor:
-        """Records the section state of a beam at arc length s [m] relative to its reference shape: axial strain ε [–],
-        curvature κ [1/m] (exact, Eq. 16), axial force N = EAε [N] and bending moment M = EIκ [N·m], as columns
+    def add_strain_sensor(
+        self, name: str, beam: str | Beam, arc_length: float, *, method: StressMethod = "equilibrium"
+    ) -> Sensor:
+        """Records the section state of a beam at arc length s [m] relative to its reference shape: the element's
+        axial strain ε [–] and curvature κ [1/m] (exact, Eq. 16), and the axial force N [N] and bending moment M [N·m]
+        from equilibrium (``method="equilibrium"``, docs/stress.md) or as EAε and EIκ (``"curvature"``), as columns
         ``name_strain``, ``name_curvature``, ``name_axial_force``, ``name_bending_moment``."""
         self._claim("sensor", name)
         point = self._marker(name, f"sensor '{name}'", BeamPoint(beam, arc_length))
-        self._sensors.append(
-            {
-                "name": name,
-                "quantity": {"type": "beam_strain", "beam": point["beam"], "arc_length": point["arc_length"]},
-            }
-        )
+        quantity = {"type": "beam_strain", "beam": point["beam"], "arc_length": point["arc_length"]}
+        quantity["method"] = checks.choice(f"sensor '{name}'", "method", method, STRESS_METHODS)
+        self._sensors.append({"name": name, "quantity": quantity})
         return Sensor(name)
 
     @declared
@@ -51,11 +54,13 @@ class Sensors(Declarations):
         arc_length: float,
         fibre: float | str = "top",
         *,
+        method: StressMethod = "equilibrium",
         curvature: Literal["exact", "small_strain"] = "exact",
     ) -> Sensor:
-        """Records the fibre stress σ = E(ε − yκ) [Pa] of a beam at arc length s [m] and fibre y [m] along the left
-        normal (or ``"top"``/``"bottom"``, the section's outer fibres) as column ``name``; curvature by Eq. 16
-        (``"exact"``) or Eq. 17 (``"small_strain"``)."""
+        """Records the fibre stress σ = N/A − yM/I [Pa] of a beam at arc length s [m] and fibre y [m] along the left
+        normal (or ``"top"``/``"bottom"``, the section's outer fibres) as column ``name``. N and M come from
+        equilibrium (``method="equilibrium"``, docs/stress.md) or from the element's curvature
+        (``"curvature"``, σ = E(ε − yκ), κ by Eq. 16 ``"exact"`` or Eq. 17 ``"small_strain"``)."""
         self._claim("sensor", name)
         owner = f"sensor '{name}'"
         point = self._marker(name, owner, BeamPoint(beam, arc_length))
@@ -69,8 +74,8 @@ class Sensors(Declarations):
                 f"{owner}: parameter 'fibre' = {fibre!r} m lies outside the section of beam '{point['beam']}'; allowed "
                 f"are y from {section.fibre_bottom} m (bottom) to {section.fibre_top} m (top)"
             )
-        if curvature not in ("exact", "small_strain"):
-            raise ModelError(f"{owner}: parameter 'curvature' = {curvature!r} must be 'exact' or 'small_strain'")
+        method = checks.choice(owner, "method", method, STRESS_METHODS)
+        curvature = checks.choice(owner, "curvature", curvature, ("exact", "small_strain"))
         self._sensors.append(
             {
                 "name": name,
@@ -79,6 +84,7 @@ class Sensors(Declarations):
                     "beam": point["beam"],
                     "arc_length": point["arc_length"],
                     "fibre": y,
+                    "method": method,
                     "curvature": curvature,
                 },
             }

@@ -35,6 +35,7 @@ from flexmbd.units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
 
 if TYPE_CHECKING:
     from flexmbd.post.results import SimulationResult
+    from flexmbd.post.stress import Method
 
 SNCurve = _core.SNCurve
 RainflowCounterCore = _core.RainflowCounter
@@ -197,7 +198,8 @@ def damage_equivalent_range(cycles: Cycles, m: float, n_eq: float) -> float:
 class BeamFatigue:
     """Damage at every evaluation point of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibre_y`` (2) [m],
     ``damage`` (n_points, 2) per repeat of the history, and ``hot_spots``: the points sorted by damage, worst first,
-    as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values."""
+    as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values;
+    ``method``: the stress recovery used (``flexmbd.post.stress``)."""
 
     beam: str
     arc_length: np.ndarray
@@ -207,6 +209,7 @@ class BeamFatigue:
     history_duration: float
     hot_spots: list[tuple[float, float, int, str]]
     warnings: tuple[str, ...] = ()
+    method: str = "equilibrium"
 
     @property
     def worst(self) -> tuple[float, float, int, str]:
@@ -233,6 +236,7 @@ class BeamFatigue:
             "life_repeats": life if math.isfinite(life) else None,
             "life_hours": self.life_hours() if math.isfinite(life) else None,
             "history_duration_s": self.history_duration,
+            "stress_method": self.method,
             "hot_spots": [{"damage": h[0], "arc_length": h[1], "element": h[2], "fibre": h[3]} for h in self.hot_spots],
             "warnings": list(self.warnings),
         }
@@ -247,14 +251,17 @@ def assess_beam(
     points_per_element: int = 5,
     residue: Residue = "repeat",
     hysteresis: float = 0.0,
+    method: Method = "equilibrium",
 ) -> BeamFatigue:
     """Damage per repeat of the simulated history at ``points_per_element`` points of every element and both outer
-    fibres (needs the full state). ``residue="repeat"`` treats the run as one repeat of a duty cycle. A point that
-    cannot be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
+    fibres (needs the full state), from the stress of ``method`` (``flexmbd.post.stress``: from equilibrium, or the
+    curvature stress of paper Eq. 16–18). ``residue="repeat"`` treats the run as one repeat of a duty cycle. A point
+    that cannot be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming
+    it."""
     beams = result._model.beams
     if beam not in beams:
         raise FatigueInputError(f"no beam named {shown(beam)}; defined: {', '.join(beams) or 'none'}")
-    table = result.stress_along(beam, points_per_element, ("top", "bottom"))
+    table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
     stress = table.stress  # (n_t, n_points, 2)
     points = table.points
     fibres = ("top", "bottom")
@@ -274,7 +281,9 @@ def assess_beam(
     ]
     duration = float(result.t[-1] - result.t[0])
     warnings = plausibility_warnings(curve, mean_stress or MeanStress(), beams[beam].material.youngs_modulus)
-    return BeamFatigue(beam, points.arc_length, points.element, table.fibres, damage, duration, hot, tuple(warnings))
+    return BeamFatigue(
+        beam, points.arc_length, points.element, table.fibres, damage, duration, hot, tuple(warnings), method
+    )
 
 
 def plausibility_warnings(curve: SNCurve, mean_stress: MeanStress, youngs_modulus: float) -> list[str]:

@@ -1,10 +1,15 @@
-"""Strain and stress anywhere in a beam from a finished solution (paper Eq. 15–18).
+"""Strain and stress anywhere in a beam from a finished solution.
 
 Sign convention: t = r′/|r′| is the unit tangent, the fibre coordinate y is measured along the left normal
-n = e_z × t, κ > 0 when the centre line turns left; fibre stress σ = E(ε − yκ) [Pa], both relative to the reference
-(stress-free) shape. A horizontal cantilever drooping under gravity has κ < 0 and tension on its top, y = +c.
-Fibres are given in m or as ``"top"`` / ``"bottom"``, the section's outer fibres. Curvature ``"exact"`` is
-κ = (r′ × r″)/|r′|³ (Eq. 16); ``"small_strain"`` is ±|r″| (Eq. 17, small axial strain only).
+n = e_z × t, κ > 0 when the centre line turns left; fibre stress σ = N/A − yM/I [Pa], relative to the reference
+(stress-free) shape. A horizontal cantilever drooping under gravity has M < 0 and tension on its top, y = +c.
+Fibres are given in m or as ``"top"`` / ``"bottom"``, the section's outer fibres.
+
+``method="equilibrium"`` (the default) takes N and M from the balance of the forces on the element up to the
+section, continuous across element boundaries (docs/stress.md); ``method="curvature"`` takes them from the
+element's deformation, N = EAε and M = EIκ, so σ = E(ε − yκ) (paper Eq. 15–18). Strain ε and curvature κ are
+always the element's: κ ``"exact"`` is (r′ × r″)/|r′|³ (Eq. 16), ``"small_strain"`` ±|r″| (Eq. 17, small axial
+strain only). The difference of the two methods is the mesh-error indicator (``stress_mesh_error``).
 """
 
 from __future__ import annotations
@@ -23,7 +28,10 @@ if TYPE_CHECKING:
 
 Fibre = float | Literal["top", "bottom"]
 Curvature = Literal["exact", "small_strain"]
+Method = Literal["equilibrium", "curvature"]
+Motion = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
+OUTER_FIBRES: tuple[Fibre, ...] = ("top", "bottom")
 BARLOW_POINTS = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
 
 
@@ -66,14 +74,14 @@ def evaluate(
     beam: str,
     points: BeamPoints,
     fibres: list[float],
-    states: np.ndarray,
+    motion: Motion,
+    method: Method = "equilibrium",
     curvature: Curvature = "exact",
 ) -> SectionTable:
-    """Section quantities and stresses of a beam at ``points`` for every row of ``states`` (n_states, ndof), in one
-    call of the compiled system."""
-    states = np.ascontiguousarray(np.atleast_2d(states), dtype=float)
+    """Section quantities and stresses of a beam at ``points`` for every state of ``motion`` (q, q̇, q̈ with shape
+    (n_states, ndof), λ (n_states, ncon), t (n_states,)), in one call of the compiled system."""
     fibre_array = np.asarray(fibres, dtype=float)
-    raw = system.section(beam, points.element, points.xi, fibre_array, states, curvature)
+    raw = system.section(beam, points.element, points.xi, fibre_array, motion, method, curvature)
     return SectionTable(points, fibre_array, **raw)
 
 
@@ -90,14 +98,11 @@ class SectionForceTable:
 
 
 class StressAccess:
-    """Stress post-processing of a solution; needs ``_model``, its compiled ``_system``, ``_states()``
-    (n_states, ndof) and ``_times()``."""
+    """Stress post-processing of a solution; needs ``_model``, its compiled ``_system``, ``_motion()`` and
+    ``_times()``."""
 
     _model: Model
     _system: _core.System
-
-    def _states(self) -> np.ndarray:
-        raise NotImplementedError
 
     def _times(self) -> np.ndarray:
         raise NotImplementedError
@@ -109,6 +114,10 @@ class StressAccess:
         """(q, q̇, q̈, λ) of every state, one row each."""
         raise NotImplementedError
 
+    def _states_and_times(self) -> Motion:
+        q, v, a, lam = (np.ascontiguousarray(x, dtype=float) for x in self._motion())
+        return q, v, a, lam, np.ascontiguousarray(self._times(), dtype=float)
+
     def section_forces(self, beam: str, arc_lengths: float | np.ndarray) -> SectionForceTable:
         """Section forces from equilibrium at arc lengths s [m] of a beam for every output: the axial force N [N],
         shear force Q [N] and bending moment M [N·m] that the part beyond the section exerts on the part before it,
@@ -116,8 +125,7 @@ class StressAccess:
         the nodal forces; docs/stress.md). Continuous across element boundaries where no joint or load acts."""
         s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
         points = BeamPoints(*self._system.locate(beam, s), s)
-        q, v, a, lam = (np.ascontiguousarray(x, dtype=float) for x in self._motion())
-        raw = self._system.section_forces(beam, points.element, points.xi, q, v, a, lam, self._times())
+        raw = self._system.section_forces(beam, points.element, points.xi, self._states_and_times())
         return SectionForceTable(points, raw["axial_force"], raw["shear_force"], raw["bending_moment"])
 
     def section(
@@ -125,15 +133,19 @@ class StressAccess:
         beam: str,
         arc_lengths: float | np.ndarray,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
         curvature: Curvature = "exact",
     ) -> SectionTable:
         """Section quantities and fibre stresses at arc lengths s [m] of a beam for every output."""
         s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
         points = BeamPoints(*self._system.locate(beam, s), s)
-        return self._evaluate(beam, points, fibres, curvature)
+        return self._evaluate(beam, points, fibres, method, curvature)
 
-    def _evaluate(self, beam: str, points: BeamPoints, fibres: tuple[Fibre, ...], curvature: Curvature) -> SectionTable:
-        return evaluate(self._system, beam, points, self._fibres(beam, fibres), self._states(), curvature)
+    def _evaluate(
+        self, beam: str, points: BeamPoints, fibres: tuple[Fibre, ...], method: Method, curvature: Curvature
+    ) -> SectionTable:
+        fibre_y = self._fibres(beam, fibres)
+        return evaluate(self._system, beam, points, fibre_y, self._states_and_times(), method, curvature)
 
     def section_at(
         self,
@@ -141,35 +153,42 @@ class StressAccess:
         element: int,
         xi: float,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
         curvature: Curvature = "exact",
     ) -> SectionTable:
         """Section quantities and fibre stresses at local coordinate ξ ∈ [0, 1] of element ``element`` (numbered
         from 0 along the whole beam) for every output."""
         e, x = np.array([element], dtype=np.int64), np.array([xi], dtype=float)
         points = BeamPoints(e, x, self._system.arc_lengths(beam, e, x))
-        return self._evaluate(beam, points, fibres, curvature)
+        return self._evaluate(beam, points, fibres, method, curvature)
 
     def fibre_stress(
-        self, beam: str, arc_length: float, fibre: Fibre = "top", curvature: Curvature = "exact"
+        self,
+        beam: str,
+        arc_length: float,
+        fibre: Fibre = "top",
+        method: Method = "equilibrium",
+        curvature: Curvature = "exact",
     ) -> np.ndarray:
         """Stress history σ(t) [Pa] at one point and fibre (paper Fig. 8)."""
-        return self.section(beam, arc_length, (fibre,), curvature).stress[:, 0, 0]
+        return self.section(beam, arc_length, (fibre,), method, curvature).stress[:, 0, 0]
 
     def stress_along(
         self,
         beam: str,
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
         curvature: Curvature = "exact",
     ) -> SectionTable:
-        """Everything along a beam, ``points_per_element`` points per element, at every output (paper Fig. 9, 10:
-        index the time axis). Computed once per set of arguments (a solution does not change); its arrays are
-        read-only."""
-        key = (beam, points_per_element, tuple(fibres), curvature)
+        """Everything along a beam, ``points_per_element`` points per element (element ends included, so nodes
+        appear twice), at every output (paper Fig. 9, 10: index the time axis). Computed once per set of arguments
+        (a solution does not change); its arrays are read-only."""
+        key = (beam, points_per_element, tuple(fibres), method, curvature)
         tables: dict[tuple[object, ...], SectionTable] = self.__dict__.setdefault("_stress_tables", {})
         if key not in tables:
             points = BeamPoints(*self._system.grid(beam, points_per_element))
-            table = self._evaluate(beam, points, fibres, curvature)
+            table = self._evaluate(beam, points, fibres, method, curvature)
             for values in (*vars(table).values(), *vars(table.points).values()):
                 if isinstance(values, np.ndarray):
                     values.flags.writeable = False
@@ -181,38 +200,58 @@ class StressAccess:
         beam: str,
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
         curvature: Curvature = "exact",
     ) -> tuple[BeamPoints, np.ndarray, np.ndarray]:
         """(points, max over time, min over time) of the fibre stress at every point, (n_points, n_fibres) [Pa]."""
-        table = self.stress_along(beam, points_per_element, fibres, curvature)
+        table = self.stress_along(beam, points_per_element, fibres, method, curvature)
         return table.points, table.stress.max(axis=0), table.stress.min(axis=0)
 
     def barlow_stress(
-        self, beam: str, fibres: tuple[Fibre, ...] = ("top", "bottom"), curvature: Curvature = "exact"
+        self,
+        beam: str,
+        fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
+        curvature: Curvature = "exact",
     ) -> SectionTable:
-        """Values at the Barlow points ξ = ½ ∓ 1/(2√3) of every element, the most accurate stresses of the
-        element."""
+        """Values at the Barlow points ξ = ½ ∓ 1/(2√3) of every element, where the curvature stress of an element
+        is most accurate."""
         n = self._model.beams[beam].elements
         elements, xi = np.repeat(np.arange(n, dtype=np.int64), 2), np.tile(BARLOW_POINTS, n)
         points = BeamPoints(elements, xi, self._system.arc_lengths(beam, elements, xi))
-        return self._evaluate(beam, points, fibres, curvature)
+        return self._evaluate(beam, points, fibres, method, curvature)
 
     def stress_jumps(
-        self, beam: str, fibres: tuple[Fibre, ...] = ("top", "bottom"), curvature: Curvature = "exact"
+        self,
+        beam: str,
+        fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        method: Method = "equilibrium",
+        curvature: Curvature = "exact",
     ) -> tuple[np.ndarray, np.ndarray]:
         """(arc lengths of the interior nodes, jump σ(left element end) − σ(right element start) with shape
-        (n_states, n_nodes, n_fibres)) [Pa]: the exact solution is continuous, so the jump indicates the mesh
-        error."""
-        table = self.stress_along(beam, 2, fibres, curvature)
+        (n_states, n_nodes, n_fibres)) [Pa]. The exact stress is continuous; the curvature stress jumps by about
+        its mesh error, the stress from equilibrium only where a joint or load acts at the node."""
+        table = self.stress_along(beam, 2, fibres, method, curvature)
         ends, starts = table.stress[:, 1:-1:2, :], table.stress[:, 2::2, :]
         return table.points.arc_length[2::2], ends - starts
 
-    def max_stress(self, points_per_element: int = 5, curvature: Curvature = "exact") -> dict[str, object]:
+    def stress_mesh_error(self, beam: str, points_per_element: int = 5) -> np.ndarray:
+        """The mesh-error indicator of each element of a beam, (n_elements,) [Pa]: the largest difference between the
+        stress from equilibrium and the curvature stress, over the element's ``points_per_element`` points, both
+        outer fibres and every output. The two agree as the mesh converges (docs/stress.md)."""
+        equilibrium = self.stress_along(beam, points_per_element, OUTER_FIBRES, "equilibrium")
+        curvature = self.stress_along(beam, points_per_element, OUTER_FIBRES, "curvature")
+        difference = np.abs(equilibrium.stress - curvature.stress).max(axis=(0, 2))
+        per_element = np.zeros(self._model.beams[beam].elements)
+        np.maximum.at(per_element, equilibrium.points.element, difference)
+        return per_element
+
+    def max_stress(self, points_per_element: int = 5, method: Method = "equilibrium") -> dict[str, object]:
         """The largest |σ| over all beams, outer fibres, points and outputs, with where and when it occurs."""
         best: dict[str, object] = {"abs_stress": -1.0}
         times = self._times()
         for name in self._model.beams:
-            table = self.stress_along(name, points_per_element, ("top", "bottom"), curvature)
+            table = self.stress_along(name, points_per_element, ("top", "bottom"), method)
             k = int(np.argmax(np.abs(table.stress)))
             it, ip, jf = np.unravel_index(k, table.stress.shape)
             value = float(table.stress[it, ip, jf])

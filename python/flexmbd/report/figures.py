@@ -25,6 +25,7 @@ if TYPE_CHECKING:
     from flexmbd.model.model import Model
     from flexmbd.post.fatigue import BeamFatigue, Cycles
     from flexmbd.post.results import SimulationResult
+    from flexmbd.post.stress import Method
 
 MPA = 1e-6  # MPa per Pa
 DPI = 110
@@ -132,33 +133,60 @@ def stress_distribution(
     path: str | Path,
     *,
     points_per_element: int = 5,
+    method: Method = "equilibrium",
     title: str = "stress along the beams",
 ) -> Path:
-    """Fig. 9: top (solid) and bottom (dashed) fibre stress σ [MPa] against arc length s [m], one panel per beam,
-    at the outputs nearest to ``times`` [s]."""
+    """Fig. 9: top (solid) and bottom (dashed) fibre stress σ [MPa] by ``method`` against arc length s [m], one
+    panel per beam, at the outputs nearest to ``times`` [s], with the other method's stress in thin dotted lines
+    (their difference is the mesh error)."""
     indices = output_indices(result, times)
+    other: Method = "curvature" if method == "equilibrium" else "equilibrium"
     beams = list(result.model.beams)
     fig, axes = _figure(len(beams), size=(7.0, 1.0 + 3.2 * len(beams)))
     colours = colormaps["viridis"](np.linspace(0.0, 0.9, len(indices)))
     for ax, beam in zip(axes, beams, strict=True):
-        table = result.stress_along(beam, points_per_element, ("top", "bottom"))
+        table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
+        compared = result.stress_along(beam, points_per_element, ("top", "bottom"), other)
         s = table.points.arc_length
         for i, colour in zip(indices, colours, strict=True):
             ax.plot(s, table.stress[i, :, 0] * MPA, color=colour, lw=1.2, label=f"t = {result.t[i]:.3f} s")
             ax.plot(s, table.stress[i, :, 1] * MPA, color=colour, lw=1.2, ls="--")
+            ax.plot(s, compared.stress[i] * MPA, color=colour, lw=0.7, ls=":")
         ax.set(xlabel=f"arc length s of {beam} [m]", ylabel="σ [MPa]")
         ax.grid(alpha=0.3)
-    axes[0].set_title(f"{title} (solid: top fibre, dashed: bottom fibre)")
+    axes[0].set_title(f"{title}\n(solid: top, dashed: bottom fibre, from {method}; dotted: from {other})")
     axes[0].legend(fontsize="small", ncols=2)
     return _save(fig, path)
 
 
-def stress_at_max_deformation(result: SimulationResult, path: str | Path, *, points_per_element: int = 5) -> Path:
+def stress_at_max_deformation(
+    result: SimulationResult, path: str | Path, *, points_per_element: int = 5, method: Method = "equilibrium"
+) -> Path:
     """Fig. 10: ``stress_distribution`` at the output of maximum deformation (``max_deformation_index``)."""
     i = max_deformation_index(result)
     d = largest_node_displacement(result)[i]
     title = f"at maximum deformation ({d:.4g} m)"
-    return stress_distribution(result, [result.t[i]], path, points_per_element=points_per_element, title=title)
+    return stress_distribution(
+        result, [result.t[i]], path, points_per_element=points_per_element, method=method, title=title
+    )
+
+
+def stress_mesh_error(result: SimulationResult, path: str | Path, *, points_per_element: int = 5) -> Path:
+    """The mesh-error indicator of every element (``stress_mesh_error``: the largest difference between the stress
+    from equilibrium and the curvature stress over the run) as a percentage of the beam's largest |σ|, one bar
+    per element at its arc-length span [m], one panel per beam."""
+    beams = list(result.model.beams)
+    fig, axes = _figure(len(beams), size=(7.0, 1.0 + 3.2 * len(beams)))
+    for ax, beam in zip(axes, beams, strict=True):
+        error = result.stress_mesh_error(beam, points_per_element)
+        table = result.stress_along(beam, 2)
+        peak = float(np.abs(table.stress).max()) or 1.0
+        start, end = table.points.arc_length[0::2], table.points.arc_length[1::2]
+        ax.bar(start, 100.0 * error / peak, width=end - start, align="edge", edgecolor="k", lw=0.5)
+        ax.set(xlabel=f"arc length s of {beam} [m]", ylabel="mesh error [% of max |σ|]")
+        ax.grid(alpha=0.3)
+    axes[0].set_title("mesh-error indicator: |σ from equilibrium − curvature stress|, largest over the run")
+    return _save(fig, path)
 
 
 def energy_balance(result: SimulationResult, path: str | Path) -> Path:
@@ -198,7 +226,13 @@ def constraint_drift(result: SimulationResult, path: str | Path) -> Path:
 
 
 def motion_animation(
-    result: SimulationResult, path: str | Path, *, frames: int = 120, points_per_element: int = 4, dpi: int = 80
+    result: SimulationResult,
+    path: str | Path,
+    *,
+    frames: int = 120,
+    points_per_element: int = 4,
+    dpi: int = 80,
+    method: Method = "equilibrium",
 ) -> Path:
     """A GIF of the motion at up to ``frames`` evenly spaced outputs, played at about real time (1 to 50 frames per
     second): each beam is its centre line coloured by the signed top-fibre stress σ_top [MPa] (diverging colour
@@ -207,7 +241,8 @@ def motion_animation(
     model, t = result.model, result.t
     indices = evenly_spaced_outputs(result, frames)
     shapes = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
-    stress = {beam: result.stress_along(beam, points_per_element, ("top",)).stress[..., 0] * MPA for beam in shapes}
+    stress = {beam: result.stress_along(beam, points_per_element, ("top",), method).stress[..., 0] for beam in shapes}
+    stress = {beam: values * MPA for beam, values in stress.items()}
     bodies = {body: result.body(body)[:, :2] for body in model.rigid_bodies}
     scale = max((float(np.abs(s[indices]).max()) for s in stress.values()), default=0.0) or 1.0
     norm, cmap = Normalize(-scale, scale), colormaps["RdBu_r"]

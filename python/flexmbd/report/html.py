@@ -170,10 +170,18 @@ def numbers_section(numbers: dict[str, Any]) -> str:
     if s:
         rows.append(
             (
-                "maximum |σ|",
+                f"maximum |σ| (from {s['method']})",
                 f"{s['abs_stress'] * 1e-6:.6g} MPa ({s['stress']:.6g} Pa)",
                 f"t = {s['time']:.6g} s, {s['beam']} element {s['element']}, s = {s['arc_length']:.6g} m, "
                 f"{s['fibre']} fibre (y = {s['fibre_y']:.6g} m)",
+            )
+        )
+    for beam, e in (numbers.get("stress_mesh_error") or {}).items():
+        rows.append(
+            (
+                f"mesh-error indicator of {beam} (|equilibrium − curvature stress|)",
+                f"{e['largest'] * 1e-6:.6g} MPa ({100 * e['relative']:.3g} % of max |σ|)",
+                f"element {e['element']}",
             )
         )
     if numbers["max_tip_deflection"]:

@@ -59,17 +59,17 @@ def _mesh_study(run_dir: Path, study: dict[str, Any]) -> tuple[dict[str, Simulat
 
 
 def _fatigue(
-    run_dir: Path, result: SimulationResult, spec: dict[str, Any], points_per_element: int
+    run_dir: Path, result: SimulationResult, spec: dict[str, Any], settings: dict[str, Any]
 ) -> tuple[dict[str, Any], list[Picture]]:
     """Damage along the beam, the hot spots and life, and the rainflow pictures of the hot spot's history."""
     curve = parse_sn_curve(spec["sn"])
     correction = parse_mean_stress(spec.get("mean_stress") or "none")
-    beam = spec["beam"]
+    beam, ppe, method = spec["beam"], settings["points_per_element"], settings["stress_method"]
     assessment = assess_beam(
-        result, beam, curve, mean_stress=correction, points_per_element=points_per_element, residue=RESIDUE
+        result, beam, curve, mean_stress=correction, points_per_element=ppe, residue=RESIDUE, method=method
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
-    history = result.stress_along(beam, points_per_element, ("top", "bottom")).stress[:, p, f]
+    history = result.stress_along(beam, ppe, ("top", "bottom"), method).stress[:, p, f]
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
     where = f"{beam}, s = {s:.4g} m, {fibre} fibre"
@@ -86,8 +86,8 @@ def _fatigue(
         Picture(
             figures.fatigue_damage_along(assessment, out / "fatigue_damage.png"),
             "Fatigue damage along the beam",
-            f"Palmgren–Miner damage per repeat of the simulated history at every evaluation point; "
-            f"{curve.description}.",
+            f"Palmgren–Miner damage per repeat of the simulated history at every evaluation point, stress from "
+            f"{method}; {curve.description}.",
         ),
         Picture(
             figures.rainflow_histogram(cycles, out / "rainflow_histogram.png", title=f"rainflow histogram, {where}"),
@@ -108,7 +108,7 @@ def _figures(
 ) -> list[Picture]:
     """The simulation's figures (paper Fig. 5, 6, 8, 9, 10, energies, constraint drift, animation)."""
     settings, out = run["report"], run_dir / "figures"
-    ppe = settings["points_per_element"]
+    ppe, method = settings["points_per_element"], settings["stress_method"]
     pictures = []
     columns = deflection_columns(result.model, run)
     if columns:
@@ -133,22 +133,34 @@ def _figures(
             Picture(
                 figures.stress_sensor_history(result, out / "stress_sensors.png"),
                 "Stress at the stress sensors (paper Fig. 8)",
-                "Fibre stress σ = E(ε − yκ) recorded by every stress sensor.",
+                "Fibre stress σ = N/A − yM/I recorded by every stress sensor (N and M by the sensor's method).",
             )
         )
     if result.model.beams:  # rigid bodies only: no stress to show
         times = settings["times"] or np.linspace(result.t[0], result.t[-1], DISTRIBUTION_TIMES)
+        both = f"Stress from {method} (solid: top, dashed: bottom fibre) and by the other method (dotted)"
         pictures += [
             Picture(
-                figures.stress_distribution(result, times, out / "stress_along.png", points_per_element=ppe),
+                figures.stress_distribution(
+                    result, times, out / "stress_along.png", points_per_element=ppe, method=method
+                ),
                 "Stress along the beams (paper Fig. 9)",
-                "Top and bottom fibre stress against arc length at the outputs nearest to the chosen times.",
+                f"{both} against arc length at the outputs nearest to the chosen times.",
             ),
             Picture(
-                figures.stress_at_max_deformation(result, out / "stress_max_deformation.png", points_per_element=ppe),
+                figures.stress_at_max_deformation(
+                    result, out / "stress_max_deformation.png", points_per_element=ppe, method=method
+                ),
                 "Stress at maximum deformation (paper Fig. 10)",
-                "Top and bottom fibre stress at the output where the largest displacement of any beam node from its "
-                "initial position is greatest.",
+                f"{both} at the output where the largest displacement of any beam node from its initial position "
+                "is greatest.",
+            ),
+            Picture(
+                figures.stress_mesh_error(result, out / "stress_mesh_error.png", points_per_element=ppe),
+                "Mesh-error indicator",
+                "Per element, the largest difference over the run between the stress from equilibrium and the "
+                "curvature stress (paper Eq. 16–18), as a percentage of the beam's largest stress: where it is "
+                "large, refine the mesh (docs/stress.md).",
             ),
         ]
     pictures += [
@@ -163,7 +175,9 @@ def _figures(
             "Largest constraint residual max |Φ| at every output.",
         ),
         Picture(
-            figures.motion_animation(result, out / "motion.gif", frames=settings["frames"], points_per_element=ppe),
+            figures.motion_animation(
+                result, out / "motion.gif", frames=settings["frames"], points_per_element=ppe, method=method
+            ),
             "Motion",
             "The beams coloured by their signed top-fibre stress (red tension, blue compression, fixed scale), "
             "rigid bodies as squares, at evenly spaced outputs played at about real time.",
@@ -185,9 +199,16 @@ def write_report(run_dir: str | Path) -> Path:
     study, fatigue = run.get("mesh_study"), run.get("fatigue")
     study_results, numbers["mesh_study"] = _mesh_study(run_dir, study) if study else ({}, None)
     pictures = _figures(run_dir, result, run, study_results)
-    numbers["fatigue"], fatigue_pictures = _fatigue(run_dir, result, fatigue, ppe) if fatigue else (None, [])
+    settings = run["report"]
+    numbers["fatigue"], fatigue_pictures = _fatigue(run_dir, result, fatigue, settings) if fatigue else (None, [])
     if model.beams:
-        write_vtk_series(result, run_dir / "paraview", points_per_element=ppe, stride=run["report"]["paraview_stride"])
+        write_vtk_series(
+            result,
+            run_dir / "paraview",
+            points_per_element=ppe,
+            stride=settings["paraview_stride"],
+            method=settings["stress_method"],
+        )
     (run_dir / "summary.json").write_text(json.dumps(numbers, indent=2, allow_nan=False))
 
     sections = [run_section(run, numbers, run_dir), numbers_section(numbers), model_section(model, numbers)]

@@ -17,7 +17,7 @@ from flexmbd.post.results import SimulationResult
 from flexmbd.report import figures
 
 SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
-REPORT_DEFAULTS = {"times": None, "points_per_element": 5, "frames": 100, "modes": 3, "paraview_stride": 1}
+REPORT_DEFAULTS = ReportTable().model_dump(exclude={"mesh_study", "enabled"})
 
 
 def _check_table(table: type[ReportTable | FatigueTable], value: Any, where: str) -> None:
@@ -101,6 +101,24 @@ def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str
     }
 
 
+def mesh_error(result: SimulationResult, points_per_element: int) -> dict[str, Any]:
+    """Per beam, the mesh-error indicator (``stress_mesh_error``: the largest difference between the stress from
+    equilibrium and the curvature stress) of every element [Pa], its largest value, where, and its ratio to the
+    beam's largest |σ| from equilibrium."""
+    out = {}
+    for beam in result.model.beams:
+        per_element = result.stress_mesh_error(beam, points_per_element)
+        peak = float(np.abs(result.stress_along(beam, points_per_element).stress).max())
+        k = int(np.argmax(per_element))
+        out[beam] = {
+            "per_element": [float(x) for x in per_element],
+            "largest": float(per_element[k]),
+            "element": k,
+            "relative": float(per_element[k] / peak) if peak > 0 else 0.0,
+        }
+    return out
+
+
 def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> dict[str, Any]:
     """The numbers of ``summary.json``: maximum |σ| with where and when, the maximum tip deflection, the maximum
     deformation (largest node displacement), the first natural frequencies about the unloaded initial state,
@@ -115,6 +133,8 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         deflection = {"columns": columns, "unit": figures.sensor_columns(model)[columns[0]][2]}
         deflection |= largest_change(result, columns)
     modes = min(settings["modes"], system.ndof - system.ncon)  # no more than the degrees of freedom
+    method = settings["stress_method"]
+    stress = result.max_stress(settings["points_per_element"], method) if model.beams else None
     return {
         "format": SUMMARY_FORMAT,
         "version": SUMMARY_VERSION,
@@ -128,7 +148,8 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "outputs": len(result.t),
         "ndof": system.ndof,
         "ncon": system.ncon,
-        "max_stress": result.max_stress(settings["points_per_element"]) if model.beams else None,
+        "max_stress": stress | {"method": method} if stress else None,
+        "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.t[k])},
         "natural_frequencies": [float(f) for f in model.modal(modes).frequencies] if modes > 0 else [],

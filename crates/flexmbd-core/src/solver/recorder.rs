@@ -4,6 +4,7 @@
 //! Its workspaces are sized once, so recording allocates only when a result vector grows.
 
 use super::results::Results;
+use crate::system::section_forces::State;
 use crate::system::{Energies, System};
 
 /// Output buffer that appends one row per output time.
@@ -52,7 +53,14 @@ impl<'a> Recorder<'a> {
             r.accelerations.extend_from_slice(acc);
             r.multipliers.extend_from_slice(lambda);
         }
-        sys.record_sensors(q, v, acc, lambda, &mut r.sensors);
+        let state = State {
+            q,
+            v,
+            a: acc,
+            lambda,
+            t,
+        };
+        sys.record_sensors(&state, &mut r.sensors);
         sys.reactions(q, lambda, &mut r.reactions);
         r.energies.push(energies);
         let phi = &mut self.constraint_values;

@@ -10,13 +10,14 @@ use super::checks::{finite, non_negative, positive, unique};
 use super::constraint::Constraint;
 use super::force::{Load, Spring};
 use super::marker::Marker;
+use super::stress::BeamSection;
 use super::{Beam, RigidBody, Sensor, SensorKind};
-use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
+use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties, StressCurvature};
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
-use crate::model::{MarkerSpec, ModelSpec, SensorQuantity};
+use crate::model::{MarkerSpec, ModelSpec, SensorQuantity, StressMethod};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
@@ -156,6 +157,24 @@ impl PartsBuilder<'_> {
         self.beams[beam].geometry.locate_for(item, parameter, s)
     }
 
+    /// The section of a sensor at reference arc length `s` of the beam named `beam`.
+    fn beam_section(
+        &self,
+        item: &str,
+        beam: &str,
+        s: f64,
+        method: StressMethod,
+        curvature: StressCurvature,
+    ) -> Result<BeamSection> {
+        let bi = self.beam_index(item, "quantity.beam", beam)?;
+        Ok(BeamSection {
+            beam: bi,
+            point: self.locate(item, "quantity.arc_length", bi, s)?,
+            method,
+            curvature,
+        })
+    }
+
     /// The marker that `m` declares, its numbers checked.
     fn resolve_marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
         match m {
@@ -219,26 +238,21 @@ impl PartsBuilder<'_> {
             SensorQuantity::Acceleration { marker } => {
                 SensorKind::Acceleration(self.resolve_marker(item, "quantity.marker", marker)?)
             }
-            SensorQuantity::BeamStrain { beam, arc_length } => {
-                let bi = self.beam_index(item, "quantity.beam", beam)?;
-                let (element, xi) = self.locate(item, "quantity.arc_length", bi, *arc_length)?;
-                SensorKind::BeamStrain { beam: bi, element, xi }
-            }
+            SensorQuantity::BeamStrain {
+                beam,
+                arc_length,
+                method,
+            } => SensorKind::BeamStrain(self.beam_section(item, beam, *arc_length, *method, StressCurvature::Exact)?),
             SensorQuantity::BeamStress {
                 beam,
                 arc_length,
                 fibre,
+                method,
                 curvature,
-            } => {
-                let bi = self.beam_index(item, "quantity.beam", beam)?;
-                let (element, xi) = self.locate(item, "quantity.arc_length", bi, *arc_length)?;
-                SensorKind::BeamStress {
-                    beam: bi,
-                    point: (element, xi),
-                    fibre: finite(item, "quantity.fibre", *fibre)?,
-                    curvature: *curvature,
-                }
-            }
+            } => SensorKind::BeamStress {
+                section: self.beam_section(item, beam, *arc_length, *method, *curvature)?,
+                fibre: finite(item, "quantity.fibre", *fibre)?,
+            },
             SensorQuantity::Reaction { joint } => SensorKind::Reaction {
                 constraint: constraints
                     .iter()

@@ -39,6 +39,46 @@ pub struct State<'a> {
     pub t: f64,
 }
 
+/// States one after another (SI units): rows of ndof coordinates q, velocities q̇ and
+/// accelerations q̈, rows of ncon multipliers λ, and the times t [s], one per state.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion<'a> {
+    /// Coordinates, (states × ndof) row-major.
+    pub q: &'a [f64],
+    /// Velocities, (states × ndof).
+    pub v: &'a [f64],
+    /// Accelerations, (states × ndof).
+    pub a: &'a [f64],
+    /// Multipliers, (states × ncon).
+    pub lambda: &'a [f64],
+    /// Times [s].
+    pub t: &'a [f64],
+}
+
+impl<'a> Motion<'a> {
+    /// Whether the arrays hold `t.len()` rows for a system of `ndof` coordinates and `ncon`
+    /// multipliers.
+    pub fn fits(&self, ndof: usize, ncon: usize) -> bool {
+        let n = self.t.len();
+        self.q.len() == n * ndof
+            && self.v.len() == n * ndof
+            && self.a.len() == n * ndof
+            && self.lambda.len() == n * ncon
+    }
+
+    /// State `i` (the arrays must fit, see [`Motion::fits`]).
+    pub fn state(&self, i: usize, ndof: usize, ncon: usize) -> State<'a> {
+        let rows = |x: &'a [f64], w: usize| &x[i * w..(i + 1) * w];
+        State {
+            q: rows(self.q, ndof),
+            v: rows(self.v, ndof),
+            a: rows(self.a, ndof),
+            lambda: rows(self.lambda, ncon),
+            t: self.t[i],
+        }
+    }
+}
+
 /// Axial force N [N], shear force Q [N] and bending moment M [N·m] at a section.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SectionForces {
@@ -115,10 +155,10 @@ impl System {
         out
     }
 
-    /// Section forces at the points (element, ξ) of beam `beam` for one state.
-    pub fn section_forces(&self, beam: usize, points: &[(usize, f64)], s: &State) -> Vec<SectionForces> {
-        let b = &self.beams[beam];
-        let mut distributed = Vec2::zeros();
+    /// The distributed loads on beam `beam` at time t, per unit reference length [N/m] (gravity
+    /// apart).
+    fn distributed_load(&self, beam: usize, t: f64) -> Vec2 {
+        let mut sum = Vec2::zeros();
         for load in &self.loads {
             if let LoadKind::Pattern {
                 beam: on,
@@ -128,48 +168,58 @@ impl System {
             } = &load.kind
             {
                 if *on == beam {
-                    distributed += w * function.value(s.t);
+                    sum += w * function.value(t);
                 }
             }
         }
+        sum
+    }
+
+    /// The balance of element `element` of beam `beam`: its state and the forces on it.
+    pub(super) fn element_balance(&self, beam: usize, element: usize, s: &State) -> ElementBalance {
+        let b = &self.beams[beam];
+        let el = &b.elements[element];
+        let at = |x: &[f64]| b.element_coordinates(element, x);
+        let (q, v, a) = (at(s.q), at(s.v), at(s.a));
         let mut forces = ElementForces::default();
-        let mut cache: Option<(usize, ElementState)> = None;
+        el.evaluate(&q, &v, false, &mut forces);
+        let rho_a = el.properties.mass_per_length;
+        let f = self.gravity * rho_a + self.distributed_load(beam, s.t);
+        let mut nodal = self.element_mass[beam][element] * a + forces.force - el.distributed_load(f);
+        let inside = self.interior_forces(beam, element, s);
+        for m in &inside {
+            nodal -= m.force;
+        }
+        ElementBalance {
+            length: el.length,
+            q,
+            a,
+            nodal,
+            inside,
+            rho_a,
+            f,
+        }
+    }
+
+    /// Section forces at the points (element, ξ) of beam `beam` for one state.
+    pub fn section_forces(&self, beam: usize, points: &[(usize, f64)], s: &State) -> Vec<SectionForces> {
+        let mut cache: Option<(usize, ElementBalance)> = None;
         points
             .iter()
             .map(|&(element, xi)| {
                 if cache.as_ref().is_none_or(|(e, _)| *e != element) {
-                    let el = &b.elements[element];
-                    let at = |x: &[f64]| b.element_coordinates(element, x);
-                    let (q, v, a) = (at(s.q), at(s.v), at(s.a));
-                    el.evaluate(&q, &v, false, &mut forces);
-                    let rho_a = el.properties.mass_per_length;
-                    let f = self.gravity * rho_a + distributed;
-                    let mut nodal = self.element_mass[beam][element] * a + forces.force - el.distributed_load(f);
-                    let inside = self.interior_forces(beam, element, s);
-                    for m in &inside {
-                        nodal -= m.force;
-                    }
-                    cache = Some((
-                        element,
-                        ElementState {
-                            q,
-                            a,
-                            nodal,
-                            inside,
-                            rho_a,
-                            f,
-                        },
-                    ));
+                    cache = Some((element, self.element_balance(beam, element, s)));
                 }
                 let (_, e) = cache.as_ref().expect("filled above");
-                e.section(b.elements[element].length, xi)
+                e.section(xi)
             })
             .collect()
     }
 }
 
 /// One element's state and the forces on it, for the sections inside it.
-struct ElementState {
+pub(super) struct ElementBalance {
+    length: f64,
     q: Vec8,
     a: Vec8,
     /// Forces at the nodes from outside the element: P = M q̈ + f − Q.
@@ -191,9 +241,10 @@ fn wrench(g: &Vec8, q: &Vec8, about: Vec2) -> (Vec2, f64) {
     (fa + fb, moment)
 }
 
-impl ElementState {
-    fn section(&self, length: f64, xi: f64) -> SectionForces {
-        let here = HermiteShape::at(xi, length);
+impl ElementBalance {
+    /// The section forces at ξ.
+    pub(super) fn section(&self, xi: f64) -> SectionForces {
+        let (here, length) = (HermiteShape::at(xi, self.length), self.length);
         let r = here.position(&self.q);
         let tangent = here.slope(&self.q).normalize();
         // the forces at node A only: the nodal vector with node B's part removed

@@ -2,8 +2,9 @@
 //! state and fibre stress, joint reactions) and the row of values it appends at every output.
 
 use super::marker::Marker;
+use super::section_forces::State;
+use super::stress::{BalanceCache, BeamSection};
 use super::System;
-use crate::element::ancf_beam_2d::StressCurvature;
 
 /// What a sensor of the assembled system evaluates.
 #[derive(Clone, Debug)]
@@ -15,29 +16,18 @@ pub enum SensorKind {
     /// Acceleration of a marker point [m/s²].
     Acceleration(Marker),
     /// Section state of a beam: ε − ε₀, κ − κ₀, axial force and bending moment.
-    BeamStrain {
-        /// Index of the beam in [`System::beams`].
-        beam: usize,
-        /// Element of the beam.
-        element: usize,
-        /// Local coordinate ξ ∈ [0, 1] in the element.
-        xi: f64,
-    },
+    BeamStrain(BeamSection),
     /// Reaction (F_x, F_y, M_z) of a joint on its first marker's body.
     Reaction {
         /// Index of the joint in [`System::constraints`].
         constraint: usize,
     },
-    /// Fibre stress σ = E(ε − ε₀ − y(κ − κ₀)) [Pa] of a beam.
+    /// Fibre stress σ = N/A − yM/I [Pa] of a beam.
     BeamStress {
-        /// Index of the beam in [`System::beams`].
-        beam: usize,
-        /// Element and local coordinate ξ ∈ [0, 1] of the point.
-        point: (usize, f64),
+        /// Where and how.
+        section: BeamSection,
         /// Fibre distance y from the centre line along the left normal [m].
         fibre: f64,
-        /// Curvature used in the stress recovery.
-        curvature: StressCurvature,
     },
 }
 
@@ -62,10 +52,12 @@ impl System {
         self.sensors.iter().map(|s| s.columns.len()).sum()
     }
 
-    /// Appends every sensor's values at the given state.
-    pub fn record_sensors(&self, q: &[f64], v: &[f64], a: &[f64], lambda: &[f64], out: &mut Vec<f64>) {
-        for s in &self.sensors {
-            match &s.kind {
+    /// Appends every sensor's values at the state `s`.
+    pub fn record_sensors(&self, s: &State, out: &mut Vec<f64>) {
+        let mut cache = BalanceCache::default();
+        let (q, v, a) = (s.q, s.v, s.a);
+        for sensor in &self.sensors {
+            match &sensor.kind {
                 SensorKind::Position(m) => {
                     let p = m.kinematics(q).position;
                     out.extend_from_slice(&[p.x, p.y]);
@@ -78,28 +70,22 @@ impl System {
                     let p = m.acceleration(q, v, a);
                     out.extend_from_slice(&[p.x, p.y]);
                 }
-                SensorKind::BeamStrain { beam, element, xi } => {
-                    let b = &self.beams[*beam];
-                    let d = b.section_deformation((*element, *xi), q, StressCurvature::Exact);
-                    let e = b.youngs_modulus;
+                SensorKind::BeamStrain(section) => {
+                    let r = self.section_values(section, s, &mut cache);
                     out.extend_from_slice(&[
-                        d.axial,
-                        d.curvature,
-                        e * b.area * d.axial,
-                        e * b.second_moment * d.curvature,
+                        r.deformation.axial,
+                        r.deformation.curvature,
+                        r.axial_force,
+                        r.bending_moment,
                     ]);
                 }
-                SensorKind::BeamStress {
-                    beam,
-                    point,
-                    fibre,
-                    curvature,
-                } => {
-                    out.push(self.beams[*beam].fibre_stress(*point, *fibre, q, *curvature));
+                SensorKind::BeamStress { section, fibre } => {
+                    let r = self.section_values(section, s, &mut cache);
+                    out.push(self.beams[section.beam].fibre_stress(r.axial_force, r.bending_moment, *fibre));
                 }
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];
-                    out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()]));
+                    out.extend_from_slice(&c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()]));
                 }
             }
         }

@@ -1,10 +1,14 @@
 //! Strain and stress anywhere in a beam (paper Eq. 15–18). Sign convention: t = r′/|r′|, the fibre
 //! coordinate y is measured along the left normal n = e_z × t, κ > 0 when the centre line turns
-//! left; fibre strain ε − yκ and stress σ = E(ε − yκ), both relative to the reference shape, so a
-//! drooping horizontal cantilever (κ < 0) is in tension on its upper surface y = +c.
+//! left; fibre stress σ = N/A − yM/I, relative to the reference shape, so a drooping horizontal
+//! cantilever (M < 0) is in tension on its upper surface y = +c. N and M come from equilibrium
+//! ([`StressMethod::Equilibrium`], the default) or from the element's deformation, N = EAε and
+//! M = EIκ, so σ = E(ε − yκ) (the paper's way, [`StressMethod::Curvature`]).
 
+use super::section_forces::{ElementBalance, Motion, State};
 use super::{Beam, System};
 use crate::element::ancf_beam_2d::{CentreLineStrain, StressCurvature};
+pub use crate::model::StressMethod;
 
 /// Section quantities at a set of points and fibres over a set of states, row-major
 /// [state][point] (and [state][point][fibre] for stresses). SI units.
@@ -16,18 +20,56 @@ pub struct StressTable {
     pub points: usize,
     /// Number of fibres y per point.
     pub fibres: usize,
-    /// Centre-line axial strain ε − ε₀ [–].
+    /// Centre-line axial strain ε − ε₀ of the element [–].
     pub strain: Vec<f64>,
-    /// Curvature κ − κ₀ [1/m].
+    /// Curvature κ − κ₀ of the element [1/m].
     pub curvature: Vec<f64>,
-    /// Axial force N = EA(ε − ε₀) [N].
+    /// Axial force N [N] by the method.
     pub axial_force: Vec<f64>,
-    /// Bending moment M = EI(κ − κ₀) [N·m].
+    /// Bending moment M [N·m] by the method.
     pub bending_moment: Vec<f64>,
-    /// Fibre stress σ = E(ε − ε₀ − y(κ − κ₀)) [Pa].
+    /// Fibre stress σ = N/A − yM/I [Pa].
     pub stress: Vec<f64>,
-    /// Bending part −E y (κ − κ₀) [Pa] (the paper's Eq. 18 up to the sign).
+    /// Bending part −yM/I [Pa] (the paper's Eq. 18 up to the sign).
     pub bending_stress: Vec<f64>,
+}
+
+/// A point (element, ξ) of a beam and how its section quantities are evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct BeamSection {
+    /// Index of the beam in [`System::beams`].
+    pub beam: usize,
+    /// Element and local coordinate ξ ∈ [0, 1].
+    pub point: (usize, f64),
+    /// Where N and M come from.
+    pub method: StressMethod,
+    /// Curvature of the element's deformation κ (and of M = EIκ under the curvature method).
+    pub curvature: StressCurvature,
+}
+
+/// The section quantities at a point: the element's deformation (ε − ε₀, κ − κ₀) and the axial
+/// force N [N] and bending moment M [N·m] by the method.
+#[derive(Clone, Copy, Debug)]
+pub struct SectionValues {
+    /// The element's deformation.
+    pub deformation: CentreLineStrain,
+    /// N [N].
+    pub axial_force: f64,
+    /// M [N·m].
+    pub bending_moment: f64,
+}
+
+/// The element balances of one state, each computed once for all the sections in its element.
+#[derive(Default)]
+pub(super) struct BalanceCache {
+    balances: Vec<((usize, usize), ElementBalance)>,
+}
+
+impl BalanceCache {
+    /// Forgets the balances (for a new state).
+    pub(super) fn clear(&mut self) {
+        self.balances.clear();
+    }
 }
 
 impl Beam {
@@ -41,43 +83,81 @@ impl Beam {
         self.elements[element].section_deformation(&self.element_coordinates(element, q), xi, kind)
     }
 
-    /// Fibre stress σ = E(ε − ε₀ − y(κ − κ₀)) [Pa] at the point (element, ξ) and fibre y [m].
-    pub fn fibre_stress(&self, point: (usize, f64), fibre: f64, q: &[f64], kind: StressCurvature) -> f64 {
-        let d = self.section_deformation(point, q, kind);
-        self.youngs_modulus * (d.axial - fibre * d.curvature)
+    /// Fibre stress σ = N/A − yM/I [Pa] at fibre y [m] of a section carrying the axial force N [N]
+    /// and bending moment M [N·m].
+    pub fn fibre_stress(&self, axial_force: f64, bending_moment: f64, fibre: f64) -> f64 {
+        axial_force / self.area - fibre * bending_moment / self.second_moment
     }
 }
 
 impl System {
-    /// Evaluates beam `beam` at `points` (element, ξ) and fibres y [m] for every state in `states`
-    /// (consecutive rows of ndof coordinates).
+    /// The section quantities of `section` in state `s`; `cache` holds the element balances
+    /// already computed for this state.
+    pub(super) fn section_values(&self, section: &BeamSection, s: &State, cache: &mut BalanceCache) -> SectionValues {
+        let b = &self.beams[section.beam];
+        let deformation = b.section_deformation(section.point, s.q, section.curvature);
+        let (axial_force, bending_moment) = match section.method {
+            StressMethod::Curvature => (
+                b.youngs_modulus * b.area * deformation.axial,
+                b.youngs_modulus * b.second_moment * deformation.curvature,
+            ),
+            StressMethod::Equilibrium => {
+                let key = (section.beam, section.point.0);
+                let k = match cache.balances.iter().rposition(|(k, _)| *k == key) {
+                    Some(k) => k,
+                    None => {
+                        cache.balances.push((key, self.element_balance(key.0, key.1, s)));
+                        cache.balances.len() - 1
+                    }
+                };
+                let f = cache.balances[k].1.section(section.point.1);
+                (f.axial, f.moment)
+            }
+        };
+        SectionValues {
+            deformation,
+            axial_force,
+            bending_moment,
+        }
+    }
+
+    /// Evaluates beam `beam` at `points` (element, ξ) and fibres y [m] for every state of `motion`
+    /// (which must fit the system, see [`Motion::fits`]).
     pub fn beam_stress(
         &self,
         beam: usize,
         points: &[(usize, f64)],
         fibres: &[f64],
-        states: &[f64],
-        kind: StressCurvature,
+        motion: &Motion,
+        method: StressMethod,
+        curvature: StressCurvature,
     ) -> StressTable {
         let b = &self.beams[beam];
-        let n_states = states.len() / self.ndof.max(1);
         let mut table = StressTable {
-            states: n_states,
+            states: motion.t.len(),
             points: points.len(),
             fibres: fibres.len(),
             ..StressTable::default()
         };
-        let (ea, ei) = (b.youngs_modulus * b.area, b.youngs_modulus * b.second_moment);
-        for q in states.chunks_exact(self.ndof) {
+        let mut cache = BalanceCache::default();
+        for i in 0..motion.t.len() {
+            let s = motion.state(i, self.ndof, self.ncon);
+            cache.clear();
             for &point in points {
-                let d = b.section_deformation(point, q, kind);
-                table.strain.push(d.axial);
-                table.curvature.push(d.curvature);
-                table.axial_force.push(ea * d.axial);
-                table.bending_moment.push(ei * d.curvature);
+                let section = BeamSection {
+                    beam,
+                    point,
+                    method,
+                    curvature,
+                };
+                let v = self.section_values(&section, &s, &mut cache);
+                table.strain.push(v.deformation.axial);
+                table.curvature.push(v.deformation.curvature);
+                table.axial_force.push(v.axial_force);
+                table.bending_moment.push(v.bending_moment);
                 for &y in fibres {
-                    table.stress.push(b.youngs_modulus * (d.axial - y * d.curvature));
-                    table.bending_stress.push(-b.youngs_modulus * y * d.curvature);
+                    table.stress.push(b.fibre_stress(v.axial_force, v.bending_moment, y));
+                    table.bending_stress.push(b.fibre_stress(0.0, v.bending_moment, y));
                 }
             }
         }

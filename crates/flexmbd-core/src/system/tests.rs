@@ -2,6 +2,8 @@ use super::*;
 use crate::element::ancf_beam_2d::{BeamIntegration, StressCurvature};
 use crate::model::*;
 use crate::solver::{solve_static, StaticOptions};
+use section_forces::Motion;
+use stress::StressTable;
 
 /// Straight beam along +x from the origin, clamped at x = 0.
 pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment: f64, density: f64) -> ModelSpec {
@@ -163,8 +165,17 @@ fn tip_moment_gives_surface_stress_e_c_over_r_with_the_sign_convention() {
     let barlow = 0.5 / 3f64.sqrt();
     let xs = [0.0, 0.5 - barlow, 0.5, 0.5 + barlow, 1.0];
     let points: Vec<(usize, f64)> = (0..8).flat_map(|el| xs.map(|x| (el, x))).collect();
-    let table = system.beam_stress(0, &points, &[c, -c], &sol.coordinates, StressCurvature::Exact);
+    let table = static_stress(&system, &sol, &points, &[c, -c], StressMethod::Curvature);
     let expected = e * c / radius;
+    // from equilibrium the moment is the applied one everywhere, to round-off
+    let recovered = static_stress(&system, &sol, &points, &[c, -c], StressMethod::Equilibrium);
+    for (k, pair) in recovered.stress.chunks_exact(2).enumerate() {
+        let exact = moment * c / inertia;
+        assert!(
+            (pair[0] + exact).abs() <= 1e-9 * exact && (pair[1] - exact).abs() <= 1e-9 * exact,
+            "point {k}"
+        );
+    }
     for (k, pair) in table.stress.chunks_exact(2).enumerate() {
         // measured with 8 elements (l/R = 0.2): ≈ 5e-4 at the Barlow points, ≈ 1e-3 at the middle and
         // ≈ 5e-3 at the nodes, where the cubic interpolant's curvature is least accurate
@@ -195,19 +206,40 @@ fn drooping_cantilever_is_in_tension_on_top() {
     spec.gravity = [0.0, -9.81];
     let system = System::new(&spec).unwrap();
     let sol = solve_static(&system, &StaticOptions::default()).unwrap();
-    let table = system.beam_stress(
-        0,
-        &[(0, 0.0)],
-        &[d / 2.0, -d / 2.0],
-        &sol.coordinates,
-        StressCurvature::Exact,
-    );
-    assert!(table.curvature[0] < 0.0 && table.stress[0] > 0.0 && table.stress[1] < 0.0);
-    // root moment of the beam's weight ρA g L²/2 (small deflection here: ≈ 1e-3 relative)
-    let root = 7850.0 * area * 9.81 * length * length / 2.0;
-    assert!(
-        (table.bending_moment[0].abs() / root - 1.0).abs() < 0.02,
-        "{} vs {root}",
-        table.bending_moment[0]
-    );
+    for method in [StressMethod::Curvature, StressMethod::Equilibrium] {
+        let table = static_stress(&system, &sol, &[(0, 0.0)], &[d / 2.0, -d / 2.0], method);
+        assert!(table.curvature[0] < 0.0 && table.stress[0] > 0.0 && table.stress[1] < 0.0);
+        // root moment of the beam's weight ρA g L²/2: the deflection shortens the lever arm by
+        // ≈ 1e-3 relative; the curvature of 8 cubic elements at the clamp is ≈ 1 % off
+        let root = 7850.0 * area * 9.81 * length * length / 2.0;
+        let tol = if method == StressMethod::Equilibrium {
+            2e-3
+        } else {
+            2e-2
+        };
+        assert!(
+            (table.bending_moment[0].abs() / root - 1.0).abs() < tol,
+            "{method:?}: {} vs {root}",
+            table.bending_moment[0]
+        );
+    }
+}
+
+/// The section table of a static solution (at rest, t = 0).
+fn static_stress(
+    system: &System,
+    sol: &crate::solver::StaticSolution,
+    points: &[(usize, f64)],
+    fibres: &[f64],
+    method: StressMethod,
+) -> StressTable {
+    let zeros = vec![0.0; system.ndof];
+    let motion = Motion {
+        q: &sol.coordinates,
+        v: &zeros,
+        a: &zeros,
+        lambda: &sol.multipliers,
+        t: &[0.0],
+    };
+    system.beam_stress(0, points, fibres, &motion, method, StressCurvature::Exact)
 }

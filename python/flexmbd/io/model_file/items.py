@@ -361,20 +361,23 @@ class KinematicSensor(Table):
 
 
 class StrainSensor(Table):
-    """ε, κ [1/m], N [N], M [N·m] at a beam point: columns NAME_strain, NAME_curvature, NAME_axial_force,
-    NAME_bending_moment."""
+    """The element's ε and κ [1/m], and N [N], M [N·m] by the stress method ("equilibrium", or "curvature": EAε,
+    EIκ) at a beam point: columns NAME_strain, NAME_curvature, NAME_axial_force, NAME_bending_moment."""
 
     type: Literal["strain"]
     at: MarkerTable
+    method: Literal["equilibrium", "curvature"] = "equilibrium"
 
 
 class StressSensor(Table):
-    """Fibre stress σ = E(ε − yκ) [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"):
-    column NAME."""
+    """Fibre stress σ = N/A − yM/I [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"), N and M
+    from equilibrium or (method "curvature") EAε, EIκ with κ "exact" (Eq. 16) or "small_strain" (Eq. 17): column
+    NAME."""
 
     type: Literal["stress"]
     at: MarkerTable
     fibre: FibrePosition = "top"
+    method: Literal["equilibrium", "curvature"] = "equilibrium"
     curvature: Literal["exact", "small_strain"] = "exact"
 
 

@@ -288,9 +288,9 @@ class LoadedModel:
         if not isinstance(at, BeamPoint):
             raise self.error(("sensor", name, "at"), f"a {s.type} sensor needs a beam marker {{ beam = NAME, s = … }}")
         if isinstance(s, StrainSensor):
-            model.add_strain_sensor(name, at.beam, at.arc_length)
+            model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method)
         else:
-            model.add_stress_sensor(name, at.beam, at.arc_length, s.fibre, curvature=s.curvature)
+            model.add_stress_sensor(name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature)
 
     def _check_run_settings(self, model: Model, columns: list[str]) -> None:
         study = self.spec.report.mesh_study

@@ -3,7 +3,7 @@ solver's defaults and ranges are the core's."""
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from annotated_types import Ge, Le
 from pydantic import (
@@ -105,12 +105,14 @@ class MeshStudyTable(Table):
 
 class ReportTable(Table):
     """What the report shows: stress distributions at ``times`` [s] (None: 6 evenly spaced), evaluated at
-    ``points_per_element`` points; ``frames`` of the animation; the first ``modes`` natural frequencies; every
-    ``paraview_stride``-th output in the ParaView series."""
+    ``points_per_element`` points, by ``stress_method`` ("equilibrium": section forces from equilibrium, or
+    "curvature": paper Eq. 16–18; the figures show the other as well); ``frames`` of the animation; the first
+    ``modes`` natural frequencies; every ``paraview_stride``-th output in the ParaView series."""
 
     enabled: Flag = True
     times: list[NonNegativeTime] | None = None
     points_per_element: Annotated[int, Strict(), Ge(2), Le(50)] = 5
+    stress_method: Literal["equilibrium", "curvature"] = "equilibrium"
     frames: Annotated[int, Strict(), Ge(2), Le(1000)] = 100
     modes: Annotated[int, Strict(), Ge(0), Le(50)] = 3
     paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] = 1
