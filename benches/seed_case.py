@@ -21,6 +21,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from statistics import median
 
 import flexmbd as fm
 from flexmbd.examples import seed_model
@@ -29,23 +30,24 @@ SIZES = (2, 6, 8, 12, 32, 128, 512, 2048)
 SAMPLE_INTERVAL = 1e-3
 
 
-def add_stress_sensors(model: fm.Model, elements: int, points_per_element: int) -> None:
-    """Stress sensors at ``points_per_element`` equally spaced points of every element, both outer fibres."""
+def add_stress_sensors(model: fm.Model, elements: int, points_per_element: int, method: str) -> None:
+    """Stress sensors by ``method`` at ``points_per_element`` equally spaced points of every element, both outer
+    fibres."""
     le = model.beams["FB"].length / elements
     for e in range(elements):
         for k in range(points_per_element):
             s = (e + (k + 0.5) / points_per_element) * le
             for fibre in ("top", "bottom"):
-                model.add_stress_sensor(f"sigma_e{e + 1}_p{k}_{fibre}", "FB", s, fibre)
+                model.add_stress_sensor(f"sigma_e{e + 1}_p{k}_{fibre}", "FB", s, fibre, method=method)
 
 
-def run_flexmbd(args: argparse.Namespace, stress_points: int = 0) -> dict:
-    """Runs the seed model as the command line says (with stress sensors at ``stress_points`` points per element and
-    both fibres if > 0); returns timing, counters and the sampled tip and curvature histories."""
+def run_flexmbd(args: argparse.Namespace, stress_points: int = 0, method: str = "equilibrium") -> dict:
+    """Runs the seed model as the command line says (with stress sensors by ``method`` at ``stress_points`` points
+    per element and both fibres if > 0); returns timing, counters and the sampled tip and curvature histories."""
     elements, t_end, dt = args.elements, args.t_end, args.dt
     model = seed_model(elements, axial_points=args.axial_points)
     if stress_points:
-        add_stress_sensors(model, elements, stress_points)
+        add_stress_sensors(model, elements, stress_points, method)
     options = fm.SolverOptions(
         dt=dt,
         rho_inf=args.rho_inf,
@@ -126,6 +128,23 @@ def sizes_table(args: argparse.Namespace) -> None:
         )
 
 
+def stress_overhead(args: argparse.Namespace, repeats: int = 7) -> None:
+    """The extra wall time of stress sensors at ``args.stress_overhead`` points per element on both fibres, by
+    each method: runs without and with sensors alternate, and the median of the ratios is printed."""
+    sensors = 2 * args.stress_overhead * args.elements
+    for method in ("equilibrium", "curvature"):
+        ratios = []
+        for _ in range(repeats):
+            bare = run_flexmbd(args)["wall_s"]
+            ratios.append(run_flexmbd(args, args.stress_overhead, method)["wall_s"] / bare)
+        low, mid, high = (100 * (x - 1) for x in (min(ratios), median(ratios), max(ratios)))
+        print(
+            f"stress_sensors={sensors} ({method}) every {SAMPLE_INTERVAL:g} s: overhead={mid:.1f}% "
+            f"(median of {repeats} alternating pairs; range {low:.1f}…{high:.1f}%)",
+            flush=True,
+        )
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--elements", type=int, default=8)
@@ -163,14 +182,7 @@ def main() -> None:
     if args.csv:
         write_csv(args.csv, r)
     if args.stress_overhead:
-        best = min(run_flexmbd(args)["wall_s"] for _ in range(3))
-        with_stress = min(run_flexmbd(args, args.stress_overhead)["wall_s"] for _ in range(3))
-        sensors = 2 * args.stress_overhead * args.elements
-        print(
-            f"stress_sensors={sensors} every {SAMPLE_INTERVAL:g} s: wall_s={with_stress:.3f} vs {best:.3f} "
-            f"(best of 3) overhead={100 * (with_stress / best - 1):.1f}%",
-            flush=True,
-        )
+        stress_overhead(args)
     if args.compare_exudyn:
         sys.path.insert(0, str(Path(__file__).parent))
         from exudyn_seed import simulate_seed_exudyn

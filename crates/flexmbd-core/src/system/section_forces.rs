@@ -96,16 +96,21 @@ struct InteriorForce {
     force: Vec8,
 }
 
+/// ξ of `marker` if it lies inside element `dofs` (not at its nodes).
+fn inside(marker: &Marker, dofs: &[usize; 8]) -> Option<f64> {
+    match marker {
+        Marker::Beam { dofs: d, xi, .. } if d == dofs && *xi > 0.0 && *xi < 1.0 => Some(*xi),
+        _ => None,
+    }
+}
+
 /// The generalized force `marker` receives from `local` (the attachment's forces over its
 /// coordinates, the marker's own starting at `offset`), if the marker lies inside element `dofs`.
 fn interior(marker: &Marker, dofs: &[usize; 8], local: impl Fn(usize) -> f64, offset: usize) -> Option<InteriorForce> {
-    match marker {
-        Marker::Beam { dofs: d, xi, .. } if d == dofs && *xi > 0.0 && *xi < 1.0 => Some(InteriorForce {
-            xi: *xi,
-            force: Vec8::from_fn(|i, _| local(offset + i)),
-        }),
-        _ => None,
-    }
+    inside(marker, dofs).map(|xi| InteriorForce {
+        xi,
+        force: Vec8::from_fn(|i, _| local(offset + i)),
+    })
 }
 
 impl System {
@@ -120,12 +125,12 @@ impl System {
                 LoadKind::Moment { marker, .. } => marker,
                 LoadKind::Pattern { .. } => continue,
             };
-            if let Some(f) = interior(marker, dofs, |_| 0.0, 0) {
+            if let Some(xi) = inside(marker, dofs) {
                 let mut global = vec![0.0; self.ndof];
                 load.kind.add_force(s.q, s.t, 1.0, &mut global);
                 out.push(InteriorForce {
+                    xi,
                     force: Vec8::from_fn(|i, _| global[dofs[i]]),
-                    ..f
                 });
             }
         }
@@ -133,6 +138,9 @@ impl System {
             let (a, b) = match &spring.kind {
                 SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => (a, b),
             };
+            if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
+                continue;
+            }
             let f = spring.evaluate(s.q, s.v).force;
             out.extend(interior(a, dofs, |i| -f[i], 0));
             out.extend(interior(b, dofs, |i| -f[i], a.dofs().len()));
@@ -146,6 +154,9 @@ impl System {
                 | ConstraintKind::Prismatic { a, b, .. } => (a, b),
                 ConstraintKind::Prescribed { .. } => continue,
             };
+            if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
+                continue;
+            }
             c.kind.evaluate(s.q, s.t, &mut phi, &mut jac);
             let lambda = &s.lambda[c.row..c.row + c.kind.rows()];
             let reaction = |i: usize| -(0..lambda.len()).map(|r| jac[(r, i)] * lambda[r]).sum::<f64>();

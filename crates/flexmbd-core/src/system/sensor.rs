@@ -71,17 +71,13 @@ impl System {
                     out.extend_from_slice(&[p.x, p.y]);
                 }
                 SensorKind::BeamStrain(section) => {
-                    let r = self.section_values(section, s, &mut cache);
-                    out.extend_from_slice(&[
-                        r.deformation.axial,
-                        r.deformation.curvature,
-                        r.axial_force,
-                        r.bending_moment,
-                    ]);
+                    let d = self.beams[section.beam].section_deformation(section.point, q, section.curvature);
+                    let (n, m) = self.section_moments(section, s, &mut cache);
+                    out.extend_from_slice(&[d.axial, d.curvature, n, m]);
                 }
                 SensorKind::BeamStress { section, fibre } => {
-                    let r = self.section_values(section, s, &mut cache);
-                    out.push(self.beams[section.beam].fibre_stress(r.axial_force, r.bending_moment, *fibre));
+                    let (n, m) = self.section_moments(section, s, &mut cache);
+                    out.push(self.beams[section.beam].fibre_stress(n, m, *fibre));
                 }
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];

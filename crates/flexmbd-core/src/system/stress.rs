@@ -47,28 +47,22 @@ pub struct BeamSection {
     pub curvature: StressCurvature,
 }
 
-/// The section quantities at a point: the element's deformation (ε − ε₀, κ − κ₀) and the axial
-/// force N [N] and bending moment M [N·m] by the method.
-#[derive(Clone, Copy, Debug)]
-pub struct SectionValues {
-    /// The element's deformation.
-    pub deformation: CentreLineStrain,
-    /// N [N].
-    pub axial_force: f64,
-    /// M [N·m].
-    pub bending_moment: f64,
-}
-
-/// The element balances of one state, each computed once for all the sections in its element.
+/// The element balances of one state, each computed once for all the sections in its element,
+/// and the section forces of the last section asked for (a sensor per fibre asks twice).
 #[derive(Default)]
 pub(super) struct BalanceCache {
     balances: Vec<((usize, usize), ElementBalance)>,
+    last: Option<(SectionKey, (f64, f64))>,
 }
+
+/// (beam, element, ξ) of a section.
+type SectionKey = (usize, usize, f64);
 
 impl BalanceCache {
     /// Forgets the balances (for a new state).
     pub(super) fn clear(&mut self) {
         self.balances.clear();
+        self.last = None;
     }
 }
 
@@ -91,33 +85,37 @@ impl Beam {
 }
 
 impl System {
-    /// The section quantities of `section` in state `s`; `cache` holds the element balances
-    /// already computed for this state.
-    pub(super) fn section_values(&self, section: &BeamSection, s: &State, cache: &mut BalanceCache) -> SectionValues {
+    /// The axial force N [N] and bending moment M [N·m] of `section` in state `s` by its method;
+    /// `cache` holds what was already computed for this state.
+    pub(super) fn section_moments(&self, section: &BeamSection, s: &State, cache: &mut BalanceCache) -> (f64, f64) {
         let b = &self.beams[section.beam];
-        let deformation = b.section_deformation(section.point, s.q, section.curvature);
-        let (axial_force, bending_moment) = match section.method {
-            StressMethod::Curvature => (
-                b.youngs_modulus * b.area * deformation.axial,
-                b.youngs_modulus * b.second_moment * deformation.curvature,
-            ),
+        let (element, xi) = section.point;
+        match section.method {
+            StressMethod::Curvature => {
+                let d = b.section_deformation(section.point, s.q, section.curvature);
+                (
+                    b.youngs_modulus * b.area * d.axial,
+                    b.youngs_modulus * b.second_moment * d.curvature,
+                )
+            }
             StressMethod::Equilibrium => {
-                let key = (section.beam, section.point.0);
-                let k = match cache.balances.iter().rposition(|(k, _)| *k == key) {
+                let key = (section.beam, element, xi);
+                if let Some((_, forces)) = cache.last.filter(|(k, _)| *k == key) {
+                    return forces;
+                }
+                let k = match cache.balances.iter().rposition(|(k, _)| *k == (key.0, key.1)) {
                     Some(k) => k,
                     None => {
-                        cache.balances.push((key, self.element_balance(key.0, key.1, s)));
+                        cache
+                            .balances
+                            .push(((key.0, key.1), self.element_balance(key.0, key.1, s)));
                         cache.balances.len() - 1
                     }
                 };
-                let f = cache.balances[k].1.section(section.point.1);
+                let f = cache.balances[k].1.section(xi);
+                cache.last = Some((key, (f.axial, f.moment)));
                 (f.axial, f.moment)
             }
-        };
-        SectionValues {
-            deformation,
-            axial_force,
-            bending_moment,
         }
     }
 
@@ -150,14 +148,15 @@ impl System {
                     method,
                     curvature,
                 };
-                let v = self.section_values(&section, &s, &mut cache);
-                table.strain.push(v.deformation.axial);
-                table.curvature.push(v.deformation.curvature);
-                table.axial_force.push(v.axial_force);
-                table.bending_moment.push(v.bending_moment);
+                let d = b.section_deformation(point, s.q, curvature);
+                let (n, m) = self.section_moments(&section, &s, &mut cache);
+                table.strain.push(d.axial);
+                table.curvature.push(d.curvature);
+                table.axial_force.push(n);
+                table.bending_moment.push(m);
                 for &y in fibres {
-                    table.stress.push(b.fibre_stress(v.axial_force, v.bending_moment, y));
-                    table.bending_stress.push(b.fibre_stress(0.0, v.bending_moment, y));
+                    table.stress.push(b.fibre_stress(n, m, y));
+                    table.bending_stress.push(b.fibre_stress(0.0, m, y));
                 }
             }
         }
