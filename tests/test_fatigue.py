@@ -178,8 +178,17 @@ def test_cli_writes_a_table_and_a_json_summary(tmp_path) -> None:
     assert run.exit_code == 0, run.output
     summary = json.loads(out.read_text())
     assert summary["units"].startswith("SI") and summary["beams"]["FB"]["element"] == 0
+    assert summary["stress_method"] == "equilibrium" == summary["beams"]["FB"]["stress_method"]
     bad = CliRunner().invoke(app, ["fatigue", str(path), "--sn", "eurocode3:-5"])
     assert bad.exit_code == 2 and "--sn" in bad.output and "Traceback" not in bad.output
+    curvature = tmp_path / "curvature.json"
+    args = ["fatigue", str(path), "--sn", "eurocode3:71e6", "--stress-method", "curvature", "--json", str(curvature)]
+    assert CliRunner().invoke(app, args).exit_code == 0
+    by_curvature = json.loads(curvature.read_text())["beams"]["FB"]
+    assert by_curvature["stress_method"] == "curvature"
+    assert by_curvature["worst_damage_per_repeat"] != summary["beams"]["FB"]["worst_damage_per_repeat"]
+    unknown = CliRunner().invoke(app, ["fatigue", str(path), "--sn", "eurocode3:71e6", "--stress-method", "beam"])
+    assert unknown.exit_code == 2 and "--stress-method" in unknown.output and "Traceback" not in unknown.output
 
 
 # --- regression tests of input handling ------------------------------------------------------------------------

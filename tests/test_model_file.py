@@ -79,8 +79,8 @@ def _all_items_by_api() -> fm.Model:
     m.add_sensor("tip", "position", fm.BeamPoint("arm", 0.5))
     m.add_sensor("tip_speed", "velocity", fm.BeamPoint("arm", 0.5))
     m.add_sensor("slider_acc", "acceleration", fm.BodyPoint("slider", (0.005, 0)))
-    m.add_strain_sensor("root_section", "arm", 0.5 * 0.5 / 10)
-    m.add_stress_sensor("root_stress", "arm", 0.01, "bottom", curvature="small_strain")
+    m.add_strain_sensor("root_section", "arm", 0.5 * 0.5 / 10, method="curvature")
+    m.add_stress_sensor("root_stress", "arm", 0.01, "bottom", method="curvature", curvature="small_strain")
     m.add_stress_sensor("strip_stress", "spring_strip", 0.2, 0.1e-3)
     m.add_reaction_sensor("pin", "hub_pin")
     return m
@@ -219,7 +219,7 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
         (
             FILES / "all_items.toml",
             'report.mesh_study={beam = "spring_strip", elements = [2], sensor = "tip_x"}',
-            "field 'sensor.strip_stress.at.element', line 169: element = 3 is not allowed",
+            "field 'sensor.strip_stress.at.element', line 171: element = 3 is not allowed",
         ),
     ],
     ids=["relative_tolerance_1", "tolerance_inf", "huge_iterations", "min_step", "too_few_elements", "sensor_element"],

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from conftest import TIGHT_NEWTON, report
 from flexmbd.examples import seed_model
+from flexmbd.post.fatigue import assess_beam, count_cycles, miner_damage, parse_sn_curve
 
 POINTS = np.array([0.0, 0.05, 0.1, 0.2])  # the clamp and three interior points [m]
 FIRST_SWING, RUN = 0.6, 3.0  # s
@@ -124,3 +125,29 @@ def test_convergence_orders_of_both_methods(swings: dict[int, fm.SimulationResul
     assert np.all(errors["equilibrium"] < errors["curvature"])
     assert np.all(orders["equilibrium"] >= 1.8)
     assert np.all(orders["curvature"] >= 1.3)
+
+
+def test_fatigue_damage_follows(full_runs: dict[int, fm.SimulationResult]) -> None:
+    """The seed example's Eurocode 3 detail (category 160 MPa): the damage along the wire from equilibrium has no
+    jump at the nodes (at most 1e-3 of the largest, measured 1.4e-7; the curvature stress's jumps by 24 % with 8
+    elements); the hot-spot damage per repeat of the 3 s history with 16 elements is within 3 % of the fine mesh's
+    (measured −0.5 %; the curvature stress +4.3 %), and with 8 elements over the history up to the wire's whip at
+    1.64 s (−0.6 %; curvature +14 %). Over the whole 3 s, 8 elements miss that whip's 780 MPa excursion, since the
+    coarse mesh's own motion differs after it, and their damage is 10 % low (docs/fatigue.md)."""
+    curve = parse_sn_curve("eurocode3:160e6")
+    eight = assess_beam(full_runs[8], "FB", curve)
+    node = np.flatnonzero(np.isclose(eight.arc_length[1:], eight.arc_length[:-1]))
+    jump = np.abs(eight.damage[node] - eight.damage[node + 1]).max() / eight.damage.max()
+    curvature = assess_beam(full_runs[8], "FB", curve, method="curvature")
+    curvature_jump = np.abs(curvature.damage[node] - curvature.damage[node + 1]).max() / curvature.damage.max()
+    assert jump <= 1e-3 and curvature_jump >= 0.1
+    converged = assess_beam(full_runs[FINE], "FB", curve).worst[0]
+    sixteen = assess_beam(full_runs[16], "FB", curve).worst[0] / converged - 1
+
+    def damage_until(result: fm.SimulationResult, t_end: float) -> float:
+        history = _top(result)[result.t <= t_end, 0]
+        return miner_damage(count_cycles(history, residue="repeat"), curve).total
+
+    before_whip = damage_until(full_runs[8], 1.6) / damage_until(full_runs[FINE], 1.6) - 1
+    report("hot-spot damage", sixteen_elements=sixteen, eight_elements_to_1_6_s=before_whip, node_jump=jump)
+    assert abs(sixteen) <= 0.03 and abs(before_whip) <= 0.03

@@ -76,6 +76,11 @@ class Sensors(Declarations):
             )
         method = checks.choice(owner, "method", method, STRESS_METHODS)
         curvature = checks.choice(owner, "curvature", curvature, ("exact", "small_strain"))
+        if curvature != "exact" and method != "curvature":
+            raise ModelError(
+                f"{owner}: parameter 'curvature' = {curvature!r} sets the curvature of the curvature stress (Eq. 17); "
+                f"it needs method = 'curvature', not {method!r}"
+            )
         self._sensors.append(
             {
                 "name": name,

@@ -185,7 +185,7 @@ def stress_mesh_error(result: SimulationResult, path: str | Path, *, points_per_
         ax.bar(start, 100.0 * error / peak, width=end - start, align="edge", edgecolor="k", lw=0.5)
         ax.set(xlabel=f"arc length s of {beam} [m]", ylabel="mesh error [% of max |σ|]")
         ax.grid(alpha=0.3)
-    axes[0].set_title("mesh-error indicator: |σ from equilibrium − curvature stress|, largest over the run")
+    axes[0].set_title("mesh-error indicator: largest |σ_equilibrium − σ_curvature| over the run")
     return _save(fig, path)
 
 
