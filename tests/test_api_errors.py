@@ -265,3 +265,23 @@ def test_the_core_error_fields_travel_as_attributes() -> None:
     stated = re.search(r"at t = ([-+0-9.e]+) s with step size h = ([-+0-9.e]+) s", str(e))
     assert stated and float(stated.group(1)) == pytest.approx(e.time, rel=1e-6)
     assert float(stated.group(2)) == pytest.approx(e.step, rel=1e-3) and math.isfinite(e.residual)
+
+
+def test_states_that_do_not_fit_the_compiled_system_are_refused() -> None:
+    """The compiled system's stress evaluation names the array whose rows do not fit, and the method it does not
+    know."""
+    import numpy as np
+
+    model = seed_model(2)
+    system = model.assemble()
+    q = np.atleast_2d(model.solve_static().coordinates)
+    lam = np.zeros((1, system.ncon))
+    point = (np.array([0]), np.array([0.5]), np.array([0.0]))
+    cases = [
+        ((q, q, q, np.zeros((1, system.ncon + 1)), np.zeros(1)), "equilibrium", "multipliers: 7 values per row"),
+        ((q, q, q, lam, np.zeros(2)), "equilibrium", "2 times need as many rows"),
+        ((q, q, q, lam, np.zeros(1)), "balance", "method 'balance' must be 'equilibrium' or 'curvature'"),
+    ]
+    for motion, method, says in cases:
+        with pytest.raises(fm.OptionsError, match=re.escape(says)):
+            system.section("FB", *point, motion, method, "exact")

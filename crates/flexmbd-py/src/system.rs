@@ -31,12 +31,13 @@ pub fn options<T: for<'de> serde::Deserialize<'de>>(options: &Bound<'_, PyAny>) 
     pythonize::depythonize(options).map_err(|e| options_error(format!("solver options: {e}")))
 }
 
-/// A contiguous view of a 2-d array of states, one row of coordinates each.
-fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, ndof: usize) -> PyResult<Cow<'a, [f64]>> {
+/// A contiguous view of a 2-d array, one row of `width` values (`what`: "coordinates",
+/// "velocities", "multipliers", …) per state.
+fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, width: usize, what: &str) -> PyResult<Cow<'a, [f64]>> {
     let shape = states.as_array().dim();
-    if shape.1 != ndof {
+    if shape.1 != width {
         return Err(options_error(format!(
-            "states have {} coordinates per row; the model has {ndof}",
+            "{what}: {} values per row; the model has {width}",
             shape.1
         )));
     }
@@ -81,10 +82,10 @@ impl CompiledSystem {
     fn motion_rows<'a>(&self, motion: &'a MotionArrays<'_>) -> PyResult<MotionRows<'a>> {
         let (ndof, ncon) = (self.system.ndof, self.system.ncon);
         let rows = MotionRows {
-            q: rows(&motion.0, ndof)?,
-            v: rows(&motion.1, ndof)?,
-            a: rows(&motion.2, ndof)?,
-            lambda: rows(&motion.3, ncon)?,
+            q: rows(&motion.0, ndof, "coordinates")?,
+            v: rows(&motion.1, ndof, "velocities")?,
+            a: rows(&motion.2, ndof, "accelerations")?,
+            lambda: rows(&motion.3, ncon, "multipliers")?,
             t: motion.4.as_array().to_vec(),
         };
         if !rows.motion().fits(ndof, ncon) {
@@ -291,7 +292,7 @@ impl CompiledSystem {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let b = self.beam(beam)?;
         let points = Self::points(b, &element, &xi)?;
-        let q = rows(&states, self.system.ndof)?;
+        let q = rows(&states, self.system.ndof, "coordinates")?;
         let n_states = q.len() / self.system.ndof.max(1);
         let mut out = Vec::with_capacity(n_states * points.len() * 2);
         for q in q.chunks_exact(self.system.ndof) {
@@ -403,8 +404,8 @@ impl CompiledSystem {
         states: PyReadonlyArray2<'py, f64>,
         multipliers: PyReadonlyArray2<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let q = rows(&states, self.system.ndof)?;
-        let lam = rows(&multipliers, self.system.ncon)?;
+        let q = rows(&states, self.system.ndof, "coordinates")?;
+        let lam = rows(&multipliers, self.system.ncon, "multipliers")?;
         let n_states = q.len() / self.system.ndof.max(1);
         let mut out = Vec::new();
         for (q, lam) in q
