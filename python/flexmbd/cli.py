@@ -322,7 +322,9 @@ def fatigue(
     if residue not in ("half_cycles", "repeat", "discard"):
         raise typer.BadParameter(f"--residue {residue!r}: use half_cycles, repeat or discard")
     policy = cast("Residue", residue)  # one of the policies offered, checked just above
-    if stress_method not in ("equilibrium", "curvature"):
+    from flexmbd.post.stress import METHODS
+
+    if stress_method not in METHODS:
         raise typer.BadParameter(f"--stress-method {stress_method!r}: use equilibrium or curvature")
     method = cast("Method", stress_method)
     try:

@@ -10,9 +10,8 @@ from flexmbd.model import checks
 from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Sensor
 from flexmbd.model.markers import BeamPoint, Marker
-
-StressMethod = Literal["equilibrium", "curvature"]
-STRESS_METHODS = ("equilibrium", "curvature")
+from flexmbd.post.stress import METHODS as STRESS_METHODS
+from flexmbd.post.stress import Method as StressMethod
 
 
 class Sensors(Declarations):

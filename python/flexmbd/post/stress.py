@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Literal, get_args
 
 import numpy as np
 
@@ -28,7 +28,9 @@ if TYPE_CHECKING:
 
 Fibre = float | Literal["top", "bottom"]
 Curvature = Literal["exact", "small_strain"]
+#: Where the section forces N, M of a stress come from; the core's ``StressMethod``.
 Method = Literal["equilibrium", "curvature"]
+METHODS: tuple[Method, ...] = get_args(Method)
 Motion = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 OUTER_FIBRES: tuple[Fibre, ...] = ("top", "bottom")

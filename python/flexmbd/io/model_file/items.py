@@ -23,6 +23,7 @@ from flexmbd.model.sections import (
     hollow_circular_section,
     rectangular_section,
 )
+from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
     Angle,
     AngularVelocity,
@@ -366,7 +367,7 @@ class StrainSensor(Table):
 
     type: Literal["strain"]
     at: MarkerTable
-    method: Literal["equilibrium", "curvature"] = "equilibrium"
+    method: StressMethod = "equilibrium"
 
 
 class StressSensor(Table):
@@ -377,7 +378,7 @@ class StressSensor(Table):
     type: Literal["stress"]
     at: MarkerTable
     fibre: FibrePosition = "top"
-    method: Literal["equilibrium", "curvature"] = "equilibrium"
+    method: StressMethod = "equilibrium"
     curvature: Literal["exact", "small_strain"] = "exact"
 
 

@@ -3,7 +3,7 @@ solver's defaults and ranges are the core's."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated
 
 from annotated_types import Ge, Le
 from pydantic import (
@@ -25,6 +25,7 @@ from flexmbd.io.model_file.items import (
     SpringTable,
 )
 from flexmbd.model.options import DEFAULTS, NewtonSettings, SolverOptions
+from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
     Acceleration,
     Length,
@@ -112,7 +113,7 @@ class ReportTable(Table):
     enabled: Flag = True
     times: list[NonNegativeTime] | None = None
     points_per_element: Annotated[int, Strict(), Ge(2), Le(50)] = 5
-    stress_method: Literal["equilibrium", "curvature"] = "equilibrium"
+    stress_method: StressMethod = "equilibrium"
     frames: Annotated[int, Strict(), Ge(2), Le(1000)] = 100
     modes: Annotated[int, Strict(), Ge(0), Le(50)] = 3
     paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] = 1
