@@ -21,7 +21,7 @@ A revolute joint (``ObjectJointRevolute2D``) would only lock the translations; t
 position and orientation coupling in one index-3 constraint.
 
 Solver: implicit generalized-alpha (``exu.SolveDynamic``), index 3, consistent initial accelerations, fixed
-step size, full or modified Newton, Eigen sparse LU, no visualization, no solution file, no Python
+step size, full or modified Newton, Eigen sparse LU (or a dense LU: ``linear_solver``), no visualization, no solution file, no Python
 callbacks; the tip node position is stored internally by a ``SensorNode`` every ``sample_dt``.
 
 Newton tolerance: flexmbd stops when the coordinate increments are below atol + rtol·|q_i|. Exudyn's
@@ -130,11 +130,14 @@ def simulate_seed_exudyn(
     newton_tol: float = 1e-8,
     sample_dt: float = 1e-3,
     modified_newton: bool = False,
+    linear_solver: str = "EigenSparse",
     *,
     stiffness_scale: float = 1.0,
     gravity_scale: float = 1.0,
 ) -> dict:
     """Simulate the seed case with Exudyn and return timing, tip samples and solver counters.
+
+    ``linear_solver`` names an ``exudyn.LinearSolverType`` (``EigenSparse``, ``EXUdense`` or ``EigenDense``).
 
     ``wall_s`` is the time spent in ``SolveDynamic`` only (model building and assembly excluded).
     """
@@ -174,7 +177,7 @@ def simulate_seed_exudyn(
     integration.newton.adaptInitialResidual = True
     integration.newton.relativeTolerance = newton_tol
     integration.newton.absoluteTolerance = newton_tol * LENGTH
-    settings.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    settings.linearSolver.solverType = getattr(exu.LinearSolverType, linear_solver)
     settings.parallel.numberOfThreads = 1
     settings.solution.file.write = False
     settings.solution.sensors.writePeriod = sample_dt
@@ -232,6 +235,7 @@ def main() -> None:
     parser.add_argument("--rho-inf", type=float, default=0.9, help="generalized-alpha spectral radius")
     parser.add_argument("--newton-tol", type=float, default=1e-8, help="Newton relative tolerance")
     parser.add_argument("--modified-newton", action="store_true", help="use Exudyn's modified Newton")
+    parser.add_argument("--linear-solver", default="EigenSparse", help="EigenSparse, EXUdense or EigenDense")
     parser.add_argument("--csv", help="write the samples (t, tip_x, tip_y) to this CSV file")
     args = parser.parse_args()
 
@@ -242,6 +246,7 @@ def main() -> None:
         rho_inf=args.rho_inf,
         newton_tol=args.newton_tol,
         modified_newton=args.modified_newton,
+        linear_solver=args.linear_solver,
     )
     steps = result["steps"]
     print(
