@@ -21,8 +21,8 @@ A revolute joint (``ObjectJointRevolute2D``) would only lock the translations; t
 position and orientation coupling in one index-3 constraint.
 
 Solver: implicit generalized-alpha (``exu.SolveDynamic``), index 3, consistent initial accelerations, fixed
-step size, full or modified Newton, Eigen sparse LU (or a dense LU: ``linear_solver``), no visualization, no solution file, no Python
-callbacks; the tip node position is stored internally by a ``SensorNode`` every ``sample_dt``.
+step size, full or modified Newton, Eigen sparse LU (or a dense LU: ``linear_solver``), no visualization, no
+solution file, no Python callbacks; the tip node position is stored internally by a ``SensorNode`` every ``sample_dt``.
 
 Newton tolerance: flexmbd stops when the coordinate increments are below atol + rtol·|q_i|. Exudyn's
 default test is residual based (‖r‖₂ / ‖r₀‖₂ ≤ relativeTolerance or ‖r‖₂ ≤ absoluteTolerance, r in N and m

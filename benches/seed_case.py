@@ -7,7 +7,9 @@ One run prints ``n=N dt=H steps=S newton=K wall_s=W us_per_step=U``; with ``--cs
 ``exudyn_wall_s=… speedup=…``. ``--sizes`` prints the table for n = 2 … 2048 (each size in its own process, so the
 peak resident memory of each is measured separately).
 
-Usage: python benches/seed_case.py --elements 8 --t-end 3 --dt 1e-4 [--csv FILE] [--compare-exudyn]
+``--tolerance TOL`` runs with error-controlled steps (dt is then the first step).
+
+Usage: python benches/seed_case.py --elements 8 --t-end 3 --dt 1e-4 [--tolerance TOL] [--csv FILE] [--compare-exudyn]
        python benches/seed_case.py --sizes [--t-end 3]
 """
 
@@ -50,6 +52,8 @@ def run_flexmbd(args: argparse.Namespace, stress_points: int = 0, method: str = 
         add_stress_sensors(model, elements, stress_points, method)
     options = fm.SolverOptions(
         dt=dt,
+        tolerance=args.tolerance,
+        linear_solver=args.linear_solver,
         rho_inf=args.rho_inf,
         output_interval=SAMPLE_INTERVAL,
         record_state=False,
@@ -153,6 +157,8 @@ def main() -> None:
     p.add_argument("--rho-inf", type=float, default=0.9)
     p.add_argument("--newton-tol", type=float, default=1e-8, help="relative Newton tolerance (both codes)")
     p.add_argument("--full-newton", action="store_true", help="rebuild the iteration matrix at every iteration")
+    p.add_argument("--tolerance", type=float, help="error-controlled steps at this tolerance (dt: the first step)")
+    p.add_argument("--linear-solver", default="auto", choices=("auto", "dense", "sparse"))
     p.add_argument(
         "--axial-points",
         type=int,

@@ -158,3 +158,19 @@ def test_second_order_convergence_in_time(rho_inf: float, modified: bool) -> Non
     # (ω_max h)²/12 · θ0 ≈ 1e-5 rad at h = 2.5 ms), whichever Newton variant is used. The observed order must be
     # 2 ± 0.2 (h = 5 ms is in the asymptotic range: ω_max h ≈ 0.035).
     assert abs(order - 2.0) <= 0.2
+
+
+def test_dense_and_sparse_factorizations_give_the_same_motion() -> None:
+    """The seed model (4 elements, 0.05 s) with full Newton on either LU: the same steps, tip within round-off."""
+    from flexmbd.examples import seed_model
+
+    model = seed_model(4)
+    runs = {
+        solver: model.simulate(
+            0.05, fm.SolverOptions(dt=1e-4, linear_solver=solver, newton=fm.NewtonSettings(modified=False))
+        )
+        for solver in ("dense", "sparse")
+    }
+    dense, sparse = runs["dense"], runs["sparse"]
+    assert dense.stats["steps"] == sparse.stats["steps"]
+    np.testing.assert_allclose(dense.sensors["tip_y"], sparse.sensors["tip_y"], rtol=0, atol=1e-12)

@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "DENSE_LIMIT",
     "BeamGeometry",
     "DutyCycle",
     "RainflowCounter",
@@ -28,6 +29,7 @@ __all__ = [
 ]
 
 __version__: str
+DENSE_LIMIT: int
 
 _Floats = NDArray[np.float64]
 _Ints = NDArray[np.int64]

@@ -1,11 +1,11 @@
 //! The results of a simulation as a dict of numpy arrays, one row per output time (moved, not
 //! copied, out of the core's vectors).
 
-use flexmbd_core::solver::Results;
+use flexmbd_core::solver::{RejectionCause, Results};
 use flexmbd_core::system::Energies;
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 
 /// The energy balance T + U + V_g + V_s − W_ext + D [J] of energy series [J] (a results file written
 /// before the balance was stored holds the series only).
@@ -44,7 +44,9 @@ pub fn energy_balance<'py>(
 
 /// Keys `t` (n,), `q`, `v`, `a` (n, ndof) and `lambda` (n, ncon) (zero rows unless the state was
 /// recorded), `sensors` (n, columns), `reactions` (n, joints, 3), the energies and their
-/// `balance` (n,), `constraint_violation` (n,) and `stats`.
+/// `balance` (n,), `constraint_violation` (n,), the step history `step_size` [s], `accepted_steps`
+/// and `rejected_steps` (n,; counts so far), and `stats` (with `rejections`: (t [s], h [s],
+/// "newton" | "error") of the first rejected steps).
 pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult<Bound<'py, PyDict>> {
     let n = r.len();
     let d = PyDict::new(py);
@@ -67,12 +69,26 @@ pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult
     d.set_item("dissipated", series(|x| x.dissipated).into_pyarray(py))?;
     d.set_item("balance", series(|x| x.balance()).into_pyarray(py))?;
     d.set_item("constraint_violation", r.constraint_violation.into_pyarray(py))?;
+    d.set_item("step_size", r.step_sizes.into_pyarray(py))?;
+    d.set_item("accepted_steps", r.accepted_steps.into_pyarray(py))?;
+    d.set_item("rejected_steps", r.rejected_steps.into_pyarray(py))?;
     let s = PyDict::new(py);
     s.set_item("steps", r.stats.steps)?;
     s.set_item("rejected_steps", r.stats.rejected_steps)?;
+    s.set_item("error_rejections", r.stats.error_rejections)?;
     s.set_item("newton_iterations", r.stats.newton_iterations)?;
     s.set_item("jacobian_evaluations", r.stats.jacobian_evaluations)?;
     s.set_item("smallest_step", r.stats.smallest_step)?;
+    s.set_item("largest_step", r.stats.largest_step)?;
+    let rejections = PyList::empty(py);
+    for x in &r.rejections {
+        let cause = match x.cause {
+            RejectionCause::Newton => "newton",
+            RejectionCause::Error => "error",
+        };
+        rejections.append((x.time, x.step, cause))?;
+    }
+    s.set_item("rejections", rejections)?;
     s.set_item("energy_error", r.stats.energy_error)?;
     s.set_item("largest_constraint_violation", r.stats.largest_constraint_violation)?;
     s.set_item("warnings", r.warnings)?;

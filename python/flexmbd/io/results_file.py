@@ -7,7 +7,9 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
   ``completed``, ``completed_with_warnings``, ``failed``, ``interrupted``), ``message`` (the error or why the run was
   interrupted), ``t_end`` [s];
 - ``model`` attribute ``json``: the model's declarations (``Model.to_dict``), enough to rebuild and re-run it;
-- ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``;
+- ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``; its
+  datasets ``step_size`` [s] (the last step before each output), ``accepted_steps`` and ``rejected_steps`` (counts
+  so far), one row per output (absent from files written before them);
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>``; ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
   Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
   recomputed for files written before it was stored); ``constraint_violation``; and with the full state
@@ -51,6 +53,7 @@ from flexmbd.io.results_format import (
     READ_ATTEMPTS,
     SIGNATURE,
     STATE,
+    STEPS,
     UNFINISHED,
     VERSION,
     hdf5_reason,
@@ -156,7 +159,8 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     for j in joints:
         data[f"reactions/{j}"] = _dataset(f, f"reactions/{j}", (3,))
     stored = [e for e in ENERGIES if e != "balance" or "energies/balance" in f]  # older files lack the balance
-    for name in (*(f"energies/{e}" for e in stored), "constraint_violation"):
+    steps = [f"solver/{s}" for s in STEPS if f"solver/{s}" in f]  # older files lack the step history
+    for name in (*(f"energies/{e}" for e in stored), "constraint_violation", *steps):
         data[name] = _dataset(f, name, ())
     if "state/q" in f:
         for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
@@ -177,6 +181,8 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     }
     for name in stored:
         raw[name] = data[f"energies/{name}"]
+    for name in steps:
+        raw[name.removeprefix("solver/")] = data[name]
     if "balance" not in stored:
         raw["balance"] = _core.energy_balance(*(raw[e] for e in ENERGIES if e != "balance"))
     for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):

@@ -14,6 +14,8 @@ import h5py
 FORMAT, VERSION = "flexmbd-results", 1
 ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipated", "balance")
 STATE = ("q", "v", "a", "lambda")
+STEPS = ("step_size", "accepted_steps", "rejected_steps")
+"""The step history, datasets ``solver/<name>``, one row per output."""
 INTERRUPTED = "interrupted by the user (Ctrl-C)"
 UNFINISHED = "did not finish (killed or still running)"
 # HDF5's exceptions for a failed write (disk full, file-size limit, I/O error): OSError from writes, RuntimeError

@@ -18,6 +18,7 @@ from flexmbd.io.results_format import (
     FORMAT,
     INTERRUPTED,
     STATE,
+    STEPS,
     VERSION,
     WRITE_FAILURES,
     abandon,
@@ -70,6 +71,8 @@ class ResultsWriter:
             for name in ENERGIES:
                 self._create(f"energies/{name}", ())
             self._create("constraint_violation", ())
+            for name in STEPS:
+                self._create(f"solver/{name}", ())
             for key, width in self._state_widths.items():
                 self._create(f"state/{key}", (width,))
             f.swmr_mode = True  # every object exists: from here on the file stays valid whenever writing stops
@@ -109,6 +112,8 @@ class ResultsWriter:
         for name in ENERGIES:
             rows[f"energies/{name}"] = raw[name][start:]
         rows["constraint_violation"] = raw["constraint_violation"][start:]
+        for name in STEPS:
+            rows[f"solver/{name}"] = raw[name][start:]
         for key in self._state_widths:
             rows[f"state/{key}"] = raw[key][start:]
         rows["t"] = raw["t"][start:]

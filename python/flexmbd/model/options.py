@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Any, Literal
 
 from flexmbd import _core
 from flexmbd.errors import OptionsError
@@ -12,6 +12,11 @@ from flexmbd.errors import OptionsError
 DEFAULTS: dict[str, Any] = _core.option_defaults()
 _DYNAMIC, _STATIC = DEFAULTS["dynamic"], DEFAULTS["static"]
 _NEWTON = _DYNAMIC["newton"]
+
+LinearSolver = Literal["auto", "dense", "sparse"]
+"""Factorization of the Newton systems: "dense" LU, "sparse" LU, or "auto" (dense up to ``DENSE_LIMIT`` unknowns
+when every Newton iteration factorizes — full Newton, statics —, sparse otherwise)."""
+DENSE_LIMIT: int = _core.DENSE_LIMIT
 
 
 def _checked(kind: str, settings: dict[str, Any]) -> None:
@@ -52,17 +57,23 @@ class NewtonSettings:
 class SolverOptions:
     """Generalized-α time integration.
 
-    dt: nominal step size [s]; rho_inf: spectral radius at infinite frequency in [0, 1] (1: no numerical damping);
+    dt: the fixed step size [s], or with a ``tolerance`` the first step; tolerance: relative tolerance of the error
+    accumulated over the run, with the model's size (its largest initial coordinate, m) as the absolute floor — the
+    solver then chooses the steps from a local error estimate and meets every output time exactly (None: fixed
+    steps of ``dt``); rho_inf: spectral radius at infinite frequency in [0, 1] (1: no numerical damping);
     output_interval: time between outputs [s] (None: every step; the last step is always output);
     record_state: keep q, q̇, q̈, λ at every output (8·(3·ndof + ncon) bytes per output; sensors, reactions and
-    energies are always kept); min_step: smallest step the step control may use [s] (None: dt/1024).
+    energies are always kept); min_step: smallest step the step control may use [s] (None: dt/1024);
+    linear_solver: factorization of the Newton systems (see ``LinearSolver``).
     """
 
     dt: float = _DYNAMIC["dt"]
+    tolerance: float | None = _DYNAMIC["tolerance"]
     rho_inf: float = _DYNAMIC["rho_inf"]
     output_interval: float | None = _DYNAMIC["output_interval"]
     record_state: bool = _DYNAMIC["record_state"]
     min_step: float | None = _DYNAMIC["min_step"]
+    linear_solver: LinearSolver = _DYNAMIC["linear_solver"]
     newton: NewtonSettings = field(default_factory=NewtonSettings)
 
     def __post_init__(self) -> None:
@@ -81,11 +92,12 @@ class SolverOptions:
 @dataclass(frozen=True, kw_only=True)
 class StaticOptions:
     """Static equilibrium: loads applied in ``load_steps`` equal increments to start with (halved on failure down to
-    ``min_load_increment``), evaluated at ``time`` [s]."""
+    ``min_load_increment``), evaluated at ``time`` [s]; ``linear_solver`` as in ``SolverOptions``."""
 
     load_steps: int = _STATIC["load_steps"]
     min_load_increment: float = _STATIC["min_load_increment"]
     time: float = _STATIC["time"]
+    linear_solver: LinearSolver = _STATIC["linear_solver"]
     newton: NewtonSettings = field(default_factory=lambda: NewtonSettings(**_STATIC["newton"]))
 
     def __post_init__(self) -> None:

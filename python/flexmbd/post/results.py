@@ -67,6 +67,17 @@ class Energies:
     balance: np.ndarray
 
 
+@dataclass(frozen=True)
+class StepHistory:
+    """What the integrator did up to each output time: ``step_size`` [s] of the last step before it (the first step
+    at t = 0), and the ``accepted`` and ``rejected`` steps so far (rejected by Newton or by the error test). NaN where
+    a results file predates the step history."""
+
+    step_size: np.ndarray
+    accepted: np.ndarray
+    rejected: np.ndarray
+
+
 class StaticResult(_StateAccess, StressAccess):
     """A static equilibrium: ``coordinates`` q, ``multipliers`` λ, ``reactions`` (joint name → (Fx, Fy [N],
     Mz [N·m]) on the joint's first marker's body, moment about that marker's point) and solver counts."""
@@ -117,8 +128,11 @@ class SimulationResult(_StateAccess, StressAccess):
     ``q``, ``v``, ``a`` (n_out, ndof) and ``lam`` (n_out, ncon) if the full state was recorded (else None);
     ``sensors`` maps column names to arrays; ``reactions`` maps joint names to (n_out, 3) arrays (Fx, Fy [N],
     Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
-    ``stats`` (steps, rejected steps, Newton iterations, iteration-matrix evaluations, smallest step [s], largest
-    relative energy drift ``energy_error``, largest constraint residual, ``warnings``); ``warnings`` and ``status``.
+    ``steps`` (``StepHistory``: step size and accepted and rejected steps at each output); ``stats`` (steps,
+    ``rejected_steps`` by Newton, ``error_rejections`` by the error test, Newton iterations, iteration-matrix
+    evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s], "newton" | "error") of the first 1000
+    rejected steps, largest relative energy drift ``energy_error``, largest constraint residual, ``warnings``);
+    ``warnings`` and ``status``.
     """
 
     def __init__(self, model: Model, system: _core.System, raw: dict[str, Any]) -> None:
@@ -142,6 +156,10 @@ class SimulationResult(_StateAccess, StressAccess):
             raw["balance"],
         )
         self.constraint_violation: np.ndarray = raw["constraint_violation"]
+        unknown = np.full(len(self.t), np.nan)
+        self.steps = StepHistory(
+            *(np.asarray(raw.get(k, unknown), dtype=float) for k in ("step_size", "accepted_steps", "rejected_steps"))
+        )
         self.stats: dict[str, Any] = raw["stats"]
         #: what the run said about its own quality (energy balance, a collapsed step, constraint drift)
         self.warnings: list[str] = list(self.stats.get("warnings", []))

@@ -229,7 +229,8 @@ def run_section(run: dict[str, Any], numbers: dict[str, Any], run_dir: Path) -> 
 
 
 def solver_section(numbers: dict[str, Any]) -> str:
-    stats = [(k, v) for k, v in numbers["solver"].items() if k != "warnings"]  # the warnings head the report
+    # the warnings head the report; the rejected steps are counted in the table, listed in the results
+    stats = [(k, v) for k, v in numbers["solver"].items() if k not in ("warnings", "rejections")]
     rows = [*stats, ("outputs", numbers["outputs"]), ("wall time [s]", numbers["wall_time"])]
     return "<h2>Solver statistics</h2>\n" + _table(("quantity", "value"), rows)
 

@@ -11,11 +11,10 @@
 
 use super::newton_failure::NewtonFailure;
 use super::options::DynamicOptions;
-use super::quality::QualityWatch;
 use super::recorder::Recorder;
-use super::results::{Results, SolverStats};
+use super::results::SolverStats;
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
+use crate::linalg::Lu;
 use crate::system::{MatrixCoefficients, System};
 
 /// The method's coefficients for a spectral radius ρ∞.
@@ -55,44 +54,89 @@ impl GeneralizedAlpha {
 }
 
 /// State at one instant: coordinates, velocities, accelerations, algorithmic accelerations and
-/// multipliers.
+/// multipliers, and the step size the algorithmic accelerations belong to.
 #[derive(Clone, Debug)]
-struct State {
-    t: f64,
-    q: Vec<f64>,
-    v: Vec<f64>,
-    acc: Vec<f64>,
-    a: Vec<f64>,
-    lambda: Vec<f64>,
+pub(super) struct State {
+    pub(super) t: f64,
+    pub(super) step: f64,
+    pub(super) q: Vec<f64>,
+    pub(super) v: Vec<f64>,
+    pub(super) acc: Vec<f64>,
+    pub(super) a: Vec<f64>,
+    pub(super) lambda: Vec<f64>,
 }
 
 impl State {
-    /// Appends this state to the outputs; `work` as in [`Recorder::record`].
-    fn record(&self, recorder: &mut Recorder, work: (f64, f64)) {
-        recorder.record(self.t, &self.q, &self.v, &self.acc, &self.lambda, work);
+    /// Appends this state to the outputs; `work` and `stats` as in [`Recorder::record`].
+    pub(super) fn record(&self, recorder: &mut Recorder, work: (f64, f64), stats: &SolverStats) {
+        recorder.record(
+            self.t,
+            &self.q,
+            &self.v,
+            &self.acc,
+            &self.lambda,
+            work,
+            stats,
+            self.step,
+        );
+    }
+
+    /// Refers the algorithmic accelerations to a step of size h: a − q̈ ≈ (α_m − α_f) h q⃛
+    /// (a_n approximates q̈ at t_n + (α_m − α_f) h; Arnold & Brüls 2007, §3), so
+    /// a ← q̈ + (h / h_old)(a − q̈), which keeps second order when the step size changes.
+    pub(super) fn rescale_to(&mut self, h: f64) {
+        if h != self.step {
+            let ratio = h / self.step;
+            for (a, acc) in self.a.iter_mut().zip(&self.acc) {
+                *a = acc + ratio * (*a - acc);
+            }
+            self.step = h;
+        }
     }
 }
 
-struct Integrator<'a> {
+/// The Newton solver of one step and its workspaces.
+pub(super) struct Integrator<'a> {
     system: &'a System,
     opts: &'a DynamicOptions,
-    method: GeneralizedAlpha,
-    lu: SparseLu,
+    pub(super) method: GeneralizedAlpha,
+    lu: Lu,
     values: Vec<f64>,
     r: Vec<f64>,
     /// Step size the current factorization was built for (None: no valid factorization).
-    factored_for: Option<f64>,
-    stats: SolverStats,
-    last_residual: f64,
+    pub(super) factored_for: Option<f64>,
+    pub(super) stats: SolverStats,
+    pub(super) last_residual: f64,
     /// Newton contraction rate observed last, used to judge a first iteration.
     last_rate: f64,
     /// Largest |λ| of the accepted states, the scale of the multipliers' tolerance.
-    multiplier_scale: f64,
+    pub(super) multiplier_scale: f64,
     /// Why the last rejected step failed.
-    failure: NewtonFailure,
+    pub(super) failure: NewtonFailure,
 }
 
 impl<'a> Integrator<'a> {
+    /// The solver of `system` with `opts`, its workspaces allocated.
+    pub(super) fn new(system: &'a System, opts: &'a DynamicOptions) -> Self {
+        Integrator {
+            system,
+            opts,
+            method: GeneralizedAlpha::new(opts.rho_inf),
+            lu: Lu::new(&system.pattern, opts.linear_solver, !opts.newton.modified),
+            values: vec![0.0; system.pattern.nnz()],
+            r: vec![0.0; system.dim()],
+            factored_for: None,
+            stats: SolverStats {
+                smallest_step: opts.dt,
+                ..SolverStats::default()
+            },
+            last_residual: 0.0,
+            last_rate: 0.5,
+            multiplier_scale: 0.0,
+            failure: NewtonFailure::None,
+        }
+    }
+
     fn factorize(&mut self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, c: MatrixCoefficients) -> bool {
         self.system.iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values);
         self.stats.jacobian_evaluations += 1;
@@ -101,7 +145,7 @@ impl<'a> Integrator<'a> {
 
     /// Consistent initial state: positions and velocities projected onto the constraints
     /// (smallest M-norm correction), then [M Φ_qᵀ; Φ_q 0][q̈; λ] = [Q_e − f; −(Φ_q q̇)_q q̇ − Φ_tt].
-    fn initial_state(&mut self) -> Result<State> {
+    pub(super) fn initial_state(&mut self) -> Result<State> {
         let s = self.system;
         let (n, m) = (s.ndof, s.ncon);
         let mut q = s.q0.clone();
@@ -173,6 +217,7 @@ impl<'a> Integrator<'a> {
         self.factored_for = None;
         Ok(State {
             t: 0.0,
+            step: self.opts.dt,
             acc: rhs[..n].to_vec(),
             a: rhs[..n].to_vec(),
             lambda: rhs[n..].to_vec(),
@@ -183,12 +228,13 @@ impl<'a> Integrator<'a> {
 
     /// One step of size h from `s` to `t = s.t + h` (given exactly) into `next`, whose vectors
     /// are overwritten (it holds the new state when the step is accepted); false when Newton fails.
-    fn step(&mut self, s: &State, next: &mut State, h: f64, t: f64) -> bool {
+    pub(super) fn step(&mut self, s: &State, next: &mut State, h: f64, t: f64) -> bool {
         let sys = self.system;
         let (n, m) = (sys.ndof, sys.ncon);
         let g = self.method;
         let (bp, gp) = g.derivatives(h);
         next.t = t;
+        next.step = h;
         next.acc.copy_from_slice(&s.acc);
         next.lambda.copy_from_slice(&s.lambda);
         for i in 0..n {
@@ -303,154 +349,4 @@ impl<'a> Integrator<'a> {
         }
         false
     }
-}
-
-/// Checks that `opts` can run on `system` before anything is computed: the options' ranges and
-/// the memory the outputs will need.
-pub fn check_run(system: &System, opts: &DynamicOptions) -> Result<()> {
-    opts.validate()?;
-    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
-    let state = if opts.record_state {
-        3 * system.ndof + system.ncon
-    } else {
-        0
-    };
-    let per_row = 8 + state + system.sensor_width() + 3 * system.constraints.len();
-    crate::memory::check_outputs(outputs, per_row)
-}
-
-/// Integrates from the initial state to `opts.t_end`.
-///
-/// `observer(t, results)` is called after every step with the outputs so far and stops the run (as [`Error::Interrupted`]) when it
-/// returns false. The results up to the last converged output are returned in every case, with
-/// the error that ended the run early, if any.
-pub fn simulate(
-    system: &System,
-    opts: &DynamicOptions,
-    observer: &mut dyn FnMut(f64, &Results) -> bool,
-) -> (Results, Result<()>) {
-    let mut recorder = Recorder::new(system, opts.record_state);
-    if let Err(e) = check_run(system, opts) {
-        return (recorder.results, Err(e));
-    }
-    let mut integrator = Integrator {
-        system,
-        opts,
-        method: GeneralizedAlpha::new(opts.rho_inf),
-        lu: SparseLu::new(&system.pattern),
-        values: vec![0.0; system.pattern.nnz()],
-        r: vec![0.0; system.dim()],
-        factored_for: None,
-        stats: SolverStats {
-            smallest_step: opts.dt,
-            ..SolverStats::default()
-        },
-        last_residual: 0.0,
-        last_rate: 0.5,
-        multiplier_scale: 0.0,
-        failure: NewtonFailure::None,
-    };
-    let mut state = match integrator.initial_state() {
-        Ok(s) => s,
-        Err(e) => return (recorder.results, Err(e)),
-    };
-    let largest = |l: &[f64]| l.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    integrator.multiplier_scale = largest(&state.lambda);
-    let work_terms = system.has_work_terms();
-    // workspaces of the step loop, allocated once: the next state and the loads' Q_e
-    let mut next = state.clone();
-    let mut load_forces = vec![0.0; system.ndof];
-    // (work of loads and drivers, dissipated energy) since t = 0, trapezoidal rule per step
-    let mut work = (0.0, 0.0);
-    let mut power = if work_terms {
-        system.powers_with(&state.q, &state.v, &state.lambda, 0.0, &mut load_forces)
-    } else {
-        (0.0, 0.0)
-    };
-    state.record(&mut recorder, work);
-    let mut watch = QualityWatch::new(&recorder.results.energies[0]);
-
-    let output_interval = opts.output_interval.unwrap_or(opts.dt);
-    let min_step = opts.min_step.unwrap_or(opts.dt / 1024.0);
-    let time_tol = 1e-9 * opts.dt;
-    let mut next_output = 1usize;
-    let mut h_nominal = opts.dt;
-    let mut easy_steps = 0usize;
-    let outcome = loop {
-        if state.t >= opts.t_end - time_tol {
-            break Ok(());
-        }
-        let output_time = (next_output as f64 * output_interval).min(opts.t_end);
-        // the nominal step, or exactly to the next output time when that is closer (within a
-        // relative 1e-6, so no sliver of a step is ever left)
-        let to_output = output_time - state.t;
-        let (h, t_next) = if to_output <= h_nominal * (1.0 + 1e-6) {
-            (to_output, output_time)
-        } else {
-            (h_nominal, state.t + h_nominal)
-        };
-        if integrator.step(&state, &mut next, h, t_next) {
-            integrator.stats.steps += 1;
-            integrator.stats.smallest_step = integrator.stats.smallest_step.min(h);
-            if work_terms {
-                let p = system.powers_with(&next.q, &next.v, &next.lambda, next.t, &mut load_forces);
-                work.0 += 0.5 * h * (power.0 + p.0);
-                work.1 += 0.5 * h * (power.1 + p.1);
-                power = p;
-            }
-            integrator.multiplier_scale = integrator.multiplier_scale.max(largest(&next.lambda));
-            // the accepted state becomes the current one; the old one is the next step's workspace
-            std::mem::swap(&mut state, &mut next);
-            if state.t == output_time {
-                state.record(&mut recorder, work);
-                next_output += 1;
-                let r = &recorder.results;
-                let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
-                if let Err(message) = watch.observe(state.t, &e, phi) {
-                    break Err(Error::Solver {
-                        time: state.t,
-                        step: h,
-                        residual: f64::NAN,
-                        message,
-                    });
-                }
-            }
-            easy_steps += 1;
-            if h_nominal < opts.dt && easy_steps >= 4 {
-                h_nominal = (2.0 * h_nominal).min(opts.dt);
-                easy_steps = 0;
-            }
-            if !observer(state.t, &recorder.results) {
-                break Err(Error::Interrupted { time: state.t });
-            }
-        } else {
-            integrator.stats.rejected_steps += 1;
-            integrator.factored_for = None;
-            easy_steps = 0;
-            h_nominal = 0.5 * h;
-            if h_nominal < min_step {
-                break Err(Error::Solver {
-                    time: state.t,
-                    step: h,
-                    residual: integrator.last_residual,
-                    message: format!(
-                        "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",
-                        opts.newton.max_iterations, integrator.failure
-                    ),
-                });
-            }
-        }
-    };
-    // the last converged state is always kept, even between output times
-    if recorder.results.times.last() != Some(&state.t) {
-        state.record(&mut recorder, work);
-    }
-    let mut stats = integrator.stats;
-    stats.energy_error = watch.energy_error();
-    stats.largest_constraint_violation = watch.largest_violation();
-    if outcome.is_ok() {
-        recorder.results.warnings = watch.warnings(opts, &stats);
-    }
-    recorder.results.stats = stats;
-    (recorder.results, outcome)
 }

@@ -1,5 +1,5 @@
-//! Solvers: static equilibrium, generalized-α time integration and modal analysis, on the
-//! sparse linear algebra of [`crate::linalg`].
+//! Solvers: static equilibrium, generalized-α time integration (fixed or error-controlled
+//! steps) and modal analysis, on the linear algebra of [`crate::linalg`].
 
 pub mod generalized_alpha;
 pub mod modal;
@@ -8,10 +8,12 @@ pub mod options;
 pub mod quality;
 mod recorder;
 pub mod results;
+mod simulate;
 pub mod static_equilibrium;
+mod step_control;
 
-pub use generalized_alpha::{check_run, simulate};
 pub use modal::{modal_analysis, ModalResult};
 pub use options::{DynamicOptions, NewtonOptions, StaticOptions};
-pub use results::{Results, SolverStats};
+pub use results::{Rejection, RejectionCause, Results, SolverStats};
+pub use simulate::{check_run, simulate};
 pub use static_equilibrium::{solve_static, StaticSolution};

@@ -1,6 +1,7 @@
 //! Solver settings (SI units) with range checks.
 
 use crate::error::{Error, Result};
+use crate::linalg::LinearSolver;
 use serde::{Deserialize, Serialize};
 
 /// Newton iteration settings shared by the static and dynamic solvers.
@@ -107,9 +108,13 @@ impl NewtonOptions {
 pub struct DynamicOptions {
     /// End time [s].
     pub t_end: f64,
-    /// Nominal step size h [s].
+    /// Step size h [s]: the fixed step, or with a `tolerance` the first one.
     #[serde(default = "default_dt")]
     pub dt: f64,
+    /// Relative tolerance of the error accumulated over the run (with the model's size as the
+    /// absolute floor, see [`super::step_control`]); None: fixed steps of `dt`.
+    #[serde(default)]
+    pub tolerance: Option<f64>,
     /// Spectral radius at infinite frequency ρ∞ ∈ [0, 1] (1: no numerical damping).
     #[serde(default = "default_rho")]
     pub rho_inf: f64,
@@ -122,6 +127,9 @@ pub struct DynamicOptions {
     /// Smallest step size the step control may use [s]; None: dt / 2¹⁰.
     #[serde(default)]
     pub min_step: Option<f64>,
+    /// Factorization of the Newton systems (auto: dense for small systems).
+    #[serde(default)]
+    pub linear_solver: LinearSolver,
     /// Newton settings.
     #[serde(default)]
     pub newton: NewtonOptions,
@@ -143,10 +151,12 @@ impl DynamicOptions {
         DynamicOptions {
             t_end,
             dt,
+            tolerance: None,
             rho_inf: default_rho(),
             output_interval: None,
             record_state: true,
             min_step: None,
+            linear_solver: LinearSolver::Auto,
             newton: NewtonOptions::default(),
         }
     }
@@ -186,6 +196,11 @@ impl DynamicOptions {
                 return Err(Error::options("output_interval", format!("{o} s must be > 0")));
             }
         }
+        if let Some(tol) = self.tolerance {
+            if !(tol > 0.0 && tol < 1.0) {
+                return Err(Error::options("tolerance", format!("{tol} is not in (0, 1)")));
+            }
+        }
         if let Some(m) = self.min_step {
             if !(m > 0.0 && m <= self.dt) {
                 return Err(Error::options("min_step", format!("{m} s must be > 0 and ≤ dt")));
@@ -205,6 +220,8 @@ pub struct StaticOptions {
     pub min_load_increment: f64,
     /// Time at which loads and drivers are evaluated [s].
     pub time: f64,
+    /// Factorization of the Newton systems (auto: dense for small systems).
+    pub linear_solver: LinearSolver,
     /// Newton settings (the static solver always rebuilds the tangent at every iteration).
     pub newton: NewtonOptions,
 }
@@ -215,6 +232,7 @@ impl Default for StaticOptions {
             load_steps: 1,
             min_load_increment: 1e-4,
             time: 0.0,
+            linear_solver: LinearSolver::Auto,
             newton: NewtonOptions {
                 max_iterations: 25,
                 ..NewtonOptions::default()

@@ -150,7 +150,13 @@ impl QualityWatch {
                 100.0 * accepted
             ));
         }
-        if stats.steps > 0 && stats.smallest_step < STEP_WARNING * opts.dt {
+        let min_step = opts.min_step.unwrap_or(opts.dt / 1024.0);
+        if opts.tolerance.is_some() && stats.steps > 0 && stats.smallest_step <= min_step * (1.0 + 1e-9) {
+            warnings.push(format!(
+                "step size: the error control reached min_step = {min_step:.3e} s ({} steps rejected by the error test, {} by Newton); the tolerance may not be met there",
+                stats.error_rejections, stats.rejected_steps
+            ));
+        } else if opts.tolerance.is_none() && stats.steps > 0 && stats.smallest_step < STEP_WARNING * opts.dt {
             warnings.push(format!(
                 "step size: the step had to be cut to {:.3e} s ({:.1e} of dt = {:.3e} s) after {} rejected steps; the motion there may be unresolved",
                 stats.smallest_step,

@@ -1,9 +1,10 @@
 //! Output recorder of a time integration: appends one row per output time to the [`Results`]
 //! (time, optionally the state q, q̇, q̈, λ, the sensor values, the joint reactions, the
-//! energies of the balance T + U + V_g + V_s − W_ext + D and the constraint residual max |Φ_i|).
+//! energies of the balance T + U + V_g + V_s − W_ext + D, the constraint residual max |Φ_i| and
+//! the step history: the last step size and the accepted and rejected steps so far).
 //! Its workspaces are sized once, so recording allocates only when a result vector grows.
 
-use super::results::Results;
+use super::results::{Results, SolverStats};
 use crate::system::section_forces::State;
 use crate::system::{Energies, System};
 
@@ -37,8 +38,20 @@ impl<'a> Recorder<'a> {
     }
 
     /// Appends the state (q, q̇, q̈, λ) at time `t`; `work` = (work of loads and drivers,
-    /// dissipated energy) since t = 0.
-    pub(super) fn record(&mut self, t: f64, q: &[f64], v: &[f64], acc: &[f64], lambda: &[f64], work: (f64, f64)) {
+    /// dissipated energy) since t = 0, `stats` the integrator's counters and `step` the size of the
+    /// last step [s].
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn record(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        acc: &[f64],
+        lambda: &[f64],
+        work: (f64, f64),
+        stats: &SolverStats,
+        step: f64,
+    ) {
         let sys = self.system;
         let energies = Energies {
             external_work: work.0,
@@ -66,5 +79,9 @@ impl<'a> Recorder<'a> {
         let phi = &mut self.constraint_values;
         sys.constraint_values(q, t, phi);
         r.constraint_violation.push(phi.iter().fold(0.0, |m, x| m.max(x.abs())));
+        r.step_sizes.push(step);
+        r.accepted_steps.push(stats.steps as u64);
+        r.rejected_steps
+            .push((stats.rejected_steps + stats.error_rejections) as u64);
     }
 }

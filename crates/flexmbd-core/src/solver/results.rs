@@ -7,19 +7,46 @@ use crate::system::Energies;
 pub struct SolverStats {
     /// Accepted time steps.
     pub steps: usize,
-    /// Rejected steps, each retried with half the step size.
+    /// Steps rejected because Newton failed, each retried with half the step size.
     pub rejected_steps: usize,
+    /// Steps rejected by the error test of the step control, each retried with a smaller step.
+    pub error_rejections: usize,
     /// Newton iterations in all, those of rejected steps included.
     pub newton_iterations: usize,
     /// Iteration-matrix evaluations, each followed by a numeric LU factorization.
     pub jacobian_evaluations: usize,
     /// Smallest accepted step size [s].
     pub smallest_step: f64,
+    /// Largest accepted step size [s].
+    pub largest_step: f64,
     /// Largest relative drift of the energy balance, signed (see [`super::quality`]).
     pub energy_error: f64,
     /// Largest constraint residual max |Φ| at an output.
     pub largest_constraint_violation: f64,
 }
+
+/// Why a step was rejected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RejectionCause {
+    /// Newton's method did not converge.
+    Newton,
+    /// The estimated error was above the tolerance.
+    Error,
+}
+
+/// A rejected step: where it started, how long it was and why it failed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rejection {
+    /// Start of the step [s].
+    pub time: f64,
+    /// Its size [s].
+    pub step: f64,
+    /// Why it was rejected.
+    pub cause: RejectionCause,
+}
+
+/// At most this many rejected steps are listed in [`Results::rejections`] (all are counted).
+pub const REJECTIONS_KEPT: usize = 1000;
 
 /// Everything recorded at the output times [SI units].
 #[derive(Clone, Debug, Default)]
@@ -48,6 +75,14 @@ pub struct Results {
     pub energies: Vec<Energies>,
     /// max |Φ_i| over all constraint rows at each output.
     pub constraint_violation: Vec<f64>,
+    /// Size of the last step before each output [s] (the first step at t = 0).
+    pub step_sizes: Vec<f64>,
+    /// Accepted steps up to each output.
+    pub accepted_steps: Vec<u64>,
+    /// Rejected steps (both causes) up to each output.
+    pub rejected_steps: Vec<u64>,
+    /// The first [`REJECTIONS_KEPT`] rejected steps.
+    pub rejections: Vec<Rejection>,
     /// Counters of the integrator's work.
     pub stats: SolverStats,
     /// What a completed run says about its own quality (energy drift, a collapsed step,
@@ -64,6 +99,13 @@ impl Results {
     /// Whether there are no outputs.
     pub fn is_empty(&self) -> bool {
         self.times.is_empty()
+    }
+
+    /// Lists a rejected step (the first [`REJECTIONS_KEPT`] are kept).
+    pub(super) fn add_rejection(&mut self, rejection: Rejection) {
+        if self.rejections.len() < REJECTIONS_KEPT {
+            self.rejections.push(rejection);
+        }
     }
 
     /// A copy of the outputs from row `first` on (with the current statistics), for writing results
@@ -85,6 +127,10 @@ impl Results {
             reactions: rows(&self.reactions, self.reactions.len() / self.times.len().max(1)),
             energies: self.energies.get(first..).map_or(Vec::new(), <[Energies]>::to_vec),
             constraint_violation: rows(&self.constraint_violation, 1),
+            step_sizes: rows(&self.step_sizes, 1),
+            accepted_steps: self.accepted_steps.get(first..).map_or(Vec::new(), <[u64]>::to_vec),
+            rejected_steps: self.rejected_steps.get(first..).map_or(Vec::new(), <[u64]>::to_vec),
+            rejections: self.rejections.clone(),
             stats: self.stats,
             warnings: self.warnings.clone(),
         }

@@ -4,7 +4,7 @@
 
 use super::options::StaticOptions;
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
+use crate::linalg::Lu;
 use crate::system::{MatrixCoefficients, System};
 
 /// A static equilibrium: coordinates, multipliers and solver statistics.
@@ -23,7 +23,7 @@ pub struct StaticSolution {
 /// Newton iterations at a fixed load factor; Ok(iterations) or Err(residual norm).
 fn newton(
     system: &System,
-    lu: &mut SparseLu,
+    lu: &mut Lu,
     q: &mut [f64],
     lambda: &mut [f64],
     s: f64,
@@ -65,7 +65,7 @@ fn newton(
 /// Solves for static equilibrium starting from the initial configuration.
 pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolution> {
     opts.validate()?;
-    let mut lu = SparseLu::new(&system.pattern);
+    let mut lu = Lu::new(&system.pattern, opts.linear_solver, true);
     let mut q = system.q0.clone();
     let mut lambda = vec![0.0; system.ncon];
     let (mut s, mut ds) = (0.0, 1.0 / opts.load_steps as f64);

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from annotated_types import Ge, Le
+from annotated_types import Ge, Gt, Le, Lt
 from pydantic import (
     Field,
     Strict,
@@ -24,7 +24,7 @@ from flexmbd.io.model_file.items import (
     SensorTable,
     SpringTable,
 )
-from flexmbd.model.options import DEFAULTS, NewtonSettings, SolverOptions
+from flexmbd.model.options import DEFAULTS, LinearSolver, NewtonSettings, SolverOptions
 from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
     Acceleration,
@@ -52,13 +52,16 @@ class NewtonTable(Table):
 
 
 class SolverTable(Table):
-    """Generalized-α time integration from t = 0 to ``t_end``."""
+    """Generalized-α time integration from t = 0 to ``t_end`` [s]: fixed steps of ``dt`` [s], or with ``tolerance``
+    (relative, of the error accumulated over the run) steps chosen by the error control, starting from ``dt``."""
 
     t_end: PositiveTime
     dt: PositiveTime = Field(_DYNAMIC["dt"], validate_default=True)
+    tolerance: Annotated[float, Gt(0), Lt(1)] | None = _DYNAMIC["tolerance"]
     rho_inf: Number = _DYNAMIC["rho_inf"]
     output_interval: PositiveTime | None = _DYNAMIC["output_interval"]
     min_step: PositiveTime | None = _DYNAMIC["min_step"]
+    linear_solver: LinearSolver = _DYNAMIC["linear_solver"]
     newton: NewtonTable = NewtonTable()
 
     @field_validator("dt", "output_interval")
@@ -88,10 +91,12 @@ class SolverTable(Table):
         newton = NewtonSettings(**self.newton.model_dump())
         return SolverOptions(
             dt=self.dt,
+            tolerance=self.tolerance,
             rho_inf=self.rho_inf,
             output_interval=self.output_interval,
             record_state=record_state,
             min_step=self.min_step,
+            linear_solver=self.linear_solver,
             newton=newton,
         )
 

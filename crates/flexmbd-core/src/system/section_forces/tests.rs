@@ -101,8 +101,14 @@ fn a_large_tip_load_gives_the_load_times_its_deformed_lever_arm() {
             let t = crate::element::hermite::HermiteShape::at(point.1, b.elements[point.0].length)
                 .slope(&b.element_coordinates(point.0, &q))
                 .normalize();
-            assert!((f.axial - p.dot(&t)).abs() <= 1e-9 * p.norm());
-            assert!((f.shear - p.dot(&crate::math::perp(t))).abs() <= 1e-9 * p.norm());
+            // N and Q carry the static residual: Newton stops at rtol = 1e-8 of the coordinates
+            assert!(
+                (f.axial - p.dot(&t)).abs() <= 1e-8 * p.norm(),
+                "n={n} {point:?}: N = {} vs {}",
+                f.axial,
+                p.dot(&t)
+            );
+            assert!((f.shear - p.dot(&crate::math::perp(t))).abs() <= 1e-8 * p.norm());
         }
     }
 }

@@ -1,0 +1,212 @@
+//! The time loop: generalized-α steps from the consistent initial state to the end time, with
+//! fixed steps or steps chosen by the error control, every requested output time met exactly,
+//! step halving when Newton fails, the energy balance and the outputs recorded as it goes.
+
+use super::generalized_alpha::Integrator;
+use super::options::DynamicOptions;
+use super::quality::QualityWatch;
+use super::recorder::Recorder;
+use super::results::{Rejection, RejectionCause, Results};
+use super::step_control::{StepControl, REDUCTION};
+use crate::error::{Error, Result};
+use crate::system::System;
+
+/// Checks that `opts` can run on `system` before anything is computed: the options' ranges and
+/// the memory the outputs will need.
+pub fn check_run(system: &System, opts: &DynamicOptions) -> Result<()> {
+    opts.validate()?;
+    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
+    let state = if opts.record_state {
+        3 * system.ndof + system.ncon
+    } else {
+        0
+    };
+    let per_row = 11 + state + system.sensor_width() + 3 * system.constraints.len();
+    crate::memory::check_outputs(outputs, per_row)
+}
+
+/// The next step from `t`: of size `h_nominal`, shortened so that `output_time` is met exactly.
+/// Fixed steps take the nominal size and only the last one before an output is shortened (within a
+/// relative 1e-6, so no sliver of a step is ever left); controlled steps divide the way to the
+/// output into equal steps no larger than `h_nominal`, so the step stays the same from one output
+/// interval to the next.
+fn next_step(t: f64, output_time: f64, h_nominal: f64, controlled: bool) -> (f64, f64) {
+    let to_output = output_time - t;
+    if to_output <= h_nominal * (1.0 + 1e-6) {
+        (to_output, output_time)
+    } else if controlled {
+        let steps = (to_output / h_nominal - 1e-6).ceil();
+        (to_output / steps, t + to_output / steps)
+    } else {
+        (h_nominal, t + h_nominal)
+    }
+}
+
+/// Integrates from the initial state to `opts.t_end`.
+///
+/// `observer(t, results)` is called after every step with the outputs so far and stops the run (as
+/// [`Error::Interrupted`]) when it returns false. The results up to the last converged output are
+/// returned in every case, with the error that ended the run early, if any.
+pub fn simulate(
+    system: &System,
+    opts: &DynamicOptions,
+    observer: &mut dyn FnMut(f64, &Results) -> bool,
+) -> (Results, Result<()>) {
+    let mut recorder = Recorder::new(system, opts.record_state);
+    if let Err(e) = check_run(system, opts) {
+        return (recorder.results, Err(e));
+    }
+    let mut integrator = Integrator::new(system, opts);
+    let mut state = match integrator.initial_state() {
+        Ok(s) => s,
+        Err(e) => return (recorder.results, Err(e)),
+    };
+    let mut control = opts
+        .tolerance
+        .map(|tol| StepControl::new(tol, opts.t_end, &state.q, &integrator.method));
+    let largest = |l: &[f64]| l.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    integrator.multiplier_scale = largest(&state.lambda);
+    let work_terms = system.has_work_terms();
+    // workspaces of the step loop, allocated once: the next state and the loads' Q_e
+    let mut next = state.clone();
+    let mut load_forces = vec![0.0; system.ndof];
+    // (work of loads and drivers, dissipated energy) since t = 0, trapezoidal rule per step
+    let mut work = (0.0, 0.0);
+    let mut power = if work_terms {
+        system.powers_with(&state.q, &state.v, &state.lambda, 0.0, &mut load_forces)
+    } else {
+        (0.0, 0.0)
+    };
+    state.record(&mut recorder, work, &integrator.stats);
+    let mut watch = QualityWatch::new(&recorder.results.energies[0]);
+
+    let output_interval = opts.output_interval.unwrap_or(opts.dt);
+    let min_step = opts.min_step.unwrap_or(opts.dt / 1024.0);
+    let time_tol = 1e-9 * opts.dt;
+    let mut next_output = 1usize;
+    let mut h_nominal = opts.dt;
+    let mut easy_steps = 0usize;
+    // (t, h, ε) of the first error-test failure from the current state
+    let mut retry: Option<(f64, f64, f64)> = None;
+    let outcome = loop {
+        if state.t >= opts.t_end - time_tol {
+            break Ok(());
+        }
+        let output_time = (next_output as f64 * output_interval).min(opts.t_end);
+        let (h, t_next) = next_step(state.t, output_time, h_nominal, control.is_some());
+        if control.is_some() {
+            state.rescale_to(h);
+        } else {
+            state.step = h;
+        }
+        let converged = integrator.step(&state, &mut next, h, t_next);
+        // the error test of controlled steps (a step of min_step is accepted as it is), and the
+        // step it asks for next
+        let mut factor = 1.0;
+        if let (Some(c), true) = (&control, converged) {
+            let error = c.error(h, next.t, &next.q);
+            factor = c.factor(error);
+            // retried smaller, the estimate must fall as h²; one that does not measures the
+            // correction of the index-3 velocities (O(h)), not the truncation error: accepted
+            let truncation = retry.is_none_or(|(t0, h0, e0)| t0 != state.t || error <= 4.0 * e0 * (h / h0).powi(2));
+            if !error.is_finite() || (error > 1.0 && h > min_step && truncation) {
+                integrator.stats.error_rejections += 1;
+                recorder.results.add_rejection(Rejection {
+                    time: state.t,
+                    step: h,
+                    cause: RejectionCause::Error,
+                });
+                if retry.is_none_or(|(t0, ..)| t0 != state.t) {
+                    retry = Some((state.t, h, error));
+                }
+                h_nominal = (h * if error.is_finite() { factor } else { REDUCTION }).max(min_step);
+                continue;
+            }
+            // a step accepted after a rejection does not let the next one grow
+            if !truncation || retry.is_some_and(|(t0, ..)| t0 == state.t) {
+                factor = factor.min(1.0);
+            }
+        }
+        if converged {
+            integrator.stats.steps += 1;
+            integrator.stats.smallest_step = integrator.stats.smallest_step.min(h);
+            integrator.stats.largest_step = integrator.stats.largest_step.max(h);
+            if work_terms {
+                let p = system.powers_with(&next.q, &next.v, &next.lambda, next.t, &mut load_forces);
+                work.0 += 0.5 * h * (power.0 + p.0);
+                work.1 += 0.5 * h * (power.1 + p.1);
+                power = p;
+            }
+            integrator.multiplier_scale = integrator.multiplier_scale.max(largest(&next.lambda));
+            if let Some(c) = &mut control {
+                c.accept(next.t, &next.q);
+            }
+            // the accepted state becomes the current one; the old one is the next step's workspace
+            std::mem::swap(&mut state, &mut next);
+            if state.t == output_time {
+                state.record(&mut recorder, work, &integrator.stats);
+                next_output += 1;
+                let r = &recorder.results;
+                let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
+                if let Err(message) = watch.observe(state.t, &e, phi) {
+                    break Err(Error::Solver {
+                        time: state.t,
+                        step: h,
+                        residual: f64::NAN,
+                        message,
+                    });
+                }
+            }
+            if control.is_some() {
+                // a step shortened to meet an output does not shorten the next ones
+                h_nominal = if factor >= 1.0 {
+                    h_nominal.max(h * factor)
+                } else {
+                    h * factor
+                };
+            } else {
+                easy_steps += 1;
+                if h_nominal < opts.dt && easy_steps >= 4 {
+                    h_nominal = (2.0 * h_nominal).min(opts.dt);
+                    easy_steps = 0;
+                }
+            }
+            if !observer(state.t, &recorder.results) {
+                break Err(Error::Interrupted { time: state.t });
+            }
+        } else {
+            integrator.stats.rejected_steps += 1;
+            recorder.results.add_rejection(Rejection {
+                time: state.t,
+                step: h,
+                cause: RejectionCause::Newton,
+            });
+            integrator.factored_for = None;
+            easy_steps = 0;
+            h_nominal = 0.5 * h;
+            if h_nominal < min_step {
+                break Err(Error::Solver {
+                    time: state.t,
+                    step: h,
+                    residual: integrator.last_residual,
+                    message: format!(
+                        "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",
+                        opts.newton.max_iterations, integrator.failure
+                    ),
+                });
+            }
+        }
+    };
+    // the last converged state is always kept, even between output times
+    if recorder.results.times.last() != Some(&state.t) {
+        state.record(&mut recorder, work, &integrator.stats);
+    }
+    let mut stats = integrator.stats;
+    stats.energy_error = watch.energy_error();
+    stats.largest_constraint_violation = watch.largest_violation();
+    if outcome.is_ok() {
+        recorder.results.warnings = watch.warnings(opts, &stats);
+    }
+    recorder.results.stats = stats;
+    (recorder.results, outcome)
+}
