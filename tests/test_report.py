@@ -42,7 +42,7 @@ ELEMENTS = 4
 POINTS_PER_ELEMENT = 5
 FRAMES = 40
 MODES = 3
-SIMULATION_FIGURES = 9  # Fig. 5, 6, 8, 9, 10, mesh-error indicator, energy balance, constraint drift, animation
+SIMULATION_FIGURES = 10  # Fig. 5, 6, 8, 9, 10, mesh-error indicator, energy balance, constraint drift, steps, animation
 FATIGUE_FIGURES = 3  # damage along the beam, rainflow histogram, range–mean matrix
 
 

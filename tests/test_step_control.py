@@ -7,12 +7,14 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+from pathlib import Path
 
 import flexmbd as fm
 import numpy as np
 import pytest
 from conftest import TIGHT_NEWTON, G, report, rigid_pendulum, steel
 from flexmbd.examples import seed_model
+from flexmbd.post.results import StepHistory
 
 TOLERANCES = (1e-3, 1e-4, 1e-5, 1e-6)
 
@@ -97,3 +99,17 @@ def test_a_tolerance_out_of_range_is_refused() -> None:
     for bad in (0.0, 1.0, -1e-3, float("nan")):
         with pytest.raises(fm.OptionsError, match="tolerance"):
             fm.SolverOptions(tolerance=bad)
+
+
+def test_the_report_draws_the_step_history(tmp_path: Path) -> None:
+    """The step-history figure of a controlled run with rejections, and of a results file without the history."""
+    from flexmbd.report import figures
+
+    result = seed_model(4).simulate(0.1, fm.SolverOptions(dt=1e-4, tolerance=1e-4, output_interval=1e-3))
+    assert result.stats["error_rejections"] > 0
+    path = figures.step_history(result, tmp_path / "steps.png")
+    assert path.stat().st_size > 10_000
+    nan = np.full_like(result.t, np.nan)
+    result.steps = StepHistory(nan, nan, nan)
+    result.stats.pop("rejections")
+    assert figures.step_history(result, tmp_path / "none.png").stat().st_size > 5_000

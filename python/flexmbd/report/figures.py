@@ -225,6 +225,31 @@ def constraint_drift(result: SimulationResult, path: str | Path) -> Path:
     return _save(fig, path)
 
 
+def step_history(result: SimulationResult, path: str | Path) -> Path:
+    """The step size h [s] of the last step before each output against time t [s] (log scale), the rejected steps
+    marked at their start and size (x: Newton failed, o: error test), and the accepted and rejected steps so far
+    (below)."""
+    steps = result.steps
+    fig, (top, bottom) = _figure(2, size=(7.0, 5.5), sharex=True)
+    top.step(result.t, steps.step_size, where="pre", lw=1.0, label="step size")
+    for cause, marker in (("newton", "x"), ("error", "o")):
+        rejected = [(t, h) for t, h, c in result.stats.get("rejections", []) if c == cause]
+        if rejected:
+            t, h = np.array(rejected).T
+            top.plot(t, h, marker, ms=3, mfc="none", label=f"rejected ({cause})")
+    if np.nanmin(steps.step_size, initial=np.inf) > 0:
+        top.set_yscale("log")
+    top.set(ylabel="h [s]", title="step history")
+    top.legend(fontsize="small")
+    bottom.plot(result.t, steps.accepted, lw=1.0, label="accepted")
+    bottom.plot(result.t, steps.rejected, lw=1.0, label="rejected")
+    bottom.set(xlabel="t [s]", ylabel="steps so far")
+    bottom.legend(fontsize="small")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
 def motion_animation(
     result: SimulationResult,
     path: str | Path,

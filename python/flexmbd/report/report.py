@@ -175,6 +175,12 @@ def _figures(
             "Largest constraint residual max |Φ| at every output.",
         ),
         Picture(
+            figures.step_history(result, out / "step_history.png"),
+            "Step history",
+            "The step size before every output, the rejected steps (Newton failures and, with a tolerance, "
+            "error-test failures) and the steps taken so far.",
+        ),
+        Picture(
             figures.motion_animation(
                 result, out / "motion.gif", frames=settings["frames"], points_per_element=ppe, method=method
             ),
