@@ -6,9 +6,23 @@
 
 use super::constraint::ConstraintJacobian;
 use super::System;
-use crate::element::ancf_beam_2d::ElementForces;
+use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
 use crate::linalg::SparsityPattern;
 use crate::math::{Mat8, Vec8};
+
+/// The element's eight values out of a system vector x.
+#[inline]
+fn gather(x: &[f64], dofs: &[usize; 8]) -> Vec8 {
+    Vec8::from_fn(|i, _| x[dofs[i]])
+}
+
+/// y[dofs] += f.
+#[inline]
+fn scatter(f: &Vec8, dofs: &[usize; 8], y: &mut [f64]) {
+    for i in 0..8 {
+        y[dofs[i]] += f[i];
+    }
+}
 
 /// Coefficients of the iteration matrix c_M M + c_C ∂f/∂q̇ + c_K ∂(f − Q_e + Φ_qᵀλ)/∂q.
 #[derive(Clone, Copy, Debug)]
@@ -163,15 +177,16 @@ impl System {
 
     /// y += M x.
     pub fn mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
-        for (bi, beam) in self.beams.iter().enumerate() {
-            for (ei, dofs) in beam.element_dofs.iter().enumerate() {
-                let xe = Vec8::from_fn(|i, _| x[dofs[i]]);
-                let f = self.element_mass[bi][ei] * xe;
-                for i in 0..8 {
-                    y[dofs[i]] += f[i];
-                }
+        for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
+            for (dofs, m) in beam.element_dofs.iter().zip(mass) {
+                scatter(&(m * gather(x, dofs)), dofs, y);
             }
         }
+        self.rigid_mass_mul_add(x, y);
+    }
+
+    /// y += M x for the rigid bodies' coordinates.
+    fn rigid_mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
         for body in &self.rigid_bodies {
             let d = body.first_dof;
             y[d] += body.mass * x[d];
@@ -204,19 +219,13 @@ impl System {
     ) {
         r.fill(0.0);
         let (rq, rc) = r.split_at_mut(self.ndof);
-        if let Some(a) = acc {
-            self.mass_mul_add(a, rq);
+        // beams and rigid bodies have coordinates of their own, so adding beam by beam, inertia
+        // before elastic force, sums every coordinate in the order of M q̈ first, then f
+        for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
+            beam_forces(beam, mass, q, v, acc, rq);
         }
-        let mut ef = ElementForces::default();
-        for beam in &self.beams {
-            for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
-                let e = Vec8::from_fn(|i, _| q[dofs[i]]);
-                let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
-                el.evaluate(&e, &ed, false, &mut ef);
-                for i in 0..8 {
-                    rq[dofs[i]] += ef.force[i];
-                }
-            }
+        if let Some(a) = acc {
+            self.rigid_mass_mul_add(a, rq);
         }
         for s in &self.springs {
             let sf = s.evaluate(q, v);
@@ -266,21 +275,8 @@ impl System {
         }
         let tangent = c.stiffness != 0.0 || c.damping != 0.0;
         if tangent {
-            let mut ef = ElementForces::default();
-            for (bi, beam) in self.beams.iter().enumerate() {
-                for (ei, (el, dofs)) in beam.elements.iter().zip(&beam.element_dofs).enumerate() {
-                    let e = Vec8::from_fn(|i, _| q[dofs[i]]);
-                    let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
-                    el.evaluate(&e, &ed, true, &mut ef);
-                    let damped = el.properties.damping_beta != 0.0;
-                    for (k, &idx) in self.element_map[bi][ei].iter().enumerate() {
-                        let (r, col) = (k / 8, k % 8);
-                        values[idx] += c.stiffness * ef.stiffness[(r, col)];
-                        if damped {
-                            values[idx] += c.damping * ef.damping[(r, col)];
-                        }
-                    }
-                }
+            for (beam, maps) in self.beams.iter().zip(&self.element_map) {
+                beam_tangents(beam, maps, q, v, c, values);
             }
             for (s, map) in self.springs.iter().zip(&self.spring_map) {
                 let sf = s.evaluate(q, v);
@@ -382,6 +378,56 @@ impl System {
     pub fn reactions(&self, q: &[f64], lambda: &[f64], out: &mut Vec<f64>) {
         for c in &self.constraints {
             out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()]));
+        }
+    }
+}
+
+/// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of `beam` to `rq`,
+/// element by element in one thread.
+fn beam_forces(beam: &super::Beam, mass: &[Mat8], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
+    if let Some(a) = acc {
+        for (dofs, m) in beam.element_dofs.iter().zip(mass) {
+            scatter(&(m * gather(a, dofs)), dofs, rq);
+        }
+    }
+    let mut ef = ElementForces::default();
+    for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+        el.evaluate(&gather(q, dofs), &gather(v, dofs), false, &mut ef);
+        scatter(&ef.force, dofs, rq);
+    }
+}
+
+/// Adds c_K K_e + c_D C_e of every element of `beam` to the iteration matrix `values` at the
+/// value indices `maps`, element by element in one thread.
+fn beam_tangents(
+    beam: &super::Beam,
+    maps: &[[usize; 64]],
+    q: &[f64],
+    v: &[f64],
+    c: MatrixCoefficients,
+    values: &mut [f64],
+) {
+    let mut ef = ElementForces::default();
+    for ((el, dofs), map) in beam.elements.iter().zip(&beam.element_dofs).zip(maps) {
+        el.evaluate(&gather(q, dofs), &gather(v, dofs), true, &mut ef);
+        add_element_tangent(el, &ef, map, c, values);
+    }
+}
+
+/// values += c_K K_e (+ c_D C_e for a damped element) at the element's value indices `map`.
+fn add_element_tangent(
+    el: &AncfBeam2d,
+    ef: &ElementForces,
+    map: &[usize; 64],
+    c: MatrixCoefficients,
+    values: &mut [f64],
+) {
+    let damped = el.properties.damping_beta != 0.0;
+    for (k, &idx) in map.iter().enumerate() {
+        let (r, col) = (k / 8, k % 8);
+        values[idx] += c.stiffness * ef.stiffness[(r, col)];
+        if damped {
+            values[idx] += c.damping * ef.damping[(r, col)];
         }
     }
 }
