@@ -4,7 +4,7 @@ welded at its free end, released horizontal under gravity — integrated with ge
 One run prints ``n=N dt=H steps=S newton=K wall_s=W us_per_step=U``; with ``--csv FILE`` it writes samples every
 1e-3 s (columns t, tip_x, tip_y [m], kappa_e1_mid [1/m]: curvature at the middle of the first element); with
 ``--compare-exudyn`` it also runs the same model in Exudyn (see exudyn_seed.py) and prints
-``exudyn_wall_s=… speedup=…``. ``--sizes`` prints the table for n = 2 … 2048 (each size in its own process, so the
+``exudyn_wall_s=… speedup=…``. ``--sizes`` prints the table for n = 2 … 16384 (each size in its own process, so the
 peak resident memory of each is measured separately).
 
 ``--tolerance TOL`` runs with error-controlled steps (dt is then the first step).
@@ -28,7 +28,7 @@ from statistics import median
 import flexmbd as fm
 from flexmbd.examples import seed_model
 
-SIZES = (2, 6, 8, 12, 32, 128, 512, 2048)
+SIZES = (2, 6, 8, 12, 32, 128, 512, 2048, 8192, 16384)
 SAMPLE_INTERVAL = 1e-3
 
 
