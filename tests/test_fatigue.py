@@ -376,3 +376,52 @@ def test_a_steep_basquin_curve_whose_range_underflows_is_zero_not_nan():
     curve = fatigue.parse_sn_curve("basquin:1,-52")
     assert curve.range_at(1e6) == 0.0
     assert not math.isnan(curve.cycles_to_failure(1e8))
+
+
+def test_a_window_assesses_only_its_outputs(tmp_path) -> None:
+    """A window from t_start to t_end: the damage is that of the stress history cut to its outputs (counted here
+    independently), one repeat is the window, and bounds between outputs take the outputs inside."""
+    result, _ = _seed_run(tmp_path)
+    curve = fatigue.SNCurve.eurocode3(71e6)
+    beam = fatigue.assess_beam(result, "FB", curve, t_start=0.1004, t_end=0.25)
+    assert beam.window == pytest.approx((0.101, 0.25), abs=1e-12)
+    assert beam.history_duration == pytest.approx(0.149, abs=1e-12)
+    damage, s, _, fibre = beam.worst
+    inside = (result.t >= 0.101 - 1e-12) & (result.t <= 0.25 + 1e-12)
+    history = result.fibre_stress("FB", s, fibre)[inside]
+    single = fatigue.miner_damage(fatigue.count_cycles(history, residue="repeat"), curve)
+    assert single.total == pytest.approx(damage, rel=1e-12)
+    assert beam.life_hours() == pytest.approx(0.149 / damage / 3600, rel=1e-12)
+    assert beam.to_dict()["window_s"] == list(beam.window)
+    whole = fatigue.assess_beam(result, "FB", curve)
+    assert whole.window == (0.0, pytest.approx(0.3)) and whole.worst[0] != damage
+
+
+@pytest.mark.parametrize(
+    ("t_start", "t_end", "says"),
+    [
+        (0.2, 0.1, "t_start = 0.2 s must be less than t_end = 0.1 s"),
+        (0.5, None, "t_start = 0.5 s must be less than t_end = 0.3 s"),
+        (0.1002, 0.1008, "holds 0 output(s) of the run, which has 301 from 0 to 0.3 s"),
+        (math.nan, None, "t_start = nan s: a finite time is needed"),
+    ],
+)
+def test_a_window_without_two_outputs_is_refused(tmp_path, t_start, t_end, says) -> None:
+    result, _ = _seed_run(tmp_path)
+    with pytest.raises(fatigue.FatigueInputError) as err:
+        fatigue.assess_beam(result, "FB", fatigue.SNCurve.eurocode3(71e6), t_start=t_start, t_end=t_end)
+    assert says in str(err.value)
+
+
+def test_cli_assesses_a_window(tmp_path) -> None:
+    """``--from``/``--to``: the JSON summary gives the window; a window outside the run exits with code 2."""
+    _, path = _seed_run(tmp_path)
+    out = tmp_path / "window.json"
+    args = ["fatigue", str(path), "--sn", "eurocode3:71e6", "--from", "0.1", "--to", "0.2", "--json", str(out)]
+    run = CliRunner().invoke(app, args)
+    assert run.exit_code == 0, run.output
+    assert json.loads(out.read_text())["beams"]["FB"]["window_s"] == pytest.approx([0.1, 0.2])
+    assert "outputs from t = 0.1 s to 0.2 s" in run.output
+    bad = CliRunner().invoke(app, ["fatigue", str(path), "--sn", "eurocode3:71e6", "--from", "1"])
+    assert bad.exit_code == 2 and "t_start = 1 s must be less than t_end = 0.3 s" in bad.output
+    assert "Traceback" not in bad.output

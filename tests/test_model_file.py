@@ -221,8 +221,23 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
             'report.mesh_study={beam = "spring_strip", elements = [2], sensor = "tip_x"}',
             "field 'sensor.strip_stress.at.element', line 171: element = 3 is not allowed",
         ),
+        (SEED_FILE, "fatigue.t_start=0.5", "field 'fatigue.t_start': 0.5 s is not before solver.t_end = 0.002 s"),
+        (
+            SEED_FILE,
+            'fatigue={beam = "FB", sn = "eurocode3:160e6", t_start = 0.001, t_end = 0.0005}',
+            "field 'fatigue.t_end': 0.0005 s must be greater than t_start = 0.001 s",
+        ),
     ],
-    ids=["relative_tolerance_1", "tolerance_inf", "huge_iterations", "min_step", "too_few_elements", "sensor_element"],
+    ids=[
+        "relative_tolerance_1",
+        "tolerance_inf",
+        "huge_iterations",
+        "min_step",
+        "too_few_elements",
+        "sensor_element",
+        "fatigue_after_the_run",
+        "fatigue_window_reversed",
+    ],
 )
 def test_check_refuses_what_run_refused(tmp_path: Path, path: Path, override: str, says: str):
     """Solver options out of the solver's range and mesh-study runs that cannot be built passed ``check`` but made

@@ -38,6 +38,7 @@ from PIL import Image
 
 OPTIONS = fm.SolverOptions(dt=1e-3, rho_inf=0.9, output_interval=5e-3, record_state=True)
 T_END = 0.5  # s
+FATIGUE_FROM = 0.1  # s: the fatigue window starts here
 ELEMENTS = 4
 POINTS_PER_ELEMENT = 5
 FRAMES = 40
@@ -95,7 +96,7 @@ def run_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
         seed_with_stress_sensors(n).simulate(T_END, OPTIONS, results_file=d / name)
         runs.append({"elements": n, "results": name, "status": "completed", "message": ""})
     study = {"beam": "FB", "sensor": "tip_y", "runs": runs}
-    fatigue = {"beam": "FB", "sn": "eurocode3:71e6", "mean_stress": None}
+    fatigue = {"beam": "FB", "sn": "eurocode3:71e6", "mean_stress": None, "t_start": FATIGUE_FROM, "t_end": None}
     (d / "run.json").write_text(json.dumps(run_json(mesh_study=study, fatigue=fatigue)))
     write_report(d)
     return d
@@ -253,7 +254,10 @@ def test_summary_numbers_equal_values_recomputed_from_the_results(run_dir: Path,
     fatigue = summary["fatigue"]
     assert fatigue["worst_damage_per_repeat"] > 0
     assert fatigue["life_repeats"] == pytest.approx(1.0 / fatigue["worst_damage_per_repeat"])
-    assert fatigue["life_hours"] == pytest.approx(fatigue["life_repeats"] * T_END / 3600.0)
+    # the start-up is left out: one repeat is the window from FATIGUE_FROM to the end, and the report says so
+    assert fatigue["window_s"] == pytest.approx([FATIGUE_FROM, T_END])
+    assert fatigue["life_hours"] == pytest.approx(fatigue["life_repeats"] * (T_END - FATIGUE_FROM) / 3600.0)
+    assert f"from t = {FATIGUE_FROM:g} s to {T_END:g} s" in (run_dir / "report.html").read_text()
 
 
 def test_failed_run_reports_its_status_and_partial_results(failed_run_dir: Path) -> None:

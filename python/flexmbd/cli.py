@@ -309,11 +309,15 @@ def fatigue(
     stress_method: Annotated[
         str, typer.Option("--stress-method", help="equilibrium (section forces) or curvature (paper Eq. 16–18)")
     ] = "equilibrium",
+    t_start: Annotated[
+        float | None, typer.Option("--from", help="first time [s] assessed, e.g. after the start-up (default: 0)")
+    ] = None,
+    t_end: Annotated[float | None, typer.Option("--to", help="last time [s] assessed (default: the run's end)")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="write the summary as JSON")] = None,
 ) -> None:
-    """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the run
-    and in hours of this duty). Stresses implausible for a beam's material are warned about on stderr and in the
-    JSON summary."""
+    """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the
+    assessed window, by default the whole run, and in hours of this duty). Stresses implausible for a beam's
+    material are warned about on stderr and in the JSON summary."""
     from flexmbd.io.results_file import read_results
     from flexmbd.post.fatigue import FatigueInputError, assess_beam
 
@@ -360,12 +364,15 @@ def fatigue(
                 points_per_element=points_per_element,
                 residue=policy,
                 method=method,
+                t_start=t_start,
+                t_end=t_end,
             )
         except FatigueInputError as e:
             raise _fail(f"fatigue of {results}: {e}") from None
         for warning in beam.warnings:
             typer.echo(f"warning: beam {name}: {warning}", err=True)
         d, s, element, fibre = beam.worst
+        table.title = f"fatigue of {results}, outputs from t = {beam.window[0]:g} s to {beam.window[1]:g} s"
         summary["beams"][name] = beam.to_dict()
         table.add_row(
             name, f"{d:.3e}", f"{s:.4f}", str(element), fibre, f"{beam.life_repeats():.3e}", f"{beam.life_hours():.3e}"

@@ -45,6 +45,8 @@ Residue = Literal["half_cycles", "repeat", "discard", "return"]
 
 #: Plausible stresses of a curve or a strength, as fractions of Young's modulus (see ``plausibility_warnings``).
 PLAUSIBLE_FRACTION_OF_E = (1e-5, 2e-2)
+#: How close [s] a window's bound must be to an output time to include it (see ``output_window``).
+WINDOW_TOLERANCE = 1e-9
 
 
 def _vector(values: Any, what: str, kind: str = "stresses [Pa]") -> np.ndarray:
@@ -199,7 +201,8 @@ class BeamFatigue:
     """Damage at every evaluation point of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibre_y`` (2) [m],
     ``damage`` (n_points, 2) per repeat of the history, and ``hot_spots``: the points sorted by damage, worst first,
     as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values;
-    ``method``: the stress recovery used (``flexmbd.post.stress``)."""
+    ``method``: the stress recovery used (``flexmbd.post.stress``); ``window``: the times [s] of the first and last
+    output assessed, whose difference is ``history_duration`` [s], the duration of one repeat."""
 
     beam: str
     arc_length: np.ndarray
@@ -207,6 +210,7 @@ class BeamFatigue:
     fibre_y: np.ndarray
     damage: np.ndarray
     history_duration: float
+    window: tuple[float, float]
     hot_spots: list[tuple[float, float, int, str]]
     warnings: tuple[str, ...] = ()
     method: str = "equilibrium"
@@ -236,6 +240,7 @@ class BeamFatigue:
             "life_repeats": life if math.isfinite(life) else None,
             "life_hours": self.life_hours() if math.isfinite(life) else None,
             "history_duration_s": self.history_duration,
+            "window_s": list(self.window),
             "stress_method": self.method,
             "hot_spots": [{"damage": h[0], "arc_length": h[1], "element": h[2], "fibre": h[3]} for h in self.hot_spots],
             "warnings": list(self.warnings),
@@ -252,17 +257,21 @@ def assess_beam(
     residue: Residue = "repeat",
     hysteresis: float = 0.0,
     method: Method = "equilibrium",
+    t_start: float | None = None,
+    t_end: float | None = None,
 ) -> BeamFatigue:
     """Damage per repeat of the simulated history at ``points_per_element`` points of every element and both outer
     fibres (needs the full state), from the stress of ``method`` (``flexmbd.post.stress``: from equilibrium, or the
-    curvature stress of paper Eq. 16–18). ``residue="repeat"`` treats the run as one repeat of a duty cycle. A point
-    that cannot be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming
-    it."""
+    curvature stress of paper Eq. 16–18). Only the outputs from ``t_start`` to ``t_end`` [s] count (default: the
+    whole run; see ``output_window``): a start-up transient is left out by a ``t_start`` after it, and one repeat
+    is then the window. ``residue="repeat"`` treats the window as one repeat of a duty cycle. A point that cannot
+    be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
     beams = result._model.beams
     if beam not in beams:
         raise FatigueInputError(f"no beam named {shown(beam)}; defined: {', '.join(beams) or 'none'}")
+    window = output_window(result.t, t_start, t_end)
     table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
-    stress = table.stress  # (n_t, n_points, 2)
+    stress = table.stress[window]  # (n_t, n_points, 2)
     points = table.points
     fibres = ("top", "bottom")
     damage = np.zeros(stress.shape[1:])
@@ -279,11 +288,44 @@ def assess_beam(
         (float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
         for k in order[:10]
     ]
-    duration = float(result.t[-1] - result.t[0])
+    first, last = float(result.t[window][0]), float(result.t[window][-1])
     warnings = plausibility_warnings(curve, mean_stress or MeanStress(), beams[beam].material.youngs_modulus)
     return BeamFatigue(
-        beam, points.arc_length, points.element, table.fibres, damage, duration, hot, tuple(warnings), method
+        beam,
+        points.arc_length,
+        points.element,
+        table.fibres,
+        damage,
+        last - first,
+        (first, last),
+        hot,
+        tuple(warnings),
+        method,
     )
+
+
+def output_window(t: np.ndarray, t_start: float | None = None, t_end: float | None = None) -> slice:
+    """The outputs at times ``t`` [s] with t_start ≤ t ≤ t_end (None: the first / last output; a time within
+    1e-9 s of an output counts as that output) as a slice; without bounds, every output. ``FatigueInputError`` when
+    a bound is not finite, the window is empty or reversed, or it holds fewer than two outputs."""
+    if t_start is None and t_end is None:
+        return slice(0, len(t))
+    for name, value in (("t_start", t_start), ("t_end", t_end)):
+        if value is not None and not math.isfinite(value):
+            raise FatigueInputError(f"{name} = {value!r} s: a finite time is needed")
+    first, last = float(t[0]), float(t[-1])
+    low = first if t_start is None else float(t_start)
+    high = last if t_end is None else float(t_end)
+    if low >= high:
+        raise FatigueInputError(f"t_start = {low:g} s must be less than t_end = {high:g} s")
+    i = int(np.searchsorted(t, low - WINDOW_TOLERANCE, "left"))
+    j = int(np.searchsorted(t, high + WINDOW_TOLERANCE, "right"))
+    if j - i < 2:
+        raise FatigueInputError(
+            f"the window {low:g} … {high:g} s holds {j - i} output(s) of the run, which has {len(t)} from "
+            f"{first:g} to {last:g} s; at least two are needed"
+        )
+    return slice(i, j)
 
 
 def plausibility_warnings(curve: SNCurve, mean_stress: MeanStress, youngs_modulus: float) -> list[str]:

@@ -254,7 +254,8 @@ def fatigue_section(summary: dict[str, Any]) -> str:
     life_text = "unlimited" if life is None else f"{life:.6g} repeats = {hours:.6g} h"
     text = (
         f"<p>{escape(summary['sn_curve'])}; mean-stress correction {escape(summary['mean_stress']['kind'])}; "
-        f"one repeat = the simulated {summary['history_duration_s']:.6g} s. Worst damage per repeat "
+        f"one repeat = the outputs from t = {summary['window_s'][0]:.6g} s to {summary['window_s'][1]:.6g} s "
+        f"({summary['history_duration_s']:.6g} s). Worst damage per repeat "
         f"{summary['worst_damage_per_repeat']:.6g} at s = {summary['arc_length']:.6g} m ({escape(summary['fibre'])} "
         f"fibre): life {life_text}.</p>\n"
     )

@@ -23,7 +23,14 @@ import numpy as np
 
 from flexmbd.io.paraview import write_vtk_series
 from flexmbd.io.results_file import read_results
-from flexmbd.post.fatigue import Residue, assess_beam, count_cycles, parse_mean_stress, parse_sn_curve
+from flexmbd.post.fatigue import (
+    Residue,
+    assess_beam,
+    count_cycles,
+    output_window,
+    parse_mean_stress,
+    parse_sn_curve,
+)
 from flexmbd.post.results import SimulationResult
 from flexmbd.report import figures
 from flexmbd.report.html import (
@@ -65,11 +72,21 @@ def _fatigue(
     curve = parse_sn_curve(spec["sn"])
     correction = parse_mean_stress(spec.get("mean_stress") or "none")
     beam, ppe, method = spec["beam"], settings["points_per_element"], settings["stress_method"]
+    t_start, t_end = spec.get("t_start"), spec.get("t_end")
     assessment = assess_beam(
-        result, beam, curve, mean_stress=correction, points_per_element=ppe, residue=RESIDUE, method=method
+        result,
+        beam,
+        curve,
+        mean_stress=correction,
+        points_per_element=ppe,
+        residue=RESIDUE,
+        method=method,
+        t_start=t_start,
+        t_end=t_end,
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
-    history = result.stress_along(beam, ppe, ("top", "bottom"), method).stress[:, p, f]
+    window = output_window(result.t, t_start, t_end)
+    history = result.stress_along(beam, ppe, ("top", "bottom"), method).stress[window, p, f]
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
     where = f"{beam}, s = {s:.4g} m, {fibre} fibre"

@@ -75,7 +75,14 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
         from flexmbd.post.fatigue import assess_beam, parse_mean_stress, parse_sn_curve
 
         f = spec.fatigue
-        beam = assess_beam(result, f.beam, parse_sn_curve(f.sn), mean_stress=parse_mean_stress(f.mean_stress))
+        beam = assess_beam(
+            result,
+            f.beam,
+            parse_sn_curve(f.sn),
+            mean_stress=parse_mean_stress(f.mean_stress),
+            t_start=f.t_start,
+            t_end=f.t_end,
+        )
         summary = beam.to_dict()
         row.update(
             damage_per_repeat=summary["worst_damage_per_repeat"],

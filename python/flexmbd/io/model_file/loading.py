@@ -310,6 +310,11 @@ class LoadedModel:
             raise self.error(
                 ("fatigue", "beam"), f"no beam named {shown(fatigue.beam)}; defined: {listed(model.beams)}"
             )
+        t_end = self.spec.solver.t_end
+        if fatigue is not None and fatigue.t_start is not None and fatigue.t_start >= t_end:
+            raise self.error(
+                ("fatigue", "t_start"), f"{fatigue.t_start} s is not before solver.t_end = {t_end} s: nothing to assess"
+            )
         times = self.spec.report.times or []
         late = [t for t in times if t > self.spec.solver.t_end]
         if late:

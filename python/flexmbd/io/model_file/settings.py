@@ -128,11 +128,15 @@ class ReportTable(Table):
 class FatigueTable(Table):
     """Fatigue of ``beam`` per repeat of the simulated history: S–N curve and mean-stress correction in the short
     forms of ``flexmbd.post.fatigue.parse_sn_curve`` / ``parse_mean_stress``, checked here as the CLI checks them
-    (a stress is a plain number in Pa or a number with its unit, "eurocode3:71 MPa")."""
+    (a stress is a plain number in Pa or a number with its unit, "eurocode3:71 MPa"). Only the outputs from
+    ``t_start`` to ``t_end`` [s] count (default: the whole run): a ``t_start`` after the start-up leaves its
+    transient out, and one repeat is then the window."""
 
     beam: Name
     sn: Name
     mean_stress: Name = "none"
+    t_start: NonNegativeTime | None = None
+    t_end: PositiveTime | None = None
 
     @field_validator("sn")
     @classmethod
@@ -144,6 +148,14 @@ class FatigueTable(Table):
         except ValueError as e:
             raise ValueError(f"{shown(text)}: {e}") from None
         return text
+
+    @field_validator("t_end")
+    @classmethod
+    def _after_start(cls, t_end: float | None, info: ValidationInfo) -> float | None:
+        t_start = info.data.get("t_start")
+        if t_end is not None and t_start is not None and t_end <= t_start:
+            raise ValueError(f"{t_end:g} s must be greater than t_start = {t_start:g} s")
+        return t_end
 
     @field_validator("mean_stress")
     @classmethod
