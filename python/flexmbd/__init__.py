@@ -20,7 +20,7 @@ from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
 from flexmbd.model.sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
-from flexmbd.model.time_functions import Constant, Harmonic, Ramp, Tabulated
+from flexmbd.model.time_functions import Constant, Harmonic, Integral, Linear, Ramp, Tabulated
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 
 __all__ = [
@@ -31,8 +31,10 @@ __all__ = [
     "FlexmbdError",
     "Ground",
     "Harmonic",
+    "Integral",
     "InternalError",
     "Joint",
+    "Linear",
     "Load",
     "Material",
     "ModalResult",

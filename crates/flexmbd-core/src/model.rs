@@ -73,6 +73,35 @@ pub struct BeamSpec {
     /// Gauss points of the axial and bending terms.
     #[serde(default)]
     pub integration: BeamIntegration,
+    /// Initial velocity of the nodes (None: at rest).
+    #[serde(default)]
+    pub velocity: Option<BeamVelocity>,
+}
+
+/// Initial velocity of a beam's nodes. The start-up projects every velocity onto the joints and
+/// drivers; a field that already meets them (e.g. the rigid motion of a mechanism at t = 0) is
+/// kept as given.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum BeamVelocity {
+    /// The velocity field of a rigid motion: ṙ = v + ω ẑ × (r − c) at every centre-line point r
+    /// of the reference shape, and ṙ′ = ω ẑ × r′ for its slopes.
+    RigidBody {
+        /// Velocity v of the point c [m/s].
+        translation: [f64; 2],
+        /// Angular velocity ω [rad/s], counter-clockwise positive.
+        #[serde(default)]
+        angular: f64,
+        /// The point c [m] that moves with v.
+        #[serde(default)]
+        about: [f64; 2],
+    },
+    /// [ẋ, ẏ, ẋ′, ẏ′] of every node [m/s, m/s, 1/s, 1/s], in the order of the mesh (a corner's
+    /// node once for each segment it ends or starts).
+    Nodes {
+        /// One row per node.
+        values: Vec<[f64; 4]>,
+    },
 }
 
 /// A planar rigid body with coordinates [x, y, θ] of its centre of mass.

@@ -1,4 +1,5 @@
-//! Scalar functions of time f(t) that scale loads and prescribe motion, with f′ and f″.
+//! Scalar functions of time f(t) that scale loads and prescribe motion, with f′ and f″, and their
+//! exact integrals (a motor's angle from its angular velocity).
 
 use serde::{Deserialize, Serialize};
 
@@ -10,6 +11,23 @@ pub enum TimeFunction {
     Constant {
         /// The constant value.
         value: f64,
+    },
+    /// f(t) = offset + slope · t, for all t (a drive at constant speed: θ = ω t).
+    Linear {
+        /// Rate of change df/dt [unit/s].
+        slope: f64,
+        /// Value at t = 0.
+        #[serde(default)]
+        offset: f64,
+    },
+    /// f(t) = initial + ∫₀ᵗ rate(τ) dτ, integrated exactly: a motor's angle (or a position) that
+    /// follows a prescribed angular (or linear) velocity. `rate` is not itself an integral.
+    Integral {
+        /// The rate f′(t), e.g. an angular velocity [rad/s].
+        rate: Box<TimeFunction>,
+        /// Value at t = 0.
+        #[serde(default)]
+        initial: f64,
     },
     /// Linear from `start_value` at `start_time` to `end_value` at `end_time`, constant outside.
     Ramp {
@@ -55,6 +73,11 @@ impl TimeFunction {
     pub fn evaluate(&self, t: f64) -> (f64, f64, f64) {
         match self {
             TimeFunction::Constant { value } => (*value, 0.0, 0.0),
+            TimeFunction::Linear { slope, offset } => (offset + slope * t, *slope, 0.0),
+            TimeFunction::Integral { rate, initial } => {
+                let (f, df, _) = rate.evaluate(t);
+                (initial + (rate.antiderivative(t) - rate.antiderivative(0.0)), f, df)
+            }
             TimeFunction::Ramp {
                 start_time,
                 end_time,
@@ -100,6 +123,63 @@ impl TimeFunction {
         self.evaluate(t).0
     }
 
+    /// An antiderivative G(t) with G′ = f, continuous in t (piecewise functions are integrated
+    /// piece by piece, constant extensions included). Not defined for an integral (refused by
+    /// [`TimeFunction::validate`]).
+    fn antiderivative(&self, t: f64) -> f64 {
+        match self {
+            TimeFunction::Constant { value } => value * t,
+            TimeFunction::Linear { slope, offset } => offset * t + 0.5 * slope * t * t,
+            TimeFunction::Integral { .. } => unreachable!("an integral's rate is not an integral (validate)"),
+            TimeFunction::Ramp {
+                start_time,
+                end_time,
+                start_value,
+                end_value,
+            } => {
+                let slope = (end_value - start_value) / (end_time - start_time);
+                let ramp = |u: f64| start_value * u + 0.5 * slope * u * u; // ∫ from start_time, u = τ − start_time
+                if t < *start_time {
+                    start_value * (t - start_time)
+                } else if t < *end_time {
+                    ramp(t - start_time)
+                } else {
+                    ramp(end_time - start_time) + end_value * (t - end_time)
+                }
+            }
+            TimeFunction::Harmonic {
+                amplitude,
+                frequency,
+                phase,
+                offset,
+            } => {
+                let w = 2.0 * std::f64::consts::PI * frequency;
+                if w == 0.0 {
+                    (offset + amplitude * phase.sin()) * t
+                } else {
+                    offset * t - amplitude / w * (w * t + phase).cos()
+                }
+            }
+            TimeFunction::Tabulated { times, values } => {
+                // G(times[0]) = 0; trapezoids up to the segment of t, then the part of that segment
+                let n = times.len();
+                if t <= times[0] {
+                    return values[0] * (t - times[0]);
+                }
+                let mut area = 0.0;
+                for i in 0..n - 1 {
+                    let (t0, t1, v0, v1) = (times[i], times[i + 1], values[i], values[i + 1]);
+                    if t < t1 {
+                        let slope = (v1 - v0) / (t1 - t0);
+                        return area + v0 * (t - t0) + 0.5 * slope * (t - t0) * (t - t0);
+                    }
+                    area += 0.5 * (v0 + v1) * (t1 - t0);
+                }
+                area + values[n - 1] * (t - times[n - 1])
+            }
+        }
+    }
+
     /// Checks the parameters; the message says what is allowed.
     pub fn validate(&self) -> Result<(), String> {
         let finite = |fields: &[(&str, f64)]| match fields.iter().find(|(_, v)| !v.is_finite()) {
@@ -108,6 +188,14 @@ impl TimeFunction {
         };
         match self {
             TimeFunction::Constant { value } => finite(&[("value", *value)]),
+            TimeFunction::Linear { slope, offset } => finite(&[("slope", *slope), ("offset", *offset)]),
+            TimeFunction::Integral { rate, initial } => {
+                finite(&[("initial", *initial)])?;
+                if matches!(**rate, TimeFunction::Integral { .. }) {
+                    return Err("rate must not be an integral itself".into());
+                }
+                rate.validate().map_err(|e| format!("rate: {e}"))
+            }
             TimeFunction::Ramp {
                 start_time,
                 end_time,
@@ -200,6 +288,105 @@ mod tests {
         }
         assert_eq!(fs[3].value(0.1), 0.5);
         assert!((fs[1].value(0.3) + 1.0).abs() < 1e-15);
+    }
+
+    /// ∫₀ᵗ f by composite Simpson's rule on pieces that do not straddle a kink.
+    fn simpson(f: &TimeFunction, t: f64, kinks: &[f64]) -> f64 {
+        let mut edges = vec![0.0];
+        edges.extend(kinks.iter().copied().filter(|&k| k > 0.0 && k < t));
+        edges.push(t);
+        edges
+            .windows(2)
+            .map(|w| {
+                let (a, b, n) = (w[0], w[1], 2000);
+                let h = (b - a) / n as f64;
+                let inner: f64 = (1..n)
+                    .map(|i| f.value(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
+                    .sum();
+                h / 3.0 * (f.value(a) + inner + f.value(b))
+            })
+            .sum()
+    }
+
+    #[test]
+    fn integrals_are_exact_and_their_derivatives_are_the_rate() {
+        let rates = [
+            (TimeFunction::Constant { value: 150.0 }, vec![]),
+            (
+                TimeFunction::Linear {
+                    slope: -2.0,
+                    offset: 3.0,
+                },
+                vec![],
+            ),
+            (
+                TimeFunction::Ramp {
+                    start_time: 0.1,
+                    end_time: 0.5,
+                    start_value: 1.0,
+                    end_value: -3.0,
+                },
+                vec![0.1, 0.5],
+            ),
+            (
+                TimeFunction::Ramp {
+                    start_time: -0.2,
+                    end_time: 0.35,
+                    start_value: 0.0,
+                    end_value: 150.0,
+                },
+                vec![0.35],
+            ),
+            (
+                TimeFunction::Harmonic {
+                    amplitude: 0.3,
+                    frequency: 2.0,
+                    phase: 0.4,
+                    offset: 1.0,
+                },
+                vec![],
+            ),
+            (
+                TimeFunction::Tabulated {
+                    times: vec![0.2, 0.5, 1.0],
+                    values: vec![2.0, 1.0, -1.0],
+                },
+                vec![0.2, 0.5, 1.0],
+            ),
+        ];
+        for (rate, kinks) in rates {
+            let f = TimeFunction::Integral {
+                rate: Box::new(rate.clone()),
+                initial: 0.7,
+            };
+            assert!(f.validate().is_ok());
+            assert_eq!(f.value(0.0), 0.7);
+            for t in [0.05, 0.3, 0.7, 1.5] {
+                let exact = simpson(&rate, t, &kinks);
+                assert!(
+                    (f.value(t) - 0.7 - exact).abs() < 1e-10 * (1.0 + exact.abs()),
+                    "{rate:?} t={t}"
+                );
+                check_derivatives(&f, t);
+            }
+        }
+        let nested = TimeFunction::Integral {
+            rate: Box::new(TimeFunction::Integral {
+                rate: Box::new(TimeFunction::Constant { value: 1.0 }),
+                initial: 0.0,
+            }),
+            initial: 0.0,
+        };
+        assert!(nested.validate().unwrap_err().contains("not be an integral"));
+    }
+
+    #[test]
+    fn a_linear_function_never_stops() {
+        let f = TimeFunction::Linear {
+            slope: 150.0,
+            offset: 0.5,
+        };
+        assert_eq!(f.evaluate(1e3), (0.5 + 150.0 * 1e3, 150.0, 0.0));
     }
 
     #[test]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import reprlib
 from typing import Any
 
 from flexmbd.errors import ModelError
@@ -57,4 +58,4 @@ def function(f: TimeFunction | float | None, owner: str = "time function") -> di
     try:
         return f.to_spec()
     except (AttributeError, TypeError, ValueError):
-        raise ModelError(f"{owner}: {f!r} is not a time function with numeric parameters") from None
+        raise ModelError(f"{owner}: {reprlib.repr(f)} is not a time function with numeric parameters") from None

@@ -10,7 +10,7 @@ from flexmbd.model import checks
 from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Joint, Load, Spring
 from flexmbd.model.markers import Marker
-from flexmbd.model.time_functions import TimeFunction
+from flexmbd.model.time_functions import Integral, TimeFunction
 
 
 class Connections(Declarations):
@@ -67,8 +67,14 @@ class Connections(Declarations):
         ``name.x`` / ``name.y`` / ``name.theta`` per given function."""
         if body not in self.rigid_bodies:
             raise ModelError(f"driver '{name}': no rigid body named '{body}'; known: {sorted(self.rigid_bodies)}")
+        if x is None and y is None and theta is None:
+            raise ModelError(f"driver '{name}': give at least one of x, y, theta")
+        return self._prescribe(name, body, {"x": x, "y": y, "theta": theta})
+
+    def _prescribe(self, name: str, body: str, functions: dict[str, TimeFunction | None]) -> list[Joint]:
+        """One driver ``name.COORD`` per given function of the body's coordinate COORD (x, y or theta)."""
         names = []
-        for coord, f in (("x", x), ("y", y), ("theta", theta)):
+        for coord, f in functions.items():
             if f is not None:
                 driver = self._claim("joint", f"{name}.{coord}")
                 self._joints.append(
@@ -80,9 +86,37 @@ class Connections(Declarations):
                     }
                 )
                 names.append(Joint(driver))
-        if not names:
-            raise ModelError(f"driver '{name}': give at least one of x, y, theta")
         return names
+
+    @declared
+    def add_motor(
+        self,
+        name: str,
+        body: str,
+        *,
+        omega: TimeFunction | float | None = None,
+        vx: TimeFunction | float | None = None,
+        vy: TimeFunction | float | None = None,
+    ) -> list[Joint]:
+        """Drives a rigid body at a prescribed angular velocity ω(t) [rad/s] and/or velocity vx(t), vy(t) [m/s] of its
+        centre of mass (a motor, a linear actuator): the coordinate follows as θ(t) = θ₀ + ∫₀ᵗ ω dτ from the body's
+        initial angle θ₀ (x and y alike), integrated exactly (``Integral``). A number is a constant speed. One
+        driver ``name.theta`` / ``name.x`` / ``name.y`` per given rate. Starting at full speed needs the initial
+        velocities of that motion (``add_rigid_body(velocity=…)``, ``add_beam(velocity=…)``); a ``Ramp`` of the
+        speed starts smoothly."""
+        if body not in self.rigid_bodies:
+            raise ModelError(f"motor '{name}': no rigid body named '{body}'; known: {sorted(self.rigid_bodies)}")
+        initial = self.rigid_bodies[body]
+        start = {"x": initial["position"][0], "y": initial["position"][1], "theta": initial["angle"]}
+        rates = {"x": vx, "y": vy, "theta": omega}
+        if all(rate is None for rate in rates.values()):
+            raise ModelError(f"motor '{name}': give at least one of omega, vx, vy")
+        angles: dict[str, TimeFunction | None] = {}
+        for coord, rate in rates.items():
+            if isinstance(rate, Integral):
+                raise ModelError(f"motor '{name}': the rate of {coord} must be a speed, not an Integral")
+            angles[coord] = None if rate is None else Integral(rate, initial=start[coord])
+        return self._prescribe(name, body, angles)
 
     @declared
     def add_prescribed_node(

@@ -1,18 +1,21 @@
 """Plain-data (JSON-compatible) encoding of the model-building values: markers, sections, materials and time
-functions become ``{"type": class name, **fields}``; tuples become lists."""
+functions become ``{"type": class name, **fields}``; tuples and arrays become lists."""
 
 from __future__ import annotations
 
 import dataclasses
 from typing import Any
 
+import numpy as np
+
 from flexmbd.errors import ModelError
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.sections import Material, Section
-from flexmbd.model.time_functions import Constant, Harmonic, Ramp, Tabulated
+from flexmbd.model.time_functions import Constant, Harmonic, Integral, Linear, Ramp, Tabulated
 
 _TYPES = {
-    cls.__name__: cls for cls in (Ground, BodyPoint, BeamPoint, Section, Material, Constant, Ramp, Harmonic, Tabulated)
+    cls.__name__: cls
+    for cls in (Ground, BodyPoint, BeamPoint, Section, Material, Constant, Linear, Ramp, Harmonic, Tabulated, Integral)
 }
 
 
@@ -24,6 +27,8 @@ def encode(value: Any) -> Any:
         }
     if isinstance(value, list | tuple):
         return [encode(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return value.tolist()
     if isinstance(value, dict):
         return {k: encode(v) for k, v in value.items()}
     return value

@@ -7,6 +7,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+import numpy as np
+
 
 class _TimeFunction:
     """A function's description for the core: its ``kind`` and its parameters as floats."""
@@ -19,7 +21,10 @@ class _TimeFunction:
 
 
 def _floats(value: Any) -> Any:
-    return [float(v) for v in value] if isinstance(value, list | tuple) else float(value)
+    """A number as a float, a sequence or array of numbers as a list of floats."""
+    if isinstance(value, int | float):
+        return float(value)
+    return np.asarray(value, dtype=float).ravel().tolist()
 
 
 @dataclass(frozen=True)
@@ -30,9 +35,19 @@ class Constant(_TimeFunction):
     value: float = 1.0
 
 
+@dataclass(frozen=True)
+class Linear(_TimeFunction):
+    """f(t) = offset + slope·t for every t (t in s): a drive at constant speed, θ = ω·t, that never stops."""
+
+    kind: ClassVar[str] = "linear"
+    slope: float
+    offset: float = 0.0
+
+
 @dataclass(frozen=True, kw_only=True)
 class Ramp(_TimeFunction):
-    """Linear from ``start_value`` at ``start_time`` to ``end_value`` at ``end_time`` [s], constant outside."""
+    """Linear from ``start_value`` at ``start_time`` to ``end_value`` at ``end_time`` [s], constant outside: it
+    holds ``end_value`` after ``end_time`` (for θ = ω·t without end, use ``Linear``)."""
 
     kind: ClassVar[str] = "ramp"
     start_time: float
@@ -55,11 +70,27 @@ class Harmonic(_TimeFunction):
 
 @dataclass(frozen=True)
 class Tabulated(_TimeFunction):
-    """Piecewise linear through (times[i], values[i]), constant beyond the ends; times strictly increasing."""
+    """Piecewise linear through (times[i], values[i]), constant beyond the ends; times [s] strictly increasing
+    (sequences or numpy arrays)."""
 
     kind: ClassVar[str] = "tabulated"
     times: Sequence[float]
     values: Sequence[float]
 
 
-TimeFunction = Constant | Ramp | Harmonic | Tabulated
+@dataclass(frozen=True)
+class Integral(_TimeFunction):
+    """f(t) = initial + ∫₀ᵗ rate(τ) dτ, integrated exactly in the core: the angle [rad] of a motor whose angular
+    velocity [rad/s] is ``rate`` (or a position [m] from a velocity [m/s]); f′ = rate, f″ = rate′. ``rate`` is any
+    other time function, or a number for a constant rate."""
+
+    kind: ClassVar[str] = "integral"
+    rate: Constant | Linear | Ramp | Harmonic | Tabulated | float
+    initial: float = 0.0
+
+    def to_spec(self) -> dict[str, Any]:
+        rate = Constant(self.rate) if isinstance(self.rate, int | float) else self.rate
+        return {"kind": self.kind, "rate": rate.to_spec(), "initial": float(self.initial)}
+
+
+TimeFunction = Constant | Linear | Ramp | Harmonic | Tabulated | Integral

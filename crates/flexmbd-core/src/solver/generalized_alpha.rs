@@ -13,6 +13,7 @@ use super::newton_failure::NewtonFailure;
 use super::options::DynamicOptions;
 use super::recorder::Recorder;
 use super::results::SolverStats;
+use super::start_up::StartUpCorrection;
 use crate::error::{Error, Result};
 use crate::linalg::Lu;
 use crate::system::{MatrixCoefficients, System};
@@ -113,6 +114,8 @@ pub(super) struct Integrator<'a> {
     pub(super) multiplier_scale: f64,
     /// Why the last rejected step failed.
     pub(super) failure: NewtonFailure,
+    /// How far the start-up moved the initial velocities.
+    pub(super) start_up: StartUpCorrection,
 }
 
 impl<'a> Integrator<'a> {
@@ -134,6 +137,7 @@ impl<'a> Integrator<'a> {
             last_rate: 0.5,
             multiplier_scale: 0.0,
             failure: NewtonFailure::None,
+            start_up: StartUpCorrection::default(),
         }
     }
 
@@ -202,6 +206,7 @@ impl<'a> Integrator<'a> {
         for i in 0..n {
             v[i] += rhs[i];
         }
+        self.start_up = StartUpCorrection::new(&rhs[..n], &v);
         let mut conv = vec![0.0; m];
         s.constraint_convective_term(&q, &v, &mut conv);
         s.residual(&q, &v, None, &lambda0, 0.0, 1.0, &mut rhs);

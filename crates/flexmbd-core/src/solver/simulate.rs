@@ -207,6 +207,7 @@ pub fn simulate(
     if outcome.is_ok() {
         recorder.results.warnings = watch.warnings(opts, &stats);
     }
+    recorder.results.warnings.extend(integrator.start_up.warning(system));
     recorder.results.stats = stats;
     (recorder.results, outcome)
 }

@@ -17,7 +17,7 @@ use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
-use crate::model::{MarkerSpec, ModelSpec, SensorQuantity, StressMethod};
+use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SensorQuantity, StressMethod};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
@@ -46,7 +46,7 @@ struct PartsBuilder<'a> {
 }
 
 impl PartsBuilder<'_> {
-    /// Adds beam `b`: its nodes' coordinates (initially at rest) and its elements.
+    /// Adds beam `b`: its nodes' coordinates and initial velocities, and its elements.
     fn add_beam(&mut self, b: &crate::model::BeamSpec) -> Result<()> {
         let item = b.name.as_str();
         let geometry = BeamGeometry::new(item, &b.points, b.elements)?;
@@ -78,7 +78,7 @@ impl PartsBuilder<'_> {
         for n in &nodes {
             self.q0.extend_from_slice(n);
         }
-        self.v0.resize(self.q0.len(), 0.0);
+        self.v0.extend(initial_velocities(b, &nodes)?.iter().flatten());
         let (elements, element_dofs) = (0..geometry.elements())
             .map(|el| {
                 let [n0, n1] = geometry.element_nodes(el);
@@ -353,4 +353,58 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         q0: b.q0,
         v0: b.v0,
     })
+}
+
+/// The initial [ẋ, ẏ, ẋ′, ẏ′] of every node of beam `b`, whose reference nodes are `nodes`.
+fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>> {
+    let item = b.name.as_str();
+    match &b.velocity {
+        None => Ok(vec![[0.0; 4]; nodes.len()]),
+        Some(BeamVelocity::RigidBody {
+            translation,
+            angular,
+            about,
+        }) => {
+            for (field, x) in [
+                ("velocity.translation[0]", translation[0]),
+                ("velocity.translation[1]", translation[1]),
+                ("velocity.angular", *angular),
+                ("velocity.about[0]", about[0]),
+                ("velocity.about[1]", about[1]),
+            ] {
+                finite(item, field, x)?;
+            }
+            let w = *angular;
+            Ok(nodes
+                .iter()
+                .map(|[x, y, dx, dy]| {
+                    [
+                        translation[0] - w * (y - about[1]),
+                        translation[1] + w * (x - about[0]),
+                        -w * dy,
+                        w * dx,
+                    ]
+                })
+                .collect())
+        }
+        Some(BeamVelocity::Nodes { values }) => {
+            if values.len() != nodes.len() {
+                return Err(Error::model(
+                    item,
+                    "velocity.values",
+                    format!(
+                        "{} rows given; the mesh has {} nodes (a corner's node once for each segment it ends or starts), one row [ẋ, ẏ, ẋ′, ẏ′] each",
+                        values.len(),
+                        nodes.len()
+                    ),
+                ));
+            }
+            for (i, row) in values.iter().enumerate() {
+                for (k, &x) in row.iter().enumerate() {
+                    finite(item, &format!("velocity.values[{i}][{k}]"), x)?;
+                }
+            }
+            Ok(values.clone())
+        }
+    }
 }

@@ -88,6 +88,24 @@ impl System {
     pub fn dim(&self) -> usize {
         self.ndof + self.ncon
     }
+
+    /// The coordinate `dof` in words: "beam 'rod', node 3, y′" or "rigid body 'crank', θ".
+    pub fn coordinate_name(&self, dof: usize) -> String {
+        for b in &self.beams {
+            let local = dof.wrapping_sub(b.first_dof);
+            if local < 4 * b.geometry.nodes() {
+                let which = ["x", "y", "x′", "y′"][local % 4];
+                return format!("beam '{}', node {}, {which}", b.name, local / 4);
+            }
+        }
+        for r in &self.rigid_bodies {
+            let local = dof.wrapping_sub(r.first_dof);
+            if local < 3 {
+                return format!("rigid body '{}', {}", r.name, ["x", "y", "θ"][local]);
+            }
+        }
+        format!("coordinate {dof}")
+    }
 }
 
 #[cfg(test)]

@@ -21,6 +21,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             axial_strain: Default::default(),
             curvature: Default::default(),
             integration: Default::default(),
+            velocity: None,
         }],
         joints: vec![JointSpec::Fixed {
             name: "clamp".into(),

@@ -60,6 +60,14 @@ class ConstantFunction(Table):
     value: Number = 1.0
 
 
+class LinearFunction(Table):
+    """f(t) = offset + slope·t for every t (θ = ω·t of a drive at constant speed)."""
+
+    kind: Literal["linear"]
+    slope: Number
+    offset: Number = 0.0
+
+
 class RampFunction(Table):
     """Linear from start_value at start_time to end_value at end_time [s], constant outside."""
 
@@ -102,8 +110,23 @@ class TabulatedFunction(Table):
         return self
 
 
+RateFunction = Annotated[
+    ConstantFunction | LinearFunction | RampFunction | HarmonicFunction | TabulatedFunction,
+    Field(discriminator="kind"),
+]
+
+
+class IntegralFunction(Table):
+    """f(t) = initial + ∫₀ᵗ rate dτ (a motor's angle from its angular velocity), integrated exactly."""
+
+    kind: Literal["integral"]
+    rate: RateFunction
+    initial: Number = 0.0
+
+
 TimeFunction = Annotated[
-    ConstantFunction | RampFunction | HarmonicFunction | TabulatedFunction, Field(discriminator="kind")
+    ConstantFunction | LinearFunction | RampFunction | HarmonicFunction | TabulatedFunction | IntegralFunction,
+    Field(discriminator="kind"),
 ]
 
 
@@ -111,12 +134,15 @@ TimeFunction = Annotated[
 def _time_function(f: TimeFunction) -> tf.TimeFunction: ...
 @overload
 def _time_function(f: None) -> None: ...
-def _time_function(f: TimeFunction | None) -> tf.TimeFunction | None:
+def _time_function(f: TimeFunction | RateFunction | None) -> tf.TimeFunction | None:
     if f is None:
         return None
+    if isinstance(f, IntegralFunction):
+        return tf.Integral(_time_function(f.rate), initial=f.initial)  # type: ignore[arg-type]
     fields = f.model_dump(exclude={"kind"})
     return {
         "constant": tf.Constant,
+        "linear": tf.Linear,
         "ramp": tf.Ramp,
         "harmonic": tf.Harmonic,
         "tabulated": tf.Tabulated,
@@ -225,6 +251,17 @@ class BeamTable(Table):
     curvature: Literal["material", "geometric"] = "material"
     axial_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
     bending_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
+    velocity: tuple[Velocity, Velocity] = (0.0, 0.0)
+    angular_velocity: AngularVelocity = 0.0
+    about: Point | None = None
+    node_velocities: list[tuple[Number, Number, Number, Number]] | None = None
+
+    @model_validator(mode="after")
+    def _one_velocity(self) -> BeamTable:
+        rigid = self.velocity != (0.0, 0.0) or self.angular_velocity != 0.0 or self.about is not None
+        if self.node_velocities is not None and rigid:
+            raise ValueError("give node_velocities or velocity/angular_velocity/about, not both")
+        return self
 
     @model_validator(mode="after")
     def _finite_length(self) -> BeamTable:
@@ -287,6 +324,30 @@ class PrescribedMotion(Table):
         return self
 
 
+class Motor(Table):
+    """A rigid body driven at angular velocity ``omega`` [rad/s] and/or velocity ``vx``, ``vy`` [m/s] (a number or
+    a time function of the speed); the angle and position follow from the body's initial ones."""
+
+    type: Literal["motor"]
+    body: ItemName
+    omega: RateFunction | AngularVelocity | None = None
+    vx: RateFunction | Velocity | None = None
+    vy: RateFunction | Velocity | None = None
+
+    @model_validator(mode="after")
+    def _any(self) -> Motor:
+        if self.omega is None and self.vx is None and self.vy is None:
+            raise ValueError("give at least one of omega, vx, vy")
+        return self
+
+    def rates(self) -> dict[str, tf.TimeFunction | float | None]:
+        """The API's ``omega``, ``vx``, ``vy``."""
+        return {
+            k: v if v is None or isinstance(v, float) else _time_function(v)
+            for k, v in (("omega", self.omega), ("vx", self.vx), ("vy", self.vy))
+        }
+
+
 class PrescribedNode(Table):
     """One coordinate of a beam node (numbered from 0 along the beam) as a function of time [m or –]."""
 
@@ -298,7 +359,14 @@ class PrescribedNode(Table):
 
 
 JointTable = Annotated[
-    ClampJoint | PinToGroundJoint | RevoluteJoint | WeldJoint | PrismaticJoint | PrescribedMotion | PrescribedNode,
+    ClampJoint
+    | PinToGroundJoint
+    | RevoluteJoint
+    | WeldJoint
+    | PrismaticJoint
+    | PrescribedMotion
+    | Motor
+    | PrescribedNode,
     Field(discriminator="type"),
 ]
 

@@ -28,6 +28,7 @@ from flexmbd.io.model_file.items import (
     KinematicSensor,
     LoadTable,
     MarkerTable,
+    Motor,
     PinToGroundJoint,
     PrescribedMotion,
     PrescribedNode,
@@ -214,6 +215,10 @@ class LoadedModel:
             curvature=b.curvature,
             axial_points=b.axial_points,
             bending_points=b.bending_points,
+            velocity=b.velocity,
+            angular_velocity=b.angular_velocity,
+            about=b.about,
+            node_velocities=b.node_velocities,
         )
 
     def _add_rigid_body(self, model: Model, name: str, b: RigidBodyTable) -> None:
@@ -233,6 +238,13 @@ class LoadedModel:
             model.add_prescribed_motion(
                 name, j.body, x=_time_function(j.x), y=_time_function(j.y), theta=_time_function(j.theta)
             )
+            return
+        if isinstance(j, Motor):
+            if j.body not in model.rigid_bodies:
+                raise self.error(
+                    (*field, "body"), f"no rigid body named {shown(j.body)}; defined: {listed(model.rigid_bodies)}"
+                )
+            model.add_motor(name, j.body, **j.rates())
             return
         if isinstance(j, PrescribedNode):
             if j.beam not in model.beams:
