@@ -12,6 +12,7 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+import pandas as pd
 import pytest
 from flexmbd.cli import app
 from flexmbd.io.results_file import read_results
@@ -77,6 +78,8 @@ def test_run_writes_the_promised_files(seed_run_dir: Path):
     out = seed_run_dir
     for name in ("model.toml", "results.h5", "sensors.csv", "run.json", "report.html", "summary.json"):
         assert (out / name).is_file(), name
+    # the paper's example: its figures are referred to the paper's
+    assert "Deformed shapes (paper Fig. 6)" in (out / "report.html").read_text(encoding="utf-8")
     for n in (2, 6, 8, 12):
         with h5py.File(out / "mesh_study" / f"elements_{n}.h5", "r") as f:
             assert f.attrs["status"] == "completed" and f["t"][-1] == pytest.approx(0.3)
@@ -93,8 +96,11 @@ def test_sensor_columns_hold_the_stress_recomputed_from_the_state(seed_run_dir: 
     from the stored state at the middle of element 1, y = ±0.5 mm."""
     with open(seed_run_dir / "sensors.csv") as f:
         rows = list(csv.reader(f))
-    header, table = rows[0], np.array(rows[1:], dtype=float)
+    header, units, table = rows[0], rows[1], np.array(rows[2:], dtype=float)
     assert header[:5] == ["t", "tip_x", "tip_y", "sigma_e1_mid_top", "sigma_e1_mid_bottom"]
+    assert units[:5] == ["s", "m", "m", "Pa", "Pa"]
+    frame = pd.read_csv(seed_run_dir / "sensors.csv", header=[0, 1])
+    np.testing.assert_array_equal(frame[("tip_y", "m")], table[:, 2])
     _, result = read_results(seed_run_dir / "results.h5")
     np.testing.assert_array_equal(table[:, 0], result.t)
     section = result.section_at("FB", 0, 0.5, fibres=(0.5e-3, -0.5e-3))
@@ -113,7 +119,7 @@ def test_a_solver_failure_exits_1_and_keeps_the_partial_results(tmp_path: Path):
     assert partial.status == "failed"
     assert json.loads((tmp_path / "run.json").read_text())["status"] == "failed"
     rows = (tmp_path / "sensors.csv").read_text().splitlines()
-    assert len(rows) - 1 == len(partial.t) >= 1
+    assert len(rows) - 2 == len(partial.t) >= 1  # the names and units rows, then one row per output
 
 
 def test_report_needs_a_run_directory(tmp_path: Path):

@@ -159,7 +159,7 @@ def test_beam_assessment_finds_the_root_and_matches_a_single_point(tmp_path) -> 
     assert beam.damage.shape == (8 * 5, 2)
     summary = beam.to_dict()
     assert (summary["worst_damage_per_repeat"], summary["arc_length"], summary["fibre"]) == (damage, s, fibre)
-    assert summary["life_repeats"] == 1.0 / damage and summary["life_hours"] == beam.life_hours()
+    assert summary["life_repeats"] == 1.0 / damage and summary["life_hours"] == beam.life_hours
 
 
 def test_beam_summary_has_no_life_without_damage(tmp_path) -> None:
@@ -391,7 +391,7 @@ def test_a_window_assesses_only_its_outputs(tmp_path) -> None:
     history = result.fibre_stress("FB", s, fibre)[inside]
     single = fatigue.miner_damage(fatigue.count_cycles(history, residue="repeat"), curve)
     assert single.total == pytest.approx(damage, rel=1e-12)
-    assert beam.life_hours() == pytest.approx(0.149 / damage / 3600, rel=1e-12)
+    assert beam.life_hours == pytest.approx(0.149 / damage / 3600, rel=1e-12)
     assert beam.to_dict()["window_s"] == list(beam.window)
     whole = fatigue.assess_beam(result, "FB", curve)
     assert whole.window == (0.0, pytest.approx(0.3)) and whole.worst[0] != damage

@@ -164,7 +164,7 @@ def test_sigterm_saves_everything_like_ctrl_c_with_exit_143(tmp_path: Path):
         assert (f.attrs["status"], f.attrs["message"]) == ("interrupted", "terminated by SIGTERM")
     run = json.loads((tmp_path / "run.json").read_text())
     assert (run["status"], run["message"]) == ("interrupted", "terminated by SIGTERM")
-    table = np.loadtxt(tmp_path / "sensors.csv", delimiter=",", skiprows=1)
+    table = np.loadtxt(tmp_path / "sensors.csv", delimiter=",", skiprows=2)
     np.testing.assert_array_equal(table[:, 0], result.t)
     assert 0 < result.t[-1] < 24
     tally("kills: SIGTERM during flexmbd run", "exit 143, everything saved", "SIGTERM 0.8 s into the simulation")

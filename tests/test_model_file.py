@@ -15,7 +15,15 @@ import pytest
 from flexmbd.cli import app
 from flexmbd.examples import seed_model
 from flexmbd.io.model_file import ModelFileError, load_model_file
-from flexmbd.units import Angle, AngularVelocity, Frequency, PositiveInertia, PositiveLength, PositivePressure, Velocity
+from flexmbd.units import (
+    Angle,
+    AngularVelocity,
+    Frequency,
+    NonNegativeInertia,
+    PositiveLength,
+    PositivePressure,
+    Velocity,
+)
 from pydantic import TypeAdapter, ValidationError
 from typer.testing import CliRunner
 
@@ -130,7 +138,7 @@ def test_the_all_items_model_runs():
         (PositivePressure, "2.07e5 N/mm^2", 207e9),
         (PositiveLength, "1 mm", 1e-3),
         (PositiveLength, "0.5 in", 0.0127),
-        (PositiveInertia, "1.58 g*cm^2", 1.58e-7),
+        (NonNegativeInertia, "1.58 g*cm^2", 1.58e-7),
         (Angle, "90 deg", math.pi / 2),
         (Velocity, "36 km/h", 10.0),
         (PositiveLength, 0.25, 0.25),

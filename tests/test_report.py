@@ -234,7 +234,7 @@ def test_summary_numbers_equal_values_recomputed_from_the_results(run_dir: Path,
     assert summary["max_stress"]["arc_length"] == table.points.arc_length[ip]
     assert summary["max_stress"]["fibre"] == ("top", "bottom")[jf]
 
-    tip_y = np.loadtxt(run_dir / "sensors.csv", delimiter=",", skiprows=1)[:, 1 + list(result.sensors).index("tip_y")]
+    tip_y = np.loadtxt(run_dir / "sensors.csv", delimiter=",", skiprows=2)[:, 1 + list(result.sensors).index("tip_y")]
     k = np.argmax(np.abs(tip_y - tip_y[0]))
     assert summary["max_tip_deflection"]["change"] == abs(tip_y[k] - tip_y[0])
     assert summary["max_tip_deflection"]["time"] == result.t[k]
@@ -356,3 +356,11 @@ def test_report_renders_in_headless_chromium_with_every_image_loaded(
     assert seen["embedded"] == expected_images
     assert seen["external"] == 0
     assert seen["status"].startswith(status)
+
+
+def test_captions_name_the_model_and_not_the_paper(run_dir: Path) -> None:
+    """A user's model is not the paper's example: its captions name it; only the paper's example (its title,
+    ``SEED_TITLE``) refers to the paper's figures (tests/test_cli.py)."""
+    page = (run_dir / "report.html").read_text(encoding="utf-8")
+    assert "paper Fig." not in page
+    assert "Deformed shapes of Seed wire &lt;0.5 s&gt; &amp; tip body" in page

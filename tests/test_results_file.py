@@ -39,6 +39,12 @@ def test_round_trip_is_bit_for_bit_and_the_model_reruns(tmp_path) -> None:
     np.testing.assert_array_equal(read.fibre_stress("FB", 0.05, "top"), result.sensors["sigma_e1_mid_top"])
     with h5py.File(path) as f:
         assert f.attrs["units"] == "SI" and f.attrs["format"] == "flexmbd-results"
+        units = {}
+        f.visititems(lambda name, node: units.update({name: node.attrs.get("unit")}) if "shape" in dir(node) else None)
+    # every dataset says its unit; a sensor's is its column's
+    assert None not in units.values() and len(units) > 20
+    assert (units["t"], units["sensors/sigma_e1_mid_top"], units["sensors/tip_y"]) == ("s", "Pa", "m")
+    assert units["reactions/clamp"] == "N, N, N·m" and units["energies/kinetic"] == "J"
 
 
 def test_a_file_written_before_the_balance_was_stored_still_reads(tmp_path) -> None:
@@ -143,9 +149,10 @@ def test_sensors_csv_has_t_and_every_sensor_column(tmp_path) -> None:
     result = _seed_with_stress().simulate(0.01, fm.SolverOptions(dt=1e-4, output_interval=1e-3))
     path = tmp_path / "sensors.csv"
     result.to_csv(path)
-    header = path.read_text().splitlines()[0].split(",")
+    header, units = (row.split(",") for row in path.read_text(encoding="utf-8").splitlines()[:2])
     assert header[0] == "t" and set(header[1:]) == set(result.sensors)
-    table = np.loadtxt(path, delimiter=",", skiprows=1)
+    assert units[0] == "s" and units[header.index("tip_y")] == "m" and units[header.index("clamp_reaction_mz")] == "N·m"
+    table = np.loadtxt(path, delimiter=",", skiprows=2)
     np.testing.assert_array_equal(table[:, 0], result.t)
     np.testing.assert_array_equal(table[:, header.index("tip_y")], result.sensors["tip_y"])
 

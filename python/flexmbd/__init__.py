@@ -1,5 +1,12 @@
 """flexmbd: planar flexible multibody dynamics with ANCF beams — motion, dynamic stress and fatigue from one
-simulation. SI units throughout (m, kg, s, N, Pa, rad)."""
+simulation. SI units throughout (m, kg, s, N, Pa, rad).
+
+The model-building API is here; the rest is reached as attributes, imported on first use: ``flexmbd.fatigue``
+(counting, S–N curves, damage), ``flexmbd.stress`` (stress methods), ``flexmbd.figures`` (the report's figures),
+and the subpackages ``model``, ``post``, ``io``, ``report``, ``study``, ``examples``."""
+
+import importlib
+from types import ModuleType
 
 from flexmbd._core import __version__
 from flexmbd.errors import (
@@ -64,3 +71,22 @@ __all__ = [
     "read_results",
     "rectangular_section",
 ]
+
+#: attribute → module, imported on first use (the figures bring matplotlib, the studies dask)
+_SUBMODULES = {
+    "fatigue": "flexmbd.post.fatigue",
+    "stress": "flexmbd.post.stress",
+    "figures": "flexmbd.report.figures",
+    "model": "flexmbd.model",
+    "post": "flexmbd.post",
+    "io": "flexmbd.io",
+    "report": "flexmbd.report",
+    "study": "flexmbd.study",
+    "examples": "flexmbd.examples",
+}
+
+
+def __getattr__(name: str) -> ModuleType:
+    if name in _SUBMODULES:
+        return importlib.import_module(_SUBMODULES[name])
+    raise AttributeError(f"module 'flexmbd' has no attribute {name!r}")

@@ -375,7 +375,7 @@ def fatigue(
         table.title = f"fatigue of {results}, outputs from t = {beam.window[0]:g} s to {beam.window[1]:g} s"
         summary["beams"][name] = beam.to_dict()
         table.add_row(
-            name, f"{d:.3e}", f"{s:.4f}", str(element), fibre, f"{beam.life_repeats():.3e}", f"{beam.life_hours():.3e}"
+            name, f"{d:.3e}", f"{s:.4f}", str(element), fibre, f"{beam.life_repeats:.3e}", f"{beam.life_hours:.3e}"
         )
     Console().print(table)
     if json_out:

@@ -12,6 +12,9 @@ from flexmbd.model.markers import BeamPoint, BodyPoint
 from flexmbd.model.model import Model
 from flexmbd.model.sections import Material, Section
 
+#: the title of the paper's example (examples/seed/seed.toml); a report of a run so titled refers its figures to the
+#: paper's
+SEED_TITLE = "Seo, Jung & Park (2004): flexible wire with a tip body under gravity"
 SEED_AREA = 785.4e-9
 SEED_SECOND_MOMENT = 4.909e-14
 

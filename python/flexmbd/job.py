@@ -6,7 +6,7 @@ The directory receives (layout in ``docs/report.md``):
 - ``run.json``: how the run went and what the report needs, written first with status "running" and again when the
   run has ended;
 - ``results.h5``: the main simulation with the full state (``flexmbd.io.results_file``), written while it runs;
-- ``sensors.csv``: ``t`` [s] and one column per sensor column;
+- ``sensors.csv``: ``t`` [s] and one column per sensor column, a names row and a units row;
 - ``mesh_study/elements_N.h5``: the mesh study's runs (sensors only), if the file defines one;
 - ``report.html`` with ``figures/``, ``paraview/`` and ``summary.json``, unless the report is switched off.
 

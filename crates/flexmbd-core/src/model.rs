@@ -112,7 +112,9 @@ pub struct RigidBodySpec {
     pub name: String,
     /// Mass m [kg].
     pub mass: f64,
-    /// Moment of inertia about the centre of mass J [kg·m²].
+    /// Moment of inertia about the centre of mass J [kg·m²], ≥ 0 (zero only for a body that
+    /// cannot turn).
+    #[serde(default)]
     pub inertia: f64,
     /// Centre of mass [m].
     pub position: [f64; 2],

@@ -13,7 +13,8 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>``; ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
   Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
   recomputed for files written before it was stored); ``constraint_violation``; and with the full state
-  ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon).
+  ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon). Every dataset has an attribute
+  ``unit`` (``results_format.UNITS``; a sensor column's from the core; files written before it have none).
 
 Crash consistency. The file is created as ``NAME.partial`` with every dataset, switched to HDF5's single-writer /
 multiple-reader mode (SWMR, ``libver="latest"``), and only then renamed to ``NAME``: in that mode HDF5 orders its

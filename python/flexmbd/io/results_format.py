@@ -16,6 +16,22 @@ ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipat
 STATE = ("q", "v", "a", "lambda")
 STEPS = ("step_size", "accepted_steps", "rejected_steps")
 """The step history, datasets ``solver/<name>``, one row per output."""
+UNITS = {
+    "t": "s",
+    "reactions": "N, N, N·m",
+    "energies": "J",
+    "constraint_violation": "m (position rows), 1 (direction rows)",
+    "solver/step_size": "s",
+    "solver/accepted_steps": "1",
+    "solver/rejected_steps": "1",
+    "state/q": "m (positions), 1 (slopes), rad (angles)",
+    "state/v": "m/s, 1/s, rad/s",
+    "state/a": "m/s², 1/s², rad/s²",
+    "state/lambda": "N for a position row, N·m for a direction or angle row",
+}
+"""The ``unit`` attribute of every dataset, by name or by group (a sensor's is its column's unit); a dataset of
+several columns (reactions: F_x, F_y, M_z) lists one unit per column, a state the units of its kinds of
+coordinates."""
 INTERRUPTED = "interrupted by the user (Ctrl-C)"
 UNFINISHED = "did not finish (killed or still running)"
 # HDF5's exceptions for a failed write (disk full, file-size limit, I/O error): OSError from writes, RuntimeError

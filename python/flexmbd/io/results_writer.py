@@ -19,6 +19,7 @@ from flexmbd.io.results_format import (
     INTERRUPTED,
     STATE,
     STEPS,
+    UNITS,
     VERSION,
     WRITE_FAILURES,
     abandon,
@@ -37,6 +38,7 @@ class ResultsWriter:
         self.path = Path(path)
         self._joints = system.joints
         self._columns = [column for column, *_ in system.sensor_columns]
+        self._units = {f"sensors/{column}": unit for column, _, _, unit in system.sensor_columns}
         self._written = 0  # rows written to every dataset and flushed
         self._t_written = 0.0  # the time of the last of them [s]
         self._failure = ""  # why writing stopped
@@ -84,11 +86,13 @@ class ResultsWriter:
             raise ResultsWriteError(f"cannot create the results file {self.path}: {self._failure}") from None
 
     def _create(self, name: str, row: tuple[int, ...], fill: float = 0.0) -> None:
+        """An extendable dataset of rows ``row`` with its ``unit`` attribute (``UNITS``)."""
         assert self._file is not None
         # kept open: closing a dataset flushes it, and a failure there could not be caught
-        self._sets[name] = self._file.create_dataset(
+        self._sets[name] = dataset = self._file.create_dataset(
             name, shape=(0, *row), maxshape=(None, *row), dtype="f8", chunks=(1024, *row), fillvalue=fill
         )
+        dataset.attrs["unit"] = self._units.get(name) or UNITS.get(name) or UNITS[name.split("/")[0]]
 
     def _stop(self, error: BaseException) -> None:
         self._failure = hdf5_reason(error)

@@ -1,4 +1,5 @@
-"""The sensors of a run as CSV: a ``t`` column [s] and one column per sensor column (SI units)."""
+"""The sensors of a run as CSV: a ``t`` column [s] and one column per sensor column (SI units), under two header
+rows: the column names, then their units (pandas: ``header=[0, 1]``, or ``skiprows=[1]`` for the names alone)."""
 
 from __future__ import annotations
 
@@ -14,9 +15,12 @@ if TYPE_CHECKING:
 
 
 def write_sensors_csv(result: SimulationResult, path: str | Path) -> None:
-    """Sensors as CSV: a ``t`` column [s] and one column per sensor column, 17 significant digits (exact); always
-    whole (``written_whole``)."""
+    """Sensors as CSV: the names row (``t`` and every sensor column), the units row (``s`` and each column's SI
+    unit, "–" for a strain), then one row per output, 17 significant digits (exact); always whole
+    (``written_whole``)."""
+    units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
     names = list(result.sensors)
     table = np.column_stack([result.t, *(result.sensors[c] for c in names)])
+    header = ",".join(["t", *names]) + "\n" + ",".join(["s", *(units[c] for c in names)])
     with written_whole(Path(path)) as partial:
-        np.savetxt(partial, table, delimiter=",", header=",".join(["t", *names]), comments="", fmt="%.17g")
+        np.savetxt(partial, table, delimiter=",", header=header, comments="", fmt="%.17g", encoding="utf-8")

@@ -118,7 +118,8 @@ class Bodies(Declarations):
         velocity: Sequence[float] = (0.0, 0.0, 0.0),
     ) -> RigidBody:
         """Adds a rigid body of mass m [kg] and inertia J [kg·m²] about its centre of mass at ``position`` [m],
-        orientation ``angle`` [rad], initial velocity (vx, vy, ω) [m/s, m/s, rad/s]."""
+        orientation ``angle`` [rad], initial velocity (vx, vy, ω) [m/s, m/s, rad/s]. J may be 0 for a body that
+        cannot turn (on a prismatic joint, or welded)."""
         self._claim("rigid body", name)
         owner = f"rigid body '{name}'"
         vel = [checks.number(owner, f"velocity[{i}]", v) for i, v in enumerate(velocity)]

@@ -219,26 +219,28 @@ class BeamFatigue:
     def worst(self) -> tuple[float, float, int, str]:
         return self.hot_spots[0]
 
+    @property
     def life_repeats(self) -> float:
         """Life in repeats of the history at the worst point, 1/D (∞ for no damage)."""
         return _core.life_repeats(self.worst[0])
 
+    @property
     def life_hours(self) -> float:
-        """Life in hours at the worst point, (1/D) T/3600 with T the history's duration."""
+        """Life in hours at the worst point, (1/D) T/3600 with T the history's duration [s] (∞ for no damage)."""
         return _core.life_hours(self.worst[0], self.history_duration)
 
     def to_dict(self) -> dict[str, Any]:
         """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the
         hot spots as plain data (arc lengths in m) and the warnings."""
         d, s, element, fibre = self.worst
-        life = self.life_repeats()
+        life = self.life_repeats
         return {
             "worst_damage_per_repeat": d,
             "arc_length": s,
             "element": element,
             "fibre": fibre,
             "life_repeats": life if math.isfinite(life) else None,
-            "life_hours": self.life_hours() if math.isfinite(life) else None,
+            "life_hours": self.life_hours if math.isfinite(life) else None,
             "history_duration_s": self.history_duration,
             "window_s": list(self.window),
             "stress_method": self.method,

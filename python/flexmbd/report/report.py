@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from flexmbd.examples import SEED_TITLE
 from flexmbd.io.paraview import write_vtk_series
 from flexmbd.io.results_file import read_results
 from flexmbd.post.fatigue import (
@@ -123,8 +124,14 @@ def _fatigue(
 def _figures(
     run_dir: Path, result: SimulationResult, run: dict[str, Any], study_results: dict[str, SimulationResult]
 ) -> list[Picture]:
-    """The simulation's figures (paper Fig. 5, 6, 8, 9, 10, energies, constraint drift, animation)."""
+    """The simulation's figures (those of the paper's Fig. 5, 6, 8, 9, 10, energies, constraint drift, steps,
+    animation); captions refer to the paper's figures only in a report of the paper's example (``SEED_TITLE``)."""
     settings, out = run["report"], run_dir / "figures"
+    model = run.get("title") or "the model"
+
+    def paper(figure: str) -> str:
+        return f" (paper {figure})" if run.get("title") == SEED_TITLE else f" of {model}"
+
     ppe, method = settings["points_per_element"], settings["stress_method"]
     pictures = []
     columns = deflection_columns(result.model, run)
@@ -134,14 +141,14 @@ def _figures(
         pictures.append(
             Picture(
                 figures.sensor_history(runs, columns[-1], out / "sensor_history.png"),
-                f"{columns[-1]} against time (paper Fig. 5)",
+                f"{columns[-1]} against time{paper('Fig. 5')}",
                 f"Sensor column {columns[-1]} {what}.",
             )
         )
     pictures.append(
         Picture(
             figures.deformed_shapes(result, out / "deformed_shapes.png"),
-            "Deformed shapes (paper Fig. 6)",
+            f"Deformed shapes{paper('Fig. 6')}",
             "Beam centre lines (cubic element shape) and rigid-body centres of mass at ten evenly spaced times.",
         )
     )
@@ -149,7 +156,7 @@ def _figures(
         pictures.append(
             Picture(
                 figures.stress_sensor_history(result, out / "stress_sensors.png"),
-                "Stress at the stress sensors (paper Fig. 8)",
+                f"Stress at the stress sensors{paper('Fig. 8')}",
                 "Fibre stress σ = N/A − yM/I recorded by every stress sensor (N and M by the sensor's method).",
             )
         )
@@ -161,14 +168,14 @@ def _figures(
                 figures.stress_distribution(
                     result, times, out / "stress_along.png", points_per_element=ppe, method=method
                 ),
-                "Stress along the beams (paper Fig. 9)",
+                f"Stress along the beams{paper('Fig. 9')}",
                 f"{both} against arc length at the outputs nearest to the chosen times.",
             ),
             Picture(
                 figures.stress_at_max_deformation(
                     result, out / "stress_max_deformation.png", points_per_element=ppe, method=method
                 ),
-                "Stress at maximum deformation (paper Fig. 10)",
+                f"Stress at maximum deformation{paper('Fig. 10')}",
                 f"{both} at the output where the largest displacement of any beam node from its initial position "
                 "is greatest.",
             ),
@@ -176,8 +183,8 @@ def _figures(
                 figures.stress_mesh_error(result, out / "stress_mesh_error.png", points_per_element=ppe),
                 "Mesh-error indicator",
                 "Per element, the largest difference over the run between the stress from equilibrium and the "
-                "curvature stress (paper Eq. 16–18), as a percentage of the beam's largest stress: where it is "
-                "large, refine the mesh (docs/stress.md).",
+                "curvature stress (E(ε − yκ), Eq. 16–18 of Seo, Jung & Park 2004), as a percentage of the beam's "
+                "largest stress: where it is large, refine the mesh (docs/stress.md).",
             ),
         ]
     pictures += [

@@ -160,13 +160,15 @@ impl<'a> Integrator<'a> {
             damping: 0.0,
             stiffness: 0.0,
         };
-        let fail = |what: &str| Error::Solver {
+        let fail = |what: &str| {
+            Error::Solver {
             time: 0.0,
             step: self.opts.dt,
             residual: f64::NAN,
             message: format!(
-                "{what}: the matrix [M Φ_qᵀ; Φ_q 0] is singular (redundant constraints or a body without mass)"
+                "{what}: the matrix [M Φ_qᵀ; Φ_q 0] is singular (redundant constraints, a body without mass, or a body without inertia that is free to turn)"
             ),
+        }
         };
         let mut rhs = vec![0.0; n + m];
         let mut phi = vec![0.0; m];

@@ -112,7 +112,9 @@ impl PartsBuilder<'_> {
     fn add_rigid_body(&mut self, r: &crate::model::RigidBodySpec) -> Result<()> {
         let item = r.name.as_str();
         let mass = positive(item, "mass", r.mass)?;
-        let inertia = positive(item, "inertia", r.inertia)?;
+        // a body that cannot turn (on a prismatic joint, welded) needs no inertia; one that can and
+        // has none makes the start-up's matrix singular, which is reported there
+        let inertia = non_negative(item, "inertia", r.inertia)?;
         for (k, v) in r.position.iter().enumerate() {
             finite(item, &format!("position[{k}]"), *v)?;
         }

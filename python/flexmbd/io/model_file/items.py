@@ -34,6 +34,7 @@ from flexmbd.units import (
     Moment,
     NegativeLength,
     NonNegativeDamping,
+    NonNegativeInertia,
     NonNegativeRotationalDamping,
     NonNegativeRotationalStiffness,
     NonNegativeStiffness,
@@ -41,7 +42,6 @@ from flexmbd.units import (
     Number,
     PositiveArea,
     PositiveDensity,
-    PositiveInertia,
     PositiveLength,
     PositiveMass,
     PositivePressure,
@@ -272,7 +272,7 @@ class BeamTable(Table):
 
 class RigidBodyTable(Table):
     mass: PositiveMass
-    inertia: PositiveInertia
+    inertia: NonNegativeInertia
     position: Point
     angle: Angle = 0.0
     velocity: tuple[Velocity, Velocity, AngularVelocity] = (0.0, 0.0, 0.0)
