@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import flexmbd as fm
 import numpy as np
 import pytest
 from conftest import (
@@ -65,3 +66,18 @@ def test_hand_built_seed_matches_the_example() -> None:
     example, built = seed_model(16).to_spec(), seed_like(16).to_spec()
     for key in ("gravity", "beams", "rigid_bodies", "joints"):
         assert built[key] == example[key], key
+
+
+def test_damping_ratios_of_beam_damping_and_of_a_damper() -> None:
+    """Kelvin–Voigt damping β of every beam is proportional to the stiffness about the unloaded state, C = βK, so
+    each mode has ζ = βω/2 exactly; a mass on a spring–damper has ζ = c/(2√(km))."""
+    beta = 2e-4
+    modal = seed_like(16, tip_body=False, damping_beta=beta).modal(3)
+    np.testing.assert_allclose(modal.damping_ratios, beta * modal.angular_frequencies / 2, rtol=1e-9)
+    mass, k, c = 2.0, 800.0, 4.0
+    model = fm.Model(gravity=(0.0, 0.0))
+    model.add_rigid_body("mass", mass, 0.0, (0.1, 0.0))
+    model.add_prismatic("guide", fm.Ground((0.0, 0.0)), fm.BodyPoint("mass"))
+    model.add_spring("spring", fm.Ground((0.0, 0.0)), fm.BodyPoint("mass"), k, damping=c)
+    (zeta,) = model.modal(1).damping_ratios
+    assert zeta == pytest.approx(c / (2 * np.sqrt(k * mass)), rel=1e-9)

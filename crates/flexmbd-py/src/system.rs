@@ -443,8 +443,8 @@ impl CompiledSystem {
         })
     }
 
-    /// Modal analysis about (q, λ): dict with `frequencies` [Hz], `angular_frequencies` [rad/s]
-    /// and mass-normalized `mode_shapes` (n_modes, ndof).
+    /// Modal analysis about (q, λ): dict with `frequencies` [Hz], `angular_frequencies` [rad/s],
+    /// mass-normalized `mode_shapes` (n_modes, ndof) and `damping_ratios` ζ.
     fn modal<'py>(
         &self,
         py: Python<'py>,
@@ -472,6 +472,7 @@ impl CompiledSystem {
             d.set_item("frequencies", m.frequencies.into_pyarray(py))?;
             d.set_item("angular_frequencies", m.angular_frequencies.into_pyarray(py))?;
             d.set_item("mode_shapes", PyArray2::from_owned_array(py, shapes))?;
+            d.set_item("damping_ratios", m.damping_ratios.into_pyarray(py))?;
             Ok(d)
         })
     }

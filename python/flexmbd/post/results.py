@@ -113,13 +113,16 @@ class StaticResult(_StateAccess, StressAccess):
 
 
 class ModalResult:
-    """Natural ``frequencies`` [Hz] (ascending), ``angular_frequencies`` [rad/s] and mass-normalized
-    ``mode_shapes`` (n_modes, ndof). A negative frequency marks an unstable direction."""
+    """Natural ``frequencies`` [Hz] (ascending), ``angular_frequencies`` [rad/s], mass-normalized ``mode_shapes``
+    (n_modes, ndof) and ``damping_ratios`` ζ = φᵀCφ/(2ω) of the beams' damping and the dampers (exact for
+    proportional damping, e.g. one β for every beam: ζ = βω/2). A negative frequency marks an unstable direction
+    (its ζ is NaN)."""
 
     def __init__(self, raw: dict[str, Any]) -> None:
         self.frequencies: np.ndarray = raw["frequencies"]
         self.angular_frequencies: np.ndarray = raw["angular_frequencies"]
         self.mode_shapes: np.ndarray = raw["mode_shapes"]
+        self.damping_ratios: np.ndarray = raw["damping_ratios"]
 
 
 class SimulationResult(_StateAccess, StressAccess):

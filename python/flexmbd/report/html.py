@@ -199,6 +199,10 @@ def numbers_section(numbers: dict[str, Any]) -> str:
     )
     freqs = ", ".join(f"{f:.6g}" for f in numbers["natural_frequencies"])
     rows.append(("first natural frequencies (unloaded initial state)", f"{freqs} Hz" if freqs else "not asked", ""))
+    ratios = numbers.get("damping_ratios") or []
+    if any(ratios):
+        text = ", ".join("—" if z is None else f"{100 * z:.4g} %" for z in ratios)
+        rows.append(("their damping ratios ζ (beam damping and dampers)", text, ""))
     return "<h2>Key numbers</h2>\n" + _table(("quantity", "value", "where / when"), rows)
 
 

@@ -4,6 +4,7 @@ deformation, natural frequencies, model size and solver statistics. SI units."""
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -152,6 +153,16 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.t[k])},
-        "natural_frequencies": [float(f) for f in model.modal(modes).frequencies] if modes > 0 else [],
+        **modal_numbers(model, modes),
         "solver": result.stats,
     }
+
+
+def modal_numbers(model: Model, modes: int) -> dict[str, list[float | None]]:
+    """The first ``modes`` natural frequencies [Hz] about the unloaded initial state and their damping ratios (None
+    for a mode without a positive frequency)."""
+    if modes <= 0:
+        return {"natural_frequencies": [], "damping_ratios": []}
+    modal = model.modal(modes)
+    ratios = [float(z) if math.isfinite(z) else None for z in modal.damping_ratios]
+    return {"natural_frequencies": [float(f) for f in modal.frequencies], "damping_ratios": ratios}

@@ -1,7 +1,9 @@
 //! Linearized modal analysis of the constrained system about a configuration (q, λ):
 //! K φ = ω² M φ on the null space of Φ_q, with K = ∂(f − Q_e + Φ_qᵀλ)/∂q (geometric and
-//! constraint stiffness of a preloaded equilibrium included). Dense: for models up to a few
-//! thousand coordinates.
+//! constraint stiffness of a preloaded equilibrium included), with the modal damping ratios
+//! ζ = φᵀCφ / (2ω) of the damping matrix C = ∂f/∂q̇ (exact for proportional damping, such as one
+//! β for every beam and no dampers; otherwise the diagonal of the modal damping matrix). Dense: for
+//! models up to a few thousand coordinates.
 
 use crate::error::{Error, Result};
 use crate::system::{MatrixCoefficients, System};
@@ -17,6 +19,8 @@ pub struct ModalResult {
     pub frequencies: Vec<f64>,
     /// Mode shapes φ, mass-normalized (φᵀ M φ = 1), one ndof vector per frequency.
     pub mode_shapes: Vec<Vec<f64>>,
+    /// Damping ratio ζ = φᵀCφ / (2ω) of each mode (NaN where ω ≤ 0).
+    pub damping_ratios: Vec<f64>,
 }
 
 fn dense_blocks(system: &System, q: &[f64], lambda: &[f64], c: MatrixCoefficients) -> (Mat<f64>, Mat<f64>) {
@@ -50,6 +54,12 @@ pub fn modal_analysis(system: &System, q: &[f64], lambda: &[f64], n_modes: usize
     };
     let (k, g) = dense_blocks(system, q, lambda, stiffness);
     let (m, _) = dense_blocks(system, q, lambda, mass);
+    let damping = MatrixCoefficients {
+        mass: 0.0,
+        damping: 1.0,
+        stiffness: 0.0,
+    };
+    let (c, _) = dense_blocks(system, q, lambda, damping);
     let failure = |what: &str| Error::Solver {
         time: 0.0,
         step: 0.0,
@@ -95,6 +105,7 @@ pub fn modal_analysis(system: &System, q: &[f64], lambda: &[f64], n_modes: usize
     let vectors = eig.U();
     let mut angular = Vec::with_capacity(n_modes);
     let mut shapes = Vec::with_capacity(n_modes);
+    let mut ratios = Vec::with_capacity(n_modes);
     for i in 0..n_modes {
         let w2 = values[i];
         angular.push(w2.signum() * w2.abs().sqrt());
@@ -102,11 +113,15 @@ pub fn modal_analysis(system: &System, q: &[f64], lambda: &[f64], n_modes: usize
         let mut y = vectors.col(i).to_owned();
         faer::linalg::triangular_solve::solve_upper_triangular_in_place(l.transpose(), y.as_mat_mut(), Par::Seq);
         let phi = &basis * &y;
+        let w = angular[i];
+        let modal_damping: f64 = phi.transpose() * &c * &phi;
+        ratios.push(if w > 0.0 { modal_damping / (2.0 * w) } else { f64::NAN });
         shapes.push((0..n).map(|j| phi[j]).collect());
     }
     Ok(ModalResult {
         frequencies: angular.iter().map(|w| w / (2.0 * std::f64::consts::PI)).collect(),
         angular_frequencies: angular,
         mode_shapes: shapes,
+        damping_ratios: ratios,
     })
 }
