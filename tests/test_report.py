@@ -364,3 +364,30 @@ def test_captions_name_the_model_and_not_the_paper(run_dir: Path) -> None:
     page = (run_dir / "report.html").read_text(encoding="utf-8")
     assert "paper Fig." not in page
     assert "Deformed shapes of Seed wire &lt;0.5 s&gt; &amp; tip body" in page
+
+
+def test_a_long_run_s_paraview_series_stays_small_and_the_report_says_so(tmp_path: Path) -> None:
+    """Without paraview_stride the series holds at most PARAVIEW_FILES outputs: 501 outputs give one in 3 (167
+    files); the report and summary.json say which, and that it was chosen for size."""
+    seed_model(2).simulate(0.5, fm.SolverOptions(dt=1e-3), results_file=tmp_path / "results.h5")
+    report = {"times": None, "points_per_element": 3, "frames": 2, "modes": 0, "stress_method": "equilibrium"}
+    (tmp_path / "run.json").write_text(json.dumps(run_json(report=report)))
+    write_report(tmp_path)
+    assert json.loads((tmp_path / "summary.json").read_text())["paraview"] == {
+        "stride": 3,
+        "files": 167,
+        "chosen": False,
+    }
+    assert len(list((tmp_path / "paraview").glob("*.vtu"))) == 167
+    assert "ParaView series: one output in 3, 167 files" in (tmp_path / "report.html").read_text(encoding="utf-8")
+
+
+def test_a_small_deflection_is_drawn_stretched_and_a_large_one_to_scale(tmp_path: Path) -> None:
+    """A 0.5 m cantilever deflecting by 20 mm is not drawn to scale (equal axes would show a flat line); the seed
+    wire's swing is."""
+    flat = np.column_stack([np.linspace(0.0, 0.5, 20), np.linspace(0.0, -0.02, 20) ** 2 / 0.02])
+    assert not figures.drawn_to_scale(flat)
+    result = seed_model(2).simulate(0.3, fm.SolverOptions(dt=1e-3))
+    _, xy = result.centre_line("FB", 4)
+    assert figures.drawn_to_scale(xy.reshape(-1, 2))
+    assert figures.deformed_shapes(result, tmp_path / "shapes.png").stat().st_size > 10_000

@@ -91,23 +91,41 @@ def sensor_history(runs: Mapping[str, SimulationResult], column: str, path: str 
     return _save(fig, path)
 
 
+#: the smallest extent of a drawing in one direction, as a fraction of the other, drawn with equal axes
+FLAT_MOTION = 0.1
+
+
+def drawn_to_scale(points: np.ndarray) -> bool:
+    """Whether points (n, 2) [m] are drawn with equal axes: unless their extent in one direction is below
+    ``FLAT_MOTION`` of the other."""
+    span = np.ptp(points, axis=0)
+    return bool(span.min() >= FLAT_MOTION * span.max())
+
+
 def deformed_shapes(
     result: SimulationResult, path: str | Path, *, shapes: int = 10, points_per_element: int = 8
 ) -> Path:
     """Fig. 6: the beam centre lines (cubic element shape between the nodes) and the rigid bodies' centres of mass
-    [m] at ``shapes`` evenly spaced outputs, coloured by time."""
+    [m] at ``shapes`` evenly spaced outputs, coloured by time. Drawn to scale (equal axes) unless the motion spans
+    less than ``FLAT_MOTION`` of the drawing's width in one direction: then that axis is stretched, and the title
+    says so (a 20 mm deflection of a 0.5 m beam would otherwise be a flat line)."""
     t = result.t
     indices = evenly_spaced_outputs(result, shapes)
     norm, cmap = Normalize(t[0], t[-1]), colormaps["viridis"]
     fig, (ax,) = _figure(size=(7.0, 4.8))
+    drawn = []
     for beam in result.model.beams:
         _, xy = result.centre_line(beam, points_per_element)
         for i in indices:
             ax.plot(xy[i, :, 0], xy[i, :, 1], color=cmap(norm(t[i])), lw=1.2)
+        drawn.append(xy[indices].reshape(-1, 2))
     for body in result.model.rigid_bodies:
         centre = result.body(body)[indices]
         ax.scatter(centre[:, 0], centre[:, 1], c=t[indices], cmap=cmap, norm=norm, marker="s", edgecolors="k", zorder=3)
-    ax.set(xlabel="x [m]", ylabel="y [m]", title="deformed shapes", aspect="equal")
+        drawn.append(centre[:, :2])
+    to_scale = drawn_to_scale(np.concatenate(drawn)) if drawn else True
+    title = "deformed shapes" if to_scale else "deformed shapes (axes not to scale)"
+    ax.set(xlabel="x [m]", ylabel="y [m]", title=title, aspect="equal" if to_scale else "auto")
     ax.grid(alpha=0.3)
     fig.colorbar(ScalarMappable(norm, cmap), ax=ax, label="t [s]")
     return _save(fig, path)

@@ -229,6 +229,13 @@ def run_section(run: dict[str, Any], numbers: dict[str, Any], run_dir: Path) -> 
         html += "<h2>Assumptions</h2>\n<ul>" + "".join(f"<li>{escape(a)}</li>" for a in assumptions) + "</ul>\n"
     files = ("results.h5", "sensors.csv", "model.toml", "summary.json", "paraview/beams.pvd")
     html += "<p>Files: " + ", ".join(f'<a href="{f}">{f}</a>' for f in files if (run_dir / f).exists()) + "</p>\n"
+    paraview = numbers.get("paraview")
+    if paraview:
+        which = "every output" if paraview["stride"] == 1 else f"one output in {paraview['stride']}"
+        why = (
+            "as paraview_stride asks" if paraview["chosen"] else "chosen to keep the series small: set paraview_stride"
+        )
+        html += f"<p>ParaView series: {which}, {paraview['files']} files ({why}).</p>\n"
     return html
 
 

@@ -15,6 +15,7 @@ used (a damaged one raises ``ValueError`` naming the field), and nothing read ex
 from __future__ import annotations
 
 import json
+import math
 from html import escape
 from pathlib import Path
 from typing import Any
@@ -48,6 +49,9 @@ from flexmbd.report.html import (
 )
 from flexmbd.report.summary import deflection_columns, key_numbers, largest_change, read_run
 
+#: the ParaView series holds at most this many outputs unless ``paraview_stride`` is given: a 4 s run at every
+#: 1e-3 s step would otherwise write 4001 files (32 MB) and take most of the report's time
+PARAVIEW_FILES = 200
 DISTRIBUTION_TIMES = 6  # times of Fig. 9 when run.json gives none
 RESIDUE: Residue = "repeat"  # the run is one repeat of a duty cycle
 
@@ -232,13 +236,12 @@ def write_report(run_dir: str | Path) -> Path:
     settings = run["report"]
     numbers["fatigue"], fatigue_pictures = _fatigue(run_dir, result, fatigue, settings) if fatigue else (None, [])
     if model.beams:
+        stride = settings.get("paraview_stride") or math.ceil(len(result.t) / PARAVIEW_FILES)
         write_vtk_series(
-            result,
-            run_dir / "paraview",
-            points_per_element=ppe,
-            stride=settings["paraview_stride"],
-            method=settings["stress_method"],
+            result, run_dir / "paraview", points_per_element=ppe, stride=stride, method=settings["stress_method"]
         )
+        chosen = settings.get("paraview_stride") is not None
+        numbers["paraview"] = {"stride": stride, "files": math.ceil(len(result.t) / stride), "chosen": chosen}
     (run_dir / "summary.json").write_text(json.dumps(numbers, indent=2, allow_nan=False))
 
     sections = [run_section(run, numbers, run_dir), numbers_section(numbers), model_section(model, numbers)]

@@ -113,7 +113,8 @@ class ReportTable(Table):
     """What the report shows: stress distributions at ``times`` [s] (None: 6 evenly spaced), evaluated at
     ``points_per_element`` points, by ``stress_method`` ("equilibrium": section forces from equilibrium, or
     "curvature": paper Eq. 16–18; the figures show the other as well); ``frames`` of the animation; the first
-    ``modes`` natural frequencies; every ``paraview_stride``-th output in the ParaView series."""
+    ``modes`` natural frequencies; every ``paraview_stride``-th output in the ParaView series (None: as many as
+    keep the series within ``PARAVIEW_FILES`` files, see ``flexmbd.report``)."""
 
     enabled: Flag = True
     times: list[NonNegativeTime] | None = None
@@ -121,7 +122,7 @@ class ReportTable(Table):
     stress_method: StressMethod = "equilibrium"
     frames: Annotated[int, Strict(), Ge(2), Le(1000)] = 100
     modes: Annotated[int, Strict(), Ge(0), Le(50)] = 3
-    paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] = 1
+    paraview_stride: Annotated[int, Strict(), Ge(1), Le(1_000_000)] | None = None
     mesh_study: MeshStudyTable | None = None
 
 
