@@ -60,3 +60,46 @@ def test_a_slider_needs_no_inertia() -> None:
     free.add_pin_to_ground("axle", fm.BodyPoint("wheel"))
     with pytest.raises(fm.SolverError, match="a body without inertia that is free to turn"):
         free.simulate(0.01, fm.SolverOptions(dt=1e-3))
+
+
+def test_a_position_relative_to_a_turning_body_is_its_body_coordinate() -> None:
+    """A point of a spinning, translating body, seen from the body's centre: its body coordinates, at every output;
+    and seen from a ground marker turned by 90°: the rotated difference."""
+    model = fm.Model(gravity=(0.0, 0.0))
+    model.add_rigid_body("disc", 1.0, 0.01, (0.2, 0.1), velocity=(0.3, -0.1, 7.0))
+    model.add_sensor("rim", "position", fm.BodyPoint("disc", (0.1, 0.05)), relative_to=fm.BodyPoint("disc"))
+    model.add_sensor("seen", "position", fm.BodyPoint("disc"), relative_to=fm.Ground((0.0, 0.0), np.pi / 2))
+    result = model.simulate(0.5, fm.SolverOptions(dt=1e-3, record_state=False))
+    np.testing.assert_allclose(result.sensors["rim_x"], 0.1, atol=1e-12)
+    np.testing.assert_allclose(result.sensors["rim_y"], 0.05, atol=1e-12)
+    x, y = 0.2 + 0.3 * result.t, 0.1 - 0.1 * result.t  # free flight of the centre
+    np.testing.assert_allclose(result.sensors["seen_x"], y, atol=1e-10)
+    np.testing.assert_allclose(result.sensors["seen_y"], -x, atol=1e-10)
+    with pytest.raises(fm.ModelError, match="relative_to is for a position"):
+        model.add_sensor("v", "velocity", fm.BodyPoint("disc"), relative_to=fm.BodyPoint("disc"))
+
+
+def test_chord_deflection_is_the_distance_from_the_line_through_the_ends() -> None:
+    """The seed wire's mid-span deflection from its chord, against the same distance computed here from the stored
+    centre line; zero for a beam in rigid motion."""
+    model = seed_model(4)
+    model.add_chord_deflection_sensor("sag", "FB", 0.2)
+    result = model.simulate(0.3, fm.SolverOptions(dt=1e-4, output_interval=1e-2))
+    _, xy = result.centre_line("FB", 2)  # 4 elements, 2 points each: rows 0 (s = 0), 3 (s = 0.2), 7 (s = L)
+    a, p, b = xy[:, 0], xy[:, 3], xy[:, -1]
+    chord = (b - a) / np.linalg.norm(b - a, axis=1)[:, None]
+    expected = chord[:, 0] * (p - a)[:, 1] - chord[:, 1] * (p - a)[:, 0]
+    np.testing.assert_allclose(result.sensors["sag"], expected, rtol=1e-10, atol=1e-15)
+    assert result.sensors["sag"].max() > 0.05  # the swinging wire bows to its chord's left, 5 cm by t = 0.3 s
+    free = fm.Model(gravity=(0.0, 0.0))
+    free.add_beam(
+        "b",
+        [(0, 0), (0.4, 0)],
+        4,
+        fm.circular_section(0.002),
+        fm.Material(youngs_modulus=2.1e11, density=7850),
+        angular_velocity=2.0,
+    )
+    free.add_chord_deflection_sensor("sag", "b", 0.2)
+    rigid = free.simulate(0.2, fm.SolverOptions(dt=1e-3, record_state=False))
+    np.testing.assert_allclose(rigid.sensors["sag"], 0.0, atol=1e-9)

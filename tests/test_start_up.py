@@ -50,6 +50,8 @@ def slider_crank(omega: fm.Ramp | float, *, consistent: bool) -> fm.Model:
     m.add_prismatic("guide", fm.Ground((0.0, 0.0)), fm.BodyPoint("slider"))
     m.add_motor("motor", "crank", omega=omega)
     m.add_stress_sensor("sigma_mid", "rod", ROD / 2, "top")
+    m.add_chord_deflection_sensor("rod_sag", "rod", ROD / 2)
+    m.add_sensor("rod_end", "position", fm.BeamPoint("rod", ROD), relative_to=fm.BeamPoint("rod", 0.0))
     m.add_sensor("pin", "position", fm.BodyPoint("crank", (CRANK, 0.0)))
     return m
 

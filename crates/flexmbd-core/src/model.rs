@@ -409,6 +409,24 @@ pub enum SensorQuantity {
         /// The observed marker.
         marker: MarkerSpec,
     },
+    /// Position (x, y) [m] of a marker point in the frame of another marker: R(φ)ᵀ(p − p_ref),
+    /// φ the reference marker's direction (a body's angle, a beam point's tangent, a ground
+    /// marker's angle), so x runs along it and y to its left.
+    RelativePosition {
+        /// The observed marker.
+        marker: MarkerSpec,
+        /// The marker whose point and direction are the frame.
+        relative_to: MarkerSpec,
+    },
+    /// Deflection [m] of a beam's centre-line point from the chord through the beam's end points:
+    /// its distance from that line, positive to the left of the chord's direction (first point to
+    /// last) — the mid-span deflection of a connecting rod, whatever the rod's rigid motion.
+    ChordDeflection {
+        /// Name of the beam.
+        beam: String,
+        /// Reference arc length s [m] of the point.
+        arc_length: f64,
+    },
     /// Velocity (vx, vy) [m/s] of a marker point.
     Velocity {
         /// The observed marker.
@@ -472,6 +490,8 @@ impl SensorQuantity {
     pub fn kind(&self) -> &'static str {
         match self {
             SensorQuantity::Position { .. } => "position",
+            SensorQuantity::RelativePosition { .. } => "relative_position",
+            SensorQuantity::ChordDeflection { .. } => "chord_deflection",
             SensorQuantity::Velocity { .. } => "velocity",
             SensorQuantity::Acceleration { .. } => "acceleration",
             SensorQuantity::BeamStrain { .. } => "beam_strain",
@@ -484,7 +504,8 @@ impl SensorQuantity {
     /// itself) and SI unit.
     pub fn columns(&self) -> &'static [(&'static str, &'static str)] {
         match self {
-            SensorQuantity::Position { .. } => &[("x", "m"), ("y", "m")],
+            SensorQuantity::Position { .. } | SensorQuantity::RelativePosition { .. } => &[("x", "m"), ("y", "m")],
+            SensorQuantity::ChordDeflection { .. } => &[("", "m")],
             SensorQuantity::Velocity { .. } => &[("vx", "m/s"), ("vy", "m/s")],
             SensorQuantity::Acceleration { .. } => &[("ax", "m/s²"), ("ay", "m/s²")],
             SensorQuantity::BeamStrain { .. } => &[

@@ -3,7 +3,7 @@ core, ``Model.assemble().sensor_columns``)."""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from flexmbd.errors import ModelError
 from flexmbd.model import checks
@@ -19,15 +19,38 @@ class Sensors(Declarations):
 
     @declared
     def add_sensor(
-        self, name: str, quantity: Literal["position", "velocity", "acceleration"], marker: Marker
+        self,
+        name: str,
+        quantity: Literal["position", "velocity", "acceleration"],
+        marker: Marker,
+        *,
+        relative_to: Marker | None = None,
     ) -> Sensor:
         """Records a marker point's position [m], velocity [m/s] or acceleration [m/s²] at every output as columns
-        ``name_x``/``name_y`` (``_vx``/``_vy``, ``_ax``/``_ay``)."""
+        ``name_x``/``name_y`` (``_vx``/``_vy``, ``_ax``/``_ay``). A position ``relative_to`` another marker is
+        measured in that marker's frame: x along its direction (a body's angle, a beam point's tangent), y to
+        its left."""
         self._claim("sensor", name)
+        owner = f"sensor '{name}'"
         if quantity not in ("position", "velocity", "acceleration"):
-            raise ModelError(f"sensor '{name}': quantity {quantity!r} must be position, velocity or acceleration")
-        marker_spec = self._marker(name, f"sensor '{name}'", marker)
-        self._sensors.append({"name": name, "quantity": {"type": quantity, "marker": marker_spec}})
+            raise ModelError(f"{owner}: quantity {quantity!r} must be position, velocity or acceleration")
+        spec: dict[str, Any] = {"type": quantity, "marker": self._marker(name, owner, marker)}
+        if relative_to is not None:
+            if quantity != "position":
+                raise ModelError(f"{owner}: relative_to is for a position, not a {quantity}")
+            spec |= {"type": "relative_position", "relative_to": self._marker(name, owner, relative_to)}
+        self._sensors.append({"name": name, "quantity": spec})
+        return Sensor(name)
+
+    @declared
+    def add_chord_deflection_sensor(self, name: str, beam: str | Beam, arc_length: float) -> Sensor:
+        """Records the deflection [m] of a beam's centre-line point at arc length s [m] from the chord through the
+        beam's first and last points, positive to the left of the chord (first to last): the mid-span deflection
+        of a connecting rod or a strip, whatever its rigid motion. One column ``name``."""
+        self._claim("sensor", name)
+        point = self._marker(name, f"sensor '{name}'", BeamPoint(beam, arc_length))
+        quantity = {"type": "chord_deflection", "beam": point["beam"], "arc_length": point["arc_length"]}
+        self._sensors.append({"name": name, "quantity": quantity})
         return Sensor(name)
 
     @declared

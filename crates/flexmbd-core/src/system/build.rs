@@ -234,6 +234,30 @@ impl PartsBuilder<'_> {
             SensorQuantity::Position { marker } => {
                 SensorKind::Position(self.resolve_marker(item, "quantity.marker", marker)?)
             }
+            SensorQuantity::RelativePosition { marker, relative_to } => SensorKind::RelativePosition(
+                self.resolve_marker(item, "quantity.marker", marker)?,
+                self.resolve_marker(item, "quantity.relative_to", relative_to)?,
+            ),
+            SensorQuantity::ChordDeflection { beam, arc_length } => {
+                let length = self
+                    .beams
+                    .iter()
+                    .find(|b| &b.name == beam)
+                    .ok_or_else(|| Error::model(item, "quantity.beam", format!("no beam named '{beam}'")))?
+                    .geometry
+                    .length();
+                let at = |s: f64| MarkerSpec::Beam {
+                    beam: beam.clone(),
+                    arc_length: s,
+                };
+                SensorKind::ChordDeflection {
+                    point: self.resolve_marker(item, "quantity.arc_length", &at(*arc_length))?,
+                    ends: [
+                        self.resolve_marker(item, "quantity.beam", &at(0.0))?,
+                        self.resolve_marker(item, "quantity.beam", &at(length))?,
+                    ],
+                }
+            }
             SensorQuantity::Velocity { marker } => {
                 SensorKind::Velocity(self.resolve_marker(item, "quantity.marker", marker)?)
             }

@@ -11,6 +11,16 @@ use super::System;
 pub enum SensorKind {
     /// Position of a marker point [m].
     Position(Marker),
+    /// Position of a marker point [m] in the frame of a second marker.
+    RelativePosition(Marker, Marker),
+    /// Distance [m] of a beam point from the chord through the beam's first and last points
+    /// (markers in that order), positive to the chord's left.
+    ChordDeflection {
+        /// The observed point.
+        point: Marker,
+        /// The beam's first and last points.
+        ends: [Marker; 2],
+    },
     /// Velocity of a marker point [m/s].
     Velocity(Marker),
     /// Acceleration of a marker point [m/s²].
@@ -61,6 +71,16 @@ impl System {
                 SensorKind::Position(m) => {
                     let p = m.kinematics(q).position;
                     out.extend_from_slice(&[p.x, p.y]);
+                }
+                SensorKind::RelativePosition(m, frame) => {
+                    let (k, f) = (m.kinematics(q), frame.kinematics(q));
+                    let (d, axis) = (k.position - f.position, f.direction.normalize());
+                    out.extend_from_slice(&[axis.dot(&d), axis.perp(&d)]);
+                }
+                SensorKind::ChordDeflection { point, ends } => {
+                    let p = point.kinematics(q).position;
+                    let (a, b) = (ends[0].kinematics(q).position, ends[1].kinematics(q).position);
+                    out.push((b - a).normalize().perp(&(p - a)));
                 }
                 SensorKind::Velocity(m) => {
                     let p = m.velocity(q, v);

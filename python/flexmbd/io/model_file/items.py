@@ -423,9 +423,19 @@ SpringTable = Annotated[TranslationalSpring | RotationalSpring, Field(discrimina
 
 
 class KinematicSensor(Table):
-    """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay)."""
+    """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay); a
+    position ``relative_to`` a second marker is in that marker's frame (x along its direction, y to its left)."""
 
     type: Literal["position", "velocity", "acceleration"]
+    at: MarkerTable
+    relative_to: MarkerTable | None = None
+
+
+class ChordDeflectionSensor(Table):
+    """Deflection [m] of a beam point from the chord through the beam's end points, positive to its left: column
+    NAME."""
+
+    type: Literal["chord_deflection"]
     at: MarkerTable
 
 
@@ -457,4 +467,6 @@ class ReactionSensor(Table):
     joint: ItemName
 
 
-SensorTable = Annotated[KinematicSensor | StrainSensor | StressSensor | ReactionSensor, Field(discriminator="type")]
+SensorTable = Annotated[
+    KinematicSensor | ChordDeflectionSensor | StrainSensor | StressSensor | ReactionSensor, Field(discriminator="type")
+]

@@ -21,6 +21,7 @@ from flexmbd.errors import ModelError, OptionsError
 from flexmbd.io.model_file.fields import COLLECTIONS, ModelFileError, listed, override_field
 from flexmbd.io.model_file.items import (
     BeamTable,
+    ChordDeflectionSensor,
     ClampJoint,
     DistributedLoad,
     ForceLoad,
@@ -295,11 +296,16 @@ class LoadedModel:
             return
         at = self._marker(model, ("sensor", name, "at"), s.at)
         if isinstance(s, KinematicSensor):
-            model.add_sensor(name, s.type, at)
+            relative = (
+                None if s.relative_to is None else self._marker(model, ("sensor", name, "relative_to"), s.relative_to)
+            )
+            model.add_sensor(name, s.type, at, relative_to=relative)
             return
         if not isinstance(at, BeamPoint):
             raise self.error(("sensor", name, "at"), f"a {s.type} sensor needs a beam marker {{ beam = NAME, s = … }}")
-        if isinstance(s, StrainSensor):
+        if isinstance(s, ChordDeflectionSensor):
+            model.add_chord_deflection_sensor(name, at.beam, at.arc_length)
+        elif isinstance(s, StrainSensor):
             model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method)
         else:
             model.add_stress_sensor(name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature)
