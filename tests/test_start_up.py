@@ -148,7 +148,7 @@ def test_a_motor_refuses_what_is_not_a_speed() -> None:
     m.add_rigid_body("wheel", 1.0, 1e-3, (0.0, 0.0))
     with pytest.raises(fm.ModelError, match="give at least one of omega, vx, vy"):
         m.add_motor("motor", "wheel")
-    with pytest.raises(fm.ModelError, match="must be a speed, not an Integral"):
+    with pytest.raises(fm.ModelError, match="must be a speed whose integral is exact"):
         m.add_motor("motor", "wheel", omega=fm.Integral(1.0))
     with pytest.raises(fm.ModelError, match="no rigid body named 'drum'"):
         m.add_motor("motor", "drum", omega=1.0)

@@ -27,7 +27,7 @@ from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
 from flexmbd.model.sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
-from flexmbd.model.time_functions import Constant, Harmonic, Integral, Linear, Ramp, Tabulated
+from flexmbd.model.time_functions import Constant, Expression, Harmonic, Integral, Linear, Ramp, Spline, Tabulated
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 
 __all__ = [
@@ -35,6 +35,7 @@ __all__ = [
     "BeamPoint",
     "BodyPoint",
     "Constant",
+    "Expression",
     "FlexmbdError",
     "Ground",
     "Harmonic",
@@ -60,6 +61,7 @@ __all__ = [
     "SimulationResult",
     "SolverError",
     "SolverOptions",
+    "Spline",
     "Spring",
     "StaticOptions",
     "StaticResult",

@@ -21,6 +21,7 @@ __all__ = [
     "damage_equivalent_range",
     "energy_balance",
     "equivalent_ranges",
+    "evaluate_time_function",
     "life_hours",
     "life_repeats",
     "miner_damage",
@@ -98,6 +99,7 @@ class BeamGeometry:
     def arc_length(self, element: int, xi: float) -> float: ...
 
 def check_elements(item: str, elements: float) -> None: ...
+def evaluate_time_function(function: dict[str, Any], times: _Floats) -> tuple[_Floats, _Floats, _Floats]: ...
 def energy_balance(
     kinetic: _Floats,
     strain: _Floats,

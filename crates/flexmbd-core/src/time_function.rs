@@ -1,7 +1,35 @@
 //! Scalar functions of time f(t) that scale loads and prescribe motion, with f′ and f″, and their
 //! exact integrals (a motor's angle from its angular velocity).
 
+mod expression;
+mod spline;
+
+pub use expression::{Expression, Jet, ParseError};
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// What a time function computes once from its parameters (a parsed expression, a spline's
+/// moments) and keeps; plain data compare and serialize without it.
+#[derive(Clone, Debug)]
+pub struct Prepared<T>(OnceLock<T>);
+
+impl<T> Default for Prepared<T> {
+    fn default() -> Self {
+        Prepared(OnceLock::new())
+    }
+}
+
+impl<T> PartialEq for Prepared<T> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl<T> Prepared<T> {
+    fn get(&self, make: impl FnOnce() -> T) -> &T {
+        self.0.get_or_init(make)
+    }
+}
 
 /// A scalar function of time t [s]; its unit is that of what it scales or prescribes.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,6 +81,26 @@ pub enum TimeFunction {
         #[serde(default)]
         offset: f64,
     },
+    /// An expression in t (see [`Expression`]), e.g. `"6*t - 45"` or
+    /// `"if(t < 0.2, 375*t^2, 150*t - 15)"`, with exact f′ and f″.
+    Expression {
+        /// The expression.
+        text: String,
+        /// Parsed when first evaluated.
+        #[serde(skip)]
+        parsed: Prepared<Result<Expression, ParseError>>,
+    },
+    /// The C² cubic spline through (times[i], values[i]) with zero end slopes, constant beyond
+    /// the ends (see [`spline`]): measured or tabulated data with finite second derivatives.
+    Spline {
+        /// Sample times [s], strictly increasing, at least two.
+        times: Vec<f64>,
+        /// Values at `times`, one per time.
+        values: Vec<f64>,
+        /// The second derivatives at the samples, computed when first evaluated.
+        #[serde(skip)]
+        moments: Prepared<Vec<f64>>,
+    },
     /// Piecewise linear through (times[i], values[i]), constant beyond the ends.
     Tabulated {
         /// Sample times [s], strictly increasing.
@@ -74,6 +122,18 @@ impl TimeFunction {
         match self {
             TimeFunction::Constant { value } => (*value, 0.0, 0.0),
             TimeFunction::Linear { slope, offset } => (offset + slope * t, *slope, 0.0),
+            TimeFunction::Expression { text, parsed } => match parsed.get(|| Expression::parse(text)) {
+                Ok(e) => {
+                    let j = e.evaluate(t);
+                    (j.value, j.first, j.second)
+                }
+                Err(_) => (f64::NAN, f64::NAN, f64::NAN), // refused by validate
+            },
+            TimeFunction::Spline { times, values, moments } => {
+                let m = moments.get(|| spline::moments(times, values));
+                let j = spline::evaluate(times, values, m, t);
+                (j.value, j.first, j.second)
+            }
             TimeFunction::Integral { rate, initial } => {
                 let (f, df, _) = rate.evaluate(t);
                 (initial + (rate.antiderivative(t) - rate.antiderivative(0.0)), f, df)
@@ -130,7 +190,9 @@ impl TimeFunction {
         match self {
             TimeFunction::Constant { value } => value * t,
             TimeFunction::Linear { slope, offset } => offset * t + 0.5 * slope * t * t,
-            TimeFunction::Integral { .. } => unreachable!("an integral's rate is not an integral (validate)"),
+            TimeFunction::Integral { .. } | TimeFunction::Expression { .. } | TimeFunction::Spline { .. } => {
+                unreachable!("an integral's rate has a closed-form integral (validate)")
+            }
             TimeFunction::Ramp {
                 start_time,
                 end_time,
@@ -191,8 +253,11 @@ impl TimeFunction {
             TimeFunction::Linear { slope, offset } => finite(&[("slope", *slope), ("offset", *offset)]),
             TimeFunction::Integral { rate, initial } => {
                 finite(&[("initial", *initial)])?;
-                if matches!(**rate, TimeFunction::Integral { .. }) {
-                    return Err("rate must not be an integral itself".into());
+                if matches!(
+                    **rate,
+                    TimeFunction::Integral { .. } | TimeFunction::Expression { .. } | TimeFunction::Spline { .. }
+                ) {
+                    return Err("rate must be a constant, linear, ramp, harmonic or tabulated function, whose integral is exact (not an integral, expression or spline)".into());
                 }
                 rate.validate().map_err(|e| format!("rate: {e}"))
             }
@@ -226,6 +291,20 @@ impl TimeFunction {
                 ("phase", *phase),
                 ("offset", *offset),
             ]),
+            TimeFunction::Expression { text, parsed } => match parsed.get(|| Expression::parse(text)) {
+                Ok(_) => Ok(()),
+                Err(e) => Err(format!("expression '{text}': {e}")),
+            },
+            TimeFunction::Spline { times, values, .. } => {
+                if times.len() < 2 {
+                    return Err(format!("a spline needs at least two samples, got {}", times.len()));
+                }
+                TimeFunction::Tabulated {
+                    times: times.clone(),
+                    values: values.clone(),
+                }
+                .validate()
+            }
             TimeFunction::Tabulated { times, values } => {
                 if times.is_empty() || times.len() != values.len() {
                     return Err(format!(
@@ -377,7 +456,10 @@ mod tests {
             }),
             initial: 0.0,
         };
-        assert!(nested.validate().unwrap_err().contains("not be an integral"));
+        assert!(nested
+            .validate()
+            .unwrap_err()
+            .contains("not an integral, expression or spline"));
     }
 
     #[test]

@@ -16,6 +16,7 @@ mod geometry;
 mod options;
 mod results;
 mod system;
+mod time_function;
 
 use errors::internal_error;
 
@@ -46,6 +47,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::CompiledSystem>()?;
     m.add_class::<geometry::BeamGeometry>()?;
     m.add_function(wrap_pyfunction!(check_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(time_function::evaluate_time_function, m)?)?;
     m.add_function(wrap_pyfunction!(results::energy_balance, m)?)?;
     m.add_function(wrap_pyfunction!(options::option_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(options::check_options, m)?)?;

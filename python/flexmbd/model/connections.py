@@ -10,7 +10,7 @@ from flexmbd.model import checks
 from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Joint, Load, Spring
 from flexmbd.model.markers import Marker
-from flexmbd.model.time_functions import Integral, TimeFunction
+from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction
 
 
 class Connections(Declarations):
@@ -113,8 +113,12 @@ class Connections(Declarations):
             raise ModelError(f"motor '{name}': give at least one of omega, vx, vy")
         angles: dict[str, TimeFunction | None] = {}
         for coord, rate in rates.items():
-            if isinstance(rate, Integral):
-                raise ModelError(f"motor '{name}': the rate of {coord} must be a speed, not an Integral")
+            if isinstance(rate, Integral | Expression | Spline):
+                raise ModelError(
+                    f"motor '{name}': the rate of {coord} must be a speed whose integral is exact (a number, Constant, "
+                    f"Linear, Ramp, Harmonic or Tabulated), not {type(rate).__name__}; prescribe the angle itself "
+                    "with an Expression or Spline instead"
+                )
             angles[coord] = None if rate is None else Integral(rate, initial=start[coord])
         return self._prescribe(name, body, angles)
 

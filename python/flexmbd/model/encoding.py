@@ -11,11 +11,25 @@ import numpy as np
 from flexmbd.errors import ModelError
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.sections import Material, Section
-from flexmbd.model.time_functions import Constant, Harmonic, Integral, Linear, Ramp, Tabulated
+from flexmbd.model.time_functions import Constant, Expression, Harmonic, Integral, Linear, Ramp, Spline, Tabulated
 
 _TYPES = {
     cls.__name__: cls
-    for cls in (Ground, BodyPoint, BeamPoint, Section, Material, Constant, Linear, Ramp, Harmonic, Tabulated, Integral)
+    for cls in (
+        Ground,
+        BodyPoint,
+        BeamPoint,
+        Section,
+        Material,
+        Constant,
+        Linear,
+        Ramp,
+        Harmonic,
+        Tabulated,
+        Expression,
+        Spline,
+        Integral,
+    )
 }
 
 

@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, ClassVar
 
 import numpy as np
+from numpy.typing import ArrayLike
+
+from flexmbd import _core
+from flexmbd.errors import ModelError
 
 
 class _TimeFunction:
@@ -18,6 +24,11 @@ class _TimeFunction:
     def to_spec(self) -> dict[str, Any]:
         fields = dataclasses.asdict(self)  # type: ignore[call-overload]
         return {"kind": self.kind, **{k: _floats(v) for k, v in fields.items()}}
+
+    def evaluate(self, t: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(f, f′, f″) at the times ``t`` [s], as the solver evaluates them (``ModelError`` if invalid)."""
+        times = np.atleast_1d(np.asarray(t, dtype=float))
+        return _core.evaluate_time_function(self.to_spec(), times)
 
 
 def _floats(value: Any) -> Any:
@@ -79,6 +90,79 @@ class Tabulated(_TimeFunction):
 
 
 @dataclass(frozen=True)
+class Expression(_TimeFunction):
+    """f(t) written as an expression in t [s], parsed and differentiated exactly (f′, f″) in the core, never
+    evaluated by Python: numbers, ``t``, ``pi``, ``+ - * / ^``, parentheses, ``sin cos tan exp log sqrt abs``,
+    ``min(a, b)``, ``max(a, b)`` and ``if(a < b, then, else)`` (also ``<=``, ``>``, ``>=``) for pieces, e.g.
+    ``"6*t - 45"`` or ``"if(t < 0.2, 375*t^2, 150*t - 15)"``."""
+
+    kind: ClassVar[str] = "expression"
+    text: str
+
+    def to_spec(self) -> dict[str, Any]:
+        return {"kind": self.kind, "text": str(self.text)}
+
+
+@dataclass(frozen=True)
+class Spline(_TimeFunction):
+    """The cubic spline through (times[i], values[i]) with zero slopes at the ends, constant beyond them: twice
+    continuously differentiable inside, so a motion prescribed through measured positions has finite
+    accelerations (``Tabulated`` is piecewise linear). At least two samples, times [s] strictly increasing;
+    ``from_csv`` reads them from a file."""
+
+    kind: ClassVar[str] = "spline"
+    times: Sequence[float]
+    values: Sequence[float]
+
+    @classmethod
+    def from_csv(cls, path: str | Path, time: str | int = 0, value: str | int = 1) -> Spline:
+        """The spline through a measured signal in a CSV file: columns ``time`` [s] and ``value`` by header name
+        or index (from 0); a first row that is not numbers is the header, and a second such row (units) is
+        skipped. A cell that is not a number raises ``ModelError`` naming the file, line and column."""
+        return cls(*read_signal(Path(path), time, value))
+
+
+def read_signal(path: Path, time: str | int, value: str | int) -> tuple[list[float], list[float]]:
+    """Two columns of numbers from a CSV file (see ``Spline.from_csv``)."""
+    try:
+        with path.open(newline="", encoding="utf-8") as f:
+            rows = [row for row in csv.reader(f) if row]
+    except (OSError, UnicodeDecodeError) as e:
+        raise ModelError(f"{path}: cannot read the signal: {e}") from None
+
+    def numeric(row: list[str]) -> bool:
+        try:
+            [float(cell) for cell in row]
+        except ValueError:
+            return False
+        return True
+
+    header: list[str] = []
+    start = 0
+    if rows and not numeric(rows[0]):
+        header, start = rows[0], 1
+        if len(rows) > 1 and not numeric(rows[1]):  # a units row, as flexmbd's sensors.csv has
+            start = 2
+    columns = []
+    for want in (time, value):
+        if isinstance(want, int):
+            columns.append(want)
+        elif want in header:
+            columns.append(header.index(want))
+        else:
+            raise ModelError(f"{path}: no column named {want!r}; the header has {header}")
+    out: tuple[list[float], list[float]] = ([], [])
+    for line, row in enumerate(rows[start:], start + 1):
+        for k, column in enumerate(columns):
+            try:
+                out[k].append(float(row[column]))
+            except (IndexError, ValueError):
+                cell = row[column] if column < len(row) else "nothing"
+                raise ModelError(f"{path}, line {line}, column {column + 1}: {cell!r} is not a number") from None
+    return out
+
+
+@dataclass(frozen=True)
 class Integral(_TimeFunction):
     """f(t) = initial + ∫₀ᵗ rate(τ) dτ, integrated exactly in the core: the angle [rad] of a motor whose angular
     velocity [rad/s] is ``rate`` (or a position [m] from a velocity [m/s]); f′ = rate, f″ = rate′. ``rate`` is any
@@ -93,4 +177,4 @@ class Integral(_TimeFunction):
         return {"kind": self.kind, "rate": rate.to_spec(), "initial": float(self.initial)}
 
 
-TimeFunction = Constant | Linear | Ramp | Harmonic | Tabulated | Integral
+TimeFunction = Constant | Linear | Ramp | Harmonic | Tabulated | Expression | Spline | Integral

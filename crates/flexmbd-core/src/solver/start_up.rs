@@ -9,6 +9,8 @@ use crate::system::System;
 /// A velocity correction larger than this fraction of the largest initial velocity (after the
 /// projection) is reported.
 pub const VELOCITY_CORRECTION_WARNING: f64 = 0.01;
+/// Corrections up to this size [m/s, rad/s, 1/s] are round-off, whatever the velocities.
+pub const VELOCITY_CORRECTION_FLOOR: f64 = 1e-9;
 
 /// The largest change the start-up made to an initial velocity.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -37,9 +39,10 @@ impl StartUpCorrection {
         }
     }
 
-    /// A warning when the correction exceeds [`VELOCITY_CORRECTION_WARNING`] of the velocities.
+    /// A warning when the correction exceeds [`VELOCITY_CORRECTION_WARNING`] of the velocities
+    /// and [`VELOCITY_CORRECTION_FLOOR`].
     pub fn warning(&self, system: &System) -> Option<String> {
-        if self.largest <= VELOCITY_CORRECTION_WARNING * self.scale {
+        if self.largest <= VELOCITY_CORRECTION_WARNING * self.scale || self.largest <= VELOCITY_CORRECTION_FLOOR {
             return None;
         }
         Some(format!(

@@ -10,6 +10,7 @@ from typing import Annotated, Literal, overload
 
 from annotated_types import Ge, Le
 from pydantic import (
+    BeforeValidator,
     Field,
     Strict,
     model_validator,
@@ -110,6 +111,26 @@ class TabulatedFunction(Table):
         return self
 
 
+class ExpressionFunction(Table):
+    """An expression in t, e.g. "6*t - 45" (see ``flexmbd.Expression``); a plain string where a time function
+    is expected is one."""
+
+    kind: Literal["expression"]
+    text: str
+
+
+class SplineFunction(TabulatedFunction):
+    """The C² cubic spline through (times[i], values[i]) with zero end slopes, constant beyond the ends."""
+
+    kind: Literal["spline"]  # type: ignore[assignment]
+    times: Annotated[list[Time], Field(min_length=2)]
+
+
+def _expression_text(value: object) -> object:
+    """A plain string where a time function is expected is an expression."""
+    return {"kind": "expression", "text": value} if isinstance(value, str) else value
+
+
 RateFunction = Annotated[
     ConstantFunction | LinearFunction | RampFunction | HarmonicFunction | TabulatedFunction,
     Field(discriminator="kind"),
@@ -125,8 +146,16 @@ class IntegralFunction(Table):
 
 
 TimeFunction = Annotated[
-    ConstantFunction | LinearFunction | RampFunction | HarmonicFunction | TabulatedFunction | IntegralFunction,
+    ConstantFunction
+    | LinearFunction
+    | RampFunction
+    | HarmonicFunction
+    | TabulatedFunction
+    | ExpressionFunction
+    | SplineFunction
+    | IntegralFunction,
     Field(discriminator="kind"),
+    BeforeValidator(_expression_text),
 ]
 
 
@@ -146,6 +175,8 @@ def _time_function(f: TimeFunction | RateFunction | None) -> tf.TimeFunction | N
         "ramp": tf.Ramp,
         "harmonic": tf.Harmonic,
         "tabulated": tf.Tabulated,
+        "expression": tf.Expression,
+        "spline": tf.Spline,
     }[f.kind](**fields)
 
 
