@@ -76,6 +76,10 @@ pub struct BeamSpec {
     /// Initial velocity of the nodes (None: at rest).
     #[serde(default)]
     pub velocity: Option<BeamVelocity>,
+    /// Axial strain of the mesh's shape relative to the beam's natural (stress-free) length [–]:
+    /// a tensioned wire or belt (positive), in the element's strain measure.
+    #[serde(default)]
+    pub prestrain: f64,
 }
 
 /// Initial velocity of a beam's nodes. The start-up projects every velocity onto the joints and

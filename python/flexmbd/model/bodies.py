@@ -45,6 +45,20 @@ def _beam_velocity(
     return {"kind": "rigid_body", "translation": list(v), "angular": w, "about": list(centre)}
 
 
+def _prestrain(owner: str, length: float, measure: str, prestrain: float, natural_length: float | None) -> float:
+    """The axial pre-strain of a beam of mesh length ``length`` [m] from either form."""
+    strain = checks.number(owner, "prestrain", prestrain)
+    if natural_length is None:
+        return strain
+    if strain != 0.0:
+        raise ModelError(f"{owner}: give prestrain or natural_length, not both")
+    natural = checks.number(owner, "natural_length", natural_length)
+    if natural <= 0.0:
+        raise ModelError(f"{owner}: parameter 'natural_length' = {natural!r} must be a positive length [m]")
+    stretch = length / natural
+    return stretch - 1.0 if measure == "engineering" else 0.5 * (stretch * stretch - 1.0)
+
+
 class Bodies(Declarations):
     """The ``add_beam`` and ``add_rigid_body`` declarations."""
 
@@ -66,6 +80,8 @@ class Bodies(Declarations):
         angular_velocity: float = 0.0,
         about: Sequence[float] | None = None,
         node_velocities: ArrayLike | None = None,
+        prestrain: float = 0.0,
+        natural_length: float | None = None,
     ) -> Beam:
         """Adds a beam along the polyline ``points`` [m] meshed into ``elements`` ANCF elements in all (distributed
         over the straight segments by length, at least one each; at a corner the segments are welded). Markers
@@ -78,7 +94,11 @@ class Bodies(Declarations):
         ``about`` [m] (default: the first point) and ``angular_velocity`` ω [rad/s], ṙ = v + ω ẑ × (r − about); or
         ``node_velocities``, one row (ẋ, ẏ, ẋ′, ẏ′) [m/s, m/s, 1/s, 1/s] per node of the mesh (a corner's node
         once for each segment it ends or starts). The start-up projects the velocities onto the joints and drivers (and
-        warns when it had to change them much): give the motion of the mechanism at t = 0."""
+        warns when it had to change them much): give the motion of the mechanism at t = 0.
+
+        Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
+        belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:
+        ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag."""
         self._claim("beam", name)
         owner = f"beam '{name}'"
         if not isinstance(section, Section):
@@ -99,6 +119,7 @@ class Bodies(Declarations):
         self.beams[name] = beam
         self._beam_options[name] = {
             "velocity": initial,
+            "prestrain": _prestrain(owner, beam.length, axial_strain, prestrain, natural_length),
             "damping_beta": checks.number(owner, "damping_beta", damping_beta, minimum=0.0),
             "axial_strain": axial_strain,
             "curvature": curvature,

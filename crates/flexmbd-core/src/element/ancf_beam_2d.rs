@@ -57,6 +57,10 @@ pub struct BeamProperties {
     pub mass_per_length: f64,
     /// Stiffness-proportional (Kelvin–Voigt) damping coefficient β [s]: σ_d = β E ε̇.
     pub damping_beta: f64,
+    /// Axial strain ε_p [–] the reference shape already carries (pre-tension: a wire of natural
+    /// length L₀ meshed along L has ε_p = L/L₀ − 1 in engineering strain); the elastic strain is
+    /// ε − ε₀ + ε_p.
+    pub prestrain: f64,
 }
 
 /// Centre-line strain measures at one point of the element.
@@ -245,7 +249,7 @@ impl AncfBeam2d {
                 AxialPoint {
                     weight: w * length,
                     sx: sh.sx,
-                    reference: axial_strain(strain, sh.slope(reference)).0,
+                    reference: axial_strain(strain, sh.slope(reference)).0 - properties.prestrain,
                 }
             })
             .collect();
@@ -417,8 +421,8 @@ pub enum StressCurvature {
 }
 
 impl AncfBeam2d {
-    /// Deformation of the section at ξ relative to the reference shape: (ε − ε₀, κ − κ₀), with the
-    /// element's axial strain measure and the stress-recovery curvature `kind`.
+    /// Deformation of the section at ξ relative to its stress-free state: (ε − ε₀ + ε_p, κ − κ₀),
+    /// with the element's axial strain measure and the stress-recovery curvature `kind`.
     pub fn section_deformation(&self, e: &Vec8, xi: f64, kind: StressCurvature) -> CentreLineStrain {
         let sh = HermiteShape::at(xi, self.length);
         let measure = |e: &Vec8| {
@@ -431,7 +435,7 @@ impl AncfBeam2d {
         };
         let ((eps, kappa), (eps0, kappa0)) = (measure(e), measure(&self.reference));
         CentreLineStrain {
-            axial: eps - eps0,
+            axial: eps - eps0 + self.properties.prestrain,
             curvature: kappa - kappa0,
         }
     }

@@ -72,6 +72,7 @@ impl PartsBuilder<'_> {
             bending_stiffness: e * i2,
             mass_per_length: rho * a,
             damping_beta: beta,
+            prestrain: prestrain(item, b.prestrain)?,
         };
         let first_dof = self.q0.len();
         let nodes = geometry.reference_nodes();
@@ -379,6 +380,19 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         q0: b.q0,
         v0: b.v0,
     })
+}
+
+/// The axial pre-strain of a beam: finite and above −1 (a natural length that is positive).
+fn prestrain(item: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > -1.0 {
+        Ok(value)
+    } else {
+        Err(Error::model(
+            item,
+            "prestrain",
+            format!("{value} is not allowed; it must be a finite strain above −1"),
+        ))
+    }
 }
 
 /// The initial [ẋ, ẏ, ẋ′, ẏ′] of every node of beam `b`, whose reference nodes are `nodes`.

@@ -22,6 +22,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             curvature: Default::default(),
             integration: Default::default(),
             velocity: None,
+            prestrain: 0.0,
         }],
         joints: vec![JointSpec::Fixed {
             name: "clamp".into(),

@@ -286,6 +286,8 @@ class BeamTable(Table):
     angular_velocity: AngularVelocity = 0.0
     about: Point | None = None
     node_velocities: list[tuple[Number, Number, Number, Number]] | None = None
+    prestrain: Number = 0.0
+    natural_length: PositiveLength | None = None
 
     @model_validator(mode="after")
     def _one_velocity(self) -> BeamTable:

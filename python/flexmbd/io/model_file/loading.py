@@ -220,6 +220,8 @@ class LoadedModel:
             angular_velocity=b.angular_velocity,
             about=b.about,
             node_velocities=b.node_velocities,
+            prestrain=b.prestrain,
+            natural_length=b.natural_length,
         )
 
     def _add_rigid_body(self, model: Model, name: str, b: RigidBodyTable) -> None:

@@ -22,6 +22,7 @@ fn props() -> BeamProperties {
         bending_stiffness: 2.07e11 * 4.909e-14,
         mass_per_length: 7957.7 * 785.4e-9,
         damping_beta: 0.0,
+        prestrain: 0.0,
     }
 }
 
