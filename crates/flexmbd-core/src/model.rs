@@ -320,6 +320,22 @@ pub enum LoadSpec {
         #[serde(default)]
         function: TimeFunction,
     },
+    /// A force [N] (global frame) that moves along a beam: applied at the centre-line point of
+    /// reference arc length s(t) = `position`(t), off the beam while s(t) lies outside [0, L] —
+    /// an axle crossing a bridge, a pantograph along a wire.
+    MovingForce {
+        /// Unique name of the load.
+        name: String,
+        /// Name of the beam it moves along.
+        beam: String,
+        /// Arc length s(t) [m] of the point of application.
+        position: TimeFunction,
+        /// Force F₀ [N], global frame, scaled by `function`.
+        force: [f64; 2],
+        /// Time scale factor f(t) (dimensionless).
+        #[serde(default)]
+        function: TimeFunction,
+    },
     /// Uniform load along a whole beam [N/m] per unit reference length, global frame.
     Distributed {
         /// Unique name of the load.
@@ -338,7 +354,10 @@ impl LoadSpec {
     /// Name of the load.
     pub fn name(&self) -> &str {
         match self {
-            LoadSpec::Force { name, .. } | LoadSpec::Moment { name, .. } | LoadSpec::Distributed { name, .. } => name,
+            LoadSpec::Force { name, .. }
+            | LoadSpec::Moment { name, .. }
+            | LoadSpec::MovingForce { name, .. }
+            | LoadSpec::Distributed { name, .. } => name,
         }
     }
 }

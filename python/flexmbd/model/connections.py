@@ -188,22 +188,44 @@ class Connections(Declarations):
         return Load(name)
 
     @declared
+    def add_moving_force(
+        self,
+        name: str,
+        beam: str | Beam,
+        position: TimeFunction | float,
+        force: Sequence[float],
+        *,
+        function: TimeFunction | None = None,
+    ) -> Load:
+        """A force f(t)·force [N] (global frame) that moves along a beam: applied at the centre-line point of
+        reference arc length s(t) = ``position`` [m] (e.g. ``Linear(speed)`` for a constant speed [m/s], an
+        ``Expression`` or ``Spline`` otherwise), and off the beam while s(t) lies outside it. The stress from
+        equilibrium sees it inside the element it is on."""
+        owner = f"load '{name}'"
+        return self._beam_load(
+            "moving_force",
+            name,
+            beam,
+            function,
+            position=checks.function(position, f"{owner}, position"),
+            force=list(checks.vector(owner, "force", force)),
+        )
+
+    @declared
     def add_distributed_load(
         self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | None = None
     ) -> Load:
         """Uniform load f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
+        loads = list(checks.vector(f"load '{name}'", "load", load))
+        return self._beam_load("distributed", name, beam, function, load=loads)
+
+    def _beam_load(self, kind: str, name: str, beam: str | Beam, function: TimeFunction | None, **fields: Any) -> Load:
+        """A load of type ``kind`` along ``beam`` with its ``fields``, scaled by ``function``."""
         self._claim("load", name)
         owner = f"load '{name}'"
         b = self._beam(owner, beam)
-        self._loads.append(
-            {
-                "type": "distributed",
-                "name": name,
-                "beam": b.name,
-                "load": list(checks.vector(owner, "load", load)),
-                "function": checks.function(function, owner),
-            }
-        )
+        spec = {"type": kind, "name": name, "beam": b.name, **fields, "function": checks.function(function, owner)}
+        self._loads.append(spec)
         return Load(name)
 
     @declared

@@ -2,7 +2,9 @@
 
 use super::constraint::MAX_LOCAL;
 use super::marker::{Marker, MarkerHessian, MarkerKinematics};
-use crate::math::{perp, rotate, Vec2};
+use crate::element::hermite::HermiteShape;
+use crate::geometry::BeamGeometry;
+use crate::math::{perp, rotate, Vec2, Vec8};
 use crate::time_function::TimeFunction;
 use nalgebra::{SMatrix, SVector};
 
@@ -25,6 +27,8 @@ pub enum LoadKind {
         /// Time scale factor f(t).
         function: TimeFunction,
     },
+    /// Q = S(ξ(t))ᵀ f(t) F₀ on the element holding the moving point s(t).
+    Moving(MovingForce),
     /// A constant generalized force pattern scaled by f(t) (distributed beam loads).
     Pattern {
         /// Generalized force at f = 1 as (coordinate index, value) pairs (N on positions, N·m on slopes).
@@ -49,6 +53,41 @@ pub struct PointForce {
     pub follower: bool,
     /// Time scale factor f(t).
     pub function: TimeFunction,
+}
+
+/// A force F₀ [N] (global frame) applied at reference arc length s(t) of a beam, scaled by f(t).
+#[derive(Clone, Debug)]
+pub struct MovingForce {
+    /// Index of the beam.
+    pub beam: usize,
+    /// The beam's geometry, to find the element and ξ of s(t).
+    pub geometry: BeamGeometry,
+    /// The eight coordinates of each element of the beam.
+    pub element_dofs: Vec<[usize; 8]>,
+    /// Force F₀ [N].
+    pub force: Vec2,
+    /// Arc length s(t) [m].
+    pub position: TimeFunction,
+    /// Time scale factor f(t).
+    pub function: TimeFunction,
+}
+
+impl MovingForce {
+    /// The element and ξ of the point s(t), None while it is off the beam.
+    pub fn location(&self, t: f64) -> Option<(usize, f64)> {
+        self.geometry.locate(self.position.value(t))
+    }
+
+    /// The element's coordinates and its generalized force s·S(ξ)ᵀ f(t) F₀, while on the beam.
+    pub fn element_force(&self, t: f64, s: f64) -> Option<(&[usize; 8], Vec8)> {
+        let (element, xi) = self.location(t)?;
+        let shape = HermiteShape::at(xi, self.geometry.element_length(element));
+        let f = self.force * (s * self.function.value(t));
+        Some((
+            &self.element_dofs[element],
+            Vec8::from_fn(|i, _| shape.s[i / 2] * f[i % 2]),
+        ))
+    }
 }
 
 impl PointForce {
@@ -97,6 +136,13 @@ impl LoadKind {
                     out[d] += m * k.angle_gradient[i];
                 }
             }
+            LoadKind::Moving(m) => {
+                if let Some((dofs, force)) = m.element_force(t, s) {
+                    for (&d, v) in dofs.iter().zip(force.iter()) {
+                        out[d] += v;
+                    }
+                }
+            }
             LoadKind::Pattern { entries, function, .. } => {
                 let f = s * function.value(t);
                 for &(d, v) in entries {
@@ -122,7 +168,7 @@ impl LoadKind {
                 moment,
                 function,
             } => marker.angle_hessian(q, moment * s * function.value(t)),
-            LoadKind::Pattern { .. } => MarkerHessian::zeros(),
+            LoadKind::Moving(_) | LoadKind::Pattern { .. } => MarkerHessian::zeros(),
         }
     }
 
@@ -131,7 +177,7 @@ impl LoadKind {
         match self {
             LoadKind::Force(p) => p.follower || matches!(p.marker, Marker::Rigid { .. }),
             LoadKind::Moment { marker, .. } => matches!(marker, Marker::Beam { .. }),
-            LoadKind::Pattern { .. } => false,
+            LoadKind::Moving(_) | LoadKind::Pattern { .. } => false,
         }
     }
 }
@@ -346,7 +392,7 @@ mod tests {
         for load in loads.iter().chain(&moments) {
             let dofs = match load {
                 LoadKind::Force(PointForce { marker, .. }) | LoadKind::Moment { marker, .. } => marker.dofs().to_vec(),
-                LoadKind::Pattern { .. } => unreachable!(),
+                LoadKind::Moving(_) | LoadKind::Pattern { .. } => unreachable!(),
             };
             let k = load.stiffness(&q, 0.4, 1.0);
             for (j, &dj) in dofs.iter().enumerate() {

@@ -422,6 +422,16 @@ class MomentLoad(Table):
     function: TimeFunction | None = None
 
 
+class MovingForceLoad(Table):
+    """F(t) = f(t)·force [N], global frame, at arc length s(t) = ``position`` [m] of ``beam`` (off it outside)."""
+
+    type: Literal["moving_force"]
+    beam: ItemName
+    position: TimeFunction
+    force: tuple[Force, Force]
+    function: TimeFunction | None = None
+
+
 class DistributedLoad(Table):
     """f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
 
@@ -431,7 +441,7 @@ class DistributedLoad(Table):
     function: TimeFunction | None = None
 
 
-LoadTable = Annotated[ForceLoad | MomentLoad | DistributedLoad, Field(discriminator="type")]
+LoadTable = Annotated[ForceLoad | MomentLoad | MovingForceLoad | DistributedLoad, Field(discriminator="type")]
 
 
 class TranslationalSpring(Table):

@@ -30,6 +30,7 @@ from flexmbd.io.model_file.items import (
     LoadTable,
     MarkerTable,
     Motor,
+    MovingForceLoad,
     PinToGroundJoint,
     PrescribedMotion,
     PrescribedNode,
@@ -268,12 +269,15 @@ class LoadedModel:
 
     def _add_load(self, model: Model, name: str, load: LoadTable) -> None:
         f = _time_function(load.function)
-        if isinstance(load, DistributedLoad):
+        if isinstance(load, DistributedLoad | MovingForceLoad):
             if load.beam not in model.beams:
                 raise self.error(
                     ("load", name, "beam"), f"no beam named {shown(load.beam)}; defined: {listed(model.beams)}"
                 )
-            model.add_distributed_load(name, load.beam, load.load, function=f)
+            if isinstance(load, MovingForceLoad):
+                model.add_moving_force(name, load.beam, _time_function(load.position), load.force, function=f)
+            else:
+                model.add_distributed_load(name, load.beam, load.load, function=f)
             return
         at = self._marker(model, ("load", name, "at"), load.at)
         if isinstance(load, ForceLoad):

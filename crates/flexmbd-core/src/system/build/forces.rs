@@ -1,4 +1,4 @@
-//! Loads (point forces, moments, distributed beam loads) and spring–dampers of a model as the
+//! Loads (point forces, moments, moving forces, distributed beam loads) and spring–dampers of a model as the
 //! system's generalized forces, with the coordinates their state-dependent parts couple.
 
 use super::PartsBuilder;
@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::math::Vec2;
 use crate::model::{LoadSpec, SpringSpec};
 use crate::system::checks::{finite, non_negative};
-use crate::system::force::{Load, LoadKind, PointForce, Spring, SpringKind};
+use crate::system::force::{Load, LoadKind, MovingForce, PointForce, Spring, SpringKind};
 use crate::system::marker::Marker;
 
 impl PartsBuilder<'_> {
@@ -62,6 +62,30 @@ impl PartsBuilder<'_> {
                         function: function.clone(),
                     },
                     dofs,
+                )
+            }
+            LoadSpec::MovingForce {
+                beam,
+                position,
+                force,
+                function,
+                ..
+            } => {
+                function.validate().map_err(|m| Error::model(item, "function", m))?;
+                position.validate().map_err(|m| Error::model(item, "position", m))?;
+                let bi = self.beam_index(item, "beam", beam)?;
+                let b = &self.beams[bi];
+                let f = Vec2::new(finite(item, "force[0]", force[0])?, finite(item, "force[1]", force[1])?);
+                (
+                    LoadKind::Moving(MovingForce {
+                        beam: bi,
+                        geometry: b.geometry.clone(),
+                        element_dofs: b.element_dofs.clone(),
+                        force: f,
+                        position: position.clone(),
+                        function: function.clone(),
+                    }),
+                    Vec::new(),
                 )
             }
             LoadSpec::Distributed {
