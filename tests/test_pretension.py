@@ -41,10 +41,12 @@ def test_a_pretensioned_wire_sags_and_rings_as_the_tensioned_beam() -> None:
 
 
 def test_the_natural_length_is_the_same_pretension() -> None:
-    natural = wire(natural_length=LENGTH / (1 + PRESTRAIN)).to_spec()["beams"][0]["prestrain"]
-    assert natural == pytest.approx(PRESTRAIN, rel=1e-12)
+    natural = wire(natural_length=LENGTH / (1 + PRESTRAIN))
+    natural.add_strain_sensor("mid", "wire", 0.5)
+    at_start = natural.simulate(1e-3, fm.SolverOptions(dt=1e-4)).sensors["mid_strain"][0]
+    assert at_start == pytest.approx(PRESTRAIN, rel=1e-9)  # the core's strain of the stretch L/L₀
     with pytest.raises(fm.ModelError, match="not both"):
-        wire(prestrain=1e-3, natural_length=0.9)
+        wire(prestrain=1e-3, natural_length=0.9).assemble()
     with pytest.raises(fm.ModelError, match="above −1"):
         wire(prestrain=-1.5).assemble()
     strain = wire(prestrain=PRESTRAIN)

@@ -80,6 +80,10 @@ pub struct BeamSpec {
     /// a tensioned wire or belt (positive), in the element's strain measure.
     #[serde(default)]
     pub prestrain: f64,
+    /// The beam's natural length L₀ [m] instead of `prestrain`: the mesh of length L is stretched
+    /// by L/L₀, whose strain (in the element's measure) is the pre-strain.
+    #[serde(default)]
+    pub natural_length: Option<f64>,
 }
 
 /// Initial velocity of a beam's nodes. The start-up projects every velocity onto the joints and

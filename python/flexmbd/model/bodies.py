@@ -45,20 +45,6 @@ def _beam_velocity(
     return {"kind": "rigid_body", "translation": list(v), "angular": w, "about": list(centre)}
 
 
-def _prestrain(owner: str, length: float, measure: str, prestrain: float, natural_length: float | None) -> float:
-    """The axial pre-strain of a beam of mesh length ``length`` [m] from either form."""
-    strain = checks.number(owner, "prestrain", prestrain)
-    if natural_length is None:
-        return strain
-    if strain != 0.0:
-        raise ModelError(f"{owner}: give prestrain or natural_length, not both")
-    natural = checks.number(owner, "natural_length", natural_length)
-    if natural <= 0.0:
-        raise ModelError(f"{owner}: parameter 'natural_length' = {natural!r} must be a positive length [m]")
-    stretch = length / natural
-    return stretch - 1.0 if measure == "engineering" else 0.5 * (stretch * stretch - 1.0)
-
-
 class Bodies(Declarations):
     """The ``add_beam`` and ``add_rigid_body`` declarations."""
 
@@ -116,10 +102,12 @@ class Bodies(Declarations):
         checks.choice(owner, "curvature", curvature, ("material", "geometric"))
         beam = Beam(name, pts, section, material, _core.BeamGeometry(name, [list(p) for p in pts], elements))
         initial = _beam_velocity(owner, pts, velocity, angular_velocity, about, node_velocities)
+        natural = None if natural_length is None else checks.number(owner, "natural_length", natural_length)
         self.beams[name] = beam
         self._beam_options[name] = {
             "velocity": initial,
-            "prestrain": _prestrain(owner, beam.length, axial_strain, prestrain, natural_length),
+            "prestrain": checks.number(owner, "prestrain", prestrain),
+            "natural_length": natural,
             "damping_beta": checks.number(owner, "damping_beta", damping_beta, minimum=0.0),
             "axial_strain": axial_strain,
             "curvature": curvature,

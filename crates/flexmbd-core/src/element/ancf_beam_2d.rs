@@ -26,6 +26,13 @@ pub enum AxialStrain {
     Green,
 }
 
+impl AxialStrain {
+    /// The strain of a centre line stretched by λ = |r′| (λ − 1, or ½(λ² − 1)).
+    pub fn of_stretch(self, stretch: f64) -> f64 {
+        axial_strain(self, Vec2::new(stretch, 0.0)).0
+    }
+}
+
 /// Definition of the curvature used in the bending energy and in stress recovery.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]

@@ -72,7 +72,7 @@ impl PartsBuilder<'_> {
             bending_stiffness: e * i2,
             mass_per_length: rho * a,
             damping_beta: beta,
-            prestrain: prestrain(item, b.prestrain)?,
+            prestrain: prestrain(b, geometry.length())?,
         };
         let first_dof = self.q0.len();
         let nodes = geometry.reference_nodes();
@@ -382,16 +382,28 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
     })
 }
 
-/// The axial pre-strain of a beam: finite and above −1 (a natural length that is positive).
-fn prestrain(item: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > -1.0 {
-        Ok(value)
-    } else {
-        Err(Error::model(
+/// The axial pre-strain of beam `b` whose mesh is `length` [m] long: `prestrain` (finite, above
+/// −1), or the strain of the stretch L/L₀ for a `natural_length` L₀.
+fn prestrain(b: &BeamSpec, length: f64) -> Result<f64> {
+    let item = b.name.as_str();
+    match b.natural_length {
+        Some(_) if b.prestrain != 0.0 => Err(Error::model(
+            item,
+            "natural_length",
+            "give prestrain or natural_length, not both",
+        )),
+        Some(natural) if natural.is_finite() && natural > 0.0 => Ok(b.axial_strain.of_stretch(length / natural)),
+        Some(natural) => Err(Error::model(
+            item,
+            "natural_length",
+            format!("{natural} is not allowed; it must be a positive length [m]"),
+        )),
+        None if b.prestrain.is_finite() && b.prestrain > -1.0 => Ok(b.prestrain),
+        None => Err(Error::model(
             item,
             "prestrain",
-            format!("{value} is not allowed; it must be a finite strain above −1"),
-        ))
+            format!("{} is not allowed; it must be a finite strain above −1", b.prestrain),
+        )),
     }
 }
 

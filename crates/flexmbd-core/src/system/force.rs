@@ -73,20 +73,13 @@ pub struct MovingForce {
 }
 
 impl MovingForce {
-    /// The element and ξ of the point s(t), None while it is off the beam.
-    pub fn location(&self, t: f64) -> Option<(usize, f64)> {
-        self.geometry.locate(self.position.value(t))
-    }
-
-    /// The element's coordinates and its generalized force s·S(ξ)ᵀ f(t) F₀, while on the beam.
-    pub fn element_force(&self, t: f64, s: f64) -> Option<(&[usize; 8], Vec8)> {
-        let (element, xi) = self.location(t)?;
+    /// The element and ξ of the point s(t) and the element's generalized force s·S(ξ)ᵀ f(t) F₀;
+    /// None while the point is off the beam.
+    pub fn element_force(&self, t: f64, s: f64) -> Option<(usize, f64, Vec8)> {
+        let (element, xi) = self.geometry.locate(self.position.value(t))?;
         let shape = HermiteShape::at(xi, self.geometry.element_length(element));
         let f = self.force * (s * self.function.value(t));
-        Some((
-            &self.element_dofs[element],
-            Vec8::from_fn(|i, _| shape.s[i / 2] * f[i % 2]),
-        ))
+        Some((element, xi, Vec8::from_fn(|i, _| shape.s[i / 2] * f[i % 2])))
     }
 }
 
@@ -137,8 +130,8 @@ impl LoadKind {
                 }
             }
             LoadKind::Moving(m) => {
-                if let Some((dofs, force)) = m.element_force(t, s) {
-                    for (&d, v) in dofs.iter().zip(force.iter()) {
+                if let Some((element, _, force)) = m.element_force(t, s) {
+                    for (&d, v) in m.element_dofs[element].iter().zip(force.iter()) {
                         out[d] += v;
                     }
                 }

@@ -125,11 +125,10 @@ impl System {
                 LoadKind::Moment { marker, .. } => marker,
                 LoadKind::Moving(m) => {
                     // inside this element now (at a node, the nodal balance takes it)
-                    let here = m
-                        .location(s.t)
-                        .filter(|&(e, xi)| m.beam == beam && e == element && xi > 0.0 && xi < 1.0);
-                    if let (Some((_, xi)), Some((_, force))) = (here, m.element_force(s.t, 1.0)) {
-                        out.push(InteriorForce { xi, force });
+                    if let Some((on, xi, force)) = m.element_force(s.t, 1.0) {
+                        if m.beam == beam && on == element && xi > 0.0 && xi < 1.0 {
+                            out.push(InteriorForce { xi, force });
+                        }
                     }
                     continue;
                 }

@@ -23,6 +23,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             integration: Default::default(),
             velocity: None,
             prestrain: 0.0,
+            natural_length: None,
         }],
         joints: vec![JointSpec::Fixed {
             name: "clamp".into(),
