@@ -22,6 +22,7 @@ from flexmbd.errors import (
     UnfinishedRunWarning,
 )
 from flexmbd.io.results_file import read_results
+from flexmbd.model.contact import Friction
 from flexmbd.model.handles import Beam, Joint, Load, RigidBody, Sensor, Spring
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
@@ -37,6 +38,7 @@ __all__ = [
     "Constant",
     "Expression",
     "FlexmbdError",
+    "Friction",
     "Ground",
     "Harmonic",
     "Integral",

@@ -242,6 +242,20 @@ impl BeamGeometry {
         Some((seg.first_element + i, xi.clamp(0.0, 1.0)))
     }
 
+    /// As [`BeamGeometry::locate`], but beyond the beam's ends the end element with ξ outside
+    /// [0, 1] (its cubic continued), for a point that may slide off the beam.
+    pub fn locate_extended(&self, s: f64) -> (usize, f64) {
+        if let Some(point) = self.locate(s) {
+            return point;
+        }
+        let last = self.elements() - 1;
+        if s < 0.0 {
+            (0, s / self.element_length(0))
+        } else {
+            (last, 1.0 + (s - self.length()) / self.element_length(last))
+        }
+    }
+
     /// As [`BeamGeometry::locate`], with an error naming `item` and `parameter` when s is outside.
     pub fn locate_for(&self, item: &str, parameter: &str, s: f64) -> Result<(usize, f64)> {
         if !s.is_finite() {

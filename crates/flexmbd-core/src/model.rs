@@ -267,6 +267,24 @@ pub enum JointSpec {
         /// The pinned marker.
         marker: MarkerSpec,
     },
+    /// Sliding joint: the marker's point (ground or rigid body) stays on the beam's centre line at
+    /// a reference arc length s [m] that is a coordinate of its own, free (starting at the point
+    /// of the beam nearest the marker) or prescribed as `position` s(t); the reaction is normal to
+    /// the beam unless there is friction along it.
+    Sliding {
+        /// Unique name of the joint.
+        name: String,
+        /// The point held on the beam (ground or rigid body).
+        marker: MarkerSpec,
+        /// Name of the beam.
+        beam: String,
+        /// Prescribed arc length s(t) [m] (None: free).
+        #[serde(default)]
+        position: Option<TimeFunction>,
+        /// Coulomb friction along the beam (None: frictionless).
+        #[serde(default)]
+        friction: Option<Friction>,
+    },
     /// Prescribed motion q_i(t) = f(t) of one coordinate (m or rad, or – for slopes).
     Prescribed {
         /// Unique name of the joint.
@@ -287,9 +305,28 @@ impl JointSpec {
             | JointSpec::Prismatic { name, .. }
             | JointSpec::Clamp { name, .. }
             | JointSpec::PinToGround { name, .. }
+            | JointSpec::Sliding { name, .. }
             | JointSpec::Prescribed { name, .. } => name,
         }
     }
+}
+
+/// Coulomb friction μ, regularized below a sliding speed v_ε: the friction force is
+/// μ |N| w/√(w² + v_ε²) against the sliding speed w, fully developed once |w| ≫ v_ε.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Friction {
+    /// Friction coefficient μ [–].
+    pub coefficient: f64,
+    /// Regularization velocity v_ε [m/s].
+    #[serde(default = "default_regularization_velocity")]
+    pub regularization_velocity: f64,
+}
+
+/// v_ε = 1 mm/s: slow against the sliding of belts, cables and strips, fast enough that a
+/// step of a millisecond resolves the transition.
+fn default_regularization_velocity() -> f64 {
+    1e-3
 }
 
 /// An external load; its magnitude is multiplied by `function`(t).
@@ -481,6 +518,12 @@ pub enum SensorQuantity {
         /// Name of the joint.
         joint: String,
     },
+    /// State of a sliding joint: arc length s [m], its rate ṡ [m/s], and the forces on the marker
+    /// along the beam's left normal and its tangent [N] (friction, or the force driving s(t)).
+    Sliding {
+        /// Name of the sliding joint.
+        joint: String,
+    },
     /// Fibre stress σ = N/A − yM/I [Pa] (relative to the reference shape) of a beam at arc length
     /// s [m] and fibre y [m] along the left normal, N and M by the stress method; one column named
     /// like the sensor.
@@ -523,6 +566,7 @@ impl SensorQuantity {
             SensorQuantity::Acceleration { .. } => "acceleration",
             SensorQuantity::BeamStrain { .. } => "beam_strain",
             SensorQuantity::Reaction { .. } => "reaction",
+            SensorQuantity::Sliding { .. } => "sliding",
             SensorQuantity::BeamStress { .. } => "beam_stress",
         }
     }
@@ -542,6 +586,12 @@ impl SensorQuantity {
                 ("bending_moment", "N·m"),
             ],
             SensorQuantity::Reaction { .. } => &[("fx", "N"), ("fy", "N"), ("mz", "N·m")],
+            SensorQuantity::Sliding { .. } => &[
+                ("s", "m"),
+                ("velocity", "m/s"),
+                ("normal_force", "N"),
+                ("tangential_force", "N"),
+            ],
             SensorQuantity::BeamStress { .. } => &[("", "Pa")],
         }
     }

@@ -7,6 +7,7 @@ from typing import Any, Literal
 
 from flexmbd.errors import ModelError
 from flexmbd.model import checks
+from flexmbd.model.contact import Friction, friction_spec
 from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Joint, Load, Spring
 from flexmbd.model.markers import Marker
@@ -52,6 +53,33 @@ class Connections(Declarations):
         Markers on rigid bodies or the ground."""
         angle = checks.number(f"joint '{name}'", "axis_angle", axis_angle)
         return self._joint("prismatic", name, a=a, b=b, axis_angle=angle)
+
+    @declared
+    def add_sliding_joint(
+        self,
+        name: str,
+        marker: Marker,
+        beam: str | Beam,
+        *,
+        position: TimeFunction | float | None = None,
+        friction: Friction | float | None = None,
+    ) -> Joint:
+        """Sliding joint: the point of ``marker`` (the ground or a rigid body) stays on the centre line of ``beam``
+        at a reference arc length s [m] that is a coordinate of its own, crossing elements and corners (beyond the
+        beam's ends the end elements' cubics continue). ``position`` None leaves s free, starting at the beam's
+        point nearest the marker (the marker must start on the beam); a time function (or a number) prescribes
+        s(t) [m], a guide or a moving support. The reaction is normal to the beam, unless ``friction`` (a
+        coefficient μ or a :class:`Friction`) acts along it while s is free. ``add_sliding_sensor`` records s, ṡ
+        and the forces."""
+        owner = f"joint '{name}'"
+        b = self._beam(owner, beam)
+        extra: dict[str, Any] = {"beam": b.name}
+        if position is not None:
+            extra["position"] = checks.function(position, f"{owner}, position")
+        spec = friction_spec(owner, friction)
+        if spec is not None:
+            extra["friction"] = spec
+        return self._joint("sliding", name, marker=marker, **extra)
 
     @declared
     def add_prescribed_motion(

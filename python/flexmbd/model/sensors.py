@@ -124,3 +124,12 @@ class Sensors(Declarations):
         self._claim("sensor", name)
         self._sensors.append({"name": name, "quantity": {"type": "reaction", "joint": str(joint)}})
         return Sensor(name)
+
+    @declared
+    def add_sliding_sensor(self, name: str, joint: str) -> Sensor:
+        """Records a sliding joint's arc length s [m] and its rate ṡ [m/s], and the forces on its marker along the
+        beam's left normal and along its tangent [N] (friction, or the force driving a prescribed s) as
+        ``name_s``, ``name_velocity``, ``name_normal_force``, ``name_tangential_force``."""
+        self._claim("sensor", name)
+        self._sensors.append({"name": name, "quantity": {"type": "sliding", "joint": str(joint)}})
+        return Sensor(name)

@@ -4,7 +4,7 @@
 //! matrix [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] and the constraint rows' values, Jacobian
 //! products, time derivatives and reactions.
 
-use super::constraint::ConstraintJacobian;
+use super::constraint::{Constraint, ConstraintJacobian, ConstraintKind};
 use super::System;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
 use crate::linalg::SparsityPattern;
@@ -51,6 +51,26 @@ fn block_entries(dofs: &[usize]) -> impl Iterator<Item = (usize, usize)> + '_ {
     dofs.iter().flat_map(move |&r| dofs.iter().map(move |&c| (r, c)))
 }
 
+/// Value indices of a constraint's blocks whose coordinates do not change: Φ_q (rows), Φ_qᵀ
+/// (columns), row-major over (row, local coordinate), and the Hessian, row-major.
+#[derive(Clone, Debug)]
+pub(super) struct ConstraintMaps {
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    hessian: Vec<usize>,
+}
+
+impl ConstraintMaps {
+    fn new(pattern: &SparsityPattern, ndof: usize, c: &Constraint) -> Self {
+        let pairs = || (0..c.kind.rows()).flat_map(|i| c.dofs.iter().map(move |&d| (ndof + c.row + i, d)));
+        ConstraintMaps {
+            rows: pairs().map(|(r, d)| pattern.index(r, d)).collect(),
+            cols: pairs().map(|(r, d)| pattern.index(d, r)).collect(),
+            hessian: block_map(pattern, &c.dofs),
+        }
+    }
+}
+
 impl System {
     /// The system from its validated parts: the sparsity pattern of the iteration matrix, the
     /// value indices of every block, the mass matrix values and the gravity force.
@@ -74,7 +94,18 @@ impl System {
                     entries.push((d, ndof + c.row + i));
                 }
             }
-            entries.extend(block_entries(&c.dofs));
+            match &c.kind {
+                // the marker and s with each element in turn
+                ConstraintKind::Sliding(j) => {
+                    for element in &j.element_dofs {
+                        let mut dofs = j.marker.dofs().to_vec();
+                        dofs.push(j.coordinate);
+                        dofs.extend_from_slice(element);
+                        entries.extend(block_entries(&dofs));
+                    }
+                }
+                _ => entries.extend(block_entries(&c.dofs)),
+            }
         }
         for l in &p.loads {
             entries.extend(block_entries(&l.dofs));
@@ -113,27 +144,11 @@ impl System {
             mass_values[pattern.index(d + 1, d + 1)] += body.mass;
             mass_values[pattern.index(d + 2, d + 2)] += body.inertia;
         }
-        let constraint_rows_map = p
+        let constraint_maps = p
             .constraints
             .iter()
-            .map(|c| {
-                (0..c.kind.rows())
-                    .flat_map(|i| c.dofs.iter().map(move |&d| (ndof + c.row + i, d)))
-                    .map(|(r, d)| pattern.index(r, d))
-                    .collect()
-            })
+            .map(|c| (!c.kind.moves()).then(|| ConstraintMaps::new(&pattern, ndof, c)))
             .collect();
-        let constraint_cols_map = p
-            .constraints
-            .iter()
-            .map(|c| {
-                (0..c.kind.rows())
-                    .flat_map(|i| c.dofs.iter().map(move |&d| (d, ndof + c.row + i)))
-                    .map(|(d, r)| pattern.index(d, r))
-                    .collect()
-            })
-            .collect();
-        let constraint_hessian_map = p.constraints.iter().map(|c| block_map(&pattern, &c.dofs)).collect();
         let load_map = p.loads.iter().map(|l| block_map(&pattern, &l.dofs)).collect();
         let spring_map = p.springs.iter().map(|s| block_map(&pattern, &s.dofs)).collect();
 
@@ -167,9 +182,7 @@ impl System {
             pattern,
             mass_values,
             element_map,
-            constraint_rows_map,
-            constraint_cols_map,
-            constraint_hessian_map,
+            constraint_maps,
             load_map,
             spring_map,
         }
@@ -245,9 +258,14 @@ impl System {
             let m = c.kind.rows();
             c.kind.evaluate(q, t, &mut phi, &mut jac);
             rc[c.row..c.row + m].copy_from_slice(&phi[..m]);
-            for (j, &d) in c.dofs.iter().enumerate() {
+            for (j, &d) in c.local_dofs(q).iter().enumerate() {
                 for i in 0..m {
                     rq[d] += jac[(i, j)] * lambda[c.row + i];
+                }
+            }
+            if let ConstraintKind::Sliding(joint) = &c.kind {
+                if let Some(f) = joint.friction_force(q, v, &lambda[c.row..c.row + m]) {
+                    rq[joint.coordinate] += f.value;
                 }
             }
         }
@@ -301,20 +319,51 @@ impl System {
         }
         let mut phi = [0.0; 3];
         let mut jac = ConstraintJacobian::zeros();
-        for (ci, con) in self.constraints.iter().enumerate() {
+        for (con, maps) in self.constraints.iter().zip(&self.constraint_maps) {
             let m = con.kind.rows();
-            let n = con.dofs.len();
+            let dofs = con.local_dofs(q);
+            let n = dofs.len();
+            let l = &lambda[con.row..con.row + m];
             con.kind.evaluate(q, t, &mut phi, &mut jac);
+            let hessian = (c.stiffness != 0.0).then(|| con.kind.hessian(q, l));
+            let row = |i: usize| self.ndof + con.row + i;
+            if let Some(maps) = maps {
+                for i in 0..m {
+                    for j in 0..n {
+                        values[maps.rows[i * n + j]] += jac[(i, j)];
+                        values[maps.cols[i * n + j]] += jac[(i, j)];
+                    }
+                }
+                if let Some(h) = hessian {
+                    for (k, &idx) in maps.hessian.iter().enumerate() {
+                        values[idx] += c.stiffness * h[(k / n, k % n)];
+                    }
+                }
+                continue;
+            }
+            let at = |r: usize, col: usize| self.pattern.index(r, col);
             for i in 0..m {
-                for j in 0..n {
-                    values[self.constraint_rows_map[ci][i * n + j]] += jac[(i, j)];
-                    values[self.constraint_cols_map[ci][i * n + j]] += jac[(i, j)];
+                for (j, &d) in dofs.iter().enumerate() {
+                    values[at(row(i), d)] += jac[(i, j)];
+                    values[at(d, row(i))] += jac[(i, j)];
                 }
             }
-            if c.stiffness != 0.0 {
-                let h = con.kind.hessian(q, &lambda[con.row..con.row + m]);
-                for (k, &idx) in self.constraint_hessian_map[ci].iter().enumerate() {
-                    values[idx] += c.stiffness * h[(k / n, k % n)];
+            if let Some(h) = hessian {
+                for (r, &dr) in dofs.iter().enumerate() {
+                    for (k, &dk) in dofs.iter().enumerate() {
+                        values[at(dr, dk)] += c.stiffness * h[(r, k)];
+                    }
+                }
+            }
+            if let ConstraintKind::Sliding(joint) = &con.kind {
+                if let Some(f) = joint.friction_force(q, v, l) {
+                    let s = joint.coordinate;
+                    for (k, &dk) in dofs.iter().enumerate() {
+                        values[at(s, dk)] += c.stiffness * f.coordinates[k];
+                    }
+                    values[at(s, s)] += c.damping * f.velocity;
+                    values[at(s, row(0))] += f.multipliers.x;
+                    values[at(s, row(1))] += f.multipliers.y;
                 }
             }
         }
@@ -325,9 +374,10 @@ impl System {
         phi_t.fill(0.0);
         phi_tt.fill(0.0);
         for c in &self.constraints {
-            let (d1, d2) = c.kind.time_derivatives(t);
-            phi_t[c.row] = d1;
-            phi_tt[c.row] = d2;
+            if let Some((row, d1, d2)) = c.kind.time_derivatives(t) {
+                phi_t[c.row + row] = d1;
+                phi_tt[c.row + row] = d2;
+            }
         }
     }
 
@@ -335,15 +385,15 @@ impl System {
     pub fn constraint_convective_term(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
         for c in &self.constraints {
             let m = c.kind.rows();
-            let n = c.dofs.len();
+            let dofs = c.local_dofs(q);
             for i in 0..m {
                 let mut unit = [0.0; 3];
                 unit[i] = 1.0;
                 let h = c.kind.hessian(q, &unit[..m]);
                 let mut s = 0.0;
-                for r in 0..n {
-                    for k in 0..n {
-                        s += v[c.dofs[r]] * h[(r, k)] * v[c.dofs[k]];
+                for (r, &dr) in dofs.iter().enumerate() {
+                    for (k, &dk) in dofs.iter().enumerate() {
+                        s += v[dr] * h[(r, k)] * v[dk];
                     }
                 }
                 out[c.row + i] = s;
@@ -358,7 +408,12 @@ impl System {
         for c in &self.constraints {
             c.kind.evaluate(q, t, &mut phi, &mut jac);
             for i in 0..c.kind.rows() {
-                out[c.row + i] = c.dofs.iter().enumerate().map(|(j, &d)| jac[(i, j)] * x[d]).sum();
+                out[c.row + i] = c
+                    .local_dofs(q)
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &d)| jac[(i, j)] * x[d])
+                    .sum();
             }
         }
     }

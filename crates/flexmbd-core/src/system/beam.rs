@@ -55,6 +55,33 @@ impl Beam {
             .collect()
     }
 
+    /// The centre-line point (element, ξ) nearest to `p` [m] for the coordinates q: the nearest of
+    /// five points per element, refined by Newton's method on |r(ξ) − p|² within its element.
+    pub fn nearest_point(&self, p: Vec2, q: &[f64]) -> (usize, f64) {
+        let distance = |point: (usize, f64)| (self.position(point, q) - p).norm();
+        let mut best = (0, 0.0);
+        for element in 0..self.elements.len() {
+            for k in 0..5 {
+                let point = (element, f64::from(k) / 4.0);
+                if distance(point) < distance(best) {
+                    best = point;
+                }
+            }
+        }
+        let (element, mut xi) = best;
+        let (e, l) = (self.element_coordinates(element, q), self.elements[element].length);
+        for _ in 0..20 {
+            let shape = HermiteShape::at(xi, l);
+            let (d, rx, rxx) = (shape.position(&e) - p, shape.slope(&e), shape.second_derivative(&e));
+            let step = d.dot(&rx) / (rx.norm_squared() + d.dot(&rxx)) / l;
+            xi = (xi - step).clamp(0.0, 1.0);
+            if step.abs() < 1e-14 {
+                break;
+            }
+        }
+        (element, xi)
+    }
+
     /// Centre-line position r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m] at the point
     /// (element, ξ) for the coordinates q of the whole system.
     pub fn position(&self, (element, xi): (usize, f64), q: &[f64]) -> Vec2 {

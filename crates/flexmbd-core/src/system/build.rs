@@ -286,6 +286,23 @@ impl PartsBuilder<'_> {
                     .position(|c| &c.name == joint)
                     .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
             },
+            SensorQuantity::Sliding { joint } => SensorKind::Sliding {
+                constraint: constraints
+                    .iter()
+                    .position(|c| &c.name == joint && c.kind.moves())
+                    .ok_or_else(|| {
+                        let known: Vec<&str> = constraints
+                            .iter()
+                            .filter(|c| c.kind.moves())
+                            .map(|c| c.name.as_str())
+                            .collect();
+                        Error::model(
+                            item,
+                            "quantity.joint",
+                            format!("no sliding joint named '{joint}'; sliding joints are {known:?}"),
+                        )
+                    })?,
+            },
         };
         let columns = s.quantity.columns();
         Ok(Sensor {
@@ -356,7 +373,8 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
     for beam in 0..b.beams.len() {
         constraints.extend(b.corner_welds(beam, &mut row)?);
     }
-    for j in &b.spec.joints {
+    let spec = b.spec;
+    for j in &spec.joints {
         let c = b.joint_constraint(j, row)?;
         row += c.kind.rows();
         constraints.push(c);

@@ -2,12 +2,47 @@
 //! Hessian term ∂(Φ_qᵀλ)/∂q needed by Newton's method, and the reaction on the first marker.
 
 use super::marker::{Marker, MarkerJacobian, MarkerKinematics};
+use super::sliding::SlidingJoint;
 use crate::math::{cross, perp, rotate, Vec2};
 use crate::time_function::TimeFunction;
 use nalgebra::{Matrix2, SMatrix, SVector};
 
-/// Most coordinates one constraint couples (two beam markers).
+/// Most coordinates one constraint couples at a time (two beam markers).
 pub const MAX_LOCAL: usize = 16;
+
+/// The global indices of a constraint's local coordinates at one state (at most [`MAX_LOCAL`]).
+#[derive(Clone, Copy, Debug)]
+pub struct LocalDofs {
+    ids: [usize; MAX_LOCAL],
+    len: usize,
+}
+
+impl LocalDofs {
+    /// The coordinates `dofs`, in order.
+    pub fn from_slice(dofs: &[usize]) -> Self {
+        let mut d = LocalDofs {
+            ids: [0; MAX_LOCAL],
+            len: 0,
+        };
+        for &k in dofs {
+            d.push(k);
+        }
+        d
+    }
+
+    /// Appends coordinate `dof`.
+    pub fn push(&mut self, dof: usize) {
+        self.ids[self.len] = dof;
+        self.len += 1;
+    }
+}
+
+impl std::ops::Deref for LocalDofs {
+    type Target = [usize];
+    fn deref(&self) -> &[usize] {
+        &self.ids[..self.len]
+    }
+}
 /// Jacobian rows of one constraint (at most 3) over its local coordinates.
 pub type ConstraintJacobian = SMatrix<f64, 3, MAX_LOCAL>;
 /// Σ λ_i ∇²Φ_i over the local coordinates.
@@ -50,6 +85,8 @@ pub enum ConstraintKind {
         /// Initial value c₀ = R(α) d_a × (p_b − p_a) [m].
         offset: f64,
     },
+    /// p_m − r(s) = 0 with s a coordinate of its own (and s − f(t) = 0 if prescribed).
+    Sliding(SlidingJoint),
     /// q_i − f(t) = 0.
     Prescribed {
         /// Index i of the prescribed coordinate.
@@ -68,8 +105,19 @@ pub struct Constraint {
     pub kind: ConstraintKind,
     /// First row of this constraint among all constraint rows.
     pub row: usize,
-    /// Local → global coordinate indices (marker a's, then marker b's).
+    /// Local → global coordinate indices (marker a's, then marker b's); for a sliding joint every
+    /// coordinate it can couple (the marker's, s, the whole beam's), see [`Constraint::local_dofs`].
     pub dofs: Vec<usize>,
+}
+
+impl Constraint {
+    /// The global indices of the local columns of [`ConstraintKind::evaluate`] at q.
+    pub fn local_dofs(&self, q: &[f64]) -> LocalDofs {
+        match &self.kind {
+            ConstraintKind::Sliding(j) => j.local_dofs(q),
+            _ => LocalDofs::from_slice(&self.dofs),
+        }
+    }
 }
 
 fn place(j: &MarkerJacobian, n: usize, offset: usize) -> Jac16 {
@@ -142,8 +190,19 @@ impl ConstraintKind {
             ConstraintKind::Revolute { .. } => 2,
             ConstraintKind::Fixed { .. } => 3,
             ConstraintKind::Prismatic { .. } => 2,
+            ConstraintKind::Sliding(j) => j.rows(),
             ConstraintKind::Prescribed { .. } => 1,
         }
+    }
+
+    /// Whether the constraint dissipates energy (a sliding joint with friction).
+    pub fn dissipates(&self) -> bool {
+        matches!(self, ConstraintKind::Sliding(j) if j.friction.is_some())
+    }
+
+    /// Whether the local coordinates change with the state (a point moving along a beam).
+    pub fn moves(&self) -> bool {
+        matches!(self, ConstraintKind::Sliding(_))
     }
 
     /// Orientation row d_a × R(β) d_b with its gradient.
@@ -203,6 +262,7 @@ impl ConstraintKind {
                 phi[1] = v;
                 jac.set_row(1, &row.transpose());
             }
+            ConstraintKind::Sliding(j) => j.evaluate(q, t, phi, jac),
             ConstraintKind::Prescribed { dof, function } => {
                 phi[0] = q[*dof] - function.value(t);
                 jac[(0, 0)] = 1.0;
@@ -249,27 +309,32 @@ impl ConstraintKind {
                 add_block(&mut h, &b.position_hessian(q, n), p.nb, p.na, lambda[0]);
                 h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[1]);
             }
+            ConstraintKind::Sliding(j) => h = j.hessian(q, lambda),
             ConstraintKind::Prescribed { .. } => {}
         }
         h
     }
 
-    /// (Φ_t, Φ_tt) of the first row; the other rows do not depend on time explicitly.
-    pub fn time_derivatives(&self, t: f64) -> (f64, f64) {
-        match self {
-            ConstraintKind::Prescribed { function, .. } => {
-                let (_, d1, d2) = function.evaluate(t);
-                (-d1, -d2)
-            }
-            _ => (0.0, 0.0),
-        }
+    /// The one row that depends on time explicitly, if any: (its index within the constraint,
+    /// Φ_t, Φ_tt).
+    pub fn time_derivatives(&self, t: f64) -> Option<(usize, f64, f64)> {
+        let (row, function) = match self {
+            ConstraintKind::Prescribed { function, .. } => (0, function),
+            ConstraintKind::Sliding(SlidingJoint {
+                position: Some(function),
+                ..
+            }) => (2, function),
+            _ => return None,
+        };
+        let (_, d1, d2) = function.evaluate(t);
+        Some((row, -d1, -d2))
     }
 
     /// Reaction of the joint on marker a's body in the global frame: (F_x, F_y, M_z) with the
     /// moment about marker a's point; for a driver, the generalized force it applies (N or N·m).
     pub fn reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 3] {
         match self {
-            ConstraintKind::Revolute { .. } => [-lambda[0], -lambda[1], 0.0],
+            ConstraintKind::Revolute { .. } | ConstraintKind::Sliding(_) => [-lambda[0], -lambda[1], 0.0],
             ConstraintKind::Fixed { a, b, relative_angle } => {
                 let p = Pair::new(a, b, q);
                 let w = rotation(*relative_angle) * p.kb.direction;
@@ -382,6 +447,7 @@ mod tests {
             | ConstraintKind::Fixed { a, b, .. }
             | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
             ConstraintKind::Prescribed { dof, .. } => vec![*dof],
+            ConstraintKind::Sliding(_) => unreachable!("sliding joints are tested in their module"),
         }
     }
 
@@ -428,7 +494,7 @@ mod tests {
     #[test]
     fn driver_time_derivatives_match_the_function() {
         let kind = &cases()[6];
-        let (phi_t, phi_tt) = kind.time_derivatives(0.2);
+        let (_, phi_t, phi_tt) = kind.time_derivatives(0.2).unwrap();
         let w = 2.0 * std::f64::consts::PI * 1.5;
         assert!((phi_t + 0.2 * w * (w * 0.2).cos()).abs() < 1e-12);
         assert!((phi_tt - 0.2 * w * w * (w * 0.2).sin()).abs() < 1e-12);

@@ -75,7 +75,7 @@ impl System {
             || self
                 .constraints
                 .iter()
-                .any(|c| matches!(c.kind, ConstraintKind::Prescribed { .. }))
+                .any(|c| c.kind.time_derivatives(0.0).is_some() || c.kind.dissipates())
     }
 
     /// (P_ext, P_diss): power of loads and drivers, and dissipated power [W].
@@ -90,10 +90,17 @@ impl System {
             load.kind.add_force(q, t, 1.0, qe);
         }
         let mut p_ext: f64 = qe.iter().zip(v).map(|(f, v)| f * v).sum();
-        for c in &self.constraints {
-            p_ext += lambda[c.row] * c.kind.time_derivatives(t).0;
-        }
         let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
+        for c in &self.constraints {
+            let l = &lambda[c.row..c.row + c.kind.rows()];
+            if let Some((row, phi_t, _)) = c.kind.time_derivatives(t) {
+                p_ext += l[row] * phi_t;
+            }
+            if let ConstraintKind::Sliding(j) = &c.kind {
+                // the friction force f_s on the marker's motion along the beam, ṡ
+                p_diss += j.friction_force(q, v, l).map_or(0.0, |f| f.value * v[j.coordinate]);
+            }
+        }
         let (mut with, mut without) = (ElementForces::default(), ElementForces::default());
         for beam in &self.beams {
             for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {

@@ -14,6 +14,7 @@ pub mod force;
 pub mod marker;
 pub mod section_forces;
 mod sensor;
+pub mod sliding;
 pub mod stress;
 
 use crate::linalg::SparsityPattern;
@@ -21,7 +22,7 @@ use crate::math::{Mat8, Vec2};
 use crate::model::ModelSpec;
 pub use assembly::MatrixCoefficients;
 pub use beam::Beam;
-use constraint::Constraint;
+use constraint::{Constraint, ConstraintKind};
 pub use energy::Energies;
 use force::{Load, Spring};
 pub use sensor::{Sensor, SensorKind};
@@ -70,9 +71,7 @@ pub struct System {
     pub pattern: SparsityPattern,
     mass_values: Vec<f64>,
     element_map: Vec<Vec<[usize; 64]>>,
-    constraint_rows_map: Vec<Vec<usize>>,
-    constraint_cols_map: Vec<Vec<usize>>,
-    constraint_hessian_map: Vec<Vec<usize>>,
+    constraint_maps: Vec<Option<assembly::ConstraintMaps>>,
     load_map: Vec<Vec<usize>>,
     spring_map: Vec<Vec<usize>>,
 }
@@ -102,6 +101,11 @@ impl System {
             let local = dof.wrapping_sub(r.first_dof);
             if local < 3 {
                 return format!("rigid body '{}', {}", r.name, ["x", "y", "θ"][local]);
+            }
+        }
+        for c in &self.constraints {
+            if matches!(&c.kind, ConstraintKind::Sliding(j) if j.coordinate == dof) {
+                return format!("sliding joint '{}', s", c.name);
             }
         }
         format!("coordinate {dof}")

@@ -161,6 +161,18 @@ impl System {
                 ConstraintKind::Revolute { a, b }
                 | ConstraintKind::Fixed { a, b, .. }
                 | ConstraintKind::Prismatic { a, b, .. } => (a, b),
+                ConstraintKind::Sliding(j) => {
+                    // +λ at r(s) while s is inside this element (at a node, the nodal balance takes it)
+                    let p = j.point(s.q);
+                    if j.beam == beam && p.element == element && p.xi > 0.0 && p.xi < 1.0 {
+                        let l = &s.lambda[c.row..];
+                        out.push(InteriorForce {
+                            xi: p.xi,
+                            force: Vec8::from_fn(|i, _| p.shape.s[i / 2] * l[i % 2]),
+                        });
+                    }
+                    continue;
+                }
                 ConstraintKind::Prescribed { .. } => continue,
             };
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {

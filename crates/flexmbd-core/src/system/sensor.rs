@@ -1,6 +1,7 @@
 //! Sensors of the assembled system: what each one evaluates (marker kinematics, beam section
 //! state and fibre stress, joint reactions) and the row of values it appends at every output.
 
+use super::constraint::ConstraintKind;
 use super::marker::Marker;
 use super::section_forces::State;
 use super::stress::{BalanceCache, BeamSection};
@@ -29,6 +30,11 @@ pub enum SensorKind {
     BeamStrain(BeamSection),
     /// Reaction (F_x, F_y, M_z) of a joint on its first marker's body.
     Reaction {
+        /// Index of the joint in [`System::constraints`].
+        constraint: usize,
+    },
+    /// s, ṡ, normal and tangential force of a sliding joint.
+    Sliding {
         /// Index of the joint in [`System::constraints`].
         constraint: usize,
     },
@@ -102,6 +108,13 @@ impl System {
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];
                     out.extend_from_slice(&c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()]));
+                }
+                SensorKind::Sliding { constraint } => {
+                    let c = &self.constraints[*constraint];
+                    if let ConstraintKind::Sliding(j) = &c.kind {
+                        let (normal, tangential) = j.forces_on_marker(q, &s.lambda[c.row..]);
+                        out.extend_from_slice(&[q[j.coordinate], v[j.coordinate], normal, tangential]);
+                    }
                 }
             }
         }

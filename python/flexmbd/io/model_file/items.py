@@ -18,6 +18,7 @@ from pydantic import (
 
 from flexmbd.io.model_file.fields import ArcLength, Elements, FibrePosition, Flag, ItemName, Point, Table
 from flexmbd.model import time_functions as tf
+from flexmbd.model.contact import Friction
 from flexmbd.model.sections import (
     Section,
     circular_section,
@@ -341,6 +342,32 @@ class PrismaticJoint(Table):
     axis_angle: Angle = 0.0
 
 
+class FrictionTable(Table):
+    """Coulomb friction μ, regularized below the sliding speed ``regularization_velocity`` [m/s]."""
+
+    coefficient: Annotated[Number, Ge(0)]
+    regularization_velocity: Annotated[Velocity, Field(gt=0)] = 1e-3
+
+    def friction(self) -> Friction:
+        """The API's :class:`Friction`."""
+        return Friction(self.coefficient, self.regularization_velocity)
+
+
+class SlidingJoint(Table):
+    """The point ``at`` (ground or rigid body) held on the centre line of ``beam`` at a free arc length, or at
+    s(t) = ``position`` [m]; ``friction`` a coefficient μ or a table { coefficient, regularization_velocity }."""
+
+    type: Literal["sliding"]
+    at: MarkerTable
+    beam: ItemName
+    position: TimeFunction | None = None
+    friction: Annotated[Number, Ge(0)] | FrictionTable | None = None
+
+    def friction_law(self) -> Friction | float | None:
+        """The API's ``friction``."""
+        return self.friction.friction() if isinstance(self.friction, FrictionTable) else self.friction
+
+
 class PrescribedMotion(Table):
     """x(t), y(t) [m] and θ(t) [rad] of a rigid body's centre of mass (at least one)."""
 
@@ -397,6 +424,7 @@ JointTable = Annotated[
     | RevoluteJoint
     | WeldJoint
     | PrismaticJoint
+    | SlidingJoint
     | PrescribedMotion
     | Motor
     | PrescribedNode,
@@ -510,6 +538,15 @@ class ReactionSensor(Table):
     joint: ItemName
 
 
+class SlidingSensor(Table):
+    """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns NAME_s [m],
+    NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
+
+    type: Literal["sliding"]
+    joint: ItemName
+
+
 SensorTable = Annotated[
-    KinematicSensor | ChordDeflectionSensor | StrainSensor | StressSensor | ReactionSensor, Field(discriminator="type")
+    KinematicSensor | ChordDeflectionSensor | StrainSensor | StressSensor | ReactionSensor | SlidingSensor,
+    Field(discriminator="type"),
 ]

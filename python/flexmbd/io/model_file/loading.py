@@ -39,6 +39,8 @@ from flexmbd.io.model_file.items import (
     RevoluteJoint,
     RigidBodyTable,
     SensorTable,
+    SlidingJoint,
+    SlidingSensor,
     SpringTable,
     StrainSensor,
     TranslationalSpring,
@@ -250,6 +252,12 @@ class LoadedModel:
                 )
             model.add_motor(name, j.body, **j.rates())
             return
+        if isinstance(j, SlidingJoint):
+            if j.beam not in model.beams:
+                raise self.error((*field, "beam"), f"no beam named {shown(j.beam)}; defined: {listed(model.beams)}")
+            at = self._marker(model, (*field, "at"), j.at)
+            model.add_sliding_joint(name, at, j.beam, position=_time_function(j.position), friction=j.friction_law())
+            return
         if isinstance(j, PrescribedNode):
             if j.beam not in model.beams:
                 raise self.error((*field, "beam"), f"no beam named {shown(j.beam)}; defined: {listed(model.beams)}")
@@ -293,12 +301,15 @@ class LoadedModel:
             model.add_torsion_spring(name, a, b, s.stiffness, damping=s.damping, rest_angle=s.rest_angle)
 
     def _add_sensor(self, model: Model, name: str, s: SensorTable) -> None:
-        if isinstance(s, ReactionSensor):
-            if s.joint not in self.spec.joint:
+        if isinstance(s, ReactionSensor | SlidingSensor):
+            joints = self.spec.joint if isinstance(s, ReactionSensor) else self._sliding_joints()
+            if s.joint not in joints:
+                what = "joint" if isinstance(s, ReactionSensor) else "sliding joint"
                 raise self.error(
-                    ("sensor", name, "joint"), f"no joint named {shown(s.joint)}; defined: {listed(self.spec.joint)}"
+                    ("sensor", name, "joint"), f"no {what} named {shown(s.joint)}; defined: {listed(joints)}"
                 )
-            model.add_reaction_sensor(name, s.joint)
+            add = model.add_reaction_sensor if isinstance(s, ReactionSensor) else model.add_sliding_sensor
+            add(name, s.joint)
             return
         at = self._marker(model, ("sensor", name, "at"), s.at)
         if isinstance(s, KinematicSensor):
@@ -315,6 +326,9 @@ class LoadedModel:
             model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method)
         else:
             model.add_stress_sensor(name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature)
+
+    def _sliding_joints(self) -> list[str]:
+        return [name for name, j in self.spec.joint.items() if isinstance(j, SlidingJoint)]
 
     def _check_run_settings(self, model: Model, columns: list[str]) -> None:
         study = self.spec.report.mesh_study

@@ -1,14 +1,17 @@
-//! Joints of a model as constraint rows: revolute, fixed, prismatic, clamp, pin to the ground
-//! and prescribed motion, and the welds that keep a polyline beam's corners. Joint points must
+//! Joints of a model as constraint rows: revolute, fixed, prismatic, clamp, pin to the ground,
+//! sliding and prescribed motion, and the welds that keep a polyline beam's corners. Joint points must
 //! coincide and drivers must start from the initial configuration.
 
 use super::PartsBuilder;
+use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::math::cross;
-use crate::model::{BodyCoordinate, CoordinateSpec, JointSpec, MarkerSpec, NodeCoordinate};
-use crate::system::checks::finite;
+use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec, NodeCoordinate};
+use crate::system::checks::{finite, non_negative, positive};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::marker::Marker;
+use crate::system::sliding::SlidingJoint;
+use crate::time_function::TimeFunction;
 
 impl PartsBuilder<'_> {
     /// The welds that keep the corners of beam `beam`: the end of each segment to the start of
@@ -139,8 +142,81 @@ impl PartsBuilder<'_> {
         }
     }
 
+    /// The sliding joint of `item`: its marker on the ground or a rigid body, its coordinate s
+    /// added with s₀ (the prescribed s(0), or the beam's point nearest the marker) and the
+    /// initial ṡ of the marker's motion along the beam (or the prescribed ṡ(0)).
+    fn sliding_joint(
+        &mut self,
+        item: &str,
+        marker: &MarkerSpec,
+        beam: &str,
+        position: Option<&TimeFunction>,
+        friction: Option<Friction>,
+    ) -> Result<SlidingJoint> {
+        let m = self.resolve_marker(item, "marker", marker)?;
+        if matches!(m, Marker::Beam { .. }) {
+            return Err(Error::model(
+                item,
+                "marker",
+                "a sliding joint holds a point of the ground or of a rigid body on a beam, not a beam point",
+            ));
+        }
+        let bi = self.beam_index(item, "beam", beam)?;
+        let p0 = m.kinematics(&self.q0).position;
+        let b = &self.beams[bi];
+        let (s0, point) = match position {
+            Some(f) => {
+                f.validate().map_err(|msg| Error::model(item, "position", msg))?;
+                let s0 = f.value(0.0);
+                (s0, self.locate(item, "position", bi, s0)?)
+            }
+            None => {
+                let point = b.nearest_point(p0, &self.q0);
+                (b.geometry.arc_length(point.0, point.1), point)
+            }
+        };
+        let r0 = b.position(point, &self.q0);
+        let gap = (p0 - r0).norm();
+        if gap > self.position_tolerance {
+            return Err(Error::model(
+                item,
+                "marker",
+                format!(
+                    "the marker at ({:.6}, {:.6}) is {gap:.3e} m from beam '{beam}' (its point at s = {s0:.6} m is ({:.6}, {:.6})); it must start on the beam's centre line",
+                    p0.x, p0.y, r0.x, r0.y
+                ),
+            ));
+        }
+        if let Some(f) = &friction {
+            non_negative(item, "friction.coefficient", f.coefficient)?;
+            positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
+        }
+        let sdot0 = match position {
+            Some(f) => f.evaluate(0.0).1,
+            None => {
+                let shape = HermiteShape::at(point.1, b.elements[point.0].length);
+                let rs = shape.slope(&b.element_coordinates(point.0, &self.q0));
+                let relative =
+                    m.velocity(&self.q0, &self.v0) - shape.position(&b.element_coordinates(point.0, &self.v0));
+                relative.dot(&rs) / rs.norm_squared()
+            }
+        };
+        let joint = SlidingJoint {
+            marker: m,
+            beam: bi,
+            geometry: b.geometry.clone(),
+            element_dofs: b.element_dofs.clone(),
+            coordinate: self.q0.len(),
+            position: position.cloned(),
+            friction,
+        };
+        self.q0.push(s0);
+        self.v0.push(sdot0);
+        Ok(joint)
+    }
+
     /// The constraint of joint `j`, its rows starting at `row`.
-    pub(super) fn joint_constraint(&self, j: &JointSpec, row: usize) -> Result<Constraint> {
+    pub(super) fn joint_constraint(&mut self, j: &JointSpec, row: usize) -> Result<Constraint> {
         let item = j.name();
         let pair = |a: &MarkerSpec, b: &MarkerSpec| -> Result<(Marker, Marker)> {
             let (ma, mb) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
@@ -206,6 +282,13 @@ impl PartsBuilder<'_> {
                     offset,
                 }
             }
+            JointSpec::Sliding {
+                marker,
+                beam,
+                position,
+                friction,
+                ..
+            } => ConstraintKind::Sliding(self.sliding_joint(item, marker, beam, position.as_ref(), *friction)?),
             JointSpec::Prescribed {
                 coordinate, function, ..
             } => {
@@ -223,6 +306,17 @@ impl PartsBuilder<'_> {
             | ConstraintKind::Fixed { a, b, .. }
             | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
             ConstraintKind::Prescribed { dof, .. } => vec![*dof],
+            ConstraintKind::Sliding(sj) => {
+                let b = &self.beams[sj.beam];
+                let beam_dofs = b.first_dof..b.first_dof + 4 * b.geometry.nodes();
+                sj.marker
+                    .dofs()
+                    .iter()
+                    .copied()
+                    .chain([sj.coordinate])
+                    .chain(beam_dofs)
+                    .collect()
+            }
         };
         Ok(Constraint {
             name: item.to_string(),
