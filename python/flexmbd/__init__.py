@@ -22,8 +22,8 @@ from flexmbd.errors import (
     UnfinishedRunWarning,
 )
 from flexmbd.io.results_file import read_results
-from flexmbd.model.contact import Friction
-from flexmbd.model.handles import Beam, Joint, Load, RigidBody, Sensor, Spring
+from flexmbd.model.contact import Circle, Friction, Line
+from flexmbd.model.handles import Beam, Contact, Joint, Load, RigidBody, Sensor, Spring
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
@@ -35,7 +35,9 @@ __all__ = [
     "Beam",
     "BeamPoint",
     "BodyPoint",
+    "Circle",
     "Constant",
+    "Contact",
     "Expression",
     "FlexmbdError",
     "Friction",
@@ -44,6 +46,7 @@ __all__ = [
     "Integral",
     "InternalError",
     "Joint",
+    "Line",
     "Linear",
     "Load",
     "Material",

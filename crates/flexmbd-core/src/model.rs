@@ -28,9 +28,59 @@ pub struct ModelSpec {
     /// Spring–dampers.
     #[serde(default)]
     pub springs: Vec<SpringSpec>,
+    /// Contacts between beams and rigid obstacles.
+    #[serde(default)]
+    pub contacts: Vec<ContactSpec>,
     /// Quantities recorded at every output time.
     #[serde(default)]
     pub sensors: Vec<SensorSpec>,
+}
+
+/// Unilateral contact of a beam's surface (at `offset` from its centre line) with a rigid obstacle:
+/// a penalty line load p = max(0, kδ + cδ̇) per unit length where the penetration δ is positive,
+/// with Coulomb friction along the surface.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSpec {
+    /// Unique name of the contact.
+    pub name: String,
+    /// Name of the beam.
+    pub beam: String,
+    /// The obstacle.
+    pub obstacle: ObstacleSpec,
+    /// Penalty stiffness k per unit length of beam [N/m²]: the line load per metre of penetration.
+    pub stiffness: f64,
+    /// Penalty damping c per unit length of beam [N·s/m²].
+    #[serde(default)]
+    pub damping: f64,
+    /// Coulomb friction (None: frictionless).
+    #[serde(default)]
+    pub friction: Option<Friction>,
+    /// Distance of the contacting surface from the centre line [m] (the section's outer fibre).
+    #[serde(default)]
+    pub offset: f64,
+}
+
+/// A rigid obstacle on the ground or on a rigid body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObstacleSpec {
+    /// A circle (a roller, a pulley, a pin; radius 0 for a point) about the marker's point.
+    Circle {
+        /// The centre.
+        marker: MarkerSpec,
+        /// Radius R [m].
+        radius: f64,
+    },
+    /// A straight line (a flat, a stop, a wall) through the marker's point at `angle` [rad] from the
+    /// marker's direction; the solid lies on its right, the beam is kept on its left.
+    Line {
+        /// A point of the line and the reference direction.
+        marker: MarkerSpec,
+        /// Direction of the line relative to the marker's [rad].
+        #[serde(default)]
+        angle: f64,
+    },
 }
 
 fn default_gravity() -> [f64; 2] {
@@ -518,6 +568,14 @@ pub enum SensorQuantity {
         /// Name of the joint.
         joint: String,
     },
+    /// State of a contact: the smallest gap between the beam's surface and the obstacle [m]
+    /// (negative: the largest penetration), the normal and friction forces on the beam [N] (the
+    /// friction along e_z × n, n the normal from the obstacle to the beam) and the arc length of
+    /// the normal force's centre [m] (of the nearest point while apart).
+    Contact {
+        /// Name of the contact.
+        contact: String,
+    },
     /// State of a sliding joint: arc length s [m], its rate ṡ [m/s], and the forces on the marker
     /// along the beam's left normal and its tangent [N] (friction, or the force driving s(t)).
     Sliding {
@@ -567,6 +625,7 @@ impl SensorQuantity {
             SensorQuantity::BeamStrain { .. } => "beam_strain",
             SensorQuantity::Reaction { .. } => "reaction",
             SensorQuantity::Sliding { .. } => "sliding",
+            SensorQuantity::Contact { .. } => "contact",
             SensorQuantity::BeamStress { .. } => "beam_stress",
         }
     }
@@ -586,6 +645,12 @@ impl SensorQuantity {
                 ("bending_moment", "N·m"),
             ],
             SensorQuantity::Reaction { .. } => &[("fx", "N"), ("fy", "N"), ("mz", "N·m")],
+            SensorQuantity::Contact { .. } => &[
+                ("gap", "m"),
+                ("normal_force", "N"),
+                ("friction_force", "N"),
+                ("arc_length", "m"),
+            ],
             SensorQuantity::Sliding { .. } => &[
                 ("s", "m"),
                 ("velocity", "m/s"),

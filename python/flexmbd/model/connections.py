@@ -7,9 +7,9 @@ from typing import Any, Literal
 
 from flexmbd.errors import ModelError
 from flexmbd.model import checks
-from flexmbd.model.contact import Friction, friction_spec
+from flexmbd.model.contact import Circle, Friction, Line, Obstacle, friction_spec
 from flexmbd.model.declarations import Declarations, declared
-from flexmbd.model.handles import Beam, Joint, Load, Spring
+from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring
 from flexmbd.model.markers import Marker
 from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction
 
@@ -80,6 +80,49 @@ class Connections(Declarations):
         if spec is not None:
             extra["friction"] = spec
         return self._joint("sliding", name, marker=marker, **extra)
+
+    @declared
+    def add_contact(
+        self,
+        name: str,
+        beam: str | Beam,
+        obstacle: Obstacle,
+        *,
+        stiffness: float,
+        damping: float = 0.0,
+        friction: Friction | float | None = None,
+        offset: float | None = None,
+    ) -> Contact:
+        """Unilateral contact of a beam's surface with a rigid obstacle (``Circle(marker, radius)`` or
+        ``Line(marker, angle)`` on the ground or a rigid body), anywhere along the beam. The surface lies ``offset``
+        [m] from the centre line (None: the section's outer fibre). Where it penetrates the obstacle by δ [m], the
+        obstacle presses with the line load p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c
+        [N·s/m²] per metre of beam, with Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the
+        surface. Choose k so that the penetration kδ = p is small for the expected line load p (the contact force
+        over the contact length). ``add_contact_sensor`` records the gap, the forces and the contact point."""
+        self._claim("contact", name)
+        owner = f"contact '{name}'"
+        b = self._beam(owner, beam)
+        if not isinstance(obstacle, Circle | Line):
+            raise ModelError(f"{owner}: obstacle {obstacle!r} must be a Circle(marker, radius) or Line(marker, angle)")
+        shape: dict[str, Any] = {"marker": self._marker(name, owner, obstacle.marker)}
+        if isinstance(obstacle, Circle):
+            shape |= {"shape": "circle", "radius": checks.number(owner, "radius", obstacle.radius, minimum=0.0)}
+        else:
+            shape |= {"shape": "line", "angle": checks.number(owner, "angle", obstacle.angle)}
+        surface = max(b.section.fibre_top, -b.section.fibre_bottom) if offset is None else offset
+        self._contacts.append(
+            {
+                "name": name,
+                "beam": b.name,
+                "obstacle": shape,
+                "stiffness": checks.number(owner, "stiffness", stiffness, minimum=0.0),
+                "damping": checks.number(owner, "damping", damping, minimum=0.0),
+                "friction": friction_spec(owner, friction),
+                "offset": checks.number(owner, "offset", surface, minimum=0.0),
+            }
+        )
+        return Contact(name)
 
     @declared
     def add_prescribed_motion(

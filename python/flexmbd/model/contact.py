@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from flexmbd.errors import ModelError
+from flexmbd.model.markers import Marker
 
 
 @dataclass(frozen=True)
@@ -38,3 +39,25 @@ def friction_spec(owner: str, friction: Friction | float | None) -> dict[str, An
     if not isinstance(friction, Friction):
         raise ModelError(f"{owner}: friction = {friction!r} must be None, a coefficient μ or a Friction(μ, v_ε)")
     return friction.to_spec(owner)
+
+
+@dataclass(frozen=True)
+class Circle:
+    """A rigid circle of radius [m] about the point of ``marker`` (on the ground or a rigid body): a roller, a pulley,
+    a pin; radius 0 is a point."""
+
+    marker: Marker
+    radius: float
+
+
+@dataclass(frozen=True)
+class Line:
+    """A rigid straight line through the point of ``marker`` (on the ground or a rigid body) at ``angle`` [rad] from
+    the marker's direction: a flat, a stop, a wall. The solid lies on the line's right; the beam is kept on its
+    left."""
+
+    marker: Marker
+    angle: float = 0.0
+
+
+Obstacle = Circle | Line

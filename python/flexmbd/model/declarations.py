@@ -42,6 +42,7 @@ class Declarations:
         self._joints: list[dict[str, Any]] = []
         self._loads: list[dict[str, Any]] = []
         self._springs: list[dict[str, Any]] = []
+        self._contacts: list[dict[str, Any]] = []
         self._sensors: list[dict[str, Any]] = []
         self._names: set[str] = set()
         self._declarations: list[tuple[str, list[Any], dict[str, Any]]] = []

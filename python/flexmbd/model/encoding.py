@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from flexmbd.errors import ModelError
+from flexmbd.model.contact import Circle, Friction, Line
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.sections import Material, Section
 from flexmbd.model.time_functions import Constant, Expression, Harmonic, Integral, Linear, Ramp, Spline, Tabulated
@@ -29,6 +30,9 @@ _TYPES = {
         Expression,
         Spline,
         Integral,
+        Friction,
+        Circle,
+        Line,
     )
 }
 

@@ -42,6 +42,12 @@ class Spring(Handle):
     __slots__ = ()
 
 
+class Contact(Handle):
+    """A beam–obstacle contact."""
+
+    __slots__ = ()
+
+
 class Sensor(Handle):
     """A sensor."""
 

@@ -57,6 +57,7 @@ class Model(Bodies, Connections, Sensors):
             "joints": self._joints,
             "loads": self._loads,
             "springs": self._springs,
+            "contacts": self._contacts,
             "sensors": self._sensors,
         }
 

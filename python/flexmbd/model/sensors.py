@@ -133,3 +133,13 @@ class Sensors(Declarations):
         self._claim("sensor", name)
         self._sensors.append({"name": name, "quantity": {"type": "sliding", "joint": str(joint)}})
         return Sensor(name)
+
+    @declared
+    def add_contact_sensor(self, name: str, contact: str) -> Sensor:
+        """Records a contact's smallest gap between the beam's surface and the obstacle [m] (negative: the largest
+        penetration), the normal and friction forces on the beam [N] (friction along e_z × n, n the normal from the
+        obstacle to the beam) and the arc length [m] of the normal force's centre (of the nearest point while apart)
+        as ``name_gap``, ``name_normal_force``, ``name_friction_force``, ``name_arc_length``."""
+        self._claim("sensor", name)
+        self._sensors.append({"name": name, "quantity": {"type": "contact", "contact": str(contact)}})
+        return Sensor(name)

@@ -113,6 +113,7 @@ impl System {
         for s in &p.springs {
             entries.extend(block_entries(&s.dofs));
         }
+        entries.extend(System::contact_pattern_entries(&p.contacts, &p.beams, &p.q0));
         let pattern = SparsityPattern::new(ndof + ncon, entries);
 
         let element_map: Vec<Vec<[usize; 64]>> = p
@@ -173,6 +174,7 @@ impl System {
             constraints: p.constraints,
             loads: p.loads,
             springs: p.springs,
+            contacts: p.contacts,
             sensors: p.sensors,
             gravity: p.gravity,
             q0: p.q0,
@@ -252,6 +254,7 @@ impl System {
         for load in &self.loads {
             load.kind.add_force(q, t, -load_factor, rq);
         }
+        self.add_contact_forces(q, v, -1.0, rq);
         let mut phi = [0.0; 3];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
@@ -304,6 +307,7 @@ impl System {
                     values[idx] += c.stiffness * sf.stiffness[(r, col)] + c.damping * sf.damping[(r, col)];
                 }
             }
+            self.add_contact_tangents(q, v, c.stiffness, c.damping, values);
             if c.stiffness != 0.0 {
                 for (l, map) in self.loads.iter().zip(&self.load_map) {
                     if !l.kind.depends_on_state() {

@@ -8,6 +8,7 @@ mod joints;
 
 use super::checks::{finite, non_negative, positive, unique};
 use super::constraint::Constraint;
+use super::contact::Contact;
 use super::force::{Load, Spring};
 use super::marker::Marker;
 use super::stress::BeamSection;
@@ -27,6 +28,7 @@ pub(super) struct SystemParts {
     pub constraints: Vec<Constraint>,
     pub loads: Vec<Load>,
     pub springs: Vec<Spring>,
+    pub contacts: Vec<Contact>,
     pub sensors: Vec<Sensor>,
     pub gravity: Vec2,
     pub q0: Vec<f64>,
@@ -229,7 +231,7 @@ impl PartsBuilder<'_> {
     }
 
     /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
-    fn sensor(&self, s: &crate::model::SensorSpec, constraints: &[Constraint]) -> Result<Sensor> {
+    fn sensor(&self, s: &crate::model::SensorSpec, constraints: &[Constraint], contacts: &[Contact]) -> Result<Sensor> {
         let item = s.name.as_str();
         let kind = match &s.quantity {
             SensorQuantity::Position { marker } => {
@@ -286,6 +288,16 @@ impl PartsBuilder<'_> {
                     .position(|c| &c.name == joint)
                     .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
             },
+            SensorQuantity::Contact { contact } => SensorKind::Contact {
+                contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
+                    let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
+                    Error::model(
+                        item,
+                        "quantity.contact",
+                        format!("no contact named '{contact}'; contacts are {known:?}"),
+                    )
+                })?,
+            },
             SensorQuantity::Sliding { joint } => SensorKind::Sliding {
                 constraint: constraints
                     .iter()
@@ -336,6 +348,7 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
     unique("joints", spec.joints.iter().map(|j| j.name()))?;
     unique("loads", spec.loads.iter().map(|l| l.name()))?;
     unique("springs", spec.springs.iter().map(|s| s.name()))?;
+    unique("contacts", spec.contacts.iter().map(|c| c.name.as_str()))?;
     unique("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
     if spec.beams.is_empty() && spec.rigid_bodies.is_empty() {
         return Err(Error::model(
@@ -381,11 +394,17 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
     }
     let loads = b.spec.loads.iter().map(|l| b.load(l)).collect::<Result<Vec<_>>>()?;
     let springs = b.spec.springs.iter().map(|s| b.spring(s)).collect::<Result<Vec<_>>>()?;
+    let contacts = b
+        .spec
+        .contacts
+        .iter()
+        .map(|c| b.contact(c))
+        .collect::<Result<Vec<_>>>()?;
     let sensors = b
         .spec
         .sensors
         .iter()
-        .map(|s| b.sensor(s, &constraints))
+        .map(|s| b.sensor(s, &constraints, &contacts))
         .collect::<Result<Vec<_>>>()?;
     Ok(SystemParts {
         beams: b.beams,
@@ -393,6 +412,7 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         constraints,
         loads,
         springs,
+        contacts,
         sensors,
         gravity,
         q0: b.q0,

@@ -18,7 +18,7 @@ pub struct Energies {
     pub strain: f64,
     /// Gravitational potential energy V_g (zero at q = 0).
     pub gravity: f64,
-    /// Potential energy V_s of the springs.
+    /// Potential energy V_s of the springs and the contacts' penalty.
     pub spring: f64,
     /// Work W_ext done by loads and drivers since t = 0.
     pub external_work: f64,
@@ -51,7 +51,7 @@ impl System {
             .map(|(el, dofs)| el.strain_energy(&Vec8::from_fn(|i, _| q[dofs[i]])))
             .sum();
         let gravity = -self.gravity_force.iter().zip(q).map(|(g, x)| g * x).sum::<f64>();
-        let spring = self.springs.iter().map(|s| s.evaluate(q, v).potential).sum();
+        let spring = self.springs.iter().map(|s| s.evaluate(q, v).potential).sum::<f64>() + self.contact_energy(q, v).0;
         Energies {
             kinetic,
             strain,
@@ -76,6 +76,7 @@ impl System {
                 .constraints
                 .iter()
                 .any(|c| c.kind.time_derivatives(0.0).is_some() || c.kind.dissipates())
+            || self.contacts.iter().any(|c| c.damping != 0.0 || c.friction.is_some())
     }
 
     /// (P_ext, P_diss): power of loads and drivers, and dissipated power [W].
@@ -91,6 +92,7 @@ impl System {
         }
         let mut p_ext: f64 = qe.iter().zip(v).map(|(f, v)| f * v).sum();
         let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
+        p_diss += self.contact_energy(q, v).1;
         for c in &self.constraints {
             let l = &lambda[c.row..c.row + c.kind.rows()];
             if let Some((row, phi_t, _)) = c.kind.time_derivatives(t) {

@@ -9,6 +9,8 @@ mod beam;
 mod build;
 mod checks;
 pub mod constraint;
+pub mod contact;
+mod contacts;
 mod energy;
 pub mod force;
 pub mod marker;
@@ -23,6 +25,7 @@ use crate::model::ModelSpec;
 pub use assembly::MatrixCoefficients;
 pub use beam::Beam;
 use constraint::{Constraint, ConstraintKind};
+use contact::Contact;
 pub use energy::Energies;
 use force::{Load, Spring};
 pub use sensor::{Sensor, SensorKind};
@@ -57,6 +60,8 @@ pub struct System {
     pub loads: Vec<Load>,
     /// Spring–dampers.
     pub springs: Vec<Spring>,
+    /// Beam–obstacle contacts.
+    pub contacts: Vec<Contact>,
     /// Sensors, in the order of their columns.
     pub sensors: Vec<Sensor>,
     /// Gravitational acceleration g [m/s²].

@@ -184,6 +184,11 @@ impl System {
             out.extend(interior(a, dofs, reaction, 0));
             out.extend(interior(b, dofs, reaction, a.dofs().len()));
         }
+        out.extend(
+            self.contact_points(beam, element, s.q, s.v)
+                .into_iter()
+                .map(|(xi, force)| InteriorForce { xi, force }),
+        );
         out
     }
 

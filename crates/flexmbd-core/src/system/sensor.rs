@@ -33,6 +33,11 @@ pub enum SensorKind {
         /// Index of the joint in [`System::constraints`].
         constraint: usize,
     },
+    /// Gap, normal and friction force and contact point of a contact.
+    Contact {
+        /// Index of the contact in [`System::contacts`].
+        contact: usize,
+    },
     /// s, ṡ, normal and tangential force of a sliding joint.
     Sliding {
         /// Index of the joint in [`System::constraints`].
@@ -108,6 +113,10 @@ impl System {
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];
                     out.extend_from_slice(&c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()]));
+                }
+                SensorKind::Contact { contact } => {
+                    let r = self.contact_resultant(*contact, q, v);
+                    out.extend_from_slice(&[r.gap, r.normal, r.friction, r.arc_length]);
                 }
                 SensorKind::Sliding { constraint } => {
                     let c = &self.constraints[*constraint];

@@ -4,8 +4,9 @@
 use super::PartsBuilder;
 use crate::error::{Error, Result};
 use crate::math::Vec2;
-use crate::model::{LoadSpec, SpringSpec};
-use crate::system::checks::{finite, non_negative};
+use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, SpringSpec};
+use crate::system::checks::{finite, non_negative, positive};
+use crate::system::contact::{Contact, Obstacle};
 use crate::system::force::{Load, LoadKind, MovingForce, PointForce, Spring, SpringKind};
 use crate::system::marker::Marker;
 
@@ -175,6 +176,45 @@ impl PartsBuilder<'_> {
             name: item.to_string(),
             kind,
             dofs,
+        })
+    }
+
+    /// The contact that `c` declares: its obstacle on the ground or a rigid body.
+    pub(super) fn contact(&self, c: &ContactSpec) -> Result<Contact> {
+        let item = c.name.as_str();
+        let beam = self.beam_index(item, "beam", &c.beam)?;
+        let rigid = |m: Marker| -> Result<Marker> {
+            if matches!(m, Marker::Beam { .. }) {
+                return Err(Error::model(
+                    item,
+                    "obstacle.marker",
+                    "an obstacle is on the ground or on a rigid body, not on a beam",
+                ));
+            }
+            Ok(m)
+        };
+        let obstacle = match &c.obstacle {
+            ObstacleSpec::Circle { marker, radius } => Obstacle::Circle {
+                marker: rigid(self.resolve_marker(item, "obstacle.marker", marker)?)?,
+                radius: non_negative(item, "obstacle.radius", *radius)?,
+            },
+            ObstacleSpec::Line { marker, angle } => Obstacle::Line {
+                marker: rigid(self.resolve_marker(item, "obstacle.marker", marker)?)?,
+                angle: finite(item, "obstacle.angle", *angle)?,
+            },
+        };
+        if let Some(f) = &c.friction {
+            non_negative(item, "friction.coefficient", f.coefficient)?;
+            positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
+        }
+        Ok(Contact {
+            name: c.name.clone(),
+            beam,
+            obstacle,
+            stiffness: positive(item, "stiffness", c.stiffness)?,
+            damping: non_negative(item, "damping", c.damping)?,
+            friction: c.friction,
+            offset: non_negative(item, "offset", c.offset)?,
         })
     }
 }
