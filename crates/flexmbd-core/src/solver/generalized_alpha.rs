@@ -255,27 +255,17 @@ impl<'a> Integrator<'a> {
             stiffness: 1.0 / bp,
         };
         let modified = self.opts.newton.modified;
-        let constraint_tolerance = self.opts.newton.constraint_tolerance;
         let mut fresh = false;
+        // the iteration whose iterate the matrix was formed at
+        let mut formed_at = None;
         let mut previous_error = f64::INFINITY;
         let mut increment_converged = false;
         let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified;
+        // the contacts touching where the matrix was formed
+        let mut formed_contacts = None;
         for iteration in 0..=self.opts.newton.max_iterations {
-            if increment_converged {
-                // the increments are small enough: accept once the constraints hold too
-                sys.constraint_values(&next.q, t, &mut self.r[n..]);
-                let residual = self.r[n..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
-                self.failure = NewtonFailure::Constraints {
-                    residual,
-                    tolerance: constraint_tolerance,
-                };
-                if residual <= constraint_tolerance {
-                    for i in 0..n {
-                        next.a[i] = ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i])
-                            / (1.0 - g.alpha_m);
-                    }
-                    return true;
-                }
+            if increment_converged && self.accept(s, next, t) {
+                return true;
             }
             sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
             for x in self.r[..n].iter_mut() {
@@ -295,6 +285,8 @@ impl<'a> Integrator<'a> {
                 }
                 self.factored_for = Some(h);
                 fresh = true;
+                formed_at = Some(iteration);
+                formed_contacts = sys.touching_contacts(&next.q);
                 refresh = !modified;
                 previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
                 self.last_rate = 0.5;
@@ -332,28 +324,56 @@ impl<'a> Integrator<'a> {
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
             // iterates approach from one side, so a per-step error adds up over many steps
             increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= 0.1);
+            // a contact that closed or opened since the matrix was formed: iterate on with a new one,
+            // unless the correction is negligible (a damped contact touching at the step's end has no
+            // solution in between: the iterates then flip between touching and not, a hair apart)
+            if sys.touching_contacts(&next.q) != formed_contacts {
+                refresh = true;
+                increment_converged &= error <= 1e-3;
+            }
             if !previous_error.is_infinite() {
                 self.last_rate = rate.clamp(0.01, 1.0);
             }
             if rate >= 1.0 && error > 1.0 && fresh && modified && !previous_error.is_infinite() {
-                self.failure = NewtonFailure::Diverged { error, rate };
-                return false; // diverging even with a current iteration matrix
+                // diverging with a matrix of this step: fail fast, unless contacts, whose piecewise force
+                // may first overshoot, want the matrix of this iterate
+                if sys.contacts.is_empty() {
+                    self.failure = NewtonFailure::Diverged { error, rate };
+                    return false;
+                }
+                refresh = true;
             }
             self.failure = NewtonFailure::Increments { error, rate };
-            // a reused matrix that converges slowly, or not within a few iterations, is rebuilt
-            if !fresh && (rate > 0.5 || iteration >= 3) {
+            // a reused matrix that converges slowly, or not within a few iterations, is rebuilt; with
+            // contacts, whose forces change fast within a step, one formed earlier in the step too
+            let reused = match formed_at {
+                None => true,
+                Some(k) => k < iteration && !sys.contacts.is_empty(),
+            };
+            if reused && (rate > 0.5 || iteration >= 3) {
                 refresh = true;
             }
             previous_error = error;
         }
-        if increment_converged {
-            // the last correction was small enough: what failed is the constraints
-            sys.constraint_values(&next.q, t, &mut self.r[n..]);
-            self.failure = NewtonFailure::Constraints {
-                residual: self.r[n..].iter().fold(0.0f64, |m, x| m.max(x.abs())),
-                tolerance: constraint_tolerance,
-            };
+        // the last correction was small enough: accept if the constraints hold
+        increment_converged && self.accept(s, next, t)
+    }
+
+    /// Accepts the converged iterate `next` of the step from `s` if the constraints hold at t (its
+    /// algorithmic accelerations follow), else records the constraint failure.
+    fn accept(&mut self, s: &State, next: &mut State, t: f64) -> bool {
+        let (n, g) = (self.system.ndof, self.method);
+        let tolerance = self.opts.newton.constraint_tolerance;
+        self.system.constraint_values(&next.q, t, &mut self.r[n..]);
+        let residual = self.r[n..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        self.failure = NewtonFailure::Constraints { residual, tolerance };
+        if residual > tolerance {
+            return false;
         }
-        false
+        for i in 0..n {
+            next.a[i] =
+                ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i]) / (1.0 - g.alpha_m);
+        }
+        true
     }
 }

@@ -410,6 +410,11 @@ impl Contact {
         })
     }
 
+    /// Whether the obstacle penetrates the element (coordinates e, length l).
+    pub fn touches(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
+        self.may_touch(o, e, l) && !self.penetrated(o, e, l).is_empty()
+    }
+
     /// The contact's action on element `element` (length l, coordinates e, velocities ė), None
     /// where it does not touch.
     pub fn element_contact(

@@ -26,6 +26,25 @@ impl System {
         }
     }
 
+    /// Which elements the contacts touch at q, as a fingerprint (None without contacts): Newton's
+    /// method forms a new iteration matrix when it changes.
+    pub fn touching_contacts(&self, q: &[f64]) -> Option<u64> {
+        if self.contacts.is_empty() {
+            return None;
+        }
+        let mut hash = std::hash::DefaultHasher::new();
+        for (k, c) in self.contacts.iter().enumerate() {
+            let beam = &self.beams[c.beam];
+            let o = c.obstacle_state(q, q);
+            for (element, el) in beam.elements.iter().enumerate() {
+                if c.touches(&o, &beam.element_coordinates(element, q), el.length) {
+                    std::hash::Hash::hash(&(k, element), &mut hash);
+                }
+            }
+        }
+        Some(std::hash::Hasher::finish(&hash))
+    }
+
     /// The contacts' coordinates of element `element`: the element's eight, then the obstacle body's three.
     fn contact_dofs(&self, c: &Contact, element: usize, q: &[f64]) -> Vec<usize> {
         let body = c.obstacle_state(q, q).body_dofs();
