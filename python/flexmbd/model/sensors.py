@@ -120,7 +120,9 @@ class Sensors(Declarations):
 
     @declared
     def add_reaction_sensor(self, name: str, joint: str) -> Sensor:
-        """Records a joint's reaction on its first marker's body (Fx, Fy [N], Mz [N·m]) as ``name_fx/fy/mz``."""
+        """Records a joint's reaction on its first marker's body (Fx, Fy [N], Mz [N·m]) as ``name_fx/fy/mz``; for a
+        driver (a prescribed coordinate or a motor) ``name_fx`` is the generalized force it applies along its
+        coordinate [N or N·m] and the others are 0."""
         self._claim("sensor", name)
         self._sensors.append({"name": name, "quantity": {"type": "reaction", "joint": str(joint)}})
         return Sensor(name)

@@ -37,6 +37,7 @@ from flexmbd.units import (
     NegativeLength,
     NonNegativeDamping,
     NonNegativeInertia,
+    NonNegativeLineDamping,
     NonNegativeRotationalDamping,
     NonNegativeRotationalStiffness,
     NonNegativeStiffness,
@@ -45,6 +46,7 @@ from flexmbd.units import (
     PositiveArea,
     PositiveDensity,
     PositiveLength,
+    PositiveLineStiffness,
     PositiveMass,
     PositivePressure,
     PositiveSecondMoment,
@@ -493,6 +495,39 @@ class RotationalSpring(Table):
 SpringTable = Annotated[TranslationalSpring | RotationalSpring, Field(discriminator="type")]
 
 
+class ObstacleTable(Table):
+    """A rigid circle (``shape = "circle"``, ``radius``) about the point ``at``, or a line (``shape = "line"``) through
+    it at ``angle`` from its direction with the solid on the line's right; ``at`` on the ground or a rigid body."""
+
+    shape: Literal["circle", "line"]
+    at: MarkerTable
+    radius: Annotated[Length, Ge(0)] | None = None
+    angle: Angle = 0.0
+
+    @model_validator(mode="after")
+    def _radius(self) -> ObstacleTable:
+        if (self.shape == "circle") != (self.radius is not None):
+            raise ValueError("a circle needs a radius, a line none")
+        return self
+
+
+class ContactTable(Table):
+    """Contact of ``beam``'s surface (``offset`` from the centre line; default the section's outer fibre) with a rigid
+    ``obstacle``: line load p = max(0, kδ + cδ̇) [N/m] with ``stiffness`` k [N/m²] and ``damping`` c [N·s/m²] per
+    metre of beam, ``friction`` a coefficient μ or a table { coefficient, regularization_velocity }."""
+
+    beam: ItemName
+    obstacle: ObstacleTable
+    stiffness: PositiveLineStiffness
+    damping: NonNegativeLineDamping = 0.0
+    friction: Annotated[Number, Ge(0)] | FrictionTable | None = None
+    offset: Annotated[Length, Ge(0)] | None = None
+
+    def friction_law(self) -> Friction | float | None:
+        """The API's ``friction``."""
+        return self.friction.friction() if isinstance(self.friction, FrictionTable) else self.friction
+
+
 class KinematicSensor(Table):
     """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay); a
     position ``relative_to`` a second marker is in that marker's frame (x along its direction, y to its left)."""
@@ -538,6 +573,14 @@ class ReactionSensor(Table):
     joint: ItemName
 
 
+class ContactSensor(Table):
+    """A contact's smallest gap [m] (negative: penetration), normal and friction force on the beam [N] and contact
+    point arc length [m]: columns NAME_gap, NAME_normal_force, NAME_friction_force, NAME_arc_length."""
+
+    type: Literal["contact"]
+    contact: ItemName
+
+
 class SlidingSensor(Table):
     """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns NAME_s [m],
     NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
@@ -547,6 +590,12 @@ class SlidingSensor(Table):
 
 
 SensorTable = Annotated[
-    KinematicSensor | ChordDeflectionSensor | StrainSensor | StressSensor | ReactionSensor | SlidingSensor,
+    KinematicSensor
+    | ChordDeflectionSensor
+    | StrainSensor
+    | StressSensor
+    | ReactionSensor
+    | SlidingSensor
+    | ContactSensor,
     Field(discriminator="type"),
 ]

@@ -23,6 +23,8 @@ from flexmbd.io.model_file.items import (
     BeamTable,
     ChordDeflectionSensor,
     ClampJoint,
+    ContactSensor,
+    ContactTable,
     DistributedLoad,
     ForceLoad,
     JointTable,
@@ -50,6 +52,7 @@ from flexmbd.io.model_file.items import (
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
 from flexmbd.io.model_file.settings import ModelFile
+from flexmbd.model.contact import Circle, Line
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
 from flexmbd.model.model import Model
 from flexmbd.model.sections import (
@@ -144,6 +147,7 @@ class LoadedModel:
             *(("joint", n, self._add_joint) for n in spec.joint),
             *(("load", n, self._add_load) for n in spec.load),
             *(("spring", n, self._add_spring) for n in spec.spring),
+            *(("contact", n, self._add_contact) for n in spec.contact),
             *(("sensor", n, self._add_sensor) for n in spec.sensor),
         ]
         for kind, name, add in steps:
@@ -300,7 +304,31 @@ class LoadedModel:
         else:
             model.add_torsion_spring(name, a, b, s.stiffness, damping=s.damping, rest_angle=s.rest_angle)
 
+    def _add_contact(self, model: Model, name: str, c: ContactTable) -> None:
+        if c.beam not in model.beams:
+            known = listed(model.beams)
+            raise self.error(("contact", name, "beam"), f"no beam named {shown(c.beam)}; defined: {known}")
+        at = self._marker(model, ("contact", name, "obstacle", "at"), c.obstacle.at)
+        obstacle = Circle(at, c.obstacle.radius) if c.obstacle.radius is not None else Line(at, c.obstacle.angle)
+        model.add_contact(
+            name,
+            c.beam,
+            obstacle,
+            stiffness=c.stiffness,
+            damping=c.damping,
+            friction=c.friction_law(),
+            offset=c.offset,
+        )
+
     def _add_sensor(self, model: Model, name: str, s: SensorTable) -> None:
+        if isinstance(s, ContactSensor):
+            if s.contact not in self.spec.contact:
+                raise self.error(
+                    ("sensor", name, "contact"),
+                    f"no contact named {shown(s.contact)}; defined: {listed(self.spec.contact)}",
+                )
+            model.add_contact_sensor(name, s.contact)
+            return
         if isinstance(s, ReactionSensor | SlidingSensor):
             joints = self.spec.joint if isinstance(s, ReactionSensor) else self._sliding_joints()
             if s.joint not in joints:

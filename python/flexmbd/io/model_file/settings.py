@@ -16,6 +16,7 @@ from pydantic import (
 from flexmbd.io.model_file.fields import MAX_STEPS, Elements, Flag, ItemName, Name, Table
 from flexmbd.io.model_file.items import (
     BeamTable,
+    ContactTable,
     JointTable,
     LoadTable,
     MaterialTable,
@@ -184,6 +185,7 @@ class ModelFile(Table):
     joint: dict[ItemName, JointTable] = Field(default_factory=dict)
     load: dict[ItemName, LoadTable] = Field(default_factory=dict)
     spring: dict[ItemName, SpringTable] = Field(default_factory=dict)
+    contact: dict[ItemName, ContactTable] = Field(default_factory=dict)
     sensor: dict[ItemName, SensorTable] = Field(default_factory=dict)
     solver: SolverTable
     report: ReportTable = ReportTable()
