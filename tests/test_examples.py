@@ -103,3 +103,96 @@ def test_the_flexible_double_pendulum_keeps_its_energy() -> None:
     assert exchanged > 0.08  # J: the strips (39 g) fall by about their length
     assert np.abs(energies.balance - energies.balance[0]).max() < 1e-4 * exchanged
     assert np.abs(energies.strain).max() > 2e-3 * exchanged  # and they bend (0.5 % of it at the most)
+
+
+def moving_oscillator(speed: float, t: np.ndarray, modes: int) -> tuple[np.ndarray, np.ndarray]:
+    """Mid-span deflection of the girder and the body's drop from its initial level [m] (downward) while the axle of
+    examples/moving_load crosses at ``speed``: the modal equations of the pinned Euler–Bernoulli girder (φ_j =
+    sin(jπx/L), modal damping β ω_j² from the stiffness-proportional damping) loaded at x = ct by the wheel, whose
+    deflection is z_w = w(ct, t) with z̈_w = w_tt + 2c w_xt + c² w_xx (as in test_moving_mass.py), and by the body on
+    its suspension, m_b z̈_b = −S, S = k(z_b − z_w) + c_s(ż_b − ż_w): the girder takes W + S − m_w z̈_w at x = ct."""
+    length, youngs, second_moment, line_mass, beta = 20.0, 210e9, 4e-3, 7850.0 * 0.03, 0.86e-3
+    wheel, body, stiffness, damping, weight = 1000.0, 9000.0, 1421.2e3, 22.62e3, 98.1e3
+    k = np.arange(1, modes + 1) * math.pi / length
+    omega2 = (k * k * math.sqrt(youngs * second_moment / line_mass)) ** 2
+    half = line_mass * length / 2
+
+    def rhs(time: float, y: np.ndarray) -> np.ndarray:
+        eta, rate, drop, sink = y[:modes], y[modes : 2 * modes], y[-2], y[-1]
+        x = speed * time
+        phi, slope = np.sin(k * x), k * np.cos(k * x)
+        under, under_rate = phi @ eta, phi @ rate + speed * slope @ eta
+        spring = stiffness * (drop - under) + damping * (sink - under_rate)
+        convective = 2 * speed * slope @ rate - speed**2 * (k * k * phi) @ eta
+        f = phi * (weight + spring - wheel * convective) - half * omega2 * (beta * rate + eta)
+        acceleration = (f - wheel * phi * (phi @ f) / (half + wheel * phi @ phi)) / half  # Sherman–Morrison
+        return np.concatenate([rate, acceleration, [sink, -spring / body]])
+
+    sol = solve_ivp(rhs, (0.0, t[-1]), np.zeros(2 * modes + 2), method="LSODA", t_eval=t, rtol=1e-9, atol=1e-13)
+    assert sol.success
+    return np.sin(k * length / 2) @ sol.y[:modes], sol.y[-2]
+
+
+def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate() -> None:
+    """A 10 t axle (1 t wheel on a sliding joint at 20 m/s, 9 t body on a 2 Hz suspension) crossing a 20 m girder
+    (7.42 Hz): (1) the mid-span deflection and the body's motion follow the modal equations of the girder with the
+    oscillator coupled in (``moving_oscillator``), within 1 % of their peaks (measured: 1.0e-3, the membrane effect
+    of the fixed pins, as a tenth of the weights gives 1e-4; 12 modes against 6 differ by 6e-4). (2) Crossing at
+    2 m/s (c/c_cr = 0.007, quasi-static), the mid-span stress when the axle is at mid-span is the static one,
+    σ = (WL/4 − N w₀)·z/I + N/A, where the two pins stretch the centre line by ε = (1/2L)∫w′² dx = 2.4 w₀²/L² of the
+    point-load deflection w₀ = WL³/48EI (N = EAε adds 0.8 % to WL/4·z/I = 55.2 MPa); within 0.3 % (measured 3e-4).
+    (3) The fatigue damage at the mid-span bottom fibre is that of the one cycle of the crossing's stress range
+    there, 1/N(Δσ), within 1 % (measured 2e-6)."""
+    path = EXAMPLES / "moving_load" / "moving_load.toml"
+    loaded = load_model_file(path)
+    model = loaded.build()
+    length, youngs, area, second_moment, fibre, weight = 20.0, 210e9, 0.03, 4e-3, 0.45, 98.1e3
+    frequencies = model.modal(2).frequencies  # the body on its suspension, then the girder's first mode
+    assert frequencies[0] == pytest.approx(math.sqrt(1421.2e3 / 9000.0) / (2 * math.pi), rel=1e-4)
+    girder = (math.pi / length) ** 2 * math.sqrt(youngs * second_moment / (7850.0 * area)) / (2 * math.pi)
+    assert frequencies[1] == pytest.approx(girder, rel=1e-4)
+
+    result = model.simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    assert result.t[-1] == pytest.approx(1.0) and result.sensors["axle_s"][-1] == pytest.approx(length)
+    deflection = -np.asarray(result.sensors["mid_deflection"])
+    drop = 1.0 - result.body("body")[:, 1]
+    exact, exact_drop = moving_oscillator(20.0, result.t, 12)
+    fewer, _ = moving_oscillator(20.0, result.t, 6)
+    peak, drop_peak = np.abs(exact).max(), np.abs(exact_drop).max()
+    assert np.abs(fewer - exact).max() < 1e-3 * peak
+    assert np.abs(deflection - exact).max() < 0.01 * peak
+    assert np.abs(drop - exact_drop).max() < 0.01 * drop_peak
+
+    static = weight * length / 4 * fibre / second_moment
+    sag = weight * length**3 / (48 * youngs * second_moment)
+    tension = youngs * area * 2.4 * sag**2 / length**2
+    estimate = (weight * length / 4 - tension * sag) * fibre / second_moment + tension / area
+    slow = load_model_file(
+        path,
+        [
+            'joint.track.position="2*t"',
+            "rigid_body.wheel.velocity=[2.0, 0.0, 0.0]",
+            "rigid_body.body.velocity=[2.0, 0.0, 0.0]",
+            "solver.t_end=5.0",  # the axle at mid-span
+            "solver.dt=2e-3",
+            "solver.output_interval=0.01",
+            "report.times=[5.0]",
+        ],
+    )
+    creep = slow.build().simulate(slow.spec.solver.t_end, slow.spec.solver.options(record_state=False))
+    assert creep.sensors["axle_s"][-1] == pytest.approx(length / 2)
+    assert creep.sensors["mid_stress"][-1] == pytest.approx(estimate, rel=3e-3)
+    assert estimate / static - 1 > 3e-3  # the membrane stress is larger than the tolerance
+
+    settings = loaded.spec.fatigue
+    assert settings is not None
+    curve = fm.fatigue.parse_sn_curve(settings.sn)
+    mean = fm.fatigue.parse_mean_stress(settings.mean_stress)
+    beam = fm.fatigue.assess_beam(result, settings.beam, curve, mean_stress=mean)
+    damage, s, _, where = beam.worst
+    assert abs(s - length / 2) <= length / 16 and where == "bottom"  # within an element of mid-span
+    mid = int(np.argmin(np.abs(beam.arc_length - length / 2)))
+    stress = np.asarray(result.sensors["mid_stress"])
+    assert beam.damage[mid, 1] == pytest.approx(1 / curve.cycles_to_failure(stress.max() - stress.min()), rel=0.01)
+    assert beam.life_hours == pytest.approx(1.0 / damage / 3600.0)  # one crossing a second
+    assert 1.0 < stress.max() / static < 1.2  # the dynamic increment at 20 m/s, measured 9 %
