@@ -200,3 +200,10 @@ def test_bad_sliding_joints_get_clear_errors() -> None:
     with pytest.raises(fm.ModelError, match="no sliding joint named 'pivot'"):
         m.add_sliding_sensor("wrong", "pivot")
         m.simulate(0.01)
+
+
+def test_a_sliding_joint_without_numerical_damping_is_warned_about() -> None:
+    """At ρ∞ = 1 a sliding joint's forces grow from round-off as its point crosses elements (a 785 kg cart driven
+    across a 16-element girder fails as unstable at every step size); the run says so from the start."""
+    with pytest.warns(fm.QualityWarning, match=r"rho_inf = 1 leaves sliding joint 'slide' almost without"):
+        spinning_arm(2.0, 0.2).simulate(0.01, fm.SolverOptions(dt=1e-3, rho_inf=1.0))

@@ -25,6 +25,22 @@ pub fn check_run(system: &System, opts: &DynamicOptions) -> Result<()> {
     crate::memory::check_outputs(outputs, per_row)
 }
 
+/// Largest ρ∞ that sliding joints were seen to run with.
+const SLIDING_RHO_INF: f64 = 0.95;
+
+/// A warning when sliding joints run with ρ∞ above [`SLIDING_RHO_INF`]: with little numerical
+/// damping their forces were seen to grow from round-off as the point crosses elements (at ρ∞ = 1
+/// for every step size, at 0.97 for some).
+fn sliding_damping_warning(system: &System, opts: &DynamicOptions) -> Option<String> {
+    let sliding = system.constraints.iter().find(|c| c.kind.moves())?;
+    (opts.rho_inf > SLIDING_RHO_INF).then(|| {
+        format!(
+            "rho_inf = {} leaves sliding joint '{}' almost without numerical damping: its forces can grow from round-off as its point crosses elements, until the run fails as unstable; use rho_inf ≤ {SLIDING_RHO_INF} (the default is 0.9)",
+            opts.rho_inf, sliding.name
+        )
+    })
+}
+
 /// The next step from `t`: of size `h_nominal`, shortened so that `output_time` is met exactly.
 /// Fixed steps take the nominal size and only the last one before an output is shortened (within a
 /// relative 1e-6, so no sliver of a step is ever left); controlled steps divide the way to the
@@ -208,6 +224,7 @@ pub fn simulate(
         recorder.results.warnings = watch.warnings(opts, &stats);
     }
     recorder.results.warnings.extend(integrator.start_up.warning(system));
+    recorder.results.warnings.extend(sliding_damping_warning(system, opts));
     recorder.results.stats = stats;
     (recorder.results, outcome)
 }
