@@ -67,6 +67,7 @@ def _all_items_by_api() -> fm.Model:
     m.add_rigid_body("hub", 0.5, 1e-3, (0, 0))
     m.add_rigid_body("slider", 0.1, 1e-5, (0.3, -0.2), angle=math.pi / 2, velocity=(0.1, 0, 1.0))
     m.add_rigid_body("carriage", 0.2, 2e-5, (-0.5, 0))
+    m.add_rigid_body("bead", 0.01, 1e-7, (0.1, 0.1))
     m.add_pin_to_ground("hub_pin", fm.BodyPoint("hub"))
     m.add_weld("arm_root", fm.BeamPoint("arm", 0.0), fm.BodyPoint("hub"))
     m.add_revolute("arm_tip", fm.BeamPoint("arm", 0.5), fm.BodyPoint("slider"))
@@ -78,12 +79,15 @@ def _all_items_by_api() -> fm.Model:
     m.add_prescribed_node("rod_end", "rod", 0, "y", fm.Tabulated([0, 0.5, 1.0], [0, 0.001, 0]))
     m.add_prescribed_node("rod_slope", "rod", 0, "slope_y", fm.Constant(0.0))
     m.add_prescribed_node("rod_x", "rod", 0, "x", fm.Constant(-0.3))
+    m.add_sliding_joint("bead_slide", fm.BodyPoint("bead"), "spring_strip", friction=fm.Friction(0.2, 1e-3))
     m.add_moment("motor", fm.BodyPoint("hub"), 0.05, function=fm.Ramp(start_time=0.0, end_time=0.2))
     m.add_force("push", fm.BeamPoint("spring_strip", 0.2), (0, -0.5), follower=True)
     m.add_distributed_load("wind", "arm", (0.2, 0))
     tie_ends = (fm.BodyPoint("slider", (0.005, 0)), fm.Ground((0.305, -0.3)))
     m.add_spring("tie", *tie_ends, 200.0, damping=0.5, rest_length=0.09)
     m.add_torsion_spring("coil", fm.Ground((0, 0)), fm.BodyPoint("hub"), 0.2, damping=1e-3)
+    stop = fm.Circle(fm.Ground((0.15, 0.09475)), 0.005)
+    m.add_contact("strip_stop", "spring_strip", stop, stiffness=1e8, damping=10.0, friction=0.1)
     m.add_sensor("tip", "position", fm.BeamPoint("arm", 0.5))
     m.add_sensor("tip_speed", "velocity", fm.BeamPoint("arm", 0.5))
     m.add_sensor("slider_acc", "acceleration", fm.BodyPoint("slider", (0.005, 0)))
@@ -91,6 +95,8 @@ def _all_items_by_api() -> fm.Model:
     m.add_stress_sensor("root_stress", "arm", 0.01, "bottom", method="curvature", curvature="small_strain")
     m.add_stress_sensor("strip_stress", "spring_strip", 0.2, 0.1e-3)
     m.add_reaction_sensor("pin", "hub_pin")
+    m.add_sliding_sensor("bead_state", "bead_slide")
+    m.add_contact_sensor("stop_state", "strip_stop")
     return m
 
 
@@ -227,7 +233,7 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
         (
             FILES / "all_items.toml",
             'report.mesh_study={beam = "spring_strip", elements = [2], sensor = "tip_x"}',
-            "field 'sensor.strip_stress.at.element', line 171: element = 3 is not allowed",
+            "field 'sensor.strip_stress.at.element', line 189: element = 3 is not allowed",
         ),
         (SEED_FILE, "fatigue.t_start=0.5", "field 'fatigue.t_start': 0.5 s is not before solver.t_end = 0.002 s"),
         (

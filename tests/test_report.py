@@ -294,9 +294,9 @@ def test_report_of_a_model_with_every_kind_of_item(tmp_path: Path) -> None:
     (tmp_path / "run.json").write_text(json.dumps(run_json()))
     html = write_report(tmp_path).read_text()
     spec = model.to_spec()
-    for item in (*spec["joints"], *spec["loads"], *spec["springs"], *spec["sensors"]):
+    for item in (*spec["joints"], *spec["loads"], *spec["springs"], *spec["contacts"], *spec["sensors"]):
         assert f"<td>{item['name']}</td>" in html
-    assert html.count("<img ") == SIMULATION_FIGURES
+    assert html.count("<img ") == SIMULATION_FIGURES + 1  # and the contact forces
     mesh = meshio.read(tmp_path / "paraview" / f"beams_{len(result.t) - 1:06d}.vtu")
     assert len(mesh.points) == POINTS_PER_ELEMENT * sum(b.elements for b in model.beams.values())
 

@@ -42,6 +42,11 @@ def stress_sensor_columns(model: Model) -> list[str]:
     return [c for c, (_, kind, _) in sensor_columns(model).items() if kind == "beam_stress"]
 
 
+def contact_sensor_names(model: Model) -> list[str]:
+    """The names of the model's ``contact`` sensors."""
+    return list(dict.fromkeys(sensor for sensor, kind, _ in sensor_columns(model).values() if kind == "contact"))
+
+
 def largest_node_displacement(result: SimulationResult) -> np.ndarray:
     """Per output (n_out,): the largest distance |r(t) − r(0)| [m] of any beam node from its initial position."""
     largest = np.zeros(len(result.t))
@@ -142,6 +147,34 @@ def stress_sensor_history(result: SimulationResult, path: str | Path) -> Path:
     ax.set(xlabel="t [s]", ylabel="σ [MPa]", title="stress at the stress sensors")
     ax.grid(alpha=0.3)
     ax.legend()
+    return _save(fig, path)
+
+
+def contact_forces(result: SimulationResult, path: str | Path) -> Path:
+    """The normal and friction force [N] of every ``contact`` sensor against time t [s] (top), and where the contact
+    acts, its arc length s [m] while it touches (bottom)."""
+    names = contact_sensor_names(result.model)
+    if not names:
+        raise ValueError("the model has no contact sensors (Model.add_contact_sensor)")
+    fig, (forces, where) = _figure(rows=2, size=(7.0, 6.0), sharex=True)
+    for name in names:
+        normal = result.sensors[f"{name}_normal_force"]
+        (line,) = forces.plot(result.t, normal, lw=1.0, label=f"{name}: normal")
+        forces.plot(
+            result.t,
+            result.sensors[f"{name}_friction_force"],
+            lw=1.0,
+            ls="--",
+            color=line.get_color(),
+            label=f"{name}: friction",
+        )
+        touching = np.where(normal > 0, result.sensors[f"{name}_arc_length"], np.nan)
+        where.plot(result.t, touching, lw=1.0, color=line.get_color(), label=name)
+    forces.set(ylabel="force on the beam [N]", title="contact forces")
+    where.set(xlabel="t [s]", ylabel="contact point s [m]")
+    for ax in (forces, where):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
     return _save(fig, path)
 
 

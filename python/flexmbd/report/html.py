@@ -97,6 +97,10 @@ def _where(item: dict[str, Any]) -> str:
         return _marker(item["marker"])
     if "joint" in item:
         return f"joint {item['joint']}"
+    if "contact" in item:
+        return f"contact {item['contact']}"
+    if "obstacle" in item:
+        return f"{item['beam']} – {item['obstacle']['shape']} at {_marker(item['obstacle']['marker'])}"
     where = f"{item['beam']} at s = {item['arc_length']:.6g} m" if "arc_length" in item else f"beam {item['beam']}"
     return where + (f", fibre y = {item['fibre']:.6g} m" if "fibre" in item else "")
 
@@ -110,6 +114,9 @@ def _value(item: dict[str, Any]) -> str:
         return f"{item['moment']:.6g} N·m{scaled}"
     if "load" in item:
         return f"{_text(item['load'])} N/m{scaled}"
+    if "obstacle" in item:
+        mu = item["friction"]["coefficient"] if item["friction"] else 0.0
+        return f"k = {item['stiffness']:.6g} N/m², c = {item['damping']:.6g} N·s/m², μ = {mu:.6g}"
     if "stiffness" in item:
         k, c = ("N/m", "N·s/m") if item["type"] == "translational" else ("N·m/rad", "N·m·s/rad")
         return f"k = {item['stiffness']:.6g} {k}, c = {item['damping']:.6g} {c}"
@@ -139,10 +146,10 @@ def model_section(model: Model, numbers: dict[str, Any]) -> str:
         ("rigid body", "m [kg]", "J [kg·m²]", "position [m]", "angle [rad]"),
         ((b["name"], b["mass"], b["inertia"], b["position"], b["angle"]) for b in model.rigid_bodies.values()),
     )
-    items = [(kind, item) for kind in ("joints", "loads", "springs") for item in spec[kind]]
+    items = [(kind, item) for kind in ("joints", "loads", "springs", "contacts") for item in spec[kind]]
     connections = _table(
         ("item", "name", "type", "where", "value"),
-        ((k[:-1], i["name"], i["type"], _where(i), _value(i)) for k, i in items),
+        ((k[:-1], i["name"], i.get("type", "penalty"), _where(i), _value(i)) for k, i in items),
     )
     columns = figures.sensor_columns(model)
     sensors = _table(

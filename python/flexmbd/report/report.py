@@ -164,6 +164,16 @@ def _figures(
                 "Fibre stress σ = N/A − yM/I recorded by every stress sensor (N and M by the sensor's method).",
             )
         )
+    if figures.contact_sensor_names(result.model):
+        pictures.append(
+            Picture(
+                figures.contact_forces(result, out / "contact_forces.png"),
+                f"Contact forces of {model}",
+                "Normal and friction force on the beam recorded by every contact sensor (the friction along "
+                "e_z × n, n the normal from the obstacle to the beam), and the arc length of the contact point "
+                "while it touches.",
+            )
+        )
     if result.model.beams:  # rigid bodies only: no stress to show
         times = settings["times"] or np.linspace(result.t[0], result.t[-1], DISTRIBUTION_TIMES)
         both = f"Stress from {method} (solid: top, dashed: bottom fibre) and by the other method (dotted)"
