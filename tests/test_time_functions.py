@@ -117,3 +117,58 @@ def test_model_files_take_expressions_and_splines(tmp_path: Path) -> None:
     path.write_text(text.replace('function = "sin(2*pi*18.56707*t)"', spline))
     (load,) = load_model_file(path).build().to_spec()["loads"]
     assert load["function"] == {"kind": "spline", "times": [0.0, 0.5, 1.0], "values": [0.0, 1.0, 0.0]}
+
+
+def slider_driven_by(function: fm.TimeFunction | fm.UserFunction, speed: float = 0.0) -> fm.SimulationResult:
+    """A 1 kg slider on a prismatic guide starting at ``speed`` [m/s], its x prescribed by ``function``; its
+    acceleration and driving force recorded."""
+    model = fm.Model(gravity=(0.0, 0.0))
+    model.add_rigid_body("slider", 1.0, 0.0, (0.0, 0.0), velocity=(speed, 0.0, 0.0))
+    model.add_prismatic("guide", fm.Ground((0.0, 0.0)), fm.BodyPoint("slider"))
+    model.add_prescribed_motion("drive", "slider", x=function)
+    model.add_sensor("s", "acceleration", fm.BodyPoint("slider"))
+    model.add_reaction_sensor("force", "drive.x")
+    return model.simulate(0.5, fm.SolverOptions(dt=1e-3, rho_inf=0.8, record_state=False))
+
+
+def test_a_python_callable_drives_as_the_expression_it_computes() -> None:
+    """x(t) = 0.01 sin(2π·3t) as a Python function, returning (f, f′, f″) or f alone (f′, f″ by five-point
+    differences, relative error (ωh)⁴/30 = 3e-10), against the same Expression evaluated exactly in the core: the
+    slider's acceleration and the driving force m·ẍ agree exactly, or within 1e-5 of ω²·0.01 (the index-3 start
+    turns an error δ in f′(0) into an acceleration error δ/(βh) ≈ 2e-7 at first, which then decays)."""
+    w = 2 * np.pi * 3
+    exact = slider_driven_by(fm.Expression("0.01*sin(2*pi*3*t)"), 0.01 * w)
+    alone = slider_driven_by(lambda t: 0.01 * np.sin(w * t), 0.01 * w)
+    full = slider_driven_by(
+        lambda t: (0.01 * np.sin(w * t), 0.01 * w * np.cos(w * t), -0.01 * w * w * np.sin(w * t)), 0.01 * w
+    )
+    scale = 0.01 * w * w
+    for result, tolerance in ((full, 1e-12), (alone, 1e-5)):
+        assert np.abs(result.sensors["s_ax"] - exact.sensors["s_ax"]).max() < tolerance * scale
+        assert np.abs(result.sensors["force_fx"] - exact.sensors["force_fx"]).max() < tolerance * scale
+    assert np.abs(exact.sensors["s_ax"] + w * w * 0.01 * np.sin(w * exact.t))[exact.t > 0.05].max() < 0.01 * scale
+
+
+def test_a_failing_callable_stops_the_run_with_its_own_exception() -> None:
+    """The callable's exception ends the run, raised as it is, with the outputs computed before it attached."""
+
+    def breaks(t: float) -> float:
+        if t > 0.2:
+            raise ZeroDivisionError("the signal ran out")
+        return 0.01 * t**2
+
+    with pytest.raises(ZeroDivisionError, match="the signal ran out") as caught:
+        slider_driven_by(breaks)
+    assert 0.19 < caught.value.results.t[-1] <= 0.2  # type: ignore[attr-defined]
+    with pytest.raises(TypeError, match="must return a number f"):
+        slider_driven_by(lambda t: "fast")  # type: ignore[arg-type,return-value]
+
+
+def test_a_model_with_a_callable_cannot_be_rebuilt_from_its_description() -> None:
+    model = fm.Model()
+    model.add_rigid_body("slider", 1.0, 0.0, (0.0, 0.0))
+    model.add_prescribed_motion("drive", "slider", x=lambda t: 0.0)
+    with pytest.raises(fm.ModelError, match=r"the Python callable '.*<lambda>' as a time function"):
+        fm.Model.from_dict(model.to_dict())
+    with pytest.raises(fm.ModelError, match="rate of theta must be a speed whose integral is exact"):
+        model.add_motor("spin", "slider", omega=lambda t: 1.0)

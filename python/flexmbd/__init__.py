@@ -28,7 +28,17 @@ from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
 from flexmbd.model.sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
-from flexmbd.model.time_functions import Constant, Expression, Harmonic, Integral, Linear, Ramp, Spline, Tabulated
+from flexmbd.model.time_functions import (
+    Constant,
+    Expression,
+    Harmonic,
+    Integral,
+    Linear,
+    Ramp,
+    Spline,
+    Tabulated,
+    UserFunction,
+)
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 
 __all__ = [
@@ -72,6 +82,7 @@ __all__ = [
     "StaticResult",
     "Tabulated",
     "UnfinishedRunWarning",
+    "UserFunction",
     "__version__",
     "circular_section",
     "hollow_circular_section",

@@ -83,6 +83,32 @@ pub enum ObstacleSpec {
     },
 }
 
+impl ModelSpec {
+    /// Every time function of the model (drivers, sliding joints, loads).
+    pub fn time_functions(&self) -> Vec<&TimeFunction> {
+        let mut out = Vec::new();
+        for j in &self.joints {
+            match j {
+                JointSpec::Prescribed { function, .. } => out.push(function),
+                JointSpec::Sliding {
+                    position: Some(function),
+                    ..
+                } => out.push(function),
+                _ => {}
+            }
+        }
+        for l in &self.loads {
+            match l {
+                LoadSpec::Force { function, .. }
+                | LoadSpec::Moment { function, .. }
+                | LoadSpec::Distributed { function, .. } => out.push(function),
+                LoadSpec::MovingForce { position, function, .. } => out.extend([position, function]),
+            }
+        }
+        out
+    }
+}
+
 fn default_gravity() -> [f64; 2] {
     [0.0, -9.81]
 }

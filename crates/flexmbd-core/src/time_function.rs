@@ -6,7 +6,7 @@ mod spline;
 
 pub use expression::{Expression, Jet, ParseError};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// What a time function computes once from its parameters (a parsed expression, a spline's
 /// moments) and keeps; plain data compare and serialize without it.
@@ -28,6 +28,16 @@ impl<T> PartialEq for Prepared<T> {
 impl<T> Prepared<T> {
     fn get(&self, make: impl FnOnce() -> T) -> &T {
         self.0.get_or_init(make)
+    }
+}
+
+/// A function of time supplied by the caller (a Python callable): t ↦ (f, f′, f″).
+#[derive(Clone)]
+pub struct ExternalFunction(pub Arc<dyn Fn(f64) -> (f64, f64, f64) + Send + Sync>);
+
+impl std::fmt::Debug for ExternalFunction {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ExternalFunction")
     }
 }
 
@@ -101,6 +111,15 @@ pub enum TimeFunction {
         #[serde(skip)]
         moments: Prepared<Vec<f64>>,
     },
+    /// The caller's function number `index` (a Python callable), evaluated wherever it is used:
+    /// a model description names it, and [`TimeFunction::bind`] gives it its function.
+    Callable {
+        /// Which of the caller's functions.
+        index: usize,
+        /// The function, once bound.
+        #[serde(skip)]
+        bound: Prepared<ExternalFunction>,
+    },
     /// Piecewise linear through (times[i], values[i]), constant beyond the ends.
     Tabulated {
         /// Sample times [s], strictly increasing.
@@ -138,6 +157,10 @@ impl TimeFunction {
                 let (f, df, _) = rate.evaluate(t);
                 (initial + (rate.antiderivative(t) - rate.antiderivative(0.0)), f, df)
             }
+            TimeFunction::Callable { bound, .. } => match bound.0.get() {
+                Some(f) => (f.0)(t),
+                None => (f64::NAN, f64::NAN, f64::NAN), // refused by validate
+            },
             TimeFunction::Ramp {
                 start_time,
                 end_time,
@@ -178,6 +201,24 @@ impl TimeFunction {
         }
     }
 
+    /// Binds every callable in this function to `functions[index]`; the index must exist.
+    pub fn bind(&self, functions: &[ExternalFunction]) -> Result<(), String> {
+        match self {
+            TimeFunction::Callable { index, bound } => {
+                let f = functions.get(*index).ok_or_else(|| {
+                    format!(
+                        "callable time function {index} does not exist ({} given)",
+                        functions.len()
+                    )
+                })?;
+                let _ = bound.0.set(f.clone());
+                Ok(())
+            }
+            TimeFunction::Integral { rate, .. } => rate.bind(functions),
+            _ => Ok(()),
+        }
+    }
+
     /// f(t).
     pub fn value(&self, t: f64) -> f64 {
         self.evaluate(t).0
@@ -190,7 +231,10 @@ impl TimeFunction {
         match self {
             TimeFunction::Constant { value } => value * t,
             TimeFunction::Linear { slope, offset } => offset * t + 0.5 * slope * t * t,
-            TimeFunction::Integral { .. } | TimeFunction::Expression { .. } | TimeFunction::Spline { .. } => {
+            TimeFunction::Integral { .. }
+            | TimeFunction::Expression { .. }
+            | TimeFunction::Spline { .. }
+            | TimeFunction::Callable { .. } => {
                 unreachable!("an integral's rate has a closed-form integral (validate)")
             }
             TimeFunction::Ramp {
@@ -255,9 +299,12 @@ impl TimeFunction {
                 finite(&[("initial", *initial)])?;
                 if matches!(
                     **rate,
-                    TimeFunction::Integral { .. } | TimeFunction::Expression { .. } | TimeFunction::Spline { .. }
+                    TimeFunction::Integral { .. }
+                        | TimeFunction::Expression { .. }
+                        | TimeFunction::Spline { .. }
+                        | TimeFunction::Callable { .. }
                 ) {
-                    return Err("rate must be a constant, linear, ramp, harmonic or tabulated function, whose integral is exact (not an integral, expression or spline)".into());
+                    return Err("rate must be a constant, linear, ramp, harmonic or tabulated function, whose integral is exact (not an integral, expression, spline or callable)".into());
                 }
                 rate.validate().map_err(|e| format!("rate: {e}"))
             }
@@ -305,6 +352,10 @@ impl TimeFunction {
                 }
                 .validate()
             }
+            TimeFunction::Callable { index, bound } => match bound.0.get() {
+                Some(_) => Ok(()),
+                None => Err(format!("callable time function {index} has no function bound to it")),
+            },
             TimeFunction::Tabulated { times, values } => {
                 if times.is_empty() || times.len() != values.len() {
                     return Err(format!(

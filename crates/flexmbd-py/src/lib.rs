@@ -10,6 +10,7 @@
 use pyo3::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+mod callables;
 mod errors;
 mod fatigue;
 mod geometry;

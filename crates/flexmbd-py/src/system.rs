@@ -1,6 +1,7 @@
 //! `_core.System`: a model compiled once (validated, meshed, its sparsity pattern and element
 //! matrices built) and then called with numpy arrays by the solvers and the post-processing.
 
+use crate::callables::{self, CallableError};
 use crate::errors::{self, model_error, options_error};
 use crate::{guarded, results::results_dict};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
@@ -24,6 +25,15 @@ type Points<'py> = (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
 #[pyclass(name = "System", module = "flexmbd._core", frozen)]
 pub struct CompiledSystem {
     system: System,
+    /// The first exception a Python callable time function raised.
+    callable_error: CallableError,
+}
+
+impl CompiledSystem {
+    /// The exception a callable time function raised since the last call, if any.
+    fn raised(&self) -> Option<PyErr> {
+        self.callable_error.lock().unwrap_or_else(|p| p.into_inner()).take()
+    }
 }
 
 /// The options of kind `T` out of a dict; an `OptionsError` naming the problem otherwise.
@@ -133,15 +143,25 @@ impl CompiledSystem {
 
 #[pymethods]
 impl CompiledSystem {
-    /// Validates and assembles `model` (the core's model description as a dict, SI units);
-    /// `ModelError` naming the item and parameter otherwise.
+    /// Validates and assembles `model` (the core's model description as a dict, SI units), whose
+    /// `{"kind": "callable", "index": i}` time functions are `callables[i]`; `ModelError` naming
+    /// the item and parameter otherwise.
     #[new]
-    fn new(model: &Bound<'_, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (model, callables=Vec::new()))]
+    fn new(model: &Bound<'_, PyAny>, callables: Vec<Py<PyAny>>) -> PyResult<Self> {
         guarded("System", || {
             let spec: ModelSpec =
                 pythonize::depythonize(model).map_err(|e| model_error(format!("model description: {e}")))?;
+            let callable_error = CallableError::default();
+            let functions: Vec<_> = callables
+                .into_iter()
+                .map(|f| callables::external(f, callable_error.clone()))
+                .collect();
+            for f in spec.time_functions() {
+                f.bind(&functions).map_err(model_error)?;
+            }
             let system = System::new(&spec).map_err(|e| errors::from_core(&e))?;
-            Ok(CompiledSystem { system })
+            Ok(CompiledSystem { system, callable_error })
         })
     }
 
@@ -423,9 +443,11 @@ impl CompiledSystem {
     fn solve_static<'py>(&self, py: Python<'py>, options: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
         guarded("solve_static", || {
             let opts: StaticOptions = self::options(options)?;
-            let sol = py
-                .detach(|| solver::solve_static(&self.system, &opts))
-                .map_err(|e| errors::from_core(&e))?;
+            let sol = py.detach(|| solver::solve_static(&self.system, &opts));
+            let sol = match (sol, self.raised()) {
+                (Err(_), Some(raised)) => return Err(raised),
+                (sol, _) => sol.map_err(|e| errors::from_core(&e))?,
+            };
             let mut reactions = Vec::new();
             self.system
                 .reactions(&sol.coordinates, &sol.multipliers, &mut reactions);
@@ -538,9 +560,11 @@ impl CompiledSystem {
                 };
                 solver::simulate(system, &opts, &mut observer)
             });
+            let raised = self.raised();
             let error = match status {
                 Ok(()) => None,
                 Err(Error::Interrupted { .. }) if callback_error.is_some() => callback_error,
+                Err(_) if raised.is_some() => raised,
                 Err(e) => Some(errors::from_core(&e)),
             };
             let wall_time = started.elapsed().as_secs_f64();

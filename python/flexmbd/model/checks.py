@@ -7,7 +7,7 @@ import reprlib
 from typing import Any
 
 from flexmbd.errors import ModelError
-from flexmbd.model.time_functions import Constant, TimeFunction
+from flexmbd.model.time_functions import Constant, TimeFunction, UserFunction, _TimeFunction
 
 Vector = tuple[float, float]
 
@@ -49,13 +49,15 @@ def choice(owner: str, parameter: str, value: Any, allowed: tuple[str, ...]) -> 
     return value
 
 
-def function(f: TimeFunction | float | None, owner: str = "time function") -> dict[str, Any]:
+def function(f: TimeFunction | UserFunction | float | None, owner: str = "time function") -> dict[str, Any]:
     """The core's description of a time function; None is f(t) = 1 and a number a constant."""
     if f is None:
         f = Constant(1.0)
     elif isinstance(f, int | float):
         f = Constant(float(f))
+    elif not isinstance(f, _TimeFunction) and callable(f):
+        return {"kind": "callable", "function": f}  # numbered when the model is assembled
     try:
-        return f.to_spec()
+        return f.to_spec()  # anything else is refused below
     except (AttributeError, TypeError, ValueError):
         raise ModelError(f"{owner}: {reprlib.repr(f)} is not a time function with numeric parameters") from None

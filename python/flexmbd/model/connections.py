@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any, Literal
 
 from flexmbd.errors import ModelError
@@ -11,7 +11,7 @@ from flexmbd.model.contact import Circle, Friction, Line, Obstacle, friction_spe
 from flexmbd.model.declarations import Declarations, declared
 from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring
 from flexmbd.model.markers import Marker
-from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction
+from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction, UserFunction
 
 
 class Connections(Declarations):
@@ -61,7 +61,7 @@ class Connections(Declarations):
         marker: Marker,
         beam: str | Beam,
         *,
-        position: TimeFunction | float | None = None,
+        position: TimeFunction | UserFunction | float | None = None,
         friction: Friction | float | None = None,
     ) -> Joint:
         """Sliding joint: the point of ``marker`` (the ground or a rigid body) stays on the centre line of ``beam``
@@ -130,9 +130,9 @@ class Connections(Declarations):
         name: str,
         body: str,
         *,
-        x: TimeFunction | None = None,
-        y: TimeFunction | None = None,
-        theta: TimeFunction | None = None,
+        x: TimeFunction | UserFunction | None = None,
+        y: TimeFunction | UserFunction | None = None,
+        theta: TimeFunction | UserFunction | None = None,
     ) -> list[Joint]:
         """Prescribes x(t), y(t) [m] and/or θ(t) [rad] of a rigid body's centre of mass; one driver
         ``name.x`` / ``name.y`` / ``name.theta`` per given function."""
@@ -142,7 +142,9 @@ class Connections(Declarations):
             raise ModelError(f"driver '{name}': give at least one of x, y, theta")
         return self._prescribe(name, body, {"x": x, "y": y, "theta": theta})
 
-    def _prescribe(self, name: str, body: str, functions: dict[str, TimeFunction | None]) -> list[Joint]:
+    def _prescribe(
+        self, name: str, body: str, functions: Mapping[str, TimeFunction | UserFunction | None]
+    ) -> list[Joint]:
         """One driver ``name.COORD`` per given function of the body's coordinate COORD (x, y or theta)."""
         names = []
         for coord, f in functions.items():
@@ -184,11 +186,11 @@ class Connections(Declarations):
             raise ModelError(f"motor '{name}': give at least one of omega, vx, vy")
         angles: dict[str, TimeFunction | None] = {}
         for coord, rate in rates.items():
-            if isinstance(rate, Integral | Expression | Spline):
+            if isinstance(rate, Integral | Expression | Spline) or (callable(rate) and not isinstance(rate, float)):
                 raise ModelError(
                     f"motor '{name}': the rate of {coord} must be a speed whose integral is exact (a number, Constant, "
                     f"Linear, Ramp, Harmonic or Tabulated), not {type(rate).__name__}; prescribe the angle itself "
-                    "with an Expression or Spline instead"
+                    "with an Expression, a Spline or a callable instead"
                 )
             angles[coord] = None if rate is None else Integral(rate, initial=start[coord])
         return self._prescribe(name, body, angles)
@@ -200,7 +202,7 @@ class Connections(Declarations):
         beam: str | Beam,
         node: int,
         coordinate: Literal["x", "y", "slope_x", "slope_y"],
-        function: TimeFunction,
+        function: TimeFunction | UserFunction,
     ) -> Joint:
         """Prescribes one coordinate of a beam node (numbered from 0 along the beam; at a corner, the node of the
         segment before it) as a function of time."""
@@ -224,7 +226,7 @@ class Connections(Declarations):
         force: Sequence[float],
         *,
         follower: bool = False,
-        function: TimeFunction | None = None,
+        function: TimeFunction | UserFunction | None = None,
     ) -> Load:
         """Point force F(t) = f(t)·force [N], in the global frame or, with ``follower``, in the marker's frame
         (for a beam: x along the tangent, y along the left normal)."""
@@ -243,7 +245,9 @@ class Connections(Declarations):
         return Load(name)
 
     @declared
-    def add_moment(self, name: str, marker: Marker, moment: float, *, function: TimeFunction | None = None) -> Load:
+    def add_moment(
+        self, name: str, marker: Marker, moment: float, *, function: TimeFunction | UserFunction | None = None
+    ) -> Load:
         """Point moment M(t) = f(t)·moment [N·m] about e_z."""
         self._claim("load", name)
         owner = f"load '{name}'"
@@ -263,10 +267,10 @@ class Connections(Declarations):
         self,
         name: str,
         beam: str | Beam,
-        position: TimeFunction | float,
+        position: TimeFunction | UserFunction | float,
         force: Sequence[float],
         *,
-        function: TimeFunction | None = None,
+        function: TimeFunction | UserFunction | None = None,
     ) -> Load:
         """A force f(t)·force [N] (global frame) that moves along a beam: applied at the centre-line point of
         reference arc length s(t) = ``position`` [m] (e.g. ``Linear(speed)`` for a constant speed [m/s], an
@@ -284,13 +288,15 @@ class Connections(Declarations):
 
     @declared
     def add_distributed_load(
-        self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | None = None
+        self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | UserFunction | None = None
     ) -> Load:
         """Uniform load f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
         loads = list(checks.vector(f"load '{name}'", "load", load))
         return self._beam_load("distributed", name, beam, function, load=loads)
 
-    def _beam_load(self, kind: str, name: str, beam: str | Beam, function: TimeFunction | None, **fields: Any) -> Load:
+    def _beam_load(
+        self, kind: str, name: str, beam: str | Beam, function: TimeFunction | UserFunction | None, **fields: Any
+    ) -> Load:
         """A load of type ``kind`` along ``beam`` with its ``fields``, scaled by ``function``."""
         self._claim("load", name)
         owner = f"load '{name}'"

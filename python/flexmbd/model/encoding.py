@@ -1,5 +1,6 @@
 """Plain-data (JSON-compatible) encoding of the model-building values: markers, sections, materials and time
-functions become ``{"type": class name, **fields}``; tuples and arrays become lists."""
+functions become ``{"type": class name, **fields}``; tuples and arrays become lists; a Python callable is named
+(``{"type": "PythonCallable", "name": …}``) but cannot be decoded."""
 
 from __future__ import annotations
 
@@ -49,12 +50,19 @@ def encode(value: Any) -> Any:
         return value.tolist()
     if isinstance(value, dict):
         return {k: encode(v) for k, v in value.items()}
+    if callable(value):
+        return {"type": "PythonCallable", "name": getattr(value, "__qualname__", repr(value))}
     return value
 
 
 def decode(value: Any) -> Any:
     if isinstance(value, dict) and "type" in value:
         fields = dict(value)
+        if fields["type"] == "PythonCallable":
+            raise ModelError(
+                f"the model used the Python callable {fields.get('name')!r} as a time function, which a model "
+                "description cannot hold; rebuild the model in Python (or use an Expression or a Spline)"
+            )
         cls = _TYPES.get(fields.pop("type"))
         if cls is None:
             raise ModelError(f"unknown value type {value['type']!r} in the model description")

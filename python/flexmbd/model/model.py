@@ -88,7 +88,8 @@ class Model(Bodies, Connections, Sensors):
         declaration; raises ``ModelError`` naming the item and parameter. It holds the layout: ``ndof``, ``ncon``,
         ``joints`` (in the order of the reactions), ``sensor_columns`` (with their units), each beam's nodes."""
         if self._system is None:
-            self._system = _core.System(self.to_spec())
+            callables: list[Any] = []
+            self._system = _core.System(_numbered(self.to_spec(), callables), callables)
         return self._system
 
     def solve_static(self, options: StaticOptions | None = None) -> StaticResult:
@@ -149,3 +150,16 @@ class Model(Bodies, Connections, Sensors):
         for finding in result.warnings:
             warnings.warn(f"simulate: {finding}", QualityWarning, stacklevel=2)
         return result
+
+
+def _numbered(value: Any, callables: list[Any]) -> Any:
+    """``value`` (a model description) with each Python callable time function ``{"kind": "callable", "function": f}``
+    replaced by ``{"kind": "callable", "index": i}``, f appended to ``callables`` as number i."""
+    if isinstance(value, dict):
+        if value.get("kind") == "callable" and "function" in value:
+            callables.append(value["function"])
+            return {"kind": "callable", "index": len(callables) - 1}
+        return {k: _numbered(v, callables) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_numbered(v, callables) for v in value]
+    return value

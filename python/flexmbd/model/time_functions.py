@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -178,3 +178,10 @@ class Integral(_TimeFunction):
 
 
 TimeFunction = Constant | Linear | Ramp | Harmonic | Tabulated | Expression | Spline | Integral
+
+UserFunction = Callable[[float], float | tuple[float, float, float]]
+"""A Python callable t ↦ f(t) [t in s], or t ↦ (f, f′, f″): for what the other functions do not cover. It is
+called from the time loop wherever the function is needed — several times per Newton iteration, five times when it
+gives f alone (f′ and f″ then come from five-point central differences with h = 5e-4·(1 + |t|) s, so f must be
+smooth on that scale: errors (ωh)⁴/30 for a harmonic of ω) — so it is slower than the functions the core evaluates,
+and a model that uses one cannot be written to a file."""
