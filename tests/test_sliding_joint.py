@@ -207,3 +207,26 @@ def test_a_sliding_joint_without_numerical_damping_is_warned_about() -> None:
     across a 16-element girder fails as unstable at every step size); the run says so from the start."""
     with pytest.warns(fm.QualityWarning, match=r"rho_inf = 1 leaves sliding joint 'slide' almost without"):
         spinning_arm(2.0, 0.2).simulate(0.01, fm.SolverOptions(dt=1e-3, rho_inf=1.0))
+
+
+def test_a_point_driven_across_a_corner_of_a_polyline_rail() -> None:
+    """A 1 kg cart driven at 0.5 m/s along a clamped rail with a 10° corner at s = 1 m: on either side it presses
+    with its weight's normal part, mg and then mg cos 10°, and past the corner the drive holds mg sin 10° along the
+    rail; the point stays on the centre line through the corner (where its velocity turns by 10°, an impulse)."""
+    alpha = math.radians(10.0)
+    m = fm.Model()
+    points = [(0.0, 0.0), (1.0, 0.0), (1.0 + math.cos(alpha), math.sin(alpha))]
+    m.add_beam("rail", points, 8, fm.rectangular_section(0.05, 0.05), STEEL, damping_beta=1e-4)
+    m.add_clamp("start", fm.BeamPoint("rail", 0.0))
+    m.add_clamp("end", fm.BeamPoint("rail", 2.0))
+    m.add_rigid_body("cart", mass=1.0, inertia=1e-3, position=(0.5, 0.0), velocity=(0.5, 0.0, 0.0))
+    m.add_sliding_joint("drive", fm.BodyPoint("cart"), "rail", position=fm.Linear(0.5, offset=0.5))
+    m.add_sliding_sensor("slider", "drive")
+    with pytest.warns(fm.QualityWarning, match="energy balance"):  # the corner's impulse rings the rail
+        result = m.simulate(2.0, fm.SolverOptions(dt=1e-3))
+    t, normal = result.t, result.sensors["slider_normal_force"]
+    before, after = (t > 0.2) & (t < 0.9), t > 1.2
+    assert np.mean(normal[before]) == pytest.approx(9.81, rel=1e-3)
+    assert np.mean(normal[after]) == pytest.approx(9.81 * math.cos(alpha), rel=2e-3)
+    assert np.mean(result.sensors["slider_tangential_force"][after]) == pytest.approx(9.81 * math.sin(alpha), rel=5e-3)
+    assert result.stats["largest_constraint_violation"] < 1e-10
