@@ -72,8 +72,12 @@ def cable_over_pulley(mu: float) -> tuple[fm.Model, float]:
 
 @pytest.mark.parametrize("mu", [0.0, 0.2, 0.3])
 def test_a_cable_slipping_over_a_pulley_obeys_the_capstan_equation(mu: float) -> None:
-    """Truth: a cable slipping over a fixed pulley through θ = π carries T₂ = T₁ e^{μθ} on the pulled side; the
-    pulley's normal force is ∫p ds = ∫T dθ = T₁(e^{μθ} − 1)/μ (πT₁ without friction), its friction ∫μp ds = T₂ − T₁.
+    """Truth: a cable slipping over a fixed pulley through θ = π, its tension T at its centre line (radius R + h) and
+    the friction at its surface on the pulley (radius R): the moments about the pulley's centre give
+    (R + h) dT = μ R T dθ, so T₂ = T₁ e^{μθR/(R+h)} on the pulled side (e^{μθ} for a thin rope, h → 0: here h/R =
+    1/100 lowers the ratio by μπ/101, 0.9 % at μ = 0.3); the pulley's normal force is ∫p ds = ∫T dθ =
+    T₁(T₂/T₁ − 1)/μ' with μ' = μR/(R + h) (πT₁ without friction), its friction ∫μp ds on the beam T₂ − T₁ scaled to
+    the centre line, (T₂ − T₁)(R + h)/R.
 
     Tolerance 1 % on T₂/T₁ at every output of the steady slip (0.13 s ≤ t ≤ 0.3 s, while 1 to 9.5 mm slide, most
     of a side's length: the error varies by 1e-3 as the corners pass), on ∫p ds and on the friction. What separates
@@ -82,17 +86,18 @@ def test_a_cable_slipping_over_a_pulley_obeys_the_capstan_equation(mu: float) ->
     the leg; the solid 2 mm rod, 100 times stiffer, gives 1.3 %), the polygon of 24 sides (at worst, contact at the
     sides' mid-points only, each corner's ratio is (1 + μ tan(α/2))/(1 − μ tan(α/2)), 1.5e-3 above e^{μα} over the
     half turn), the regularization (slip at 50 v_ε: 2e-4 of μ), the cable's inertia (ρAv² = 6e-5 N) and its
-    Kelvin–Voigt damping (βv dT/ds ~ 1e-5 T). Measured: at most 1.9e-3 (μ = 0), 1.2e-3 (0.2), 9.3e-4 (0.3)."""
+    Kelvin–Voigt damping (βv dT/ds ~ 1e-5 T)."""
     model, _ = cable_over_pulley(mu)
     options = fm.SolverOptions(dt=2e-4, rho_inf=0.5, output_interval=2e-3, record_state=False)
     result = model.simulate(0.3, options)
     steady = result.t >= 0.13 - 1e-9
     t2 = -result.reactions["pull.y"][steady, 0]  # the driver's generalized force on the y coordinate
-    exact = math.exp(mu * math.pi)
+    surface = PULLEY_R / (PULLEY_R + CABLE_D / 2)  # friction at radius R, tension at R + h
+    exact = math.exp(mu * surface * math.pi)
     ratio_error = np.abs(t2 / T1 / exact - 1)
     normal = result.sensors["pulley_normal_force"][steady]
     friction = result.sensors["pulley_friction_force"][steady]
-    ideal_normal = T1 * (exact - 1) / mu if mu > 0 else math.pi * T1
+    ideal_normal = T1 * (exact - 1) / (mu * surface) if mu > 0 else math.pi * T1
     stats = result.stats
     report(
         f"capstan mu = {mu}",
@@ -109,7 +114,7 @@ def test_a_cable_slipping_over_a_pulley_obeys_the_capstan_equation(mu: float) ->
     assert np.abs(normal / ideal_normal - 1).max() < 0.01
     if mu > 0:
         # friction on the beam along e_z × n: counter-clockwise, against the clockwise slip
-        assert np.abs(friction / (t2 - T1) - 1).max() < 0.01
+        assert np.abs(friction * surface / (t2 - T1) - 1).max() < 0.01
     else:
         np.testing.assert_array_equal(friction, 0.0)
     assert stats["rejected_steps"] == 0 and stats["newton_iterations"] < 4 * stats["steps"]

@@ -106,6 +106,8 @@ pub(super) struct Integrator<'a> {
     r: Vec<f64>,
     /// Step size the current factorization was built for (None: no valid factorization).
     pub(super) factored_for: Option<f64>,
+    /// The contacts touching where the factorized matrix was formed (see [`System::touching_contacts`]).
+    formed_contacts: Option<u64>,
     pub(super) stats: SolverStats,
     pub(super) last_residual: f64,
     /// Newton contraction rate observed last, used to judge a first iteration.
@@ -129,6 +131,7 @@ impl<'a> Integrator<'a> {
             values: vec![0.0; system.pattern.nnz()],
             r: vec![0.0; system.dim()],
             factored_for: None,
+            formed_contacts: None,
             stats: SolverStats {
                 smallest_step: opts.dt,
                 ..SolverStats::default()
@@ -261,8 +264,6 @@ impl<'a> Integrator<'a> {
         let mut previous_error = f64::INFINITY;
         let mut increment_converged = false;
         let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified;
-        // the contacts touching where the matrix was formed
-        let mut formed_contacts = None;
         for iteration in 0..=self.opts.newton.max_iterations {
             if increment_converged && self.accept(s, next, t) {
                 return true;
@@ -286,7 +287,7 @@ impl<'a> Integrator<'a> {
                 self.factored_for = Some(h);
                 fresh = true;
                 formed_at = Some(iteration);
-                formed_contacts = sys.touching_contacts(&next.q);
+                self.formed_contacts = sys.touching_contacts(&next.q);
                 refresh = !modified;
                 previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
                 self.last_rate = 0.5;
@@ -327,7 +328,7 @@ impl<'a> Integrator<'a> {
             // a contact that closed or opened since the matrix was formed: iterate on with a new one,
             // unless the correction is negligible (a damped contact touching at the step's end has no
             // solution in between: the iterates then flip between touching and not, a hair apart)
-            if sys.touching_contacts(&next.q) != formed_contacts {
+            if sys.touching_contacts(&next.q) != self.formed_contacts {
                 refresh = true;
                 increment_converged &= error <= 1e-3;
             }

@@ -12,14 +12,17 @@
 //! between them located, and each sign change between these monotone pieces bracketed and solved.
 //! Each interval is integrated with five Gauss points. The load is zero at the ends of an interval,
 //! so the contact force is continuous as the contact moves along an element and from one element to
-//! the next, and its derivative needs no term for the moving ends. The iteration matrix takes the
-//! exact derivatives of the normal force in the beam's and the obstacle body's coordinates; those of
-//! the friction force in the velocities and of its magnitude in the positions, not those of the
-//! friction direction (Newton's method then converges linearly where friction acts).
+//! the next, and its derivative needs no term for the moving ends. The force acts at the surface
+//! point x_s = r − h n_c: on the centre line as F and the couple −hτ of the friction; the slip is
+//! that of the surface point, w = t_c·(ṙ − v_o) − hφ̇ with φ̇ the section's rate of turn. The
+//! iteration matrix takes the exact derivatives of the normal force in the beam's and the obstacle
+//! body's coordinates; those of the friction force in the velocities and of its magnitude in the
+//! positions, not those of the friction direction, the couple or the section's turn (Newton's
+//! method then converges linearly where friction acts).
 
 use super::marker::Marker;
 use crate::element::hermite::HermiteShape;
-use crate::math::{gauss_legendre_unit, perp, rotate, Vec2, Vec8};
+use crate::math::{cross, gauss_legendre_unit, perp, rotate, Vec2, Vec8};
 use crate::model::Friction;
 use nalgebra::{Matrix2, SMatrix};
 
@@ -109,16 +112,46 @@ impl ObstacleState {
     pub fn body_dofs(&self) -> Option<[usize; 3]> {
         self.body.map(|b| b.dofs)
     }
+}
 
-    /// A box [min, max] around everything within `reach` of the obstacle, None for a line.
-    fn reach_box(&self, reach: f64) -> Option<(Vec2, Vec2)> {
-        match self.shape {
-            Shape::Circle(radius) => {
-                let d = Vec2::repeat(radius + reach);
-                Some((self.point - d, self.point + d))
-            }
-            Shape::Line(_) => None,
+/// An axis-aligned box [min, max] [m].
+#[derive(Clone, Copy, Debug)]
+pub struct BoundingBox {
+    /// Lower corner.
+    pub min: Vec2,
+    /// Upper corner.
+    pub max: Vec2,
+}
+
+impl BoundingBox {
+    /// The box of an element's Bézier control points r_A, r_A + (l/3) r′_A, r_B − (l/3) r′_B, r_B,
+    /// which holds its cubic centre line (coordinates e, length l).
+    pub fn of_element(e: &Vec8, l: f64) -> Self {
+        let (ra, rb) = (Vec2::new(e[0], e[1]), Vec2::new(e[4], e[5]));
+        let control = [
+            ra + Vec2::new(e[2], e[3]) * (l / 3.0),
+            rb - Vec2::new(e[6], e[7]) * (l / 3.0),
+            rb,
+        ];
+        control
+            .iter()
+            .fold(BoundingBox { min: ra, max: ra }, |b, p| BoundingBox {
+                min: b.min.inf(p),
+                max: b.max.sup(p),
+            })
+    }
+
+    /// The box around this and `other`.
+    pub fn union(&self, other: &Self) -> Self {
+        BoundingBox {
+            min: self.min.inf(&other.min),
+            max: self.max.sup(&other.max),
         }
+    }
+
+    fn corners(&self) -> [Vec2; 4] {
+        let (a, b) = (self.min, self.max);
+        [a, Vec2::new(b.x, a.y), b, Vec2::new(a.x, b.y)]
     }
 }
 
@@ -151,6 +184,36 @@ pub struct ElementContact {
     pub dissipation: f64,
 }
 
+/// The root of g in [a, b] where g(a) = ga and g(b) = gb differ in sign, to round-off in ξ, by the
+/// Illinois variant of regula falsi (superlinear, never leaving the bracket).
+fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb): (f64, f64)) -> f64 {
+    let mut side = 0;
+    for _ in 0..100 {
+        if (b - a).abs() <= 1e-15 {
+            break;
+        }
+        let x = (a * gb - b * ga) / (gb - ga);
+        let gx = g(x);
+        if gx == 0.0 {
+            return x;
+        }
+        if (gx > 0.0) == (gb > 0.0) {
+            (b, gb) = (x, gx);
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, ga) = (x, gx);
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (a + b)
+}
+
 fn shape_matrix(w: &[f64; 4]) -> ShapeMatrix {
     let mut m = ShapeMatrix::zeros();
     for i in 0..4 {
@@ -175,6 +238,9 @@ struct PointLoad {
     surface_db: Body2,
     pressure: f64,
     friction: f64,
+    /// The tangent t_c and ∂τ/∂w of the friction τ = −μpρ(w).
+    tangent: Vec2,
+    friction_rate: f64,
     energy: f64,
     dissipation: f64,
 }
@@ -219,31 +285,31 @@ impl Contact {
         }
     }
 
-    /// Whether the element (its Bézier control points bound the cubic) may reach the obstacle.
-    fn may_touch(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
-        let (ra, rb) = (Vec2::new(e[0], e[1]), Vec2::new(e[4], e[5]));
-        let control = [
-            ra,
-            ra + Vec2::new(e[2], e[3]) * (l / 3.0),
-            rb - Vec2::new(e[6], e[7]) * (l / 3.0),
-            rb,
-        ];
+    /// A lower bound of the gap between the obstacle and the surface of any centre line inside the box
+    /// (negative where they may touch).
+    pub fn clearance(&self, o: &ObstacleState, b: &BoundingBox) -> f64 {
         match o.shape {
-            Shape::Line(n) => control.iter().any(|p| n.dot(&(p - o.point)) < self.offset),
-            Shape::Circle(_) => {
-                let (lo, hi) = o.reach_box(self.offset).expect("a circle has a box");
-                let (mut min, mut max) = (control[0], control[0]);
-                for p in &control[1..] {
-                    min = min.inf(p);
-                    max = max.sup(p);
-                }
-                min.x <= hi.x && max.x >= lo.x && min.y <= hi.y && max.y >= lo.y
+            Shape::Line(n) => {
+                b.corners()
+                    .iter()
+                    .map(|p| n.dot(&(p - o.point)))
+                    .fold(f64::INFINITY, f64::min)
+                    - self.offset
+            }
+            Shape::Circle(radius) => {
+                let nearest = o.point.sup(&b.min).inf(&b.max);
+                (o.point - nearest).norm() - radius - self.offset
             }
         }
     }
 
-    /// The intervals of ξ ∈ [0, 1] where δ > 0.
-    fn penetrated(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
+    /// Whether the element (its Bézier control points bound the cubic) may reach the obstacle.
+    fn may_touch(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
+        self.clearance(o, &BoundingBox::of_element(e, l)) < 0.0
+    }
+
+    /// (ξ, δ) at the samples and at the maxima of δ between them, in order: δ is monotone between them.
+    fn breaks(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
         let at = |xi: f64| self.penetration(o, e, l, xi);
         let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
         let mut previous = (0.0, at(0.0));
@@ -252,36 +318,22 @@ impl Contact {
             let xi = k as f64 / SAMPLES as f64;
             let here = (xi, at(xi));
             if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
-                // a maximum of δ between the samples: bisect dδ/dξ
-                let (mut a, mut b) = (previous.0, xi);
-                for _ in 0..50 {
-                    let m = 0.5 * (a + b);
-                    if at(m).1 > 0.0 {
-                        a = m;
-                    } else {
-                        b = m;
-                    }
-                }
-                let m = 0.5 * (a + b);
+                // a maximum of δ between the samples, where dδ/dξ changes sign
+                let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
                 breaks.push((m, at(m).0));
             }
             breaks.push((xi, here.1 .0));
             previous = here;
         }
-        let root = |(mut a, mut fa): (f64, f64), (mut b, _): (f64, f64)| {
-            // δ is monotone between breaks: bisection to round-off
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                let fm = at(m).0;
-                if (fm > 0.0) == (fa > 0.0) {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            0.5 * (a + b)
-        };
+        breaks
+    }
+
+    /// The intervals of ξ ∈ [0, 1] where δ > 0.
+    fn penetrated(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
+        let at = |xi: f64| self.penetration(o, e, l, xi);
+        let breaks = self.breaks(o, e, l);
+        // δ is monotone between breaks: one root where it changes sign
+        let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
         let mut out = Vec::new();
         let mut start = (breaks[0].1 > 0.0).then_some(0.0);
         for w in breaks.windows(2) {
@@ -300,8 +352,9 @@ impl Contact {
         out
     }
 
-    /// The load per unit length at centre-line point r with velocity ṙ.
-    fn point_load(&self, o: &ObstacleState, r: Vec2, rdot: Vec2) -> Option<PointLoad> {
+    /// The load per unit length at centre-line point r with velocity ṙ, the section turning at φ̇ [rad/s]
+    /// (its surface point then slips by −h φ̇ more along t).
+    fn point_load(&self, o: &ObstacleState, r: Vec2, rdot: Vec2, turn_rate: f64) -> Option<PointLoad> {
         let (n, delta, dn) = match o.shape {
             Shape::Line(n) => (n, self.offset - n.dot(&(r - o.point)), Matrix2::zeros()),
             Shape::Circle(radius) => {
@@ -351,6 +404,8 @@ impl Contact {
                 surface_db,
                 pressure: 0.0,
                 friction: 0.0,
+                tangent: perp(n),
+                friction_rate: 0.0,
                 energy: 0.5 * self.stiffness * delta * delta,
                 dissipation: -self.stiffness * delta * delta_rate,
             });
@@ -361,12 +416,13 @@ impl Contact {
         let mut dr = n * dp_dr.transpose() + dn * pressure;
         let mut dv = n * dp_dv.transpose();
         let mut force = n * pressure;
-        let (mut friction, mut slip_power) = (0.0, 0.0);
+        let (mut friction, mut friction_rate, mut slip_power) = (0.0, 0.0, 0.0);
         let t = perp(n);
         if let Some(f) = &self.friction {
-            let w = t.dot(&relative);
+            let w = t.dot(&relative) - self.offset * turn_rate;
             let (rho, drho) = f.regularized(w);
             friction = -f.coefficient * pressure * rho;
+            friction_rate = -f.coefficient * pressure * drho;
             force += t * friction;
             dr -= t * dp_dr.transpose() * (f.coefficient * rho);
             dv -= t * (dp_dv * rho + t * (pressure * drho)).transpose() * f.coefficient;
@@ -405,6 +461,8 @@ impl Contact {
             surface_db,
             pressure,
             friction,
+            tangent: t,
+            friction_rate,
             energy: 0.5 * self.stiffness * delta * delta,
             dissipation: (pressure - self.stiffness * delta) * delta_rate + slip_power,
         })
@@ -412,7 +470,7 @@ impl Contact {
 
     /// Whether the obstacle penetrates the element (coordinates e, length l).
     pub fn touches(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
-        self.may_touch(o, e, l) && !self.penetrated(o, e, l).is_empty()
+        self.may_touch(o, e, l) && self.breaks(o, e, l).iter().any(|&(_, delta)| delta > 0.0)
     }
 
     /// The contact's action on element `element` (length l, coordinates e, velocities ė), None
@@ -452,10 +510,30 @@ impl Contact {
                 let ds = (b - a) * l * wg;
                 let shape = HermiteShape::at(xi, l);
                 let s = shape_matrix(&shape.s);
-                let Some(p) = self.point_load(o, s * e, s * edot) else {
+                let (slope, slope_rate) = (shape.slope(e), shape.slope(edot));
+                let turn_rate = cross(slope, slope_rate) / slope.norm_squared();
+                let Some(p) = self.point_load(o, s * e, s * edot, turn_rate) else {
                     continue;
                 };
-                let q_point = s.transpose() * p.force * ds;
+                // F acts at the surface point x_s = r − h n: on the centre line F and the couple
+                // (x_s − r) × F = −hτ of the friction, work-conjugate to the tangent angle φ
+                let couple = -self.offset * p.friction;
+                let sx = shape_matrix(&shape.sx);
+                let turn = sx.transpose() * (perp(slope) / slope.norm_squared()); // ∂φ/∂e = ∂φ̇/∂ė
+                let q_point = s.transpose() * p.force * ds + turn * (couple * ds);
+                // the friction's and the couple's rates through the slip's −hφ̇: with T = Sᵀt, G = ∂φ/∂e,
+                // ∂w/∂ė = T − hG, −∂(Tτ − hGτ)/∂ė ⊃ h τ_w (T Gᵀ + G Tᵀ − h G Gᵀ)
+                // and the couple's rate through p's damping part: −∂(−hGτ)/∂ė ⊃ −h(τc/p) G (Sᵀn)ᵀ
+                if p.friction != 0.0 {
+                    let (t_map, n_map) = (s.transpose() * p.tangent, s.transpose() * -perp(p.tangent));
+                    let h = self.offset;
+                    let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose()
+                        - turn * turn.transpose() * h)
+                        * (h * p.friction_rate * ds)
+                        - turn * n_map.transpose() * (h * p.friction * self.damping / p.pressure * ds);
+                    let mut view = out.damping.fixed_view_mut::<8, 8>(0, 0);
+                    view += block;
+                }
                 out.force += q_point;
                 out.points.push((xi, q_point));
                 out.normal += p.pressure * ds;
@@ -535,20 +613,14 @@ impl Contact {
             }
         }
         // refine on dδ/dξ = 0 near the best sample
-        let (mut a, mut b) = (
+        let (a, b) = (
             (best.1 - 0.25 / SAMPLES as f64).max(0.0),
             (best.1 + 0.25 / SAMPLES as f64).min(1.0),
         );
-        if self.penetration(o, e, l, a).1 > 0.0 && self.penetration(o, e, l, b).1 < 0.0 {
-            for _ in 0..50 {
-                let m = 0.5 * (a + b);
-                if self.penetration(o, e, l, m).1 > 0.0 {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            let m = 0.5 * (a + b);
+        let slope = |x: f64| self.penetration(o, e, l, x).1;
+        let (sa, sb) = (slope(a), slope(b));
+        if sa > 0.0 && sb < 0.0 {
+            let m = bracketed_root(slope, (a, sa), (b, sb));
             let gap = -self.penetration(o, e, l, m).0;
             if gap < best.0 {
                 best = (gap, m);
@@ -630,12 +702,30 @@ mod tests {
     }
 
     /// −∂Q/∂q without damping (with it, p = cδ̇ ≠ 0 at the moving ends of the interval adds a term the
-    /// matrix leaves out), −∂Q/∂q̇ with it (the interval does not depend on q̇).
+    /// matrix leaves out), −∂Q/∂q̇ with it (the interval does not depend on q̇), on a ground line with
+    /// friction (the slip of the surface point and the friction's couple included).
     #[test]
     fn the_frictionless_tangent_matches_central_differences() {
         let h = 1e-7;
         for (c, damping) in contacts().into_iter().flat_map(|c| [(c.clone(), 0.0), (c, 30.0)]) {
-            let c = Contact { damping, ..c };
+            // with damping, the velocity derivatives are exact with friction too (on a fixed obstacle)
+            let friction = (damping != 0.0
+                && matches!(
+                    c.obstacle,
+                    Obstacle::Line {
+                        marker: Marker::Ground { .. },
+                        ..
+                    }
+                ))
+            .then_some(Friction {
+                coefficient: 0.4,
+                regularization_velocity: 0.05,
+            });
+            let c = Contact {
+                damping,
+                friction: friction.or(c.friction),
+                ..c
+            };
             let (q, v) = state(&c);
             let o = c.obstacle_state(&q, &v);
             let ec = c
