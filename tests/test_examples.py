@@ -1,6 +1,8 @@
 """The worked examples, each checked against an independent estimate: the resonant cantilever's root stress and
 fatigue life against the mode-1 estimate of Euler–Bernoulli theory, the flexible double pendulum's energy balance
-and its stiff limit against the rigid double pendulum (scipy); the slider-crank is checked in test_start_up.py."""
+and its stiff limit against the rigid double pendulum (scipy), the girder under a moving oscillator against the
+coupled modal solution and the static stress, the strip drawn through a guide under a roller against beam theory
+at rest and the friction of its contacts; the slider-crank is checked in test_start_up.py."""
 
 from __future__ import annotations
 
@@ -196,3 +198,112 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
     assert beam.damage[mid, 1] == pytest.approx(1 / curve.cycles_to_failure(stress.max() - stress.min()), rel=0.01)
     assert beam.life_hours == pytest.approx(1.0 / damage / 3600.0)  # one crossing a second
     assert 1.0 < stress.max() / static < 1.2  # the dynamic increment at 20 m/s, measured 9 %
+
+
+def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() -> None:
+    """examples/contact: a 20 × 0.5 mm steel strip pressed by a braked roller (P = 2 N at x = 50 mm) between a feeder
+    (x = 0) and a guide of two pins (under it at 100 mm, over it at 120 mm), then drawn at 0.2 m/s.
+
+    (1) At rest (t = 0.15 s) the strip is an Euler–Bernoulli beam on three point supports under P, simply supported
+    on the feeder and the upper pin with the lower pin's reaction from the deflection there; the pins' penalty
+    penetration (1.3–1.9 µm) is their settlement (it moves the reactions by up to 7e-3). The roller's normal force
+    is P within 2e-4 (it leans by the strip's slope, 3e-3 rad: 5e-6); the pins' and the feeder's forces are the
+    reactions within 1e-3 (measured 1e-4; θ² ~ 3e-4). The bending moment at the roller and at the lower pin and
+    1.5 mm either side is the beam's piecewise linear one within 1e-3 of its peak (measured 1.5e-4 either side,
+    3.4e-4 at the contact points, where the parabolic pressure over the patch's half-width a = √(2(R + h/2)δ) ≈
+    0.1 mm rounds the peak by 3Fa/16, 2e-3 of it, as the reference does there and for the stress sensor over the
+    lower pin).
+
+    (2) Drawn at constant speed (t ≥ 0.25 s): each friction force is μN (the regularization: 1.3e-5), and the
+    feeder's pull is their sum within 2e-4 (power balance; the strip's damping as it flows through its curvature,
+    βv∫Q²/EI ds = 1.5e-4 N, takes 1e-4). The roller's normal force leans with the strip by α, from the contact
+    point's offset from under the roller's axis over R + h/2: N(cos α − μ sin α) = P within 3e-4 (measured 1.6e-4,
+    the roller's residual bounce). The pull is estimated from the reactions at rest, μ_r P + μ_g (N_lower +
+    N_upper): the tension the friction builds up (0.66 N between the pins and the roller, 1.46 N on to the feeder)
+    straightens the deflected strip (T·w ≈ 2 % of M) and relieves the pins, so the pull is below the estimate, by
+    less than 1 %: 3.7e-3 by a second-order small-deflection analysis (with the friction at the centre line), a
+    little more here, where the friction acts at the surface with its couple μN·h/2, and the damping takes 1e-4.
+    No step is rejected.
+
+    (3) Fatigue: the worst section is one that went from the pin to the roller; its damage is that of one cycle of
+    its stress range, 1/N(Δσ), within 1 %, and Δσ is the beam theory's (|M_pin| + M_roller)/W at rest within 1.5 %
+    (measured −0.75 %: the tension relieves the roller's moment by 1 % while the strip is drawn, 0.7 % with the
+    friction's couple; the patches round the peaks by 0.15 %)."""
+    loaded = load_model_file(EXAMPLES / "contact" / "contact.toml")
+    result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    t, s, stats = result.t, result.sensors, result.stats
+    assert stats["rejected_steps"] == 0 and stats["newton_iterations"] < 3.5 * stats["steps"]
+    press, mu_roller, mu_pin, roller_radius, pin_radius, height = 2.0, 0.4, 0.15, 0.01, 0.003, 0.5e-3
+    ei, modulus = 210e9 * 0.02 * height**3 / 12, 0.02 * height**2 / 6
+    contacts = ("roller_contact", "lower_guide", "upper_guide")
+    normal = {c: s[f"{c}_normal_force"] for c in contacts}
+    grid, centre_line = result.centre_line("strip", 9)
+
+    def x_of(arc_length: np.ndarray, index: np.ndarray) -> np.ndarray:
+        """x [m] of the sections at ``arc_length`` at the outputs ``index``."""
+        rows = centre_line[index, :, 0]
+        return np.array([np.interp(a, grid.arc_length, row) for a, row in zip(arc_length, rows, strict=True)])
+
+    rest = int(np.argmin(np.abs(t - 0.15)))
+    arc = {c: s[f"{c}_arc_length"][rest] for c in contacts}
+    x_roller, x_lower, x_upper = x_of(np.array(list(arc.values())), np.full(3, rest))
+    y_lower, y_upper = s["lower_guide_gap"][rest], -s["upper_guide_gap"][rest]  # the settlement of the supports
+    span = x_upper
+
+    def deflection(at: float, x: float) -> float:
+        """Downward deflection [m] at x of the beam simply supported at 0 and x_upper, 1 N down at ``at``."""
+        if x > at:
+            at, x = span - at, span - x
+        b = span - at
+        return b * x * (span**2 - b**2 - x**2) / (6 * span * ei)
+
+    chord = y_lower - y_upper * x_lower / x_upper
+    lower = (chord + press * deflection(x_roller, x_lower)) / deflection(x_lower, x_lower)
+    upper = (lower * x_lower - press * x_roller) / x_upper  # downward, from the moments about the feeder
+    feeder = press - lower + upper
+    assert upper == pytest.approx(1.5625, rel=0.01)  # 3PL²/(16(L + d)d), less 7e-3 for the settlement
+    assert normal["roller_contact"][rest] == pytest.approx(press, rel=2e-4)
+    assert normal["lower_guide"][rest] == pytest.approx(lower, rel=1e-3)
+    assert normal["upper_guide"][rest] == pytest.approx(upper, rel=1e-3)
+    assert -s["feeder_normal_force"][rest] == pytest.approx(feeder, rel=1e-3)  # on the feeder, along the left normal
+
+    def moment(x: np.ndarray) -> np.ndarray:
+        """The beam's bending moment [N·m], sagging positive, under point forces."""
+        return feeder * x - press * np.maximum(x - x_roller, 0.0) + lower * np.maximum(x - x_lower, 0.0)
+
+    around = np.array([-1.5e-3, 0.0, 1.5e-3])
+    for c, x, up, radius in (
+        ("roller_contact", x_roller, -press, roller_radius),
+        ("lower_guide", x_lower, lower, pin_radius),
+    ):
+        patch = math.sqrt(2 * (radius + height / 2) * -s[f"{c}_gap"][rest])  # half-width of the contact patch
+        expected = moment(x + around) + np.array([0.0, 3 * up * patch / 16, 0.0])
+        bending = result.section_forces("strip", arc[c] + around).bending_moment[rest]
+        assert np.abs(bending - expected).max() < 1e-3 * moment(x_roller)
+        if c == "lower_guide":  # the top fibre, in tension over the pin
+            assert s["flexed"][rest] == pytest.approx(-expected[1] / modulus, rel=1e-3)
+
+    drawn = t >= 0.25
+    friction = {c: s[f"{c}_friction_force"][drawn] for c in contacts}
+    for c, mu, sign in zip(contacts, (mu_roller, mu_pin, mu_pin), (1, -1, 1), strict=True):
+        np.testing.assert_allclose(sign * friction[c], mu * normal[c][drawn], rtol=1e-4)  # all +x on the strip
+    pull = s["feeder_tangential_force"][drawn]
+    assert np.abs(pull / sum(np.abs(f) for f in friction.values()) - 1).max() < 2e-4
+    lean = np.arcsin(
+        (x_of(s["roller_contact_arc_length"][drawn], np.flatnonzero(drawn)) - 0.05) / (roller_radius + height / 2)
+    )
+    balance = normal["roller_contact"][drawn] * (np.cos(lean) - mu_roller * np.sin(lean))
+    assert np.abs(balance / press - 1).max() < 3e-4
+    estimate = mu_roller * press + mu_pin * (lower + upper)
+    assert np.all((pull < estimate) & (pull > 0.99 * estimate))
+
+    settings = loaded.spec.fatigue
+    assert settings is not None
+    curve = fm.fatigue.parse_sn_curve(settings.sn)
+    beam = fm.fatigue.assess_beam(result, settings.beam, curve, t_start=settings.t_start)
+    _, worst, _, _ = beam.worst
+    assert -1e-3 < worst - s["feeder_s"][rest] - x_lower < 0.012  # drawn 62 mm: those sections passed the roller
+    stress = s["flexed"][t >= settings.t_start]
+    at = int(np.argmin(np.abs(beam.arc_length - 0.1225)))  # the stress sensor's section
+    assert beam.damage[at, 0] == pytest.approx(1 / curve.cycles_to_failure(np.ptp(stress)), rel=0.01)
+    assert np.ptp(stress) == pytest.approx((moment(x_roller) - moment(x_lower)) / modulus, rel=0.015)
