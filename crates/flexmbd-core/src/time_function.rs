@@ -510,7 +510,7 @@ mod tests {
         assert!(nested
             .validate()
             .unwrap_err()
-            .contains("not an integral, expression or spline"));
+            .contains("not an integral, expression, spline or callable"));
     }
 
     #[test]
