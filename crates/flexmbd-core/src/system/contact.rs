@@ -20,6 +20,10 @@
 //! positions, not those of the friction direction, the couple or the section's turn (Newton's
 //! method then converges linearly where friction acts).
 
+mod penetration;
+
+pub use penetration::BoundingBox;
+
 use super::marker::Marker;
 use crate::element::hermite::HermiteShape;
 use crate::math::{cross, gauss_legendre_unit, perp, rotate, Vec2, Vec8};
@@ -33,8 +37,7 @@ type Block8 = SMatrix<f64, 8, 8>;
 /// 2×3 derivative of a force by a rigid body's coordinates.
 type Body2 = SMatrix<f64, 2, 3>;
 
-/// Samples of the penetration per element and Gauss points per penetrated interval.
-const SAMPLES: usize = 8;
+/// Gauss points per penetrated interval.
 const GAUSS_POINTS: usize = 5;
 
 /// The shape of an obstacle.
@@ -114,47 +117,6 @@ impl ObstacleState {
     }
 }
 
-/// An axis-aligned box [min, max] [m].
-#[derive(Clone, Copy, Debug)]
-pub struct BoundingBox {
-    /// Lower corner.
-    pub min: Vec2,
-    /// Upper corner.
-    pub max: Vec2,
-}
-
-impl BoundingBox {
-    /// The box of an element's Bézier control points r_A, r_A + (l/3) r′_A, r_B − (l/3) r′_B, r_B,
-    /// which holds its cubic centre line (coordinates e, length l).
-    pub fn of_element(e: &Vec8, l: f64) -> Self {
-        let (ra, rb) = (Vec2::new(e[0], e[1]), Vec2::new(e[4], e[5]));
-        let control = [
-            ra + Vec2::new(e[2], e[3]) * (l / 3.0),
-            rb - Vec2::new(e[6], e[7]) * (l / 3.0),
-            rb,
-        ];
-        control
-            .iter()
-            .fold(BoundingBox { min: ra, max: ra }, |b, p| BoundingBox {
-                min: b.min.inf(p),
-                max: b.max.sup(p),
-            })
-    }
-
-    /// The box around this and `other`.
-    pub fn union(&self, other: &Self) -> Self {
-        BoundingBox {
-            min: self.min.inf(&other.min),
-            max: self.max.sup(&other.max),
-        }
-    }
-
-    fn corners(&self) -> [Vec2; 4] {
-        let (a, b) = (self.min, self.max);
-        [a, Vec2::new(b.x, a.y), b, Vec2::new(a.x, b.y)]
-    }
-}
-
 /// What a contact applies to one element: its generalized force on the element's coordinates and
 /// on the obstacle's body, their derivatives for the iteration matrix (−∂Q/∂q, −∂Q/∂q̇), and the
 /// generalized force of each Gauss point (for the section forces).
@@ -182,36 +144,6 @@ pub struct ElementContact {
     pub energy: f64,
     /// See `energy`.
     pub dissipation: f64,
-}
-
-/// The root of g in [a, b] where g(a) = ga and g(b) = gb differ in sign, to round-off in ξ, by the
-/// Illinois variant of regula falsi (superlinear, never leaving the bracket).
-fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb): (f64, f64)) -> f64 {
-    let mut side = 0;
-    for _ in 0..100 {
-        if (b - a).abs() <= 1e-15 {
-            break;
-        }
-        let x = (a * gb - b * ga) / (gb - ga);
-        let gx = g(x);
-        if gx == 0.0 {
-            return x;
-        }
-        if (gx > 0.0) == (gb > 0.0) {
-            (b, gb) = (x, gx);
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        } else {
-            (a, ga) = (x, gx);
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    0.5 * (a + b)
 }
 
 fn shape_matrix(w: &[f64; 4]) -> ShapeMatrix {
@@ -269,87 +201,6 @@ impl Contact {
             shape,
             body,
         }
-    }
-
-    /// Penetration δ and dδ/dξ at ξ of an element of length l with coordinates e.
-    fn penetration(&self, o: &ObstacleState, e: &Vec8, l: f64, xi: f64) -> (f64, f64) {
-        let shape = HermiteShape::at(xi, l);
-        let (r, r_xi) = (shape.position(e), shape.slope(e) * l);
-        match o.shape {
-            Shape::Line(n) => (self.offset - n.dot(&(r - o.point)), -n.dot(&r_xi)),
-            Shape::Circle(radius) => {
-                let d = r - o.point;
-                let dist = d.norm();
-                (radius + self.offset - dist, -d.dot(&r_xi) / dist)
-            }
-        }
-    }
-
-    /// A lower bound of the gap between the obstacle and the surface of any centre line inside the box
-    /// (negative where they may touch).
-    pub fn clearance(&self, o: &ObstacleState, b: &BoundingBox) -> f64 {
-        match o.shape {
-            Shape::Line(n) => {
-                b.corners()
-                    .iter()
-                    .map(|p| n.dot(&(p - o.point)))
-                    .fold(f64::INFINITY, f64::min)
-                    - self.offset
-            }
-            Shape::Circle(radius) => {
-                let nearest = o.point.sup(&b.min).inf(&b.max);
-                (o.point - nearest).norm() - radius - self.offset
-            }
-        }
-    }
-
-    /// Whether the element (its Bézier control points bound the cubic) may reach the obstacle.
-    fn may_touch(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
-        self.clearance(o, &BoundingBox::of_element(e, l)) < 0.0
-    }
-
-    /// (ξ, δ) at the samples and at the maxima of δ between them, in order: δ is monotone between them.
-    fn breaks(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
-        let at = |xi: f64| self.penetration(o, e, l, xi);
-        let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
-        let mut previous = (0.0, at(0.0));
-        breaks.push((0.0, previous.1 .0));
-        for k in 1..=SAMPLES {
-            let xi = k as f64 / SAMPLES as f64;
-            let here = (xi, at(xi));
-            if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
-                // a maximum of δ between the samples, where dδ/dξ changes sign
-                let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
-                breaks.push((m, at(m).0));
-            }
-            breaks.push((xi, here.1 .0));
-            previous = here;
-        }
-        breaks
-    }
-
-    /// The intervals of ξ ∈ [0, 1] where δ > 0.
-    fn penetrated(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
-        let at = |xi: f64| self.penetration(o, e, l, xi);
-        let breaks = self.breaks(o, e, l);
-        // δ is monotone between breaks: one root where it changes sign
-        let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
-        let mut out = Vec::new();
-        let mut start = (breaks[0].1 > 0.0).then_some(0.0);
-        for w in breaks.windows(2) {
-            let (inside_a, inside_b) = (w[0].1 > 0.0, w[1].1 > 0.0);
-            if inside_a != inside_b {
-                let x = root(w[0], w[1]);
-                match start.take() {
-                    Some(s) => out.push((s, x)),
-                    None => start = Some(x),
-                }
-            }
-        }
-        if let Some(s) = start {
-            out.push((s, 1.0));
-        }
-        out
     }
 
     /// The load per unit length at centre-line point r with velocity ṙ, the section turning at φ̇ [rad/s]
@@ -601,184 +452,5 @@ pub struct ContactResultant {
     pub arc_length: f64,
 }
 
-impl Contact {
-    /// The smallest gap over the element and the ξ where it is (samples and maxima of δ).
-    pub fn element_gap(&self, o: &ObstacleState, e: &Vec8, l: f64) -> (f64, f64) {
-        let mut best = (f64::INFINITY, 0.0);
-        for k in 0..=4 * SAMPLES {
-            let xi = k as f64 / (4 * SAMPLES) as f64;
-            let gap = -self.penetration(o, e, l, xi).0;
-            if gap < best.0 {
-                best = (gap, xi);
-            }
-        }
-        // refine on dδ/dξ = 0 near the best sample
-        let (a, b) = (
-            (best.1 - 0.25 / SAMPLES as f64).max(0.0),
-            (best.1 + 0.25 / SAMPLES as f64).min(1.0),
-        );
-        let slope = |x: f64| self.penetration(o, e, l, x).1;
-        let (sa, sb) = (slope(a), slope(b));
-        if sa > 0.0 && sb < 0.0 {
-            let m = bracketed_root(slope, (a, sa), (b, sb));
-            let gap = -self.penetration(o, e, l, m).0;
-            if gap < best.0 {
-                best = (gap, m);
-            }
-        }
-        best
-    }
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn element() -> (Vec8, Vec8, f64) {
-        // a bent element of length 0.5 dipping below y = 0 in its middle, moving
-        let e = Vec8::from_row_slice(&[0.0, 0.01, 1.0, -0.2, 0.5, 0.012, 1.0, 0.25]);
-        let edot = Vec8::from_row_slice(&[0.3, -0.1, 0.0, 0.2, 0.25, -0.05, 0.1, 0.0]);
-        (e, edot, 0.5)
-    }
-
-    fn contacts() -> Vec<Contact> {
-        let body = Marker::Rigid {
-            dofs: [8, 9, 10],
-            local: Vec2::new(0.01, -0.02),
-            angle: 0.1,
-        };
-        let base = |obstacle| Contact {
-            name: "c".into(),
-            beam: 0,
-            obstacle,
-            stiffness: 2e5,
-            damping: 30.0,
-            friction: Some(Friction {
-                coefficient: 0.0,
-                regularization_velocity: 0.05,
-            }),
-            offset: 0.004,
-        };
-        vec![
-            base(Obstacle::Line {
-                marker: Marker::Ground {
-                    position: Vec2::new(0.0, -0.02),
-                    angle: 0.0,
-                },
-                angle: 0.0,
-            }),
-            base(Obstacle::Line {
-                marker: body.clone(),
-                angle: -0.1,
-            }),
-            base(Obstacle::Circle {
-                marker: body,
-                radius: 0.05,
-            }),
-        ]
-    }
-
-    fn state(contact: &Contact) -> (Vec<f64>, Vec<f64>) {
-        let (e, edot, _) = element();
-        let mut q: Vec<f64> = e.iter().copied().collect();
-        let mut v: Vec<f64> = edot.iter().copied().collect();
-        let centre = match contact.obstacle {
-            Obstacle::Circle { .. } => [0.24, -0.05, 0.3],
-            _ => [0.0, 0.003, 0.0],
-        };
-        q.extend_from_slice(&centre);
-        v.extend_from_slice(&[0.05, 0.02, 0.4]);
-        (q, v)
-    }
-
-    /// Q over the element's and the body's coordinates at (q, q̇).
-    fn forces(c: &Contact, q: &[f64], v: &[f64]) -> Vec<f64> {
-        let o = c.obstacle_state(q, v);
-        let e = Vec8::from_fn(|i, _| q[i]);
-        let ed = Vec8::from_fn(|i, _| v[i]);
-        c.element_contact(&o, 0, 0.5, &e, &ed).map_or(vec![0.0; 11], |ec| {
-            ec.force.iter().copied().chain(ec.body_force).collect()
-        })
-    }
-
-    /// −∂Q/∂q without damping (with it, p = cδ̇ ≠ 0 at the moving ends of the interval adds a term the
-    /// matrix leaves out), −∂Q/∂q̇ with it (the interval does not depend on q̇), on a ground line with
-    /// friction (the slip of the surface point and the friction's couple included).
-    #[test]
-    fn the_frictionless_tangent_matches_central_differences() {
-        let h = 1e-7;
-        for (c, damping) in contacts().into_iter().flat_map(|c| [(c.clone(), 0.0), (c, 30.0)]) {
-            // with damping, the velocity derivatives are exact with friction too (on a fixed obstacle)
-            let friction = (damping != 0.0
-                && matches!(
-                    c.obstacle,
-                    Obstacle::Line {
-                        marker: Marker::Ground { .. },
-                        ..
-                    }
-                ))
-            .then_some(Friction {
-                coefficient: 0.4,
-                regularization_velocity: 0.05,
-            });
-            let c = Contact {
-                damping,
-                friction: friction.or(c.friction),
-                ..c
-            };
-            let (q, v) = state(&c);
-            let o = c.obstacle_state(&q, &v);
-            let ec = c
-                .element_contact(&o, 0, 0.5, &Vec8::from_fn(|i, _| q[i]), &Vec8::from_fn(|i, _| v[i]))
-                .expect("in contact");
-            assert!(ec.normal > 0.0 && ec.points.len() >= GAUSS_POINTS);
-            let moving = if o.body.is_some() { 11 } else { 8 };
-            for j in 0..moving {
-                let checks = if damping == 0.0 {
-                    vec![(&q, &ec.stiffness)]
-                } else {
-                    vec![(&v, &ec.damping)]
-                };
-                for (x, matrix) in checks {
-                    let (mut p, mut m) = (x.clone(), x.clone());
-                    p[j] += h;
-                    m[j] -= h;
-                    let (fp, fm) = if std::ptr::eq(x, &q) {
-                        (forces(&c, &p, &v), forces(&c, &m, &v))
-                    } else {
-                        (forces(&c, &q, &p), forces(&c, &q, &m))
-                    };
-                    for i in 0..moving {
-                        let fd = -(fp[i] - fm[i]) / (2.0 * h);
-                        // the Gauss rule is exact for a line's polynomial load, within 1e-5 for a circle's
-                        let scale = 2e-5 * matrix.amax();
-                        assert!(
-                            (fd - matrix[(i, j)]).abs() < scale,
-                            "{:?} ({i},{j}): {fd} vs {}",
-                            c.obstacle,
-                            matrix[(i, j)]
-                        );
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_penetrated_interval_ends_where_the_penetration_vanishes() {
-        let c = &contacts()[0];
-        let (q, v) = state(c);
-        let o = c.obstacle_state(&q, &v);
-        let (e, _, l) = element();
-        let intervals = c.penetrated(&o, &e, l);
-        assert_eq!(intervals.len(), 1);
-        let (a, b) = intervals[0];
-        assert!(a > 0.0 && b < 1.0);
-        for x in [a, b] {
-            assert!(c.penetration(&o, &e, l, x).0.abs() < 1e-14);
-        }
-        assert!(c.penetration(&o, &e, l, 0.5 * (a + b)).0 > 0.0);
-        let (gap, xi) = c.element_gap(&o, &e, l);
-        assert!(gap < 0.0 && xi > a && xi < b);
-    }
-}
+mod tests;

@@ -1,0 +1,190 @@
+//! Where a beam element meets an obstacle: the penetration δ(ξ) of its surface, the boxes of the
+//! broad phase, the intervals of ξ where δ > 0 found exactly, and the smallest gap.
+
+use super::{Contact, ObstacleState, Shape};
+use crate::element::hermite::HermiteShape;
+use crate::math::{Vec2, Vec8};
+
+/// Samples of the penetration per element.
+const SAMPLES: usize = 8;
+
+/// An axis-aligned box [min, max] [m].
+#[derive(Clone, Copy, Debug)]
+pub struct BoundingBox {
+    /// Lower corner.
+    pub min: Vec2,
+    /// Upper corner.
+    pub max: Vec2,
+}
+
+impl BoundingBox {
+    /// The box of an element's Bézier control points r_A, r_A + (l/3) r′_A, r_B − (l/3) r′_B, r_B,
+    /// which holds its cubic centre line (coordinates e, length l).
+    pub fn of_element(e: &Vec8, l: f64) -> Self {
+        let (ra, rb) = (Vec2::new(e[0], e[1]), Vec2::new(e[4], e[5]));
+        let control = [
+            ra + Vec2::new(e[2], e[3]) * (l / 3.0),
+            rb - Vec2::new(e[6], e[7]) * (l / 3.0),
+            rb,
+        ];
+        control
+            .iter()
+            .fold(BoundingBox { min: ra, max: ra }, |b, p| BoundingBox {
+                min: b.min.inf(p),
+                max: b.max.sup(p),
+            })
+    }
+
+    /// The box around this and `other`.
+    pub fn union(&self, other: &Self) -> Self {
+        BoundingBox {
+            min: self.min.inf(&other.min),
+            max: self.max.sup(&other.max),
+        }
+    }
+
+    fn corners(&self) -> [Vec2; 4] {
+        let (a, b) = (self.min, self.max);
+        [a, Vec2::new(b.x, a.y), b, Vec2::new(a.x, b.y)]
+    }
+}
+
+/// The root of g in [a, b] where g(a) = ga and g(b) = gb differ in sign, to round-off in ξ, by the
+/// Illinois variant of regula falsi (superlinear, never leaving the bracket).
+pub(super) fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb): (f64, f64)) -> f64 {
+    let mut side = 0;
+    for _ in 0..100 {
+        if (b - a).abs() <= 1e-15 {
+            break;
+        }
+        let x = (a * gb - b * ga) / (gb - ga);
+        let gx = g(x);
+        if gx == 0.0 {
+            return x;
+        }
+        if (gx > 0.0) == (gb > 0.0) {
+            (b, gb) = (x, gx);
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, ga) = (x, gx);
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (a + b)
+}
+
+impl Contact {
+    /// Penetration δ and dδ/dξ at ξ of an element of length l with coordinates e.
+    pub(super) fn penetration(&self, o: &ObstacleState, e: &Vec8, l: f64, xi: f64) -> (f64, f64) {
+        let shape = HermiteShape::at(xi, l);
+        let (r, r_xi) = (shape.position(e), shape.slope(e) * l);
+        match o.shape {
+            Shape::Line(n) => (self.offset - n.dot(&(r - o.point)), -n.dot(&r_xi)),
+            Shape::Circle(radius) => {
+                let d = r - o.point;
+                let dist = d.norm();
+                (radius + self.offset - dist, -d.dot(&r_xi) / dist)
+            }
+        }
+    }
+
+    /// A lower bound of the gap between the obstacle and the surface of any centre line inside the box
+    /// (negative where they may touch).
+    pub fn clearance(&self, o: &ObstacleState, b: &BoundingBox) -> f64 {
+        match o.shape {
+            Shape::Line(n) => {
+                b.corners()
+                    .iter()
+                    .map(|p| n.dot(&(p - o.point)))
+                    .fold(f64::INFINITY, f64::min)
+                    - self.offset
+            }
+            Shape::Circle(radius) => {
+                let nearest = o.point.sup(&b.min).inf(&b.max);
+                (o.point - nearest).norm() - radius - self.offset
+            }
+        }
+    }
+
+    /// Whether the element (its Bézier control points bound the cubic) may reach the obstacle.
+    pub(super) fn may_touch(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
+        self.clearance(o, &BoundingBox::of_element(e, l)) < 0.0
+    }
+
+    /// (ξ, δ) at the samples and at the maxima of δ between them, in order: δ is monotone between them.
+    pub(super) fn breaks(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
+        let at = |xi: f64| self.penetration(o, e, l, xi);
+        let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
+        let mut previous = (0.0, at(0.0));
+        breaks.push((0.0, previous.1 .0));
+        for k in 1..=SAMPLES {
+            let xi = k as f64 / SAMPLES as f64;
+            let here = (xi, at(xi));
+            if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
+                // a maximum of δ between the samples, where dδ/dξ changes sign
+                let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
+                breaks.push((m, at(m).0));
+            }
+            breaks.push((xi, here.1 .0));
+            previous = here;
+        }
+        breaks
+    }
+
+    /// The intervals of ξ ∈ [0, 1] where δ > 0.
+    pub(super) fn penetrated(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
+        let at = |xi: f64| self.penetration(o, e, l, xi);
+        let breaks = self.breaks(o, e, l);
+        // δ is monotone between breaks: one root where it changes sign
+        let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
+        let mut out = Vec::new();
+        let mut start = (breaks[0].1 > 0.0).then_some(0.0);
+        for w in breaks.windows(2) {
+            let (inside_a, inside_b) = (w[0].1 > 0.0, w[1].1 > 0.0);
+            if inside_a != inside_b {
+                let x = root(w[0], w[1]);
+                match start.take() {
+                    Some(s) => out.push((s, x)),
+                    None => start = Some(x),
+                }
+            }
+        }
+        if let Some(s) = start {
+            out.push((s, 1.0));
+        }
+        out
+    }
+
+    /// The smallest gap over the element and the ξ where it is (samples and maxima of δ).
+    pub fn element_gap(&self, o: &ObstacleState, e: &Vec8, l: f64) -> (f64, f64) {
+        let mut best = (f64::INFINITY, 0.0);
+        for k in 0..=4 * SAMPLES {
+            let xi = k as f64 / (4 * SAMPLES) as f64;
+            let gap = -self.penetration(o, e, l, xi).0;
+            if gap < best.0 {
+                best = (gap, xi);
+            }
+        }
+        // refine on dδ/dξ = 0 near the best sample
+        let (a, b) = (
+            (best.1 - 0.25 / SAMPLES as f64).max(0.0),
+            (best.1 + 0.25 / SAMPLES as f64).min(1.0),
+        );
+        let slope = |x: f64| self.penetration(o, e, l, x).1;
+        let (sa, sb) = (slope(a), slope(b));
+        if sa > 0.0 && sb < 0.0 {
+            let m = bracketed_root(slope, (a, sa), (b, sb));
+            let gap = -self.penetration(o, e, l, m).0;
+            if gap < best.0 {
+                best = (gap, m);
+            }
+        }
+        best
+    }
+}
