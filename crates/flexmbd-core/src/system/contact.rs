@@ -325,7 +325,7 @@ impl Contact {
     }
 
     /// The contact's action on element `element` (length l, coordinates e, velocities ė), None
-    /// where it does not touch.
+    /// where it does not touch; its derivatives only if `tangent` (else left at zero).
     pub fn element_contact(
         &self,
         o: &ObstacleState,
@@ -333,6 +333,7 @@ impl Contact {
         l: f64,
         e: &Vec8,
         edot: &Vec8,
+        tangent: bool,
     ) -> Option<ElementContact> {
         if !self.may_touch(o, e, l) {
             return None;
@@ -375,7 +376,7 @@ impl Contact {
                 // the friction's and the couple's rates through the slip's −hφ̇: with T = Sᵀt, G = ∂φ/∂e,
                 // ∂w/∂ė = T − hG, −∂(Tτ − hGτ)/∂ė ⊃ h τ_w (T Gᵀ + G Tᵀ − h G Gᵀ)
                 // and the couple's rate through p's damping part: −∂(−hGτ)/∂ė ⊃ −h(τc/p) G (Sᵀn)ᵀ
-                if p.friction != 0.0 {
+                if tangent && p.friction != 0.0 {
                     let (t_map, n_map) = (s.transpose() * p.tangent, s.transpose() * -perp(p.tangent));
                     let h = self.offset;
                     let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose()
@@ -402,6 +403,9 @@ impl Contact {
                 let fb = -(g * p.force) * ds;
                 for (k, v) in fb.iter().enumerate() {
                     out.body_force[k] += v;
+                }
+                if !tangent {
+                    continue;
                 }
                 let blocks = [
                     (&mut out.stiffness, p.dr, p.dq_body),

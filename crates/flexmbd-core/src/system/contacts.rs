@@ -68,12 +68,14 @@ impl System {
         out
     }
 
-    /// Calls `f(contact, action)` with every element a contact touches at (q, q̇) (of contact `only`).
+    /// Calls `f(contact, action)` with every element a contact touches at (q, q̇) (of contact `only`),
+    /// the action's derivatives with it if `tangent`.
     fn for_each_contact_element(
         &self,
         q: &[f64],
         v: &[f64],
         only: Option<usize>,
+        tangent: bool,
         mut f: impl FnMut(usize, &ElementContact),
     ) {
         for cand in self.candidates(q, v, only) {
@@ -85,7 +87,7 @@ impl System {
                     beam.element_coordinates(element, v),
                 );
                 let length = beam.elements[element].length;
-                if let Some(ec) = c.element_contact(&cand.obstacle, element, length, &e, &edot) {
+                if let Some(ec) = c.element_contact(&cand.obstacle, element, length, &e, &edot, tangent) {
                     f(cand.contact, &ec);
                 }
             }
@@ -128,7 +130,7 @@ impl System {
         if self.contacts.is_empty() {
             return;
         }
-        self.for_each_contact_element(q, v, None, |k, ec| {
+        self.for_each_contact_element(q, v, None, false, |k, ec| {
             let dofs = self.contact_dofs(&self.contacts[k], ec.element, q);
             for (i, &d) in dofs.iter().enumerate() {
                 out[d] += s * if i < 8 { ec.force[i] } else { ec.body_force[i - 8] };
@@ -141,7 +143,7 @@ impl System {
         if self.contacts.is_empty() {
             return;
         }
-        self.for_each_contact_element(q, v, None, |k, ec| {
+        self.for_each_contact_element(q, v, None, true, |k, ec| {
             let dofs = self.contact_dofs(&self.contacts[k], ec.element, q);
             for (r, &dr) in dofs.iter().enumerate() {
                 for (i, &di) in dofs.iter().enumerate() {
@@ -174,7 +176,7 @@ impl System {
     pub(super) fn contact_energy(&self, q: &[f64], v: &[f64]) -> (f64, f64) {
         let (mut energy, mut power) = (0.0, 0.0);
         if !self.contacts.is_empty() {
-            self.for_each_contact_element(q, v, None, |_, ec| {
+            self.for_each_contact_element(q, v, None, false, |_, ec| {
                 energy += ec.energy;
                 power += ec.dissipation;
             });
@@ -189,7 +191,7 @@ impl System {
         let beam = &self.beams[c.beam];
         let mut r = ContactResultant::default();
         let mut moment = 0.0;
-        self.for_each_contact_element(q, v, Some(index), |_, ec| {
+        self.for_each_contact_element(q, v, Some(index), false, |_, ec| {
             r.normal += ec.normal;
             r.friction += ec.friction;
             moment += ec.moment_along + beam.geometry.arc_length(ec.element, 0.0) * ec.normal;
@@ -226,7 +228,7 @@ impl System {
         for c in self.contacts.iter().filter(|c| c.beam == beam) {
             let o = c.obstacle_state(q, v);
             let (e, edot) = (b.element_coordinates(element, q), b.element_coordinates(element, v));
-            if let Some(ec) = c.element_contact(&o, element, b.elements[element].length, &e, &edot) {
+            if let Some(ec) = c.element_contact(&o, element, b.elements[element].length, &e, &edot, false) {
                 out.extend(ec.points);
             }
         }

@@ -64,9 +64,10 @@ fn forces(c: &Contact, q: &[f64], v: &[f64]) -> Vec<f64> {
     let o = c.obstacle_state(q, v);
     let e = Vec8::from_fn(|i, _| q[i]);
     let ed = Vec8::from_fn(|i, _| v[i]);
-    c.element_contact(&o, 0, 0.5, &e, &ed).map_or(vec![0.0; 11], |ec| {
-        ec.force.iter().copied().chain(ec.body_force).collect()
-    })
+    c.element_contact(&o, 0, 0.5, &e, &ed, true)
+        .map_or(vec![0.0; 11], |ec| {
+            ec.force.iter().copied().chain(ec.body_force).collect()
+        })
 }
 
 /// −∂Q/∂q without damping (with it, p = cδ̇ ≠ 0 at the moving ends of the interval adds a term the
@@ -97,7 +98,14 @@ fn the_frictionless_tangent_matches_central_differences() {
         let (q, v) = state(&c);
         let o = c.obstacle_state(&q, &v);
         let ec = c
-            .element_contact(&o, 0, 0.5, &Vec8::from_fn(|i, _| q[i]), &Vec8::from_fn(|i, _| v[i]))
+            .element_contact(
+                &o,
+                0,
+                0.5,
+                &Vec8::from_fn(|i, _| q[i]),
+                &Vec8::from_fn(|i, _| v[i]),
+                true,
+            )
             .expect("in contact");
         assert!(ec.normal > 0.0 && ec.points.len() >= GAUSS_POINTS);
         let moving = if o.body.is_some() { 11 } else { 8 };
