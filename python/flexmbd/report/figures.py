@@ -92,7 +92,8 @@ def sensor_history(runs: Mapping[str, SimulationResult], column: str, path: str 
         ax.plot(result.t, result.sensors[column], lw=1.0, label=label)
     ax.set(xlabel="t [s]", ylabel=f"{column} [{unit}]", title=f"{column} against time")
     ax.grid(alpha=0.3)
-    ax.legend()
+    if len(runs) > 1:  # one run needs no legend (a long title in it would cover the curve)
+        ax.legend(fontsize="small")
     return _save(fig, path)
 
 
