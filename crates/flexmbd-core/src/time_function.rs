@@ -155,7 +155,8 @@ impl TimeFunction {
             }
             TimeFunction::Integral { rate, initial } => {
                 let (f, df, _) = rate.evaluate(t);
-                (initial + (rate.antiderivative(t) - rate.antiderivative(0.0)), f, df)
+                let integral = |t| rate.antiderivative(t).unwrap_or(f64::NAN); // refused by validate
+                (initial + (integral(t) - integral(0.0)), f, df)
             }
             TimeFunction::Callable { bound, .. } => match bound.0.get() {
                 Some(f) => (f.0)(t),
@@ -225,18 +226,16 @@ impl TimeFunction {
     }
 
     /// An antiderivative G(t) with G′ = f, continuous in t (piecewise functions are integrated
-    /// piece by piece, constant extensions included). Not defined for an integral (refused by
-    /// [`TimeFunction::validate`]).
-    fn antiderivative(&self, t: f64) -> f64 {
-        match self {
+    /// piece by piece, constant extensions included); None for the functions without a closed-form
+    /// integral (integrals, expressions, splines, callables), which an integral's rate cannot be.
+    fn antiderivative(&self, t: f64) -> Option<f64> {
+        Some(match self {
             TimeFunction::Constant { value } => value * t,
             TimeFunction::Linear { slope, offset } => offset * t + 0.5 * slope * t * t,
             TimeFunction::Integral { .. }
             | TimeFunction::Expression { .. }
             | TimeFunction::Spline { .. }
-            | TimeFunction::Callable { .. } => {
-                unreachable!("an integral's rate has a closed-form integral (validate)")
-            }
+            | TimeFunction::Callable { .. } => return None,
             TimeFunction::Ramp {
                 start_time,
                 end_time,
@@ -270,20 +269,20 @@ impl TimeFunction {
                 // G(times[0]) = 0; trapezoids up to the segment of t, then the part of that segment
                 let n = times.len();
                 if t <= times[0] {
-                    return values[0] * (t - times[0]);
+                    return Some(values[0] * (t - times[0]));
                 }
                 let mut area = 0.0;
                 for i in 0..n - 1 {
                     let (t0, t1, v0, v1) = (times[i], times[i + 1], values[i], values[i + 1]);
                     if t < t1 {
                         let slope = (v1 - v0) / (t1 - t0);
-                        return area + v0 * (t - t0) + 0.5 * slope * (t - t0) * (t - t0);
+                        return Some(area + v0 * (t - t0) + 0.5 * slope * (t - t0) * (t - t0));
                     }
                     area += 0.5 * (v0 + v1) * (t1 - t0);
                 }
                 area + values[n - 1] * (t - times[n - 1])
             }
-        }
+        })
     }
 
     /// Checks the parameters; the message says what is allowed.
@@ -297,13 +296,7 @@ impl TimeFunction {
             TimeFunction::Linear { slope, offset } => finite(&[("slope", *slope), ("offset", *offset)]),
             TimeFunction::Integral { rate, initial } => {
                 finite(&[("initial", *initial)])?;
-                if matches!(
-                    **rate,
-                    TimeFunction::Integral { .. }
-                        | TimeFunction::Expression { .. }
-                        | TimeFunction::Spline { .. }
-                        | TimeFunction::Callable { .. }
-                ) {
+                if rate.antiderivative(0.0).is_none() {
                     return Err("rate must be a constant, linear, ramp, harmonic or tabulated function, whose integral is exact (not an integral, expression, spline or callable)".into());
                 }
                 rate.validate().map_err(|e| format!("rate: {e}"))

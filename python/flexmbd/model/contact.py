@@ -18,16 +18,19 @@ class Friction:
     strips; choose it well below the sliding speeds that matter."""
 
     coefficient: float
-    regularization_velocity: float = 1e-3
+    regularization_velocity: float | None = None  # None: the core's default, 1 mm/s
 
     def to_spec(self, owner: str) -> dict[str, float]:
         """The core's description, checked."""
         mu, v = self.coefficient, self.regularization_velocity
         if not (isinstance(mu, int | float) and math.isfinite(mu) and mu >= 0):
             raise ModelError(f"{owner}: friction coefficient = {mu!r} must be a finite number ≥ 0")
-        if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-            raise ModelError(f"{owner}: friction regularization_velocity = {v!r} must be a positive speed [m/s]")
-        return {"coefficient": float(mu), "regularization_velocity": float(v)}
+        spec = {"coefficient": float(mu)}
+        if v is not None:
+            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
+                raise ModelError(f"{owner}: friction regularization_velocity = {v!r} must be a positive speed [m/s]")
+            spec["regularization_velocity"] = float(v)
+        return spec
 
 
 def friction_spec(owner: str, friction: Friction | float | None) -> dict[str, Any] | None:

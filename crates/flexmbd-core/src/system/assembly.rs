@@ -113,7 +113,7 @@ impl System {
         for s in &p.springs {
             entries.extend(block_entries(&s.dofs));
         }
-        entries.extend(System::contact_pattern_entries(&p.contacts, &p.beams, &p.q0));
+        entries.extend(System::contact_pattern_entries(&p.contacts, &p.beams));
         let pattern = SparsityPattern::new(ndof + ncon, entries);
 
         let element_map: Vec<Vec<[usize; 64]>> = p

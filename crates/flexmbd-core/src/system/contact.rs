@@ -98,7 +98,6 @@ enum Shape {
 
 #[derive(Clone, Copy, Debug)]
 struct Body {
-    dofs: [usize; 3],
     position: Vec2,
     velocity: Vec2,
     omega: f64,
@@ -109,11 +108,6 @@ impl ObstacleState {
     fn velocity_at(&self, x: Vec2) -> Vec2 {
         self.body
             .map_or(Vec2::zeros(), |b| b.velocity + perp(x - b.position) * b.omega)
-    }
-
-    /// The rigid body's coordinates, if the obstacle moves.
-    pub fn body_dofs(&self) -> Option<[usize; 3]> {
-        self.body.map(|b| b.dofs)
     }
 }
 
@@ -178,6 +172,16 @@ struct PointLoad {
 }
 
 impl Contact {
+    /// The coordinates of the rigid body carrying the obstacle, if it moves.
+    pub fn body_dofs(&self) -> Option<[usize; 3]> {
+        match &self.obstacle {
+            Obstacle::Circle { marker, .. } | Obstacle::Line { marker, .. } => match marker {
+                Marker::Rigid { dofs, .. } => Some(*dofs),
+                _ => None,
+            },
+        }
+    }
+
     /// The obstacle's place and motion at (q, q̇).
     pub fn obstacle_state(&self, q: &[f64], v: &[f64]) -> ObstacleState {
         let (marker, shape) = match &self.obstacle {
@@ -189,7 +193,6 @@ impl Contact {
         };
         let body = match marker {
             Marker::Rigid { dofs, .. } => Some(Body {
-                dofs: *dofs,
                 position: Vec2::new(q[dofs[0]], q[dofs[1]]),
                 velocity: Vec2::new(v[dofs[0]], v[dofs[1]]),
                 omega: v[dofs[2]],

@@ -116,8 +116,8 @@ impl System {
 
     /// The coordinates of a contact's action on element `element`: the element's eight, then the
     /// obstacle body's three.
-    fn contact_dofs(&self, c: &Contact, element: usize, q: &[f64]) -> Vec<usize> {
-        let body = c.obstacle_state(q, q).body_dofs();
+    fn contact_dofs(&self, c: &Contact, element: usize) -> Vec<usize> {
+        let body = c.body_dofs();
         self.beams[c.beam].element_dofs[element]
             .iter()
             .copied()
@@ -131,7 +131,7 @@ impl System {
             return;
         }
         self.for_each_contact_element(q, v, None, false, |k, ec| {
-            let dofs = self.contact_dofs(&self.contacts[k], ec.element, q);
+            let dofs = self.contact_dofs(&self.contacts[k], ec.element);
             for (i, &d) in dofs.iter().enumerate() {
                 out[d] += s * if i < 8 { ec.force[i] } else { ec.body_force[i - 8] };
             }
@@ -144,7 +144,7 @@ impl System {
             return;
         }
         self.for_each_contact_element(q, v, None, true, |k, ec| {
-            let dofs = self.contact_dofs(&self.contacts[k], ec.element, q);
+            let dofs = self.contact_dofs(&self.contacts[k], ec.element);
             for (r, &dr) in dofs.iter().enumerate() {
                 for (i, &di) in dofs.iter().enumerate() {
                     values[self.pattern.index(dr, di)] +=
@@ -155,14 +155,10 @@ impl System {
     }
 
     /// The (row, column) pairs the contacts may write: each element of the beam with the obstacle body.
-    pub(super) fn contact_pattern_entries(
-        contacts: &[Contact],
-        beams: &[super::Beam],
-        q: &[f64],
-    ) -> Vec<(usize, usize)> {
+    pub(super) fn contact_pattern_entries(contacts: &[Contact], beams: &[super::Beam]) -> Vec<(usize, usize)> {
         let mut entries = Vec::new();
         for c in contacts {
-            if let Some(body) = c.obstacle_state(q, q).body_dofs() {
+            if let Some(body) = c.body_dofs() {
                 for element in &beams[c.beam].element_dofs {
                     let dofs: Vec<usize> = element.iter().copied().chain(body).collect();
                     entries.extend(dofs.iter().flat_map(|&r| dofs.iter().map(move |&k| (r, k))));

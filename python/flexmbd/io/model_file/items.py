@@ -345,10 +345,11 @@ class PrismaticJoint(Table):
 
 
 class FrictionTable(Table):
-    """Coulomb friction μ, regularized below the sliding speed ``regularization_velocity`` [m/s]."""
+    """Coulomb friction μ, regularized below the sliding speed ``regularization_velocity`` [m/s] (by default the
+    core's, 1 mm/s)."""
 
     coefficient: Annotated[Number, Ge(0)]
-    regularization_velocity: Annotated[Velocity, Field(gt=0)] = 1e-3
+    regularization_velocity: Annotated[Velocity, Field(gt=0)] | None = None
 
     def friction(self) -> Friction:
         """The API's :class:`Friction`."""
