@@ -268,7 +268,7 @@ impl<'a> Integrator<'a> {
             if increment_converged && self.accept(s, next, t) {
                 return true;
             }
-            sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
+            let touching = sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
             for x in self.r[..n].iter_mut() {
                 *x /= bp;
             }
@@ -278,6 +278,8 @@ impl<'a> Integrator<'a> {
                 return false;
             }
             self.stats.newton_iterations += 1;
+            // a contact that closed or opened since the matrix was formed: a new one at this iterate
+            refresh |= touching != self.formed_contacts;
             if refresh {
                 if !self.factorize(&next.q, &next.v, &next.lambda, t, coefficients) {
                     self.factored_for = None;
@@ -287,7 +289,7 @@ impl<'a> Integrator<'a> {
                 self.factored_for = Some(h);
                 fresh = true;
                 formed_at = Some(iteration);
-                self.formed_contacts = sys.touching_contacts(&next.q);
+                self.formed_contacts = touching;
                 refresh = !modified;
                 previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
                 self.last_rate = 0.5;
@@ -325,12 +327,12 @@ impl<'a> Integrator<'a> {
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
             // iterates approach from one side, so a per-step error adds up over many steps
             increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= 0.1);
-            // a contact that closed or opened since the matrix was formed: iterate on with a new one,
-            // unless the correction is negligible (a damped contact touching at the step's end has no
-            // solution in between: the iterates then flip between touching and not, a hair apart)
-            if sys.touching_contacts(&next.q) != self.formed_contacts {
-                refresh = true;
-                increment_converged &= error <= 1e-3;
+            // converged with a contact closed or opened since the matrix was formed: iterate on (with a
+            // new one, as the next residual sees), unless the correction is negligible (a damped contact
+            // touching at the step's end has no solution in between: the iterates then flip between
+            // touching and not, a hair apart)
+            if increment_converged && error > 1e-3 && sys.touching_contacts(&next.q, &next.v) != self.formed_contacts {
+                increment_converged = false;
             }
             if !previous_error.is_infinite() {
                 self.last_rate = rate.clamp(0.01, 1.0);

@@ -220,7 +220,8 @@ impl System {
         }
     }
 
-    /// Residual r = [M q̈ + f(q, q̇) − s Q_e + Φ_qᵀ λ ; Φ(q, t)], `acc` = None for statics.
+    /// Residual r = [M q̈ + f(q, q̇) − s Q_e + Φ_qᵀ λ ; Φ(q, t)], `acc` = None for statics; returns
+    /// the contacts touching at q ([`System::touching_contacts`]).
     #[allow(clippy::too_many_arguments)]
     pub fn residual(
         &self,
@@ -231,7 +232,7 @@ impl System {
         t: f64,
         load_factor: f64,
         r: &mut [f64],
-    ) {
+    ) -> Option<u64> {
         r.fill(0.0);
         let (rq, rc) = r.split_at_mut(self.ndof);
         // beams and rigid bodies have coordinates of their own, so adding beam by beam, inertia
@@ -254,7 +255,7 @@ impl System {
         for load in &self.loads {
             load.kind.add_force(q, t, -load_factor, rq);
         }
-        self.add_contact_forces(q, v, -1.0, rq);
+        let touching = self.add_contact_forces(q, v, -1.0, rq);
         let mut phi = [0.0; 3];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
@@ -272,6 +273,7 @@ impl System {
                 }
             }
         }
+        touching
     }
 
     /// Writes the iteration matrix into `values` (pattern order):

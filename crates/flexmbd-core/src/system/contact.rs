@@ -322,11 +322,6 @@ impl Contact {
         })
     }
 
-    /// Whether the obstacle penetrates the element (coordinates e, length l).
-    pub fn touches(&self, o: &ObstacleState, e: &Vec8, l: f64) -> bool {
-        self.may_touch(o, e, l) && self.breaks(o, e, l).iter().any(|&(_, delta)| delta > 0.0)
-    }
-
     /// The contact's action on element `element` (length l, coordinates e, velocities ė), None
     /// where it does not touch; its derivatives only if `tangent` (else left at zero).
     pub fn element_contact(

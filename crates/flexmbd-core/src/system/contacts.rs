@@ -40,16 +40,24 @@ impl System {
         BeamBoxes { elements, blocks }
     }
 
-    /// The broad phase at (q, q̇) for every contact (or only `only`).
-    fn candidates(&self, q: &[f64], v: &[f64], only: Option<usize>) -> Vec<Candidates> {
-        let mut boxes: Vec<Option<BeamBoxes>> = (0..self.beams.len()).map(|_| None).collect();
-        let mut out = Vec::new();
+    /// The boxes at q of every beam with contacts (None for the others).
+    fn contact_boxes(&self, q: &[f64]) -> Vec<Option<BeamBoxes>> {
+        (0..self.beams.len())
+            .map(|beam| {
+                self.contacts
+                    .iter()
+                    .any(|c| c.beam == beam)
+                    .then(|| self.beam_boxes(beam, q))
+            })
+            .collect()
+    }
+
+    /// The broad phase at (q, q̇) for every contact, with the beams' `boxes` at q.
+    fn candidates(&self, boxes: &[Option<BeamBoxes>], q: &[f64], v: &[f64]) -> Vec<Candidates> {
+        let mut out = Vec::with_capacity(self.contacts.len());
         for (k, c) in self.contacts.iter().enumerate() {
-            if only.is_some_and(|i| i != k) {
-                continue;
-            }
             let o = c.obstacle_state(q, v);
-            let beam = boxes[c.beam].get_or_insert_with(|| self.beam_boxes(c.beam, q));
+            let beam = boxes[c.beam].as_ref().expect("the boxes of a beam with contacts");
             let mut elements = Vec::new();
             for (block, bb) in beam.blocks.iter().enumerate() {
                 if c.clearance(&o, bb) >= 0.0 {
@@ -68,17 +76,17 @@ impl System {
         out
     }
 
-    /// Calls `f(contact, action)` with every element a contact touches at (q, q̇) (of contact `only`),
-    /// the action's derivatives with it if `tangent`.
+    /// Calls `f(contact, action)` with every element a contact touches at (q, q̇) (the beams' `boxes`
+    /// at q), the action's derivatives with it if `tangent`.
     fn for_each_contact_element(
         &self,
+        boxes: &[Option<BeamBoxes>],
         q: &[f64],
         v: &[f64],
-        only: Option<usize>,
         tangent: bool,
         mut f: impl FnMut(usize, &ElementContact),
     ) {
-        for cand in self.candidates(q, v, only) {
+        for cand in self.candidates(boxes, q, v) {
             let c = &self.contacts[cand.contact];
             let beam = &self.beams[c.beam];
             for &element in &cand.elements {
@@ -94,24 +102,24 @@ impl System {
         }
     }
 
-    /// Which elements the contacts touch at q, as a fingerprint (None without contacts): Newton's
-    /// method forms a new iteration matrix when it changes.
-    pub fn touching_contacts(&self, q: &[f64]) -> Option<u64> {
+    /// Calls `f(contact, action)` as [`Self::for_each_contact_element`] does without derivatives, and
+    /// returns which elements the contacts touch, as a fingerprint (None without contacts).
+    fn for_each_touching(&self, q: &[f64], v: &[f64], mut f: impl FnMut(usize, &ElementContact)) -> Option<u64> {
         if self.contacts.is_empty() {
             return None;
         }
         let mut hash = std::hash::DefaultHasher::new();
-        for cand in self.candidates(q, q, None) {
-            let c = &self.contacts[cand.contact];
-            let beam = &self.beams[c.beam];
-            for &element in &cand.elements {
-                let e = beam.element_coordinates(element, q);
-                if c.touches(&cand.obstacle, &e, beam.elements[element].length) {
-                    std::hash::Hash::hash(&(cand.contact, element), &mut hash);
-                }
-            }
-        }
+        self.for_each_contact_element(&self.contact_boxes(q), q, v, false, |k, ec| {
+            std::hash::Hash::hash(&(k, ec.element), &mut hash);
+            f(k, ec);
+        });
         Some(std::hash::Hasher::finish(&hash))
+    }
+
+    /// Which elements the contacts touch at (q, q̇), as a fingerprint (None without contacts), the
+    /// same as the residual's: Newton's method forms a new iteration matrix when it changes.
+    pub fn touching_contacts(&self, q: &[f64], v: &[f64]) -> Option<u64> {
+        self.for_each_touching(q, v, |_, _| {})
     }
 
     /// The coordinates of a contact's action on element `element`: the element's eight, then the
@@ -125,17 +133,14 @@ impl System {
             .collect()
     }
 
-    /// Adds s·Q of every contact to `out` (global vector).
-    pub(super) fn add_contact_forces(&self, q: &[f64], v: &[f64], s: f64, out: &mut [f64]) {
-        if self.contacts.is_empty() {
-            return;
-        }
-        self.for_each_contact_element(q, v, None, false, |k, ec| {
+    /// Adds s·Q of every contact to `out` (global vector); returns [`Self::touching_contacts`].
+    pub(super) fn add_contact_forces(&self, q: &[f64], v: &[f64], s: f64, out: &mut [f64]) -> Option<u64> {
+        self.for_each_touching(q, v, |k, ec| {
             let dofs = self.contact_dofs(&self.contacts[k], ec.element);
             for (i, &d) in dofs.iter().enumerate() {
                 out[d] += s * if i < 8 { ec.force[i] } else { ec.body_force[i - 8] };
             }
-        });
+        })
     }
 
     /// Adds c_K (−∂Q/∂q) + c_C (−∂Q/∂q̇) of every contact to the iteration matrix `values`.
@@ -143,7 +148,7 @@ impl System {
         if self.contacts.is_empty() {
             return;
         }
-        self.for_each_contact_element(q, v, None, true, |k, ec| {
+        self.for_each_contact_element(&self.contact_boxes(q), q, v, true, |k, ec| {
             let dofs = self.contact_dofs(&self.contacts[k], ec.element);
             for (r, &dr) in dofs.iter().enumerate() {
                 for (i, &di) in dofs.iter().enumerate() {
@@ -172,7 +177,7 @@ impl System {
     pub(super) fn contact_energy(&self, q: &[f64], v: &[f64]) -> (f64, f64) {
         let (mut energy, mut power) = (0.0, 0.0);
         if !self.contacts.is_empty() {
-            self.for_each_contact_element(q, v, None, false, |_, ec| {
+            self.for_each_contact_element(&self.contact_boxes(q), q, v, false, |_, ec| {
                 energy += ec.energy;
                 power += ec.dissipation;
             });
@@ -180,40 +185,50 @@ impl System {
         (energy, power)
     }
 
-    /// The resultant of contact `index` at (q, q̇), for its sensor; the gap by branch and bound over
-    /// the blocks and elements, nearest box first.
-    pub fn contact_resultant(&self, index: usize, q: &[f64], v: &[f64]) -> ContactResultant {
-        let c = &self.contacts[index];
-        let beam = &self.beams[c.beam];
-        let mut r = ContactResultant::default();
-        let mut moment = 0.0;
-        self.for_each_contact_element(q, v, Some(index), false, |_, ec| {
-            r.normal += ec.normal;
-            r.friction += ec.friction;
-            moment += ec.moment_along + beam.geometry.arc_length(ec.element, 0.0) * ec.normal;
+    /// Every contact's resultant at (q, q̇), for the sensors; each gap by branch and bound over the
+    /// blocks and their elements, nearest box first.
+    pub fn contact_resultants(&self, q: &[f64], v: &[f64]) -> Vec<ContactResultant> {
+        let boxes = self.contact_boxes(q);
+        let mut out = vec![ContactResultant::default(); self.contacts.len()];
+        let mut moments = vec![0.0; self.contacts.len()];
+        self.for_each_contact_element(&boxes, q, v, false, |k, ec| {
+            out[k].normal += ec.normal;
+            out[k].friction += ec.friction;
+            let along = self.beams[self.contacts[k].beam].geometry.arc_length(ec.element, 0.0);
+            moments[k] += ec.moment_along + along * ec.normal;
         });
-        let o = c.obstacle_state(q, v);
-        let boxes = self.beam_boxes(c.beam, q);
-        let mut order: Vec<(f64, usize)> = boxes
-            .elements
-            .iter()
-            .enumerate()
-            .map(|(e, b)| (c.clearance(&o, b), e))
-            .collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let (mut gap, mut nearest) = (f64::INFINITY, 0.0);
-        for (bound, element) in order {
-            if bound >= gap {
-                break;
+        for ((c, r), moment) in self.contacts.iter().zip(&mut out).zip(moments) {
+            let (beam, o) = (&self.beams[c.beam], c.obstacle_state(q, v));
+            let bb = boxes[c.beam].as_ref().expect("the boxes of a beam with contacts");
+            let nearest_first = |boxes: &[BoundingBox]| {
+                let mut order: Vec<(f64, usize)> =
+                    boxes.iter().enumerate().map(|(i, b)| (c.clearance(&o, b), i)).collect();
+                order.sort_by(|a, b| a.0.total_cmp(&b.0));
+                order
+            };
+            let (mut gap, mut nearest) = (f64::INFINITY, 0.0);
+            for (bound, block) in nearest_first(&bb.blocks) {
+                if bound >= gap {
+                    break;
+                }
+                let first = block * BLOCK;
+                let last = (first + BLOCK).min(bb.elements.len());
+                for (bound, i) in nearest_first(&bb.elements[first..last]) {
+                    if bound >= gap {
+                        break;
+                    }
+                    let element = first + i;
+                    let e = beam.element_coordinates(element, q);
+                    let (g, xi) = c.element_gap(&o, &e, beam.elements[element].length);
+                    if g < gap {
+                        (gap, nearest) = (g, beam.geometry.arc_length(element, xi));
+                    }
+                }
             }
-            let (g, xi) = c.element_gap(&o, &beam.element_coordinates(element, q), beam.elements[element].length);
-            if g < gap {
-                (gap, nearest) = (g, beam.geometry.arc_length(element, xi));
-            }
+            r.gap = gap;
+            r.arc_length = if r.normal > 0.0 { moment / r.normal } else { nearest };
         }
-        r.gap = gap;
-        r.arc_length = if r.normal > 0.0 { moment / r.normal } else { nearest };
-        r
+        out
     }
 
     /// The contacts' loads inside element `element` of beam `beam`: the generalized force of each

@@ -77,6 +77,7 @@ impl System {
     pub fn record_sensors(&self, s: &State, out: &mut Vec<f64>) {
         let mut cache = BalanceCache::default();
         let (q, v, a) = (s.q, s.v, s.a);
+        let mut contacts = None;
         for sensor in &self.sensors {
             match &sensor.kind {
                 SensorKind::Position(m) => {
@@ -115,7 +116,7 @@ impl System {
                     out.extend_from_slice(&c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()]));
                 }
                 SensorKind::Contact { contact } => {
-                    let r = self.contact_resultant(*contact, q, v);
+                    let r = &contacts.get_or_insert_with(|| self.contact_resultants(q, v))[*contact];
                     out.extend_from_slice(&[r.gap, r.normal, r.friction, r.arc_length]);
                 }
                 SensorKind::Sliding { constraint } => {
