@@ -83,12 +83,14 @@ def test_the_cycle_check_finds_a_cycle(tmp_path: Path) -> None:
 
 def test_lower_layers_do_not_import_higher_ones() -> None:
     """post ← model ← io ← report ← job ← study ← cli: post-processing works on arrays and the compiled system, the
-    model-building API returns its results and knows nothing of files' readers, reports or studies. Two imports go
-    up on purpose: a simulation writes its results file while it runs, and results write their CSV."""
+    model-building API returns its results and knows nothing of files' readers, reports or studies. Three imports go
+    up on purpose: a simulation writes its results file while it runs, results write their CSV, and their tables
+    take the units of the results file's datasets."""
     order = ["flexmbd.post", "flexmbd.model", "flexmbd.io", "flexmbd.report", "flexmbd.job", "flexmbd.study"]
     allowed_upwards = {
         ("flexmbd.model.model", "flexmbd.io.results_writer"),
         ("flexmbd.post.results", "flexmbd.io.sensors_csv"),
+        ("flexmbd.post.tables", "flexmbd.io.results_format"),
     }
     for module, targets in _graph().items():
         layer = next((k for k, prefix in enumerate(order) if module.startswith(prefix)), None)

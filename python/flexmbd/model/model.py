@@ -26,6 +26,7 @@ from flexmbd.model.connections import Connections
 from flexmbd.model.encoding import decode, encode
 from flexmbd.model.options import SolverOptions, StaticOptions
 from flexmbd.model.sensors import Sensors
+from flexmbd.post.notebook import model_html
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult, raise_with_results
 
 
@@ -34,6 +35,9 @@ class Model(Bodies, Connections, Sensors):
 
     def __init__(self, gravity: Sequence[float] = (0.0, -9.81)) -> None:
         super().__init__(checks.vector("model", "gravity", gravity))
+
+    def _repr_html_(self) -> str:
+        return model_html(self)
 
     def to_spec(self) -> dict[str, Any]:
         """The model as plain data: the core's model description (SI units)."""

@@ -31,9 +31,13 @@ import numpy as np
 
 from flexmbd import _core
 from flexmbd.errors import FatigueInputError
+from flexmbd.post import tables
 from flexmbd.units import DIMENSIONLESS, PRESSURE, Dimension, shown, to_si
 
 if TYPE_CHECKING:
+    import pandas as pd
+    import xarray as xr
+
     from flexmbd.post.results import SimulationResult
     from flexmbd.post.stress import Method
 
@@ -228,6 +232,15 @@ class BeamFatigue:
     def life_hours(self) -> float:
         """Life in hours at the worst point, (1/D) T/3600 with T the history's duration [s] (∞ for no damage)."""
         return _core.life_hours(self.worst[0], self.history_duration)
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The hot spots, worst first, as a DataFrame: damage per repeat, arc length [m], element, fibre, life in
+        repeats and hours (``flexmbd.post.tables.hot_spot_frame``)."""
+        return tables.hot_spot_frame(self)
+
+    def to_xarray(self) -> xr.Dataset:
+        """The damage per repeat at every point and fibre as an xarray Dataset (arc length [m] as a coordinate)."""
+        return tables.fatigue_dataset(self)
 
     def to_dict(self) -> dict[str, Any]:
         """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the

@@ -12,9 +12,13 @@ import numpy as np
 
 from flexmbd import _core
 from flexmbd.io.sensors_csv import write_sensors_csv
+from flexmbd.post import notebook, tables
 from flexmbd.post.stress import BeamPoints, StressAccess
 
 if TYPE_CHECKING:
+    import pandas as pd
+    import xarray as xr
+
     from flexmbd.model.model import Model
 
 
@@ -194,6 +198,19 @@ class SimulationResult(_StateAccess, StressAccess):
     def body(self, name: str) -> np.ndarray:
         """(x, y, θ) of a rigid body over time (n_out, 3)."""
         return self._body(self._states(), name)
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The sensors, energies [J], reactions, constraint violation and step history as a DataFrame indexed by the
+        output time ``t`` [s], the SI unit of each column in ``attrs["units"]`` (``flexmbd.post.tables``)."""
+        return tables.result_frame(self)
+
+    def to_xarray(self) -> xr.Dataset:
+        """The same time series as ``to_pandas`` as an xarray Dataset over the coordinate ``t`` [s], each variable's
+        SI unit in its ``attrs["units"]``."""
+        return tables.result_dataset(self)
+
+    def _repr_html_(self) -> str:
+        return notebook.result_html(self)
 
 
 def raise_with_results(error: BaseException, result: SimulationResult) -> NoReturn:

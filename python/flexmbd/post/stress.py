@@ -21,8 +21,12 @@ from typing import TYPE_CHECKING, Literal, get_args
 import numpy as np
 
 from flexmbd import _core
+from flexmbd.post import tables
 
 if TYPE_CHECKING:
+    import pandas as pd
+    import xarray as xr
+
     from flexmbd.model.handles import Beam
     from flexmbd.model.model import Model
 
@@ -48,11 +52,12 @@ class BeamPoints:
 
 @dataclass(frozen=True)
 class SectionTable:
-    """Section quantities at ``points`` for each state: ``strain`` ε, ``curvature`` κ [1/m], ``axial_force`` N [N],
-    ``bending_moment`` M [N·m] as (n_states, n_points); ``stress`` and ``bending_stress`` [Pa] as
-    (n_states, n_points, n_fibres) for the fibres ``fibres`` [m]."""
+    """Section quantities at ``points`` for each state (at times ``t`` [s]): ``strain`` ε, ``curvature`` κ [1/m],
+    ``axial_force`` N [N], ``bending_moment`` M [N·m] as (n_states, n_points); ``stress`` and ``bending_stress``
+    [Pa] as (n_states, n_points, n_fibres) for the fibres ``fibres`` [m]."""
 
     points: BeamPoints
+    t: np.ndarray
     fibres: np.ndarray
     strain: np.ndarray
     curvature: np.ndarray
@@ -60,6 +65,15 @@ class SectionTable:
     bending_moment: np.ndarray
     stress: np.ndarray
     bending_stress: np.ndarray
+
+    def to_xarray(self) -> xr.Dataset:
+        """The table as an xarray Dataset over (t, point, fibre), units in each variable's attrs (see
+        ``flexmbd.post.tables.section_dataset``)."""
+        return tables.section_dataset(self)
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The table as a long DataFrame indexed by (t, point, fibre), its units in ``attrs["units"]``."""
+        return tables.frame_of(self.to_xarray())
 
 
 def fibre_position(beam: Beam, fibre: Fibre) -> float:
@@ -84,19 +98,28 @@ def evaluate(
     (n_states, ndof), λ (n_states, ncon), t (n_states,)), in one call of the compiled system."""
     fibre_array = np.asarray(fibres, dtype=float)
     raw = system.section(beam, points.element, points.xi, fibre_array, motion, method, curvature)
-    return SectionTable(points, fibre_array, **raw)
+    return SectionTable(points=points, t=np.array(motion[4]), fibres=fibre_array, **raw)
 
 
 @dataclass(frozen=True)
 class SectionForceTable:
-    """Section forces from equilibrium at ``points`` for each state, (n_states, n_points): ``axial_force`` N [N],
-    ``shear_force`` Q [N] along the left normal, ``bending_moment`` M [N·m] about e_z (M = EIκ in the elastic
-    range)."""
+    """Section forces from equilibrium at ``points`` for each state (at times ``t`` [s]), (n_states, n_points):
+    ``axial_force`` N [N], ``shear_force`` Q [N] along the left normal, ``bending_moment`` M [N·m] about e_z
+    (M = EIκ in the elastic range)."""
 
     points: BeamPoints
+    t: np.ndarray
     axial_force: np.ndarray
     shear_force: np.ndarray
     bending_moment: np.ndarray
+
+    def to_xarray(self) -> xr.Dataset:
+        """The table as an xarray Dataset over (t, point), units in each variable's attrs."""
+        return tables.section_force_dataset(self)
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The table as a long DataFrame indexed by (t, point), its units in ``attrs["units"]``."""
+        return tables.frame_of(self.to_xarray())
 
 
 class StressAccess:
@@ -127,8 +150,11 @@ class StressAccess:
         the nodal forces; docs/stress.md). Continuous across element boundaries where no joint or load acts."""
         s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
         points = BeamPoints(*self._system.locate(beam, s), s)
-        raw = self._system.section_forces(beam, points.element, points.xi, self._states_and_times())
-        return SectionForceTable(points, raw["axial_force"], raw["shear_force"], raw["bending_moment"])
+        motion = self._states_and_times()
+        raw = self._system.section_forces(beam, points.element, points.xi, motion)
+        return SectionForceTable(
+            points, np.array(motion[4]), raw["axial_force"], raw["shear_force"], raw["bending_moment"]
+        )
 
     def section(
         self,
