@@ -103,3 +103,35 @@ def test_chord_deflection_is_the_distance_from_the_line_through_the_ends() -> No
     free.add_chord_deflection_sensor("sag", "b", 0.2)
     rigid = free.simulate(0.2, fm.SolverOptions(dt=1e-3, record_state=False))
     np.testing.assert_allclose(rigid.sensors["sag"], 0.0, atol=1e-9)
+
+
+def test_each_sensor_has_its_own_output_interval(tmp_path) -> None:
+    """A fine stress history for fatigue next to a coarse position: the position every 5 ms of a run output every
+    1 ms holds exactly the every-output sensor's values at t = 0, 5, 10 … ms; the results file, the CSV and pandas
+    keep it; with error-controlled steps it is recorded at the first output at or after each multiple of 5 ms."""
+    model = seed_model(4)
+    model.add_sensor("tip_slow", "position", fm.BeamPoint("FB", 0.4), output_interval=5e-3)
+    options = fm.SolverOptions(dt=1e-4, output_interval=1e-3)
+    result = model.simulate(0.05, options, results_file=tmp_path / "run.h5")
+    times = result.sensor_times["tip_slow_y"]
+    assert np.allclose(times, np.arange(11) * 5e-3, rtol=0, atol=1e-12)
+    assert np.array_equal(result.sensors["tip_slow_y"], result.sensors["tip_y"][::5])
+    assert result.sensor_times["tip_y"] is result.t and len(result.sensors["tip_y"]) == 51
+    _, read = fm.read_results(tmp_path / "run.h5")
+    assert np.array_equal(read.sensors["tip_slow_y"], result.sensors["tip_slow_y"])
+    assert np.array_equal(read.sensor_times["tip_slow_y"], times)
+    frame = result.to_pandas()
+    assert frame["tip_slow_y"].notna().sum() == 11 and frame["tip_slow_y"].iloc[5] == result.sensors["tip_slow_y"][1]
+    result.to_csv(tmp_path / "sensors.csv")
+    assert "nan" in (tmp_path / "sensors.csv").read_text().splitlines()[3]
+
+    stepped = seed_model(4)
+    stepped.add_stress_sensor("root", "FB", 0.0, output_interval=2e-3)
+    run = stepped.simulate(0.02, fm.SolverOptions(dt=1e-4, tolerance=1e-4))
+    due = np.arange(11) * 2e-3
+    expected = run.t[np.searchsorted(run.t, due - 1e-9 * 2e-3)]
+    assert np.array_equal(run.sensor_times["root"], expected)
+
+    with pytest.raises(fm.ModelError, match="'output_interval': -1 is not allowed"):
+        model.add_sensor("bad", "position", fm.BeamPoint("FB", 0.4), output_interval=-1)
+        model.assemble()

@@ -96,7 +96,7 @@ def _all_items_by_api() -> fm.Model:
     m.add_stress_sensor("strip_stress", "spring_strip", 0.2, 0.1e-3)
     m.add_reaction_sensor("pin", "hub_pin")
     m.add_sliding_sensor("bead_state", "bead_slide")
-    m.add_contact_sensor("stop_state", "strip_stop")
+    m.add_contact_sensor("stop_state", "strip_stop", output_interval=2e-3)
     return m
 
 

@@ -530,7 +530,7 @@ impl SpringSpec {
     }
 }
 
-/// A quantity recorded at every output time.
+/// A quantity recorded at the output times.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SensorSpec {
@@ -538,6 +538,10 @@ pub struct SensorSpec {
     pub name: String,
     /// What it measures.
     pub quantity: SensorQuantity,
+    /// Time between the sensor's outputs [s]: it is recorded at the first output and then at the
+    /// first output at or after each multiple of it (None: at every output of the run).
+    #[serde(default)]
+    pub output_interval: Option<f64>,
 }
 
 /// What a sensor measures; the columns it produces are listed in [`SensorQuantity::columns`].

@@ -43,7 +43,8 @@ pub fn energy_balance<'py>(
 }
 
 /// Keys `t` (n,), `q`, `v`, `a` (n, ndof) and `lambda` (n, ncon) (zero rows unless the state was
-/// recorded), `sensors` (n, columns), `reactions` (n, joints, 3), the energies and their
+/// recorded), `sensors` (n, columns; NaN where a sensor was not due), `sensor_recorded` (n,
+/// sensors; whether each was recorded), `reactions` (n, joints, 3), the energies and their
 /// `balance` (n,), `constraint_violation` (n,), the step history `step_size` [s], `accepted_steps`
 /// and `rejected_steps` (n,; counts so far), and `stats` (with `rejections`: (t [s], h [s],
 /// "newton" | "error") of the first rejected steps).
@@ -52,12 +53,17 @@ pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult
     let d = PyDict::new(py);
     let state_rows = if r.coordinates.is_empty() { 0 } else { n };
     let columns = r.sensor_columns.len();
+    let sensors = r.sensor_count();
     d.set_item("t", r.times.into_pyarray(py))?;
     d.set_item("q", r.coordinates.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
     d.set_item("v", r.velocities.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
     d.set_item("a", r.accelerations.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
     d.set_item("lambda", r.multipliers.into_pyarray(py).reshape([state_rows, r.ncon])?)?;
     d.set_item("sensors", r.sensors.into_pyarray(py).reshape([n, columns])?)?;
+    d.set_item(
+        "sensor_recorded",
+        r.sensor_recorded.into_pyarray(py).reshape([n, sensors])?,
+    )?;
     d.set_item("reactions", r.reactions.into_pyarray(py).reshape([n, joints, 3])?)?;
     let e = &r.energies;
     let series = |f: fn(&flexmbd_core::system::Energies) -> f64| e.iter().map(f).collect::<Vec<_>>();

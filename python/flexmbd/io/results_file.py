@@ -10,7 +10,9 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``; its
   datasets ``step_size`` [s] (the last step before each output), ``accepted_steps`` and ``rejected_steps`` (counts
   so far), one row per output (absent from files written before them);
-- datasets, one row per output time: ``t`` [s]; ``sensors/<column>``; ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
+- datasets, one row per output time: ``t`` [s]; ``sensors/<column>`` (NaN where the sensor was not recorded);
+  ``sensor_recorded/<sensor>`` (1 where a sensor was recorded: one with an ``output_interval`` of its own is
+  recorded at some outputs only; absent from files written before it); ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
   Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
   recomputed for files written before it was stored); ``constraint_violation``; and with the full state
   ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon). Every dataset has an attribute
@@ -154,9 +156,13 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     ndof, ncon = system.ndof, system.ncon
     joints = system.joints
     columns = [column for column, *_ in system.sensor_columns]
+    sensors = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
     data = {"t": _dataset(f, "t", ())}
     for c in columns:
         data[f"sensors/{c}"] = _dataset(f, f"sensors/{c}", ())
+    recorded = [f"sensor_recorded/{s}" for s in sensors if f"sensor_recorded/{s}" in f]  # older files lack them
+    for name in recorded:
+        data[name] = _dataset(f, name, ())
     for j in joints:
         data[f"reactions/{j}"] = _dataset(f, f"reactions/{j}", (3,))
     stored = [e for e in ENERGIES if e != "balance" or "energies/balance" in f]  # older files lack the balance
@@ -176,6 +182,9 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     raw: dict[str, Any] = {
         "t": data["t"],
         "sensors": np.column_stack([data[f"sensors/{c}"] for c in columns]) if columns else np.zeros((n, 0)),
+        "sensor_recorded": np.column_stack([data[name] != 0 for name in recorded])
+        if len(recorded) == len(sensors) and sensors
+        else np.ones((n, len(sensors)), dtype=bool),
         "reactions": np.stack([data[f"reactions/{j}"] for j in joints], axis=1) if joints else np.zeros((n, 0, 3)),
         "constraint_violation": data["constraint_violation"],
         "stats": stats,

@@ -20,6 +20,7 @@ UNITS = {
     "t": "s",
     "reactions": "N, N, N·m",
     "energies": "J",
+    "sensor_recorded": "1 where the sensor was recorded, 0 where not (NaN in its columns)",
     "constraint_violation": "m (position rows), 1 (direction rows)",
     "solver/step_size": "s",
     "solver/accepted_steps": "1",

@@ -38,6 +38,7 @@ class ResultsWriter:
         self.path = Path(path)
         self._joints = system.joints
         self._columns = [column for column, *_ in system.sensor_columns]
+        self._sensors = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
         self._units = {f"sensors/{column}": unit for column, _, _, unit in system.sensor_columns}
         self._written = 0  # rows written to every dataset and flushed
         self._t_written = 0.0  # the time of the last of them [s]
@@ -68,6 +69,8 @@ class ResultsWriter:
             self._create("t", (), np.nan)
             for column in self._columns:
                 self._create(f"sensors/{column}", ())
+            for sensor in self._sensors:
+                self._create(f"sensor_recorded/{sensor}", (), dtype="u1")
             for joint in self._joints:
                 self._create(f"reactions/{joint}", (3,))
             for name in ENERGIES:
@@ -85,12 +88,12 @@ class ResultsWriter:
                 partial.unlink(missing_ok=True)
             raise ResultsWriteError(f"cannot create the results file {self.path}: {self._failure}") from None
 
-    def _create(self, name: str, row: tuple[int, ...], fill: float = 0.0) -> None:
+    def _create(self, name: str, row: tuple[int, ...], fill: float = 0.0, dtype: str = "f8") -> None:
         """An extendable dataset of rows ``row`` with its ``unit`` attribute (``UNITS``)."""
         assert self._file is not None
         # kept open: closing a dataset flushes it, and a failure there could not be caught
         self._sets[name] = dataset = self._file.create_dataset(
-            name, shape=(0, *row), maxshape=(None, *row), dtype="f8", chunks=(1024, *row), fillvalue=fill
+            name, shape=(0, *row), maxshape=(None, *row), dtype=dtype, chunks=(1024, *row), fillvalue=fill
         )
         dataset.attrs["unit"] = self._units.get(name) or UNITS.get(name) or UNITS[name.split("/")[0]]
 
@@ -111,6 +114,8 @@ class ResultsWriter:
         rows: dict[str, np.ndarray] = {}
         for k, column in enumerate(self._columns):
             rows[f"sensors/{column}"] = raw["sensors"][start:, k]
+        for k, sensor in enumerate(self._sensors):
+            rows[f"sensor_recorded/{sensor}"] = raw["sensor_recorded"][start:, k]
         for k, joint in enumerate(self._joints):
             rows[f"reactions/{joint}"] = raw["reactions"][start:, k, :]
         for name in ENERGIES:

@@ -1,5 +1,6 @@
 """The sensors of a run as CSV: a ``t`` column [s] and one column per sensor column (SI units), under two header
-rows: the column names, then their units (pandas: ``header=[0, 1]``, or ``skiprows=[1]`` for the names alone)."""
+rows: the column names, then their units (pandas: ``header=[0, 1]``, or ``skiprows=[1]`` for the names alone); one
+row per output of the run, ``nan`` where a sensor with an ``output_interval`` of its own was not recorded."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ def write_sensors_csv(result: SimulationResult, path: str | Path) -> None:
     (``written_whole``)."""
     units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
     names = list(result.sensors)
-    table = np.column_stack([result.t, *(result.sensors[c] for c in names)])
+    table = np.column_stack([result.t, *(result.sensor_on_outputs(c) for c in names)])
     header = ",".join(["t", *names]) + "\n" + ",".join(["s", *(units[c] for c in names)])
     with written_whole(Path(path)) as partial:
         np.savetxt(partial, table, delimiter=",", header=header, comments="", fmt="%.17g", encoding="utf-8")

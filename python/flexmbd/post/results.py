@@ -133,8 +133,9 @@ class SimulationResult(_StateAccess, StressAccess):
     """Time series at the output times ``t`` [s].
 
     ``q``, ``v``, ``a`` (n_out, ndof) and ``lam`` (n_out, ncon) if the full state was recorded (else None);
-    ``sensors`` maps column names to arrays; ``reactions`` maps joint names to (n_out, 3) arrays (Fx, Fy [N],
-    Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
+    ``sensors`` maps column names to arrays, recorded at the times ``sensor_times[column]`` [s] (all outputs, ``t``
+    itself, unless the sensor has an ``output_interval`` of its own); ``reactions`` maps joint names to (n_out, 3)
+    arrays (Fx, Fy [N], Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
     ``steps`` (``StepHistory``: step size and accepted and rejected steps at each output); ``stats`` (steps,
     ``rejected_steps`` by Newton, ``error_rejections`` by the error test, Newton iterations, iteration-matrix
     evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s], "newton" | "error") of the first 1000
@@ -150,8 +151,16 @@ class SimulationResult(_StateAccess, StressAccess):
         self.v = raw["v"] if recorded else None
         self.a = raw["a"] if recorded else None
         self.lam = raw["lambda"] if recorded else None
-        columns = [column for column, *_ in system.sensor_columns]
-        self.sensors: dict[str, np.ndarray] = {c: raw["sensors"][:, k] for k, c in enumerate(columns)}
+        names = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
+        n = len(self.t)
+        taken = np.reshape(raw.get("sensor_recorded", np.ones((n, len(names)), dtype=bool)), (n, len(names)))
+        self.sensors: dict[str, np.ndarray] = {}
+        self.sensor_times: dict[str, np.ndarray] = {}
+        for k, (column, sensor, *_) in enumerate(system.sensor_columns):
+            rows = taken[:, names.index(sensor)].astype(bool)
+            every = bool(rows.all())
+            self.sensors[column] = raw["sensors"][:, k] if every else raw["sensors"][rows, k]
+            self.sensor_times[column] = self.t if every else self.t[rows]
         self.reactions: dict[str, np.ndarray] = {j: raw["reactions"][:, k, :] for k, j in enumerate(system.joints)}
         self.energies = Energies(
             raw["kinetic"],
@@ -198,6 +207,15 @@ class SimulationResult(_StateAccess, StressAccess):
     def body(self, name: str) -> np.ndarray:
         """(x, y, θ) of a rigid body over time (n_out, 3)."""
         return self._body(self._states(), name)
+
+    def sensor_on_outputs(self, column: str) -> np.ndarray:
+        """A sensor column at every output time ``t``: NaN where a sensor with its own ``output_interval`` was not
+        recorded."""
+        if self.sensor_times[column] is self.t:
+            return self.sensors[column]
+        out = np.full(len(self.t), np.nan)
+        out[np.searchsorted(self.t, self.sensor_times[column])] = self.sensors[column]
+        return out
 
     def to_pandas(self) -> pd.DataFrame:
         """The sensors, energies [J], reactions, constraint violation and step history as a DataFrame indexed by the

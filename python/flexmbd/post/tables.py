@@ -1,7 +1,8 @@
 """Results as pandas DataFrames and xarray Datasets: time as the index or coordinate ``t`` [s], every column or
 variable with its SI unit (``DataFrame.attrs["units"]`` maps column → unit; an xarray variable's ``attrs["units"]``).
 
-Column names: a sensor column keeps its name (``tip_x``); the energies are ``energy_<kind>`` [J]; a joint's
+Column names: a sensor column keeps its name (``tip_x``; NaN at the outputs where a sensor with an
+``output_interval`` of its own was not recorded); the energies are ``energy_<kind>`` [J]; a joint's
 reaction is ``reaction_<joint>_Fx``, ``_Fy`` [N] and ``_Mz`` [N·m]; ``constraint_violation`` is max |Φ| (m for
 position rows, 1 for direction rows); ``step_size`` [s], ``accepted_steps`` and ``rejected_steps`` are the step
 history. Units as in the results file (``flexmbd.io.results_format.UNITS``); "–" marks a ratio, "1" a count.
@@ -43,7 +44,7 @@ SECTION_UNITS = {
 def result_columns(result: SimulationResult) -> dict[str, tuple[np.ndarray, str]]:
     """Every time series of a run: column name → (values at the output times, SI unit)."""
     units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
-    columns = {c: (values, units[c]) for c, values in result.sensors.items()}
+    columns = {c: (result.sensor_on_outputs(c), units[c]) for c in result.sensors}
     for kind, values in vars(result.energies).items():
         columns[f"energy_{kind}"] = (values, "J")
     for joint, values in result.reactions.items():

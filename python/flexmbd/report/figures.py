@@ -89,7 +89,7 @@ def sensor_history(runs: Mapping[str, SimulationResult], column: str, path: str 
     fig, (ax,) = _figure()
     unit = sensor_columns(next(iter(runs.values())).model)[column][2]
     for label, result in runs.items():
-        ax.plot(result.t, result.sensors[column], lw=1.0, label=label)
+        ax.plot(result.sensor_times[column], result.sensors[column], lw=1.0, label=label)
     ax.set(xlabel="t [s]", ylabel=f"{column} [{unit}]", title=f"{column} against time")
     ax.grid(alpha=0.3)
     if len(runs) > 1:  # one run needs no legend (a long title in it would cover the curve)
@@ -144,7 +144,7 @@ def stress_sensor_history(result: SimulationResult, path: str | Path) -> Path:
         raise ValueError("the model has no stress sensors (Model.add_stress_sensor)")
     fig, (ax,) = _figure()
     for column in columns:
-        ax.plot(result.t, result.sensors[column] * MPA, lw=1.0, label=column)
+        ax.plot(result.sensor_times[column], result.sensors[column] * MPA, lw=1.0, label=column)
     ax.set(xlabel="t [s]", ylabel="σ [MPa]", title="stress at the stress sensors")
     ax.grid(alpha=0.3)
     ax.legend()
@@ -159,10 +159,10 @@ def contact_forces(result: SimulationResult, path: str | Path) -> Path:
         raise ValueError("the model has no contact sensors (Model.add_contact_sensor)")
     fig, (forces, where) = _figure(rows=2, size=(7.0, 6.0), sharex=True)
     for name in names:
-        normal = result.sensors[f"{name}_normal_force"]
-        (line,) = forces.plot(result.t, normal, lw=1.0, label=f"{name}: normal")
+        normal, t = result.sensors[f"{name}_normal_force"], result.sensor_times[f"{name}_normal_force"]
+        (line,) = forces.plot(t, normal, lw=1.0, label=f"{name}: normal")
         forces.plot(
-            result.t,
+            t,
             result.sensors[f"{name}_friction_force"],
             lw=1.0,
             ls="--",
@@ -170,7 +170,7 @@ def contact_forces(result: SimulationResult, path: str | Path) -> Path:
             label=f"{name}: friction",
         )
         touching = np.where(normal > 0, result.sensors[f"{name}_arc_length"], np.nan)
-        where.plot(result.t, touching, lw=1.0, color=line.get_color(), label=name)
+        where.plot(t, touching, lw=1.0, color=line.get_color(), label=name)
     forces.set(ylabel="force on the beam [N]", title="contact forces")
     where.set(xlabel="t [s]", ylabel="contact point s [m]")
     for ax in (forces, where):

@@ -249,7 +249,14 @@ def run_section(run: dict[str, Any], numbers: dict[str, Any], run_dir: Path) -> 
 def solver_section(numbers: dict[str, Any]) -> str:
     # the warnings head the report; the rejected steps are counted in the table, listed in the results
     stats = [(k, v) for k, v in numbers["solver"].items() if k not in ("warnings", "rejections")]
-    rows = [*stats, ("outputs", numbers["outputs"]), ("wall time [s]", numbers["wall_time"])]
+    every = numbers.get("output_interval")
+    outputs = f"{numbers['outputs']}, " + (
+        f"every {every:.6g} s ([solver] output_interval)"
+        if every
+        else "at every step (the default, which keeps every peak of the stress history; [solver] output_interval "
+        "thins them)"
+    )
+    rows = [*stats, ("outputs", outputs), ("wall time [s]", numbers["wall_time"])]
     return "<h2>Solver statistics</h2>\n" + _table(("quantity", "value"), rows)
 
 

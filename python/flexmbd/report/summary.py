@@ -97,7 +97,7 @@ def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str
     k = int(np.argmax(change))
     return {
         "change": float(change[k]),
-        "time": float(result.t[k]),
+        "time": float(result.sensor_times[columns[0]][k]),
         **{c: float(values[k, j]) for j, c in enumerate(columns)},
     }
 
@@ -147,6 +147,7 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "t_end": run.get("t_end"),
         "t_last": float(result.t[-1]),
         "outputs": len(result.t),
+        "output_interval": run.get("output_interval"),
         "ndof": system.ndof,
         "ncon": system.ncon,
         "max_stress": stress | {"method": method} if stress else None,

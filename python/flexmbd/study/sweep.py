@@ -66,7 +66,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
         distance = np.hypot(x - x[0], y - y[0])
         k = int(np.argmax(distance))
         row[f"{sensor}_max_deflection"] = float(distance[k])
-        row[f"{sensor}_max_deflection_time"] = float(result.t[k])
+        row[f"{sensor}_max_deflection_time"] = float(result.sensor_times[f"{sensor}_x"][k])
     for stats in spec.sensors:
         values = result.sensors[stats.column]
         for name in stats.statistics:

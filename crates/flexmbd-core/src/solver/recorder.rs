@@ -18,6 +18,10 @@ pub(super) struct Recorder<'a> {
     mass_times_velocity: Vec<f64>,
     /// Workspace for Φ(q, t) (ncon).
     constraint_values: Vec<f64>,
+    /// When each sensor's next output is due [s].
+    next_due: Vec<f64>,
+    /// Which sensors are due at the output being recorded.
+    due: Vec<bool>,
 }
 
 impl<'a> Recorder<'a> {
@@ -34,6 +38,8 @@ impl<'a> Recorder<'a> {
             },
             mass_times_velocity: vec![0.0; system.ndof],
             constraint_values: vec![0.0; system.ncon],
+            next_due: vec![0.0; system.sensors.len()],
+            due: vec![true; system.sensors.len()],
         }
     }
 
@@ -73,7 +79,13 @@ impl<'a> Recorder<'a> {
             lambda,
             t,
         };
-        sys.record_sensors(&state, &mut r.sensors);
+        for ((sensor, next), due) in sys.sensors.iter().zip(&mut self.next_due).zip(&mut self.due) {
+            let at = sensor.due(t, *next);
+            *due = at.is_some();
+            *next = at.unwrap_or(*next);
+        }
+        sys.record_sensors(&state, &self.due, &mut r.sensors);
+        r.sensor_recorded.extend_from_slice(&self.due);
         sys.reactions(q, lambda, &mut r.reactions);
         r.energies.push(energies);
         let phi = &mut self.constraint_values;

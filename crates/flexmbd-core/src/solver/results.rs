@@ -67,8 +67,10 @@ pub struct Results {
     pub multipliers: Vec<f64>,
     /// Names of the sensor columns.
     pub sensor_columns: Vec<String>,
-    /// Sensor values, `sensor_columns.len()` per row.
+    /// Sensor values, `sensor_columns.len()` per row (NaN where a sensor was not due).
     pub sensors: Vec<f64>,
+    /// Whether each sensor was recorded, one per sensor per row.
+    pub sensor_recorded: Vec<bool>,
     /// Reaction (F_x, F_y, M_z) of each joint on its first marker's body, 3 per joint per row.
     pub reactions: Vec<f64>,
     /// Energies at each output.
@@ -101,6 +103,11 @@ impl Results {
         self.times.is_empty()
     }
 
+    /// Number of sensors (of `sensor_recorded`'s entries per row).
+    pub fn sensor_count(&self) -> usize {
+        self.sensor_recorded.len() / self.times.len().max(1)
+    }
+
     /// Lists a rejected step (the first [`REJECTIONS_KEPT`] are kept).
     pub(super) fn add_rejection(&mut self, rejection: Rejection) {
         if self.rejections.len() < REJECTIONS_KEPT {
@@ -124,6 +131,10 @@ impl Results {
             multipliers: rows(&self.multipliers, multipliers),
             sensor_columns: self.sensor_columns.clone(),
             sensors: rows(&self.sensors, self.sensor_columns.len()),
+            sensor_recorded: self
+                .sensor_recorded
+                .get(first * self.sensor_count()..)
+                .map_or(Vec::new(), <[bool]>::to_vec),
             reactions: rows(&self.reactions, self.reactions.len() / self.times.len().max(1)),
             energies: self.energies.get(first..).map_or(Vec::new(), <[Energies]>::to_vec),
             constraint_violation: rows(&self.constraint_violation, 1),

@@ -332,6 +332,10 @@ impl PartsBuilder<'_> {
             units: columns.iter().map(|&(_, u)| u).collect(),
             quantity: s.quantity.kind(),
             kind,
+            output_interval: s
+                .output_interval
+                .map(|dt| positive(item, "output_interval", dt))
+                .transpose()?,
         })
     }
 }

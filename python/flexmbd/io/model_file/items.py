@@ -50,6 +50,7 @@ from flexmbd.units import (
     PositiveMass,
     PositivePressure,
     PositiveSecondMoment,
+    PositiveTime,
     Time,
     Velocity,
     shown,
@@ -529,7 +530,14 @@ class ContactTable(Table):
         return self.friction.friction() if isinstance(self.friction, FrictionTable) else self.friction
 
 
-class KinematicSensor(Table):
+class SensorBase(Table):
+    """What every sensor table takes: ``output_interval`` [s], the time between its outputs (left out: every
+    output of the run)."""
+
+    output_interval: PositiveTime | None = None
+
+
+class KinematicSensor(SensorBase):
     """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay); a
     position ``relative_to`` a second marker is in that marker's frame (x along its direction, y to its left)."""
 
@@ -538,7 +546,7 @@ class KinematicSensor(Table):
     relative_to: MarkerTable | None = None
 
 
-class ChordDeflectionSensor(Table):
+class ChordDeflectionSensor(SensorBase):
     """Deflection [m] of a beam point from the chord through the beam's end points, positive to its left: column
     NAME."""
 
@@ -546,7 +554,7 @@ class ChordDeflectionSensor(Table):
     at: MarkerTable
 
 
-class StrainSensor(Table):
+class StrainSensor(SensorBase):
     """The element's ε and κ [1/m], and N [N], M [N·m] by the stress method ("equilibrium", or "curvature": EAε,
     EIκ) at a beam point: columns NAME_strain, NAME_curvature, NAME_axial_force, NAME_bending_moment."""
 
@@ -555,7 +563,7 @@ class StrainSensor(Table):
     method: StressMethod = "equilibrium"
 
 
-class StressSensor(Table):
+class StressSensor(SensorBase):
     """Fibre stress σ = N/A − yM/I [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"), N and M
     from equilibrium or (method "curvature") EAε, EIκ with κ "exact" (Eq. 16) or "small_strain" (Eq. 17): column
     NAME."""
@@ -567,14 +575,14 @@ class StressSensor(Table):
     curvature: Literal["exact", "small_strain"] = "exact"
 
 
-class ReactionSensor(Table):
+class ReactionSensor(SensorBase):
     """A joint's reaction on its first marker's body: columns NAME_fx, NAME_fy [N], NAME_mz [N·m]."""
 
     type: Literal["reaction"]
     joint: ItemName
 
 
-class ContactSensor(Table):
+class ContactSensor(SensorBase):
     """A contact's smallest gap [m] (negative: penetration), normal and friction force on the beam [N] and contact
     point arc length [m]: columns NAME_gap, NAME_normal_force, NAME_friction_force, NAME_arc_length."""
 
@@ -582,7 +590,7 @@ class ContactSensor(Table):
     contact: ItemName
 
 
-class SlidingSensor(Table):
+class SlidingSensor(SensorBase):
     """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns NAME_s [m],
     NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
 

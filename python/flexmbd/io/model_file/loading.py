@@ -327,7 +327,7 @@ class LoadedModel:
                     ("sensor", name, "contact"),
                     f"no contact named {shown(s.contact)}; defined: {listed(self.spec.contact)}",
                 )
-            model.add_contact_sensor(name, s.contact)
+            model.add_contact_sensor(name, s.contact, output_interval=s.output_interval)
             return
         if isinstance(s, ReactionSensor | SlidingSensor):
             joints = self.spec.joint if isinstance(s, ReactionSensor) else self._sliding_joints()
@@ -337,23 +337,26 @@ class LoadedModel:
                     ("sensor", name, "joint"), f"no {what} named {shown(s.joint)}; defined: {listed(joints)}"
                 )
             add = model.add_reaction_sensor if isinstance(s, ReactionSensor) else model.add_sliding_sensor
-            add(name, s.joint)
+            add(name, s.joint, output_interval=s.output_interval)
             return
         at = self._marker(model, ("sensor", name, "at"), s.at)
         if isinstance(s, KinematicSensor):
             relative = (
                 None if s.relative_to is None else self._marker(model, ("sensor", name, "relative_to"), s.relative_to)
             )
-            model.add_sensor(name, s.type, at, relative_to=relative)
+            model.add_sensor(name, s.type, at, relative_to=relative, output_interval=s.output_interval)
             return
         if not isinstance(at, BeamPoint):
             raise self.error(("sensor", name, "at"), f"a {s.type} sensor needs a beam marker {{ beam = NAME, s = … }}")
+        every = s.output_interval
         if isinstance(s, ChordDeflectionSensor):
-            model.add_chord_deflection_sensor(name, at.beam, at.arc_length)
+            model.add_chord_deflection_sensor(name, at.beam, at.arc_length, output_interval=every)
         elif isinstance(s, StrainSensor):
-            model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method)
+            model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method, output_interval=every)
         else:
-            model.add_stress_sensor(name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature)
+            model.add_stress_sensor(
+                name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature, output_interval=every
+            )
 
     def _sliding_joints(self) -> list[str]:
         return [name for name, j in self.spec.joint.items() if isinstance(j, SlidingJoint)]
