@@ -135,3 +135,25 @@ def test_each_sensor_has_its_own_output_interval(tmp_path) -> None:
     with pytest.raises(fm.ModelError, match="'output_interval': -1 is not allowed"):
         model.add_sensor("bad", "position", fm.BeamPoint("FB", 0.4), output_interval=-1)
         model.assemble()
+
+
+def test_a_long_run_keeps_its_states_within_the_budget_and_says_so(tmp_path) -> None:
+    """12000 outputs of a 256-element beam's state (24.7 kB each) would take 296 MB: the run keeps a state about
+    every 1.1 ms instead (within 256 MiB), every sensor still at every output, and its stresses are those of the
+    full run at the kept times; a state_interval given is kept to."""
+    model = fm.Model(gravity=(0.0, -9.81))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0)
+    model.add_beam("wire", [(0.0, 0.0), (1.0, 0.0)], 256, fm.rectangular_section(0.01, 0.002), steel, damping_beta=1e-4)
+    model.add_clamp("root", fm.BeamPoint("wire", 0.0))
+    model.add_stress_sensor("root_stress", "wire", 0.0)
+    system = model.assemble()
+    state_bytes = 8 * (3 * system.ndof + system.ncon)
+    result = model.simulate(12.0, fm.SolverOptions(dt=1e-3))
+    assert len(result.t) == 12001 and len(result.sensors["root_stress"]) == 12001
+    assert result.state_interval == pytest.approx(12.0 * state_bytes / (2**28 - state_bytes), rel=1e-12)
+    assert len(result.state_t) * state_bytes <= 2**28 < len(result.t) * state_bytes
+    assert result.q is not None and len(result.q) == len(result.state_t)
+    kept = np.searchsorted(result.t, result.state_t)
+    assert np.array_equal(result.fibre_stress("wire", 0.0), result.sensors["root_stress"][kept])
+    given = model.simulate(0.1, fm.SolverOptions(dt=1e-3, state_interval=0.01))
+    assert given.state_interval == 0.01 and np.allclose(given.state_t, np.arange(11) * 0.01, rtol=0, atol=1e-12)

@@ -382,6 +382,7 @@ def test_a_long_run_s_paraview_series_stays_small_and_the_report_says_so(tmp_pat
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert "ParaView series: one output in 3, 167 files" in page
     assert "<td>501, at every step (the default, which keeps every peak of the stress history" in page
+    assert "<td>full states kept</td><td>501, at every output</td>" in page
 
 
 def test_a_small_deflection_is_drawn_stretched_and_a_large_one_to_scale(tmp_path: Path) -> None:

@@ -107,11 +107,11 @@ def test_an_interrupt_inside_a_chunk_write_loses_no_output(tmp_path, monkeypatch
     path = tmp_path / "cut.h5"
     put, calls = ResultsWriter._put, []
 
-    def put_then_interrupt(self, name, values):
+    def put_then_interrupt(self, name, values, written):
         calls.append(name)
         if len(calls) == 40:  # part-way through the second chunk: some datasets written, t not
             raise KeyboardInterrupt
-        put(self, name, values)
+        put(self, name, values, written)
 
     monkeypatch.setattr(ResultsWriter, "_put", put_then_interrupt)
     with pytest.raises(KeyboardInterrupt) as info:

@@ -210,6 +210,7 @@ def _run_info(
         "wall_time": wall_time,
         "t_end": spec.solver.t_end,
         "output_interval": spec.solver.output_interval,
+        "state_interval": spec.solver.state_interval,
         "report": spec.report.model_dump(exclude={"mesh_study", "enabled"}),
         "mesh_study": None if study is None else {"beam": study.beam, "sensor": study.sensor, "runs": runs},
         "fatigue": None if fatigue is None else fatigue.model_dump(),

@@ -42,8 +42,9 @@ pub fn energy_balance<'py>(
     Ok(balance.into_pyarray(py))
 }
 
-/// Keys `t` (n,), `q`, `v`, `a` (n, ndof) and `lambda` (n, ncon) (zero rows unless the state was
-/// recorded), `sensors` (n, columns; NaN where a sensor was not due), `sensor_recorded` (n,
+/// Keys `t` (n,), `q`, `v`, `a` (k, ndof) and `lambda` (k, ncon) (the k kept states; zero rows
+/// unless the state was recorded), `state_recorded` (n,; whether each output kept its state),
+/// `state_interval` [s] (None: every output), `sensors` (n, columns; NaN where a sensor was not due), `sensor_recorded` (n,
 /// sensors; whether each was recorded), `reactions` (n, joints, 3), the energies and their
 /// `balance` (n,), `constraint_violation` (n,), the step history `step_size` [s], `accepted_steps`
 /// and `rejected_steps` (n,; counts so far), and `stats` (with `rejections`: (t [s], h [s],
@@ -51,10 +52,12 @@ pub fn energy_balance<'py>(
 pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult<Bound<'py, PyDict>> {
     let n = r.len();
     let d = PyDict::new(py);
-    let state_rows = if r.coordinates.is_empty() { 0 } else { n };
+    let state_rows = r.state_recorded.iter().filter(|&&k| k).count();
     let columns = r.sensor_columns.len();
     let sensors = r.sensor_count();
     d.set_item("t", r.times.into_pyarray(py))?;
+    d.set_item("state_interval", r.state_interval)?;
+    d.set_item("state_recorded", r.state_recorded.into_pyarray(py))?;
     d.set_item("q", r.coordinates.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
     d.set_item("v", r.velocities.into_pyarray(py).reshape([state_rows, r.ndof])?)?;
     d.set_item("a", r.accelerations.into_pyarray(py).reshape([state_rows, r.ndof])?)?;

@@ -84,11 +84,11 @@ def write_vtk_series(
     cells = [("line", np.stack([starts.ravel(), starts.ravel() + 1], axis=1))]
     root = ET.Element("VTKFile", type="Collection", version="0.1", byte_order="LittleEndian")
     collection = ET.SubElement(root, "Collection")
-    for i in range(0, len(result.t), stride):
+    for i in range(0, len(result.state_t), stride):
         name = f"{SERIES}_{i:06d}.vtu"
         mesh = meshio.Mesh(positions[i], cells, point_data={key: values[i] for key, values in fields.items()})
         mesh.write(directory / name)
-        ET.SubElement(collection, "DataSet", timestep=repr(float(result.t[i])), group="", part="0", file=name)
+        ET.SubElement(collection, "DataSet", timestep=repr(float(result.state_t[i])), group="", part="0", file=name)
     ET.indent(root)
     pvd = directory / f"{SERIES}.pvd"
     ET.ElementTree(root).write(pvd, encoding="utf-8", xml_declaration=True)

@@ -15,7 +15,9 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
   recorded at some outputs only; absent from files written before it); ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
   Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
   recomputed for files written before it was stored); ``constraint_violation``; and with the full state
-  ``state/q``, ``state/v``, ``state/a`` (n, ndof) and ``state/lambda`` (n, ncon). Every dataset has an attribute
+  ``state_recorded`` (1 where the output kept its state) and ``state/q``, ``state/v``, ``state/a`` (k, ndof) and
+  ``state/lambda`` (k, ncon) for the k outputs that kept it (all of them in files written before
+  ``state_recorded``). Every dataset has an attribute
   ``unit`` (``results_format.UNITS``; a sensor column's from the core; files written before it have none).
 
 Crash consistency. The file is created as ``NAME.partial`` with every dataset, switched to HDF5's single-writer /
@@ -169,16 +171,26 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     steps = [f"solver/{s}" for s in STEPS if f"solver/{s}" in f]  # older files lack the step history
     for name in (*(f"energies/{e}" for e in stored), "constraint_violation", *steps):
         data[name] = _dataset(f, name, ())
+    states: dict[str, np.ndarray] = {}
     if "state/q" in f:
         for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
             if width:
-                data[f"state/{key}"] = _dataset(f, f"state/{key}", (width,))
+                states[key] = _dataset(f, f"state/{key}", (width,))
+        if "state_recorded" in f:
+            data["state_recorded"] = _dataset(f, "state_recorded", ())
     # t is written last and increases: the rows end where it does not (space never written reads as NaN, its fill
     # value, or as zeros past the end of a file cut short)
     t = data["t"]
     broken = np.flatnonzero(~(np.diff(t, prepend=-np.inf) > 0))
     n = min(int(broken[0]) if broken.size else len(t), *(len(v) for v in data.values()))
+    if states:
+        # the states kept by those outputs (older files: one per output), written before their t
+        kept = data["state_recorded"][:n] != 0 if "state_recorded" in data else np.ones(n, dtype=bool)
+        while n and int(np.count_nonzero(kept[:n])) > min(len(v) for v in states.values()):
+            n -= 1
+        data["state_recorded"] = kept
     data = {k: v[:n] for k, v in data.items()}
+    kept_states = int(np.count_nonzero(data["state_recorded"])) if states else 0
     raw: dict[str, Any] = {
         "t": data["t"],
         "sensors": np.column_stack([data[f"sensors/{c}"] for c in columns]) if columns else np.zeros((n, 0)),
@@ -196,7 +208,9 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     if "balance" not in stored:
         raw["balance"] = _core.energy_balance(*(raw[e] for e in ENERGIES if e != "balance"))
     for key, width in zip(STATE, (ndof, ndof, ndof, ncon), strict=True):
-        raw[key] = data.get(f"state/{key}", np.zeros((n if "state/q" in data else 0, width)))
+        raw[key] = states[key][:kept_states] if key in states else np.zeros((kept_states, width))
+    if states:
+        raw["state_recorded"] = data["state_recorded"]
     try:
         result = SimulationResult(model, system, raw)
     except (TypeError, ValueError) as e:

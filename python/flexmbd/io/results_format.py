@@ -29,6 +29,7 @@ UNITS = {
     "state/v": "m/s, 1/s, rad/s",
     "state/a": "m/s², 1/s², rad/s²",
     "state/lambda": "N for a position row, N·m for a direction or angle row",
+    "state_recorded": "1 where the output kept its state (a row of state/*), 0 where not",
 }
 """The ``unit`` attribute of every dataset, by name or by group (a sensor's is its column's unit); a dataset of
 several columns (reactions: F_x, F_y, M_z) lists one unit per column, a state the units of its kinds of

@@ -40,7 +40,8 @@ class ResultsWriter:
         self._columns = [column for column, *_ in system.sensor_columns]
         self._sensors = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
         self._units = {f"sensors/{column}": unit for column, _, _, unit in system.sensor_columns}
-        self._written = 0  # rows written to every dataset and flushed
+        self._written = 0  # rows written to every dataset and flushed (states: outputs written)
+        self._states_written = 0  # rows written to the state datasets (the states kept of those outputs)
         self._t_written = 0.0  # the time of the last of them [s]
         self._failure = ""  # why writing stopped
         ndof, ncon = system.ndof, system.ncon
@@ -80,6 +81,11 @@ class ResultsWriter:
                 self._create(f"solver/{name}", ())
             for key, width in self._state_widths.items():
                 self._create(f"state/{key}", (width,))
+            if self._state_widths:
+                self._create("state_recorded", (), dtype="u1")
+            # written out first: HDF5 cannot recover from a write failing inside the switch to SWMR (its close then
+            # crashes), it can from a failed flush
+            f.flush()
             f.swmr_mode = True  # every object exists: from here on the file stays valid whenever writing stops
             partial.replace(self.path)
         except WRITE_FAILURES as e:
@@ -123,8 +129,11 @@ class ResultsWriter:
         rows["constraint_violation"] = raw["constraint_violation"][start:]
         for name in STEPS:
             rows[f"solver/{name}"] = raw[name][start:]
+        kept = int(np.count_nonzero(raw["state_recorded"][:start]))  # the state rows of the outputs before start
         for key in self._state_widths:
-            rows[f"state/{key}"] = raw[key][start:]
+            rows[f"state/{key}"] = raw[key][kept:]
+        if self._state_widths:
+            rows["state_recorded"] = raw["state_recorded"][start:]
         rows["t"] = raw["t"][start:]
         return rows
 
@@ -142,22 +151,28 @@ class ResultsWriter:
             return
         rows = self._rows(raw, start)
         t = rows.pop("t")
+        states = len(rows[f"state/{STATE[0]}"]) if self._state_widths else 0
         try:
             for name, values in rows.items():
-                self._put(name, values)
+                self._put(name, values, self._states_written if name.startswith("state/") else self._written)
             self._file.flush()  # every other dataset holds the rows before t does
-            self._put("t", t)
+            self._put("t", t, self._written)
             self._file.flush()
         except WRITE_FAILURES as e:
             self._stop(e)
             raise self._error() from None
-        # both stored after every call, so no signal handler can run between them
-        self._written, self._t_written = self._written + n, float(t[-1])
+        # stored after every call, so no signal handler can run between them
+        self._written, self._states_written, self._t_written = (
+            self._written + n,
+            self._states_written + states,
+            float(t[-1]),
+        )
 
-    def _put(self, name: str, values: np.ndarray) -> None:
+    def _put(self, name: str, values: np.ndarray, written: int) -> None:
+        """Writes ``values`` as the rows of dataset ``name`` after its first ``written``."""
         d = self._sets[name]
-        d.resize(self._written + len(values), axis=0)
-        d[self._written :] = values
+        d.resize(written + len(values), axis=0)
+        d[written:] = values
 
     def close(self, status: str, message: str, stats: dict[str, Any]) -> None:
         """Closes the file and records how the run ended; ``ResultsWriteError`` if writing failed at any point, the

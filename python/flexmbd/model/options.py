@@ -62,9 +62,12 @@ class SolverOptions:
     solver then chooses the steps from a local error estimate and meets every output time exactly (None: fixed
     steps of ``dt``); rho_inf: spectral radius at infinite frequency in [0, 1] (1: no numerical damping);
     output_interval: time between outputs [s] (None: every step; the last step is always output);
-    record_state: keep q, q̇, q̈, λ at every output (8·(3·ndof + ncon) bytes per output; sensors, reactions and
-    energies are always kept); min_step: smallest step the step control may use [s] (None: dt/1024);
-    linear_solver: factorization of the Newton systems (see ``LinearSolver``).
+    record_state: keep q, q̇, q̈, λ at the outputs (8·(3·ndof + ncon) bytes per state; sensors, reactions and
+    energies are always kept); state_interval: time between the states kept [s] — at the first output and at the
+    first output at or after each multiple of it (None: at every output while the run's states take at most 256 MiB,
+    else at the interval that keeps them within it; ``result.state_interval`` says which); min_step: smallest step
+    the step control may use [s] (None: dt/1024); linear_solver: factorization of the Newton systems (see
+    ``LinearSolver``).
     """
 
     dt: float = _DYNAMIC["dt"]
@@ -72,6 +75,7 @@ class SolverOptions:
     rho_inf: float = _DYNAMIC["rho_inf"]
     output_interval: float | None = _DYNAMIC["output_interval"]
     record_state: bool = _DYNAMIC["record_state"]
+    state_interval: float | None = _DYNAMIC["state_interval"]
     min_step: float | None = _DYNAMIC["min_step"]
     linear_solver: LinearSolver = _DYNAMIC["linear_solver"]
     newton: NewtonSettings = field(default_factory=NewtonSettings)

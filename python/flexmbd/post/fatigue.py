@@ -284,7 +284,7 @@ def assess_beam(
     beams = result._model.beams
     if beam not in beams:
         raise FatigueInputError(f"no beam named {shown(beam)}; defined: {', '.join(beams) or 'none'}")
-    window = output_window(result.t, t_start, t_end)
+    window = output_window(result.state_t, t_start, t_end)
     table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
     stress = table.stress[window]  # (n_t, n_points, 2)
     points = table.points
@@ -303,7 +303,7 @@ def assess_beam(
         (float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
         for k in order[:10]
     ]
-    first, last = float(result.t[window][0]), float(result.t[window][-1])
+    first, last = float(result.state_t[window][0]), float(result.state_t[window][-1])
     warnings = plausibility_warnings(curve, mean_stress or MeanStress(), beams[beam].material.youngs_modulus)
     return BeamFatigue(
         beam,

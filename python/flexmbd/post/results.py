@@ -132,7 +132,10 @@ class ModalResult:
 class SimulationResult(_StateAccess, StressAccess):
     """Time series at the output times ``t`` [s].
 
-    ``q``, ``v``, ``a`` (n_out, ndof) and ``lam`` (n_out, ncon) if the full state was recorded (else None);
+    ``q``, ``v``, ``a`` (n_states, ndof) and ``lam`` (n_states, ncon) if the full state was recorded (else None), at
+    the times ``state_t`` [s] (every output, ``t`` itself, unless the states were kept ``state_interval`` [s] apart:
+    ``SolverOptions.state_interval``, or chosen to keep them within 256 MiB; None: every output); every stress and
+    section-force table and ``stress_along`` is at ``state_t``;
     ``sensors`` maps column names to arrays, recorded at the times ``sensor_times[column]`` [s] (all outputs, ``t``
     itself, unless the sensor has an ``output_interval`` of its own); ``reactions`` maps joint names to (n_out, 3)
     arrays (Fx, Fy [N], Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
@@ -146,7 +149,10 @@ class SimulationResult(_StateAccess, StressAccess):
     def __init__(self, model: Model, system: _core.System, raw: dict[str, Any]) -> None:
         super().__init__(model, system)
         self.t: np.ndarray = raw["t"]
-        recorded = len(self.t) > 0 and len(raw["q"]) == len(self.t)
+        kept = np.asarray(raw.get("state_recorded", np.full(len(self.t), len(raw["q"]) > 0)), dtype=bool)
+        recorded = len(self.t) > 0 and len(raw["q"]) == int(kept.sum()) > 0
+        self.state_interval: float | None = raw.get("state_interval")
+        self.state_t: np.ndarray = self.t if kept.all() else self.t[kept]
         self.q = raw["q"] if recorded else None
         self.v = raw["v"] if recorded else None
         self.a = raw["a"] if recorded else None
@@ -189,7 +195,7 @@ class SimulationResult(_StateAccess, StressAccess):
         return self.q
 
     def _times(self) -> np.ndarray:
-        return self.t
+        return self.state_t
 
     def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         if self.q is None or self.v is None or self.a is None or self.lam is None:
@@ -197,7 +203,7 @@ class SimulationResult(_StateAccess, StressAccess):
         return self.q, self.v, self.a, self.lam
 
     def beam_nodes(self, beam: str) -> np.ndarray:
-        """Nodal coordinates over time (n_out, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s."""
+        """Nodal coordinates at the times ``state_t`` (n_states, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s."""
         return self._beam_nodes(self._states(), beam)
 
     def to_csv(self, path: str | Path) -> None:
@@ -205,7 +211,7 @@ class SimulationResult(_StateAccess, StressAccess):
         write_sensors_csv(self, path)
 
     def body(self, name: str) -> np.ndarray:
-        """(x, y, θ) of a rigid body over time (n_out, 3)."""
+        """(x, y, θ) of a rigid body at the times ``state_t`` (n_states, 3)."""
         return self._body(self._states(), name)
 
     def sensor_on_outputs(self, column: str) -> np.ndarray:

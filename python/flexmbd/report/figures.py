@@ -49,7 +49,7 @@ def contact_sensor_names(model: Model) -> list[str]:
 
 def largest_node_displacement(result: SimulationResult) -> np.ndarray:
     """Per output (n_out,): the largest distance |r(t) − r(0)| [m] of any beam node from its initial position."""
-    largest = np.zeros(len(result.t))
+    largest = np.zeros(len(result.state_t))
     for beam in result.model.beams:
         xy = result.beam_nodes(beam)[..., :2]
         largest = np.maximum(largest, np.linalg.norm(xy - xy[0], axis=-1).max(axis=-1))
@@ -63,12 +63,12 @@ def max_deformation_index(result: SimulationResult) -> int:
 
 def output_indices(result: SimulationResult, times: Sequence[float] | np.ndarray) -> np.ndarray:
     """The outputs nearest to the given times [s], each once, in time order."""
-    return np.unique(np.abs(result.t[None, :] - np.asarray(times, dtype=float)[:, None]).argmin(axis=1))
+    return np.unique(np.abs(result.state_t[None, :] - np.asarray(times, dtype=float)[:, None]).argmin(axis=1))
 
 
 def evenly_spaced_outputs(result: SimulationResult, count: int) -> np.ndarray:
     """Up to ``count`` outputs evenly spaced in index from the first to the last."""
-    return np.unique(np.linspace(0, len(result.t) - 1, min(count, len(result.t))).round().astype(int))
+    return np.unique(np.linspace(0, len(result.state_t) - 1, min(count, len(result.state_t))).round().astype(int))
 
 
 def _figure(rows: int = 1, size: tuple[float, float] = (7.0, 4.2), sharex: bool = False) -> tuple[Figure, np.ndarray]:
@@ -115,7 +115,7 @@ def deformed_shapes(
     [m] at ``shapes`` evenly spaced outputs, coloured by time. Drawn to scale (equal axes) unless the motion spans
     less than ``FLAT_MOTION`` of the drawing's width in one direction: then that axis is stretched, and the title
     says so (a 20 mm deflection of a 0.5 m beam would otherwise be a flat line)."""
-    t = result.t
+    t = result.state_t
     indices = evenly_spaced_outputs(result, shapes)
     norm, cmap = Normalize(t[0], t[-1]), colormaps["viridis"]
     fig, (ax,) = _figure(size=(7.0, 4.8))
@@ -201,7 +201,7 @@ def stress_distribution(
         compared = result.stress_along(beam, points_per_element, ("top", "bottom"), other)
         s = table.points.arc_length
         for i, colour in zip(indices, colours, strict=True):
-            ax.plot(s, table.stress[i, :, 0] * MPA, color=colour, lw=1.2, label=f"t = {result.t[i]:.3f} s")
+            ax.plot(s, table.stress[i, :, 0] * MPA, color=colour, lw=1.2, label=f"t = {result.state_t[i]:.3f} s")
             ax.plot(s, table.stress[i, :, 1] * MPA, color=colour, lw=1.2, ls="--")
             ax.plot(s, compared.stress[i] * MPA, color=colour, lw=0.7, ls=":")
         ax.set(xlabel=f"arc length s of {beam} [m]", ylabel="σ [MPa]")
@@ -219,7 +219,7 @@ def stress_at_max_deformation(
     d = largest_node_displacement(result)[i]
     title = f"at maximum deformation ({d:.4g} m)"
     return stress_distribution(
-        result, [result.t[i]], path, points_per_element=points_per_element, method=method, title=title
+        result, [result.state_t[i]], path, points_per_element=points_per_element, method=method, title=title
     )
 
 
@@ -315,7 +315,7 @@ def motion_animation(
     second): each beam is its centre line coloured by the signed top-fibre stress σ_top [MPa] (diverging colour
     map, red tension, blue compression; one fixed scale ±max|σ_top| over the whole run), each rigid body a square
     at its centre of mass [m]."""
-    model, t = result.model, result.t
+    model, t = result.model, result.state_t
     indices = evenly_spaced_outputs(result, frames)
     shapes = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
     stress = {beam: result.stress_along(beam, points_per_element, ("top",), method).stress[..., 0] for beam in shapes}

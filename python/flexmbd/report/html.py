@@ -256,7 +256,15 @@ def solver_section(numbers: dict[str, Any]) -> str:
         else "at every step (the default, which keeps every peak of the stress history; [solver] output_interval "
         "thins them)"
     )
-    rows = [*stats, ("outputs", outputs), ("wall time [s]", numbers["wall_time"])]
+    kept = numbers.get("state_interval")
+    states = f"{numbers.get('states', 0)}, " + (
+        "at every output"
+        if kept is None
+        else f"every {kept:.6g} s ("
+        + ("chosen to keep them within 256 MiB; " if numbers.get("state_interval_chosen") else "")
+        + "[solver] state_interval)"
+    )
+    rows = [*stats, ("outputs", outputs), ("full states kept", states), ("wall time [s]", numbers["wall_time"])]
     return "<h2>Solver statistics</h2>\n" + _table(("quantity", "value"), rows)
 
 

@@ -90,7 +90,7 @@ def _fatigue(
         t_end=t_end,
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
-    window = output_window(result.t, t_start, t_end)
+    window = output_window(result.state_t, t_start, t_end)
     history = result.stress_along(beam, ppe, ("top", "bottom"), method).stress[window, p, f]
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
@@ -175,7 +175,7 @@ def _figures(
             )
         )
     if result.model.beams:  # rigid bodies only: no stress to show
-        times = settings["times"] or np.linspace(result.t[0], result.t[-1], DISTRIBUTION_TIMES)
+        times = settings["times"] or np.linspace(result.state_t[0], result.state_t[-1], DISTRIBUTION_TIMES)
         both = f"Stress from {method} (solid: top, dashed: bottom fibre) and by the other method (dotted)"
         pictures += [
             Picture(
@@ -246,12 +246,12 @@ def write_report(run_dir: str | Path) -> Path:
     settings = run["report"]
     numbers["fatigue"], fatigue_pictures = _fatigue(run_dir, result, fatigue, settings) if fatigue else (None, [])
     if model.beams:
-        stride = settings.get("paraview_stride") or math.ceil(len(result.t) / PARAVIEW_FILES)
+        stride = settings.get("paraview_stride") or math.ceil(len(result.state_t) / PARAVIEW_FILES)
         write_vtk_series(
             result, run_dir / "paraview", points_per_element=ppe, stride=stride, method=settings["stress_method"]
         )
         chosen = settings.get("paraview_stride") is not None
-        numbers["paraview"] = {"stride": stride, "files": math.ceil(len(result.t) / stride), "chosen": chosen}
+        numbers["paraview"] = {"stride": stride, "files": math.ceil(len(result.state_t) / stride), "chosen": chosen}
     (run_dir / "summary.json").write_text(json.dumps(numbers, indent=2, allow_nan=False))
 
     sections = [run_section(run, numbers, run_dir), numbers_section(numbers), model_section(model, numbers)]

@@ -102,6 +102,9 @@ impl NewtonOptions {
     }
 }
 
+/// Memory the states of a run may take unless `state_interval` is given [bytes]: 256 MiB.
+pub const STATE_BUDGET: f64 = 268_435_456.0;
+
 /// Settings of a time integration with generalized-α.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -121,9 +124,14 @@ pub struct DynamicOptions {
     /// Interval between outputs [s]; None: every step.
     #[serde(default)]
     pub output_interval: Option<f64>,
-    /// Record the full state (q, q̇, q̈, λ) at every output; sensors are always recorded.
+    /// Record the full state (q, q̇, q̈, λ) at the outputs; sensors are always recorded.
     #[serde(default = "yes")]
     pub record_state: bool,
+    /// Interval between the full states kept [s]: a state is kept at the first output and at the
+    /// first output at or after each multiple of it; None: at every output while the run's states
+    /// take at most [`STATE_BUDGET`] bytes, else at the interval that keeps them within it.
+    #[serde(default)]
+    pub state_interval: Option<f64>,
     /// Smallest step size the step control may use [s]; None: dt / 2¹⁰.
     #[serde(default)]
     pub min_step: Option<f64>,
@@ -155,10 +163,28 @@ impl DynamicOptions {
             rho_inf: default_rho(),
             output_interval: None,
             record_state: true,
+            state_interval: None,
             min_step: None,
             linear_solver: LinearSolver::Auto,
             newton: NewtonOptions::default(),
         }
+    }
+
+    /// Outputs of the run at most (every step of `dt`, or every `output_interval`, and the last).
+    pub fn max_outputs(&self) -> f64 {
+        (self.t_end / self.output_interval.unwrap_or(self.dt)).ceil() + 2.0
+    }
+
+    /// The interval between the states kept for states of `bytes` each (see `state_interval`;
+    /// None: every output), None without `record_state`. Chosen, it is t_end·b/(B − b): the states
+    /// at t = 0 and at its multiples up to t_end then take at most B = [`STATE_BUDGET`].
+    pub fn kept_state_interval(&self, bytes: f64) -> Option<f64> {
+        if !self.record_state {
+            return None;
+        }
+        self.state_interval.or_else(|| {
+            (self.max_outputs() * bytes > STATE_BUDGET).then(|| self.t_end * bytes / (STATE_BUDGET - bytes))
+        })
     }
 
     /// The settings of a run to `t_end` [s] with every other setting at its default.
@@ -191,9 +217,14 @@ impl DynamicOptions {
         if !(0.0..=1.0).contains(&self.rho_inf) {
             return Err(Error::options("rho_inf", format!("{} is not in [0, 1]", self.rho_inf)));
         }
-        if let Some(o) = self.output_interval {
-            if !(o > 0.0 && o.is_finite()) {
-                return Err(Error::options("output_interval", format!("{o} s must be > 0")));
+        for (name, interval) in [
+            ("output_interval", self.output_interval),
+            ("state_interval", self.state_interval),
+        ] {
+            if let Some(o) = interval {
+                if !(o > 0.0 && o.is_finite()) {
+                    return Err(Error::options(name, format!("{o} s must be > 0")));
+                }
             }
         }
         if let Some(tol) = self.tolerance {
@@ -257,5 +288,28 @@ impl StaticOptions {
             return Err(Error::options("time", "must be finite"));
         }
         self.newton.validate()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn states_are_kept_at_every_output_within_the_budget_and_thinned_beyond_it() {
+        let mut opts = DynamicOptions::new(1.0, 1e-4);
+        // 10002 outputs at most: states of 26 kB fit (260 MB), of 27 kB not
+        assert_eq!(opts.kept_state_interval(26_000.0), None);
+        let dt = opts.kept_state_interval(27_000.0).expect("thinned");
+        assert!((dt - 27_000.0 / (STATE_BUDGET - 27_000.0)).abs() < 1e-18);
+        assert!(((1.0 / dt).floor() + 1.0) * 27_000.0 <= STATE_BUDGET);
+        opts.output_interval = Some(1e-3);
+        assert_eq!(opts.kept_state_interval(27_000.0), None);
+        opts.state_interval = Some(0.25);
+        assert_eq!(opts.kept_state_interval(1.0), Some(0.25));
+        opts.record_state = false;
+        assert_eq!(opts.kept_state_interval(27_000.0), None);
+        opts.state_interval = Some(-1.0);
+        assert!(opts.validate().is_err());
     }
 }

@@ -57,13 +57,17 @@ pub struct Results {
     pub ncon: usize,
     /// Output times [s].
     pub times: Vec<f64>,
-    /// Coordinates q, ndof per row; empty unless the full state was recorded.
+    /// Interval between the states kept [s] (None: every output).
+    pub state_interval: Option<f64>,
+    /// Whether the full state was kept at each output.
+    pub state_recorded: Vec<bool>,
+    /// Coordinates q, ndof per kept state; empty unless the full state was recorded.
     pub coordinates: Vec<f64>,
-    /// Velocities q̇, ndof per row; empty unless the full state was recorded.
+    /// Velocities q̇, ndof per kept state; empty unless the full state was recorded.
     pub velocities: Vec<f64>,
-    /// Accelerations q̈, ndof per row; empty unless the full state was recorded.
+    /// Accelerations q̈, ndof per kept state; empty unless the full state was recorded.
     pub accelerations: Vec<f64>,
-    /// Lagrange multipliers λ, ncon per row; empty unless the full state was recorded.
+    /// Lagrange multipliers λ, ncon per kept state; empty unless the full state was recorded.
     pub multipliers: Vec<f64>,
     /// Names of the sensor columns.
     pub sensor_columns: Vec<String>,
@@ -121,14 +125,20 @@ impl Results {
         let rows = |v: &[f64], width: usize| -> Vec<f64> { v.get(first * width..).map_or(Vec::new(), <[f64]>::to_vec) };
         let state = if self.coordinates.is_empty() { 0 } else { self.ndof };
         let multipliers = if self.multipliers.is_empty() { 0 } else { self.ncon };
+        // the state rows of the outputs from `first` on
+        let kept = self.state_recorded.iter().take(first).filter(|&&k| k).count();
+        let states =
+            |v: &[f64], width: usize| -> Vec<f64> { v.get(kept * width..).map_or(Vec::new(), <[f64]>::to_vec) };
         Results {
             ndof: self.ndof,
             ncon: self.ncon,
             times: rows(&self.times, 1),
-            coordinates: rows(&self.coordinates, state),
-            velocities: rows(&self.velocities, state),
-            accelerations: rows(&self.accelerations, state),
-            multipliers: rows(&self.multipliers, multipliers),
+            state_interval: self.state_interval,
+            state_recorded: self.state_recorded.get(first..).map_or(Vec::new(), <[bool]>::to_vec),
+            coordinates: states(&self.coordinates, state),
+            velocities: states(&self.velocities, state),
+            accelerations: states(&self.accelerations, state),
+            multipliers: states(&self.multipliers, multipliers),
             sensor_columns: self.sensor_columns.clone(),
             sensors: rows(&self.sensors, self.sensor_columns.len()),
             sensor_recorded: self

@@ -15,9 +15,14 @@ use crate::system::System;
 /// the memory the outputs will need.
 pub fn check_run(system: &System, opts: &DynamicOptions) -> Result<()> {
     opts.validate()?;
-    let outputs = (opts.t_end / opts.output_interval.unwrap_or(opts.dt)).ceil() + 2.0;
+    let outputs = opts.max_outputs();
     let state = if opts.record_state {
-        3 * system.ndof + system.ncon
+        let width = 3 * system.ndof + system.ncon;
+        // the share of the outputs that keep their state
+        let kept = opts
+            .kept_state_interval(8.0 * width as f64)
+            .map_or(1.0, |dt| ((opts.t_end / dt).ceil() + 2.0).min(outputs) / outputs);
+        (width as f64 * kept).ceil() as usize
     } else {
         0
     };
@@ -68,7 +73,8 @@ pub fn simulate(
     opts: &DynamicOptions,
     observer: &mut dyn FnMut(f64, &Results) -> bool,
 ) -> (Results, Result<()>) {
-    let mut recorder = Recorder::new(system, opts.record_state);
+    let state_bytes = 8.0 * (3 * system.ndof + system.ncon) as f64;
+    let mut recorder = Recorder::new(system, opts.record_state, opts.kept_state_interval(state_bytes));
     if let Err(e) = check_run(system, opts) {
         return (recorder.results, Err(e));
     }

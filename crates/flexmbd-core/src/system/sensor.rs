@@ -69,18 +69,6 @@ pub struct Sensor {
     pub output_interval: Option<f64>,
 }
 
-impl Sensor {
-    /// Whether the sensor is due at output time `t` when its next output is due at `next` [s]; if so
-    /// also the time its next output is due then.
-    pub fn due(&self, t: f64, next: f64) -> Option<f64> {
-        match self.output_interval {
-            None => Some(next),
-            Some(dt) if t >= next - 1e-9 * dt => Some(((t / dt + 1e-9).floor() + 1.0) * dt),
-            Some(_) => None,
-        }
-    }
-}
-
 impl System {
     /// Number of sensor columns.
     pub fn sensor_width(&self) -> usize {
@@ -146,51 +134,5 @@ impl System {
                 }
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn sensor(output_interval: Option<f64>) -> Sensor {
-        Sensor {
-            name: "s".into(),
-            columns: vec!["s".into()],
-            units: vec!["m"],
-            quantity: "chord_deflection",
-            kind: SensorKind::Reaction { constraint: 0 },
-            output_interval,
-        }
-    }
-
-    #[test]
-    fn a_sensor_is_due_at_the_first_output_at_or_after_each_multiple_of_its_interval() {
-        let s = sensor(Some(5e-3));
-        let mut next = 0.0;
-        let mut recorded = Vec::new();
-        // outputs every 1 ms, and 7.3 ms: the step control's output times need not meet the multiples
-        for t in [
-            0.0,
-            1e-3,
-            2e-3,
-            3e-3,
-            4e-3,
-            5e-3 - 1e-16,
-            6e-3,
-            7.3e-3,
-            9e-3,
-            10.2e-3,
-            11e-3,
-        ] {
-            if let Some(n) = s.due(t, next) {
-                recorded.push(t);
-                next = n;
-            }
-        }
-        assert_eq!(recorded, [0.0, 5e-3 - 1e-16, 10.2e-3]);
-        assert!((next - 15e-3).abs() < 1e-15);
-        let every = sensor(None);
-        assert!([0.0, 1e-7, 3.0].iter().all(|&t| every.due(t, 0.0).is_some()));
     }
 }

@@ -61,6 +61,7 @@ class SolverTable(Table):
     tolerance: Annotated[float, Gt(0), Lt(1)] | None = _DYNAMIC["tolerance"]
     rho_inf: Number = _DYNAMIC["rho_inf"]
     output_interval: PositiveTime | None = _DYNAMIC["output_interval"]
+    state_interval: PositiveTime | None = _DYNAMIC["state_interval"]
     min_step: PositiveTime | None = _DYNAMIC["min_step"]
     linear_solver: LinearSolver = _DYNAMIC["linear_solver"]
     newton: NewtonTable = NewtonTable()
@@ -96,6 +97,7 @@ class SolverTable(Table):
             rho_inf=self.rho_inf,
             output_interval=self.output_interval,
             record_state=record_state,
+            state_interval=self.state_interval,
             min_step=self.min_step,
             linear_solver=self.linear_solver,
             newton=newton,
