@@ -174,3 +174,18 @@ def test_a_failed_run_leaves_a_valid_file_with_the_message(tmp_path) -> None:
         assert "t = " in f.attrs["message"]
     np.testing.assert_array_equal(read.t, info.value.results.t)
     assert 0.39 < read.t[-1] < 0.41
+
+
+def test_a_model_declared_with_keywords_reads_back(tmp_path) -> None:
+    """The README's model passes the material as a keyword: its declaration kept only the material's name, so the
+    file could not be read back; now the model in the file is the model run."""
+    model = fm.Model()
+    steel = fm.Material(youngs_modulus=2.07e11, density=7957.7)
+    model.add_beam("wire", [(0.0, 0.0), (0.4, 0.0)], elements=4, section=fm.circular_section(1e-3), material=steel)
+    model.add_clamp("root", fm.BeamPoint("wire", 0.0))
+    options = fm.SolverOptions(dt=1e-3)
+    result = model.simulate(0.02, options, results_file=tmp_path / "run.h5")
+    again, read = fm.read_results(tmp_path / "run.h5")
+    assert again.to_spec() == model.to_spec()
+    np.testing.assert_array_equal(again.simulate(0.02, options).q, result.q)
+    np.testing.assert_array_equal(read.q, result.q)

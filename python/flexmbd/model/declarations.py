@@ -23,8 +23,10 @@ def declared(method: _Method) -> _Method:
     @functools.wraps(method)
     def record(self: Declarations, *args: Any, **kwargs: Any) -> Any:
         out = method(self, *args, **kwargs)
+        # a beam handle is recorded by its name (its geometry is the core's); every other value as given
         plain = [a.name if isinstance(a, Beam) else a for a in args]
-        self._declarations.append((method.__name__, plain, {k: getattr(v, "name", v) for k, v in kwargs.items()}))
+        named = {k: v.name if isinstance(v, Beam) else v for k, v in kwargs.items()}
+        self._declarations.append((method.__name__, plain, named))
         self._system = None
         return out
 
