@@ -9,6 +9,7 @@ import time
 from collections.abc import Callable
 
 import flexmbd as fm
+import numpy as np
 import pytest
 from flexmbd.examples import seed_model
 
@@ -182,7 +183,9 @@ def test_keyboard_interrupt_keeps_results() -> None:
     assert len(results.t) > 1
     assert 0.0 < results.t[-1] < t_end
     assert results.t[-1] >= reported[-1] - 1e-12
-    assert results.q.shape[0] == len(results.t)
+    # 10⁶ outputs of the state would exceed the states' budget: they are kept at fewer outputs
+    assert results.state_interval is not None and results.q.shape[0] == len(results.state_t) < len(results.t)
+    assert np.isin(results.state_t, results.t).all()
     assert len(results.reactions["clamp"]) == len(results.t)
 
 

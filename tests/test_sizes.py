@@ -26,12 +26,13 @@ def test_a_hundred_million_elements_are_refused_before_allocation() -> None:
 
 
 def test_an_output_request_of_petabytes_is_refused_before_the_run() -> None:
-    """10¹² outputs (a 10⁶ s run at dt = 1 µs, every step kept) would fill the memory long after the run started."""
+    """10¹² outputs (a 10⁶ s run at dt = 1 µs, every step kept) would fill the memory long after the run started
+    (its states are thinned to 256 MiB, but its sensors, reactions and energies alone take 218 TiB)."""
     model = fm.Model()
     model.add_beam("wire", [(0.0, 0.0), (1.0, 0.0)], 4, fm.circular_section(1e-3), STEEL)
     model.add_clamp("clamp", fm.BeamPoint("wire", 0.0))
     start = time.perf_counter()
-    with pytest.raises(fm.OptionsError, match=r"'output_interval'.*outputs of \d+ values would need about [\d.]+ PiB"):
+    with pytest.raises(fm.OptionsError, match=r"'output_interval'.*outputs of \d+ values would need about [\d.]+ TiB"):
         model.simulate(1e6, fm.SolverOptions(dt=1e-6))
     assert time.perf_counter() - start < 1.0
     # the same run with outputs every second fits
