@@ -172,6 +172,11 @@ struct PointLoad {
 }
 
 impl Contact {
+    /// Whether the contact dissipates energy (it has damping or friction).
+    pub fn dissipates(&self) -> bool {
+        self.damping != 0.0 || self.friction.is_some()
+    }
+
     /// The coordinates of the rigid body carrying the obstacle, if it moves.
     pub fn body_dofs(&self) -> Option<[usize; 3]> {
         match &self.obstacle {

@@ -4,6 +4,7 @@
 //! T + U + V_g + V_s − W_ext + D is constant for an exact solution.
 
 use super::constraint::ConstraintKind;
+use super::contact::Contact;
 use super::force::SpringKind;
 use super::System;
 use crate::element::ancf_beam_2d::ElementForces;
@@ -76,7 +77,7 @@ impl System {
                 .constraints
                 .iter()
                 .any(|c| c.kind.time_derivatives(0.0).is_some() || c.kind.dissipates())
-            || self.contacts.iter().any(|c| c.damping != 0.0 || c.friction.is_some())
+            || self.contacts.iter().any(Contact::dissipates)
     }
 
     /// (P_ext, P_diss): power of loads and drivers, and dissipated power [W].
@@ -92,7 +93,10 @@ impl System {
         }
         let mut p_ext: f64 = qe.iter().zip(v).map(|(f, v)| f * v).sum();
         let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
-        p_diss += self.contact_energy(q, v).1;
+        // contacts without damping or friction dissipate nothing: no narrow phase for them here
+        if self.contacts.iter().any(Contact::dissipates) {
+            p_diss += self.contact_energy(q, v).1;
+        }
         for c in &self.constraints {
             let l = &lambda[c.row..c.row + c.kind.rows()];
             if let Some((row, phi_t, _)) = c.kind.time_derivatives(t) {
