@@ -534,7 +534,9 @@ class SensorBase(Table):
     """What every sensor table takes: ``output_interval`` [s], the time between its outputs (left out: every
     output of the run)."""
 
-    output_interval: PositiveTime | None = None
+    output_interval: PositiveTime | None = Field(
+        None, description="time between the sensor's outputs (first output, then the first at or after each multiple)"
+    )
 
 
 class KinematicSensor(SensorBase):
