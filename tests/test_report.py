@@ -43,7 +43,7 @@ ELEMENTS = 4
 POINTS_PER_ELEMENT = 5
 FRAMES = 40
 MODES = 3
-SIMULATION_FIGURES = 10  # Fig. 5, 6, 8, 9, 10, mesh-error indicator, energy balance, constraint drift, steps, animation
+SIMULATION_FIGURES = 9  # Fig. 5, 6, 8, 9, 10, mesh-error indicator, energy balance, constraint drift, steps
 FATIGUE_FIGURES = 3  # damage along the beam, rainflow histogram, range–mean matrix
 
 
@@ -154,7 +154,7 @@ def test_centre_line_of_a_polyline_beam_at_rest_is_the_polyline() -> None:
 # --- figures ------------------------------------------------------------------------------------------------------
 def test_every_figure_is_a_png_of_sensible_size(run_dir: Path) -> None:
     pngs = sorted((run_dir / "figures").glob("*.png"))
-    assert len(pngs) == SIMULATION_FIGURES - 1 + FATIGUE_FIGURES
+    assert len(pngs) == SIMULATION_FIGURES + FATIGUE_FIGURES
     for path in pngs:
         with Image.open(path) as image:
             image.verify()
@@ -328,7 +328,7 @@ def open_in_chromium(page: Path) -> dict:
                 images: images.length,
                 loaded: images.filter(i => i.complete && i.naturalWidth > 0).length,
                 embedded: images.filter(i => i.src.startsWith('data:image/')).length,
-                external: document.querySelectorAll('script, link, iframe, object, embed').length,
+                external: document.querySelectorAll('script[src], link, iframe, object, embed').length,
                 status: document.getElementById('status').textContent,
             };
             """

@@ -302,6 +302,12 @@ def step_history(result: SimulationResult, path: str | Path) -> Path:
     return _save(fig, path)
 
 
+def frame_rate(times: np.ndarray) -> float:
+    """Frames per second that play frames at these times [s] at about real time, within 1 to 50."""
+    span = float(times[-1] - times[0])
+    return float(np.clip(len(times) / span if span > 0 else 1.0, 1.0, 50.0))
+
+
 def motion_animation(
     result: SimulationResult,
     path: str | Path,
@@ -361,8 +367,7 @@ def motion_animation(
         for artist in moving:
             fig.draw_artist(artist)
         images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3]))
-    span = float(t[indices[-1]] - t[indices[0]])
-    fps = float(np.clip(len(indices) / span if span > 0 else 1.0, 1.0, 50.0))
+    fps = frame_rate(t[indices])
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     images[0].save(path, save_all=True, append_images=images[1:], duration=round(1000.0 / fps), loop=0)

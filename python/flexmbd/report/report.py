@@ -1,6 +1,7 @@
 """The report of a run: one self-contained HTML file, ``run_dir/report.html`` (images embedded as base64 data URIs,
-inline CSS, nothing loaded from elsewhere), built from a run directory written by the job runner
-(``flexmbd.job``), with the figures as files, the ParaView series and the key numbers as ``summary.json``.
+inline CSS, the motion viewer's script and data inline, nothing loaded from elsewhere), built from a run directory
+written by the job runner (``flexmbd.job``), with the figures as files, the ParaView series and the key numbers as
+``summary.json``.
 
 Reads (the contract with the job runner, docs/report.md): ``results.h5`` (the main run with the full state),
 ``run.json`` (format ``flexmbd-run`` version 1: title, description, assumptions, overrides, status, message,
@@ -48,6 +49,8 @@ from flexmbd.report.html import (
     solver_section,
 )
 from flexmbd.report.summary import deflection_columns, key_numbers, largest_change, read_run
+from flexmbd.report.viewer import STYLE as VIEWER_STYLE
+from flexmbd.report.viewer import viewer_data, viewer_figure
 
 #: the ParaView series holds at most this many outputs unless ``paraview_stride`` is given: a 4 s run at every
 #: 1e-3 s step would otherwise write 4001 files (32 MB) and take most of the report's time
@@ -128,8 +131,8 @@ def _fatigue(
 def _figures(
     run_dir: Path, result: SimulationResult, run: dict[str, Any], study_results: dict[str, SimulationResult]
 ) -> list[Picture]:
-    """The simulation's figures (those of the paper's Fig. 5, 6, 8, 9, 10, energies, constraint drift, steps,
-    animation); captions refer to the paper's figures only in a report of the paper's example (``SEED_TITLE``)."""
+    """The simulation's figures (those of the paper's Fig. 5, 6, 8, 9, 10, energies, constraint drift, steps);
+    captions refer to the paper's figures only in a report of the paper's example (``SEED_TITLE``)."""
     settings, out = run["report"], run_dir / "figures"
     model = run.get("title") or "the model"
 
@@ -218,16 +221,24 @@ def _figures(
             "The step size before every output, the rejected steps (Newton failures and, with a tolerance, "
             "error-test failures) and the steps taken so far.",
         ),
-        Picture(
-            figures.motion_animation(
-                result, out / "motion.gif", frames=settings["frames"], points_per_element=ppe, method=method
-            ),
-            "Motion",
-            "The beams coloured by their signed top-fibre stress (red tension, blue compression, fixed scale), "
-            "rigid bodies as squares, at evenly spaced outputs played at about real time.",
-        ),
     ]
     return pictures
+
+
+def _motion(run_dir: Path, result: SimulationResult, settings: dict[str, Any]) -> str:
+    """The motion viewer; writes the same frames as ``figures/motion.gif``, a file beside the page (for slides,
+    or where scripts do not run), not embedded: it would double the page."""
+    frames, ppe, method = settings["frames"], settings["points_per_element"], settings["stress_method"]
+    figures.motion_animation(
+        result, run_dir / "figures" / "motion.gif", frames=frames, points_per_element=ppe, method=method
+    )
+    return viewer_figure(
+        viewer_data(result, frames=frames, points_per_element=ppe, method=method),
+        heading="Motion",
+        caption="The beams coloured by their signed top-fibre stress (red tension, blue compression, one fixed "
+        "scale for the run), rigid bodies as squares, at evenly spaced outputs: Play runs them at about real time, "
+        "the slider picks one, and the pointer over a beam reads the stress at the nearest point.",
+    )
 
 
 def write_report(run_dir: str | Path) -> Path:
@@ -257,7 +268,7 @@ def write_report(run_dir: str | Path) -> Path:
     sections = [run_section(run, numbers, run_dir), numbers_section(numbers), model_section(model, numbers)]
     if study:
         sections.append(mesh_section(study, numbers["mesh_study"]))
-    sections.append("<h2>Figures</h2>\n" + "".join(picture(p) for p in pictures))
+    sections.append("<h2>Figures</h2>\n" + "".join(picture(p) for p in pictures) + _motion(run_dir, result, settings))
     if fatigue:
         sections.append(fatigue_section(numbers["fatigue"]) + "".join(picture(p) for p in fatigue_pictures))
     sections.append(solver_section(numbers))
@@ -266,5 +277,5 @@ def write_report(run_dir: str | Path) -> Path:
         sections.append(f"<details><summary>model.toml</summary><pre>{escape(toml.read_text())}</pre></details>\n")
     title = escape(run.get("title") or f"flexmbd run {run_dir.name}")
     path = run_dir / "report.html"
-    path.write_text(PAGE.format(title=title, style=STYLE, body="".join(sections)), encoding="utf-8")
+    path.write_text(PAGE.format(title=title, style=STYLE + VIEWER_STYLE, body="".join(sections)), encoding="utf-8")
     return path
