@@ -27,6 +27,7 @@ plugins:
       scripts:
         - docs/gen/model_file_reference.py
         - docs/gen/cli_reference.py
+        - docs/gen/gallery.py
   - mkdocstrings:
       default_handler: python
       handlers:
@@ -52,6 +53,7 @@ nav:
       - Model files and the command: model_files.md
       - Report: report.md
       - Parameter studies: studies.md
+  - Examples: gallery.md
   - Theory:
       - Engine: engine.md
       - Stress: stress.md

@@ -1,0 +1,24 @@
+"""Generates the gallery's figures (gallery/<name>.png) at build time: each Python example of examples/ runs its
+shortened check, which asserts its expectation, and writes its figure, copied into the site (a few seconds)."""
+
+import importlib.util
+import sys
+import tempfile
+from pathlib import Path
+
+import mkdocs_gen_files
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+GALLERY = ("spin_up", "precurved_spring", "step_study", "duty_cycle")
+
+sys.dont_write_bytecode = True  # no __pycache__ in examples/
+with tempfile.TemporaryDirectory() as scratch:
+    for name in GALLERY:
+        spec = importlib.util.spec_from_file_location(f"gallery_{name}", EXAMPLES / name / f"{name}.py")
+        assert spec is not None and spec.loader is not None
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = module  # for its dataclasses
+        spec.loader.exec_module(module)
+        figure = module.main(Path(scratch), short=True)
+        with mkdocs_gen_files.open(f"gallery/{name}.png", "wb") as page:
+            page.write(figure.read_bytes())
