@@ -157,3 +157,22 @@ def test_a_long_run_keeps_its_states_within_the_budget_and_says_so(tmp_path) -> 
     assert np.array_equal(result.fibre_stress("wire", 0.0), result.sensors["root_stress"][kept])
     given = model.simulate(0.1, fm.SolverOptions(dt=1e-3, state_interval=0.01))
     assert given.state_interval == 0.01 and np.allclose(given.state_t, np.arange(11) * 0.01, rtol=0, atol=1e-12)
+
+
+def test_a_run_shows_its_progress_bar() -> None:
+    """``simulate(progress=True)`` runs with a bar (shown once a run takes a second), the same bar as the
+    command's: the simulated time of t_end and the rate (the run calls back every 0.2 s of wall time, so it lasts
+    longer than that)."""
+    import io
+
+    from flexmbd.progress import ProgressBars
+    from rich.console import Console
+
+    console = Console(file=io.StringIO(), force_terminal=True, width=120, record=True)
+    bars = ProgressBars(console, after=0.0)
+    with bars.shown():
+        seed_model(8).simulate(6.0, fm.SolverOptions(dt=1e-4, output_interval=0.01), progress=bars("seed", 6.0))
+    shown = console.export_text()
+    assert "seed" in shown and " / 6.000 s" in shown and "s/s" in shown
+    result = seed_model(4).simulate(0.01, fm.SolverOptions(dt=1e-3), progress=True)
+    assert result.t[-1] == pytest.approx(0.01)

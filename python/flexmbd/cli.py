@@ -9,9 +9,6 @@ SIGTERM (partial results saved).
 from __future__ import annotations
 
 import json
-import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, cast
 
@@ -19,6 +16,8 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
+
+from flexmbd.progress import ProgressBars
 
 if TYPE_CHECKING:
     from flexmbd.post.fatigue import Residue
@@ -67,47 +66,6 @@ def _load(model_file: Path, overrides: list[str] | None):
     return loaded, model
 
 
-class _ProgressBars:
-    """One bar per simulation that takes longer than a second: simulated time, rate (simulated s per wall s), ETA."""
-
-    def __init__(self, console: Console) -> None:
-        self._progress = Progress(
-            TextColumn("{task.description}"),
-            BarColumn(),
-            TextColumn("t = {task.completed:.3f} / {task.total:.3f} s"),
-            TextColumn("{task.fields[rate]}"),
-            TimeRemainingColumn(),
-            console=console,
-        )
-        self._started = False
-
-    def __call__(self, label: str, t_end: float) -> Callable[[float], None]:
-        start = time.perf_counter()
-        task = None
-
-        def update(t: float) -> None:
-            nonlocal task
-            elapsed = time.perf_counter() - start
-            if task is None:
-                if elapsed < 1.0:
-                    return
-                if not self._started:
-                    self._progress.start()
-                    self._started = True
-                task = self._progress.add_task(label, total=t_end, rate="")
-            self._progress.update(task, completed=t, rate=f"{t / elapsed:.3g} s/s")
-
-        return update
-
-    @contextmanager
-    def shown(self) -> Iterator[_ProgressBars]:
-        try:
-            yield self
-        finally:
-            if self._started:
-                self._progress.stop()
-
-
 def entry() -> None:
     """The console script: the app, with an unexpected failure reported in one paragraph (exit code 1) instead of a
     traceback; user mistakes exit with 2 and their own message before this."""
@@ -141,7 +99,7 @@ def run(
 
     loaded, _ = _load(model_file, overrides)
     console = Console(stderr=True)
-    bars = _ProgressBars(console)
+    bars = ProgressBars(console)
     try:
         with sigterm_interrupts() as sigterm, bars.shown():
             outcome = run_model_file(loaded, out, report=report, progress=sigterm.checked(bars))

@@ -28,6 +28,7 @@ from flexmbd.model.options import SolverOptions, StaticOptions
 from flexmbd.model.sensors import Sensors
 from flexmbd.post.notebook import model_html
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult, raise_with_results
+from flexmbd.progress import ProgressBars
 
 
 class Model(Bodies, Connections, Sensors):
@@ -121,11 +122,13 @@ class Model(Bodies, Connections, Sensors):
         self,
         t_end: float,
         options: SolverOptions | None = None,
-        progress: Callable[[float], None] | None = None,
+        progress: Callable[[float], None] | bool | None = None,
         results_file: str | Path | None = None,
     ) -> SimulationResult:
         """Integrates from the initial state (released at rest unless velocities were given) to ``t_end`` [s] with
-        generalized-α. ``progress(t)`` is called about five times a second if given. With ``results_file`` the
+        generalized-α. ``progress(t)`` is called about five times a second if given; ``progress=True`` shows a
+        progress bar (``flexmbd.progress``; in a terminal, and in Jupyter with ipywidgets) once the run has taken a
+        second. With ``results_file`` the
         outputs are written to that HDF5 file while the run goes on (see ``flexmbd.io.results_file``). The GIL is
         released during the run; Ctrl-C stops it and raises ``KeyboardInterrupt`` with ``.results``. A solver
         failure raises ``SolverError`` with ``.results`` up to the last converged output; the results file then
@@ -134,7 +137,10 @@ class Model(Bodies, Connections, Sensors):
         spec = (options or SolverOptions()).to_spec(t_end)
         system = self.assemble()
         writer = ResultsWriter(results_file, self.to_dict(), system, spec) if results_file else None
-        raw, error = system.simulate(spec, progress, writer.append if writer else None)
+        bars = ProgressBars()
+        with bars.shown():
+            update = bars("simulate", t_end) if progress is True else progress or None
+            raw, error = system.simulate(spec, update, writer.append if writer else None)
         result = SimulationResult(self, system, raw)
         if writer:
             try:
