@@ -189,3 +189,21 @@ def test_a_model_declared_with_keywords_reads_back(tmp_path) -> None:
     assert again.to_spec() == model.to_spec()
     np.testing.assert_array_equal(again.simulate(0.02, options).q, result.q)
     np.testing.assert_array_equal(read.q, result.q)
+
+
+def test_the_file_reads_with_h5py_alone_as_documented(tmp_path) -> None:
+    """docs/api/results-file.md: t, a sensor column, the state_recorded flags and the kept states, read with h5py
+    alone, are the run's."""
+    model = _seed_with_stress()  # the seed has the sensor "tip" (columns tip_x, tip_y)
+    options = fm.SolverOptions(dt=1e-4, output_interval=1e-3, state_interval=5e-3)
+    result = model.simulate(0.05, options, results_file=tmp_path / "results.h5")
+    with h5py.File(tmp_path / "results.h5", "r", swmr=True) as f:
+        t = f["t"][:]
+        tip_y = f["sensors/tip_y"][:]
+        kept = f["state_recorded"][:] != 0
+        q = f["state/q"][:]
+        assert f["sensors/tip_y"].attrs["unit"] == "m"
+    np.testing.assert_array_equal(t, result.t)
+    np.testing.assert_array_equal(tip_y, result.sensors["tip_y"])
+    np.testing.assert_array_equal(t[kept], result.state_t)
+    np.testing.assert_array_equal(q, result.q)
