@@ -11,7 +11,7 @@ from types import ModuleType
 import pytest
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
-GALLERY = ("spin_up", "precurved_spring", "step_study", "duty_cycle")
+GALLERY = tuple(sorted(p.stem for p in EXAMPLES.glob("*/*.py") if p.stem == p.parent.name))  # examples/NAME/NAME.py
 
 
 def example(name: str) -> ModuleType:

@@ -9,7 +9,7 @@ from pathlib import Path
 import mkdocs_gen_files
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-GALLERY = ("spin_up", "precurved_spring", "step_study", "duty_cycle")
+GALLERY = tuple(sorted(p.stem for p in EXAMPLES.glob("*/*.py") if p.stem == p.parent.name))  # examples/NAME/NAME.py
 
 sys.dont_write_bytecode = True  # no __pycache__ in examples/
 with tempfile.TemporaryDirectory() as scratch:
