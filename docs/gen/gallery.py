@@ -1,5 +1,7 @@
 """Generates the gallery's figures (gallery/<name>.png) at build time: each Python example of examples/ runs its
-shortened check, which asserts its expectation, and writes its figure, copied into the site (a few seconds)."""
+shortened check, which asserts its expectation, and writes its figure; each model-file example
+(examples/NAME/NAME.toml) runs as its file says, and its deformed shapes and, if it has stress sensors, their
+histories are drawn (gallery/NAME.png, gallery/NAME_stress.png). All copied into the site (some seconds)."""
 
 import importlib.util
 import sys
@@ -7,6 +9,8 @@ import tempfile
 from pathlib import Path
 
 import mkdocs_gen_files
+from flexmbd.io.model_file import load_model_file
+from flexmbd.report import figures
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 GALLERY = tuple(sorted(p.stem for p in EXAMPLES.glob("*/*.py") if p.stem == p.parent.name))  # examples/NAME/NAME.py
@@ -22,3 +26,12 @@ with tempfile.TemporaryDirectory() as scratch:
         figure = module.main(Path(scratch), short=True)
         with mkdocs_gen_files.open(f"gallery/{name}.png", "wb") as page:
             page.write(figure.read_bytes())
+    for toml in sorted(p for p in EXAMPLES.glob("*/*.toml") if p.stem == p.parent.name):
+        loaded = load_model_file(toml)
+        result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+        drawn = [figures.deformed_shapes(result, Path(scratch) / f"{toml.stem}.png")]
+        if figures.stress_sensor_columns(result.model):
+            drawn.append(figures.stress_sensor_history(result, Path(scratch) / f"{toml.stem}_stress.png"))
+        for figure in drawn:
+            with mkdocs_gen_files.open(f"gallery/{figure.name}", "wb") as page:
+                page.write(figure.read_bytes())
