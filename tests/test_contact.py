@@ -138,7 +138,7 @@ dt = 1e-3
     path = tmp_path / "stop.toml"
     path.write_text(text)
     loaded = load_model_file(path)
-    result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=False))
+    result = loaded.simulate(record_state=False)
     weight = 7850 * WIDTH * HEIGHT * LENGTH * 9.81
     normal = result.sensors["stop_state_normal_force"][-1]
     a = result.sensors["stop_state_arc_length"][-1]

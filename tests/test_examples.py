@@ -230,7 +230,7 @@ def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() 
     (measured −0.75 %: the tension relieves the roller's moment by 1 % while the strip is drawn, 0.7 % with the
     friction's couple; the patches round the peaks by 0.15 %)."""
     loaded = load_model_file(EXAMPLES / "contact" / "contact.toml")
-    result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    result = loaded.simulate()
     t, s, stats = result.t, result.sensors, result.stats
     assert stats["rejected_steps"] == 0 and stats["newton_iterations"] < 3.5 * stats["steps"]
     press, mu_roller, mu_pin, roller_radius, pin_radius, height = 2.0, 0.4, 0.15, 0.01, 0.003, 0.5e-3

@@ -179,7 +179,7 @@ dt = 1e-3
     path = tmp_path / "bead.toml"
     path.write_text(text)
     loaded = load_model_file(path)
-    result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=False))
+    result = loaded.simulate(record_state=False)
     api = spinning_arm(2.0, 0.2).simulate(0.4, fm.SolverOptions(dt=1e-3))
     assert np.abs(result.sensors["slider_s"] - api.sensors["slider_s"]).max() < 1e-9
 

@@ -28,7 +28,7 @@ with tempfile.TemporaryDirectory() as scratch:
             page.write(figure.read_bytes())
     for toml in sorted(p for p in EXAMPLES.glob("*/*.toml") if p.stem == p.parent.name):
         loaded = load_model_file(toml)
-        result = loaded.build().simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+        result = loaded.simulate()
         drawn = [figures.deformed_shapes(result, Path(scratch) / f"{toml.stem}.png")]
         if figures.stress_sensor_columns(result.model):
             drawn.append(figures.stress_sensor_history(result, Path(scratch) / f"{toml.stem}_stress.png"))

@@ -11,7 +11,7 @@ import tomllib
 import typing
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import (
     ValidationError,
@@ -62,6 +62,9 @@ from flexmbd.units import (
     clipped,
     shown,
 )
+
+if TYPE_CHECKING:
+    from flexmbd.post.results import SimulationResult
 
 
 # --- reading ------------------------------------------------------------------------------------------------------
@@ -118,6 +121,11 @@ class LoadedModel:
             if dotted == key or dotted.startswith(key + "."):  # the value at fault came from the override
                 return ModelFileError(f"{message} (set by --set {clipped(override)})", path=self.path, field=dotted)
         return ModelFileError(message, path=self.path, line=self._lines.find(field), field=dotted)
+
+    def simulate(self, record_state: bool = True) -> SimulationResult:
+        """The run the file describes: its model simulated to ``[solver] t_end`` [s] with its solver settings (the
+        full state kept if ``record_state``)."""
+        return self.build().simulate(self.spec.solver.t_end, self.spec.solver.options(record_state))
 
     def build(self) -> Model:
         """The ``Model`` this file describes; cross-references and the model's own checks raise ``ModelFileError``
