@@ -64,7 +64,7 @@ from flexmbd.io.results_format import (
     hdf5_reason,
 )
 from flexmbd.model.model import Model
-from flexmbd.post.results import SimulationResult
+from flexmbd.post.results import SimulationResult, sensor_names
 from flexmbd.units import shown
 
 
@@ -158,7 +158,7 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     ndof, ncon = system.ndof, system.ncon
     joints = system.joints
     columns = [column for column, *_ in system.sensor_columns]
-    sensors = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
+    sensors = sensor_names(system)
     data = {"t": _dataset(f, "t", ())}
     for c in columns:
         data[f"sensors/{c}"] = _dataset(f, f"sensors/{c}", ())

@@ -26,6 +26,7 @@ from flexmbd.io.results_format import (
     hdf5_reason,
     partial_path,
 )
+from flexmbd.post.results import sensor_names, sensor_units
 
 
 class ResultsWriter:
@@ -38,8 +39,8 @@ class ResultsWriter:
         self.path = Path(path)
         self._joints = system.joints
         self._columns = [column for column, *_ in system.sensor_columns]
-        self._sensors = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
-        self._units = {f"sensors/{column}": unit for column, _, _, unit in system.sensor_columns}
+        self._sensors = sensor_names(system)
+        self._units = {f"sensors/{column}": unit for column, unit in sensor_units(system).items()}
         self._written = 0  # rows written to every dataset and flushed (states: outputs written)
         self._states_written = 0  # rows written to the state datasets (the states kept of those outputs)
         self._t_written = 0.0  # the time of the last of them [s]

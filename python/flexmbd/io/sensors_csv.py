@@ -19,7 +19,7 @@ def write_sensors_csv(result: SimulationResult, path: str | Path) -> None:
     """Sensors as CSV: the names row (``t`` and every sensor column), the units row (``s`` and each column's SI
     unit, "–" for a strain), then one row per output, 17 significant digits (exact); always whole
     (``written_whole``)."""
-    units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
+    units = result.sensor_units
     names = list(result.sensors)
     table = np.column_stack([result.t, *(result.sensor_on_outputs(c) for c in names)])
     header = ",".join(["t", *names]) + "\n" + ",".join(["s", *(units[c] for c in names)])

@@ -65,9 +65,10 @@ def result_html(result: SimulationResult) -> str:
         ("energy error (relative)", s.get("energy_error")),
     ]
     run += [("warning", w) for w in result.warnings]
-    units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
     sensors = [
-        (c, units[c], float(np.min(v)), float(np.max(v)), float(v[-1])) for c, v in result.sensors.items() if len(v)
+        (c, result.sensor_units[c], float(np.min(v)), float(np.max(v)), float(v[-1]))
+        for c, v in result.sensors.items()
+        if len(v)
     ]
     parts = [_table("run", ("", ""), run)]
     if sensors:

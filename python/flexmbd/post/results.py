@@ -22,6 +22,16 @@ if TYPE_CHECKING:
     from flexmbd.model.model import Model
 
 
+def sensor_names(system: _core.System) -> list[str]:
+    """The compiled system's sensors in their order (each of its ``sensor_columns`` names its sensor)."""
+    return list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
+
+
+def sensor_units(system: _core.System) -> dict[str, str]:
+    """Every sensor column's SI unit."""
+    return {column: unit for column, _, _, unit in system.sensor_columns}
+
+
 #: statuses of a run that reached its end time (the second: its own quality checks found problems)
 COMPLETED = ("completed", "completed_with_warnings")
 
@@ -157,9 +167,11 @@ class SimulationResult(_StateAccess, StressAccess):
         self.v = raw["v"] if recorded else None
         self.a = raw["a"] if recorded else None
         self.lam = raw["lambda"] if recorded else None
-        names = list(dict.fromkeys(sensor for _, sensor, *_ in system.sensor_columns))
+        names = sensor_names(system)
         n = len(self.t)
         taken = np.reshape(raw.get("sensor_recorded", np.ones((n, len(names)), dtype=bool)), (n, len(names)))
+        #: every sensor column's SI unit
+        self.sensor_units = sensor_units(system)
         self.sensors: dict[str, np.ndarray] = {}
         self.sensor_times: dict[str, np.ndarray] = {}
         for k, (column, sensor, *_) in enumerate(system.sensor_columns):

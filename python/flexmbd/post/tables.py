@@ -43,8 +43,7 @@ SECTION_UNITS = {
 
 def result_columns(result: SimulationResult) -> dict[str, tuple[np.ndarray, str]]:
     """Every time series of a run: column name → (values at the output times, SI unit)."""
-    units = {column: unit for column, _, _, unit in result.model.assemble().sensor_columns}
-    columns = {c: (result.sensor_on_outputs(c), units[c]) for c in result.sensors}
+    columns = {c: (result.sensor_on_outputs(c), result.sensor_units[c]) for c in result.sensors}
     for kind, values in vars(result.energies).items():
         columns[f"energy_{kind}"] = (values, "J")
     for joint, values in result.reactions.items():
