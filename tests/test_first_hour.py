@@ -150,8 +150,10 @@ def test_a_long_run_keeps_its_states_within_the_budget_and_says_so(tmp_path) -> 
     state_bytes = 8 * (3 * system.ndof + system.ncon)
     result = model.simulate(12.0, fm.SolverOptions(dt=1e-3))
     assert len(result.t) == 12001 and len(result.sensors["root_stress"]) == 12001
-    assert result.state_interval == pytest.approx(12.0 * state_bytes / (2**28 - state_bytes), rel=1e-12)
-    assert len(result.state_t) * state_bytes <= 2**28 < len(result.t) * state_bytes
+    budget = fm._core.STATE_BUDGET
+    assert budget == 2**28  # 256 MiB, as the docs say
+    assert result.state_interval == pytest.approx(12.0 * state_bytes / (budget - state_bytes), rel=1e-12)
+    assert len(result.state_t) * state_bytes <= budget < len(result.t) * state_bytes
     assert result.q is not None and len(result.q) == len(result.state_t)
     kept = np.searchsorted(result.t, result.state_t)
     assert np.array_equal(result.fibre_stress("wire", 0.0), result.sensors["root_stress"][kept])

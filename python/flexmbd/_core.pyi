@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 
 __all__ = [
     "DENSE_LIMIT",
+    "STATE_BUDGET",
     "BeamGeometry",
     "DutyCycle",
     "RainflowCounter",
@@ -31,6 +32,7 @@ __all__ = [
 
 __version__: str
 DENSE_LIMIT: int
+STATE_BUDGET: float  # bytes the states of a run may take unless state_interval is given
 
 _Floats = NDArray[np.float64]
 _Ints = NDArray[np.int64]

@@ -10,6 +10,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
+from flexmbd import _core
 from flexmbd.io.results_format import UNFINISHED
 from flexmbd.model.model import Model
 from flexmbd.report import figures
@@ -261,7 +262,11 @@ def solver_section(numbers: dict[str, Any]) -> str:
         "at every output"
         if kept is None
         else f"every {kept:.6g} s ("
-        + ("chosen to keep them within 256 MiB; " if numbers.get("state_interval_chosen") else "")
+        + (
+            f"chosen to keep them within {_core.STATE_BUDGET / 2**20:.0f} MiB; "
+            if numbers.get("state_interval_chosen")
+            else ""
+        )
         + "[solver] state_interval)"
     )
     rows = [*stats, ("outputs", outputs), ("full states kept", states), ("wall time [s]", numbers["wall_time"])]

@@ -26,9 +26,7 @@ pub(super) fn due(interval: Option<f64>, t: f64, next: &mut f64) -> bool {
 pub(super) struct Recorder<'a> {
     system: &'a System,
     record_state: bool,
-    /// Interval between the states kept (None: every output).
-    state_interval: Option<f64>,
-    /// When the next state is due [s].
+    /// When the next state is due [s] (kept `results.state_interval` apart).
     next_state: f64,
     /// The outputs recorded so far.
     pub(super) results: Results,
@@ -49,7 +47,6 @@ impl<'a> Recorder<'a> {
         Recorder {
             system,
             record_state,
-            state_interval,
             next_state: 0.0,
             results: Results {
                 ndof: system.ndof,
@@ -88,7 +85,7 @@ impl<'a> Recorder<'a> {
         };
         let r = &mut self.results;
         r.times.push(t);
-        let keep = self.record_state && due(self.state_interval, t, &mut self.next_state);
+        let keep = self.record_state && due(r.state_interval, t, &mut self.next_state);
         r.state_recorded.push(keep);
         if keep {
             r.coordinates.extend_from_slice(q);
