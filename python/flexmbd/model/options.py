@@ -13,9 +13,13 @@ DEFAULTS: dict[str, Any] = _core.option_defaults()
 _DYNAMIC, _STATIC = DEFAULTS["dynamic"], DEFAULTS["static"]
 _NEWTON = _DYNAMIC["newton"]
 
-LinearSolver = Literal["auto", "dense", "sparse"]
-"""Factorization of the Newton systems: "dense" LU, "sparse" LU, or "auto" (dense up to ``DENSE_LIMIT`` unknowns
-when every Newton iteration factorizes — full Newton, statics —, sparse otherwise)."""
+LinearSolver = Literal["auto", "banded", "dense", "sparse"]
+"""Factorization of the Newton systems: "dense" LU, "sparse" LU, "banded" (in dynamics, a band LU over the beams'
+chains of nodes and the joints beside them, the rest — bodies coupled with many elements, sliding coordinates —
+eliminated through a small dense Schur complement; the sparse LU where the model has no narrow band, in statics, and
+for the rest of a run once a matrix fails its accuracy probe), or "auto" (dense up to ``DENSE_LIMIT`` unknowns when
+every Newton iteration factorizes — full Newton, statics —; otherwise in dynamics banded with full Newton or where
+bodies are coupled with many elements, sparse in the rest: where each was measured faster)."""
 DENSE_LIMIT: int = _core.DENSE_LIMIT
 
 

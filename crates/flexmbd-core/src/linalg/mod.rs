@@ -1,11 +1,16 @@
 //! Linear algebra below the system and the solvers: a fixed sparsity pattern assembled through
-//! precomputed value indices, and the direct solution of the Newton systems with faer's LU —
-//! dense for small systems, sparse (symbolic factorization once) for large ones.
+//! precomputed value indices, and the direct solution of the Newton systems — faer's dense LU for
+//! small systems, a bordered band LU for the beams' chains of nodes in dynamics, faer's sparse LU
+//! (symbolic factorization once) otherwise.
 
+mod band_lu;
+mod bordered_lu;
 mod dense_lu;
 mod pattern;
 mod sparse_lu;
 
+pub use band_lu::BandLu;
+pub use bordered_lu::{BandLayout, BorderedLu, MAX_BANDWIDTH, MAX_BORDER};
 pub use dense_lu::DenseLu;
 pub use pattern::SparsityPattern;
 pub use sparse_lu::SparseLu;
@@ -25,13 +30,22 @@ pub enum LinearSolveError {
 #[serde(rename_all = "snake_case")]
 pub enum LinearSolver {
     /// Dense up to [`DENSE_LIMIT`] unknowns when every Newton iteration factorizes (full
-    /// Newton, statics), sparse otherwise.
+    /// Newton, statics); otherwise, in dynamics, banded where the model has a band layout and
+    /// either every iteration factorizes or the layout has a border; sparse in the rest. Measured
+    /// with 512 elements: the banded factorization takes a quarter of the sparse one's time
+    /// (seed model, full Newton: 1.78 against 2.86 ms per step), with bodies coupled with every
+    /// element a tenth (contact benchmark, bodies: 0.76 against 1.51 ms per step); its solve is
+    /// a little slower, so that with modified Newton and no border, where solves dominate, the
+    /// sparse path is 2–3 % faster.
     #[default]
     Auto,
     /// Sparse LU (cost linear in the size of a beam chain).
     Sparse,
     /// Dense LU (cost cubic in the number of unknowns).
     Dense,
+    /// Bordered band LU ([`BorderedLu`]) where the model has a band layout, sparse where it has
+    /// none; a matrix whose band part is singular is solved with the sparse LU.
+    Banded,
 }
 
 /// Largest number of unknowns (coordinates and multipliers) that `Auto` solves densely. Measured
@@ -47,21 +61,39 @@ pub enum Lu {
     Dense(DenseLu),
     /// Sparse, see [`SparseLu`].
     Sparse(Box<SparseLu>),
+    /// Bordered band, see [`BorderedLu`], and the sparse LU that takes over for good once it
+    /// fails a matrix.
+    Banded {
+        /// The bordered band factorization.
+        lu: Box<BorderedLu>,
+        /// The sparse LU, made when the band LU first fails.
+        fallback: Option<Box<SparseLu>>,
+    },
 }
 
 impl Lu {
-    /// The factorization `choice` asks for, for matrices with `pattern`; `every_iteration`: the
-    /// matrix is factorized at every Newton iteration.
-    pub fn new(pattern: &SparsityPattern, choice: LinearSolver, every_iteration: bool) -> Self {
-        let dense = match choice {
-            LinearSolver::Auto => every_iteration && pattern.dim() <= DENSE_LIMIT,
-            LinearSolver::Dense => true,
-            LinearSolver::Sparse => false,
-        };
-        if dense {
-            Lu::Dense(DenseLu::new(pattern))
-        } else {
-            Lu::Sparse(Box::new(SparseLu::new(pattern)))
+    /// The factorization `choice` asks for, for matrices with `pattern` whose band layout, if it
+    /// has one, is `band` (None for matrices without mass: statics); `every_iteration`: the matrix
+    /// is factorized at every Newton iteration.
+    pub fn new(
+        pattern: &SparsityPattern,
+        band: Option<&BandLayout>,
+        choice: LinearSolver,
+        every_iteration: bool,
+    ) -> Self {
+        let small = every_iteration && pattern.dim() <= DENSE_LIMIT;
+        match (choice, band) {
+            (LinearSolver::Dense, _) => Lu::Dense(DenseLu::new(pattern)),
+            (LinearSolver::Auto, _) if small => Lu::Dense(DenseLu::new(pattern)),
+            (LinearSolver::Auto, Some(layout)) if every_iteration || layout.sizes().1 > 0 => Lu::Banded {
+                lu: Box::new(BorderedLu::new(pattern, layout.clone())),
+                fallback: None,
+            },
+            (LinearSolver::Banded, Some(layout)) => Lu::Banded {
+                lu: Box::new(BorderedLu::new(pattern, layout.clone())),
+                fallback: None,
+            },
+            _ => Lu::Sparse(Box::new(SparseLu::new(pattern))),
         }
     }
 
@@ -70,6 +102,14 @@ impl Lu {
         match self {
             Lu::Dense(lu) => lu.factorize(values),
             Lu::Sparse(lu) => lu.factorize(values),
+            Lu::Banded { lu, fallback } => {
+                if fallback.is_none() && lu.factorize(values).is_ok() {
+                    return Ok(());
+                }
+                fallback
+                    .get_or_insert_with(|| Box::new(SparseLu::new(lu.pattern())))
+                    .factorize(values)
+            }
         }
     }
 
@@ -78,12 +118,21 @@ impl Lu {
         match self {
             Lu::Dense(lu) => lu.solve_in_place(rhs),
             Lu::Sparse(lu) => lu.solve_in_place(rhs),
+            Lu::Banded { lu, fallback: None } => lu.solve_in_place(rhs),
+            Lu::Banded {
+                fallback: Some(sparse), ..
+            } => sparse.solve_in_place(rhs),
         }
     }
 
     /// True for the dense factorization.
     pub fn is_dense(&self) -> bool {
         matches!(self, Lu::Dense(_))
+    }
+
+    /// True for the bordered band factorization.
+    pub fn is_banded(&self) -> bool {
+        matches!(self, Lu::Banded { .. })
     }
 }
 
@@ -112,15 +161,40 @@ mod tests {
         (pattern, values)
     }
 
+    /// Links of a chain coupled with each border unknown of [`bordered_chain`]: more than a band
+    /// can hold.
+    const REACH: usize = 2 * MAX_BANDWIDTH + 1;
+
+    /// A chain of `border`·REACH unknowns and `border` unknowns, each coupled with its own REACH
+    /// links of the chain.
+    fn bordered_chain(border: usize) -> SparsityPattern {
+        let chain = border * REACH;
+        let links = (0..chain - 1).map(|i| (i, i + 1));
+        let coupled = (0..border).flat_map(move |b| (b * REACH..(b + 1) * REACH).map(move |i| (chain + b, i)));
+        let entries: Vec<_> = links.chain(coupled).flat_map(|(r, c)| [(r, c), (c, r)]).collect();
+        SparsityPattern::new(chain + border, entries)
+    }
+
+    const CHOICES: [LinearSolver; 3] = [LinearSolver::Dense, LinearSolver::Sparse, LinearSolver::Banded];
+
+    /// The saddle point's band: the chain 2, 1, 0, 3 (kl = ku = 1), no border.
+    fn layout(pattern: &SparsityPattern) -> BandLayout {
+        let layout = BandLayout::new(pattern).unwrap();
+        assert_eq!((layout.bandwidth(), layout.sizes()), ((1, 1), (4, 0)));
+        layout
+    }
+
     #[test]
-    fn both_factorizations_solve_a_saddle_point_system() {
+    fn every_factorization_solves_a_saddle_point_system() {
         let (pattern, values) = saddle_point();
+        let band = layout(&pattern);
         let x = [0.5, -1.25, 2.0, 3.0];
-        for choice in [LinearSolver::Dense, LinearSolver::Sparse] {
+        for choice in CHOICES {
             let mut b = vec![0.0; 4];
             pattern.mul_add(&values, &x, &mut b);
-            let mut lu = Lu::new(&pattern, choice, true);
+            let mut lu = Lu::new(&pattern, Some(&band), choice, true);
             assert_eq!(lu.is_dense(), choice == LinearSolver::Dense);
+            assert_eq!(lu.is_banded(), choice == LinearSolver::Banded);
             lu.factorize(&values).unwrap();
             lu.solve_in_place(&mut b).unwrap();
             for i in 0..4 {
@@ -130,13 +204,14 @@ mod tests {
     }
 
     #[test]
-    fn both_factorizations_report_a_singular_matrix() {
+    fn every_factorization_reports_a_singular_matrix() {
         // the last row and column removed from the constraint: a zero row and column
         let (pattern, mut values) = saddle_point();
+        let band = layout(&pattern);
         values[pattern.index(0, 3)] = 0.0;
         values[pattern.index(3, 0)] = 0.0;
-        for choice in [LinearSolver::Dense, LinearSolver::Sparse] {
-            let mut lu = Lu::new(&pattern, choice, true);
+        for choice in CHOICES {
+            let mut lu = Lu::new(&pattern, Some(&band), choice, true);
             let singular = lu.factorize(&values).is_err() || lu.solve_in_place(&mut [1.0; 4]).is_err();
             assert!(singular, "{choice:?}");
         }
@@ -146,8 +221,67 @@ mod tests {
     fn auto_is_dense_up_to_the_limit_for_full_newton() {
         let small = SparsityPattern::new(DENSE_LIMIT, []);
         let large = SparsityPattern::new(DENSE_LIMIT + 1, []);
-        assert!(Lu::new(&small, LinearSolver::Auto, true).is_dense());
-        assert!(!Lu::new(&small, LinearSolver::Auto, false).is_dense());
-        assert!(!Lu::new(&large, LinearSolver::Auto, true).is_dense());
+        assert!(Lu::new(&small, None, LinearSolver::Auto, true).is_dense());
+        assert!(!Lu::new(&small, None, LinearSolver::Auto, false).is_dense());
+        assert!(!Lu::new(&large, None, LinearSolver::Auto, true).is_dense());
+    }
+
+    #[test]
+    fn auto_is_banded_where_there_is_a_band_layout_and_full_newton_or_a_border() {
+        let chain = SparsityPattern::new(DENSE_LIMIT + 1, (0..DENSE_LIMIT).map(|i| (i, i + 1)));
+        let band = BandLayout::new(&chain).unwrap();
+        assert!(Lu::new(&chain, Some(&band), LinearSolver::Auto, true).is_banded());
+        assert!(!Lu::new(&chain, Some(&band), LinearSolver::Auto, false).is_banded());
+        let bordered = bordered_chain(4);
+        let with_border = BandLayout::new(&bordered).unwrap();
+        assert!(Lu::new(&bordered, Some(&with_border), LinearSolver::Auto, false).is_banded());
+        assert!(!Lu::new(&chain, None, LinearSolver::Auto, false).is_banded());
+        assert!(!Lu::new(&chain, None, LinearSolver::Banded, false).is_banded());
+    }
+
+    #[test]
+    fn a_singular_band_is_solved_by_the_sparse_lu() {
+        // a chain of 69 unknowns with a zero diagonal, [0 1; 1 0 1; …] (singular: odd order), and
+        // a border unknown coupled with all of them: [T e; eᵀ 0] is regular
+        let chain = 69;
+        let entries: Vec<(usize, usize)> = (0..chain - 1)
+            .flat_map(|i| [(i, i + 1), (i + 1, i)])
+            .chain((0..chain).flat_map(|i| [(i, chain), (chain, i)]))
+            .collect();
+        let pattern = SparsityPattern::new(chain + 1, entries.iter().copied());
+        let band = BandLayout::new(&pattern).unwrap();
+        assert_eq!(band.sizes(), (chain, 1));
+        let mut values = vec![0.0; pattern.nnz()];
+        for &(r, c) in &entries {
+            values[pattern.index(r, c)] = 1.0;
+        }
+        let x: Vec<f64> = (0..=chain).map(|i| (i as f64).cos()).collect();
+        let mut b = vec![0.0; chain + 1];
+        pattern.mul_add(&values, &x, &mut b);
+        let mut bordered = BorderedLu::new(&pattern, band.clone());
+        assert!(bordered.factorize(&values).is_err());
+        let mut lu = Lu::new(&pattern, Some(&band), LinearSolver::Banded, false);
+        lu.factorize(&values).unwrap();
+        lu.solve_in_place(&mut b).unwrap();
+        for i in 0..=chain {
+            assert!((b[i] - x[i]).abs() < 1e-12, "{i}: {} against {}", b[i], x[i]);
+        }
+    }
+
+    #[test]
+    fn a_band_too_wide_or_a_border_too_large_has_no_layout() {
+        // a clique of k unknowns has bandwidth k − 1 in any order
+        let clique = |k: usize| SparsityPattern::new(k, (0..k).flat_map(|r| (0..k).map(move |c| (r, c))));
+        assert_eq!(
+            BandLayout::new(&clique(MAX_BANDWIDTH + 1)).unwrap().bandwidth(),
+            (MAX_BANDWIDTH, MAX_BANDWIDTH)
+        );
+        assert!(BandLayout::new(&clique(MAX_BANDWIDTH + 2)).is_none());
+        let layout = BandLayout::new(&bordered_chain(MAX_BORDER)).unwrap();
+        assert_eq!(
+            (layout.sizes(), layout.bandwidth()),
+            ((MAX_BORDER * REACH, MAX_BORDER), (1, 1))
+        );
+        assert!(BandLayout::new(&bordered_chain(MAX_BORDER + 1)).is_none());
     }
 }

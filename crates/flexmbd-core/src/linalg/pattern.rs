@@ -55,6 +55,15 @@ impl SparsityPattern {
         self.col_ptr[c] + col.binary_search(&r).expect("entry registered in the sparsity pattern")
     }
 
+    /// The (row, column) of every stored entry, column by column.
+    pub fn entries(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        (0..self.n).flat_map(move |c| {
+            self.row_idx[self.col_ptr[c]..self.col_ptr[c + 1]]
+                .iter()
+                .map(move |&r| (r, c))
+        })
+    }
+
     /// Calls f(row, column, value) for every stored entry.
     pub fn for_each(&self, values: &[f64], mut f: impl FnMut(usize, usize, f64)) {
         for c in 0..self.n {

@@ -127,7 +127,12 @@ impl<'a> Integrator<'a> {
             system,
             opts,
             method: GeneralizedAlpha::new(opts.rho_inf),
-            lu: Lu::new(&system.pattern, opts.linear_solver, !opts.newton.modified),
+            lu: Lu::new(
+                &system.pattern,
+                system.band_layout.as_ref(),
+                opts.linear_solver,
+                !opts.newton.modified,
+            ),
             values: vec![0.0; system.pattern.nnz()],
             r: vec![0.0; system.dim()],
             factored_for: None,

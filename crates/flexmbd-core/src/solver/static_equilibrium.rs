@@ -65,7 +65,8 @@ fn newton(
 /// Solves for static equilibrium starting from the initial configuration.
 pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolution> {
     opts.validate()?;
-    let mut lu = Lu::new(&system.pattern, opts.linear_solver, true);
+    // no band layout: without mass the band part of the matrix is singular where only constraints hold a beam
+    let mut lu = Lu::new(&system.pattern, None, opts.linear_solver, true);
     let mut q = system.q0.clone();
     let mut lambda = vec![0.0; system.ncon];
     let (mut s, mut ds) = (0.0, 1.0 / opts.load_steps as f64);

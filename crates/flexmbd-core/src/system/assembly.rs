@@ -7,7 +7,7 @@
 use super::constraint::{Constraint, ConstraintJacobian, ConstraintKind};
 use super::System;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
-use crate::linalg::SparsityPattern;
+use crate::linalg::{BandLayout, SparsityPattern};
 use crate::math::{Mat8, Vec8};
 
 /// The element's eight values out of a system vector x.
@@ -115,6 +115,7 @@ impl System {
         }
         entries.extend(System::contact_pattern_entries(&p.contacts, &p.beams));
         let pattern = SparsityPattern::new(ndof + ncon, entries);
+        let band_layout = BandLayout::new(&pattern);
 
         let element_map: Vec<Vec<[usize; 64]>> = p
             .beams
@@ -182,6 +183,7 @@ impl System {
             gravity_force,
             element_mass,
             pattern,
+            band_layout,
             mass_values,
             element_map,
             constraint_maps,

@@ -19,7 +19,7 @@ mod sensor;
 pub mod sliding;
 pub mod stress;
 
-use crate::linalg::SparsityPattern;
+use crate::linalg::{BandLayout, SparsityPattern};
 use crate::math::{Mat8, Vec2};
 use crate::model::ModelSpec;
 pub use assembly::MatrixCoefficients;
@@ -74,6 +74,9 @@ pub struct System {
     element_mass: Vec<Vec<Mat8>>,
     /// Sparsity pattern of the iteration matrix (ndof + ncon rows).
     pub pattern: SparsityPattern,
+    /// The beams' nodal coordinates as the band of the iteration matrix, the rest its border (see
+    /// [`BandLayout`]); None where the band is too wide or the border too large.
+    pub band_layout: Option<BandLayout>,
     mass_values: Vec<f64>,
     element_map: Vec<Vec<[usize; 64]>>,
     constraint_maps: Vec<Option<assembly::ConstraintMaps>>,

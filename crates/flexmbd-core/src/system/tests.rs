@@ -246,3 +246,119 @@ fn static_stress(
     };
     system.beam_stress(0, points, fibres, &motion, method, StressCurvature::Exact)
 }
+
+/// A flexible pendulum: the cantilever pinned instead of clamped, a 0.1 kg body welded at its tip,
+/// under gravity; its chain of nodes and the joints beside them form a band with no border.
+fn flexible_pendulum() -> ModelSpec {
+    let mut spec = cantilever(32, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
+    spec.gravity = [0.0, -9.81];
+    spec.joints[0] = JointSpec::Revolute {
+        name: "pivot".into(),
+        a: MarkerSpec::Beam {
+            beam: "beam".into(),
+            arc_length: 0.0,
+        },
+        b: MarkerSpec::Ground {
+            position: [0.0, 0.0],
+            angle: 0.0,
+        },
+    };
+    spec.rigid_bodies.push(RigidBodySpec {
+        name: "tip".into(),
+        mass: 0.1,
+        inertia: 1e-5,
+        position: [1.0, 0.0],
+        angle: 0.0,
+        velocity: [0.0; 3],
+    });
+    spec.joints.push(JointSpec::Fixed {
+        name: "weld".into(),
+        a: tip(1.0),
+        b: MarkerSpec::Body {
+            body: "tip".into(),
+            local: [0.0, 0.0],
+            angle: 0.0,
+        },
+    });
+    spec
+}
+
+#[test]
+fn banded_sparse_and_dense_factorizations_give_the_same_motion() {
+    use crate::linalg::LinearSolver;
+    use crate::solver::{simulate, DynamicOptions};
+    let system = System::new(&flexible_pendulum()).unwrap();
+    let layout = system.band_layout.as_ref().expect("a chain of nodes is a band");
+    assert_eq!(layout.sizes().1, 0, "no border");
+    let run = |linear_solver: LinearSolver| {
+        let mut opts = DynamicOptions::new(0.05, 1e-4);
+        opts.linear_solver = linear_solver;
+        opts.newton.modified = false;
+        let (res, status) = simulate(&system, &opts, &mut |_, _| true);
+        status.unwrap();
+        res.coordinates[res.coordinates.len() - system.ndof..].to_vec()
+    };
+    let sparse = run(LinearSolver::Sparse);
+    let swing = sparse
+        .iter()
+        .zip(&system.q0)
+        .fold(0.0f64, |m, (q, q0)| m.max((q - q0).abs()));
+    assert!(swing > 1e-3, "the pendulum moved {swing} m");
+    for choice in [LinearSolver::Banded, LinearSolver::Dense] {
+        let q = run(choice);
+        let difference = q.iter().zip(&sparse).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(difference < 1e-9 * swing, "{choice:?}: {difference:e} m");
+    }
+}
+
+#[test]
+fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sparse_lu() {
+    use crate::linalg::{LinearSolver, Lu};
+    // the pendulum's tip body also a roller under the beam, which its contact may touch anywhere
+    let mut spec = flexible_pendulum();
+    spec.contacts.push(ContactSpec {
+        name: "roller".into(),
+        beam: "beam".into(),
+        obstacle: ObstacleSpec::Circle {
+            marker: MarkerSpec::Body {
+                body: "tip".into(),
+                local: [0.0, -0.1],
+                angle: 0.0,
+            },
+            radius: 0.05,
+        },
+        stiffness: 1e7,
+        damping: 0.0,
+        friction: None,
+        offset: 0.0,
+    });
+    let system = System::new(&spec).unwrap();
+    let layout = system.band_layout.as_ref().expect("a band and a border");
+    assert_eq!(layout.sizes().1, 3, "the body in the border");
+    let h = 1e-4;
+    let c = MatrixCoefficients {
+        mass: 1.0,
+        damping: 0.5 / (0.25 * h),
+        stiffness: 1.0 / (0.25 * h * h),
+    };
+    let lambda = vec![0.0; system.ncon];
+    let mut values = vec![0.0; system.pattern.nnz()];
+    system.iteration_matrix(&system.q0, &system.v0, &lambda, 0.0, 1.0, c, &mut values);
+    let x: Vec<f64> = (0..system.dim()).map(|i| (0.37 * i as f64).sin()).collect();
+    let mut b = vec![0.0; system.dim()];
+    system.pattern.mul_add(&values, &x, &mut b);
+    let solve = |choice: LinearSolver| {
+        let mut lu = Lu::new(&system.pattern, Some(layout), choice, false);
+        lu.factorize(&values).unwrap();
+        let mut solution = b.clone();
+        lu.solve_in_place(&mut solution).unwrap();
+        solution
+    };
+    let (banded, sparse) = (solve(LinearSolver::Banded), solve(LinearSolver::Sparse));
+    let difference = banded
+        .iter()
+        .zip(&sparse)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let scale = sparse.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(difference < 1e-8 * scale, "{difference:e} of {scale:e}");
+}

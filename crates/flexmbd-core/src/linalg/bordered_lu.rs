@@ -1,0 +1,301 @@
+//! LU of a bordered band matrix [P B; C D]: P, the beams' nodal coordinates in their order, is a
+//! band matrix ([`BandLu`]); the border (rigid bodies, sliding coordinates, multipliers) is
+//! eliminated through the Schur complement S = D − C P⁻¹ B, a small dense matrix ([`DenseLu`]).
+//! A border column of B that is zero at this matrix (a body that touches no element now, in a
+//! pattern that allows every element) costs nothing.
+
+use super::{BandLu, DenseLu, LinearSolveError, SparsityPattern};
+
+/// Widest band (kl or ku) the bordered factorization takes: beyond it a general sparse LU is
+/// cheaper. A beam's elements couple nodes k and k + 1, four coordinates each: kl = ku = 7.
+pub const MAX_BANDWIDTH: usize = 32;
+
+/// Largest border: the Schur complement costs one band solve per nonzero border column and m³ for
+/// its dense LU.
+pub const MAX_BORDER: usize = 128;
+
+/// Largest backward error of the probe solution (see the module's documentation). Measured on
+/// the seed model with 512 elements at dt = 1e-4 s: 2e-8, where faer's sparse LU gives the same
+/// order; factors of a band part singular to round-off are wrong in the leading digits.
+pub const BACKWARD_ERROR_LIMIT: f64 = 1e-6;
+
+/// Where a stored entry of the pattern goes.
+#[derive(Clone, Copy, Debug)]
+enum Block {
+    /// P's entry at this index of the band storage.
+    Band(usize),
+    /// B(i, j): band row i, border column j.
+    Right(usize, usize),
+    /// C(i, j): border row i, band column j.
+    Below(usize, usize),
+    /// D(i, j), in border positions.
+    Corner(usize, usize),
+}
+
+/// The unknowns of a pattern split into a band and a border. The border holds the unknowns
+/// coupled with more than 2·[`MAX_BANDWIDTH`] others (a body that may touch every element of a
+/// beam, a sliding joint's arc length), then those coupled with the border only (a body's
+/// driving constraints); the band is the rest in Cuthill–McKee order (breadth first from an
+/// unknown of least degree, neighbours by increasing degree), which follows a beam's chain of
+/// nodes and places each joint's multipliers beside the coordinates they hold.
+#[derive(Clone, Debug)]
+pub struct BandLayout {
+    /// Unknown at each position: the band's, then the border's.
+    order: Vec<usize>,
+    band: usize,
+    kl: usize,
+    ku: usize,
+}
+
+impl BandLayout {
+    /// The layout of `pattern`; None when its band is wider than [`MAX_BANDWIDTH`], its border
+    /// larger than [`MAX_BORDER`] or its band smaller than its border.
+    pub fn new(pattern: &SparsityPattern) -> Option<Self> {
+        let n = pattern.dim();
+        let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (r, c) in pattern.entries().filter(|(r, c)| r != c) {
+            neighbours[r].push(c);
+            neighbours[c].push(r);
+        }
+        for list in &mut neighbours {
+            list.sort_unstable();
+            list.dedup();
+        }
+        let mut border: Vec<bool> = neighbours.iter().map(|l| l.len() > 2 * MAX_BANDWIDTH).collect();
+        loop {
+            let held =
+                (0..n).filter(|&u| !border[u] && !neighbours[u].is_empty() && neighbours[u].iter().all(|&w| border[w]));
+            let held: Vec<usize> = held.collect();
+            if held.is_empty() {
+                break;
+            }
+            for u in held {
+                border[u] = true;
+            }
+        }
+        let mut order = Vec::with_capacity(n);
+        let mut visited = border.clone();
+        let degree = |u: usize| neighbours[u].len();
+        while let Some(start) = (0..n).filter(|&u| !visited[u]).min_by_key(|&u| degree(u)) {
+            visited[start] = true;
+            let mut head = order.len();
+            order.push(start);
+            while head < order.len() {
+                let u = order[head];
+                head += 1;
+                let mut next: Vec<usize> = neighbours[u].iter().copied().filter(|&w| !visited[w]).collect();
+                next.sort_by_key(|&w| (degree(w), w));
+                for &w in &next {
+                    visited[w] = true;
+                }
+                order.extend(next);
+            }
+        }
+        let band = order.len();
+        order.extend((0..n).filter(|&u| border[u]));
+        if n - band > MAX_BORDER || band < n - band {
+            return None;
+        }
+        let mut position = vec![0; n];
+        for (k, &u) in order.iter().enumerate() {
+            position[u] = k;
+        }
+        let (mut kl, mut ku) = (0, 0);
+        for (r, c) in pattern.entries() {
+            let (i, j) = (position[r], position[c]);
+            if i < band && j < band {
+                kl = kl.max(i.saturating_sub(j));
+                ku = ku.max(j.saturating_sub(i));
+            }
+        }
+        (kl <= MAX_BANDWIDTH && ku <= MAX_BANDWIDTH).then_some(BandLayout { order, band, kl, ku })
+    }
+
+    /// Sub- and superdiagonals of the band.
+    pub fn bandwidth(&self) -> (usize, usize) {
+        (self.kl, self.ku)
+    }
+
+    /// Number of unknowns in the band and in the border.
+    pub fn sizes(&self) -> (usize, usize) {
+        (self.band, self.order.len() - self.band)
+    }
+}
+
+/// LU of bordered band matrices sharing one pattern and layout; the blocks are allocated once.
+pub struct BorderedLu {
+    pattern: SparsityPattern,
+    layout: BandLayout,
+    /// The block and position of each stored entry of the pattern.
+    blocks: Vec<Block>,
+    p: BandLu,
+    /// B, column-major (band rows × border columns), then P⁻¹B in the nonzero columns.
+    right: Vec<f64>,
+    /// Whether each border column of B has a nonzero entry.
+    coupled: Vec<bool>,
+    /// C as (border row, band column, value).
+    below: Vec<(usize, usize, f64)>,
+    /// S = D − C P⁻¹ B in the order of a dense pattern, column by column.
+    schur_values: Vec<f64>,
+    schur: DenseLu,
+    /// Work vector in layout order.
+    work: Vec<f64>,
+    /// The probe's right-hand side and solution.
+    probe: (Vec<f64>, Vec<f64>),
+    factored: bool,
+}
+
+impl BorderedLu {
+    /// Blocks and workspaces for matrices with `pattern` split as `layout` says.
+    pub fn new(pattern: &SparsityPattern, layout: BandLayout) -> Self {
+        let (nb, m) = (layout.band, layout.order.len() - layout.band);
+        let mut position = vec![0; layout.order.len()];
+        for (k, &u) in layout.order.iter().enumerate() {
+            position[u] = k;
+        }
+        let p = BandLu::new(
+            nb,
+            pattern
+                .entries()
+                .map(|(r, c)| (position[r], position[c]))
+                .filter(|&(i, j)| i < nb && j < nb),
+        );
+        let blocks = pattern
+            .entries()
+            .map(|(r, c)| {
+                let (i, j) = (position[r], position[c]);
+                match (i < nb, j < nb) {
+                    (true, true) => Block::Band(p.index(i, j)),
+                    (true, false) => Block::Right(i, j - nb),
+                    (false, true) => Block::Below(i - nb, j),
+                    (false, false) => Block::Corner(i - nb, j - nb),
+                }
+            })
+            .collect();
+        let corner = SparsityPattern::new(m, (0..m).flat_map(|r| (0..m).map(move |c| (r, c))));
+        let n = pattern.dim();
+        BorderedLu {
+            pattern: pattern.clone(),
+            p,
+            probe: (vec![0.0; n], vec![0.0; n]),
+            right: vec![0.0; nb * m],
+            coupled: vec![false; m],
+            below: Vec::new(),
+            schur_values: vec![0.0; m * m],
+            schur: DenseLu::new(&corner),
+            work: vec![0.0; nb + m],
+            blocks,
+            layout,
+            factored: false,
+        }
+    }
+
+    /// Factorization of the matrix with `values` (in pattern order): P = LU, then S = D − C P⁻¹B
+    /// and its LU. Singular when P or S is, or when the factors fail the probe.
+    pub fn factorize(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
+        self.factored = false;
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(LinearSolveError::Singular);
+        }
+        let nb = self.layout.band;
+        let m = self.coupled.len();
+        self.p.clear();
+        self.right.fill(0.0);
+        self.schur_values.fill(0.0);
+        self.below.clear();
+        for (&block, &v) in self.blocks.iter().zip(values) {
+            match block {
+                Block::Band(k) => self.p.storage_mut()[k] = v,
+                Block::Right(i, j) => self.right[j * nb + i] = v,
+                Block::Below(i, j) if v != 0.0 => self.below.push((i, j, v)),
+                Block::Below(..) => {}
+                Block::Corner(i, j) => self.schur_values[j * m + i] = v,
+            }
+        }
+        self.p.factorize()?;
+        for (j, coupled) in self.coupled.iter_mut().enumerate() {
+            let column = &mut self.right[j * nb..(j + 1) * nb];
+            *coupled = column.iter().any(|&x| x != 0.0);
+            if *coupled {
+                self.p.solve_in_place(column);
+            }
+        }
+        for &(i, k, c) in &self.below {
+            for j in (0..m).filter(|&j| self.coupled[j]) {
+                self.schur_values[j * m + i] -= c * self.right[j * nb + k];
+            }
+        }
+        if m > 0 {
+            self.schur.factorize(&self.schur_values)?;
+        }
+        self.factored = true;
+        if self.probe_backward_error(values) > BACKWARD_ERROR_LIMIT {
+            self.factored = false;
+            return Err(LinearSolveError::Singular);
+        }
+        Ok(())
+    }
+
+    /// The matrices' pattern.
+    pub fn pattern(&self) -> &SparsityPattern {
+        &self.pattern
+    }
+
+    /// Componentwise backward error of the solution of A x = A p, p = (1, 8/7, …, 13/7, 1, …).
+    fn probe_backward_error(&mut self, values: &[f64]) -> f64 {
+        let (mut b, mut x) = std::mem::take(&mut self.probe);
+        b.fill(0.0);
+        self.pattern
+            .for_each(values, |r, c, v| b[r] += v * (1.0 + (c % 7) as f64 / 7.0));
+        x.copy_from_slice(&b);
+        let error = if self.solve_in_place(&mut x).is_ok() {
+            // residual and scale in one pass: r = A x̂ − b, s = |A| |x̂| + |b|
+            let mut residual: Vec<f64> = b.iter().map(|v| -v).collect();
+            let mut scale: Vec<f64> = b.iter().map(|v| v.abs()).collect();
+            self.pattern.for_each(values, |r, c, v| {
+                residual[r] += v * x[c];
+                scale[r] += (v * x[c]).abs();
+            });
+            residual
+                .iter()
+                .zip(&scale)
+                .fold(0.0f64, |m, (r, s)| m.max(if *s > 0.0 { r.abs() / s } else { r.abs() }))
+        } else {
+            f64::INFINITY
+        };
+        self.probe = (b, x);
+        error
+    }
+
+    /// Solves A x = b in place: z = P⁻¹b₁, y = S⁻¹(b₂ − C z), x₁ = z − P⁻¹B y.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinearSolveError> {
+        assert!(self.factored, "solve before a successful factorization");
+        let nb = self.layout.band;
+        for (w, &u) in self.work.iter_mut().zip(&self.layout.order) {
+            *w = rhs[u];
+        }
+        let (z, y) = self.work.split_at_mut(nb);
+        self.p.solve_in_place(z);
+        if !y.is_empty() {
+            for &(i, k, c) in &self.below {
+                y[i] -= c * z[k];
+            }
+            self.schur.solve_in_place(y)?;
+            for (j, &yj) in y.iter().enumerate() {
+                if self.coupled[j] && yj != 0.0 {
+                    for (x, x_j) in z.iter_mut().zip(&self.right[j * nb..(j + 1) * nb]) {
+                        *x -= x_j * yj;
+                    }
+                }
+            }
+        }
+        for (&w, &u) in self.work.iter().zip(&self.layout.order) {
+            rhs[u] = w;
+        }
+        if rhs.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(LinearSolveError::Singular)
+        }
+    }
+}
