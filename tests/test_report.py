@@ -290,7 +290,12 @@ def test_report_of_a_model_with_every_kind_of_item(tmp_path: Path) -> None:
     """The model file that uses every item (three beams, one with a corner, bodies, all joints, loads, springs,
     sensors): every joint, load and spring is listed, and the ParaView points are every beam's evaluation points."""
     model = load_model_file(Path(__file__).parent / "model_files" / "all_items.toml").build()
-    result = model.simulate(0.05, fm.SolverOptions(dt=5e-4, output_interval=5e-3), results_file=tmp_path / "results.h5")
+    # dt = 2.5e-4 s resolves the strip's impacts on its stop (k = 1e8 N/m²); at 5e-4 s the run warns that they
+    # are under-resolved, rejects a fifth of its steps there, and whether the halvings get through depends on
+    # round-off
+    result = model.simulate(
+        0.05, fm.SolverOptions(dt=2.5e-4, output_interval=5e-3), results_file=tmp_path / "results.h5"
+    )
     (tmp_path / "run.json").write_text(json.dumps(run_json()))
     html = write_report(tmp_path).read_text()
     spec = model.to_spec()

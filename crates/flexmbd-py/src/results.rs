@@ -87,6 +87,7 @@ pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult
     s.set_item("error_rejections", r.stats.error_rejections)?;
     s.set_item("newton_iterations", r.stats.newton_iterations)?;
     s.set_item("jacobian_evaluations", r.stats.jacobian_evaluations)?;
+    s.set_item("contact_updates", r.stats.contact_updates)?;
     s.set_item("smallest_step", r.stats.smallest_step)?;
     s.set_item("largest_step", r.stats.largest_step)?;
     let rejections = PyList::empty(py);

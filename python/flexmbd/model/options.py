@@ -18,8 +18,7 @@ LinearSolver = Literal["auto", "banded", "dense", "sparse"]
 chains of nodes and the joints beside them, the rest — bodies coupled with many elements, sliding coordinates —
 eliminated through a small dense Schur complement; the sparse LU where the model has no narrow band, in statics, and
 for the rest of a run once a matrix fails its accuracy probe), or "auto" (dense up to ``DENSE_LIMIT`` unknowns when
-every Newton iteration factorizes — full Newton, statics —; otherwise in dynamics banded with full Newton or where
-bodies are coupled with many elements, sparse in the rest: where each was measured faster)."""
+every Newton iteration factorizes — full Newton, statics —; otherwise banded in dynamics and sparse in statics)."""
 DENSE_LIMIT: int = _core.DENSE_LIMIT
 
 

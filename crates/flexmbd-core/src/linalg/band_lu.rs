@@ -30,6 +30,8 @@ pub struct BandLu {
     /// they happen.
     first_row: Vec<usize>,
     u_top: Vec<usize>,
+    /// 1 / U(j, j): a product in the back substitution instead of a division on its chain.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandLu {
@@ -61,6 +63,7 @@ impl BandLu {
             row_reach,
             first_row,
             u_top: vec![0; n],
+            inverse_diagonal: vec![0.0; n],
         }
     }
 
@@ -124,10 +127,11 @@ impl BandLu {
                     self.ab.swap(a, b);
                 }
             }
+            let inverse = 1.0 / self.ab[diag];
+            self.inverse_diagonal[j] = inverse;
             if km == 0 {
                 continue;
             }
-            let inverse = 1.0 / self.ab[diag];
             for x in &mut self.ab[diag + 1..=diag + km] {
                 *x *= inverse;
             }
@@ -166,7 +170,7 @@ impl BandLu {
             }
         }
         for j in (0..n).rev() {
-            b[j] /= self.ab[j * ld + kv];
+            b[j] *= self.inverse_diagonal[j];
             let bj = b[j];
             if bj != 0.0 {
                 let top = self.u_top[j];

@@ -1,8 +1,15 @@
-//! LU of a bordered band matrix [P B; C D]: P, the beams' nodal coordinates in their order, is a
-//! band matrix ([`BandLu`]); the border (rigid bodies, sliding coordinates, multipliers) is
-//! eliminated through the Schur complement S = D − C P⁻¹ B, a small dense matrix ([`DenseLu`]).
-//! A border column of B that is zero at this matrix (a body that touches no element now, in a
-//! pattern that allows every element) costs nothing.
+//! LU of a bordered band matrix [P B; C D]: P, the beams' nodes and the joints beside them in
+//! the order of [`BandLayout`], is a band matrix ([`BandLu`]); the border (bodies coupled with many
+//! elements, sliding coordinates) is eliminated through the Schur complement S = D − C P⁻¹ B, a
+//! small dense matrix ([`DenseLu`]). A border column of B that is zero at this matrix (a body that
+//! touches no element now, in a pattern that allows every element) costs nothing.
+//!
+//! The factors are accepted when they solve a probe system A x = A p to a componentwise backward
+//! error max |A x̂ − b|ᵢ / (|A| |x̂| + |b|)ᵢ within [`BACKWARD_ERROR_LIMIT`]. Elimination through
+//! the Schur complement is unstable where P is ill-conditioned, and such factors fail the test: a
+//! band part held only by the border (a stiff beam hung on a body: its rigid motion stiff against
+//! nothing but its mass), or a body in the border welded to a beam, whose weld's multipliers then
+//! carry the beam's stiffness into S (a probe error of 0.12 where faer's sparse LU has 4e-11).
 
 use super::{BandLu, DenseLu, LinearSolveError, SparsityPattern};
 
@@ -14,10 +21,14 @@ pub const MAX_BANDWIDTH: usize = 32;
 /// its dense LU.
 pub const MAX_BORDER: usize = 128;
 
-/// Largest backward error of the probe solution (see the module's documentation). Measured on
-/// the seed model with 512 elements at dt = 1e-4 s: 2e-8, where faer's sparse LU gives the same
-/// order; factors of a band part singular to round-off are wrong in the leading digits.
-pub const BACKWARD_ERROR_LIMIT: f64 = 1e-6;
+/// Largest backward error of the probe solution (see the module's documentation). The Newton
+/// systems are badly scaled (stiffness rows of 1e17 beside constraint rows of 1), and an LU's
+/// componentwise backward error then depends on its elimination order: on the contact benchmark's
+/// band sunk 20 µm into its rollers, faer's dense LU gives 6e-12, its sparse LU 1.9e-2 and the
+/// band LU 3.7e-3 — all good enough for Newton's method, whose residual is exact. What the limit
+/// catches is the Schur complement's instability (0.12 in the case of the module's documentation,
+/// O(1) where P is singular to round-off).
+pub const BACKWARD_ERROR_LIMIT: f64 = 1e-2;
 
 /// Where a stored entry of the pattern goes.
 #[derive(Clone, Copy, Debug)]
@@ -234,6 +245,11 @@ impl BorderedLu {
             return Err(LinearSolveError::Singular);
         }
         Ok(())
+    }
+
+    /// Number of unknowns in the border.
+    pub fn border(&self) -> usize {
+        self.coupled.len()
     }
 
     /// The matrices' pattern.

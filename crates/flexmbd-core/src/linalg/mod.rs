@@ -30,13 +30,11 @@ pub enum LinearSolveError {
 #[serde(rename_all = "snake_case")]
 pub enum LinearSolver {
     /// Dense up to [`DENSE_LIMIT`] unknowns when every Newton iteration factorizes (full
-    /// Newton, statics); otherwise, in dynamics, banded where the model has a band layout and
-    /// either every iteration factorizes or the layout has a border; sparse in the rest. Measured
-    /// with 512 elements: the banded factorization takes a quarter of the sparse one's time
-    /// (seed model, full Newton: 1.78 against 2.86 ms per step), with bodies coupled with every
-    /// element a tenth (contact benchmark, bodies: 0.76 against 1.51 ms per step); its solve is
-    /// a little slower, so that with modified Newton and no border, where solves dominate, the
-    /// sparse path is 2–3 % faster.
+    /// Newton, statics); otherwise banded where the model has a band layout (dynamics), sparse
+    /// where it has none. Measured with 512 elements: the banded factorization takes 0.39 of the
+    /// sparse one's time on the band of `benches/contact_cost.py` (280 against 720 µs, probe
+    /// included), its solve 1.06 (35 against 33 µs); with bodies coupled with every element the
+    /// sparse LU's factors fill, and the whole step takes half the time.
     #[default]
     Auto,
     /// Sparse LU (cost linear in the size of a beam chain).
@@ -44,7 +42,8 @@ pub enum LinearSolver {
     /// Dense LU (cost cubic in the number of unknowns).
     Dense,
     /// Bordered band LU ([`BorderedLu`]) where the model has a band layout, sparse where it has
-    /// none; a matrix whose band part is singular is solved with the sparse LU.
+    /// none; once it fails a matrix (a zero pivot, or its probe), the sparse LU factorizes that
+    /// matrix and the rest of the run.
     Banded,
 }
 
@@ -85,11 +84,7 @@ impl Lu {
         match (choice, band) {
             (LinearSolver::Dense, _) => Lu::Dense(DenseLu::new(pattern)),
             (LinearSolver::Auto, _) if small => Lu::Dense(DenseLu::new(pattern)),
-            (LinearSolver::Auto, Some(layout)) if every_iteration || layout.sizes().1 > 0 => Lu::Banded {
-                lu: Box::new(BorderedLu::new(pattern, layout.clone())),
-                fallback: None,
-            },
-            (LinearSolver::Banded, Some(layout)) => Lu::Banded {
+            (LinearSolver::Auto | LinearSolver::Banded, Some(layout)) => Lu::Banded {
                 lu: Box::new(BorderedLu::new(pattern, layout.clone())),
                 fallback: None,
             },
@@ -128,6 +123,29 @@ impl Lu {
     /// True for the dense factorization.
     pub fn is_dense(&self) -> bool {
         matches!(self, Lu::Dense(_))
+    }
+
+    /// The sparse LU for the rest of the run in place of the band LU (no change for the others);
+    /// the next call factorizes.
+    pub fn fall_back(&mut self) {
+        if let Lu::Banded {
+            lu,
+            fallback: fallback @ None,
+        } = self
+        {
+            *fallback = Some(Box::new(SparseLu::new(lu.pattern())));
+        }
+    }
+
+    /// True when a factorization costs about as much as a Newton iteration: a band LU without a
+    /// border (for 2056 unknowns 280 µs, where the residual and a solve take 220), or a dense LU
+    /// of a small system.
+    pub fn refactorization_is_cheap(&self) -> bool {
+        match self {
+            Lu::Dense(_) => true,
+            Lu::Sparse(_) => false,
+            Lu::Banded { lu, fallback } => fallback.is_none() && lu.border() == 0,
+        }
     }
 
     /// True for the bordered band factorization.
@@ -227,14 +245,12 @@ mod tests {
     }
 
     #[test]
-    fn auto_is_banded_where_there_is_a_band_layout_and_full_newton_or_a_border() {
+    fn auto_is_banded_where_there_is_a_band_layout() {
         let chain = SparsityPattern::new(DENSE_LIMIT + 1, (0..DENSE_LIMIT).map(|i| (i, i + 1)));
         let band = BandLayout::new(&chain).unwrap();
-        assert!(Lu::new(&chain, Some(&band), LinearSolver::Auto, true).is_banded());
-        assert!(!Lu::new(&chain, Some(&band), LinearSolver::Auto, false).is_banded());
-        let bordered = bordered_chain(4);
-        let with_border = BandLayout::new(&bordered).unwrap();
-        assert!(Lu::new(&bordered, Some(&with_border), LinearSolver::Auto, false).is_banded());
+        for every_iteration in [true, false] {
+            assert!(Lu::new(&chain, Some(&band), LinearSolver::Auto, every_iteration).is_banded());
+        }
         assert!(!Lu::new(&chain, None, LinearSolver::Auto, false).is_banded());
         assert!(!Lu::new(&chain, None, LinearSolver::Banded, false).is_banded());
     }

@@ -101,13 +101,21 @@ pub(super) struct Integrator<'a> {
     system: &'a System,
     opts: &'a DynamicOptions,
     pub(super) method: GeneralizedAlpha,
-    lu: Lu,
+    pub(super) lu: Lu,
     values: Vec<f64>,
+    /// The factorized matrix without its contact tangents (empty without contacts): a change of
+    /// the touching set updates only those.
+    base_values: Vec<f64>,
     r: Vec<f64>,
     /// Step size the current factorization was built for (None: no valid factorization).
     pub(super) factored_for: Option<f64>,
     /// The contacts touching where the factorized matrix was formed (see [`System::touching_contacts`]).
     formed_contacts: Option<u64>,
+    /// The last step needed more than two iterations with contacts, and a factorization costs
+    /// about an iteration: the next step starts with its contact tangents updated. (On the contact
+    /// benchmark's band this takes 2.33 iterations per step to 2.04 for 0.08 updates; where bodies
+    /// in the border make each update cost several iterations, it is not done.)
+    contacts_stale: bool,
     pub(super) stats: SolverStats,
     pub(super) last_residual: f64,
     /// Newton contraction rate observed last, used to judge a first iteration.
@@ -134,9 +142,15 @@ impl<'a> Integrator<'a> {
                 !opts.newton.modified,
             ),
             values: vec![0.0; system.pattern.nnz()],
+            base_values: if system.contacts.is_empty() {
+                Vec::new()
+            } else {
+                vec![0.0; system.pattern.nnz()]
+            },
             r: vec![0.0; system.dim()],
             factored_for: None,
             formed_contacts: None,
+            contacts_stale: false,
             stats: SolverStats {
                 smallest_step: opts.dt,
                 ..SolverStats::default()
@@ -152,6 +166,20 @@ impl<'a> Integrator<'a> {
     fn factorize(&mut self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, c: MatrixCoefficients) -> bool {
         self.system.iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values);
         self.stats.jacobian_evaluations += 1;
+        if !self.base_values.is_empty() {
+            self.base_values.copy_from_slice(&self.values);
+            self.system
+                .add_contact_tangents(q, v, -c.stiffness, -c.damping, &mut self.base_values);
+        }
+        self.lu.factorize(&self.values).is_ok()
+    }
+
+    /// The factorized matrix's contact tangents replaced by those at (q, q̇), the rest kept.
+    fn update_contacts(&mut self, q: &[f64], v: &[f64], c: MatrixCoefficients) -> bool {
+        self.values.copy_from_slice(&self.base_values);
+        self.system
+            .add_contact_tangents(q, v, c.stiffness, c.damping, &mut self.values);
+        self.stats.contact_updates += 1;
         self.lu.factorize(&self.values).is_ok()
     }
 
@@ -271,6 +299,8 @@ impl<'a> Integrator<'a> {
         let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified;
         for iteration in 0..=self.opts.newton.max_iterations {
             if increment_converged && self.accept(s, next, t) {
+                self.contacts_stale =
+                    iteration > 2 && !self.base_values.is_empty() && self.lu.refactorization_is_cheap();
                 return true;
             }
             let touching = sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
@@ -283,8 +313,21 @@ impl<'a> Integrator<'a> {
                 return false;
             }
             self.stats.newton_iterations += 1;
-            // a contact that closed or opened since the matrix was formed: a new one at this iterate
-            refresh |= touching != self.formed_contacts;
+            // a contact that closed or opened since the matrix was formed, or contact tangents that
+            // cost the last step a third iteration: the tangents at this iterate, the rest kept (a
+            // whole new matrix when one is due anyway)
+            let stale = iteration == 0 && self.contacts_stale;
+            if !refresh && (touching != self.formed_contacts || stale) {
+                if !self.update_contacts(&next.q, &next.v, coefficients) {
+                    self.factored_for = None;
+                    self.failure = NewtonFailure::Singular;
+                    return false;
+                }
+                formed_at = Some(iteration);
+                self.formed_contacts = touching;
+                previous_error = f64::INFINITY;
+                self.last_rate = 0.5;
+            }
             if refresh {
                 if !self.factorize(&next.q, &next.v, &next.lambda, t, coefficients) {
                     self.factored_for = None;

@@ -15,6 +15,9 @@ pub struct SolverStats {
     pub newton_iterations: usize,
     /// Iteration-matrix evaluations, each followed by a numeric LU factorization.
     pub jacobian_evaluations: usize,
+    /// Contact updates of a kept iteration matrix (its contact tangents at a new touching set,
+    /// the rest kept), each followed by a numeric LU factorization.
+    pub contact_updates: usize,
     /// Smallest accepted step size [s].
     pub smallest_step: f64,
     /// Largest accepted step size [s].

@@ -204,6 +204,9 @@ pub fn simulate(
                 cause: RejectionCause::Newton,
             });
             integrator.factored_for = None;
+            // the band LU's factors pass a lenient accuracy probe (see BorderedLu): after a failed
+            // step the sparse LU takes over, pivoting across the whole matrix
+            integrator.lu.fall_back();
             easy_steps = 0;
             h_nominal = 0.5 * h;
             if h_nominal < min_step {

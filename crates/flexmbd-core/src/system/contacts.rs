@@ -144,7 +144,7 @@ impl System {
     }
 
     /// Adds c_K (−∂Q/∂q) + c_C (−∂Q/∂q̇) of every contact to the iteration matrix `values`.
-    pub(super) fn add_contact_tangents(&self, q: &[f64], v: &[f64], stiffness: f64, damping: f64, values: &mut [f64]) {
+    pub fn add_contact_tangents(&self, q: &[f64], v: &[f64], stiffness: f64, damping: f64, values: &mut [f64]) {
         if self.contacts.is_empty() {
             return;
         }

@@ -313,8 +313,10 @@ fn banded_sparse_and_dense_factorizations_give_the_same_motion() {
 
 #[test]
 fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sparse_lu() {
-    use crate::linalg::{LinearSolver, Lu};
-    // the pendulum's tip body also a roller under the beam, which its contact may touch anywhere
+    use crate::linalg::{BorderedLu, LinearSolver, Lu};
+    // the pendulum's tip body also a roller under the beam, which its contact may touch anywhere:
+    // the body goes to the border, its weld's multipliers stay in the band, and the Schur
+    // complement fails its probe (see BorderedLu), so that the sparse LU takes over
     let mut spec = flexible_pendulum();
     spec.contacts.push(ContactSpec {
         name: "roller".into(),
@@ -354,6 +356,9 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
         lu.solve_in_place(&mut solution).unwrap();
         solution
     };
+    assert!(BorderedLu::new(&system.pattern, layout.clone())
+        .factorize(&values)
+        .is_err());
     let (banded, sparse) = (solve(LinearSolver::Banded), solve(LinearSolver::Sparse));
     let difference = banded
         .iter()
