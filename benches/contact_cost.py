@@ -28,8 +28,9 @@ Decomposition: from bare and bare-full, per step w = b·(Newton iterations) + c�
 iteration with a kept matrix (residual + solve), c that of forming and factorizing a matrix. For each configuration
 with contacts, b·n + c·m at its own counts is what the same iterations and matrices would cost without contact; the
 rest is the contacts' own evaluation (looking for touching elements, forces, tangents, the touching fingerprint
-Newton's method compares) plus, with rollers on bodies, the dearer factorization of a matrix whose pattern couples
-every element with the ten bodies.
+Newton's method compares) and the contact updates of the kept matrix (its contact tangents and a factorization,
+``stats["contact_updates"]``) plus, with rollers on bodies, the dearer solves of a matrix whose border holds the ten
+bodies.
 
 Each contact has a contact sensor (gap, forces, contact point at every output); --no-sensors leaves them out.
 
@@ -123,6 +124,7 @@ class Runs:
     rejected: int = 0
     newton: int = 0
     matrices: int = 0
+    contact_updates: int = 0
     walls: list[float] = field(default_factory=list)
     normal: list[float] = field(default_factory=list)
     gap: list[float] = field(default_factory=list)
@@ -146,10 +148,10 @@ def run(config: str, t_end: float, sensors: bool, runs: Runs) -> float:
     """One run of ``config``: records its counters (checked to repeat) and returns its wall time [s]."""
     result = band_model(config, sensors).simulate(t_end, options(config))
     s = result.stats
-    counts = (s["steps"], s["rejected_steps"], s["newton_iterations"], s["jacobian_evaluations"])
-    if runs.walls and counts != (runs.steps, runs.rejected, runs.newton, runs.matrices):
+    counts = (s["steps"], s["rejected_steps"], s["newton_iterations"], s["jacobian_evaluations"], s["contact_updates"])
+    if runs.walls and counts != (runs.steps, runs.rejected, runs.newton, runs.matrices, runs.contact_updates):
         raise RuntimeError(f"{config}: the counters changed between repeats: {counts}")
-    runs.steps, runs.rejected, runs.newton, runs.matrices = counts
+    runs.steps, runs.rejected, runs.newton, runs.matrices, runs.contact_updates = counts
     if config in WITHOUT and sensors:
         runs.normal = [float(result.sensors[f"touch{k}_normal_force"][-1]) for k in range(ROLLERS)]
         runs.gap = [float(result.sensors[f"touch{k}_gap"][-1]) for k in range(ROLLERS)]
@@ -180,10 +182,10 @@ def report(runs: dict[str, Runs], t_end: float, repeats: int) -> None:
         f"modified Newton (bare-full: full); medians of {repeats} interleaved repeats\n"
     )
     print(
-        "| configuration | steps | rejected | Newton it./step | matrices/step | wall [s] | µs/step | µs/Newton it. | "
-        "per step vs without | per Newton it. vs without |"
+        "| configuration | steps | rejected | Newton it./step | matrices/step | contact updates/step | wall [s] "
+        "| µs/step | µs/Newton it. | per step vs without | per Newton it. vs without |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for config, r in runs.items():
         versus = ["", ""]
         base = runs.get(WITHOUT.get(config, ""))
@@ -195,6 +197,7 @@ def report(runs: dict[str, Runs], t_end: float, repeats: int) -> None:
             ]
         print(
             f"| {config} | {r.steps} | {r.rejected} | {r.newton / r.steps:.3f} | {r.matrices / r.steps:.3f} | "
+            f"{r.contact_updates / r.steps:.3f} | "
             f"{r.wall:.3f} | {r.per_step * 1e6:.0f} | {r.per_iteration * 1e6:.0f} | {versus[0]} | {versus[1]} |"
         )
     matrices = {c: r.matrices / r.steps for c, r in runs.items()}
