@@ -4,7 +4,8 @@
 //! small dense matrix ([`DenseLu`]). A border column of B that is zero at this matrix (a body that
 //! touches no element now, in a pattern that allows every element) costs nothing.
 //!
-//! The factors are accepted when they solve a probe system A x = A p to a componentwise backward
+//! Without a border this is an LU with threshold partial pivoting, as faer's sparse LU is. With
+//! one, the factors are accepted when they solve a probe system A x = A p to a componentwise backward
 //! error max |A x̂ − b|ᵢ / (|A| |x̂| + |b|)ᵢ within [`BACKWARD_ERROR_LIMIT`]. Elimination through
 //! the Schur complement is unstable where P is ill-conditioned, and such factors fail the test: a
 //! band part held only by the border (a stiff beam hung on a body: its rigid motion stiff against
@@ -202,7 +203,7 @@ impl BorderedLu {
     }
 
     /// Factorization of the matrix with `values` (in pattern order): P = LU, then S = D − C P⁻¹B
-    /// and its LU. Singular when P or S is, or when the factors fail the probe.
+    /// and its LU. Singular when P or S is, or when the factors of a bordered matrix fail the probe.
     pub fn factorize(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
         self.factored = false;
         if values.iter().any(|v| !v.is_finite()) {
@@ -240,7 +241,7 @@ impl BorderedLu {
             self.schur.factorize(&self.schur_values)?;
         }
         self.factored = true;
-        if self.probe_backward_error(values) > BACKWARD_ERROR_LIMIT {
+        if m > 0 && self.probe_backward_error(values) > BACKWARD_ERROR_LIMIT {
             self.factored = false;
             return Err(LinearSolveError::Singular);
         }
