@@ -213,16 +213,21 @@ mod tests {
         (band, dense)
     }
 
-    fn check_solves(n: usize, kl: usize, ku: usize, diagonal: f64) {
-        let (mut band, dense) = band_matrix(n, kl, ku, diagonal);
+    /// Largest error of the band LU's solution of A x = A·(sin 0.7i) against that x, A = `dense`.
+    fn solve_error(band: &mut BandLu, dense: &[Vec<f64>]) -> f64 {
         band.factorize().unwrap();
-        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        let x: Vec<f64> = (0..dense.len()).map(|i| (i as f64 * 0.7).sin()).collect();
         let mut b: Vec<f64> = dense
             .iter()
             .map(|row| row.iter().zip(&x).map(|(a, x)| a * x).sum())
             .collect();
         band.solve_in_place(&mut b);
-        let error = b.iter().zip(&x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        b.iter().zip(&x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+    }
+
+    fn check_solves(n: usize, kl: usize, ku: usize, diagonal: f64) {
+        let (mut band, dense) = band_matrix(n, kl, ku, diagonal);
+        let error = solve_error(&mut band, &dense);
         assert!(
             error < 1e-11,
             "n {n} kl {kl} ku {ku} diagonal {diagonal}: error {error}"
@@ -263,14 +268,7 @@ mod tests {
             let at = band.index(i, j);
             band.storage_mut()[at] = dense[i][j];
         }
-        band.factorize().unwrap();
-        let x: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
-        let mut b: Vec<f64> = dense
-            .iter()
-            .map(|row| row.iter().zip(&x).map(|(a, x)| a * x).sum())
-            .collect();
-        band.solve_in_place(&mut b);
-        let error = b.iter().zip(&x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let error = solve_error(&mut band, &dense);
         assert!(error < 1e-10, "error {error}");
     }
 

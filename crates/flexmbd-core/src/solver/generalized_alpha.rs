@@ -163,24 +163,36 @@ impl<'a> Integrator<'a> {
         }
     }
 
+    /// Forms the iteration matrix at (q, q̇, λ, t) and factorizes it (false: singular, the
+    /// factorization and the failure recorded as such); with contacts, keeps it without their
+    /// tangents for [`Self::update_contacts`].
     fn factorize(&mut self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, c: MatrixCoefficients) -> bool {
-        self.system.iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values);
         self.stats.jacobian_evaluations += 1;
-        if !self.base_values.is_empty() {
-            self.base_values.copy_from_slice(&self.values);
-            self.system
-                .add_contact_tangents(q, v, -c.stiffness, -c.damping, &mut self.base_values);
+        if self.base_values.is_empty() {
+            self.system.iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values);
+            return self.factorize_values();
         }
-        self.lu.factorize(&self.values).is_ok()
+        self.system
+            .iteration_matrix_without_contacts(q, v, lambda, t, 1.0, c, &mut self.base_values);
+        self.update_contacts(q, v, c)
     }
 
-    /// The factorized matrix's contact tangents replaced by those at (q, q̇), the rest kept.
+    /// The kept matrix without contact tangents plus the contacts' tangents at (q, q̇), factorized
+    /// as [`Self::factorize`] does.
     fn update_contacts(&mut self, q: &[f64], v: &[f64], c: MatrixCoefficients) -> bool {
         self.values.copy_from_slice(&self.base_values);
         self.system
             .add_contact_tangents(q, v, c.stiffness, c.damping, &mut self.values);
-        self.stats.contact_updates += 1;
-        self.lu.factorize(&self.values).is_ok()
+        self.factorize_values()
+    }
+
+    fn factorize_values(&mut self) -> bool {
+        let factorized = self.lu.factorize(&self.values).is_ok();
+        if !factorized {
+            self.factored_for = None;
+            self.failure = NewtonFailure::Singular;
+        }
+        factorized
     }
 
     /// Consistent initial state: positions and velocities projected onto the constraints
@@ -318,9 +330,8 @@ impl<'a> Integrator<'a> {
             // whole new matrix when one is due anyway)
             let stale = iteration == 0 && self.contacts_stale;
             if !refresh && (touching != self.formed_contacts || stale) {
+                self.stats.contact_updates += 1;
                 if !self.update_contacts(&next.q, &next.v, coefficients) {
-                    self.factored_for = None;
-                    self.failure = NewtonFailure::Singular;
                     return false;
                 }
                 formed_at = Some(iteration);
@@ -330,8 +341,6 @@ impl<'a> Integrator<'a> {
             }
             if refresh {
                 if !self.factorize(&next.q, &next.v, &next.lambda, t, coefficients) {
-                    self.factored_for = None;
-                    self.failure = NewtonFailure::Singular;
                     return false;
                 }
                 self.factored_for = Some(h);

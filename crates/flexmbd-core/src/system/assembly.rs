@@ -291,6 +291,23 @@ impl System {
         c: MatrixCoefficients,
         values: &mut [f64],
     ) {
+        self.iteration_matrix_without_contacts(q, v, lambda, t, load_factor, c, values);
+        self.add_contact_tangents(q, v, c.stiffness, c.damping, values);
+    }
+
+    /// [`Self::iteration_matrix`] without the contacts' tangents (see
+    /// [`Self::add_contact_tangents`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn iteration_matrix_without_contacts(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        lambda: &[f64],
+        t: f64,
+        load_factor: f64,
+        c: MatrixCoefficients,
+        values: &mut [f64],
+    ) {
         if c.mass != 0.0 {
             for (o, m) in values.iter_mut().zip(&self.mass_values) {
                 *o = c.mass * m;
@@ -311,7 +328,6 @@ impl System {
                     values[idx] += c.stiffness * sf.stiffness[(r, col)] + c.damping * sf.damping[(r, col)];
                 }
             }
-            self.add_contact_tangents(q, v, c.stiffness, c.damping, values);
             if c.stiffness != 0.0 {
                 for (l, map) in self.loads.iter().zip(&self.load_map) {
                     if !l.kind.depends_on_state() {

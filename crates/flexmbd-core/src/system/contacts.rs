@@ -145,7 +145,7 @@ impl System {
 
     /// Adds c_K (−∂Q/∂q) + c_C (−∂Q/∂q̇) of every contact to the iteration matrix `values`.
     pub fn add_contact_tangents(&self, q: &[f64], v: &[f64], stiffness: f64, damping: f64, values: &mut [f64]) {
-        if self.contacts.is_empty() {
+        if self.contacts.is_empty() || (stiffness == 0.0 && damping == 0.0) {
             return;
         }
         self.for_each_contact_element(&self.contact_boxes(q), q, v, true, |k, ec| {

@@ -74,7 +74,7 @@ pub struct System {
     element_mass: Vec<Vec<Mat8>>,
     /// Sparsity pattern of the iteration matrix (ndof + ncon rows).
     pub pattern: SparsityPattern,
-    /// The beams' nodal coordinates as the band of the iteration matrix, the rest its border (see
+    /// The iteration matrix's band (the beams' nodes and the joints beside them) and border (see
     /// [`BandLayout`]); None where the band is too wide or the border too large.
     pub band_layout: Option<BandLayout>,
     mass_values: Vec<f64>,

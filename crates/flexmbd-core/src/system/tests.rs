@@ -252,16 +252,13 @@ fn static_stress(
 fn flexible_pendulum() -> ModelSpec {
     let mut spec = cantilever(32, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
     spec.gravity = [0.0, -9.81];
+    let JointSpec::Fixed { a, b, .. } = spec.joints[0].clone() else {
+        unreachable!("the cantilever's clamp")
+    };
     spec.joints[0] = JointSpec::Revolute {
         name: "pivot".into(),
-        a: MarkerSpec::Beam {
-            beam: "beam".into(),
-            arc_length: 0.0,
-        },
-        b: MarkerSpec::Ground {
-            position: [0.0, 0.0],
-            angle: 0.0,
-        },
+        a,
+        b,
     };
     spec.rigid_bodies.push(RigidBodySpec {
         name: "tip".into(),
