@@ -74,12 +74,10 @@ def test_nan_mass_or_inertia(parameter: str) -> None:
 
 
 @pytest.mark.parametrize("parameter", ["mass", "inertia"])
-def test_negative_mass_or_inertia_is_rejected_at_assembly(parameter: str) -> None:
+def test_negative_mass_or_inertia_is_rejected_when_the_body_is_added(parameter: str) -> None:
     values = {"mass": 1.0, "inertia": 1.0, parameter: -1.0}
-    model = fm.Model()
-    model.add_rigid_body("block", values["mass"], values["inertia"], (0.0, 0.0))
     with pytest.raises(fm.ModelError) as info:
-        model.assemble()
+        fm.Model().add_rigid_body("block", values["mass"], values["inertia"], (0.0, 0.0))
     message = str(info.value)
     assert "block" in message
     assert parameter in message
@@ -94,19 +92,20 @@ def test_negative_mass_or_inertia_is_rejected_at_assembly(parameter: str) -> Non
     ],
     ids=["beam", "rigid body", "sensor"],
 )
-def test_duplicate_names(add: Callable[[fm.Model], object]) -> None:
+def test_names_are_unique_within_each_kind_of_item(add: Callable[[fm.Model], object]) -> None:
+    """As in the core and in model files (``[beam.NAME]``, ``[sensor.NAME]``): a beam and a body may share a name,
+    two beams may not."""
     model = _model()
+    add(model)
     with pytest.raises(fm.ModelError) as info:
         add(model)
-    message = str(info.value)
-    assert "already used" in message
-    assert re.search(r"'(block|wire)'", message)
+    assert re.search(r"two .* are named '(block|wire)'; names must be unique", str(info.value))
 
 
 def test_duplicate_joint_name() -> None:
     model = _model()
     model.add_clamp("fix", fm.BeamPoint("wire", 0.0))
-    with pytest.raises(fm.ModelError, match=r"'fix'.*already used"):
+    with pytest.raises(fm.ModelError, match=r"two joints are named 'fix'"):
         model.add_weld("fix", fm.BeamPoint("wire", 1.0), fm.BodyPoint("block"))
 
 
@@ -133,9 +132,8 @@ def test_arc_length_outside_the_beam(use: Callable[[fm.Model, float], object], a
 
 def test_revolute_points_must_coincide() -> None:
     model = _model()
-    model.add_revolute("hinge", fm.BodyPoint("block", (0.0, 0.25)), fm.Ground((1.0, 0.05)))
     with pytest.raises(fm.ModelError) as info:
-        model.assemble()
+        model.add_revolute("hinge", fm.BodyPoint("block", (0.0, 0.25)), fm.Ground((1.0, 0.05)))
     message = str(info.value)
     assert "hinge" in message
     # the body point is at (1.0, 0.25), the ground point at (1.0, 0.05): 0.2 m apart
@@ -254,9 +252,8 @@ def test_the_core_error_fields_travel_as_attributes() -> None:
     model = fm.Model(gravity=(0.0, 0.0))
     model.add_rigid_body("a", 1.0, 0.1, (0.0, 0.0))
     model.add_rigid_body("b", 1.0, 0.1, (1.0, 0.0))
-    model.add_revolute("pin", fm.BodyPoint("a"), fm.BodyPoint("b"))
     with pytest.raises(fm.ModelError) as model_error:
-        model.assemble()
+        model.add_revolute("pin", fm.BodyPoint("a"), fm.BodyPoint("b"))
     assert (model_error.value.item, model_error.value.parameter) == ("pin", "b")
     with pytest.raises(fm.OptionsError) as options_error:
         _unreachable_drive().simulate(1e6, fm.SolverOptions(dt=1e-6))
@@ -287,4 +284,4 @@ def test_states_that_do_not_fit_the_compiled_system_are_refused() -> None:
     ]
     for motion, method, says in cases:
         with pytest.raises(fm.OptionsError, match=re.escape(says)):
-            system.section("FB", *point, motion, method, "exact")
+            system.section("FB", *point, motion, method, "geometric")

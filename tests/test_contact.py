@@ -153,17 +153,13 @@ def test_bad_contacts_get_clear_errors() -> None:
     m = strip()
     with pytest.raises(fm.ModelError, match="must be a Circle"):
         m.add_contact("c", "strip", fm.Ground((0.0, 0.0)), stiffness=1e9)  # type: ignore[arg-type]
-    with pytest.raises(fm.ModelError, match=r"stiffness.*must be a finite number ≥ 0"):
+    with pytest.raises(fm.ModelError, match=r"stiffness.*must be a finite number > 0"):
         m.add_contact("d", "strip", fm.Line(fm.Ground((0.0, -0.01))), stiffness=-1.0)
-    m = strip()
-    m.add_contact("on_beam", "strip", fm.Circle(fm.BeamPoint("strip", 0.2), 0.01), stiffness=1e9)
     with pytest.raises(fm.ModelError, match="on the ground or on a rigid body, not on a beam"):
-        m.solve_static()
-    m = strip()
-    m.add_contact("zero", "strip", fm.Line(fm.Ground((0.0, -0.01))), stiffness=0.0)
+        m.add_contact("on_beam", "strip", fm.Circle(fm.BeamPoint("strip", 0.2), 0.01), stiffness=1e9)
     with pytest.raises(fm.ModelError, match=r"zero.*stiffness"):
-        m.solve_static()
-    m = strip()
-    m.add_contact_sensor("s", "nothing")
+        m.add_contact("zero", "strip", fm.Line(fm.Ground((0.0, -0.01))), stiffness=0.0)
     with pytest.raises(fm.ModelError, match="no contact named 'nothing'"):
-        m.solve_static()
+        m.add_contact_sensor("s", "nothing")
+    assert not m.items["contacts"] and not m.items["sensors"], "a refused item is not kept"
+    m.solve_static()

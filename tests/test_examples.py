@@ -155,7 +155,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
     assert frequencies[1] == pytest.approx(girder, rel=1e-4)
 
     result = model.simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
-    assert result.t[-1] == pytest.approx(1.0) and result.sensors["axle_s"][-1] == pytest.approx(length)
+    assert result.t[-1] == pytest.approx(1.0) and result.sensors["axle_arc_length"][-1] == pytest.approx(length)
     deflection = -np.asarray(result.sensors["mid_deflection"])
     drop = 1.0 - result.body("body")[:, 1]
     exact, exact_drop = moving_oscillator(20.0, result.t, 12)
@@ -182,7 +182,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
         ],
     )
     creep = slow.build().simulate(slow.spec.solver.t_end, slow.spec.solver.options(record_state=False))
-    assert creep.sensors["axle_s"][-1] == pytest.approx(length / 2)
+    assert creep.sensors["axle_arc_length"][-1] == pytest.approx(length / 2)
     assert creep.sensors["mid_stress"][-1] == pytest.approx(estimate, rel=3e-3)
     assert estimate / static - 1 > 3e-3  # the membrane stress is larger than the tolerance
 
@@ -302,7 +302,7 @@ def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() 
     curve = fm.fatigue.parse_sn_curve(settings.sn)
     beam = fm.fatigue.assess_beam(result, settings.beam, curve, t_start=settings.t_start)
     _, worst, _, _ = beam.worst
-    assert -1e-3 < worst - s["feeder_s"][rest] - x_lower < 0.012  # drawn 62 mm: those sections passed the roller
+    assert -1e-3 < worst - s["feeder_arc_length"][rest] - x_lower < 0.012  # drawn 62 mm: passed the roller
     stress = s["flexed"][t >= settings.t_start]
     at = int(np.argmin(np.abs(beam.arc_length - 0.1225)))  # the stress sensor's section
     assert beam.damage[at, 0] == pytest.approx(1 / curve.cycles_to_failure(np.ptp(stress)), rel=0.01)

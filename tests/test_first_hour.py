@@ -23,7 +23,7 @@ def test_tabulated_takes_numpy_arrays_and_a_bad_one_is_named_briefly() -> None:
     bad = fm.Tabulated(["soon"] * 402, list(range(402)))
     with pytest.raises(fm.ModelError) as err:
         seed_model(2).add_force("shaker", fm.BeamPoint("FB", 0.2), (0.0, 1.0), function=bad)
-    assert "is not a time function with numeric parameters" in str(err.value) and len(str(err.value)) < 300
+    assert err.value.item == "shaker" and 'invalid type: string "soon"' in str(err.value) and len(str(err.value)) < 300
 
 
 def test_an_sn_curve_takes_a_float() -> None:
@@ -75,7 +75,7 @@ def test_a_position_relative_to_a_turning_body_is_its_body_coordinate() -> None:
     x, y = 0.2 + 0.3 * result.t, 0.1 - 0.1 * result.t  # free flight of the centre
     np.testing.assert_allclose(result.sensors["seen_x"], y, atol=1e-10)
     np.testing.assert_allclose(result.sensors["seen_y"], -x, atol=1e-10)
-    with pytest.raises(fm.ModelError, match="relative_to is for a position"):
+    with pytest.raises(fm.ModelError, match=r"'v', parameter 'quantity': unknown field `relative_to`"):
         model.add_sensor("v", "velocity", fm.BodyPoint("disc"), relative_to=fm.BodyPoint("disc"))
 
 

@@ -39,7 +39,7 @@ def test_seed_file_is_the_papers_example():
     reference = seed_model(8).to_spec()
     for key in ("gravity", "beams", "rigid_bodies", "joints"):
         assert built[key] == reference[key], key
-    stress = {s["name"]: s["quantity"] for s in built["sensors"] if s["quantity"]["type"] == "beam_stress"}
+    stress = {s["name"]: s["quantity"] for s in built["sensors"] if s["quantity"]["type"] == "stress"}
     assert set(stress) == {"sigma_e1_mid_top", "sigma_e1_mid_bottom"}
     assert stress["sigma_e1_mid_top"]["arc_length"] == pytest.approx(0.4 / 8 / 2, rel=1e-15)
     assert stress["sigma_e1_mid_top"]["fibre"] == pytest.approx(0.5e-3, rel=1e-15)
@@ -288,7 +288,7 @@ def test_duplicate_sensor_columns_are_refused(tmp_path: Path):
     checked, ran = _check_and_run(path, tmp_path)
     for result in (checked, ran):
         assert result.exit_code == 2, (result.stderr, result.exception)
-        assert "field 'sensor.tip_x': the sensor column 'tip_x' is made by sensors 'tip', 'tip_x'" in result.stderr
+        assert "field 'sensor.tip_x': its column 'tip_x' is also a column of sensor 'tip'" in result.stderr
 
 
 # --- regressions: angles and cycles --------------------------------------------------------------------------------
@@ -333,10 +333,10 @@ def test_a_huge_bad_value_is_echoed_cut_short():
 def test_a_stress_fibre_outside_the_section_is_refused():
     """A stress fibre at y = 1.5 mm on a ±0.5 mm section was accepted and gave the stress of no material point."""
     model = seed_model(8)
-    with pytest.raises(fm.ModelError, match=r"sensor 'outside'.*'fibre' = 0.0015 m.*from -0.0005 m .*to 0.0005 m"):
+    with pytest.raises(fm.ModelError, match=r"'outside'.*'quantity.fibre': 0.0015 m.*from -0.0005 m .*to 0.0005 m"):
         model.add_stress_sensor("outside", "FB", 0.1, 1.5e-3)
     model.add_stress_sensor("surface", "FB", 0.1, 0.5e-3)  # the outer fibre itself is allowed
-    with pytest.raises(ModelFileError, match=r"line 58, field 'sensor.sigma_e1_mid_top': .*'fibre' = 0.0015 m") as e:
+    with pytest.raises(ModelFileError, match=r"line 58, field 'sensor.sigma_e1_mid_top': 0.0015 m lies outside") as e:
         load_model_file(SEED_FILE, ['sensor.sigma_e1_mid_top.fibre="1.5 mm"']).build()
     assert e.value.line == 58
 
@@ -367,7 +367,7 @@ HUGE = "0x" + "f" * 5000  # an integer too long to print in decimal (Python conv
 @pytest.mark.parametrize(
     ("path", "override", "says"),
     [
-        (SEED_FILE, f"beam.FB.elements={HUGE}", "field 'beam.FB': its values overflow the floating-point range"),
+        (SEED_FILE, f"beam.FB.elements={HUGE}", "field 'beam.FB': the value is not allowed; it must be a whole number"),
         (FILES / "all_items.toml", f"joint.rod_end.node={HUGE}", "node = <int too large to print> is not allowed"),
         (SEED_FILE, "beam.FB.points=[[-1e308, 0], [1e308, 0]]", "give a length beyond the floating-point range"),
         (SEED_FILE, "beam.FB.points=[[0, 0], [1e308, 0]]", "element count overflows the floating-point range"),

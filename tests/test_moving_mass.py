@@ -114,7 +114,7 @@ def test_a_mass_crossing_a_simply_supported_beam_matches_the_coupled_modal_equat
     c = ratio * CRITICAL
     result = crossing(c)
     t = np.asarray(result.t)
-    np.testing.assert_allclose(result.sensors["wheel_s"], c * t, rtol=0, atol=1e-9 * LENGTH)
+    np.testing.assert_allclose(result.sensors["wheel_arc_length"], c * t, rtol=0, atol=1e-9 * LENGTH)
     np.testing.assert_allclose(result.sensors["wheel_velocity"], c, rtol=1e-9)
     exact = modal_mid_span(c, MASS, t)
     peak = np.abs(exact).max()

@@ -85,9 +85,8 @@ def test_a_driver_that_does_not_start_at_the_initial_configuration_is_refused() 
     """A beam node prescribed at x = 0.5 m that starts at −0.3 m was accepted and the beam silently stretched
     76-fold at t = 0."""
     model = _wire_from(-0.3)
-    model.add_prescribed_node("pull", "wire", 0, "x", fm.Constant(0.5))
     with pytest.raises(fm.ModelError, match=r"pull.*starts at -0\.300000, 8\.000e-1 m away"):
-        model.assemble()
+        model.add_prescribed_node("pull", "wire", 0, "x", fm.Constant(0.5))
     # the same driver shifted to start where the node is, and a body driver that starts on its body, are accepted
     model = _wire_from(-0.3)
     model.add_prescribed_node("pull", "wire", 0, "x", fm.Ramp(start_time=0.0, end_time=1.0, start_value=-0.3))
@@ -100,7 +99,6 @@ def test_a_driver_that_does_not_start_at_the_initial_configuration_is_refused() 
         bad = fm.Model(gravity=(0.0, 0.0))
         bad.add_rigid_body("slider", 1.0, 0.01, (0.0, 1.0), angle=0.2)
         bad.add_prescribed_motion("drive", "slider", theta=fm.Harmonic(amplitude=0.1, frequency=1.0))
-        bad.assemble()
 
 
 def test_flexmbd_run_of_an_unresolved_model_is_not_a_plain_success(tmp_path: Path) -> None:

@@ -38,7 +38,7 @@ def test_a_bead_on_a_spinning_arm_slides_out_as_cosh_and_feels_the_coriolis_forc
     five of the eight elements."""
     omega, r0 = 2.0, 0.2
     result = spinning_arm(omega, r0).simulate(0.8, fm.SolverOptions(dt=1e-3))
-    t, s = result.t, result.sensors["slider_s"]
+    t, s = result.t, result.sensors["slider_arc_length"]
     exact = r0 * np.cosh(omega * t)
     assert exact[-1] > 0.5
     assert np.abs(s - exact).max() < 5e-5 * exact[-1]
@@ -75,7 +75,7 @@ def test_a_block_slides_down_an_incline_with_coulomb_friction(mu: float) -> None
     (ṡ ≫ v_ε) the friction force is μ times the normal force, against the motion, at every output."""
     alpha = math.radians(30.0)
     result = inclined_rail(mu).simulate(0.5, fm.SolverOptions(dt=1e-3))
-    t, s = result.t, result.sensors["slider_s"]
+    t, s = result.t, result.sensors["slider_arc_length"]
     slid = 0.5 * 9.81 * (math.sin(alpha) - mu * math.cos(alpha)) * t**2
     assert np.abs(s - 0.1 - slid).max() < 2e-3 * slid[-1]
     normal, friction = result.sensors["slider_normal_force"], result.sensors["slider_tangential_force"]
@@ -91,7 +91,7 @@ def test_a_block_sticks_when_friction_exceeds_the_slope() -> None:
     result = inclined_rail(0.7).simulate(0.5, fm.SolverOptions(dt=1e-3))
     ratio = math.tan(math.radians(30.0)) / 0.7
     creep = 1e-4 * ratio / math.sqrt(1 - ratio**2)
-    assert result.sensors["slider_s"][-1] - 0.1 == pytest.approx(creep * 0.5, rel=0.05)
+    assert result.sensors["slider_arc_length"][-1] - 0.1 == pytest.approx(creep * 0.5, rel=0.05)
     late = result.t > 0.2
     hold = -2.0 * 9.81 * math.sin(math.radians(30.0))
     assert np.mean(result.sensors["slider_tangential_force"][late]) == pytest.approx(hold, rel=0.02)
@@ -108,7 +108,7 @@ def test_a_prescribed_arc_length_moves_the_point_and_reports_the_driving_force()
     m.add_sliding_joint("drive", fm.BodyPoint("cart"), "rail", position=fm.Expression("0.1 + 0.5*t^2"))
     m.add_sliding_sensor("slider", "drive")
     result = m.simulate(1.0, fm.SolverOptions(dt=1e-3))
-    assert np.abs(result.sensors["slider_s"] - (0.1 + 0.5 * result.t**2)).max() < 1e-12
+    assert np.abs(result.sensors["slider_arc_length"] - (0.1 + 0.5 * result.t**2)).max() < 1e-12
     late = result.t > 0.2
     assert np.mean(result.sensors["slider_tangential_force"][late]) == pytest.approx(1.0, rel=0.01)
     assert np.mean(result.sensors["slider_normal_force"][late]) == pytest.approx(9.81, rel=0.01)
@@ -181,25 +181,20 @@ dt = 1e-3
     loaded = load_model_file(path)
     result = loaded.simulate(record_state=False)
     api = spinning_arm(2.0, 0.2).simulate(0.4, fm.SolverOptions(dt=1e-3))
-    assert np.abs(result.sensors["slider_s"] - api.sensors["slider_s"]).max() < 1e-9
+    assert np.abs(result.sensors["slider_arc_length"] - api.sensors["slider_arc_length"]).max() < 1e-9
 
 
 def test_bad_sliding_joints_get_clear_errors() -> None:
     m = spinning_arm(2.0, 0.2)
     m.add_rigid_body("off", mass=1.0, inertia=1e-3, position=(0.5, 0.1))
-    m.add_sliding_joint("lifted", fm.BodyPoint("off"), "arm")
     with pytest.raises(fm.ModelError, match=r"lifted.*1\.000e-1 m from beam 'arm'.*must start on the beam"):
-        m.simulate(0.01)
-    m = spinning_arm(2.0, 0.2)
-    m.add_sliding_joint("beam_point", fm.BeamPoint("arm", 0.5), "arm")
+        m.add_sliding_joint("lifted", fm.BodyPoint("off"), "arm")
     with pytest.raises(fm.ModelError, match="ground or of a rigid body on a beam, not a beam point"):
-        m.simulate(0.01)
-    m = spinning_arm(2.0, 0.2)
-    with pytest.raises(fm.ModelError, match=r"friction coefficient = -0\.1 must be a finite number ≥ 0"):
+        m.add_sliding_joint("beam_point", fm.BeamPoint("arm", 0.5), "arm")
+    with pytest.raises(fm.ModelError, match=r"'bad', parameter 'friction.coefficient': -0\.1 is not allowed"):
         m.add_sliding_joint("bad", fm.BodyPoint("bead"), "arm", friction=-0.1)
     with pytest.raises(fm.ModelError, match="no sliding joint named 'pivot'"):
         m.add_sliding_sensor("wrong", "pivot")
-        m.simulate(0.01)
 
 
 def test_a_sliding_joint_without_numerical_damping_is_warned_about() -> None:

@@ -84,7 +84,7 @@ def test_exact_and_small_strain_curvature_agree_for_tiny_stretch() -> None:
     model = cantilever(LENGTH, 16, section, steel(youngs_modulus=E))
     model.add_moment("M", fm.BeamPoint("beam", LENGTH), 0.25 * math.pi * E * section.second_moment / LENGTH)
     result = model.solve_static(fm.StaticOptions(load_steps=2))
-    exact = result.barlow_stress("beam", curvature="exact")
+    exact = result.barlow_stress("beam", curvature="geometric")
     small = result.barlow_stress("beam", curvature="small_strain")
     eps = exact.strain[0]
     report("curvature Eq16 vs Eq17, pure moment", max_strain=float(np.max(np.abs(eps))))
@@ -121,7 +121,7 @@ def test_stretched_arc_curvature_ratio() -> None:
             "newton_iterations": 0,
         },
     )
-    exact = state.barlow_stress("beam", curvature="exact")
+    exact = state.barlow_stress("beam", curvature="geometric")
     small = state.barlow_stress("beam", curvature="small_strain")
     ratio = small.curvature[0] / exact.curvature[0]
     report(

@@ -69,7 +69,7 @@ def test_collected_values_equal_those_recomputed_from_each_case_file(swept):
         assert row["tip_y_min"] == y.min() and row["tip_y_final"] == y[-1]
         fatigue = assess_beam(result, "FB", SNCurve.eurocode3(160e6))  # the hot spots, ranked
         for k, (damage, s, _, fibre) in enumerate(fatigue.hot_spots[:3], 1):
-            spot = (row[f"hot_spot_{k}_damage"], row[f"hot_spot_{k}_s"], row[f"hot_spot_{k}_fibre"])
+            spot = (row[f"hot_spot_{k}_damage"], row[f"hot_spot_{k}_arc_length"], row[f"hot_spot_{k}_fibre"])
             assert spot == (damage, s, fibre)
         assert row["damage_per_repeat"] == row["hot_spot_1_damage"] == fatigue.worst[0] > row["hot_spot_3_damage"]
         assert result.t[-1] == pytest.approx(0.25)

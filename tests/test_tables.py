@@ -82,7 +82,7 @@ def test_fatigue_hot_spots_worst_first(result: fm.SimulationResult) -> None:
 
 def test_a_model_and_a_run_show_themselves_in_a_notebook(result: fm.SimulationResult) -> None:
     model_view = result.model._repr_html_()
-    assert "<td>FB</td><td>0.4</td><td>4</td>" in model_view and "1 clamp, 1 fixed" in model_view
+    assert "<td>FB</td><td>0.4</td><td>4</td>" in model_view and "1 clamp, 1 weld" in model_view
     run_view = result._repr_html_()
     assert f"{len(result.t)} outputs" in run_view and "<td>status</td><td>completed</td>" in run_view
     assert f"<td>tip_y</td><td>m</td><td>{result.sensors['tip_y'].min():.6g}</td>" in run_view

@@ -48,9 +48,8 @@ def test_a_bad_expression_is_refused_with_the_place() -> None:
     model = fm.Model()
     model.add_rigid_body("w", 1.0, 1e-3, (0.0, 0.0))
     model.add_pin_to_ground("axle", fm.BodyPoint("w"))
-    model.add_prescribed_motion("drive", "w", theta=fm.Expression("sin(t"))
     with pytest.raises(fm.ModelError, match=r"'drive.theta'.*expression 'sin\(t': expected '\)'"):
-        model.assemble()
+        model.add_prescribed_motion("drive", "w", theta=fm.Expression("sin(t"))
 
 
 def test_the_spline_is_scipy_s_clamped_spline() -> None:

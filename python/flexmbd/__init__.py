@@ -10,9 +10,11 @@ from types import ModuleType
 
 from flexmbd._core import __version__
 from flexmbd.errors import (
+    FatigueInputError,
     FlexmbdError,
     InternalError,
     ModelError,
+    ModelFileError,
     OptionsError,
     OutputError,
     QualityWarning,
@@ -49,6 +51,7 @@ __all__ = [
     "Constant",
     "Contact",
     "Expression",
+    "FatigueInputError",
     "FlexmbdError",
     "Friction",
     "Ground",
@@ -63,6 +66,7 @@ __all__ = [
     "ModalResult",
     "Model",
     "ModelError",
+    "ModelFileError",
     "NewtonSettings",
     "OptionsError",
     "OutputError",

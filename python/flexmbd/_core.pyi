@@ -16,7 +16,6 @@ __all__ = [
     "SNCurve",
     "System",
     "__version__",
-    "check_elements",
     "check_mean_stress",
     "check_options",
     "damage_equivalent_range",
@@ -26,6 +25,7 @@ __all__ = [
     "life_hours",
     "life_repeats",
     "miner_damage",
+    "model_schema",
     "option_defaults",
     "rainflow",
 ]
@@ -44,6 +44,8 @@ class System:
     """A model (the core's model description as a dict) validated and assembled once."""
 
     def __new__(cls, model: dict[str, Any], callables: list[Any] = ...) -> System: ...
+    @staticmethod
+    def check(model: dict[str, Any], callables: list[Any] = ...) -> None: ...
     @property
     def ndof(self) -> int: ...
     @property
@@ -100,7 +102,6 @@ class BeamGeometry:
     def position(self, arc_length: float) -> tuple[float, float]: ...
     def arc_length(self, element: int, xi: float) -> float: ...
 
-def check_elements(item: str, elements: float) -> None: ...
 def evaluate_time_function(function: dict[str, Any], times: _Floats) -> tuple[_Floats, _Floats, _Floats]: ...
 def energy_balance(
     kinetic: _Floats,
@@ -111,6 +112,7 @@ def energy_balance(
     dissipated: _Floats,
 ) -> _Floats: ...
 def option_defaults() -> dict[str, Any]: ...
+def model_schema() -> dict[str, Any]: ...
 def check_options(kind: str, settings: dict[str, Any]) -> None: ...
 
 # fatigue

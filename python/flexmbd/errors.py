@@ -8,6 +8,7 @@ fields of its error as attributes.
   and the criterion that failed with its value (``time``, ``step``, ``residual``). When raised by
   ``Model.simulate`` it carries ``.results``, everything computed up to the last converged output.
 - ``InternalError``: an unexpected failure inside flexmbd (please report it).
+- ``ModelFileError`` (a ``ModelError``): a model file is invalid; ``path``, ``line`` and ``field`` locate it.
 - ``FatigueInputError`` (a ``ValueError``): invalid input to the fatigue functions.
 
 A run stopped with Ctrl-C raises ``KeyboardInterrupt`` carrying ``.results`` in the same way.
@@ -28,11 +29,14 @@ Files (``flexmbd.io.results_file``, ``flexmbd.job``, ``flexmbd.study.sweep``):
 - ``UnfinishedRunWarning``: a results file read back was left by a run that did not finish (killed or still running).
 """
 
+from flexmbd.units import shown
+
 __all__ = [
     "FatigueInputError",
     "FlexmbdError",
     "InternalError",
     "ModelError",
+    "ModelFileError",
     "OptionsError",
     "OutputError",
     "QualityWarning",
@@ -48,12 +52,26 @@ class FlexmbdError(Exception):
 
 
 class ModelError(FlexmbdError, ValueError):
-    """The model is invalid: ``item`` names the beam, body, joint, load, spring or sensor and ``parameter`` its field
-    (each None when the check is not about one)."""
+    """The model is invalid: ``item`` names the beam, body, joint, load, spring, contact or sensor and ``parameter``
+    its field (each None when the check is not about one); ``reason`` is the message without them."""
 
-    def __init__(self, message: str, *, item: str | None = None, parameter: str | None = None) -> None:
+    def __init__(
+        self, message: str, *, item: str | None = None, parameter: str | None = None, reason: str | None = None
+    ) -> None:
         super().__init__(message)
-        self.item, self.parameter = item, parameter
+        self.item, self.parameter, self.reason = item, parameter, message if reason is None else reason
+
+
+class ModelFileError(ModelError):
+    """A model file (or an override of it) is invalid: ``path`` of the file, ``line`` (None when unknown or the
+    value came from an override), ``field`` (dotted), and ``reason``, the message naming the bad value and what is
+    allowed."""
+
+    def __init__(self, message: str, *, path: str = "", line: int | None = None, field: str = "") -> None:
+        located = (path, f"line {line}" if line else "", f"field {shown(field)}" if field else "")
+        where = ", ".join(p for p in located if p)
+        super().__init__(f"{where}: {message}" if where else message, reason=message)
+        self.path, self.line, self.field = path, line, field
 
 
 class OptionsError(FlexmbdError, ValueError):

@@ -5,6 +5,7 @@ mod expression;
 mod spline;
 
 pub use expression::{Expression, Jet, ParseError};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
 
@@ -42,7 +43,7 @@ impl std::fmt::Debug for ExternalFunction {
 }
 
 /// A scalar function of time t [s]; its unit is that of what it scales or prescribes.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum TimeFunction {
     /// f(t) = value.

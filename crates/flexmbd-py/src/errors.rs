@@ -48,9 +48,14 @@ pub fn fatigue_input_error(message: impl Into<String>) -> PyErr {
 pub fn from_core(e: &Error) -> PyErr {
     let message = e.to_string();
     match e {
-        Error::Model { item, parameter, .. } => new_error("ModelError", message, |k| {
+        Error::Model {
+            item,
+            parameter,
+            message: reason,
+        } => new_error("ModelError", message, |k| {
             k.set_item("item", item)?;
-            k.set_item("parameter", parameter)
+            k.set_item("parameter", parameter)?;
+            k.set_item("reason", reason)
         }),
         Error::Options { option, .. } => new_error("OptionsError", message, |k| k.set_item("option", option)),
         Error::Solver {

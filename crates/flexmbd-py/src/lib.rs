@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod callables;
+mod description;
 mod errors;
 mod fatigue;
 mod geometry;
@@ -36,21 +37,21 @@ pub(crate) fn guarded<T>(what: &str, f: impl FnOnce() -> PyResult<T>) -> PyResul
     }
 }
 
-/// Refuses `elements` beam elements for `item` when they cannot fit in memory (`ModelError` with
-/// the estimate), before the model description is built.
+/// The JSON Schema of a model description (the core's types): fields, defaults, docs and the SI
+/// unit of every number under `"unit"`.
 #[pyfunction]
-fn check_elements(item: &str, elements: f64) -> PyResult<()> {
-    flexmbd_core::memory::check_elements(item, elements).map_err(|e| errors::from_core(&e))
+fn model_schema(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    Ok(pythonize::pythonize(py, &flexmbd_core::model::model_schema())?)
 }
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::CompiledSystem>()?;
     m.add_class::<geometry::BeamGeometry>()?;
-    m.add_function(wrap_pyfunction!(check_elements, m)?)?;
     m.add_function(wrap_pyfunction!(time_function::evaluate_time_function, m)?)?;
     m.add_function(wrap_pyfunction!(results::energy_balance, m)?)?;
     m.add_function(wrap_pyfunction!(options::option_defaults, m)?)?;
+    m.add_function(wrap_pyfunction!(model_schema, m)?)?;
     m.add_function(wrap_pyfunction!(options::check_options, m)?)?;
     fatigue::register(m)?;
     m.add("DENSE_LIMIT", flexmbd_core::linalg::DENSE_LIMIT)?;

@@ -1,11 +1,11 @@
 //! `_core.System`: a model compiled once (validated, meshed, its sparsity pattern and element
 //! matrices built) and then called with numpy arrays by the solvers and the post-processing.
 
-use crate::callables::{self, CallableError};
+use crate::callables::CallableError;
+use crate::description::bound_spec;
 use crate::errors::{self, model_error, options_error};
 use crate::{guarded, results::results_dict};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
-use flexmbd_core::model::ModelSpec;
 use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
 use flexmbd_core::system::section_forces::Motion;
 use flexmbd_core::system::stress::StressMethod;
@@ -150,18 +150,20 @@ impl CompiledSystem {
     #[pyo3(signature = (model, callables=Vec::new()))]
     fn new(model: &Bound<'_, PyAny>, callables: Vec<Py<PyAny>>) -> PyResult<Self> {
         guarded("System", || {
-            let spec: ModelSpec =
-                pythonize::depythonize(model).map_err(|e| model_error(format!("model description: {e}")))?;
-            let callable_error = CallableError::default();
-            let functions: Vec<_> = callables
-                .into_iter()
-                .map(|f| callables::external(f, callable_error.clone()))
-                .collect();
-            for f in spec.time_functions() {
-                f.bind(&functions).map_err(model_error)?;
-            }
+            let (spec, callable_error) = bound_spec(model, callables)?;
             let system = System::new(&spec).map_err(|e| errors::from_core(&e))?;
             Ok(CompiledSystem { system, callable_error })
+        })
+    }
+
+    /// Checks `model` (and its `callables`) as the constructor does, without assembling it:
+    /// `ModelError` naming the item and parameter, None when it is valid.
+    #[staticmethod]
+    #[pyo3(signature = (model, callables=Vec::new()))]
+    fn check(model: &Bound<'_, PyAny>, callables: Vec<Py<PyAny>>) -> PyResult<()> {
+        guarded("System.check", || {
+            let (spec, _) = bound_spec(model, callables)?;
+            System::check(&spec).map_err(|e| errors::from_core(&e))
         })
     }
 
@@ -326,7 +328,7 @@ impl CompiledSystem {
 
     /// Section quantities and fibre stresses of a beam at the points (element, ξ) and fibres
     /// y [m] for every state of `motion` (q, q̇, q̈, λ, t); `method` is "equilibrium" or
-    /// "curvature" (N = EAε, M = EIκ), `curvature` "exact" (Eq. 16) or "small_strain" (Eq. 17).
+    /// "curvature" (N = EAε, M = EIκ), `curvature` "geometric" ((r′ × r″)/|r′|³) or "small_strain" (Eq. 17).
     /// Arrays (n_states, n_points) and (n_states, n_points, n_fibres).
     #[allow(clippy::too_many_arguments)]
     fn section<'py>(
@@ -351,11 +353,11 @@ impl CompiledSystem {
                 }
             };
             let curvature = match curvature {
-                "exact" => StressCurvature::Exact,
+                "geometric" => StressCurvature::Geometric,
                 "small_strain" => StressCurvature::SmallStrain,
                 other => {
                     return Err(options_error(format!(
-                        "curvature '{other}' must be 'exact' or 'small_strain'"
+                        "curvature '{other}' must be 'geometric' or 'small_strain'"
                     )))
                 }
             };
@@ -472,9 +474,14 @@ impl CompiledSystem {
         py: Python<'py>,
         coordinates: PyReadonlyArray1<'py, f64>,
         multipliers: PyReadonlyArray1<'py, f64>,
-        n_modes: usize,
+        n_modes: i64,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("modal", || {
+            let n_modes = usize::try_from(n_modes).map_err(|_| {
+                let e =
+                    flexmbd_core::Error::options("n_modes", format!("{n_modes} requested; ask for at least one mode"));
+                errors::from_core(&e)
+            })?;
             let (q, lam) = (coordinates.as_array().to_vec(), multipliers.as_array().to_vec());
             if q.len() != self.system.ndof || lam.len() != self.system.ncon {
                 return Err(options_error(format!(

@@ -10,39 +10,24 @@ from numpy.typing import ArrayLike
 
 from flexmbd import _core
 from flexmbd.errors import ModelError
-from flexmbd.model import checks
-from flexmbd.model.declarations import Declarations, declared
+from flexmbd.model.declarations import Declarations, declared, plain
 from flexmbd.model.handles import Beam, RigidBody
 from flexmbd.model.sections import Material, Section
 
 
 def _beam_velocity(
-    owner: str,
-    points: tuple[tuple[float, float], ...],
     velocity: Sequence[float],
     angular_velocity: float,
     about: Sequence[float] | None,
     node_velocities: ArrayLike | None,
 ) -> dict[str, Any] | None:
     """The core's description of a beam's initial velocity (None: at rest)."""
-    v = checks.vector(owner, "velocity", velocity)
-    w = checks.number(owner, "angular_velocity", angular_velocity)
     if node_velocities is not None:
-        if v != (0.0, 0.0) or w != 0.0 or about is not None:
-            raise ModelError(
-                f"{owner}: give node_velocities or velocity/angular_velocity/about for the initial velocity, not both"
-            )
-        rows = np.asarray(node_velocities, dtype=float)
-        if rows.ndim != 2 or rows.shape[1] != 4:
-            raise ModelError(
-                f"{owner}: parameter 'node_velocities' must have one row (ẋ, ẏ, ẋ′, ẏ′) per node, got an array "
-                f"of shape {rows.shape}"
-            )
-        return {"kind": "nodes", "values": rows.tolist()}
-    if v == (0.0, 0.0) and w == 0.0:
-        return None
-    centre = points[0] if about is None else checks.vector(owner, "about", about)
-    return {"kind": "rigid_body", "translation": list(v), "angular": w, "about": list(centre)}
+        return {"kind": "nodes", "values": plain(np.asarray(node_velocities))}
+    rigid = {"kind": "rigid_body", "translation": plain(velocity), "angular": plain(angular_velocity)}
+    if about is not None:
+        return rigid | {"about": plain(about)}
+    return None if rigid["translation"] == [0.0, 0.0] and rigid["angular"] == 0.0 else rigid
 
 
 class Bodies(Declarations):
@@ -85,34 +70,33 @@ class Bodies(Declarations):
         Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
         belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:
         ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag."""
-        self._claim("beam", name)
-        owner = f"beam '{name}'"
-        if not isinstance(section, Section):
-            raise ModelError(f"{owner}: parameter 'section' must be a Section, got {section!r}")
-        if not isinstance(material, Material):
-            raise ModelError(f"{owner}: parameter 'material' must be a Material, got {material!r}")
-        pts = tuple(checks.vector(owner, f"points[{i}]", p) for i, p in enumerate(points))
-        if not isinstance(elements, int) or isinstance(elements, bool) or elements < 0:
+        rigid = velocity != (0.0, 0.0) or angular_velocity != 0.0 or about is not None
+        if node_velocities is not None and rigid:
             raise ModelError(
-                f"{owner}: parameter 'elements' = {elements!r} must be an integer ≥ {max(1, len(pts) - 1)} "
-                "(at least one element per segment)"
+                f"beam '{name}': give node_velocities or velocity/angular_velocity/about for the initial velocity, "
+                "not both"
             )
-        _core.check_elements(name, float(elements + sum(b.elements for b in self.beams.values())))
-        checks.choice(owner, "axial_strain", axial_strain, ("engineering", "green"))
-        checks.choice(owner, "curvature", curvature, ("material", "geometric"))
-        beam = Beam(name, pts, section, material, _core.BeamGeometry(name, [list(p) for p in pts], elements))
-        initial = _beam_velocity(owner, pts, velocity, angular_velocity, about, node_velocities)
-        natural = None if natural_length is None else checks.number(owner, "natural_length", natural_length)
-        self.beams[name] = beam
-        self._beam_options[name] = {
-            "velocity": initial,
-            "prestrain": checks.number(owner, "prestrain", prestrain),
-            "natural_length": natural,
-            "damping_beta": checks.number(owner, "damping_beta", damping_beta, minimum=0.0),
+        points = plain(points)
+        item = {
+            "name": name,
+            "points": points,
+            "elements": plain(elements),
+            "youngs_modulus": plain(getattr(material, "youngs_modulus", material)),
+            "density": plain(getattr(material, "density", material)),
+            "section": plain(section.to_spec() if isinstance(section, Section) else section),
+            "damping_beta": plain(damping_beta),
             "axial_strain": axial_strain,
             "curvature": curvature,
-            "integration": {"axial_points": axial_points, "bending_points": bending_points},
+            "integration": {"axial_points": plain(axial_points), "bending_points": plain(bending_points)},
+            "velocity": _beam_velocity(velocity, angular_velocity, about, node_velocities),
+            "prestrain": plain(prestrain),
+            "natural_length": plain(natural_length),
         }
+        if about is None and item["velocity"] is not None and item["velocity"]["kind"] == "rigid_body":
+            item["velocity"]["about"] = points[0] if isinstance(points, list) and points else [0.0, 0.0]
+        self._add("beams", item)
+        beam = Beam(name, tuple(map(tuple, points)), section, material, _core.BeamGeometry(name, points, elements))
+        self.beams[name] = beam
         return beam
 
     @declared
@@ -129,17 +113,15 @@ class Bodies(Declarations):
         """Adds a rigid body of mass m [kg] and inertia J [kg·m²] about its centre of mass at ``position`` [m],
         orientation ``angle`` [rad], initial velocity (vx, vy, ω) [m/s, m/s, rad/s]. J may be 0 for a body that
         cannot turn (on a prismatic joint, or welded)."""
-        self._claim("rigid body", name)
-        owner = f"rigid body '{name}'"
-        vel = [checks.number(owner, f"velocity[{i}]", v) for i, v in enumerate(velocity)]
-        if len(vel) != 3:
-            raise ModelError(f"{owner}: parameter 'velocity' must have three entries (vx, vy, ω)")
-        self.rigid_bodies[name] = {
-            "name": name,
-            "mass": checks.number(owner, "mass", mass),
-            "inertia": checks.number(owner, "inertia", inertia),
-            "position": list(checks.vector(owner, "position", position)),
-            "angle": checks.number(owner, "angle", angle),
-            "velocity": vel,
-        }
+        self._add(
+            "rigid_bodies",
+            {
+                "name": name,
+                "mass": plain(mass),
+                "inertia": plain(inertia),
+                "position": plain(position),
+                "angle": plain(angle),
+                "velocity": plain(velocity),
+            },
+        )
         return RigidBody(name)

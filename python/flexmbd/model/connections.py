@@ -6,10 +6,11 @@ from collections.abc import Mapping, Sequence
 from typing import Any, Literal
 
 from flexmbd.errors import ModelError
-from flexmbd.model import checks
 from flexmbd.model.contact import Circle, Friction, Line, Obstacle, friction_spec
-from flexmbd.model.declarations import Declarations, declared
-from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring
+from flexmbd.model.declarations import Declarations, declared, plain
+from flexmbd.model.declarations import function as encode_function
+from flexmbd.model.declarations import marker as encode_marker
+from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring, name_of
 from flexmbd.model.markers import Marker
 from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction, UserFunction
 
@@ -18,12 +19,10 @@ class Connections(Declarations):
     """The joint, driver, load and spring declarations."""
 
     def _joint(self, kind: str, name: str, **markers_and_extra: Any) -> Joint:
-        self._claim("joint", name)
-        owner = f"joint '{name}'"
         spec: dict[str, Any] = {"type": kind, "name": name}
         for key, value in markers_and_extra.items():
-            spec[key] = self._marker(name, owner, value) if key in ("a", "b", "marker") else value
-        self._joints.append(spec)
+            spec[key] = encode_marker(value) if key in ("a", "b", "marker") else plain(value)
+        self._add("joints", spec)
         return Joint(name)
 
     @declared
@@ -35,7 +34,7 @@ class Connections(Declarations):
     def add_weld(self, name: str, a: Marker, b: Marker) -> Joint:
         """Weld: points coincide and the relative orientation keeps its initial value (for a beam marker the slope
         direction turns with the other side; its stretch stays free)."""
-        return self._joint("fixed", name, a=a, b=b)
+        return self._joint("weld", name, a=a, b=b)
 
     @declared
     def add_clamp(self, name: str, marker: Marker) -> Joint:
@@ -51,8 +50,7 @@ class Connections(Declarations):
     def add_prismatic(self, name: str, a: Marker, b: Marker, *, axis_angle: float = 0.0) -> Joint:
         """Slider: b moves along the axis through a at ``axis_angle`` [rad] in a's frame; no relative rotation.
         Markers on rigid bodies or the ground."""
-        angle = checks.number(f"joint '{name}'", "axis_angle", axis_angle)
-        return self._joint("prismatic", name, a=a, b=b, axis_angle=angle)
+        return self._joint("prismatic", name, a=a, b=b, axis_angle=axis_angle)
 
     @declared
     def add_sliding_joint(
@@ -71,14 +69,9 @@ class Connections(Declarations):
         s(t) [m], a guide or a moving support. The reaction is normal to the beam, unless ``friction`` (a
         coefficient μ or a :class:`Friction`) acts along it while s is free. ``add_sliding_sensor`` records s, ṡ
         and the forces."""
-        owner = f"joint '{name}'"
-        b = self._beam(owner, beam)
-        extra: dict[str, Any] = {"beam": b.name}
+        extra: dict[str, Any] = {"beam": name_of(beam), "friction": friction_spec(friction)}
         if position is not None:
-            extra["position"] = checks.function(position, f"{owner}, position")
-        spec = friction_spec(owner, friction)
-        if spec is not None:
-            extra["friction"] = spec
+            extra["position"] = encode_function(position)
         return self._joint("sliding", name, marker=marker, **extra)
 
     @declared
@@ -100,27 +93,26 @@ class Connections(Declarations):
         [N·s/m²] per metre of beam, with Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the
         surface. Choose k so that the penetration kδ = p is small for the expected line load p (the contact force
         over the contact length). ``add_contact_sensor`` records the gap, the forces and the contact point."""
-        self._claim("contact", name)
-        owner = f"contact '{name}'"
-        b = self._beam(owner, beam)
-        if not isinstance(obstacle, Circle | Line):
-            raise ModelError(f"{owner}: obstacle {obstacle!r} must be a Circle(marker, radius) or Line(marker, angle)")
-        shape: dict[str, Any] = {"marker": self._marker(name, owner, obstacle.marker)}
+        shape: dict[str, Any] = {"marker": encode_marker(getattr(obstacle, "marker", None))}
         if isinstance(obstacle, Circle):
-            shape |= {"shape": "circle", "radius": checks.number(owner, "radius", obstacle.radius, minimum=0.0)}
+            shape |= {"shape": "circle", "radius": plain(obstacle.radius)}
+        elif isinstance(obstacle, Line):
+            shape |= {"shape": "line", "angle": plain(obstacle.angle)}
         else:
-            shape |= {"shape": "line", "angle": checks.number(owner, "angle", obstacle.angle)}
-        surface = max(b.section.fibre_top, -b.section.fibre_bottom) if offset is None else offset
-        self._contacts.append(
+            raise ModelError(
+                f"contact '{name}': obstacle {obstacle!r} must be a Circle(marker, radius) or Line(marker, angle)"
+            )
+        self._add(
+            "contacts",
             {
                 "name": name,
-                "beam": b.name,
+                "beam": name_of(beam),
                 "obstacle": shape,
-                "stiffness": checks.number(owner, "stiffness", stiffness, minimum=0.0),
-                "damping": checks.number(owner, "damping", damping, minimum=0.0),
-                "friction": friction_spec(owner, friction),
-                "offset": checks.number(owner, "offset", surface, minimum=0.0),
-            }
+                "stiffness": plain(stiffness),
+                "damping": plain(damping),
+                "friction": plain(friction_spec(friction)),
+                "offset": plain(offset),
+            },
         )
         return Contact(name)
 
@@ -136,8 +128,6 @@ class Connections(Declarations):
     ) -> list[Joint]:
         """Prescribes x(t), y(t) [m] and/or θ(t) [rad] of a rigid body's centre of mass; one driver
         ``name.x`` / ``name.y`` / ``name.theta`` per given function."""
-        if body not in self.rigid_bodies:
-            raise ModelError(f"driver '{name}': no rigid body named '{body}'; known: {sorted(self.rigid_bodies)}")
         if x is None and y is None and theta is None:
             raise ModelError(f"driver '{name}': give at least one of x, y, theta")
         return self._prescribe(name, body, {"x": x, "y": y, "theta": theta})
@@ -149,14 +139,15 @@ class Connections(Declarations):
         names = []
         for coord, f in functions.items():
             if f is not None:
-                driver = self._claim("joint", f"{name}.{coord}")
-                self._joints.append(
+                driver = f"{name}.{coord}"
+                self._add(
+                    "joints",
                     {
                         "type": "prescribed",
                         "name": driver,
                         "coordinate": {"of": "body", "body": str(body), "coordinate": coord},
-                        "function": checks.function(f, f"driver '{driver}'"),
-                    }
+                        "function": encode_function(f),
+                    },
                 )
                 names.append(Joint(driver))
         return names
@@ -177,9 +168,12 @@ class Connections(Declarations):
         driver ``name.theta`` / ``name.x`` / ``name.y`` per given rate. Starting at full speed needs the initial
         velocities of that motion (``add_rigid_body(velocity=…)``, ``add_beam(velocity=…)``); a ``Ramp`` of the
         speed starts smoothly."""
-        if body not in self.rigid_bodies:
-            raise ModelError(f"motor '{name}': no rigid body named '{body}'; known: {sorted(self.rigid_bodies)}")
-        initial = self.rigid_bodies[body]
+        initial = self.rigid_bodies.get(str(body))
+        if initial is None:
+            known = sorted(self.rigid_bodies)
+            raise ModelError(
+                f"motor '{name}': no rigid body named '{body}'; known: {known}", item=name, parameter="body"
+            )
         start = {"x": initial["position"][0], "y": initial["position"][1], "theta": initial["angle"]}
         rates = {"x": vx, "y": vy, "theta": omega}
         if all(rate is None for rate in rates.values()):
@@ -206,15 +200,14 @@ class Connections(Declarations):
     ) -> Joint:
         """Prescribes one coordinate of a beam node (numbered from 0 along the beam; at a corner, the node of the
         segment before it) as a function of time."""
-        b = self._beam(f"driver '{name}'", beam)
-        self._claim("joint", name)
-        self._joints.append(
+        self._add(
+            "joints",
             {
                 "type": "prescribed",
                 "name": name,
-                "coordinate": {"of": "beam_node", "beam": b.name, "node": node, "coordinate": coordinate},
-                "function": checks.function(function, f"driver '{name}'"),
-            }
+                "coordinate": {"of": "beam_node", "beam": name_of(beam), "node": plain(node), "coordinate": coordinate},
+                "function": encode_function(function),
+            },
         )
         return Joint(name)
 
@@ -230,17 +223,16 @@ class Connections(Declarations):
     ) -> Load:
         """Point force F(t) = f(t)·force [N], in the global frame or, with ``follower``, in the marker's frame
         (for a beam: x along the tangent, y along the left normal)."""
-        self._claim("load", name)
-        owner = f"load '{name}'"
-        self._loads.append(
+        self._add(
+            "loads",
             {
                 "type": "force",
                 "name": name,
-                "marker": self._marker(name, owner, marker),
-                "force": list(checks.vector(owner, "force", force)),
-                "follower": bool(follower),
-                "function": checks.function(function, owner),
-            }
+                "marker": encode_marker(marker),
+                "force": plain(force),
+                "follower": plain(follower),
+                "function": encode_function(function),
+            },
         )
         return Load(name)
 
@@ -249,16 +241,15 @@ class Connections(Declarations):
         self, name: str, marker: Marker, moment: float, *, function: TimeFunction | UserFunction | None = None
     ) -> Load:
         """Point moment M(t) = f(t)·moment [N·m] about e_z."""
-        self._claim("load", name)
-        owner = f"load '{name}'"
-        self._loads.append(
+        self._add(
+            "loads",
             {
                 "type": "moment",
                 "name": name,
-                "marker": self._marker(name, owner, marker),
-                "moment": checks.number(owner, "moment", moment),
-                "function": checks.function(function, owner),
-            }
+                "marker": encode_marker(marker),
+                "moment": plain(moment),
+                "function": encode_function(function),
+            },
         )
         return Load(name)
 
@@ -276,14 +267,8 @@ class Connections(Declarations):
         reference arc length s(t) = ``position`` [m] (e.g. ``Linear(speed)`` for a constant speed [m/s], an
         ``Expression`` or ``Spline`` otherwise), and off the beam while s(t) lies outside it. The stress from
         equilibrium sees it inside the element it is on."""
-        owner = f"load '{name}'"
         return self._beam_load(
-            "moving_force",
-            name,
-            beam,
-            function,
-            position=checks.function(position, f"{owner}, position"),
-            force=list(checks.vector(owner, "force", force)),
+            "moving_force", name, beam, function, position=encode_function(position), force=plain(force)
         )
 
     @declared
@@ -291,18 +276,16 @@ class Connections(Declarations):
         self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | UserFunction | None = None
     ) -> Load:
         """Uniform load f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
-        loads = list(checks.vector(f"load '{name}'", "load", load))
-        return self._beam_load("distributed", name, beam, function, load=loads)
+        return self._beam_load("distributed", name, beam, function, load=plain(load))
 
     def _beam_load(
         self, kind: str, name: str, beam: str | Beam, function: TimeFunction | UserFunction | None, **fields: Any
     ) -> Load:
         """A load of type ``kind`` along ``beam`` with its ``fields``, scaled by ``function``."""
-        self._claim("load", name)
-        owner = f"load '{name}'"
-        b = self._beam(owner, beam)
-        spec = {"type": kind, "name": name, "beam": b.name, **fields, "function": checks.function(function, owner)}
-        self._loads.append(spec)
+        self._add(
+            "loads",
+            {"type": kind, "name": name, "beam": name_of(beam), **fields, "function": encode_function(function)},
+        )
         return Load(name)
 
     @declared
@@ -318,9 +301,7 @@ class Connections(Declarations):
     ) -> Spring:
         """Translational spring–damper between two points: k [N/m], c [N·s/m], rest length [m] (initial distance
         if None)."""
-        owner = f"spring '{name}'"
-        rest = None if rest_length is None else checks.number(owner, "rest_length", rest_length, minimum=0)
-        return self._spring("translational", name, a, b, stiffness, damping, rest_length=rest)
+        return self._spring("translational", name, a, b, stiffness, damping, rest_length=rest_length)
 
     @declared
     def add_torsion_spring(
@@ -335,23 +316,21 @@ class Connections(Declarations):
     ) -> Spring:
         """Rotational spring–damper M = k(φ_b − φ_a − φ₀) + c(φ̇_b − φ̇_a): k [N·m/rad], c [N·m·s/rad], rest angle
         φ₀ [rad] (initial relative angle if None)."""
-        rest = None if rest_angle is None else checks.number(f"spring '{name}'", "rest_angle", rest_angle)
-        return self._spring("rotational", name, a, b, stiffness, damping, rest_angle=rest)
+        return self._spring("torsion", name, a, b, stiffness, damping, rest_angle=rest_angle)
 
     def _spring(
         self, kind: str, name: str, a: Marker, b: Marker, stiffness: float, damping: float, **rest: float | None
     ) -> Spring:
-        self._claim("spring", name)
-        owner = f"spring '{name}'"
-        self._springs.append(
+        self._add(
+            "springs",
             {
                 "type": kind,
                 "name": name,
-                "a": self._marker(name, owner, a),
-                "b": self._marker(name, owner, b),
-                "stiffness": checks.number(owner, "stiffness", stiffness, minimum=0),
-                "damping": checks.number(owner, "damping", damping, minimum=0),
-                **rest,
-            }
+                "a": encode_marker(a),
+                "b": encode_marker(b),
+                "stiffness": plain(stiffness),
+                "damping": plain(damping),
+                **plain(rest),
+            },
         )
         return Spring(name)

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
-from flexmbd.errors import ModelError
 from flexmbd.model.markers import Marker
 
 
@@ -20,28 +18,25 @@ class Friction:
     coefficient: float
     regularization_velocity: float | None = None  # None: the core's default, 1 mm/s
 
-    def to_spec(self, owner: str) -> dict[str, float]:
-        """The core's description, checked."""
-        mu, v = self.coefficient, self.regularization_velocity
-        if not (isinstance(mu, int | float) and math.isfinite(mu) and mu >= 0):
-            raise ModelError(f"{owner}: friction coefficient = {mu!r} must be a finite number ≥ 0")
-        spec = {"coefficient": float(mu)}
-        if v is not None:
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise ModelError(f"{owner}: friction regularization_velocity = {v!r} must be a positive speed [m/s]")
-            spec["regularization_velocity"] = float(v)
-        return spec
+    def to_spec(self) -> dict[str, Any]:
+        """The core's description."""
+        spec = {"coefficient": self.coefficient}
+        return (
+            spec
+            if self.regularization_velocity is None
+            else spec | {"regularization_velocity": self.regularization_velocity}
+        )
 
 
-def friction_spec(owner: str, friction: Friction | float | None) -> dict[str, Any] | None:
+def friction_spec(friction: Friction | float | None) -> Any:
     """The core's description of ``friction``: None (frictionless), a coefficient μ, or a :class:`Friction`."""
-    if friction is None:
-        return None
-    if isinstance(friction, int | float) and not isinstance(friction, bool):
-        friction = Friction(float(friction))
-    if not isinstance(friction, Friction):
-        raise ModelError(f"{owner}: friction = {friction!r} must be None, a coefficient μ or a Friction(μ, v_ε)")
-    return friction.to_spec(owner)
+    return (
+        friction.to_spec()
+        if isinstance(friction, Friction)
+        else None
+        if friction is None
+        else {"coefficient": friction}
+    )
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,8 @@
-"""The state every part of ``Model`` shares: the declared items, their names, the record of the ``add_*`` calls
-(for model files) and the markers in the core's terms."""
+"""The state every part of ``Model`` shares: the declared items in the core's terms (its model description), the
+record of the ``add_*`` calls (for model files) and the encoding of the API's values into the core's.
+
+The core checks every item as it is added (names, numbers, ranges, references, the geometry); the API only
+encodes, so an item is checked once, by the rules that also check model files."""
 
 from __future__ import annotations
 
@@ -7,13 +10,17 @@ import functools
 from collections.abc import Callable
 from typing import Any, TypeVar
 
+import numpy as np
+
 from flexmbd import _core
-from flexmbd.errors import ModelError
-from flexmbd.model import checks
 from flexmbd.model.handles import Beam
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
+from flexmbd.model.time_functions import Constant, TimeFunction, UserFunction, _TimeFunction
 
 _Method = TypeVar("_Method", bound=Callable[..., Any])
+
+COLLECTIONS = ("beams", "rigid_bodies", "joints", "loads", "springs", "contacts", "sensors")
+"""The collections of the core's model description, in the order the core builds them."""
 
 
 def declared(method: _Method) -> _Method:
@@ -33,57 +40,85 @@ def declared(method: _Method) -> _Method:
     return record  # type: ignore[return-value]
 
 
-class Declarations:
-    """Declared items (SI units) and their names; gravity [m/s²]."""
+def plain(value: Any) -> Any:
+    """``value`` as the plain data the core reads: arrays and tuples become lists, numpy scalars Python numbers."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, list | tuple):
+        return [plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    return value
 
-    def __init__(self, gravity: tuple[float, float]) -> None:
-        self.gravity = gravity
+
+def marker(m: Marker | Any) -> Any:
+    """The core's description of a marker (anything else is passed on for the core to refuse)."""
+    if isinstance(m, Ground):
+        return {"on": "ground", "position": plain(m.position), "angle": plain(m.angle)}
+    if isinstance(m, BodyPoint):
+        return {"on": "body", "body": str(m.body), "local": plain(m.local), "angle": plain(m.angle)}
+    if isinstance(m, BeamPoint):
+        return {"on": "beam", "beam": m.beam, "arc_length": plain(m.arc_length)}
+    return plain(m)
+
+
+def function(f: TimeFunction | UserFunction | float | None) -> Any:
+    """The core's description of a time function; None is f(t) = 1 and a number a constant."""
+    if f is None:
+        f = Constant(1.0)
+    elif isinstance(f, int | float) and not isinstance(f, bool):
+        f = Constant(float(f))
+    if isinstance(f, _TimeFunction):
+        return plain(f.to_spec())
+    if callable(f):
+        return {"kind": "callable", "function": f}  # numbered when the model is checked or assembled
+    return plain(f)
+
+
+def numbered(value: Any, callables: list[Any]) -> Any:
+    """``value`` (a model description) with each Python callable time function ``{"kind": "callable", "function": f}``
+    replaced by ``{"kind": "callable", "index": i}``, f appended to ``callables`` as number i."""
+    if isinstance(value, dict):
+        if value.get("kind") == "callable" and "function" in value:
+            callables.append(value["function"])
+            return {"kind": "callable", "index": len(callables) - 1}
+        return {k: numbered(v, callables) for k, v in value.items()}
+    if isinstance(value, list):
+        return [numbered(v, callables) for v in value]
+    return value
+
+
+class Declarations:
+    """Declared items (SI units) as the core's model description; gravity [m/s²]."""
+
+    def __init__(self, gravity: Any) -> None:
+        self.gravity = plain(gravity)
+        self.items: dict[str, list[dict[str, Any]]] = {c: [] for c in COLLECTIONS}
         self.beams: dict[str, Beam] = {}
-        self._beam_options: dict[str, dict[str, Any]] = {}
-        self.rigid_bodies: dict[str, dict[str, Any]] = {}
-        self._joints: list[dict[str, Any]] = []
-        self._loads: list[dict[str, Any]] = []
-        self._springs: list[dict[str, Any]] = []
-        self._contacts: list[dict[str, Any]] = []
-        self._sensors: list[dict[str, Any]] = []
-        self._names: set[str] = set()
         self._declarations: list[tuple[str, list[Any], dict[str, Any]]] = []
         self._system: _core.System | None = None
+        self._check(self.to_spec())
 
-    def _claim(self, kind: str, name: str) -> str:
-        checks.name(kind, name)
-        if name in self._names:
-            raise ModelError(f"{kind} '{name}': the name is already used in this model; names must be unique")
-        self._names.add(name)
-        return name
+    @property
+    def rigid_bodies(self) -> dict[str, dict[str, Any]]:
+        """The rigid bodies by name, as the core reads them (SI units)."""
+        return {b["name"]: b for b in self.items["rigid_bodies"]}
 
-    def _beam(self, owner: str, beam: str | Beam) -> Beam:
-        name = beam.name if isinstance(beam, Beam) else beam
-        if name not in self.beams:
-            raise ModelError(f"{owner}: no beam named {name!r}; known: {sorted(self.beams)}")
-        return self.beams[name]
+    def to_spec(self) -> dict[str, Any]:
+        """The model as plain data: the core's model description (SI units)."""
+        return {"gravity": self.gravity, **self.items}
 
-    def _marker(self, item: str, owner: str, marker: Marker) -> dict[str, Any]:
-        """The core's description of a marker of item ``item`` (``owner`` says what it is, for messages), checked
-        against the items declared so far."""
-        if isinstance(marker, Ground):
-            return {
-                "on": "ground",
-                "position": list(checks.vector(owner, "position", marker.position)),
-                "angle": checks.number(owner, "angle", marker.angle),
-            }
-        if isinstance(marker, BodyPoint):
-            if marker.body not in self.rigid_bodies:
-                raise ModelError(f"{owner}: no rigid body named '{marker.body}'; known: {sorted(self.rigid_bodies)}")
-            return {
-                "on": "body",
-                "body": str(marker.body),
-                "local": list(checks.vector(owner, "local", marker.local)),
-                "angle": checks.number(owner, "angle", marker.angle),
-            }
-        if isinstance(marker, BeamPoint):
-            beam = self._beam(owner, marker.beam)
-            s = checks.number(owner, "arc_length", marker.arc_length)
-            beam.geometry.locate(item, "arc_length", s)
-            return {"on": "beam", "beam": beam.name, "arc_length": s}
-        raise ModelError(f"{owner}: {marker!r} is not a marker (Ground, BodyPoint or BeamPoint)")
+    def _check(self, spec: dict[str, Any]) -> None:
+        """Has the core check ``spec``; raises ``ModelError`` naming the item and its field."""
+        callables: list[Any] = []
+        _core.System.check(numbered(spec, callables), callables)
+
+    def _add(self, collection: str, item: dict[str, Any]) -> dict[str, Any]:
+        """Adds ``item`` to ``collection`` once the core has checked the model with it."""
+        spec = self.to_spec()
+        spec[collection] = [*spec[collection], item]
+        self._check(spec)
+        self.items[collection].append(item)
+        return item

@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from flexmbd import _core
-from flexmbd.model.checks import Vector
 from flexmbd.model.sections import Material, Section
+
+Vector = tuple[float, float]
 
 
 class Handle(str):
@@ -37,7 +38,7 @@ class Load(Handle):
 
 
 class Spring(Handle):
-    """A translational or rotational spring–damper."""
+    """A translational or torsion spring–damper."""
 
     __slots__ = ()
 

@@ -20,9 +20,9 @@ import numpy as np
 from flexmbd import _core
 from flexmbd.errors import ModelError, QualityWarning, ResultsWriteError
 from flexmbd.io.results_writer import ResultsWriter
-from flexmbd.model import checks
 from flexmbd.model.bodies import Bodies
 from flexmbd.model.connections import Connections
+from flexmbd.model.declarations import numbered
 from flexmbd.model.encoding import decode, encode
 from flexmbd.model.options import SolverOptions, StaticOptions
 from flexmbd.model.sensors import Sensors
@@ -35,36 +35,10 @@ class Model(Bodies, Connections, Sensors):
     """A planar flexible multibody model (x–y plane; gravity [m/s²] defaults to (0, −9.81))."""
 
     def __init__(self, gravity: Sequence[float] = (0.0, -9.81)) -> None:
-        super().__init__(checks.vector("model", "gravity", gravity))
+        super().__init__(gravity)
 
     def _repr_html_(self) -> str:
         return model_html(self)
-
-    def to_spec(self) -> dict[str, Any]:
-        """The model as plain data: the core's model description (SI units)."""
-        beams = [
-            {
-                "name": beam.name,
-                "points": [list(p) for p in beam.points],
-                "elements": beam.elements,
-                "youngs_modulus": beam.material.youngs_modulus,
-                "density": beam.material.density,
-                "area": beam.section.area,
-                "second_moment": beam.section.second_moment,
-                **self._beam_options[beam.name],
-            }
-            for beam in self.beams.values()
-        ]
-        return {
-            "gravity": list(self.gravity),
-            "beams": beams,
-            "rigid_bodies": list(self.rigid_bodies.values()),
-            "joints": self._joints,
-            "loads": self._loads,
-            "springs": self._springs,
-            "contacts": self._contacts,
-            "sensors": self._sensors,
-        }
 
     def to_dict(self) -> dict[str, Any]:
         """The model as the sequence of its declarations (plain data, SI units), for files; see ``from_dict``."""
@@ -94,7 +68,7 @@ class Model(Bodies, Connections, Sensors):
         ``joints`` (in the order of the reactions), ``sensor_columns`` (with their units), each beam's nodes."""
         if self._system is None:
             callables: list[Any] = []
-            self._system = _core.System(_numbered(self.to_spec(), callables), callables)
+            self._system = _core.System(numbered(self.to_spec(), callables), callables)
         return self._system
 
     def solve_static(self, options: StaticOptions | None = None) -> StaticResult:
@@ -110,12 +84,11 @@ class Model(Bodies, Connections, Sensors):
             q, lam = system.q0, np.zeros(system.ncon)
         else:
             q, lam = about.coordinates, about.multipliers
-        return ModalResult(system.modal(np.asarray(q, dtype=float), np.asarray(lam, dtype=float), int(n_modes)))
+        return ModalResult(system.modal(np.asarray(q, dtype=float), np.asarray(lam, dtype=float), n_modes))
 
     def check_simulation(self, t_end: float, options: SolverOptions | None = None) -> None:
         """Checks, without running it, that ``simulate(t_end, options)`` can start: the model, the options' ranges
         and the memory its outputs need; raises ``ModelError`` or ``OptionsError`` otherwise."""
-        t_end = checks.number("simulate", "t_end", t_end, minimum=0.0)
         self.assemble().check_run((options or SolverOptions()).to_spec(t_end))
 
     def simulate(
@@ -133,7 +106,6 @@ class Model(Bodies, Connections, Sensors):
         released during the run; Ctrl-C stops it and raises ``KeyboardInterrupt`` with ``.results``. A solver
         failure raises ``SolverError`` with ``.results`` up to the last converged output; the results file then
         holds the same outputs and says how the run ended."""
-        t_end = checks.number("simulate", "t_end", t_end, minimum=0.0)
         spec = (options or SolverOptions()).to_spec(t_end)
         system = self.assemble()
         writer = ResultsWriter(results_file, self.to_dict(), system, spec) if results_file else None
@@ -160,16 +132,3 @@ class Model(Bodies, Connections, Sensors):
         for finding in result.warnings:
             warnings.warn(f"simulate: {finding}", QualityWarning, stacklevel=2)
         return result
-
-
-def _numbered(value: Any, callables: list[Any]) -> Any:
-    """``value`` (a model description) with each Python callable time function ``{"kind": "callable", "function": f}``
-    replaced by ``{"kind": "callable", "index": i}``, f appended to ``callables`` as number i."""
-    if isinstance(value, dict):
-        if value.get("kind") == "callable" and "function" in value:
-            callables.append(value["function"])
-            return {"kind": "callable", "index": len(callables) - 1}
-        return {k: _numbered(v, callables) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_numbered(v, callables) for v in value]
-    return value

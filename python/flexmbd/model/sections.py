@@ -2,7 +2,8 @@
 
 A section knows its area A, second moment of area I about the bending axis and the distances of its outer fibres
 from the centre line, measured along the beam's left normal: ``fibre_top`` (> 0, the side the normal points to)
-and ``fibre_bottom`` (< 0).
+and ``fibre_bottom`` (< 0). The core checks a material and a section when a beam is added with them; the shape
+functions check their own dimensions.
 """
 
 from __future__ import annotations
@@ -31,10 +32,6 @@ class Material:
     density: float
     name: str = "material"
 
-    def __post_init__(self) -> None:
-        _positive(f"material '{self.name}'", "youngs_modulus", self.youngs_modulus)
-        _positive(f"material '{self.name}'", "density", self.density)
-
 
 @dataclass(frozen=True)
 class Section:
@@ -45,11 +42,14 @@ class Section:
     fibre_top: float
     fibre_bottom: float
 
-    def __post_init__(self) -> None:
-        _positive("section", "area", self.area)
-        _positive("section", "second_moment", self.second_moment)
-        _positive("section", "fibre_top", self.fibre_top)
-        _positive("section", "-fibre_bottom", -self.fibre_bottom)
+    def to_spec(self) -> dict[str, float]:
+        """The core's description of the section."""
+        return {
+            "area": self.area,
+            "second_moment": self.second_moment,
+            "fibre_top": self.fibre_top,
+            "fibre_bottom": self.fibre_bottom,
+        }
 
 
 def circular_section(diameter: float) -> Section:

@@ -9,12 +9,10 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from flexmbd.errors import ModelError
-from flexmbd.model import checks
-from flexmbd.model.declarations import Declarations, declared
-from flexmbd.model.handles import Beam, Sensor
-from flexmbd.model.markers import BeamPoint, Marker
-from flexmbd.post.stress import METHODS as STRESS_METHODS
+from flexmbd.model.declarations import Declarations, declared, plain
+from flexmbd.model.declarations import marker as encode_marker
+from flexmbd.model.handles import Beam, Sensor, name_of
+from flexmbd.model.markers import Marker
 from flexmbd.post.stress import Method as StressMethod
 
 
@@ -22,10 +20,7 @@ class Sensors(Declarations):
     """The ``add_*sensor`` declarations."""
 
     def _add_sensor(self, name: str, quantity: dict[str, Any], output_interval: float | None) -> Sensor:
-        spec: dict[str, Any] = {"name": name, "quantity": quantity}
-        if output_interval is not None:
-            spec["output_interval"] = checks.number(f"sensor '{name}'", "output_interval", output_interval)
-        self._sensors.append(spec)
+        self._add("sensors", {"name": name, "quantity": quantity, "output_interval": plain(output_interval)})
         return Sensor(name)
 
     @declared
@@ -42,15 +37,9 @@ class Sensors(Declarations):
         ``name_x``/``name_y`` (``_vx``/``_vy``, ``_ax``/``_ay``). A position ``relative_to`` another marker is
         measured in that marker's frame: x along its direction (a body's angle, a beam point's tangent), y to
         its left."""
-        self._claim("sensor", name)
-        owner = f"sensor '{name}'"
-        if quantity not in ("position", "velocity", "acceleration"):
-            raise ModelError(f"{owner}: quantity {quantity!r} must be position, velocity or acceleration")
-        spec: dict[str, Any] = {"type": quantity, "marker": self._marker(name, owner, marker)}
+        spec: dict[str, Any] = {"type": quantity, "marker": encode_marker(marker)}
         if relative_to is not None:
-            if quantity != "position":
-                raise ModelError(f"{owner}: relative_to is for a position, not a {quantity}")
-            spec |= {"type": "relative_position", "relative_to": self._marker(name, owner, relative_to)}
+            spec["relative_to"] = encode_marker(relative_to)
         return self._add_sensor(name, spec, output_interval)
 
     @declared
@@ -60,9 +49,7 @@ class Sensors(Declarations):
         """Records the deflection [m] of a beam's centre-line point at arc length s [m] from the chord through the
         beam's first and last points, positive to the left of the chord (first to last): the mid-span deflection
         of a connecting rod or a strip, whatever its rigid motion. One column ``name``."""
-        self._claim("sensor", name)
-        point = self._marker(name, f"sensor '{name}'", BeamPoint(beam, arc_length))
-        quantity = {"type": "chord_deflection", "beam": point["beam"], "arc_length": point["arc_length"]}
+        quantity = {"type": "chord_deflection", "beam": name_of(beam), "arc_length": plain(arc_length)}
         return self._add_sensor(name, quantity, output_interval)
 
     @declared
@@ -76,13 +63,11 @@ class Sensors(Declarations):
         output_interval: float | None = None,
     ) -> Sensor:
         """Records the section state of a beam at arc length s [m] relative to its reference shape: the element's
-        axial strain ε [–] and curvature κ [1/m] (exact, Eq. 16), and the axial force N [N] and bending moment M [N·m]
-        from equilibrium (``method="equilibrium"``, docs/stress.md) or as EAε and EIκ (``"curvature"``), as columns
+        axial strain ε [1] and curvature κ [1/m] (geometric, (r′ × r″)/|r′|³), and the axial force N [N] and bending
+        moment M [N·m] from equilibrium (``method="equilibrium"``, docs/stress.md) or as EAε and EIκ (``"curvature"``),
+        as columns
         ``name_strain``, ``name_curvature``, ``name_axial_force``, ``name_bending_moment``."""
-        self._claim("sensor", name)
-        point = self._marker(name, f"sensor '{name}'", BeamPoint(beam, arc_length))
-        quantity = {"type": "beam_strain", "beam": point["beam"], "arc_length": point["arc_length"]}
-        quantity["method"] = checks.choice(f"sensor '{name}'", "method", method, STRESS_METHODS)
+        quantity = {"type": "strain", "beam": name_of(beam), "arc_length": plain(arc_length), "method": method}
         return self._add_sensor(name, quantity, output_interval)
 
     @declared
@@ -94,38 +79,18 @@ class Sensors(Declarations):
         fibre: float | str = "top",
         *,
         method: StressMethod = "equilibrium",
-        curvature: Literal["exact", "small_strain"] = "exact",
+        curvature: Literal["geometric", "small_strain"] = "geometric",
         output_interval: float | None = None,
     ) -> Sensor:
         """Records the fibre stress σ = N/A − yM/I [Pa] of a beam at arc length s [m] and fibre y [m] along the left
         normal (or ``"top"``/``"bottom"``, the section's outer fibres) as column ``name``. N and M come from
         equilibrium (``method="equilibrium"``, docs/stress.md) or from the element's curvature
-        (``"curvature"``, σ = E(ε − yκ), κ by Eq. 16 ``"exact"`` or Eq. 17 ``"small_strain"``)."""
-        self._claim("sensor", name)
-        owner = f"sensor '{name}'"
-        point = self._marker(name, owner, BeamPoint(beam, arc_length))
-        section = self.beams[point["beam"]].section
-        y = {"top": section.fibre_top, "bottom": section.fibre_bottom}.get(fibre) if isinstance(fibre, str) else fibre
-        if y is None:
-            raise ModelError(f"{owner}: parameter 'fibre' = {fibre!r} must be a number [m], 'top' or 'bottom'")
-        y = checks.number(owner, "fibre", y)
-        if not section.fibre_bottom * (1 + 1e-12) <= y <= section.fibre_top * (1 + 1e-12):
-            raise ModelError(
-                f"{owner}: parameter 'fibre' = {fibre!r} m lies outside the section of beam '{point['beam']}'; allowed "
-                f"are y from {section.fibre_bottom} m (bottom) to {section.fibre_top} m (top)"
-            )
-        method = checks.choice(owner, "method", method, STRESS_METHODS)
-        curvature = checks.choice(owner, "curvature", curvature, ("exact", "small_strain"))
-        if curvature != "exact" and method != "curvature":
-            raise ModelError(
-                f"{owner}: parameter 'curvature' = {curvature!r} sets the curvature of the curvature stress (Eq. 17); "
-                f"it needs method = 'curvature', not {method!r}"
-            )
+        (``"curvature"``, σ = E(ε − yκ), κ by Eq. 16 ``"geometric"`` or Eq. 17 ``"small_strain"``)."""
         quantity = {
-            "type": "beam_stress",
-            "beam": point["beam"],
-            "arc_length": point["arc_length"],
-            "fibre": y,
+            "type": "stress",
+            "beam": name_of(beam),
+            "arc_length": plain(arc_length),
+            "fibre": plain(fibre),
             "method": method,
             "curvature": curvature,
         }
@@ -136,15 +101,13 @@ class Sensors(Declarations):
         """Records a joint's reaction on its first marker's body (Fx, Fy [N], Mz [N·m]) as ``name_fx/fy/mz``; for a
         driver (a prescribed coordinate or a motor) ``name_fx`` is the generalized force it applies along its
         coordinate [N or N·m] and the others are 0."""
-        self._claim("sensor", name)
         return self._add_sensor(name, {"type": "reaction", "joint": str(joint)}, output_interval)
 
     @declared
     def add_sliding_sensor(self, name: str, joint: str, *, output_interval: float | None = None) -> Sensor:
         """Records a sliding joint's arc length s [m] and its rate ṡ [m/s], and the forces on its marker along the
         beam's left normal and along its tangent [N] (friction, or the force driving a prescribed s) as
-        ``name_s``, ``name_velocity``, ``name_normal_force``, ``name_tangential_force``."""
-        self._claim("sensor", name)
+        ``name_arc_length``, ``name_velocity``, ``name_normal_force``, ``name_tangential_force``."""
         return self._add_sensor(name, {"type": "sliding", "joint": str(joint)}, output_interval)
 
     @declared
@@ -153,5 +116,4 @@ class Sensors(Declarations):
         penetration), the normal and friction forces on the beam [N] (friction along e_z × n, n the normal from the
         obstacle to the beam) and the arc length [m] of the normal force's centre (of the nearest point while apart)
         as ``name_gap``, ``name_normal_force``, ``name_friction_force``, ``name_arc_length``."""
-        self._claim("sensor", name)
         return self._add_sensor(name, {"type": "contact", "contact": str(contact)}, output_interval)

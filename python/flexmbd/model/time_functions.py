@@ -32,10 +32,14 @@ class _TimeFunction:
 
 
 def _floats(value: Any) -> Any:
-    """A number as a float, a sequence or array of numbers as a list of floats."""
+    """A number as a float, a sequence or array of numbers as a list of floats; anything else as it is, for the core
+    to refuse."""
     if isinstance(value, int | float):
         return float(value)
-    return np.asarray(value, dtype=float).ravel().tolist()
+    try:
+        return np.asarray(value, dtype=float).ravel().tolist()
+    except (TypeError, ValueError):
+        return value
 
 
 @dataclass(frozen=True)

@@ -281,9 +281,6 @@ def assess_beam(
     whole run; see ``output_window``): a start-up transient is left out by a ``t_start`` after it, and one repeat
     is then the window. ``residue="repeat"`` treats the window as one repeat of a duty cycle. A point that cannot
     be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
-    beams = result._model.beams
-    if beam not in beams:
-        raise FatigueInputError(f"no beam named {shown(beam)}; defined: {', '.join(beams) or 'none'}")
     window = output_window(result.state_t, t_start, t_end)
     table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
     stress = table.stress[window]  # (n_t, n_points, 2)
@@ -304,7 +301,8 @@ def assess_beam(
         for k in order[:10]
     ]
     first, last = float(result.state_t[window][0]), float(result.state_t[window][-1])
-    warnings = plausibility_warnings(curve, mean_stress or MeanStress(), beams[beam].material.youngs_modulus)
+    modulus = result.model.beams[beam].material.youngs_modulus
+    warnings = plausibility_warnings(curve, mean_stress or MeanStress(), modulus)
     return BeamFatigue(
         beam,
         points.arc_length,

@@ -40,11 +40,11 @@ def model_html(model: Model) -> str:
     if bodies:
         parts.append(_table("rigid bodies", ("body", "mass [kg]", "J [kg·m²]"), bodies))
     items = [
-        ("joints", [j["type"] for j in model._joints]),
-        ("loads", [load["type"] for load in model._loads]),
-        ("springs", [s["type"] for s in model._springs]),
-        ("contacts", ["contact" for _ in model._contacts]),
-        ("sensors", [s["quantity"]["type"] for s in model._sensors]),
+        ("joints", [j["type"] for j in model.items["joints"]]),
+        ("loads", [load["type"] for load in model.items["loads"]]),
+        ("springs", [s["type"] for s in model.items["springs"]]),
+        ("contacts", ["contact" for _ in model.items["contacts"]]),
+        ("sensors", [s["quantity"]["type"] for s in model.items["sensors"]]),
     ]
     counts = [(what, ", ".join(f"{n} {kind}" for kind, n in Counter(kinds).items())) for what, kinds in items if kinds]
     parts.append(_table("items", ("", "count and type"), counts))

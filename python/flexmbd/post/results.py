@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 import numpy as np
 
 from flexmbd import _core
+from flexmbd.errors import ModelError
 from flexmbd.io.sensors_csv import write_sensors_csv
 from flexmbd.post import notebook, tables
 from flexmbd.post.stress import BeamPoints, StressAccess
@@ -63,7 +64,9 @@ class _StateAccess:
         return points, self._system.centre_line(beam, points.element, points.xi, self._states())
 
     def _body(self, q: np.ndarray, body: str) -> np.ndarray:
-        first = self._system.rigid_bodies[body]
+        first = self._system.rigid_bodies.get(body)
+        if first is None:
+            raise ModelError(f"no rigid body named {body!r}; rigid bodies are {sorted(self._system.rigid_bodies)}")
         return q[..., first : first + 3]
 
 

@@ -8,7 +8,7 @@ Fibres are given in m or as ``"top"`` / ``"bottom"``, the section's outer fibres
 ``method="equilibrium"`` (the default) takes N and M from the balance of the forces on the element up to the
 section, continuous across element boundaries (docs/stress.md); ``method="curvature"`` takes them from the
 element's deformation, N = EAε and M = EIκ, so σ = E(ε − yκ) (paper Eq. 15–18). Strain ε and curvature κ are
-always the element's: κ ``"exact"`` is (r′ × r″)/|r′|³ (Eq. 16), ``"small_strain"`` ±|r″| (Eq. 17, small axial
+always the element's: κ ``"geometric"`` is (r′ × r″)/|r′|³ (Eq. 16), ``"small_strain"`` ±|r″| (Eq. 17, small axial
 strain only). The difference of the two methods is the mesh-error indicator (``stress_mesh_error``).
 """
 
@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     from flexmbd.model.model import Model
 
 Fibre = float | Literal["top", "bottom"]
-Curvature = Literal["exact", "small_strain"]
+Curvature = Literal["geometric", "small_strain"]
 #: Where the section forces N, M of a stress come from; the core's ``StressMethod``.
 Method = Literal["equilibrium", "curvature"]
 METHODS: tuple[Method, ...] = get_args(Method)
@@ -92,7 +92,7 @@ def evaluate(
     fibres: list[float],
     motion: Motion,
     method: Method = "equilibrium",
-    curvature: Curvature = "exact",
+    curvature: Curvature = "geometric",
 ) -> SectionTable:
     """Section quantities and stresses of a beam at ``points`` for every state of ``motion`` (q, q̇, q̈ with shape
     (n_states, ndof), λ (n_states, ncon), t (n_states,)), in one call of the compiled system."""
@@ -162,7 +162,7 @@ class StressAccess:
         arc_lengths: float | np.ndarray,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> SectionTable:
         """Section quantities and fibre stresses at arc lengths s [m] of a beam for every output."""
         s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
@@ -182,7 +182,7 @@ class StressAccess:
         xi: float,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> SectionTable:
         """Section quantities and fibre stresses at local coordinate ξ ∈ [0, 1] of element ``element`` (numbered
         from 0 along the whole beam) for every output."""
@@ -196,7 +196,7 @@ class StressAccess:
         arc_length: float,
         fibre: Fibre = "top",
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> np.ndarray:
         """Stress history σ(t) [Pa] at one point and fibre (paper Fig. 8)."""
         return self.section(beam, arc_length, (fibre,), method, curvature).stress[:, 0, 0]
@@ -207,7 +207,7 @@ class StressAccess:
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> SectionTable:
         """Everything along a beam, ``points_per_element`` points per element (element ends included, so nodes
         appear twice), at every output (paper Fig. 9, 10: index the time axis). Computed once per set of arguments
@@ -229,7 +229,7 @@ class StressAccess:
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> tuple[BeamPoints, np.ndarray, np.ndarray]:
         """(points, max over time, min over time) of the fibre stress at every point, (n_points, n_fibres) [Pa]."""
         table = self.stress_along(beam, points_per_element, fibres, method, curvature)
@@ -240,7 +240,7 @@ class StressAccess:
         beam: str,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> SectionTable:
         """Values at the Barlow points ξ = ½ ∓ 1/(2√3) of every element, where the curvature stress of an element
         is most accurate."""
@@ -254,7 +254,7 @@ class StressAccess:
         beam: str,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
         method: Method = "equilibrium",
-        curvature: Curvature = "exact",
+        curvature: Curvature = "geometric",
     ) -> tuple[np.ndarray, np.ndarray]:
         """(arc lengths of the interior nodes, jump σ(left element end) − σ(right element start) with shape
         (n_states, n_nodes, n_fibres)) [Pa]. The exact stress is continuous; the curvature stress jumps by about

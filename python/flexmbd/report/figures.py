@@ -38,8 +38,8 @@ def sensor_columns(model: Model) -> dict[str, tuple[str, str, str]]:
 
 
 def stress_sensor_columns(model: Model) -> list[str]:
-    """The columns of the model's ``beam_stress`` sensors (fibre stress [Pa])."""
-    return [c for c, (_, kind, _) in sensor_columns(model).items() if kind == "beam_stress"]
+    """The columns of the model's ``stress`` sensors (fibre stress [Pa])."""
+    return [c for c, (_, kind, _) in sensor_columns(model).items() if kind == "stress"]
 
 
 def contact_sensor_names(model: Model) -> list[str]:
@@ -138,7 +138,7 @@ def deformed_shapes(
 
 
 def stress_sensor_history(result: SimulationResult, path: str | Path) -> Path:
-    """Fig. 8: the fibre stress σ [MPa] of every ``beam_stress`` sensor against time t [s]."""
+    """Fig. 8: the fibre stress σ [MPa] of every ``stress`` sensor against time t [s]."""
     columns = stress_sensor_columns(result.model)
     if not columns:
         raise ValueError("the model has no stress sensors (Model.add_stress_sensor)")

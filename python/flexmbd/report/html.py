@@ -103,7 +103,10 @@ def _where(item: dict[str, Any]) -> str:
     if "obstacle" in item:
         return f"{item['beam']} – {item['obstacle']['shape']} at {_marker(item['obstacle']['marker'])}"
     where = f"{item['beam']} at s = {item['arc_length']:.6g} m" if "arc_length" in item else f"beam {item['beam']}"
-    return where + (f", fibre y = {item['fibre']:.6g} m" if "fibre" in item else "")
+    fibre = item.get("fibre")
+    if fibre is None:
+        return where
+    return where + (f", fibre {fibre}" if isinstance(fibre, str) else f", fibre y = {fibre:.6g} m")
 
 
 def _value(item: dict[str, Any]) -> str:

@@ -26,7 +26,7 @@ def responses(table: Any, parameters: list[str]) -> list[str]:
         for c in table.columns
         if c not in parameters
         and c not in RESPONSE_EXCLUDED
-        and not c.endswith(("_time", "_s", "_fibre"))
+        and not c.endswith(("_time", "_arc_length", "_fibre"))
         and is_numeric_dtype(table[c])
     ]
 

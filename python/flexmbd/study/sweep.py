@@ -58,7 +58,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
             max_stress_signed=peak["stress"],
             max_stress_time=peak["time"],
             max_stress_beam=peak["beam"],
-            max_stress_s=peak["arc_length"],
+            max_stress_arc_length=peak["arc_length"],
             max_stress_fibre=peak["fibre"],
         )
     for sensor in spec.deflection:
@@ -93,7 +93,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
             row[f"hot_spot_{k}_damage"] = spot["damage"]
             life = _core.life_repeats(spot["damage"])
             row[f"hot_spot_{k}_life_repeats"] = life if math.isfinite(life) else None
-            row[f"hot_spot_{k}_s"] = spot["arc_length"]
+            row[f"hot_spot_{k}_arc_length"] = spot["arc_length"]
             row[f"hot_spot_{k}_fibre"] = spot["fibre"]
     return row
 

@@ -13,10 +13,11 @@
 pub use super::hermite::HermiteShape;
 use crate::math::{cross, gauss_legendre_unit, perp, Mat8, Vec2, Vec8};
 use nalgebra::{Matrix2, SMatrix, SVector};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// Definition of the axial strain of the centre line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum AxialStrain {
     /// ε = |r′| − 1 (engineering strain of the centre line).
@@ -34,7 +35,7 @@ impl AxialStrain {
 }
 
 /// Definition of the curvature used in the bending energy and in stress recovery.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CurvatureMeasure {
     /// κ = (r′ × r″)/|r′|², work-conjugate to the bending moment per unit reference length.
@@ -160,11 +161,13 @@ struct BendingPoint {
 }
 
 /// Integration orders of the element's elastic forces.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 pub struct BeamIntegration {
     /// Gauss points for the axial term (1 to 5).
+    #[schemars(range(min = 1, max = 5))]
     pub axial_points: usize,
     /// Gauss points for the bending term (1 to 5).
+    #[schemars(range(min = 1, max = 5))]
     pub bending_points: usize,
 }
 
@@ -417,12 +420,14 @@ impl AncfBeam2d {
 }
 
 /// Curvature used for stress recovery (paper Eq. 16 and 17).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum StressCurvature {
-    /// κ = (r′ × r″)/|r′|³, exact for any stretch (Eq. 16).
+    /// κ = (r′ × r″)/|r′|³, the curvature of the deformed centre line, exact for any stretch
+    /// (the beam's `geometric` curvature measure).
     #[default]
-    Exact,
+    #[serde(alias = "exact")]
+    Geometric,
     /// κ ≈ ±|r″| with the sign of r′ × r″, valid for small axial strain only (Eq. 17).
     SmallStrain,
 }
@@ -435,7 +440,7 @@ impl AncfBeam2d {
         let measure = |e: &Vec8| {
             let (rx, rxx) = (sh.slope(e), sh.second_derivative(e));
             let kappa = match kind {
-                StressCurvature::Exact => curvature(3, rx, rxx).0,
+                StressCurvature::Geometric => curvature(3, rx, rxx).0,
                 StressCurvature::SmallStrain => cross(rx, rxx).signum() * rxx.norm(),
             };
             (axial_strain(self.strain, rx).0, kappa)

@@ -5,6 +5,7 @@ use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
+use crate::model::SectionSpec;
 
 /// A beam of the assembled system. Node j of the beam (see [`BeamGeometry`]) has the coordinates
 /// first_dof + 4j … first_dof + 4j + 3: x, y [m], ∂x/∂s, ∂y/∂s [–].
@@ -22,10 +23,8 @@ pub struct Beam {
     pub first_dof: usize,
     /// Young's modulus E [Pa].
     pub youngs_modulus: f64,
-    /// Cross-section area A [m²].
-    pub area: f64,
-    /// Second moment of area I [m⁴].
-    pub second_moment: f64,
+    /// The cross-section (area A [m²], second moment I [m⁴], outer fibres [m]).
+    pub section: SectionSpec,
 }
 
 impl Beam {

@@ -5,20 +5,22 @@
 
 mod forces;
 mod joints;
+mod sensors;
+#[cfg(test)]
+mod tests;
 
-use super::checks::{finite, non_negative, positive, unique};
+use super::checks::{finite, names, non_negative, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
 use super::force::{Load, Spring};
 use super::marker::Marker;
-use super::stress::BeamSection;
-use super::{Beam, RigidBody, Sensor, SensorKind};
-use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties, StressCurvature};
+use super::{Beam, RigidBody, Sensor};
+use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
-use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SensorQuantity, StressMethod};
+use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
@@ -54,8 +56,8 @@ impl PartsBuilder<'_> {
         let geometry = BeamGeometry::new(item, &b.points, b.elements)?;
         let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
         let rho = positive(item, "density", b.density)?;
-        let a = positive(item, "area", b.area)?;
-        let i2 = positive(item, "second_moment", b.second_moment)?;
+        let section = checked_section(item, &b.section)?;
+        let (a, i2) = (section.area, section.second_moment);
         let beta = non_negative(item, "damping_beta", b.damping_beta)?;
         for (field, n) in [
             ("integration.axial_points", b.integration.axial_points),
@@ -105,8 +107,7 @@ impl PartsBuilder<'_> {
             element_dofs,
             first_dof,
             youngs_modulus: e,
-            area: a,
-            second_moment: i2,
+            section,
         });
         Ok(())
     }
@@ -162,24 +163,6 @@ impl PartsBuilder<'_> {
         self.beams[beam].geometry.locate_for(item, parameter, s)
     }
 
-    /// The section of a sensor at reference arc length `s` of the beam named `beam`.
-    fn beam_section(
-        &self,
-        item: &str,
-        beam: &str,
-        s: f64,
-        method: StressMethod,
-        curvature: StressCurvature,
-    ) -> Result<BeamSection> {
-        let bi = self.beam_index(item, "quantity.beam", beam)?;
-        Ok(BeamSection {
-            beam: bi,
-            point: self.locate(item, "quantity.arc_length", bi, s)?,
-            method,
-            curvature,
-        })
-    }
-
     /// The marker that `m` declares, its numbers checked.
     fn resolve_marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
         match m {
@@ -229,115 +212,6 @@ impl PartsBuilder<'_> {
             reference_angle: d0.y.atan2(d0.x),
         })
     }
-
-    /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
-    fn sensor(&self, s: &crate::model::SensorSpec, constraints: &[Constraint], contacts: &[Contact]) -> Result<Sensor> {
-        let item = s.name.as_str();
-        let kind = match &s.quantity {
-            SensorQuantity::Position { marker } => {
-                SensorKind::Position(self.resolve_marker(item, "quantity.marker", marker)?)
-            }
-            SensorQuantity::RelativePosition { marker, relative_to } => SensorKind::RelativePosition(
-                self.resolve_marker(item, "quantity.marker", marker)?,
-                self.resolve_marker(item, "quantity.relative_to", relative_to)?,
-            ),
-            SensorQuantity::ChordDeflection { beam, arc_length } => {
-                let length = self
-                    .beams
-                    .iter()
-                    .find(|b| &b.name == beam)
-                    .ok_or_else(|| Error::model(item, "quantity.beam", format!("no beam named '{beam}'")))?
-                    .geometry
-                    .length();
-                let at = |s: f64| MarkerSpec::Beam {
-                    beam: beam.clone(),
-                    arc_length: s,
-                };
-                SensorKind::ChordDeflection {
-                    point: self.resolve_marker(item, "quantity.arc_length", &at(*arc_length))?,
-                    ends: [
-                        self.resolve_marker(item, "quantity.beam", &at(0.0))?,
-                        self.resolve_marker(item, "quantity.beam", &at(length))?,
-                    ],
-                }
-            }
-            SensorQuantity::Velocity { marker } => {
-                SensorKind::Velocity(self.resolve_marker(item, "quantity.marker", marker)?)
-            }
-            SensorQuantity::Acceleration { marker } => {
-                SensorKind::Acceleration(self.resolve_marker(item, "quantity.marker", marker)?)
-            }
-            SensorQuantity::BeamStrain {
-                beam,
-                arc_length,
-                method,
-            } => SensorKind::BeamStrain(self.beam_section(item, beam, *arc_length, *method, StressCurvature::Exact)?),
-            SensorQuantity::BeamStress {
-                beam,
-                arc_length,
-                fibre,
-                method,
-                curvature,
-            } => SensorKind::BeamStress {
-                section: self.beam_section(item, beam, *arc_length, *method, *curvature)?,
-                fibre: finite(item, "quantity.fibre", *fibre)?,
-            },
-            SensorQuantity::Reaction { joint } => SensorKind::Reaction {
-                constraint: constraints
-                    .iter()
-                    .position(|c| &c.name == joint)
-                    .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
-            },
-            SensorQuantity::Contact { contact } => SensorKind::Contact {
-                contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
-                    let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
-                    Error::model(
-                        item,
-                        "quantity.contact",
-                        format!("no contact named '{contact}'; contacts are {known:?}"),
-                    )
-                })?,
-            },
-            SensorQuantity::Sliding { joint } => SensorKind::Sliding {
-                constraint: constraints
-                    .iter()
-                    .position(|c| &c.name == joint && c.kind.moves())
-                    .ok_or_else(|| {
-                        let known: Vec<&str> = constraints
-                            .iter()
-                            .filter(|c| c.kind.moves())
-                            .map(|c| c.name.as_str())
-                            .collect();
-                        Error::model(
-                            item,
-                            "quantity.joint",
-                            format!("no sliding joint named '{joint}'; sliding joints are {known:?}"),
-                        )
-                    })?,
-            },
-        };
-        let columns = s.quantity.columns();
-        Ok(Sensor {
-            name: s.name.clone(),
-            columns: columns
-                .iter()
-                .map(|(c, _)| {
-                    if c.is_empty() {
-                        s.name.clone()
-                    } else {
-                        format!("{}_{c}", s.name)
-                    }
-                })
-                .collect(),
-            units: columns.iter().map(|&(_, u)| u).collect(),
-            quantity: s.quantity.kind(),
-            kind,
-            output_interval: s
-                .output_interval
-                .map(|dt| positive(item, "output_interval", dt))
-                .transpose()?,
-        })
-    }
 }
 
 /// Validates `spec` and builds the system's parts: beams, then rigid bodies, then the welds at
@@ -347,20 +221,13 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         finite("model", "gravity[0]", spec.gravity[0])?,
         finite("model", "gravity[1]", spec.gravity[1])?,
     );
-    unique("beams", spec.beams.iter().map(|b| b.name.as_str()))?;
-    unique("rigid bodies", spec.rigid_bodies.iter().map(|b| b.name.as_str()))?;
-    unique("joints", spec.joints.iter().map(|j| j.name()))?;
-    unique("loads", spec.loads.iter().map(|l| l.name()))?;
-    unique("springs", spec.springs.iter().map(|s| s.name()))?;
-    unique("contacts", spec.contacts.iter().map(|c| c.name.as_str()))?;
-    unique("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
-    if spec.beams.is_empty() && spec.rigid_bodies.is_empty() {
-        return Err(Error::model(
-            "model",
-            "beams",
-            "the model has no beams and no rigid bodies",
-        ));
-    }
+    names("beams", spec.beams.iter().map(|b| b.name.as_str()))?;
+    names("rigid bodies", spec.rigid_bodies.iter().map(|b| b.name.as_str()))?;
+    names("joints", spec.joints.iter().map(|j| j.name()))?;
+    names("loads", spec.loads.iter().map(|l| l.name()))?;
+    names("springs", spec.springs.iter().map(|s| s.name()))?;
+    names("contacts", spec.contacts.iter().map(|c| c.name.as_str()))?;
+    names("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
     let mut b = PartsBuilder {
         spec,
         beams: Vec::new(),
@@ -369,8 +236,12 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         v0: Vec::new(),
         position_tolerance: 0.0,
     };
-    let elements: usize = spec.beams.iter().map(|beam| beam.elements).sum();
-    crate::memory::check_elements("model", elements as f64)?;
+    // the model's elements so far, refused at the beam that takes them past the memory
+    let mut elements = 0.0;
+    for beam in &spec.beams {
+        elements += beam.elements as f64;
+        crate::memory::check_elements(&beam.name, elements)?;
+    }
     for beam in &spec.beams {
         b.add_beam(beam)?;
     }
@@ -410,6 +281,7 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         .iter()
         .map(|s| b.sensor(s, &constraints, &contacts))
         .collect::<Result<Vec<_>>>()?;
+    sensors::distinct_columns(&sensors)?;
     Ok(SystemParts {
         beams: b.beams,
         rigid_bodies: b.rigid_bodies,
@@ -422,6 +294,25 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         q0: b.q0,
         v0: b.v0,
     })
+}
+
+/// `section` if its area and second moment are positive and its fibres lie on either side of the
+/// centre line.
+fn checked_section(item: &str, section: &SectionSpec) -> Result<SectionSpec> {
+    positive(item, "section.area", section.area)?;
+    positive(item, "section.second_moment", section.second_moment)?;
+    positive(item, "section.fibre_top", section.fibre_top)?;
+    if !(section.fibre_bottom.is_finite() && section.fibre_bottom < 0.0) {
+        return Err(Error::model(
+            item,
+            "section.fibre_bottom",
+            format!(
+                "{} is not allowed; it must be a finite number < 0 [m]",
+                section.fibre_bottom
+            ),
+        ));
+    }
+    Ok(*section)
 }
 
 /// The axial pre-strain of beam `b` whose mesh is `length` [m] long: `prestrain` (finite, above

@@ -43,12 +43,28 @@ pub(super) fn non_negative(item: &str, parameter: &str, v: f64) -> Result<f64> {
     }
 }
 
-/// The `kind` ("beams", "joints", …) named `names` must have non-empty, distinct names.
-pub(super) fn unique<'a>(kind: &str, names: impl Iterator<Item = &'a str>) -> Result<()> {
+/// The characters a name may not hold: `/` (a group path in a results file), `,` (a list on the
+/// command line) and `:` (the names the core gives, `beam:corner1`), and control characters.
+const RESERVED_IN_NAMES: [char; 3] = ['/', ',', ':'];
+
+/// The `kind` ("beams", "joints", …) named `names` must have distinct names that are not empty
+/// or blank, not `.` or `..`, and hold none of [`RESERVED_IN_NAMES`] nor control characters.
+pub(super) fn names<'a>(kind: &str, names: impl Iterator<Item = &'a str>) -> Result<()> {
     let mut seen = HashSet::new();
     for n in names {
-        if n.trim().is_empty() {
-            return Err(Error::model(kind, "name", "an empty name is not allowed"));
+        if n.trim().is_empty() || n == "." || n == ".." {
+            return Err(Error::model(
+                kind,
+                "name",
+                format!("the name '{n}' is not allowed; give a name"),
+            ));
+        }
+        if let Some(c) = n.chars().find(|c| RESERVED_IN_NAMES.contains(c) || c.is_control()) {
+            return Err(Error::model(
+                n,
+                "name",
+                format!("the name '{n}' holds {c:?}; names may not hold / , : or control characters"),
+            ));
         }
         if !seen.insert(n) {
             return Err(Error::model(

@@ -87,8 +87,21 @@ pub struct System {
 impl System {
     /// Validates the model and assembles the system; errors name the item and parameter.
     pub fn new(spec: &ModelSpec) -> crate::Result<Self> {
+        if spec.beams.is_empty() && spec.rigid_bodies.is_empty() {
+            return Err(crate::Error::model(
+                "model",
+                "beams",
+                "the model has no beams and no rigid bodies",
+            ));
+        }
         let parts = build::build_parts(spec)?;
         Ok(Self::assemble(parts))
+    }
+
+    /// Checks every item, name and value of `spec` as [`System::new`] does, without assembling it;
+    /// a model still being declared may have no beams and bodies yet.
+    pub fn check(spec: &ModelSpec) -> crate::Result<()> {
+        build::build_parts(spec).map(drop)
     }
 
     /// Dimension of the Newton system (coordinates + multipliers).

@@ -80,7 +80,7 @@ impl Beam {
     /// Fibre stress σ = N/A − yM/I [Pa] at fibre y [m] of a section carrying the axial force N [N]
     /// and bending moment M [N·m].
     pub fn fibre_stress(&self, axial_force: f64, bending_moment: f64, fibre: f64) -> f64 {
-        axial_force / self.area - fibre * bending_moment / self.second_moment
+        axial_force / self.section.area - fibre * bending_moment / self.section.second_moment
     }
 }
 
@@ -94,8 +94,8 @@ impl System {
             StressMethod::Curvature => {
                 let d = b.section_deformation(section.point, s.q, section.curvature);
                 (
-                    b.youngs_modulus * b.area * d.axial,
-                    b.youngs_modulus * b.second_moment * d.curvature,
+                    b.youngs_modulus * b.section.area * d.axial,
+                    b.youngs_modulus * b.section.second_moment * d.curvature,
                 )
             }
             StressMethod::Equilibrium => {

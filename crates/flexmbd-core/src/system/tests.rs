@@ -5,6 +5,17 @@ use crate::solver::{solve_static, StaticOptions};
 use section_forces::Motion;
 use stress::StressTable;
 
+/// The rectangular section of area A and second moment I: height h = √(12 I/A), fibres at ±h/2.
+fn rectangle(area: f64, second_moment: f64) -> SectionSpec {
+    let half_height = (12.0 * second_moment / area).sqrt() / 2.0;
+    SectionSpec {
+        area,
+        second_moment,
+        fibre_top: half_height,
+        fibre_bottom: -half_height,
+    }
+}
+
 /// Straight beam along +x from the origin, clamped at x = 0.
 pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment: f64, density: f64) -> ModelSpec {
     ModelSpec {
@@ -15,8 +26,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             elements: n,
             youngs_modulus: e,
             density,
-            area,
-            second_moment,
+            section: rectangle(area, second_moment),
             damping_beta: 0.0,
             axial_strain: Default::default(),
             curvature: Default::default(),
@@ -25,7 +35,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             prestrain: 0.0,
             natural_length: None,
         }],
-        joints: vec![JointSpec::Fixed {
+        joints: vec![JointSpec::Weld {
             name: "clamp".into(),
             a: MarkerSpec::Beam {
                 beam: "beam".into(),
@@ -244,7 +254,7 @@ fn static_stress(
         lambda: &sol.multipliers,
         t: &[0.0],
     };
-    system.beam_stress(0, points, fibres, &motion, method, StressCurvature::Exact)
+    system.beam_stress(0, points, fibres, &motion, method, StressCurvature::Geometric)
 }
 
 /// A flexible pendulum: the cantilever pinned instead of clamped, a 0.1 kg body welded at its tip,
@@ -252,7 +262,7 @@ fn static_stress(
 fn flexible_pendulum() -> ModelSpec {
     let mut spec = cantilever(32, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
     spec.gravity = [0.0, -9.81];
-    let JointSpec::Fixed { a, b, .. } = spec.joints[0].clone() else {
+    let JointSpec::Weld { a, b, .. } = spec.joints[0].clone() else {
         unreachable!("the cantilever's clamp")
     };
     spec.joints[0] = JointSpec::Revolute {
@@ -268,7 +278,7 @@ fn flexible_pendulum() -> ModelSpec {
         angle: 0.0,
         velocity: [0.0; 3],
     });
-    spec.joints.push(JointSpec::Fixed {
+    spec.joints.push(JointSpec::Weld {
         name: "weld".into(),
         a: tip(1.0),
         b: MarkerSpec::Body {
@@ -329,7 +339,7 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
         stiffness: 1e7,
         damping: 0.0,
         friction: None,
-        offset: 0.0,
+        offset: Some(0.0),
     });
     let system = System::new(&spec).unwrap();
     let layout = system.band_layout.as_ref().expect("a band and a border");

@@ -12,7 +12,8 @@ Named items are tables keyed by their name: ``[material.steel]``, ``[section.wir
 (local coordinate ξ ∈ [0, 1] of an element numbered from 0 along the beam).
 """
 
-from flexmbd.io.model_file.fields import COLLECTIONS, ModelFileError
+from flexmbd.errors import ModelFileError
+from flexmbd.io.model_file.fields import COLLECTIONS
 from flexmbd.io.model_file.loading import LoadedModel, load_model_file, read_toml
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override

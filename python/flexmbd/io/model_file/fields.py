@@ -16,7 +16,6 @@ from pydantic import (
     Strict,
 )
 
-from flexmbd.errors import ModelError
 from flexmbd.units import (
     LENGTH,
     Length,
@@ -59,20 +58,7 @@ def _or_length(words: tuple[str, ...]) -> Any:
 ArcLength = _or_length(("start", "end"))
 FibrePosition = _or_length(("top", "bottom"))
 # the collections of named items, in the order they are built
-COLLECTIONS = ("material", "section", "beam", "rigid_body", "joint", "load", "spring", "sensor")
-
-
-class ModelFileError(ModelError):
-    """A model file (or an override of it) is invalid: ``path`` of the file, ``line`` (None when unknown or the
-    value came from an override), ``field`` (dotted), and ``reason``, the message naming the bad value and what is
-    allowed."""
-
-    def __init__(self, message: str, *, path: str = "", line: int | None = None, field: str = "") -> None:
-        where = ", ".join(
-            p for p in (path, f"line {line}" if line else "", f"field {shown(field)}" if field else "") if p
-        )
-        super().__init__(f"{where}: {message}" if where else message)
-        self.path, self.line, self.field, self.reason = path, line, field, message
+COLLECTIONS = ("material", "section", "beam", "rigid_body", "joint", "load", "spring", "contact", "sensor")
 
 
 class Table(BaseModel):

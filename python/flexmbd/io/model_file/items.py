@@ -284,7 +284,7 @@ class BeamTable(Table):
     damping_beta: NonNegativeTime = 0.0
     axial_strain: Literal["engineering", "green"] = "engineering"
     curvature: Literal["material", "geometric"] = "material"
-    axial_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
+    axial_points: Annotated[int, Strict(), Ge(1), Le(5)] = 3
     bending_points: Annotated[int, Strict(), Ge(2), Le(5)] = 3
     velocity: tuple[Velocity, Velocity] = (0.0, 0.0)
     angular_velocity: AngularVelocity = 0.0
@@ -486,7 +486,7 @@ class TranslationalSpring(Table):
 
 
 class RotationalSpring(Table):
-    type: Literal["rotational"]
+    type: Literal["torsion"]
     a: MarkerTable
     b: MarkerTable
     stiffness: NonNegativeRotationalStiffness
@@ -567,14 +567,14 @@ class StrainSensor(SensorBase):
 
 class StressSensor(SensorBase):
     """Fibre stress σ = N/A − yM/I [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"), N and M
-    from equilibrium or (method "curvature") EAε, EIκ with κ "exact" (Eq. 16) or "small_strain" (Eq. 17): column
+    from equilibrium or (method "curvature") EAε, EIκ with κ "geometric" (Eq. 16) or "small_strain" (Eq. 17): column
     NAME."""
 
     type: Literal["stress"]
     at: MarkerTable
     fibre: FibrePosition = "top"
     method: StressMethod = "equilibrium"
-    curvature: Literal["exact", "small_strain"] = "exact"
+    curvature: Literal["geometric", "small_strain"] = "geometric"
 
 
 class ReactionSensor(SensorBase):
@@ -593,8 +593,8 @@ class ContactSensor(SensorBase):
 
 
 class SlidingSensor(SensorBase):
-    """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns NAME_s [m],
-    NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
+    """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns
+    NAME_arc_length [m], NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
 
     type: Literal["sliding"]
     joint: ItemName

@@ -3,7 +3,6 @@ located in the file (``ModelFileError``)."""
 
 from __future__ import annotations
 
-import collections
 import copy
 import re
 import sys
@@ -17,8 +16,8 @@ from pydantic import (
     ValidationError,
 )
 
-from flexmbd.errors import ModelError, OptionsError
-from flexmbd.io.model_file.fields import COLLECTIONS, ModelFileError, listed, override_field
+from flexmbd.errors import ModelError, ModelFileError, OptionsError
+from flexmbd.io.model_file.fields import COLLECTIONS, listed, override_field
 from flexmbd.io.model_file.items import (
     BeamTable,
     ChordDeflectionSensor,
@@ -164,7 +163,7 @@ class LoadedModel:
             except ModelFileError:
                 raise
             except ModelError as e:
-                raise self.error((kind, name), str(e)) from None
+                raise self.error((kind, name), e.reason) from None
             except ArithmeticError as e:  # e.g. a length times the element count beyond the float range
                 raise self.error(
                     (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
@@ -177,14 +176,6 @@ class LoadedModel:
                 raise self.error((kinds[0], str(e.item)), str(e)) from None
             raise ModelFileError(str(e), path=self.path) from None
         columns = [column for column, *_ in system.sensor_columns]
-        twice = [c for c, n in collections.Counter(columns).items() if n > 1]
-        if twice:  # the results file keeps one dataset per column
-            owners = [n for n in spec.sensor if twice[0] == n or twice[0].startswith(f"{n}_")]
-            raise self.error(
-                ("sensor", owners[-1]),
-                f"the sensor column {shown(twice[0])} is made by sensors {listed(owners)}; sensor columns must be "
-                "unique (rename one of the sensors)",
-            )
         self._check_run_settings(model, columns)
         return model
 

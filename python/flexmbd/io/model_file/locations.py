@@ -12,7 +12,8 @@ from pydantic import (
     ValidationError,
 )
 
-from flexmbd.io.model_file.fields import TOML_STRING, ModelFileError, overlap, override_field, split_key
+from flexmbd.errors import ModelFileError
+from flexmbd.io.model_file.fields import TOML_STRING, overlap, override_field, split_key
 from flexmbd.io.model_file.settings import ModelFile
 from flexmbd.units import (
     clipped,

@@ -7,7 +7,8 @@ import re
 import tomllib
 from typing import Any
 
-from flexmbd.io.model_file.fields import COLLECTIONS, TOML_STRING, ModelFileError, listed, split_key
+from flexmbd.errors import ModelFileError
+from flexmbd.io.model_file.fields import COLLECTIONS, TOML_STRING, listed, split_key
 from flexmbd.units import (
     shown,
 )

@@ -145,7 +145,7 @@ impl PartsBuilder<'_> {
                     b,
                 }
             }
-            SpringSpec::Rotational {
+            SpringSpec::Torsion {
                 a,
                 b,
                 stiffness,
@@ -214,7 +214,10 @@ impl PartsBuilder<'_> {
             stiffness: positive(item, "stiffness", c.stiffness)?,
             damping: non_negative(item, "damping", c.damping)?,
             friction: c.friction,
-            offset: non_negative(item, "offset", c.offset)?,
+            offset: match c.offset {
+                Some(offset) => non_negative(item, "offset", offset)?,
+                None => self.beams[beam].section.surface(),
+            },
         })
     }
 }

@@ -235,7 +235,7 @@ impl PartsBuilder<'_> {
                 self.check_coincident(item, &a, &b)?;
                 ConstraintKind::Revolute { a, b }
             }
-            JointSpec::Fixed { a, b, .. } => {
+            JointSpec::Weld { a, b, .. } => {
                 let (a, b) = pair(a, b)?;
                 self.check_coincident(item, &a, &b)?;
                 let relative_angle = self.relative_angle(&a, &b);

@@ -1,0 +1,59 @@
+//! Contacts of a beam's surface with rigid obstacles.
+
+use super::joint::Friction;
+use super::marker::MarkerSpec;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Unilateral contact of a beam's surface (at `offset` from its centre line) with a rigid obstacle:
+/// a penalty line load p = max(0, kδ + cδ̇) per unit length where the penetration δ is positive,
+/// with Coulomb friction along the surface.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSpec {
+    /// Unique name of the contact.
+    pub name: String,
+    /// Name of the beam.
+    pub beam: String,
+    /// The obstacle.
+    pub obstacle: ObstacleSpec,
+    /// Penalty stiffness k per unit length of beam [N/m²]: the line load per metre of penetration.
+    #[schemars(extend("unit" = "N/m²"))]
+    pub stiffness: f64,
+    /// Penalty damping c per unit length of beam [N·s/m²].
+    #[serde(default)]
+    #[schemars(extend("unit" = "N·s/m²"))]
+    pub damping: f64,
+    /// Coulomb friction (None: frictionless).
+    #[serde(default)]
+    pub friction: Option<Friction>,
+    /// Distance of the contacting surface from the centre line [m] (None: the section's surface,
+    /// its outer fibre farthest from the centre line).
+    #[serde(default)]
+    #[schemars(extend("unit" = "m"))]
+    pub offset: Option<f64>,
+}
+
+/// A rigid obstacle on the ground or on a rigid body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObstacleSpec {
+    /// A circle (a roller, a pulley, a pin; radius 0 for a point) about the marker's point.
+    Circle {
+        /// The centre.
+        marker: MarkerSpec,
+        /// Radius R [m].
+        #[schemars(extend("unit" = "m"))]
+        radius: f64,
+    },
+    /// A straight line (a flat, a stop, a wall) through the marker's point at `angle` [rad] from the
+    /// marker's direction; the solid lies on its right, the beam is kept on its left.
+    Line {
+        /// A point of the line and the reference direction.
+        marker: MarkerSpec,
+        /// Direction of the line relative to the marker's [rad].
+        #[serde(default)]
+        #[schemars(extend("unit" = "rad"))]
+        angle: f64,
+    },
+}

@@ -1,0 +1,92 @@
+//! Markers (points with a direction that joints, loads and sensors attach to) and coordinates.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A point (with an orientation) that joints, loads and sensors attach to.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "on", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MarkerSpec {
+    /// A fixed point of the ground; `angle` [rad] is its reference direction.
+    Ground {
+        /// Position of the point [m].
+        #[schemars(extend("unit" = "m"))]
+        position: [f64; 2],
+        /// Reference direction [rad].
+        #[serde(default)]
+        #[schemars(extend("unit" = "rad"))]
+        angle: f64,
+    },
+    /// A point of a rigid body given in body coordinates [m]; `angle` [rad] is the
+    /// marker's direction relative to the body.
+    Body {
+        /// Name of the rigid body.
+        body: String,
+        /// Point in body coordinates, relative to the centre of mass [m].
+        #[serde(default)]
+        #[schemars(extend("unit" = "m"))]
+        local: [f64; 2],
+        /// Direction relative to the body [rad].
+        #[serde(default)]
+        #[schemars(extend("unit" = "rad"))]
+        angle: f64,
+    },
+    /// The centre-line point of a beam at reference arc length s [m] from its first node; its
+    /// direction is the beam's tangent r′.
+    Beam {
+        /// Name of the beam.
+        beam: String,
+        /// Reference arc length s from the beam's first point [m].
+        #[schemars(extend("unit" = "m"))]
+        arc_length: f64,
+    },
+}
+
+/// Which coordinate a driver prescribes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum BodyCoordinate {
+    /// x of the centre of mass [m].
+    X,
+    /// y of the centre of mass [m].
+    Y,
+    /// Orientation θ [rad].
+    Theta,
+}
+
+/// Which coordinate of a beam node a driver prescribes: x, y, ∂x/∂s, ∂y/∂s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NodeCoordinate {
+    /// Position x [m].
+    X,
+    /// Position y [m].
+    Y,
+    /// Slope ∂x/∂s (dimensionless).
+    SlopeX,
+    /// Slope ∂y/∂s (dimensionless).
+    SlopeY,
+}
+
+/// A generalized coordinate of the model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "of", rename_all = "snake_case", deny_unknown_fields)]
+pub enum CoordinateSpec {
+    /// A coordinate of a rigid body.
+    Body {
+        /// Name of the rigid body.
+        body: String,
+        /// Which of its coordinates.
+        coordinate: BodyCoordinate,
+    },
+    /// Node `node` of a beam, numbered from 0 along the whole beam (a corner node is the last
+    /// node of the segment before it).
+    BeamNode {
+        /// Name of the beam.
+        beam: String,
+        /// Node number along the beam, from 0.
+        node: usize,
+        /// Which of the node's coordinates.
+        coordinate: NodeCoordinate,
+    },
+}

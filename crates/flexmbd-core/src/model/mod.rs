@@ -1,0 +1,102 @@
+//! What the user declares: beams, rigid bodies, markers, joints, loads, springs, contacts and
+//! sensors. Plain data (serde), SI units throughout; [`crate::system::System::new`] validates it
+//! and builds the rows the solvers assemble.
+//!
+//! These types are the one definition of a model description: its JSON Schema
+//! ([`model_schema`]) is derived from them, with each field's doc and its SI unit (`"unit"`,
+//! `"1"` for a dimensionless number).
+
+mod beam;
+mod body;
+mod contact;
+mod joint;
+mod load;
+mod marker;
+mod section;
+mod sensor;
+mod spring;
+
+pub use beam::{BeamSpec, BeamVelocity};
+pub use body::RigidBodySpec;
+pub use contact::{ContactSpec, ObstacleSpec};
+pub use joint::{Friction, JointSpec};
+pub use load::LoadSpec;
+pub use marker::{BodyCoordinate, CoordinateSpec, MarkerSpec, NodeCoordinate};
+pub use section::{Fibre, OuterFibre, SectionSpec};
+pub use sensor::{SensorQuantity, SensorSpec, StressMethod};
+pub use spring::SpringSpec;
+
+use crate::time_function::TimeFunction;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A complete planar model.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// Gravitational acceleration [m/s²].
+    #[serde(default = "default_gravity")]
+    #[schemars(extend("unit" = "m/s²"))]
+    pub gravity: [f64; 2],
+    /// Flexible beams.
+    #[serde(default)]
+    pub beams: Vec<BeamSpec>,
+    /// Rigid bodies.
+    #[serde(default)]
+    pub rigid_bodies: Vec<RigidBodySpec>,
+    /// Joints and prescribed motions.
+    #[serde(default)]
+    pub joints: Vec<JointSpec>,
+    /// External loads.
+    #[serde(default)]
+    pub loads: Vec<LoadSpec>,
+    /// Spring–dampers.
+    #[serde(default)]
+    pub springs: Vec<SpringSpec>,
+    /// Contacts between beams and rigid obstacles.
+    #[serde(default)]
+    pub contacts: Vec<ContactSpec>,
+    /// Quantities recorded at every output time.
+    #[serde(default)]
+    pub sensors: Vec<SensorSpec>,
+}
+
+impl ModelSpec {
+    /// Every time function of the model (drivers, sliding joints, loads).
+    pub fn time_functions(&self) -> Vec<&TimeFunction> {
+        let mut out = Vec::new();
+        for j in &self.joints {
+            match j {
+                JointSpec::Prescribed { function, .. } => out.push(function),
+                JointSpec::Sliding {
+                    position: Some(function),
+                    ..
+                } => out.push(function),
+                _ => {}
+            }
+        }
+        for l in &self.loads {
+            match l {
+                LoadSpec::Force { function, .. }
+                | LoadSpec::Moment { function, .. }
+                | LoadSpec::Distributed { function, .. } => out.push(function),
+                LoadSpec::MovingForce { position, function, .. } => out.extend([position, function]),
+            }
+        }
+        out
+    }
+}
+
+/// The standard gravity g = 9.81 m/s², downwards (−y).
+pub fn default_gravity() -> [f64; 2] {
+    [0.0, -9.81]
+}
+
+/// The JSON Schema (draft 2020-12) of a model description: every item kind, field, default and
+/// doc, and each number's SI unit under `"unit"`.
+pub fn model_schema() -> serde_json::Value {
+    schemars::schema_for!(ModelSpec).to_value()
+}
+
+#[cfg(test)]
+mod tests;

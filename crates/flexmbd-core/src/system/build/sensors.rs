@@ -1,0 +1,192 @@
+//! The sensors of a model: what each measures, where, and the columns it gives.
+
+use super::PartsBuilder;
+use crate::element::ancf_beam_2d::StressCurvature;
+use crate::error::{Error, Result};
+use crate::model::{Fibre, MarkerSpec, SensorQuantity, SensorSpec, StressMethod};
+use crate::system::checks::{finite, positive};
+use crate::system::constraint::Constraint;
+use crate::system::contact::Contact;
+use crate::system::stress::BeamSection;
+use crate::system::{Sensor, SensorKind};
+
+impl PartsBuilder<'_> {
+    /// The section of a sensor at reference arc length `s` of the beam named `beam`.
+    fn beam_section(
+        &self,
+        item: &str,
+        beam: &str,
+        s: f64,
+        method: StressMethod,
+        curvature: StressCurvature,
+    ) -> Result<BeamSection> {
+        let bi = self.beam_index(item, "quantity.beam", beam)?;
+        Ok(BeamSection {
+            beam: bi,
+            point: self.locate(item, "quantity.arc_length", bi, s)?,
+            method,
+            curvature,
+        })
+    }
+
+    /// The distance y [m] of `fibre` in the section of beam `bi`, checked to lie within it.
+    fn fibre(&self, item: &str, bi: usize, fibre: Fibre) -> Result<f64> {
+        let (beam, section) = (&self.beams[bi].name, self.beams[bi].section);
+        let y = finite(item, "quantity.fibre", fibre.distance(&section))?;
+        let slack = 1e-12 * section.surface();
+        if y > section.fibre_top + slack || y < section.fibre_bottom - slack {
+            return Err(Error::model(
+                item,
+                "quantity.fibre",
+                format!(
+                    "{y} m lies outside the section of beam '{beam}'; allowed are y from {} m (bottom) to {} m (top)",
+                    section.fibre_bottom, section.fibre_top
+                ),
+            ));
+        }
+        Ok(y)
+    }
+
+    /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
+    pub(super) fn sensor(&self, s: &SensorSpec, constraints: &[Constraint], contacts: &[Contact]) -> Result<Sensor> {
+        let item = s.name.as_str();
+        let kind = match &s.quantity {
+            SensorQuantity::Position { marker, relative_to } => {
+                let marker = self.resolve_marker(item, "quantity.marker", marker)?;
+                match relative_to {
+                    None => SensorKind::Position(marker),
+                    Some(frame) => {
+                        SensorKind::RelativePosition(marker, self.resolve_marker(item, "quantity.relative_to", frame)?)
+                    }
+                }
+            }
+            SensorQuantity::ChordDeflection { beam, arc_length } => {
+                let length = self
+                    .beams
+                    .iter()
+                    .find(|b| &b.name == beam)
+                    .ok_or_else(|| Error::model(item, "quantity.beam", format!("no beam named '{beam}'")))?
+                    .geometry
+                    .length();
+                let at = |s: f64| MarkerSpec::Beam {
+                    beam: beam.clone(),
+                    arc_length: s,
+                };
+                SensorKind::ChordDeflection {
+                    point: self.resolve_marker(item, "quantity.arc_length", &at(*arc_length))?,
+                    ends: [
+                        self.resolve_marker(item, "quantity.beam", &at(0.0))?,
+                        self.resolve_marker(item, "quantity.beam", &at(length))?,
+                    ],
+                }
+            }
+            SensorQuantity::Velocity { marker } => {
+                SensorKind::Velocity(self.resolve_marker(item, "quantity.marker", marker)?)
+            }
+            SensorQuantity::Acceleration { marker } => {
+                SensorKind::Acceleration(self.resolve_marker(item, "quantity.marker", marker)?)
+            }
+            SensorQuantity::Strain {
+                beam,
+                arc_length,
+                method,
+            } => SensorKind::BeamStrain(self.beam_section(
+                item,
+                beam,
+                *arc_length,
+                *method,
+                StressCurvature::Geometric,
+            )?),
+            SensorQuantity::Stress {
+                beam,
+                arc_length,
+                fibre,
+                method,
+                curvature,
+            } => {
+                if *curvature != StressCurvature::Geometric && *method != StressMethod::Curvature {
+                    return Err(Error::model(
+                        item,
+                        "quantity.curvature",
+                        "\"small_strain\" sets the curvature of the curvature method; it needs method \"curvature\", not \"equilibrium\"",
+                    ));
+                }
+                let section = self.beam_section(item, beam, *arc_length, *method, *curvature)?;
+                let fibre = self.fibre(item, section.beam, *fibre)?;
+                SensorKind::BeamStress { section, fibre }
+            }
+            SensorQuantity::Reaction { joint } => SensorKind::Reaction {
+                constraint: constraints
+                    .iter()
+                    .position(|c| &c.name == joint)
+                    .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
+            },
+            SensorQuantity::Contact { contact } => SensorKind::Contact {
+                contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
+                    let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
+                    Error::model(
+                        item,
+                        "quantity.contact",
+                        format!("no contact named '{contact}'; contacts are {known:?}"),
+                    )
+                })?,
+            },
+            SensorQuantity::Sliding { joint } => SensorKind::Sliding {
+                constraint: constraints
+                    .iter()
+                    .position(|c| &c.name == joint && c.kind.moves())
+                    .ok_or_else(|| {
+                        let known: Vec<&str> = constraints
+                            .iter()
+                            .filter(|c| c.kind.moves())
+                            .map(|c| c.name.as_str())
+                            .collect();
+                        Error::model(
+                            item,
+                            "quantity.joint",
+                            format!("no sliding joint named '{joint}'; sliding joints are {known:?}"),
+                        )
+                    })?,
+            },
+        };
+        let columns = s.quantity.columns();
+        Ok(Sensor {
+            name: s.name.clone(),
+            columns: columns
+                .iter()
+                .map(|(c, _)| {
+                    if c.is_empty() {
+                        s.name.clone()
+                    } else {
+                        format!("{}_{c}", s.name)
+                    }
+                })
+                .collect(),
+            units: columns.iter().map(|&(_, u)| u).collect(),
+            quantity: s.quantity.kind(),
+            kind,
+            output_interval: s
+                .output_interval
+                .map(|dt| positive(item, "output_interval", dt))
+                .transpose()?,
+        })
+    }
+}
+
+/// No two sensors give a column of the same name (sensor `tip` gives `tip_x`, so no other sensor
+/// may be named `tip_x`).
+pub(super) fn distinct_columns(sensors: &[Sensor]) -> Result<()> {
+    let mut owner = std::collections::HashMap::new();
+    for s in sensors {
+        for c in &s.columns {
+            if let Some(first) = owner.insert(c.as_str(), s.name.as_str()) {
+                return Err(Error::model(
+                    &s.name,
+                    "name",
+                    format!("its column '{c}' is also a column of sensor '{first}'; rename one of the two sensors"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
