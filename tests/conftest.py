@@ -30,13 +30,23 @@ settings.register_profile(
 settings.load_profile("flexmbd")
 
 
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--reliability-ledger",
+        metavar="PATH",
+        help="after a full, passing run, write the reliability ledger (docs/reliability.md) to PATH",
+    )
+
+
 def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
-    """After a full, passing run, docs/reliability.md is rewritten from what the reliability tests tallied."""
+    """After a full, passing run asked for with ``--reliability-ledger PATH``, the ledger of what the reliability
+    tests tallied is written there (the published one: ``pytest --reliability-ledger docs/reliability.md``)."""
     config = session.config
+    ledger = config.getoption("--reliability-ledger")
     whole_suite = [Path(a).resolve() for a in config.args] == [Path(__file__).resolve().parent]
     full = whole_suite and not config.option.keyword and not config.option.markexpr
-    if exitstatus == 0 and reliability.LEDGER and full:
-        reliability.write_document()
+    if ledger and exitstatus == 0 and reliability.LEDGER and full:
+        reliability.write_document(Path(ledger))
 
 
 G = 9.81  # m/s²

@@ -1,7 +1,9 @@
 """The ledger of the reliability tests: what each fuzz, kill and fault test tried and how every case ended.
 
-Tests call ``tally(target, outcome)`` once per case; when the whole suite has run and passed, ``conftest`` writes
-the table to ``docs/reliability.md``, so the document always states what the tests themselves did.
+Tests call ``tally(target, outcome)`` once per case; when the whole suite has run and passed with
+``--reliability-ledger PATH``, ``conftest`` writes the table to PATH (``docs/reliability.md`` is the published one,
+written by ``pytest --reliability-ledger docs/reliability.md``), so the document states what the tests themselves
+did and an ordinary test run changes no tracked file.
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ DOC = Path(__file__).resolve().parent.parent / "docs" / "reliability.md"
 
 HEADER = """# Reliability: what was tried and what held
 
-Written by the test suite (`tests/reliability.py`) at the end of a full, passing `pytest` run; do not edit by hand.
+Written by the test suite (`tests/reliability.py`) at the end of a full, passing
+`pytest --reliability-ledger docs/reliability.md`; do not edit by hand.
 Every fuzz target runs a fixed number of cases with a fixed seed (hypothesis, derandomized), so the same run gives
 the same cases. An outcome counted here is one the test accepted: a row with a traceback, a panic, a hang, NaN in a
 successful result or a silent wrong answer would have failed the suite instead.

@@ -13,10 +13,13 @@ import warnings
 
 import flexmbd as fm
 import numpy as np
+import pytest
 from conftest import accepted_energy_drift, energy_drift
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from reliability import tally
+
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
 
 TARGET = "API: random valid models through Model.simulate"
 WHAT = (

@@ -15,6 +15,8 @@ import pytest
 from flexmbd.io.model_file import load_model_file
 from scipy.integrate import solve_ivp
 
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
+
 EXAMPLES = Path(__file__).parents[1] / "examples"
 BETA_L = 1.8751040687  # first root of cos βL cosh βL = −1
 

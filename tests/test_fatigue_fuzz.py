@@ -21,6 +21,8 @@ from hypothesis import strategies as st
 from pydantic import ValidationError
 from reliability import tally
 
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
+
 MAX_SAMPLE = np.finfo(np.float64).max / 2
 RESIDUES = ("half_cycles", "repeat", "discard", "return")
 SPECIAL = [math.nan, math.inf, -math.inf, 0.0, -0.0, 1e308, -1e308, MAX_SAMPLE, -MAX_SAMPLE, 5e-324, 1e-300]

@@ -26,6 +26,8 @@ from conftest import report
 from flexmbd.io.model_file import load_model_file
 from reliability import tally
 
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
+
 ROOT = Path(__file__).resolve().parents[1]
 SEED_FILE = ROOT / "examples" / "seed" / "seed.toml"
 # 2.5 to 5 s of simulation on one core, then the mesh study; a short report if one is built

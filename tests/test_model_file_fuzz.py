@@ -25,6 +25,8 @@ from hypothesis import strategies as st
 from reliability import tally
 from typer.testing import CliRunner
 
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
+
 ROOT = Path(__file__).resolve().parents[1]
 SEEDS = {
     "seed.toml": ROOT / "examples" / "seed" / "seed.toml",

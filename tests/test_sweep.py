@@ -17,6 +17,8 @@ from flexmbd.study.study import load_study
 from flexmbd.study.sweep import run_study
 from typer.testing import CliRunner
 
+pytestmark = pytest.mark.slow  # processes, fuzz cases, studies or examples: the full tier
+
 SEED_FILE = Path(__file__).resolve().parents[1] / "examples" / "seed" / "seed.toml"
 MASSES = ["10 g", "20 g", "-1 g"]  # the last one is not a valid mass: that case must fail alone
 
