@@ -280,7 +280,7 @@ def test_states_that_do_not_fit_the_compiled_system_are_refused() -> None:
     cases = [
         ((q, q, q, np.zeros((1, system.ncon + 1)), np.zeros(1)), "equilibrium", "multipliers: 7 values per row"),
         ((q, q, q, lam, np.zeros(2)), "equilibrium", "2 times need as many rows"),
-        ((q, q, q, lam, np.zeros(1)), "balance", "method 'balance' must be 'equilibrium' or 'curvature'"),
+        ((q, q, q, lam, np.zeros(1)), "balance", "method 'balance': unknown variant `balance`, expected `equilibrium`"),
     ]
     for motion, method, says in cases:
         with pytest.raises(fm.OptionsError, match=re.escape(says)):

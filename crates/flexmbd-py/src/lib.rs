@@ -15,6 +15,7 @@ mod description;
 mod errors;
 mod fatigue;
 mod geometry;
+mod inputs;
 mod options;
 mod results;
 mod system;

@@ -1,7 +1,7 @@
 //! The solver options' defaults and range checks, from the core (the one definition of both).
 
 use crate::errors;
-use crate::system::options;
+use crate::inputs::options;
 use flexmbd_core::solver::{DynamicOptions, NewtonOptions, StaticOptions};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

@@ -3,19 +3,18 @@
 
 use crate::callables::CallableError;
 use crate::description::bound_spec;
-use crate::errors::{self, model_error, options_error};
+use crate::errors::{self, options_error};
+use crate::inputs::{choice, options, rows, MotionArrays};
 use crate::{guarded, results::results_dict};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
 use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
-use flexmbd_core::system::section_forces::Motion;
 use flexmbd_core::system::stress::StressMethod;
-use flexmbd_core::system::{Beam, System};
+use flexmbd_core::system::System;
 use flexmbd_core::Error;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
 /// Points of a beam as numpy arrays: element numbers and ξ.
@@ -24,7 +23,7 @@ type Points<'py> = (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
 /// A model (a dict of the core's model description, SI units) validated and assembled once.
 #[pyclass(name = "System", module = "flexmbd._core", frozen)]
 pub struct CompiledSystem {
-    system: System,
+    pub(crate) system: System,
     /// The first exception a Python callable time function raised.
     callable_error: CallableError,
 }
@@ -33,111 +32,6 @@ impl CompiledSystem {
     /// The exception a callable time function raised since the last call, if any.
     fn raised(&self) -> Option<PyErr> {
         self.callable_error.lock().unwrap_or_else(|p| p.into_inner()).take()
-    }
-}
-
-/// The options of kind `T` out of a dict; an `OptionsError` naming the problem otherwise.
-pub fn options<T: for<'de> serde::Deserialize<'de>>(options: &Bound<'_, PyAny>) -> PyResult<T> {
-    pythonize::depythonize(options).map_err(|e| options_error(format!("solver options: {e}")))
-}
-
-/// A contiguous view of a 2-d array, one row of `width` values (`what`: "coordinates",
-/// "velocities", "multipliers", …) per state.
-fn rows<'a>(states: &'a PyReadonlyArray2<'_, f64>, width: usize, what: &str) -> PyResult<Cow<'a, [f64]>> {
-    let shape = states.as_array().dim();
-    if shape.1 != width {
-        return Err(options_error(format!(
-            "{what}: {} values per row; the model has {width}",
-            shape.1
-        )));
-    }
-    Ok(match states.as_slice() {
-        Ok(s) => Cow::Borrowed(s),
-        Err(_) => Cow::Owned(states.as_array().iter().copied().collect()),
-    })
-}
-
-/// States one after another as numpy arrays: q, q̇, q̈ (n, ndof), λ (n, ncon) and t (n,).
-type MotionArrays<'py> = (
-    PyReadonlyArray2<'py, f64>,
-    PyReadonlyArray2<'py, f64>,
-    PyReadonlyArray2<'py, f64>,
-    PyReadonlyArray2<'py, f64>,
-    PyReadonlyArray1<'py, f64>,
-);
-
-/// The rows of [`MotionArrays`], checked against the system.
-struct MotionRows<'a> {
-    q: Cow<'a, [f64]>,
-    v: Cow<'a, [f64]>,
-    a: Cow<'a, [f64]>,
-    lambda: Cow<'a, [f64]>,
-    t: Vec<f64>,
-}
-
-impl MotionRows<'_> {
-    fn motion(&self) -> Motion<'_> {
-        Motion {
-            q: &self.q,
-            v: &self.v,
-            a: &self.a,
-            lambda: &self.lambda,
-            t: &self.t,
-        }
-    }
-}
-
-impl CompiledSystem {
-    /// The rows of `motion`; `OptionsError` unless they fit the system and one another.
-    fn motion_rows<'a>(&self, motion: &'a MotionArrays<'_>) -> PyResult<MotionRows<'a>> {
-        let (ndof, ncon) = (self.system.ndof, self.system.ncon);
-        let rows = MotionRows {
-            q: rows(&motion.0, ndof, "coordinates")?,
-            v: rows(&motion.1, ndof, "velocities")?,
-            a: rows(&motion.2, ndof, "accelerations")?,
-            lambda: rows(&motion.3, ncon, "multipliers")?,
-            t: motion.4.as_array().to_vec(),
-        };
-        if !rows.motion().fits(ndof, ncon) {
-            return Err(options_error(format!(
-                "{} times need as many rows of coordinates, velocities, accelerations and multipliers",
-                rows.t.len()
-            )));
-        }
-        Ok(rows)
-    }
-
-    /// Index of beam `name`; `ModelError` naming the beams otherwise.
-    fn beam_index(&self, name: &str) -> PyResult<usize> {
-        self.system.beams.iter().position(|b| b.name == name).ok_or_else(|| {
-            let known: Vec<&str> = self.system.beams.iter().map(|b| b.name.as_str()).collect();
-            model_error(format!("no beam named '{name}'; beams are {known:?}"))
-        })
-    }
-
-    fn beam(&self, name: &str) -> PyResult<&Beam> {
-        Ok(&self.system.beams[self.beam_index(name)?])
-    }
-
-    /// The points (element, ξ) of a beam, checked against its elements.
-    fn points(
-        beam: &Beam,
-        element: &PyReadonlyArray1<'_, i64>,
-        xi: &PyReadonlyArray1<'_, f64>,
-    ) -> PyResult<Vec<(usize, f64)>> {
-        let (element, xi) = (element.as_array(), xi.as_array());
-        let n_el = beam.elements.len() as i64;
-        if element.len() != xi.len()
-            || element.iter().any(|&e| !(0..n_el).contains(&e))
-            || xi.iter().any(|x| !(0.0..=1.0).contains(x))
-        {
-            return Err(options_error(format!(
-                "points must pair element numbers 0 … {} of beam '{}' with ξ in [0, 1]",
-                n_el - 1,
-                beam.name
-            )));
-        }
-        Ok(element.iter().zip(xi.iter()).map(|(&e, &x)| (e as usize, x)).collect())
     }
 }
 
@@ -343,24 +237,8 @@ impl CompiledSystem {
         curvature: &str,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("section", || {
-            let method = match method {
-                "equilibrium" => StressMethod::Equilibrium,
-                "curvature" => StressMethod::Curvature,
-                other => {
-                    return Err(options_error(format!(
-                        "method '{other}' must be 'equilibrium' or 'curvature'"
-                    )))
-                }
-            };
-            let curvature = match curvature {
-                "geometric" => StressCurvature::Geometric,
-                "small_strain" => StressCurvature::SmallStrain,
-                other => {
-                    return Err(options_error(format!(
-                        "curvature '{other}' must be 'geometric' or 'small_strain'"
-                    )))
-                }
-            };
+            let method: StressMethod = choice("method", method)?;
+            let curvature: StressCurvature = choice("curvature", curvature)?;
             let bi = self.beam_index(beam)?;
             let points = Self::points(&self.system.beams[bi], &element, &xi)?;
             let fibres = fibres.as_array().to_vec();

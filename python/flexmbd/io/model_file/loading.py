@@ -18,8 +18,8 @@ from pydantic import (
 
 from flexmbd.errors import ModelError, ModelFileError, OptionsError
 from flexmbd.io.model_file.fields import COLLECTIONS, listed, override_field
+from flexmbd.io.model_file.functions import _time_function
 from flexmbd.io.model_file.items import (
-    BeamTable,
     ChordDeflectionSensor,
     ClampJoint,
     ContactSensor,
@@ -29,7 +29,6 @@ from flexmbd.io.model_file.items import (
     JointTable,
     KinematicSensor,
     LoadTable,
-    MarkerTable,
     Motor,
     MovingForceLoad,
     PinToGroundJoint,
@@ -38,18 +37,16 @@ from flexmbd.io.model_file.items import (
     PrismaticJoint,
     ReactionSensor,
     RevoluteJoint,
-    RigidBodyTable,
     SensorTable,
     SlidingJoint,
     SlidingSensor,
     SpringTable,
     StrainSensor,
     TranslationalSpring,
-    _section,
-    _time_function,
 )
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
+from flexmbd.io.model_file.parts import BeamTable, MarkerTable, RigidBodyTable, _section
 from flexmbd.io.model_file.settings import ModelFile
 from flexmbd.model.contact import Circle, Line
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker

@@ -15,16 +15,13 @@ from pydantic import (
 
 from flexmbd.io.model_file.fields import MAX_STEPS, Elements, Flag, ItemName, Name, Table
 from flexmbd.io.model_file.items import (
-    BeamTable,
     ContactTable,
     JointTable,
     LoadTable,
-    MaterialTable,
-    RigidBodyTable,
-    SectionTable,
     SensorTable,
     SpringTable,
 )
+from flexmbd.io.model_file.parts import BeamTable, MaterialTable, RigidBodyTable, SectionTable
 from flexmbd.model.options import DEFAULTS, LinearSolver, NewtonSettings, SolverOptions
 from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
