@@ -35,7 +35,7 @@ def test_the_resonant_cantilever_meets_the_mode_1_estimate() -> None:
     w1 = 2 * math.pi * f1
     eta = force * 2.0 / (2 * zeta * w1**2 * rho * b * h * length)
     sigma = youngs * h / 2 * 2 * (BETA_L / length) ** 2 * eta
-    result = model.simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    result = loaded.simulate(model=model)
     steady = result.t >= 6.0
     amplitude = np.abs(result.sensors["root_stress"][steady]).max()
     assert amplitude == pytest.approx(sigma, rel=0.01)
@@ -101,7 +101,7 @@ def test_the_flexible_double_pendulum_keeps_its_energy() -> None:
     loaded = load_model_file(EXAMPLES / "double_pendulum" / "double_pendulum.toml")
     model = loaded.build()
     assert model.to_spec() == double_pendulum(0.0005).to_spec()
-    result = model.simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    result = loaded.simulate(model=model)
     energies = result.energies
     exchanged = np.abs(energies.gravity - energies.gravity[0]).max()
     assert exchanged > 0.08  # J: the strips (39 g) fall by about their length
@@ -156,7 +156,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
     girder = (math.pi / length) ** 2 * math.sqrt(youngs * second_moment / (7850.0 * area)) / (2 * math.pi)
     assert frequencies[1] == pytest.approx(girder, rel=1e-4)
 
-    result = model.simulate(loaded.spec.solver.t_end, loaded.spec.solver.options(record_state=True))
+    result = loaded.simulate(model=model)
     assert result.t[-1] == pytest.approx(1.0) and result.sensors["axle_arc_length"][-1] == pytest.approx(length)
     deflection = -np.asarray(result.sensors["mid_deflection"])
     drop = 1.0 - result.body("body")[:, 1]
@@ -183,7 +183,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
             "report.times=[5.0]",
         ],
     )
-    creep = slow.build().simulate(slow.spec.solver.t_end, slow.spec.solver.options(record_state=False))
+    creep = slow.simulate(record_state=False)
     assert creep.sensors["axle_arc_length"][-1] == pytest.approx(length / 2)
     assert creep.sensors["mid_stress"][-1] == pytest.approx(estimate, rel=3e-3)
     assert estimate / static - 1 > 3e-3  # the membrane stress is larger than the tolerance

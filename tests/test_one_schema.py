@@ -219,3 +219,23 @@ def test_a_bad_value_inside_a_joint_load_or_sensor_names_its_field(add: object, 
     with pytest.raises(fm.ModelError) as refused:
         add(seed_model(2))  # type: ignore[operator]
     assert (refused.value.item, refused.value.parameter) == ("f", parameter), str(refused.value)
+
+
+# --- one run path and one artefact ------------------------------------------------------------------------------
+def test_the_report_of_a_run_is_drawn_from_its_result_in_memory(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    """The report re-read ``results.h5`` and recompiled the model although the run's result was in memory."""
+    from flexmbd.job import run_model_file
+    from flexmbd.report import report
+
+    main = tmp_path / "out" / "results.h5"
+    read_back = report.read_results
+
+    def refuse_the_main_file(path: Path):  # type: ignore[no-untyped-def]
+        assert Path(path) != main, "the main results file was read back"
+        return read_back(path)
+
+    monkeypatch.setattr(report, "read_results", refuse_the_main_file)
+    loaded = load_model_file(SEED_FILE, ["solver.t_end=0.01", "report.times=[0.005]", "report.mesh_study.elements=[2]"])
+    outcome = run_model_file(loaded, tmp_path / "out")
+    assert outcome.report is not None and not outcome.report_error, outcome.report_error
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["max_stress"]

@@ -175,11 +175,10 @@ def _simulate(
     loaded: LoadedModel, model: Model, path: Path, record_state: bool, progress: Callable[[float], None] | None
 ) -> _Simulation:
     """Runs ``model`` (built from ``loaded``) into the results file ``path``."""
-    options = loaded.spec.solver.options(record_state)
     try:
         with warnings.catch_warnings():  # the findings are in the status and the message
             warnings.simplefilter("ignore", QualityWarning)
-            result = model.simulate(loaded.spec.solver.t_end, options, progress, results_file=path)
+            result = loaded.simulate(record_state, model=model, progress=progress, results_file=path)
     except SolverError as e:
         return _Simulation(e.results, "failed", str(e))  # type: ignore[attr-defined]
     except ResultsWriteError as e:
@@ -298,7 +297,7 @@ def run_model_file(
         from flexmbd.report.report import write_report
 
         try:
-            outcome.report = write_report(out)
+            outcome.report = write_report(out, main.result if main.status in COMPLETED else None)
         except Exception as e:  # the results are saved; a report that cannot be drawn must not hide them
             outcome.report_error = f"{type(e).__name__}: {e}"
     return outcome

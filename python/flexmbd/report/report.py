@@ -241,12 +241,13 @@ def _motion(run_dir: Path, result: SimulationResult, settings: dict[str, Any]) -
     )
 
 
-def write_report(run_dir: str | Path) -> Path:
+def write_report(run_dir: str | Path, result: SimulationResult | None = None) -> Path:
     """Builds ``run_dir/report.html`` and its figures, ParaView series and ``summary.json`` from the run directory;
-    also for failed or interrupted runs (from their partial results). Returns the HTML file's path."""
+    also for failed or interrupted runs (from their partial results). ``result`` is the run's result when it is still
+    in memory (it is then not read back from ``results.h5``). Returns the HTML file's path."""
     run_dir = Path(run_dir)
     run = read_run(run_dir)
-    model, result = read_results(run_dir / "results.h5")
+    model, result = (result.model, result) if result is not None else read_results(run_dir / "results.h5")
     if result.q is None:
         raise ValueError(f"{run_dir / 'results.h5'}: the run kept no full state; the report needs record_state=True")
     ppe = run["report"]["points_per_element"]

@@ -133,11 +133,9 @@ def _run_case(model_path: str, case: Case, directory: Path, spec: CollectTable) 
     row: dict[str, Any] = {"case": case.name, "key": case.key, "status": "completed", "error": "", **case.values}
     try:
         loaded = load_model_file(model_path, case.overrides)
-        model = loaded.build()
-        options = loaded.spec.solver.options(record_state=True)
         with warnings.catch_warnings():  # the findings go into the row
             warnings.simplefilter("ignore", QualityWarning)
-            result = model.simulate(loaded.spec.solver.t_end, options, results_file=directory / "results.h5")
+            result = loaded.simulate(results_file=directory / "results.h5")
         row.update(status=result.status, error="; ".join(result.warnings))
         row.update(collect(result, spec))
     except ModelError as e:

@@ -118,10 +118,21 @@ class LoadedModel:
                 return ModelFileError(f"{message} (set by --set {clipped(override)})", path=self.path, field=dotted)
         return ModelFileError(message, path=self.path, line=self._lines.find(field), field=dotted)
 
-    def simulate(self, record_state: bool = True) -> SimulationResult:
-        """The run the file describes: its model simulated to ``[solver] t_end`` [s] with its solver settings (the
-        full state kept if ``record_state``)."""
-        return self.build().simulate(self.spec.solver.t_end, self.spec.solver.options(record_state))
+    def simulate(
+        self,
+        record_state: bool = True,
+        *,
+        model: Model | None = None,
+        progress: Callable[[float], None] | bool | None = None,
+        results_file: str | Path | None = None,
+    ) -> SimulationResult:
+        """The run the file describes: its model (``model`` if it was built already) simulated to ``[solver] t_end``
+        [s] with its solver settings, the full state kept if ``record_state``; ``progress`` and ``results_file`` as
+        in ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the studies, the tests and the
+        documentation."""
+        model = self.build() if model is None else model
+        options = self.spec.solver.options(record_state)
+        return model.simulate(self.spec.solver.t_end, options, progress, results_file=results_file)
 
     def build(self) -> Model:
         """The ``Model`` this file describes; cross-references and the model's own checks raise ``ModelFileError``
