@@ -239,3 +239,20 @@ def test_the_report_of_a_run_is_drawn_from_its_result_in_memory(tmp_path: Path, 
     outcome = run_model_file(loaded, tmp_path / "out")
     assert outcome.report is not None and not outcome.report_error, outcome.report_error
     assert json.loads((tmp_path / "out" / "summary.json").read_text())["max_stress"]
+
+
+def test_the_damage_along_a_beam_is_each_histories_damage_in_one_call() -> None:
+    """``assess_beam`` crossed into the core once per point and fibre; one call now counts and sums every history,
+    each equal to the count and sum of that history alone, and a history that cannot be assessed is named."""
+    result = seed_model(2).simulate(0.05, fm.SolverOptions(dt=1e-3))
+    curve = fm.fatigue.SNCurve.basquin(900e6, -0.1)  # no cut-off: every cycle counts
+    assessed = fm.fatigue.assess_beam(result, "FB", curve, points_per_element=3)
+    table = result.stress_along("FB", 3, ("top", "bottom"), "equilibrium")
+    for p in range(table.stress.shape[1]):
+        for f in range(2):
+            cycles = fm.fatigue.count_cycles(table.stress[:, p, f], residue="repeat")
+            assert assessed.damage[p, f] == fm.fatigue.miner_damage(cycles, curve).total
+    assert assessed.damage.max() > 0
+    too_weak = fm.fatigue.MeanStress("goodman", 1e3)  # an ultimate strength far below the mean stresses
+    with pytest.raises(fm.FatigueInputError, match=r"^FB at s = [0-9.e-]+ m, (top|bottom) fibre: "):
+        fm.fatigue.assess_beam(result, "FB", curve, mean_stress=too_weak)

@@ -22,6 +22,7 @@ __all__ = [
     "energy_balance",
     "equivalent_ranges",
     "evaluate_time_function",
+    "history_damage",
     "life_hours",
     "life_repeats",
     "miner_damage",
@@ -117,6 +118,14 @@ def check_options(kind: str, settings: dict[str, Any]) -> None: ...
 
 # fatigue
 def rainflow(signal: _Floats, hysteresis: float, residue: str) -> dict[str, Any]: ...
+def history_damage(
+    histories: NDArray[np.float64],
+    curve: SNCurve,
+    hysteresis: float = ...,
+    residue: str = ...,
+    correction_kind: str = ...,
+    correction_parameter: float | None = ...,
+) -> NDArray[np.float64]: ...
 def miner_damage(
     range: _Floats,
     mean: _Floats,

@@ -14,7 +14,7 @@ fn input_error(message: impl Into<String>) -> PyErr {
     crate::errors::fatigue_input_error(message)
 }
 
-fn err(e: fatigue::FatigueError) -> PyErr {
+pub(crate) fn err(e: fatigue::FatigueError) -> PyErr {
     input_error(e.to_string())
 }
 
@@ -31,7 +31,7 @@ fn echo(text: &str) -> String {
     format!("'{}'", truncated(text))
 }
 
-fn residue_policy(name: &str) -> PyResult<ResiduePolicy> {
+pub(crate) fn residue_policy(name: &str) -> PyResult<ResiduePolicy> {
     match name {
         "half_cycles" => Ok(ResiduePolicy::HalfCycles),
         "repeat" => Ok(ResiduePolicy::Repeat),
@@ -236,7 +236,7 @@ impl SnCurvePy {
     }
 }
 
-fn correction(kind: &str, parameter: Option<f64>) -> PyResult<MeanStressCorrection> {
+pub(crate) fn correction(kind: &str, parameter: Option<f64>) -> PyResult<MeanStressCorrection> {
     let need =
         |name: &str| parameter.ok_or_else(|| input_error(format!("mean-stress correction '{kind}' needs its {name}")));
     let c = match kind {
@@ -434,6 +434,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(equivalent_ranges, m)?)?;
     m.add_function(wrap_pyfunction!(damage_equivalent_range, m)?)?;
     m.add_function(wrap_pyfunction!(check_mean_stress, m)?)?;
+    m.add_function(wrap_pyfunction!(crate::damage::history_damage, m)?)?;
     m.add_class::<RainflowCounter>()?;
     m.add_class::<SnCurvePy>()?;
     m.add_class::<DutyCycle>()?;

@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod callables;
+mod damage;
 mod description;
 mod errors;
 mod fatigue;

@@ -286,15 +286,17 @@ def assess_beam(
     stress = table.stress[window]  # (n_t, n_points, 2)
     points = table.points
     fibres = ("top", "bottom")
-    damage = np.zeros(stress.shape[1:])
-    for p in range(stress.shape[1]):
-        for f in range(2):
-            try:
-                cycles = count_cycles(stress[:, p, f], hysteresis=hysteresis, residue=residue)
-                damage[p, f] = miner_damage(cycles, curve, mean_stress).total
-            except FatigueInputError as e:
-                where = f"{beam} at s = {points.arc_length[p]:.6g} m, {fibres[f]} fibre"
-                raise FatigueInputError(f"{where}: {e}") from None
+    histories = np.ascontiguousarray(stress.reshape(len(stress), -1))  # column 2p + f: point p, fibre f
+    ms = mean_stress or MeanStress()
+    try:
+        damage = _core.history_damage(
+            histories, curve, _hysteresis(hysteresis), residue, ms.kind, ms.parameter
+        ).reshape(stress.shape[1:])
+    except FatigueInputError as e:
+        j, reason = str(e).removeprefix("history ").split(": ", 1)
+        p, f = divmod(int(j), 2)
+        where = f"{beam} at s = {points.arc_length[p]:.6g} m, {fibres[f]} fibre"
+        raise FatigueInputError(f"{where}: {reason}") from None
     order = np.argsort(damage, axis=None)[::-1]
     hot = [
         (float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
