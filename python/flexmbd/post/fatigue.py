@@ -206,7 +206,8 @@ class BeamFatigue:
     ``damage`` (n_points, 2) per repeat of the history, and ``hot_spots``: the points sorted by damage, worst first,
     as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values;
     ``method``: the stress recovery used (``flexmbd.post.stress``); ``window``: the times [s] of the first and last
-    output assessed, whose difference is ``history_duration`` [s], the duration of one repeat."""
+    output assessed, whose difference is ``history_duration`` [s], the duration of one repeat; ``sn_curve`` (its
+    description), ``mean_stress`` and ``residue``: how the damage was counted."""
 
     beam: str
     arc_length: np.ndarray
@@ -218,6 +219,9 @@ class BeamFatigue:
     hot_spots: list[tuple[float, float, int, str]]
     warnings: tuple[str, ...] = ()
     method: str = "equilibrium"
+    sn_curve: str = ""
+    mean_stress: MeanStress = MeanStress()
+    residue: str = "repeat"
 
     @property
     def worst(self) -> tuple[float, float, int, str]:
@@ -244,21 +248,32 @@ class BeamFatigue:
 
     def to_dict(self) -> dict[str, Any]:
         """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the
-        hot spots as plain data (arc lengths in m) and the warnings."""
+        hot spots as plain data (arc lengths in m, each with its life in repeats), the warnings and how the damage
+        was counted: the one summary of a beam's fatigue, for the CLI, the report and the studies."""
         d, s, element, fibre = self.worst
         life = self.life_repeats
+
+        def finite(value: float) -> float | None:
+            return value if math.isfinite(value) else None
+
         return {
             "worst_damage_per_repeat": d,
             "arc_length": s,
             "element": element,
             "fibre": fibre,
-            "life_repeats": life if math.isfinite(life) else None,
+            "life_repeats": finite(life),
             "life_hours": self.life_hours if math.isfinite(life) else None,
             "history_duration_s": self.history_duration,
             "window_s": list(self.window),
             "stress_method": self.method,
-            "hot_spots": [{"damage": h[0], "arc_length": h[1], "element": h[2], "fibre": h[3]} for h in self.hot_spots],
+            "hot_spots": [
+                {"damage": d, "arc_length": s, "element": e, "fibre": f, "life_repeats": finite(_core.life_repeats(d))}
+                for d, s, e, f in self.hot_spots
+            ],
             "warnings": list(self.warnings),
+            "sn_curve": self.sn_curve,
+            "mean_stress": {"kind": self.mean_stress.kind, "parameter": self.mean_stress.parameter},
+            "residue": self.residue,
         }
 
 
@@ -316,6 +331,9 @@ def assess_beam(
         hot,
         tuple(warnings),
         method,
+        curve.description,
+        ms,
+        residue,
     )
 
 

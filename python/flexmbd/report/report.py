@@ -98,14 +98,7 @@ def _fatigue(
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
     where = f"{beam}, s = {s:.4g} m, {fibre} fibre"
-    summary = {
-        "beam": beam,
-        "sn_curve": curve.description,
-        "mean_stress": {"kind": correction.kind, "parameter": correction.parameter},
-        "residue": RESIDUE,
-        **assessment.to_dict(),
-        "hot_spot_cycles": float(cycles.count.sum()),
-    }
+    summary = {"beam": beam, **assessment.to_dict(), "hot_spot_cycles": float(cycles.count.sum())}
     out = run_dir / "figures"
     pictures = [
         Picture(

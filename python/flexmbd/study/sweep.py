@@ -26,7 +26,6 @@ import fcntl
 import itertools
 import json
 import logging
-import math
 import os
 import time
 import warnings
@@ -38,7 +37,6 @@ from typing import Any
 
 import numpy as np
 
-from flexmbd import _core
 from flexmbd.io.results_format import written_whole
 from flexmbd.job import output_directory
 from flexmbd.post.results import COMPLETED
@@ -91,8 +89,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
         )
         for k, spot in enumerate(summary["hot_spots"][: spec.hot_spots], 1):
             row[f"hot_spot_{k}_damage"] = spot["damage"]
-            life = _core.life_repeats(spot["damage"])
-            row[f"hot_spot_{k}_life_repeats"] = life if math.isfinite(life) else None
+            row[f"hot_spot_{k}_life_repeats"] = spot["life_repeats"]
             row[f"hot_spot_{k}_arc_length"] = spot["arc_length"]
             row[f"hot_spot_{k}_fibre"] = spot["fibre"]
     return row
