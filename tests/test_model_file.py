@@ -336,9 +336,9 @@ def test_a_stress_fibre_outside_the_section_is_refused():
     with pytest.raises(fm.ModelError, match=r"'outside'.*'quantity.fibre': 0.0015 m.*from -0.0005 m .*to 0.0005 m"):
         model.add_stress_sensor("outside", "FB", 0.1, 1.5e-3)
     model.add_stress_sensor("surface", "FB", 0.1, 0.5e-3)  # the outer fibre itself is allowed
-    with pytest.raises(ModelFileError, match=r"line 58, field 'sensor.sigma_e1_mid_top': 0.0015 m lies outside") as e:
+    with pytest.raises(ModelFileError, match=r"line 59, field 'sensor.sigma_e1_mid_top': 0.0015 m lies outside") as e:
         load_model_file(SEED_FILE, ['sensor.sigma_e1_mid_top.fibre="1.5 mm"']).build()
-    assert e.value.line == 58
+    assert e.value.line == 59
 
 
 @pytest.mark.parametrize(
@@ -388,7 +388,7 @@ def test_an_integer_too_long_for_python_is_a_toml_error(tmp_path: Path):
     """A 5000-digit integer made the TOML reader raise a plain ValueError, reported as an internal error."""
     path = tmp_path / "long.toml"
     path.write_text(SEED_FILE.read_text().replace("elements = 8", "elements = " + "9" * 5000))
-    with pytest.raises(ModelFileError, match=r"line 36: not valid TOML: a number has more than 4300 digits"):
+    with pytest.raises(ModelFileError, match=r"line 37: not valid TOML: a number has more than 4300 digits"):
         load_model_file(path)
     with pytest.raises(ModelFileError, match="Input should be a valid string; got <int too large to print>"):
         load_model_file(SEED_FILE, [f"title={HUGE}"])
@@ -411,8 +411,8 @@ def test_names_that_break_the_outputs_are_refused(tmp_path: Path, name: str):
     after the sensor columns); "/" nests them, "," splits the CSV header and a newline splits the message."""
     path = tmp_path / "name.toml"
     path.write_text((FILES / "dotted_name.toml").read_text().replace("[sensor.tip]", f"[sensor.{json.dumps(name)}]"))
-    with pytest.raises(ModelFileError, match=r"line 20, field .*is not allowed as a name; a name is text without '/'"):
-        load_model_file(path)
+    with pytest.raises(ModelFileError, match=r"line 20, field .*a name is text without / , : or control characters"):
+        load_model_file(path).build()
 
 
 def test_a_line_break_in_a_value_or_key_stays_on_one_line(tmp_path: Path):

@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import flexmbd as fm
@@ -15,6 +18,7 @@ import pytest
 from flexmbd import _core
 from flexmbd.examples import seed_model
 from flexmbd.io.model_file import load_model_file
+from flexmbd.io.model_file.schema import model_file_schema
 
 ROOT = Path(__file__).resolve().parents[1]
 SEED_FILE = ROOT / "examples" / "seed" / "seed.toml"
@@ -256,3 +260,52 @@ def test_the_damage_along_a_beam_is_each_histories_damage_in_one_call() -> None:
     too_weak = fm.fatigue.MeanStress("goodman", 1e3)  # an ultimate strength far below the mean stresses
     with pytest.raises(fm.FatigueInputError, match=r"^FB at s = [0-9.e-]+ m, (top|bottom) fibre: "):
         fm.fatigue.assess_beam(result, "FB", curve, mean_stress=too_weak)
+
+
+# --- the model file's schema for TOML editors -------------------------------------------------------------------
+MODEL_FILE_SCHEMA = ROOT / "schema" / "model-file.schema.json"
+EXAMPLE_FILES = sorted(p for p in (ROOT / "examples").glob("*/*.toml") if "[solver]" in p.read_text())
+
+
+def _taplo(path: Path) -> subprocess.CompletedProcess[str]:
+    """``taplo lint`` of ``path`` with the schema its ``#:schema`` line names."""
+    taplo = shutil.which("taplo", path=str(Path(sys.executable).parent)) or shutil.which("taplo")
+    assert taplo, "taplo is a test dependency"
+    return subprocess.run([taplo, "lint", str(path)], capture_output=True, text=True, check=False, timeout=60)
+
+
+def test_the_published_model_file_schema_is_the_one_the_files_are_read_with() -> None:
+    assert json.loads(MODEL_FILE_SCHEMA.read_text()) == model_file_schema()
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.name)
+def test_every_example_file_names_the_schema_and_a_toml_validator_accepts_it(path: Path) -> None:
+    assert path.read_text().startswith("#:schema ../../schema/model-file.schema.json\n")
+    done = _taplo(path)
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+@pytest.mark.parametrize(
+    ("change", "says"),
+    [
+        (("elements = 8", 'elements = "many"'), '"many" is not of type "integer"'),
+        (("elements = 8", "elemnts = 8"), "'elemnts' was unexpected"),
+        (('type = "clamp"', 'type = "hinge"'), "is not valid under any of the schemas"),
+        (('mass = "20 g"', "mass = true"), "is not valid under any of the schemas"),
+    ],
+    ids=["type", "unknown_field", "unknown_joint", "quantity"],
+)
+def test_a_toml_validator_with_the_schema_finds_what_the_loader_refuses(
+    tmp_path: Path, change: tuple[str, str], says: str
+) -> None:
+    (tmp_path / "schema").mkdir()
+    shutil.copy(MODEL_FILE_SCHEMA, tmp_path / "schema")
+    (tmp_path / "examples" / "seed").mkdir(parents=True)
+    text = SEED_FILE.read_text()
+    assert change[0] in text
+    bad = tmp_path / "examples" / "seed" / "seed.toml"
+    bad.write_text(text.replace(change[0], change[1], 1))
+    done = _taplo(bad)
+    assert done.returncode != 0 and says in done.stderr, done.stderr[-2000:]
+    with pytest.raises(fm.ModelFileError):
+        load_model_file(bad).build()

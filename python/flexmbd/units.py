@@ -19,7 +19,9 @@ from dataclasses import dataclass
 from typing import Annotated, Any
 
 from annotated_types import Ge, Gt, Lt
-from pydantic import BeforeValidator
+from pydantic import BeforeValidator, GetCoreSchemaHandler, GetJsonSchemaHandler
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import CoreSchema
 
 SHOWN = 80  # characters of an input value echoed in a message
 LONGEST = 200  # characters of a quantity string (pint's parser slows down on long text)
@@ -114,9 +116,21 @@ def _magnitude(text: str, dimension: Dimension) -> float:
     return float(quantity.to(target).magnitude)
 
 
-def si(dimension: Dimension) -> BeforeValidator:
-    """The pydantic validator of a quantity of ``dimension``: a number or a quantity string to its SI value."""
-    return BeforeValidator(functools.partial(to_si, dimension=dimension))
+@dataclass(frozen=True)
+class si:  # noqa: N801 (used as an annotation marker, like pydantic's own)
+    """The pydantic marker of a quantity of ``dimension``: a number (SI) or a quantity string, read as its SI value;
+    in the JSON Schema of model files a number or a string, with the SI unit under ``"unit"``."""
+
+    dimension: Dimension
+
+    def __get_pydantic_core_schema__(self, source: Any, handler: GetCoreSchemaHandler) -> CoreSchema:
+        validator = BeforeValidator(functools.partial(to_si, dimension=self.dimension))
+        return validator.__get_pydantic_core_schema__(source, handler)
+
+    def __get_pydantic_json_schema__(self, schema: CoreSchema, handler: GetJsonSchemaHandler) -> JsonSchemaValue:
+        number = handler(schema)
+        text = {"type": "string", "description": f"a number with its unit, e.g. {self.dimension.example!r}"}
+        return {"anyOf": [number, text], "unit": self.dimension.si_unit}
 
 
 def quantity(dimension: Dimension) -> Any:

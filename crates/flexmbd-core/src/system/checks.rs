@@ -52,18 +52,14 @@ const RESERVED_IN_NAMES: [char; 3] = ['/', ',', ':'];
 pub(super) fn names<'a>(kind: &str, names: impl Iterator<Item = &'a str>) -> Result<()> {
     let mut seen = HashSet::new();
     for n in names {
-        if n.trim().is_empty() || n == "." || n == ".." {
+        let reserved = n.chars().any(|c| RESERVED_IN_NAMES.contains(&c) || c.is_control());
+        if reserved || n.trim().is_empty() || n == "." || n == ".." {
             return Err(Error::model(
-                kind,
+                if n.trim().is_empty() { kind } else { n },
                 "name",
-                format!("the name '{n}' is not allowed; give a name"),
-            ));
-        }
-        if let Some(c) = n.chars().find(|c| RESERVED_IN_NAMES.contains(c) || c.is_control()) {
-            return Err(Error::model(
-                n,
-                "name",
-                format!("the name '{n}' holds {c:?}; names may not hold / , : or control characters"),
+                format!(
+                    "the name {n:?} is not allowed; a name is text without / , : or control characters, not blank, '.' or '..'"
+                ),
             ));
         }
         if !seen.insert(n) {

@@ -8,7 +8,6 @@ from typing import Annotated, Any
 
 from annotated_types import Ge
 from pydantic import (
-    AfterValidator,
     BaseModel,
     BeforeValidator,
     ConfigDict,
@@ -29,17 +28,7 @@ Flag = Annotated[bool, Strict()]
 Name = Annotated[str, Field(min_length=1)]
 
 
-def _item_name(name: str) -> str:
-    """A name of an item: it becomes part of sensor columns (CSV headers) and of paths in the results file."""
-    if name in (".", "..") or re.search(r"[\x00-\x1f\x7f/,]", name):
-        raise ValueError(
-            f"{shown(name)} is not allowed as a name; a name is text without '/', ',' or control characters, "
-            "and not '.' or '..'"
-        )
-    return name
-
-
-ItemName = Annotated[Name, AfterValidator(_item_name)]
+ItemName = Name  # the naming rule is the core's (docs/engine.md), checked when the item is declared
 Point = tuple[Length, Length]
 
 

@@ -8,8 +8,11 @@ from annotated_types import Ge
 from pydantic import (
     BeforeValidator,
     Field,
+    GetJsonSchemaHandler,
     model_validator,
 )
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import CoreSchema
 
 from flexmbd.io.model_file.fields import Table
 from flexmbd.model import time_functions as tf
@@ -100,6 +103,14 @@ def _expression_text(value: object) -> object:
     return {"kind": "expression", "text": value} if isinstance(value, str) else value
 
 
+class OrExpression:
+    """In the JSON Schema, a time function's table or the string of an expression (see ``_expression_text``)."""
+
+    def __get_pydantic_json_schema__(self, schema: CoreSchema, handler: GetJsonSchemaHandler) -> JsonSchemaValue:
+        text = {"type": "string", "description": "an expression in t [s], e.g. '0.5*sin(2*pi*t)'"}
+        return {"anyOf": [handler(schema), text]}
+
+
 RateFunction = Annotated[
     ConstantFunction | LinearFunction | RampFunction | HarmonicFunction | TabulatedFunction,
     Field(discriminator="kind"),
@@ -125,6 +136,7 @@ TimeFunction = Annotated[
     | IntegralFunction,
     Field(discriminator="kind"),
     BeforeValidator(_expression_text),
+    OrExpression(),
 ]
 
 
