@@ -9,6 +9,7 @@ mod beam;
 mod build;
 mod checks;
 pub mod constraint;
+mod constraint_rows;
 pub mod contact;
 mod contacts;
 mod energy;
