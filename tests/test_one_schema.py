@@ -309,3 +309,13 @@ def test_a_toml_validator_with_the_schema_finds_what_the_loader_refuses(
     assert done.returncode != 0 and says in done.stderr, done.stderr[-2000:]
     with pytest.raises(fm.ModelFileError):
         load_model_file(bad).build()
+
+
+def test_rejected_steps_means_one_thing_in_the_statistics_and_the_step_history() -> None:
+    """``stats["rejected_steps"]`` counted Newton's rejections only, the step history's ``rejected_steps`` those and
+    the error test's: both are now every rejected step, ``newton_rejections`` and ``error_rejections`` the parts."""
+    result = seed_model(2).simulate(0.05, fm.SolverOptions(dt=5e-3, tolerance=1e-6))
+    stats = result.stats
+    assert stats["error_rejections"] > 0
+    assert stats["rejected_steps"] == stats["newton_rejections"] + stats["error_rejections"]
+    assert result.steps.rejected[-1] == stats["rejected_steps"]

@@ -86,7 +86,7 @@ def test_the_step_history_is_in_the_results() -> None:
     _, _, info = _history("seed", 1e-4)
     stats, history = info["stats"], info["steps"]
     assert history.accepted[-1] == stats["steps"]
-    assert history.rejected[-1] == stats["error_rejections"] + stats["rejected_steps"]
+    assert history.rejected[-1] == stats["rejected_steps"] == stats["error_rejections"] + stats["newton_rejections"]
     assert np.all(np.diff(history.accepted) >= 1)
     assert stats["smallest_step"] <= np.min(history.step_size[1:]) <= np.max(history.step_size) <= stats["largest_step"]
     assert stats["largest_step"] > 1e-4 > stats["smallest_step"]  # it grew and shrank from the first step

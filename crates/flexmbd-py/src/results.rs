@@ -83,7 +83,8 @@ pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult
     d.set_item("rejected_steps", r.rejected_steps.into_pyarray(py))?;
     let s = PyDict::new(py);
     s.set_item("steps", r.stats.steps)?;
-    s.set_item("rejected_steps", r.stats.rejected_steps)?;
+    s.set_item("rejected_steps", r.stats.rejected_steps())?;
+    s.set_item("newton_rejections", r.stats.newton_rejections)?;
     s.set_item("error_rejections", r.stats.error_rejections)?;
     s.set_item("newton_iterations", r.stats.newton_iterations)?;
     s.set_item("jacobian_evaluations", r.stats.jacobian_evaluations)?;

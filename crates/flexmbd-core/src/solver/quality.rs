@@ -154,7 +154,7 @@ impl QualityWatch {
         if opts.tolerance.is_some() && stats.steps > 0 && stats.smallest_step <= min_step * (1.0 + 1e-9) {
             warnings.push(format!(
                 "step size: the error control reached min_step = {min_step:.3e} s ({} steps rejected by the error test, {} by Newton); the tolerance may not be met there",
-                stats.error_rejections, stats.rejected_steps
+                stats.error_rejections, stats.newton_rejections
             ));
         } else if opts.tolerance.is_none() && stats.steps > 0 && stats.smallest_step < STEP_WARNING * opts.dt {
             warnings.push(format!(
@@ -162,7 +162,7 @@ impl QualityWatch {
                 stats.smallest_step,
                 stats.smallest_step / opts.dt,
                 opts.dt,
-                stats.rejected_steps
+                stats.rejected_steps()
             ));
         }
         let limit = CONSTRAINT_WARNING * opts.newton.constraint_tolerance;
@@ -273,7 +273,7 @@ mod tests {
         };
         let stats = SolverStats {
             steps: 10,
-            rejected_steps: 3423,
+            newton_rejections: 3423,
             smallest_step: 8e-12,
             ..Default::default()
         };

@@ -112,8 +112,7 @@ impl<'a> Recorder<'a> {
         r.constraint_violation.push(phi.iter().fold(0.0, |m, x| m.max(x.abs())));
         r.step_sizes.push(step);
         r.accepted_steps.push(stats.steps as u64);
-        r.rejected_steps
-            .push((stats.rejected_steps + stats.error_rejections) as u64);
+        r.rejected_steps.push(stats.rejected_steps() as u64);
     }
 }
 

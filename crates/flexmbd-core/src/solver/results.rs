@@ -8,7 +8,7 @@ pub struct SolverStats {
     /// Accepted time steps.
     pub steps: usize,
     /// Steps rejected because Newton failed, each retried with half the step size.
-    pub rejected_steps: usize,
+    pub newton_rejections: usize,
     /// Steps rejected by the error test of the step control, each retried with a smaller step.
     pub error_rejections: usize,
     /// Newton iterations in all, those of rejected steps included.
@@ -26,6 +26,13 @@ pub struct SolverStats {
     pub energy_error: f64,
     /// Largest constraint residual max |Φ| at an output.
     pub largest_constraint_violation: f64,
+}
+
+impl SolverStats {
+    /// Steps rejected in all: by Newton and by the error test.
+    pub fn rejected_steps(&self) -> usize {
+        self.newton_rejections + self.error_rejections
+    }
 }
 
 /// Why a step was rejected.

@@ -197,7 +197,7 @@ pub fn simulate(
                 break Err(Error::Interrupted { time: state.t });
             }
         } else {
-            integrator.stats.rejected_steps += 1;
+            integrator.stats.newton_rejections += 1;
             recorder.results.add_rejection(Rejection {
                 time: state.t,
                 step: h,
