@@ -153,10 +153,10 @@ class SimulationResult(_StateAccess, StressAccess):
     itself, unless the sensor has an ``output_interval`` of its own); ``reactions`` maps joint names to (n_out, 3)
     arrays (Fx, Fy [N], Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
     ``steps`` (``StepHistory``: step size and accepted and rejected steps at each output); ``stats`` (steps,
-    ``rejected_steps`` in all, of which ``newton_rejections`` by Newton and ``error_rejections`` by the error test, Newton iterations, iteration-matrix
-    evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s], "newton" | "error") of the first 1000
-    rejected steps, largest relative energy drift ``energy_error``, largest constraint residual, ``warnings``);
-    ``warnings`` and ``status``.
+    ``rejected_steps`` in all, of which ``newton_rejections`` by Newton and ``error_rejections`` by the error test,
+    Newton iterations, iteration-matrix evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s],
+    "newton" | "error") of the first 1000 rejected steps, largest relative energy drift ``energy_error``, largest
+    constraint residual, ``warnings``); ``warnings`` and ``status``.
     """
 
     def __init__(self, model: Model, system: _core.System, raw: dict[str, Any]) -> None:
