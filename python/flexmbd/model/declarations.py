@@ -90,11 +90,18 @@ def numbered(value: Any, callables: list[Any]) -> Any:
     return value
 
 
-class Declarations:
-    """Declared items (SI units) as the core's model description; gravity [m/s²]."""
+@functools.cache
+def default_gravity() -> tuple[float, float]:
+    """The core's default gravity [m/s²], from its model description's schema."""
+    x, y = _core.model_schema()["properties"]["gravity"]["default"]
+    return (float(x), float(y))
 
-    def __init__(self, gravity: Any) -> None:
-        self.gravity = plain(gravity)
+
+class Declarations:
+    """Declared items (SI units) as the core's model description; gravity [m/s²] (None: the core's default)."""
+
+    def __init__(self, gravity: Any = None) -> None:
+        self.gravity = plain(default_gravity() if gravity is None else gravity)
         self.items: dict[str, list[dict[str, Any]]] = {c: [] for c in COLLECTIONS}
         self.beams: dict[str, Beam] = {}
         self._declarations: list[tuple[str, list[Any], dict[str, Any]]] = []

@@ -32,9 +32,10 @@ from flexmbd.progress import ProgressBars
 
 
 class Model(Bodies, Connections, Sensors):
-    """A planar flexible multibody model (x–y plane; gravity [m/s²] defaults to (0, −9.81))."""
+    """A planar flexible multibody model (x–y plane); ``gravity`` [m/s²], None for the core's standard gravity
+    (0, −9.81)."""
 
-    def __init__(self, gravity: Sequence[float] = (0.0, -9.81)) -> None:
+    def __init__(self, gravity: Sequence[float] | None = None) -> None:
         super().__init__(gravity)
 
     def _repr_html_(self) -> str:

@@ -176,7 +176,9 @@ class ModelFile(Table):
     title: str = ""
     description: str = ""
     assumptions: list[str] = Field(default_factory=list)
-    gravity: tuple[Acceleration, Acceleration] = (0.0, -9.81)
+    gravity: tuple[Acceleration, Acceleration] | None = Field(
+        default=None, description="Gravitational acceleration [m/s²]; left out: the core's standard gravity"
+    )
     material: dict[ItemName, MaterialTable] = Field(default_factory=dict)
     section: dict[ItemName, SectionTable] = Field(default_factory=dict)
     beam: dict[ItemName, BeamTable] = Field(default_factory=dict)
