@@ -115,7 +115,7 @@ damping_beta = 1e-3
 
 [joint.root]
 type = "clamp"
-at = { beam = "strip", s = 0 }
+at = { beam = "strip", arc_length = 0 }
 
 [contact.stop]
 beam = "strip"

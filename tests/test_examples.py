@@ -49,7 +49,7 @@ def test_the_resonant_cantilever_meets_the_mode_1_estimate() -> None:
 def double_pendulum(height: float, **options: float) -> fm.Model:
     """Two steel strips of 0.25 m (20 mm wide, ``height`` thick), pinned to the ground and to each other, released
     horizontal under gravity."""
-    steel = fm.Material(youngs_modulus=210e9, density=7850.0)
+    steel = fm.Material(youngs_modulus=210e9, density=7850.0, name="steel")
     section = fm.rectangular_section(0.02, height)
     m = fm.Model()
     m.add_beam("upper", [(0.0, 0.0), (0.25, 0.0)], 6, section, steel, **options)

@@ -228,7 +228,7 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
         (
             FILES / "all_items.toml",
             'report.mesh_study={beam = "arm", elements = [1], sensor = "tip_x"}',
-            "the mesh study's run with 1 elements in beam 'arm' cannot be built: field 'beam.arm'",
+            "the mesh study's run with 1 elements in beam 'arm' cannot be built: field 'beam.arm.elements'",
         ),
         (
             FILES / "all_items.toml",
@@ -274,10 +274,10 @@ def test_a_beam_name_with_a_dot_and_an_equals_sign_runs_its_mesh_study(tmp_path:
     ).is_file()
     for override in ("beam.wire.v2=thin.elements=4", 'beam."wire.v2=thin".elements=4', "beam.elements=4"):
         loaded = load_model_file(path, [override])
-        assert loaded.spec.beam["wire.v2=thin"].elements == 4
+        assert loaded.spec.beam["wire.v2=thin"]["elements"] == 4
         assert loaded.overrides == ['beam."wire.v2=thin".elements=4']
     with pytest.raises(ModelFileError, match=r"field 'beam.wire.v2=thin.elements'.*set by --set beam.\"wire"):
-        load_model_file(path, ["beam.wire.v2=thin.elements=0"])
+        load_model_file(path, ["beam.wire.v2=thin.elements=0"]).build()
 
 
 def test_duplicate_sensor_columns_are_refused(tmp_path: Path):
@@ -299,8 +299,9 @@ def test_duplicate_sensor_columns_are_refused(tmp_path: Path):
 def test_an_angular_frequency_is_not_taken_as_hertz(written, hertz):
     """``frequency = "16 rad/s"`` in a harmonic function was taken as 16 Hz (pint reads the radian as 1)."""
     value = written if isinstance(written, int) else f'"{written}"'
-    loaded = load_model_file(FILES / "all_items.toml", [f"joint.drive.x.frequency={value}"])
-    assert loaded.spec.joint["drive"].x.frequency == pytest.approx(hertz, rel=1e-14)
+    model = load_model_file(FILES / "all_items.toml", [f"joint.drive.x.frequency={value}"]).build()
+    (drive,) = [j for j in model.items["joints"] if j["name"] == "drive.x"]
+    assert drive["function"]["frequency"] == pytest.approx(hertz, rel=1e-14)
 
 
 @pytest.mark.parametrize(
@@ -336,9 +337,9 @@ def test_a_stress_fibre_outside_the_section_is_refused():
     with pytest.raises(fm.ModelError, match=r"'outside'.*'quantity.fibre': 0.0015 m.*from -0.0005 m .*to 0.0005 m"):
         model.add_stress_sensor("outside", "FB", 0.1, 1.5e-3)
     model.add_stress_sensor("surface", "FB", 0.1, 0.5e-3)  # the outer fibre itself is allowed
-    with pytest.raises(ModelFileError, match=r"line 59, field 'sensor.sigma_e1_mid_top': 0.0015 m lies outside") as e:
+    with pytest.raises(ModelFileError, match=r"field 'sensor.sigma_e1_mid_top.fibre': 0.0015 m lies outside") as e:
         load_model_file(SEED_FILE, ['sensor.sigma_e1_mid_top.fibre="1.5 mm"']).build()
-    assert e.value.line == 59
+    assert e.value.line is None  # the value came from the override, which the message names
 
 
 @pytest.mark.parametrize(
@@ -367,8 +368,8 @@ HUGE = "0x" + "f" * 5000  # an integer too long to print in decimal (Python conv
 @pytest.mark.parametrize(
     ("path", "override", "says"),
     [
-        (SEED_FILE, f"beam.FB.elements={HUGE}", "field 'beam.FB': the value is not allowed; it must be a whole number"),
-        (FILES / "all_items.toml", f"joint.rod_end.node={HUGE}", "node = <int too large to print> is not allowed"),
+        (SEED_FILE, f"beam.FB.elements={HUGE}", "'beam.FB.elements': the value is not allowed; it must be a whole"),
+        (FILES / "all_items.toml", f"joint.rod_end.node={HUGE}", "'joint.rod_end.node': the value is not allowed"),
         (SEED_FILE, "beam.FB.points=[[-1e308, 0], [1e308, 0]]", "give a length beyond the floating-point range"),
         (SEED_FILE, "beam.FB.points=[[0, 0], [1e308, 0]]", "element count overflows the floating-point range"),
         (SEED_FILE, 'section.wire={shape = "circular", diameter = 1e300}', "the section is too large"),
@@ -421,5 +422,5 @@ def test_a_line_break_in_a_value_or_key_stays_on_one_line(tmp_path: Path):
     path.write_text(SEED_FILE.read_text().replace('mass = "20 g"', 'mass = "20 g"\n"a\\nb" = 1'))
     for where, overrides in ((path, []), (SEED_FILE, ['material.steel.youngs_modulus="a\\nb"'])):
         with pytest.raises(ModelFileError) as e:
-            load_model_file(where, overrides)
+            load_model_file(where, overrides).build()
         assert "\n" not in str(e.value) and "'a\\nb'" in str(e.value), str(e.value)

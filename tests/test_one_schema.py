@@ -210,7 +210,7 @@ def test_a_value_of_the_wrong_type_names_its_item_field_and_value() -> None:
     [
         (lambda m: m.add_force("f", fm.BeamPoint("FB", 0.1), "abc"), "force"),
         (lambda m: m.add_force("f", fm.BeamPoint("FB", 0.1), (1.0, 2.0, 3.0)), "force"),
-        (lambda m: m.add_force("f", fm.BeamPoint("FB", "mid"), (0.0, 1.0)), "marker.arc_length"),
+        (lambda m: m.add_force("f", fm.BeamPoint("FB", "mid"), (0.0, 1.0)), "at"),
         (lambda m: m.add_force("f", fm.BeamPoint("FB", 0.1), (0.0, 1.0), follower=2.5), "follower"),
         (lambda m: m.add_moment("f", fm.BeamPoint("FB", 0.1), 1.0, function=TEXT_TABLE), "function.times[0]"),
         (lambda m: m.add_stress_sensor("f", "FB", 0.1, "middle"), "quantity.fibre"),

@@ -155,7 +155,7 @@ at = { body = "hub" }
 [joint.root]
 type = "weld"
 a = { body = "hub" }
-b = { beam = "arm", s = 0 }
+b = { beam = "arm", arc_length = 0 }
 
 [joint.drive]
 type = "motor"

@@ -15,7 +15,7 @@ from flexmbd.cli import app
 from flexmbd.io.model_file import load_model_file
 from typer.testing import CliRunner
 
-STEEL = fm.Material(youngs_modulus=2.1e11, density=7850.0)
+STEEL = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
 CRANK = 0.05  # m, crank radius
 ROD = 0.3  # m, connecting-rod length
 OMEGA = 150.0  # rad/s

@@ -48,7 +48,7 @@ def test_every_case_has_a_row_and_the_invalid_one_fails_alone(swept):
     table = pd.read_parquet(out / "results.parquet")
     assert list(table["case"]) == [c.name for c in study.cases] and outcome.ran == 3
     assert list(table["status"]) == ["completed", "completed", "invalid"]
-    assert "rigid_body.RB.mass" in table["error"].iloc[2] and "greater than 0" in table["error"].iloc[2]
+    assert "rigid_body.RB.mass" in table["error"].iloc[2] and "it must be a finite number > 0" in table["error"].iloc[2]
     assert table["rigid_body.RB.mass"].tolist() == pytest.approx([0.01, 0.02, -0.001])  # SI
     text, numbers = pd.read_csv(out / "results.csv", keep_default_na=False), pd.read_csv(out / "results.csv")
     assert list(text.columns) == list(table.columns)

@@ -128,9 +128,9 @@ DAMAGES: dict[str, tuple[Callable[[Path], None], str]] = {
     "no status": (lambda p: _delete_attr(p, "status"), "status attribute is missing"),
     "model record not JSON": (_attr("model/json", "{not json"), "the model record (model/json) is not valid JSON"),
     "model record a list": (_attr("model/json", "[1, 2]"), "does not describe a valid model"),
-    "model record without declarations": (
-        _attr("model/json", json.dumps({"format": "flexmbd-model", "gravity": [0, 0]})),
-        "no 'declarations'",
+    "model record without its description": (
+        _attr("model/json", json.dumps({"format": "flexmbd-model", "version": 2, "gravity": [0, 0]})),
+        "no 'description'",
     ),
     "model record, unknown declaration": (_attr("model/json", _model([["__init__", [], {}]])), "unknown declaration"),
     "model record, method not a declaration": (_attr("model/json", _model([["simulate", [1.0], {}]])), "unknown"),

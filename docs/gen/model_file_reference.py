@@ -1,147 +1,143 @@
-"""Generates reference/model-file.md, the reference of every model-file table, at build time from the schema that
-reads the files (the pydantic tables of ``flexmbd.io.model_file``, from ``ModelFile`` down): each table's
-docstring, and each field with its type (SI unit, allowed range), its default and its description."""
+"""Generates reference/model-file.md, the reference of every model-file table, at build time from the JSON Schema of
+model files (``flexmbd.io.model_file.schema``: the core's items in the file's short forms, and the run's settings):
+each table's description, and each field with its type (SI unit, allowed range), its default and its description."""
 
-import inspect
-import re
-import types
-import typing
+import json
 
-import annotated_types as at
 import mkdocs_gen_files
-import pydantic
 from flexmbd.io import model_file
-from flexmbd.units import Dimension
+from flexmbd.io.model_file.schema import model_file_schema
+from flexmbd.units import BY_UNIT
 
-Model = type[pydantic.BaseModel]
-BOUNDS = {at.Gt: ">", at.Ge: "≥", at.Lt: "<", at.Le: "≤"}
-used: dict[Model, list[str]] = {}  # every table that is a field's value: the fields
-keys: dict[Model, str] = {}  # the field that tells a table of a union from the others
+SCHEMA = model_file_schema()
+DEFS = SCHEMA["$defs"]
+DIMENSIONS = {**{d.si_unit: d for d in BY_UNIT.values()}, **BY_UNIT}  # by the core's unit and by pint's spelling
+documented: dict[str, str] = {}  # the definitions with a section of their own: its id
+TAGS = ("type", "kind", "shape", "of")
+used: dict[str, list[str]] = {}  # every definition a field refers to: the fields
 
 
-def anchor(table: type) -> str:
-    return table.__name__.lower()
-
-
-def title(table: type) -> str:
-    """The name of a table in words: "Mesh study" for ``MeshStudyTable``."""
-    return re.sub(r"(?<!^)(?=[A-Z])", " ", table.__name__.removesuffix("Table")).capitalize()
+def anchor(name: str) -> str:
+    return name.lower()
 
 
 def value(v: object) -> str:
     """A value as TOML writes it."""
-    if isinstance(v, bool):
-        return str(v).lower()
-    if isinstance(v, str):
-        return f'"{v}"'
-    if isinstance(v, list | tuple):
-        return "[" + ", ".join(map(value, v)) + "]"
-    return str(v)
+    return "not set" if v is None else json.dumps(v, ensure_ascii=False)
 
 
-def unwrap(tp: object, metadata: list[object]) -> object:
-    """The type inside ``Annotated``, its metadata (and that of a ``Field`` in it) appended to ``metadata``."""
-    while typing.get_origin(tp) is typing.Annotated:
-        tp, *more = typing.get_args(tp)
-        metadata += more + [m for f in more if isinstance(f, pydantic.fields.FieldInfo) for m in f.metadata]
-    return tp
+def one_line(text: str) -> str:
+    return " ".join((text or "").split()).replace("|", "&#124;")
 
 
-def tag(table: Model) -> str:
-    """The values of the field that tells ``table`` from the others of its union: "clamp" (or "")."""
-    key = keys.get(table)
-    return " or ".join(map(value, typing.get_args(table.model_fields[key].annotation))) if key else ""
-
-
-def variants(tp: object, metadata: list[object]) -> list[object]:
-    """The types of a union (noting the field that tells its tables apart), or the one type."""
-    key = next((m.discriminator for m in metadata if getattr(m, "discriminator", None)), None)
-    found = list(typing.get_args(tp)) if typing.get_origin(tp) in (typing.Union, types.UnionType) else [tp]
-    keys.update(dict.fromkeys(found, key) if isinstance(key, str) else {})
-    return found
-
-
-def describe(tp: object, metadata: list[object], where: str) -> str:
+def describe(node: dict, where: str) -> str:
     """The type of the field ``where`` in words: quantity and SI unit, allowed values, range, tables linked."""
-    metadata = list(metadata)
-    tp = unwrap(tp, metadata)
-    origin, args = typing.get_origin(tp), typing.get_args(tp)
-    text, extra = "", []
-    for m in metadata:
-        func = getattr(m, "func", None)
-        dimension = getattr(func, "keywords", {}).get("dimension")
-        words = inspect.getclosurevars(func).nonlocals.get("words") if inspect.isfunction(func) else None
-        if isinstance(dimension, Dimension):
-            text = "number" if dimension.si_unit == "dimensionless" else f"{dimension.name} [{dimension.si_unit}]"
-        elif words:  # a length or a word
-            text = "length [m] or " + " or ".join(map(value, words))
-        elif type(m) in BOUNDS:
-            extra.append(f"{BOUNDS[type(m)]} {getattr(m, type(m).__name__.lower())}")
-        elif isinstance(m, at.MinLen):
-            extra.append(f"at least {m.min_length} entries" if m.min_length > 1 else "not empty")
-    if text:
-        pass
-    elif origin in (typing.Union, types.UnionType):
-        arms = [a for a in variants(tp, metadata) if a is not type(None)]
-        text = " or ".join(describe(a, [], where) for a in arms)
-        key = keys.get(arms[0]) if isinstance(arms[0], type) else None
-        text = f"table by `{key}`: " + text.replace(" or ", ", ") if key else text
-    elif origin is typing.Literal:
-        text = " or ".join(map(value, args))
-    elif origin is list:
-        text = f"list of {describe(args[0], [], where)}"
-    elif origin is tuple:
-        text = "[" + ", ".join(describe(a, [], where) for a in args) + "]"
-    elif origin is dict:
-        text = f"tables by name, see [`[{where}.NAME]`](#{where.replace('_', '-')})"
-    elif isinstance(tp, type) and issubclass(tp, pydantic.BaseModel):
-        used.setdefault(tp, []).append(where)
-        text = f"[{tag(tp).replace(chr(34), '') or title(tp).lower()}](#{anchor(tp)})"
-    else:
-        text = {int: "integer", float: "number", str: "text", bool: "true or false"}[tp]  # type: ignore[index]
-    return text + (f", {', '.join(extra)}" if extra else "")
+    unit = node.get("unit")
+    kind = node.get("type")
+    if kind == "array" or (isinstance(kind, list) and "array" in kind):
+        items = node.get("items", {})
+        if isinstance(items, list):
+            return "[" + ", ".join(describe(i, where) for i in items) + "]"
+        size = node.get("minItems") if node.get("minItems") == node.get("maxItems") else None
+        inner = describe({**items, **({"unit": unit} if unit and "unit" not in items else {})}, where)
+        return f"[{', '.join([inner] * size)}]" if size and size <= 4 else f"list of {inner}"
+    if "$ref" in node:
+        name = node["$ref"].rsplit("/", 1)[-1]
+        used.setdefault(name, []).append(where)
+        target = DEFS[name]
+        if "oneOf" in target and all("const" in v for v in target["oneOf"]):
+            return " or ".join(value(v["const"]) for v in target["oneOf"])
+        if not variants(target):  # no table: a value described where it is used
+            return describe(target, where)
+        return f"[{name}](#{documented.get(name, anchor(name))})"
+    if isinstance(unit, str) and unit in DIMENSIONS:
+        dimension = DIMENSIONS[unit]
+        text = "number" if dimension.si_unit == "dimensionless" else f"{dimension.name} [{unit}]"
+        inner = [describe(v, where) for v in node.get("anyOf", []) if v.get("type") not in ("string", "number")]
+        inner = [i for i in inner if i not in ("number", "not set")]
+        return " or ".join([text, *inner]) + bounds(node.get("anyOf", [{}])[0])
+    for key in ("anyOf", "oneOf"):
+        if key in node:
+            arms = [describe(v, where) for v in node[key] if v.get("type") != "null"]
+            return " or ".join(dict.fromkeys(arms))
+    if "const" in node:
+        return value(node["const"])
+    if "enum" in node:
+        return " or ".join(map(value, node["enum"]))
+    if isinstance(kind, list):
+        kind = next(k for k in kind if k != "null")
+    if kind == "object" and "properties" not in node:
+        return "table"
+    words = {"integer": "integer", "number": "number", "string": "text", "boolean": "true or false"}
+    return words.get(kind, "value") + bounds(node)
 
 
-def table(heading: str, tp: Model, path: str, level: int = 3, note: str = "", ident: str = "") -> list[str]:
-    """The heading (with the id ``ident``, by default the table's), docstring, ``note`` and fields of a table at
-    ``path`` (dotted, "" for the top level)."""
-    doc = inspect.cleandoc(tp.__dict__.get("__doc__") or "")
+def bounds(node: dict) -> str:
+    marks = [(k, s) for k, s in (("minimum", "≥"), ("exclusiveMinimum", ">"), ("maximum", "≤")) if k in node]
+    return "".join(f", {s} {node[k]}" for k, s in marks)
+
+
+def table(heading: str, node: dict, path: str, level: int = 3, note: str = "", ident: str = "") -> list[str]:
+    """The heading, description, ``note`` and fields of the table ``node`` at ``path`` (dotted)."""
+    required = set(node.get("required", []))
     rows = ["| field | type | default | description |", "|---|---|---|---|"]
-    for name, field in tp.model_fields.items():
-        default = None if field.is_required() else field.get_default(call_default_factory=True)
-        shown = "its defaults" if isinstance(default, pydantic.BaseModel) else f"`{value(default)}`"
-        shown = "required" if field.is_required() else "not set" if default is None else shown
-        kind = describe(field.annotation, field.metadata, f"{path}.{name}".strip(".")).replace("|", "&#124;")
-        rows.append(f"| `{name}` | {kind} | {shown} | {field.description or ''} |")
-    key = f" `{keys[tp]} = {tag(tp)}`" if tp in keys else ""
-    return [f"{'#' * level} {heading}{key} {{#{ident or anchor(tp)}}}", "", doc, "", note, "", *rows, ""]
+    for name, field in node.get("properties", {}).items():
+        default = (
+            "required" if name in required else f"`{value(field['default'])}`" if "default" in field else "not set"
+        )
+        kind = describe(field, f"{path}.{name}".strip(".")).replace("|", "&#124;")
+        rows.append(f"| `{name}` | {kind} | {default} | {one_line(field.get('description', ''))} |")
+    tag = next(
+        (
+            f" `{k} = {value(node['properties'][k]['const'])}`"
+            for k in TAGS
+            if "const" in node.get("properties", {}).get(k, {})
+        ),
+        "",
+    )
+    head = f"{'#' * level} {heading}{tag}" + (f" {{#{ident}}}" if ident else "")
+    return [head, "", node.get("description", "").strip(), "", note, "", *rows, ""]
+
+
+def variants(node: dict) -> list[dict]:
+    if "$ref" in node:
+        node = DEFS[node["$ref"].rsplit("/", 1)[-1]]
+    for key in ("oneOf", "anyOf"):
+        if key in node:
+            return [v for arm in node[key] if arm.get("type") != "null" for v in variants(arm)]
+    return [node] if "properties" in node else []
 
 
 def page() -> list[str]:
     """The page; the inline tables are those met so far, each with the fields met so far that hold it."""
-    top = model_file.ModelFile
-    lines = ["# Model-file reference", "", inspect.cleandoc(model_file.__doc__ or ""), ""]
-    lines += ["Generated from the schema that reads model files; every unit below is SI.", ""]
-    lines += table("Top level", top, "", level=2)
-    for name, field in top.model_fields.items():
-        tp = unwrap(field.annotation, [])
-        if typing.get_origin(tp) is dict:
-            metadata: list[object] = []
-            found = variants(unwrap(typing.get_args(tp)[1], metadata), metadata)
-            heading, ident = f"`[{name}.NAME]`", name.replace("_", "-")
+    lines = ["# Model-file reference", "", (model_file.__doc__ or "").strip(), ""]
+    lines += ["Generated from the JSON Schema of model files (schema/model-file.schema.json); every unit is SI.", ""]
+    lines += table("Top level", SCHEMA, "", level=2)
+    for name, field in SCHEMA["properties"].items():
+        ident = name.replace("_", "-")
+        if "additionalProperties" in field:  # tables by name
+            found = variants(field["additionalProperties"])
+            heading = f"`[{name}.NAME]`"
             if len(found) == 1:
-                lines += table(heading, found[0], f"{name}.NAME", level=2, ident=ident)  # type: ignore[arg-type]
+                lines += table(heading, found[0], f"{name}.NAME", level=2, ident=ident)
             else:
-                lines += [f"## {heading} {{#{ident}}}", ""]
-                lines += [line for v in found for line in table(heading, v, f"{name}.NAME")]  # type: ignore[arg-type]
-        elif isinstance(tp := variants(tp, [])[0], type) and issubclass(tp, pydantic.BaseModel):  # or optional
-            lines += table(f"`[{name}]`", tp, name, level=2)
+                lines += [f"## {heading} {{#{ident}}}", "", field.get("description", ""), ""]
+                lines += [line for v in found for line in table(heading, v, f"{name}.NAME")]
+        elif found := variants(field):
+            lines += table(f"`[{name}]`", found[0], name, level=2, ident=ident)
+            refs = [r["$ref"].rsplit("/", 1)[-1] for r in [field, *field.get("anyOf", [])] if "$ref" in r]
+            documented.update(dict.fromkeys(refs, ident))
     lines += ["## Inline tables", "", "Tables that are the value of a field, written inline or as a sub-table.", ""]
-    documented = "\n".join(lines)
-    for tp, fields in list(used.items()):
-        if f"{{#{anchor(tp)}}}" not in documented:
-            note = "Used in " + ", ".join(f"`{f}`" for f in dict.fromkeys(fields)) + "."
-            lines += table(title(tp), tp, fields[0], note=note)
+    for name, fields in list(used.items()):
+        found = variants({"$ref": f"#/$defs/{name}"})
+        if not found or name in documented:
+            continue
+        note = "Used in " + ", ".join(f"`{f}`" for f in dict.fromkeys(fields)) + "."
+        lines += [f"### {name} {{#{anchor(name)}}}", "", DEFS[name].get("description", ""), "", note, ""]
+        for v in found:
+            tagged = any("const" in v["properties"].get(k, {}) for k in TAGS)
+            title = name if tagged or len(found) == 1 else f"{name} with {', '.join(v.get('required', []))}"
+            lines += table(title, v, fields[0], level=4)
     return lines
 
 

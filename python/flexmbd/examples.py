@@ -36,7 +36,7 @@ def seed_model(
     ``axial_points``: Gauss points of the axial term (5 reproduces Exudyn's ANCFCable2D rule)."""
     model = Model(gravity=(0.0, -gravity))
     section = Section(SEED_AREA, SEED_SECOND_MOMENT, diameter / 2.0, -diameter / 2.0)
-    steel = Material(youngs_modulus=youngs_modulus, density=beam_mass / (SEED_AREA * length), name="high-carbon steel")
+    steel = Material(youngs_modulus=youngs_modulus, density=beam_mass / (SEED_AREA * length), name="steel")
     model.add_beam("FB", [(0.0, 0.0), (length, 0.0)], elements, section, steel, axial_points=axial_points)
     model.add_rigid_body("RB", mass=tip_mass, inertia=tip_inertia, position=(length, 0.0))
     model.add_clamp("clamp", BeamPoint("FB", 0.0))

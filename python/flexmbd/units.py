@@ -154,7 +154,7 @@ ANGULAR_VELOCITY = Dimension("angular velocity", "rad/s", "2 rad/s")
 ACCELERATION = Dimension("acceleration", "m/s^2", "9.81 m/s^2")
 FORCE = Dimension("force", "N", "10 N")
 MOMENT = Dimension("moment", "N*m", "0.1 N*m")
-LINE_LOAD = Dimension("force per length", "N/m", "5 N/m")
+LINE_LOAD = Dimension("force per length (a line load or a stiffness)", "N/m", "5 N/m")
 STIFFNESS = Dimension("translational stiffness", "N/m", "100 N/m")
 DAMPING = Dimension("translational damping", "N*s/m", "0.5 N*s/m")
 LINE_STIFFNESS = Dimension("stiffness per length", "N/m^2", "1e9 N/m^2")
@@ -163,12 +163,40 @@ ROTATIONAL_STIFFNESS = Dimension("rotational stiffness", "N*m/rad", "0.2 N*m/rad
 ROTATIONAL_DAMPING = Dimension("rotational damping", "N*m*s/rad", "0.01 N*m*s/rad")
 DIMENSIONLESS = Dimension("dimensionless number", "dimensionless", "0.5")
 
+ONE_PER_SECOND = Dimension("rate", "1/s", "2 1/s")
+
+BY_UNIT = {
+    "1": DIMENSIONLESS,
+    "1/s": ONE_PER_SECOND,
+    "Hz": FREQUENCY,
+    "N": FORCE,
+    "N/m": LINE_LOAD,
+    "N/m²": LINE_STIFFNESS,
+    "N·m": MOMENT,
+    "N·m/rad": ROTATIONAL_STIFFNESS,
+    "N·m·s/rad": ROTATIONAL_DAMPING,
+    "N·s/m": DAMPING,
+    "N·s/m²": LINE_DAMPING,
+    "Pa": PRESSURE,
+    "kg": MASS,
+    "kg/m³": DENSITY,
+    "kg·m²": INERTIA,
+    "m": LENGTH,
+    "m/s": VELOCITY,
+    "m/s²": ACCELERATION,
+    "m²": AREA,
+    "m⁴": SECOND_MOMENT,
+    "rad": ANGLE,
+    "rad/s": ANGULAR_VELOCITY,
+    "s": TIME,
+}
+"""The dimension of each SI unit the core's model description names (its schema's ``"unit"``)."""
+
 Length = Annotated[float, si(LENGTH)]
 PositiveLength = Annotated[Length, Gt(0)]
 NegativeLength = Annotated[Length, Lt(0)]
 PositiveArea = Annotated[float, si(AREA), Gt(0)]
 PositiveSecondMoment = Annotated[float, si(SECOND_MOMENT), Gt(0)]
-PositiveMass = Annotated[float, si(MASS), Gt(0)]
 NonNegativeInertia = Annotated[float, si(INERTIA), Ge(0)]
 Time = Annotated[float, si(TIME)]
 NonNegativeTime = Annotated[Time, Ge(0)]
@@ -180,13 +208,4 @@ Angle = Annotated[float, si(ANGLE)]
 Velocity = Annotated[float, si(VELOCITY)]
 AngularVelocity = Annotated[float, si(ANGULAR_VELOCITY)]
 Acceleration = Annotated[float, si(ACCELERATION)]
-Force = Annotated[float, si(FORCE)]
-Moment = Annotated[float, si(MOMENT)]
-LineLoad = Annotated[float, si(LINE_LOAD)]
-NonNegativeStiffness = Annotated[float, si(STIFFNESS), Ge(0)]
-NonNegativeDamping = Annotated[float, si(DAMPING), Ge(0)]
-PositiveLineStiffness = Annotated[float, si(LINE_STIFFNESS), Gt(0)]
-NonNegativeLineDamping = Annotated[float, si(LINE_DAMPING), Ge(0)]
-NonNegativeRotationalStiffness = Annotated[float, si(ROTATIONAL_STIFFNESS), Ge(0)]
-NonNegativeRotationalDamping = Annotated[float, si(ROTATIONAL_DAMPING), Ge(0)]
 Number = Annotated[float, si(DIMENSIONLESS)]

@@ -49,6 +49,7 @@ pub enum TimeFunction {
     /// f(t) = value.
     Constant {
         /// The constant value.
+        #[serde(default = "one")]
         value: f64,
     },
     /// f(t) = offset + slope · t, for all t (a drive at constant speed: θ = ω t).
@@ -71,12 +72,16 @@ pub enum TimeFunction {
     /// Linear from `start_value` at `start_time` to `end_value` at `end_time`, constant outside.
     Ramp {
         /// Time at which the ramp starts [s].
+        #[schemars(extend("unit" = "s"))]
         start_time: f64,
         /// Time at which the ramp ends [s], after `start_time`.
+        #[schemars(extend("unit" = "s"))]
         end_time: f64,
         /// Value up to `start_time`.
+        #[serde(default)]
         start_value: f64,
         /// Value from `end_time` on.
+        #[serde(default = "one")]
         end_value: f64,
     },
     /// f(t) = offset + amplitude · sin(2π frequency t + phase); frequency in Hz, phase in rad.
@@ -84,9 +89,11 @@ pub enum TimeFunction {
         /// Amplitude of the sine.
         amplitude: f64,
         /// Frequency [Hz].
+        #[schemars(extend("unit" = "Hz"))]
         frequency: f64,
         /// Phase at t = 0 [rad].
         #[serde(default)]
+        #[schemars(extend("unit" = "rad"))]
         phase: f64,
         /// Constant offset (mean value).
         #[serde(default)]
@@ -105,6 +112,7 @@ pub enum TimeFunction {
     /// the ends (see [`spline`]): measured or tabulated data with finite second derivatives.
     Spline {
         /// Sample times [s], strictly increasing, at least two.
+        #[schemars(extend("unit" = "s"))]
         times: Vec<f64>,
         /// Values at `times`, one per time.
         values: Vec<f64>,
@@ -124,10 +132,16 @@ pub enum TimeFunction {
     /// Piecewise linear through (times[i], values[i]), constant beyond the ends.
     Tabulated {
         /// Sample times [s], strictly increasing.
+        #[schemars(extend("unit" = "s"))]
         times: Vec<f64>,
         /// Values at `times`, one per time.
         values: Vec<f64>,
     },
+}
+
+/// The default of a factor: 1.
+fn one() -> f64 {
+    1.0
 }
 
 impl Default for TimeFunction {

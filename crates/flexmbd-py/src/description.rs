@@ -32,7 +32,12 @@ fn model_spec(model: &Bound<'_, PyAny>) -> PyResult<ModelSpec> {
         let mut value = below(model, &path);
         // serde reads an internally tagged item (a joint, a sensor, a marker) without the path of
         // its fields: the field is the one holding the value the message quotes
-        if let Some(found) = value.as_ref().and_then(|v| quoted_leaf(v, &reason)) {
+        let leaf = if reason.contains("untagged enum MarkerSpec") {
+            not_a_marker
+        } else {
+            quoted_leaf
+        };
+        if let Some(found) = value.as_ref().and_then(|v| leaf(v, &reason)) {
             path.extend(found);
             value = below(model, &path);
         }
@@ -44,20 +49,29 @@ fn model_spec(model: &Bound<'_, PyAny>) -> PyResult<ModelSpec> {
             }
             _ => ("model".to_owned(), path.as_slice()),
         };
-        let message = if reason.contains("Error: ") {
+        let message = if reason.contains("untagged enum MarkerSpec") {
+            format!("{} is not a marker; {MARKER_FORMS}", shown_value(value.as_ref()))
+        } else if reason.contains("Error: ") {
             // a Python value the conversion refused; a number too long to print is not shown
-            let shown = value.and_then(|v| v.repr().ok().map(|r| r.to_string()));
-            format!(
-                "{} is not allowed; {}",
-                shown.as_deref().unwrap_or("the value"),
-                allowed(&reason)
-            )
+            format!("{} is not allowed; {}", shown_value(value.as_ref()), allowed(&reason))
         } else {
             reason
         };
         let parameter = field.join(".").replace(".[", "[");
         errors::from_core(&flexmbd_core::Error::model(item, parameter, message))
     })
+}
+
+/// What a marker may be.
+const MARKER_FORMS: &str = "a marker is {ground = [x, y], angle = θ}, {body = NAME, local = [x, y], \
+     angle = θ} or {beam = NAME, arc_length = s}, with numbers in m and rad (angle and local may be \
+     left out)";
+
+/// A Python value as a message shows it (its repr).
+fn shown_value(value: Option<&Bound<'_, PyAny>>) -> String {
+    value
+        .and_then(|v| v.repr().ok().map(|r| r.to_string()))
+        .unwrap_or_else(|| "the value".into())
 }
 
 /// The value at `path` (segments as serde_path_to_error prints them: `key`, `[index]`) in `root`.
@@ -80,7 +94,7 @@ fn quoted_leaf(node: &Bound<'_, PyAny>, reason: &str) -> Option<Vec<String>> {
         let start = reason.find(open)? + open.len();
         Some(reason[start..].split(close).next()?.to_owned())
     };
-    let matches: Box<Matcher> = if let Some(text) = quoted("string \"", '"') {
+    let matches: Box<Matcher> = if let Some(text) = quoted("string \"", '"').or_else(|| quoted("variant `", '`')) {
         Box::new(move |v| v.cast::<PyString>().is_ok_and(|s| s.to_str().is_ok_and(|s| s == text)))
     } else if let Some(number) = quoted("floating point `", '`').or_else(|| quoted("integer `", '`')) {
         let number: f64 = number.parse().ok()?;
@@ -98,6 +112,45 @@ fn quoted_leaf(node: &Bound<'_, PyAny>, reason: &str) -> Option<Vec<String>> {
         return None;
     };
     find(node, &*matches)
+}
+
+/// The path below `node` of the first table written as a marker (with a key of one) that is not one:
+/// not exactly one of `ground`, `body` and `beam`, a key the marker does not take, no arc length,
+/// or a value that is not a number (or a pair of numbers) where the marker takes one.
+fn not_a_marker(node: &Bound<'_, PyAny>, _reason: &str) -> Option<Vec<String>> {
+    const FORMS: [(&str, &[&str]); 3] = [
+        ("ground", &["ground", "angle"]),
+        ("body", &["body", "local", "angle"]),
+        ("beam", &["beam", "arc_length", "s"]),
+    ];
+    fn number(v: &Bound<'_, PyAny>) -> bool {
+        !v.is_instance_of::<PyBool>() && v.extract::<f64>().is_ok()
+    }
+    fn pair(v: &Bound<'_, PyAny>) -> bool {
+        v.extract::<Vec<Bound<'_, PyAny>>>()
+            .is_ok_and(|p| p.len() == 2 && p.iter().all(number))
+    }
+    let wrong = move |v: &Bound<'_, PyAny>| {
+        let Ok(d) = v.cast::<PyDict>() else { return false };
+        let keys: Vec<String> = d.keys().iter().map(|k| k.to_string()).collect();
+        let has = |k: &str| keys.iter().any(|key| key == k);
+        let places: Vec<_> = FORMS.iter().filter(|(place, _)| has(place)).collect();
+        let marker_like = FORMS.iter().any(|(_, fields)| fields.iter().any(|k| has(k)));
+        let typed = d.iter().all(|(k, v)| match k.to_string().as_str() {
+            "ground" | "local" => pair(&v),
+            "angle" | "arc_length" | "s" => number(&v),
+            _ => true,
+        });
+        match places.as_slice() {
+            [(place, fields)] => {
+                keys.iter().any(|k| !fields.contains(&k.as_str()))
+                    || (*place == "beam" && !has("arc_length") && !has("s"))
+                    || !typed
+            }
+            _ => marker_like,
+        }
+    };
+    find(node, &wrong)
 }
 
 /// The path of the first value below `node` (depth first, in order) for which `matches` holds.
@@ -125,7 +178,11 @@ fn find(node: &Bound<'_, PyAny>, matches: &Matcher) -> Option<Vec<String>> {
 fn allowed(reason: &str) -> String {
     if reason.contains("real number") {
         "it must be a number".into()
-    } else if reason.contains("unsigned") || reason.contains("as an integer") || reason.contains("too big") {
+    } else if reason.contains("unsigned")
+        || reason.contains("as an integer")
+        || reason.contains("too big")
+        || reason.contains("too large")
+    {
         "it must be a whole number from 0 to 2⁶⁴ − 1".into()
     } else {
         reason.split_once("Error: ").map_or(reason, |(_, r)| r).into()

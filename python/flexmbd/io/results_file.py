@@ -6,7 +6,7 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - root attributes: ``format``, ``version``, ``flexmbd_version``, ``units`` = "SI", ``status`` (``running``,
   ``completed``, ``completed_with_warnings``, ``failed``, ``interrupted``), ``message`` (the error or why the run was
   interrupted), ``t_end`` [s];
-- ``model`` attribute ``json``: the model's declarations (``Model.to_dict``), enough to rebuild and re-run it;
+- ``model`` attribute ``json``: the model's description (``Model.to_dict``), enough to rebuild and re-run it;
 - ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``; its
   datasets ``step_size`` [s] (the last step before each output), ``accepted_steps`` and ``rejected_steps`` (counts
   so far), one row per output (absent from files written before them);
@@ -30,10 +30,10 @@ written and status "running"; HDF5 marks it as still open for writing, so it ope
 (``h5py.File(path, "r", swmr=True)``; ``read_results`` does so), not with a plain ``h5py.File(path)``. A run that
 fails or is interrupted leaves a closed file with every output up to the last converged one and its status.
 
-Reading never executes anything from the file: the model is plain JSON replayed through ``Model``'s ``add_*``
-declarations, every other record is numbers or JSON; a file that is not a results file, is truncated or damaged
-raises ``ResultsFileError`` saying what is wrong. The numbers carry no checksums: of a file of an unfinished run that
-was cut short (copied in part), the rows up to its first damaged time are read.
+Reading never executes anything from the file: the model is the core's plain-JSON model description, checked by the
+core item by item as it is declared again, every other record is numbers or JSON; a file that is not a results file,
+is truncated or damaged raises ``ResultsFileError`` saying what is wrong. The numbers carry no checksums: of a file
+of an unfinished run that was cut short (copied in part), the rows up to its first damaged time are read.
 """
 
 from __future__ import annotations

@@ -8,32 +8,38 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from flexmbd import _core
 from flexmbd.errors import ModelError
-from flexmbd.model.declarations import Declarations, declared, plain
+from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.handles import Beam, RigidBody
 from flexmbd.model.sections import Material, Section
 
 
-def _beam_velocity(
+def beam_velocity(
     velocity: Sequence[float],
     angular_velocity: float,
     about: Sequence[float] | None,
     node_velocities: ArrayLike | None,
+    points: Any,
 ) -> dict[str, Any] | None:
-    """The core's description of a beam's initial velocity (None: at rest)."""
+    """The core's description of a beam's initial velocity (None: at rest): the rigid motion with ``velocity`` [m/s]
+    of the point ``about`` [m] (default: the first of ``points``) and ``angular_velocity`` [rad/s], or
+    ``node_velocities``; ``ValueError`` when both are given."""
     if node_velocities is not None:
+        if tuple(velocity) != (0.0, 0.0) or angular_velocity != 0.0 or about is not None:
+            raise ValueError(
+                "give node_velocities or velocity/angular_velocity/about for the initial velocity, not both"
+            )
         return {"kind": "nodes", "values": plain(np.asarray(node_velocities))}
     rigid = {"kind": "rigid_body", "translation": plain(velocity), "angular": plain(angular_velocity)}
-    if about is not None:
-        return rigid | {"about": plain(about)}
-    return None if rigid["translation"] == [0.0, 0.0] and rigid["angular"] == 0.0 else rigid
+    if about is None and rigid["translation"] == [0.0, 0.0] and rigid["angular"] == 0.0:
+        return None
+    first = plain(points[0]) if isinstance(points, list | tuple | np.ndarray) and len(points) else [0.0, 0.0]
+    return rigid | {"about": plain(about) if about is not None else first}
 
 
 class Bodies(Declarations):
     """The ``add_beam`` and ``add_rigid_body`` declarations."""
 
-    @declared
     def add_beam(
         self,
         name: str,
@@ -70,36 +76,31 @@ class Bodies(Declarations):
         Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
         belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:
         ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag."""
-        rigid = velocity != (0.0, 0.0) or angular_velocity != 0.0 or about is not None
-        if node_velocities is not None and rigid:
-            raise ModelError(
-                f"beam '{name}': give node_velocities or velocity/angular_velocity/about for the initial velocity, "
-                "not both"
-            )
-        points = plain(points)
-        item = {
-            "name": name,
-            "points": points,
-            "elements": plain(elements),
-            "youngs_modulus": plain(getattr(material, "youngs_modulus", material)),
-            "density": plain(getattr(material, "density", material)),
-            "section": plain(section.to_spec() if isinstance(section, Section) else section),
-            "damping_beta": plain(damping_beta),
-            "axial_strain": axial_strain,
-            "curvature": curvature,
-            "integration": {"axial_points": plain(axial_points), "bending_points": plain(bending_points)},
-            "velocity": _beam_velocity(velocity, angular_velocity, about, node_velocities),
-            "prestrain": plain(prestrain),
-            "natural_length": plain(natural_length),
-        }
-        if about is None and item["velocity"] is not None and item["velocity"]["kind"] == "rigid_body":
-            item["velocity"]["about"] = points[0] if isinstance(points, list) and points else [0.0, 0.0]
-        self._add("beams", item)
-        beam = Beam(name, tuple(map(tuple, points)), section, material, _core.BeamGeometry(name, points, elements))
-        self.beams[name] = beam
-        return beam
+        try:
+            initial = beam_velocity(velocity, angular_velocity, about, node_velocities, points)
+        except ValueError as e:
+            raise ModelError(f"beam '{name}': {e}", item=name, parameter="node_velocities") from None
+        self._add(
+            "beams",
+            {
+                "name": name,
+                "points": plain(points),
+                "elements": plain(elements),
+                "material": getattr(material, "name", None),
+                "youngs_modulus": plain(getattr(material, "youngs_modulus", material)),
+                "density": plain(getattr(material, "density", material)),
+                "section": plain(section.to_spec() if isinstance(section, Section) else section),
+                "damping_beta": plain(damping_beta),
+                "axial_strain": axial_strain,
+                "curvature": curvature,
+                "integration": {"axial_points": plain(axial_points), "bending_points": plain(bending_points)},
+                "velocity": initial,
+                "prestrain": plain(prestrain),
+                "natural_length": plain(natural_length),
+            },
+        )
+        return self.beams[name]
 
-    @declared
     def add_rigid_body(
         self,
         name: str,

@@ -7,12 +7,15 @@ from typing import Any, Literal
 
 from flexmbd.errors import ModelError
 from flexmbd.model.contact import Circle, Friction, Line, Obstacle, friction_spec
-from flexmbd.model.declarations import Declarations, declared, plain
+from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.declarations import function as encode_function
 from flexmbd.model.declarations import marker as encode_marker
 from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring, name_of
 from flexmbd.model.markers import Marker
 from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction, UserFunction
+
+MOTOR_RATES = {"vx": ("x", "m/s"), "vy": ("y", "m/s"), "omega": ("theta", "rad/s")}
+"""The rates ``add_motor`` takes: the coordinate each drives and its SI unit."""
 
 
 class Connections(Declarations):
@@ -21,48 +24,42 @@ class Connections(Declarations):
     def _joint(self, kind: str, name: str, **markers_and_extra: Any) -> Joint:
         spec: dict[str, Any] = {"type": kind, "name": name}
         for key, value in markers_and_extra.items():
-            spec[key] = encode_marker(value) if key in ("a", "b", "marker") else plain(value)
+            spec[key] = encode_marker(value) if key in ("a", "b", "at") else plain(value)
         self._add("joints", spec)
         return Joint(name)
 
-    @declared
     def add_revolute(self, name: str, a: Marker, b: Marker) -> Joint:
         """Pin joint: the points of markers a and b coincide (they must coincide initially)."""
         return self._joint("revolute", name, a=a, b=b)
 
-    @declared
     def add_weld(self, name: str, a: Marker, b: Marker) -> Joint:
         """Weld: points coincide and the relative orientation keeps its initial value (for a beam marker the slope
         direction turns with the other side; its stretch stays free)."""
         return self._joint("weld", name, a=a, b=b)
 
-    @declared
-    def add_clamp(self, name: str, marker: Marker) -> Joint:
+    def add_clamp(self, name: str, at: Marker) -> Joint:
         """Clamp a beam point or body to the ground where it is: position and direction held."""
-        return self._joint("clamp", name, marker=marker)
+        return self._joint("clamp", name, at=at)
 
-    @declared
-    def add_pin_to_ground(self, name: str, marker: Marker) -> Joint:
+    def add_pin_to_ground(self, name: str, at: Marker) -> Joint:
         """Pin a beam point or body point to the ground where it is."""
-        return self._joint("pin_to_ground", name, marker=marker)
+        return self._joint("pin_to_ground", name, at=at)
 
-    @declared
     def add_prismatic(self, name: str, a: Marker, b: Marker, *, axis_angle: float = 0.0) -> Joint:
         """Slider: b moves along the axis through a at ``axis_angle`` [rad] in a's frame; no relative rotation.
         Markers on rigid bodies or the ground."""
         return self._joint("prismatic", name, a=a, b=b, axis_angle=axis_angle)
 
-    @declared
     def add_sliding_joint(
         self,
         name: str,
-        marker: Marker,
+        at: Marker,
         beam: str | Beam,
         *,
         position: TimeFunction | UserFunction | float | None = None,
         friction: Friction | float | None = None,
     ) -> Joint:
-        """Sliding joint: the point of ``marker`` (the ground or a rigid body) stays on the centre line of ``beam``
+        """Sliding joint: the point of ``at`` (the ground or a rigid body) stays on the centre line of ``beam``
         at a reference arc length s [m] that is a coordinate of its own, crossing elements and corners (beyond the
         beam's ends the end elements' cubics continue). ``position`` None leaves s free, starting at the beam's
         point nearest the marker (the marker must start on the beam); a time function (or a number) prescribes
@@ -70,11 +67,9 @@ class Connections(Declarations):
         coefficient μ or a :class:`Friction`) acts along it while s is free. ``add_sliding_sensor`` records s, ṡ
         and the forces."""
         extra: dict[str, Any] = {"beam": name_of(beam), "friction": friction_spec(friction)}
-        if position is not None:
-            extra["position"] = encode_function(position)
-        return self._joint("sliding", name, marker=marker, **extra)
+        extra["position"] = None if position is None else encode_function(position)
+        return self._joint("sliding", name, at=at, **extra)
 
-    @declared
     def add_contact(
         self,
         name: str,
@@ -86,22 +81,20 @@ class Connections(Declarations):
         friction: Friction | float | None = None,
         offset: float | None = None,
     ) -> Contact:
-        """Unilateral contact of a beam's surface with a rigid obstacle (``Circle(marker, radius)`` or
-        ``Line(marker, angle)`` on the ground or a rigid body), anywhere along the beam. The surface lies ``offset``
+        """Unilateral contact of a beam's surface with a rigid obstacle (``Circle(at, radius)`` or
+        ``Line(at, angle)`` on the ground or a rigid body), anywhere along the beam. The surface lies ``offset``
         [m] from the centre line (None: the section's outer fibre). Where it penetrates the obstacle by δ [m], the
         obstacle presses with the line load p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c
         [N·s/m²] per metre of beam, with Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the
         surface. Choose k so that the penetration kδ = p is small for the expected line load p (the contact force
         over the contact length). ``add_contact_sensor`` records the gap, the forces and the contact point."""
-        shape: dict[str, Any] = {"marker": encode_marker(getattr(obstacle, "marker", None))}
+        shape: dict[str, Any] = {"at": encode_marker(getattr(obstacle, "at", None))}
         if isinstance(obstacle, Circle):
             shape |= {"shape": "circle", "radius": plain(obstacle.radius)}
         elif isinstance(obstacle, Line):
             shape |= {"shape": "line", "angle": plain(obstacle.angle)}
         else:
-            raise ModelError(
-                f"contact '{name}': obstacle {obstacle!r} must be a Circle(marker, radius) or Line(marker, angle)"
-            )
+            raise ModelError(f"contact '{name}': obstacle {obstacle!r} must be a Circle(at, radius) or Line(at, angle)")
         self._add(
             "contacts",
             {
@@ -116,7 +109,6 @@ class Connections(Declarations):
         )
         return Contact(name)
 
-    @declared
     def add_prescribed_motion(
         self,
         name: str,
@@ -152,7 +144,6 @@ class Connections(Declarations):
                 names.append(Joint(driver))
         return names
 
-    @declared
     def add_motor(
         self,
         name: str,
@@ -175,7 +166,8 @@ class Connections(Declarations):
                 f"motor '{name}': no rigid body named '{body}'; known: {known}", item=name, parameter="body"
             )
         start = {"x": initial["position"][0], "y": initial["position"][1], "theta": initial["angle"]}
-        rates = {"x": vx, "y": vy, "theta": omega}
+        given = {"omega": omega, "vx": vx, "vy": vy}
+        rates = {coordinate: given[rate] for rate, (coordinate, _) in MOTOR_RATES.items()}
         if all(rate is None for rate in rates.values()):
             raise ModelError(f"motor '{name}': give at least one of omega, vx, vy")
         angles: dict[str, TimeFunction | None] = {}
@@ -189,7 +181,6 @@ class Connections(Declarations):
             angles[coord] = None if rate is None else Integral(rate, initial=start[coord])
         return self._prescribe(name, body, angles)
 
-    @declared
     def add_prescribed_node(
         self,
         name: str,
@@ -211,11 +202,10 @@ class Connections(Declarations):
         )
         return Joint(name)
 
-    @declared
     def add_force(
         self,
         name: str,
-        marker: Marker,
+        at: Marker,
         force: Sequence[float],
         *,
         follower: bool = False,
@@ -228,7 +218,7 @@ class Connections(Declarations):
             {
                 "type": "force",
                 "name": name,
-                "marker": encode_marker(marker),
+                "at": encode_marker(at),
                 "force": plain(force),
                 "follower": plain(follower),
                 "function": encode_function(function),
@@ -236,9 +226,8 @@ class Connections(Declarations):
         )
         return Load(name)
 
-    @declared
     def add_moment(
-        self, name: str, marker: Marker, moment: float, *, function: TimeFunction | UserFunction | None = None
+        self, name: str, at: Marker, moment: float, *, function: TimeFunction | UserFunction | None = None
     ) -> Load:
         """Point moment M(t) = f(t)·moment [N·m] about e_z."""
         self._add(
@@ -246,14 +235,13 @@ class Connections(Declarations):
             {
                 "type": "moment",
                 "name": name,
-                "marker": encode_marker(marker),
+                "at": encode_marker(at),
                 "moment": plain(moment),
                 "function": encode_function(function),
             },
         )
         return Load(name)
 
-    @declared
     def add_moving_force(
         self,
         name: str,
@@ -271,7 +259,6 @@ class Connections(Declarations):
             "moving_force", name, beam, function, position=encode_function(position), force=plain(force)
         )
 
-    @declared
     def add_distributed_load(
         self, name: str, beam: str | Beam, load: Sequence[float], *, function: TimeFunction | UserFunction | None = None
     ) -> Load:
@@ -288,7 +275,6 @@ class Connections(Declarations):
         )
         return Load(name)
 
-    @declared
     def add_spring(
         self,
         name: str,
@@ -303,7 +289,6 @@ class Connections(Declarations):
         if None)."""
         return self._spring("translational", name, a, b, stiffness, damping, rest_length=rest_length)
 
-    @declared
     def add_torsion_spring(
         self,
         name: str,

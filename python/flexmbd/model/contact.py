@@ -41,20 +41,20 @@ def friction_spec(friction: Friction | float | None) -> Any:
 
 @dataclass(frozen=True)
 class Circle:
-    """A rigid circle of radius [m] about the point of ``marker`` (on the ground or a rigid body): a roller, a pulley,
+    """A rigid circle of radius [m] about the point of ``at`` (on the ground or a rigid body): a roller, a pulley,
     a pin; radius 0 is a point."""
 
-    marker: Marker
+    at: Marker
     radius: float
 
 
 @dataclass(frozen=True)
 class Line:
-    """A rigid straight line through the point of ``marker`` (on the ground or a rigid body) at ``angle`` [rad] from
+    """A rigid straight line through the point of ``at`` (on the ground or a rigid body) at ``angle`` [rad] from
     the marker's direction: a flat, a stop, a wall. The solid lies on the line's right; the beam is kept on its
     left."""
 
-    marker: Marker
+    at: Marker
     angle: float = 0.0
 
 

@@ -1,5 +1,5 @@
-"""The state every part of ``Model`` shares: the declared items in the core's terms (its model description), the
-record of the ``add_*`` calls (for model files) and the encoding of the API's values into the core's.
+"""The state every part of ``Model`` shares: the declared items in the core's terms (its model description) and the
+encoding of the API's values into the core's.
 
 The core checks every item as it is added (names, numbers, ranges, references, the geometry); the API only
 encodes, so an item is checked once, by the rules that also check model files."""
@@ -7,37 +7,19 @@ encodes, so an item is checked once, by the rules that also check model files.""
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any
 
 import numpy as np
 
 from flexmbd import _core
-from flexmbd.model.handles import Beam
+from flexmbd.errors import ModelError
+from flexmbd.model.description import FileValueError, core_schema, in_core_terms
+from flexmbd.model.handles import Beam, beam_handle
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
 from flexmbd.model.time_functions import Constant, TimeFunction, UserFunction, _TimeFunction
 
-_Method = TypeVar("_Method", bound=Callable[..., Any])
-
 COLLECTIONS = ("beams", "rigid_bodies", "joints", "loads", "springs", "contacts", "sensors")
 """The collections of the core's model description, in the order the core builds them."""
-
-
-def declared(method: _Method) -> _Method:
-    """Records a successful ``add_*`` call, so the model can be written to a file and rebuilt exactly; a new item
-    makes the compiled system out of date."""
-
-    @functools.wraps(method)
-    def record(self: Declarations, *args: Any, **kwargs: Any) -> Any:
-        out = method(self, *args, **kwargs)
-        # a beam handle is recorded by its name (its geometry is the core's); every other value as given
-        plain = [a.name if isinstance(a, Beam) else a for a in args]
-        named = {k: v.name if isinstance(v, Beam) else v for k, v in kwargs.items()}
-        self._declarations.append((method.__name__, plain, named))
-        self._system = None
-        return out
-
-    return record  # type: ignore[return-value]
 
 
 def plain(value: Any) -> Any:
@@ -56,11 +38,11 @@ def plain(value: Any) -> Any:
 def marker(m: Marker | Any) -> Any:
     """The core's description of a marker (anything else is passed on for the core to refuse)."""
     if isinstance(m, Ground):
-        return {"on": "ground", "position": plain(m.position), "angle": plain(m.angle)}
+        return {"ground": plain(m.position), "angle": plain(m.angle)}
     if isinstance(m, BodyPoint):
-        return {"on": "body", "body": str(m.body), "local": plain(m.local), "angle": plain(m.angle)}
+        return {"body": str(m.body), "local": plain(m.local), "angle": plain(m.angle)}
     if isinstance(m, BeamPoint):
-        return {"on": "beam", "beam": m.beam, "arc_length": plain(m.arc_length)}
+        return {"beam": m.beam, "arc_length": plain(m.arc_length)}
     return plain(m)
 
 
@@ -93,7 +75,7 @@ def numbered(value: Any, callables: list[Any]) -> Any:
 @functools.cache
 def default_gravity() -> tuple[float, float]:
     """The core's default gravity [m/s²], from its model description's schema."""
-    x, y = _core.model_schema()["properties"]["gravity"]["default"]
+    x, y = core_schema()["properties"]["gravity"]["default"]
     return (float(x), float(y))
 
 
@@ -104,7 +86,6 @@ class Declarations:
         self.gravity = plain(default_gravity() if gravity is None else gravity)
         self.items: dict[str, list[dict[str, Any]]] = {c: [] for c in COLLECTIONS}
         self.beams: dict[str, Beam] = {}
-        self._declarations: list[tuple[str, list[Any], dict[str, Any]]] = []
         self._system: _core.System | None = None
         self._check(self.to_spec())
 
@@ -123,9 +104,29 @@ class Declarations:
         _core.System.check(numbered(spec, callables), callables)
 
     def _add(self, collection: str, item: dict[str, Any]) -> dict[str, Any]:
-        """Adds ``item`` to ``collection`` once the core has checked the model with it."""
+        """Adds ``item`` to ``collection`` once the core has checked the model with it (the compiled system is then
+        out of date)."""
+        try:
+            item = in_core_terms(item, core_schema()["properties"][collection]["items"])
+        except FileValueError as e:
+            where = ".".join(map(str, e.path))
+            name = item.get("name") if isinstance(item, dict) else None
+            raise ModelError(
+                f"model item {name!r}, parameter {where!r}: {e}", item=name, parameter=where, reason=str(e)
+            ) from None
         spec = self.to_spec()
         spec[collection] = [*spec[collection], item]
         self._check(spec)
         self.items[collection].append(item)
+        self._system = None
+        if collection == "beams":
+            self.beams[item["name"]] = beam_handle(item)
         return item
+
+    def add_described(self, collection: str, item: dict[str, Any]) -> None:
+        """Adds an item given in the core's terms, its model description (SI units; the schema:
+        ``flexmbd._core.model_schema()``), to ``collection`` ("beams", "joints", …); ``ModelError`` naming the item
+        and its field if the core refuses it. Model files and ``Model.from_dict`` declare their items so."""
+        if collection not in self.items:
+            raise ModelError(f"no collection {collection!r} in a model; the collections are {', '.join(COLLECTIONS)}")
+        self._add(collection, plain(item))

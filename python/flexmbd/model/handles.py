@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 from flexmbd import _core
 from flexmbd.model.sections import Material, Section
@@ -92,3 +93,13 @@ class Beam:
 def name_of(item: str | Beam) -> str:
     """The name of an item given by its handle or its name."""
     return item.name if isinstance(item, Beam) else str(item)
+
+
+def beam_handle(item: dict[str, Any]) -> Beam:
+    """The handle of the beam the core's description ``item`` declares (SI units)."""
+    material = Material(
+        youngs_modulus=item["youngs_modulus"], density=item["density"], name=item.get("material") or "material"
+    )
+    points = tuple((float(x), float(y)) for x, y in item["points"])
+    geometry = _core.BeamGeometry(item["name"], item["points"], item["elements"])
+    return Beam(item["name"], points, Section(**item["section"]), material, geometry)

@@ -23,7 +23,7 @@ from flexmbd.io.results_writer import ResultsWriter
 from flexmbd.model.bodies import Bodies
 from flexmbd.model.connections import Connections
 from flexmbd.model.declarations import numbered
-from flexmbd.model.encoding import decode, encode
+from flexmbd.model.encoding import named, replayed, unnamed
 from flexmbd.model.options import SolverOptions, StaticOptions
 from flexmbd.model.sensors import Sensors
 from flexmbd.post.notebook import model_html
@@ -42,25 +42,22 @@ class Model(Bodies, Connections, Sensors):
         return model_html(self)
 
     def to_dict(self) -> dict[str, Any]:
-        """The model as the sequence of its declarations (plain data, SI units), for files; see ``from_dict``."""
-        return {
-            "format": "flexmbd-model",
-            "version": 1,
-            "units": "SI",
-            "gravity": list(self.gravity),
-            "declarations": [[name, encode(args), encode(kwargs)] for name, args, kwargs in self._declarations],
-        }
+        """The model as plain data for files (SI units): the core's model description, a Python callable time
+        function named but not kept; see ``from_dict``."""
+        return {"format": "flexmbd-model", "version": 2, "units": "SI", "description": named(self.to_spec())}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Model:
-        """Rebuilds a model written by ``to_dict`` by replaying its declarations."""
+        """Rebuilds a model written by ``to_dict`` (or, version 1, by replaying the declarations it lists)."""
         if data.get("format") != "flexmbd-model":
             raise ModelError(f"not a flexmbd model description (format = {data.get('format')!r})")
-        model = cls(gravity=data["gravity"])
-        for name, args, kwargs in data["declarations"]:
-            if not name.startswith("add_") or not hasattr(model, name):
-                raise ModelError(f"unknown declaration {name!r} in the model description")
-            getattr(model, name)(*decode(args), **decode(kwargs))
+        if data.get("version") == 1:
+            return replayed(cls(gravity=data["gravity"]), data["declarations"])
+        description = dict(data["description"])
+        model = cls(gravity=description.pop("gravity"))
+        for collection, items in description.items():
+            for item in items:
+                model.add_described(collection, unnamed(item))
         return model
 
     def assemble(self) -> _core.System:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from flexmbd.model.declarations import Declarations, declared, plain
+from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.declarations import marker as encode_marker
 from flexmbd.model.handles import Beam, Sensor, name_of
 from flexmbd.model.markers import Marker
@@ -23,12 +23,11 @@ class Sensors(Declarations):
         self._add("sensors", {"name": name, "quantity": quantity, "output_interval": plain(output_interval)})
         return Sensor(name)
 
-    @declared
     def add_sensor(
         self,
         name: str,
         quantity: Literal["position", "velocity", "acceleration"],
-        marker: Marker,
+        at: Marker,
         *,
         relative_to: Marker | None = None,
         output_interval: float | None = None,
@@ -37,12 +36,11 @@ class Sensors(Declarations):
         ``name_x``/``name_y`` (``_vx``/``_vy``, ``_ax``/``_ay``). A position ``relative_to`` another marker is
         measured in that marker's frame: x along its direction (a body's angle, a beam point's tangent), y to
         its left."""
-        spec: dict[str, Any] = {"type": quantity, "marker": encode_marker(marker)}
+        spec: dict[str, Any] = {"type": quantity, "at": encode_marker(at)}
         if relative_to is not None:
             spec["relative_to"] = encode_marker(relative_to)
         return self._add_sensor(name, spec, output_interval)
 
-    @declared
     def add_chord_deflection_sensor(
         self, name: str, beam: str | Beam, arc_length: float, *, output_interval: float | None = None
     ) -> Sensor:
@@ -52,7 +50,6 @@ class Sensors(Declarations):
         quantity = {"type": "chord_deflection", "beam": name_of(beam), "arc_length": plain(arc_length)}
         return self._add_sensor(name, quantity, output_interval)
 
-    @declared
     def add_strain_sensor(
         self,
         name: str,
@@ -70,7 +67,6 @@ class Sensors(Declarations):
         quantity = {"type": "strain", "beam": name_of(beam), "arc_length": plain(arc_length), "method": method}
         return self._add_sensor(name, quantity, output_interval)
 
-    @declared
     def add_stress_sensor(
         self,
         name: str,
@@ -96,21 +92,18 @@ class Sensors(Declarations):
         }
         return self._add_sensor(name, quantity, output_interval)
 
-    @declared
     def add_reaction_sensor(self, name: str, joint: str, *, output_interval: float | None = None) -> Sensor:
         """Records a joint's reaction on its first marker's body (Fx, Fy [N], Mz [N·m]) as ``name_fx/fy/mz``; for a
         driver (a prescribed coordinate or a motor) ``name_fx`` is the generalized force it applies along its
         coordinate [N or N·m] and the others are 0."""
         return self._add_sensor(name, {"type": "reaction", "joint": str(joint)}, output_interval)
 
-    @declared
     def add_sliding_sensor(self, name: str, joint: str, *, output_interval: float | None = None) -> Sensor:
         """Records a sliding joint's arc length s [m] and its rate ṡ [m/s], and the forces on its marker along the
         beam's left normal and along its tangent [N] (friction, or the force driving a prescribed s) as
         ``name_arc_length``, ``name_velocity``, ``name_normal_force``, ``name_tangential_force``."""
         return self._add_sensor(name, {"type": "sliding", "joint": str(joint)}, output_interval)
 
-    @declared
     def add_contact_sensor(self, name: str, contact: str, *, output_interval: float | None = None) -> Sensor:
         """Records a contact's smallest gap between the beam's surface and the obstacle [m] (negative: the largest
         penetration), the normal and friction forces on the beam [N] (friction along e_z × n, n the normal from the

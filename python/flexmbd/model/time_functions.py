@@ -178,7 +178,8 @@ class Integral(_TimeFunction):
 
     def to_spec(self) -> dict[str, Any]:
         rate = Constant(self.rate) if isinstance(self.rate, int | float) else self.rate
-        return {"kind": self.kind, "rate": rate.to_spec(), "initial": float(self.initial)}
+        spec = rate.to_spec() if isinstance(rate, _TimeFunction) else rate  # or the core's description of one
+        return {"kind": self.kind, "rate": spec, "initial": float(self.initial)}
 
 
 TimeFunction = Constant | Linear | Ramp | Harmonic | Tabulated | Expression | Spline | Integral

@@ -55,7 +55,6 @@ PLAUSIBLE_FRACTION_OF_E = (1e-5, 2e-2)
 WINDOW_TOLERANCE = 1e-9
 
 
-
 def _hysteresis(value: Any) -> float:
     """The hysteresis gate [Pa] as a float, or ``FatigueInputError`` saying what is needed (its range is checked
     by the core)."""
@@ -113,7 +112,6 @@ class RainflowCounter:
 
     def finish(self, residue: Residue = "half_cycles") -> Cycles:
         return Cycles._from_core(self._inner.finish(residue))
-
 
 
 @dataclass(frozen=True)

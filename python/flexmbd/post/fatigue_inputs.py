@@ -35,7 +35,6 @@ def _vector(values: Any, what: str, kind: str = "stresses [Pa]") -> np.ndarray:
     raise FatigueInputError(f"{what}: a 1-D sequence of finite {kind} is needed, got {got}")
 
 
-
 @dataclass(frozen=True)
 class MeanStress:
     """A mean-stress correction: ``kind`` and its material parameter [Pa] (γ for Walker)."""
@@ -184,4 +183,3 @@ def parse_mean_stress(text: str) -> MeanStress:
         return MeanStress(kind, parameter)  # type: ignore[arg-type]
     except FatigueInputError as e:
         raise FatigueInputError(f"{e}; write e.g. '{example}'") from None
-

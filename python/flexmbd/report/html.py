@@ -79,11 +79,11 @@ def picture(picture: Picture) -> str:
 
 
 def _marker(marker: dict[str, Any]) -> str:
-    if marker["on"] == "beam":
+    if "beam" in marker:
         return f"{marker['beam']} at s = {marker['arc_length']:.6g} m"
-    if marker["on"] == "body":
+    if "body" in marker:
         return f"{marker['body']} at local {_text(marker['local'])} m"
-    return f"ground at {_text(marker['position'])} m"
+    return f"ground at {_text(marker['ground'])} m"
 
 
 def _where(item: dict[str, Any]) -> str:
@@ -94,14 +94,14 @@ def _where(item: dict[str, Any]) -> str:
         return f"{owner}, coordinate {c['coordinate']}"
     if "a" in item:
         return f"{_marker(item['a'])} – {_marker(item['b'])}"
-    if "marker" in item:
-        return _marker(item["marker"])
+    if "at" in item:
+        return _marker(item["at"])
     if "joint" in item:
         return f"joint {item['joint']}"
     if "contact" in item:
         return f"contact {item['contact']}"
     if "obstacle" in item:
-        return f"{item['beam']} – {item['obstacle']['shape']} at {_marker(item['obstacle']['marker'])}"
+        return f"{item['beam']} – {item['obstacle']['shape']} at {_marker(item['obstacle']['at'])}"
     where = f"{item['beam']} at s = {item['arc_length']:.6g} m" if "arc_length" in item else f"beam {item['beam']}"
     fibre = item.get("fibre")
     if fibre is None:

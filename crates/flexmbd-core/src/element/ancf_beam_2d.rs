@@ -162,6 +162,7 @@ struct BendingPoint {
 
 /// Integration orders of the element's elastic forces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
 pub struct BeamIntegration {
     /// Gauss points for the axial term (1 to 5).
     #[schemars(range(min = 1, max = 5))]

@@ -22,6 +22,9 @@ pub struct BeamSpec {
     pub points: Vec<[f64; 2]>,
     /// Number of elements along the whole beam, at least one per polyline segment.
     pub elements: usize,
+    /// Name of the material (shown in reports; E and ρ are the beam's own fields).
+    #[serde(default)]
+    pub material: Option<String>,
     /// Young's modulus E [Pa].
     #[schemars(extend("unit" = "Pa"))]
     pub youngs_modulus: f64,

@@ -41,7 +41,7 @@ pub enum ObstacleSpec {
     /// A circle (a roller, a pulley, a pin; radius 0 for a point) about the marker's point.
     Circle {
         /// The centre.
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// Radius R [m].
         #[schemars(extend("unit" = "m"))]
         radius: f64,
@@ -50,7 +50,7 @@ pub enum ObstacleSpec {
     /// marker's direction; the solid lies on its right, the beam is kept on its left.
     Line {
         /// A point of the line and the reference direction.
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// Direction of the line relative to the marker's [rad].
         #[serde(default)]
         #[schemars(extend("unit" = "rad"))]

@@ -48,14 +48,14 @@ pub enum JointSpec {
         /// Unique name of the joint.
         name: String,
         /// The clamped marker.
-        marker: MarkerSpec,
+        at: MarkerSpec,
     },
     /// Pin to the ground: the marker's point is held where it is initially.
     PinToGround {
         /// Unique name of the joint.
         name: String,
         /// The pinned marker.
-        marker: MarkerSpec,
+        at: MarkerSpec,
     },
     /// Sliding joint: the marker's point (ground or rigid body) stays on the beam's centre line at
     /// a reference arc length s [m] that is a coordinate of its own, free (starting at the point
@@ -65,7 +65,7 @@ pub enum JointSpec {
         /// Unique name of the joint.
         name: String,
         /// The point held on the beam (ground or rigid body).
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// Name of the beam.
         beam: String,
         /// Prescribed arc length s(t) [m] (None: free).

@@ -15,7 +15,7 @@ pub enum LoadSpec {
         /// Unique name of the load.
         name: String,
         /// Point of application.
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// Force F₀ [N], scaled by `function`.
         #[schemars(extend("unit" = "N"))]
         force: [f64; 2],
@@ -32,7 +32,7 @@ pub enum LoadSpec {
         /// Unique name of the load.
         name: String,
         /// Point of application.
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// Moment M₀ about e_z [N·m], scaled by `function`.
         #[schemars(extend("unit" = "N·m"))]
         moment: f64,

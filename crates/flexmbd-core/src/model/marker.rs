@@ -3,13 +3,16 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// A point (with an orientation) that joints, loads and sensors attach to.
+/// A point (with an orientation) that joints, loads and sensors attach to, told by the key that
+/// names where it lies: `{ground = [x, y]}`, `{body = NAME, local = [x, y]}` or
+/// `{beam = NAME, arc_length = s}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "on", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(untagged, deny_unknown_fields)]
 pub enum MarkerSpec {
     /// A fixed point of the ground; `angle` [rad] is its reference direction.
     Ground {
         /// Position of the point [m].
+        #[serde(rename = "ground")]
         #[schemars(extend("unit" = "m"))]
         position: [f64; 2],
         /// Reference direction [rad].
@@ -37,6 +40,7 @@ pub enum MarkerSpec {
         /// Name of the beam.
         beam: String,
         /// Reference arc length s from the beam's first point [m].
+        #[serde(alias = "s")]
         #[schemars(extend("unit" = "m"))]
         arc_length: f64,
     },

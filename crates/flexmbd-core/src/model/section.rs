@@ -40,6 +40,13 @@ pub enum Fibre {
     Outer(OuterFibre),
 }
 
+/// The top fibre.
+impl Default for Fibre {
+    fn default() -> Self {
+        Fibre::Outer(OuterFibre::Top)
+    }
+}
+
 /// One of a section's outer fibres.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]

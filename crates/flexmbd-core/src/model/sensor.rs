@@ -31,7 +31,7 @@ pub enum SensorQuantity {
     #[serde(alias = "relative_position")]
     Position {
         /// The observed marker.
-        marker: MarkerSpec,
+        at: MarkerSpec,
         /// The marker whose point and direction are the frame (None: the global frame).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         relative_to: Option<MarkerSpec>,
@@ -49,12 +49,12 @@ pub enum SensorQuantity {
     /// Velocity (vx, vy) [m/s] of a marker point.
     Velocity {
         /// The observed marker.
-        marker: MarkerSpec,
+        at: MarkerSpec,
     },
     /// Acceleration (ax, ay) [m/s²] of a marker point.
     Acceleration {
         /// The observed marker.
-        marker: MarkerSpec,
+        at: MarkerSpec,
     },
     /// Section state of a beam at arc length s relative to the reference shape: axial strain ε [–]
     /// and curvature κ [1/m] (the geometric curvature (r′ × r″)/|r′|³) of the element, axial force N [N] and bending moment
@@ -101,6 +101,7 @@ pub enum SensorQuantity {
         arc_length: f64,
         /// The fibre: y [m] from the centre line along the left normal, within the section, or
         /// `top` / `bottom`.
+        #[serde(default)]
         fibre: Fibre,
         /// Where N and M come from.
         #[serde(default)]

@@ -24,6 +24,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             name: "beam".into(),
             points: vec![[0.0, 0.0], [length, 0.0]],
             elements: n,
+            material: None,
             youngs_modulus: e,
             density,
             section: rectangle(area, second_moment),
@@ -55,7 +56,7 @@ fn tip_loaded(n: usize, length: f64, e: f64, area: f64, second_moment: f64, forc
     let mut spec = cantilever(n, length, e, area, second_moment, 7850.0);
     spec.loads.push(LoadSpec::Force {
         name: "P".into(),
-        marker: tip(length),
+        at: tip(length),
         force,
         follower: false,
         function: Default::default(),
@@ -167,7 +168,7 @@ fn tip_moment_gives_surface_stress_e_c_over_r_with_the_sign_convention() {
     let mut spec = cantilever(8, length, e, area, inertia, 7850.0);
     spec.loads.push(LoadSpec::Moment {
         name: "M".into(),
-        marker: tip(length),
+        at: tip(length),
         moment,
         function: Default::default(),
     });
@@ -329,7 +330,7 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
         name: "roller".into(),
         beam: "beam".into(),
         obstacle: ObstacleSpec::Circle {
-            marker: MarkerSpec::Body {
+            at: MarkerSpec::Body {
                 body: "tip".into(),
                 local: [0.0, -0.1],
                 angle: 0.0,

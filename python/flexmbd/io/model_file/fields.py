@@ -9,17 +9,14 @@ from typing import Annotated, Any
 from annotated_types import Ge
 from pydantic import (
     BaseModel,
-    BeforeValidator,
     ConfigDict,
     Field,
     Strict,
 )
 
 from flexmbd.units import (
-    LENGTH,
     Length,
     shown,
-    to_si,
 )
 
 MAX_STEPS = 1e9  # time steps of a run: t_end / min(dt, output_interval)
@@ -32,20 +29,6 @@ ItemName = Name  # the naming rule is the core's (docs/engine.md), checked when 
 Point = tuple[Length, Length]
 
 
-def _or_length(words: tuple[str, ...]) -> Any:
-    def validate(value: Any) -> Any:
-        if isinstance(value, str) and value in words:
-            return value
-        try:
-            return to_si(value, LENGTH)
-        except ValueError as e:
-            raise ValueError(f"{e}, or one of {', '.join(repr(w) for w in words)}") from None
-
-    return Annotated[float | str, BeforeValidator(validate)]
-
-
-ArcLength = _or_length(("start", "end"))
-FibrePosition = _or_length(("top", "bottom"))
 # the collections of named items, in the order they are built
 COLLECTIONS = ("material", "section", "beam", "rigid_body", "joint", "load", "spring", "contact", "sensor")
 

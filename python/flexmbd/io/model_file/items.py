@@ -1,333 +1,261 @@
-"""The tables of a model file's joints, loads, springs, contacts and sensors (values SI or strings with units)."""
+"""A model file's items in the core's terms. Each ``[KIND.NAME]`` table is the core's item of that kind, named by
+its key (schema/model-description.schema.json; docs/model_files.md), with the file's short forms:
+
+- a quantity may be a string with its unit ("1 mm"), wherever the core's schema gives the number a unit;
+- a beam marker may give ``arc_length = "start"`` or ``"end"``, or ``element`` and ``xi`` ∈ [0, 1];
+- a time function may be a string (an expression in t) or a number (a constant); friction a number (μ);
+- a beam names its ``section`` and ``material`` tables, and takes ``axial_points``, ``bending_points``,
+  ``velocity = [vx, vy]``, ``angular_velocity``, ``about`` or ``node_velocities`` as ``add_beam`` does;
+- a sensor's fields are those of the quantity it records, a beam point's sensor takes ``at = {beam, arc_length}``;
+- the joint types ``prescribed_node``, ``prescribed_motion`` and ``motor`` are the API's ``add_prescribed_node``,
+  ``add_prescribed_motion`` and ``add_motor``.
+
+Everything else is the core's: its names, defaults, ranges and checks, and its errors, located here at the file's
+field (``FileValueError``)."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
-
-from annotated_types import Ge
-from pydantic import (
-    Field,
-    Strict,
-    model_validator,
-)
-
-from flexmbd.io.model_file.fields import FibrePosition, Flag, ItemName, Table
-from flexmbd.io.model_file.functions import RateFunction, TimeFunction, _time_function
-from flexmbd.io.model_file.parts import MarkerTable
-from flexmbd.model import time_functions as tf
-from flexmbd.model.contact import Friction
-from flexmbd.post.stress import Method as StressMethod
-from flexmbd.units import (
-    Angle,
-    AngularVelocity,
-    Force,
-    Length,
-    LineLoad,
-    Moment,
-    NonNegativeDamping,
-    NonNegativeLineDamping,
-    NonNegativeRotationalDamping,
-    NonNegativeRotationalStiffness,
-    NonNegativeStiffness,
-    Number,
-    PositiveLineStiffness,
-    PositiveTime,
-    Velocity,
-)
-
-
-# --- joints -------------------------------------------------------------------------------------------------------
-class ClampJoint(Table):
-    type: Literal["clamp"]
-    at: MarkerTable
-
-
-class PinToGroundJoint(Table):
-    type: Literal["pin_to_ground"]
-    at: MarkerTable
-
-
-class RevoluteJoint(Table):
-    type: Literal["revolute"]
-    a: MarkerTable
-    b: MarkerTable
-
-
-class WeldJoint(Table):
-    type: Literal["weld"]
-    a: MarkerTable
-    b: MarkerTable
-
-
-class PrismaticJoint(Table):
-    type: Literal["prismatic"]
-    a: MarkerTable
-    b: MarkerTable
-    axis_angle: Angle = 0.0
-
-
-class FrictionTable(Table):
-    """Coulomb friction μ, regularized below the sliding speed ``regularization_velocity`` [m/s] (by default the
-    core's, 1 mm/s)."""
-
-    coefficient: Annotated[Number, Ge(0)]
-    regularization_velocity: Annotated[Velocity, Field(gt=0)] | None = None
-
-    def friction(self) -> Friction:
-        """The API's :class:`Friction`."""
-        return Friction(self.coefficient, self.regularization_velocity)
-
-
-class SlidingJoint(Table):
-    """The point ``at`` (ground or rigid body) held on the centre line of ``beam`` at a free arc length, or at
-    s(t) = ``position`` [m]; ``friction`` a coefficient μ or a table { coefficient, regularization_velocity }."""
-
-    type: Literal["sliding"]
-    at: MarkerTable
-    beam: ItemName
-    position: TimeFunction | None = None
-    friction: Annotated[Number, Ge(0)] | FrictionTable | None = None
-
-    def friction_law(self) -> Friction | float | None:
-        """The API's ``friction``."""
-        return self.friction.friction() if isinstance(self.friction, FrictionTable) else self.friction
-
-
-class PrescribedMotion(Table):
-    """x(t), y(t) [m] and θ(t) [rad] of a rigid body's centre of mass (at least one)."""
-
-    type: Literal["prescribed_motion"]
-    body: ItemName
-    x: TimeFunction | None = None
-    y: TimeFunction | None = None
-    theta: TimeFunction | None = None
-
-    @model_validator(mode="after")
-    def _any(self) -> PrescribedMotion:
-        if self.x is None and self.y is None and self.theta is None:
-            raise ValueError("give at least one of x, y, theta")
-        return self
-
-
-class Motor(Table):
-    """A rigid body driven at angular velocity ``omega`` [rad/s] and/or velocity ``vx``, ``vy`` [m/s] (a number or
-    a time function of the speed); the angle and position follow from the body's initial ones."""
-
-    type: Literal["motor"]
-    body: ItemName
-    omega: RateFunction | AngularVelocity | None = None
-    vx: RateFunction | Velocity | None = None
-    vy: RateFunction | Velocity | None = None
-
-    @model_validator(mode="after")
-    def _any(self) -> Motor:
-        if self.omega is None and self.vx is None and self.vy is None:
-            raise ValueError("give at least one of omega, vx, vy")
-        return self
-
-    def rates(self) -> dict[str, tf.TimeFunction | float | None]:
-        """The API's ``omega``, ``vx``, ``vy``."""
-        return {
-            k: v if v is None or isinstance(v, float) else _time_function(v)
-            for k, v in (("omega", self.omega), ("vx", self.vx), ("vy", self.vy))
-        }
-
-
-class PrescribedNode(Table):
-    """One coordinate of a beam node (numbered from 0 along the beam) as a function of time [m or –]."""
-
-    type: Literal["prescribed_node"]
-    beam: ItemName
-    node: Annotated[int, Strict(), Ge(0)]
-    coordinate: Literal["x", "y", "slope_x", "slope_y"]
-    function: TimeFunction
-
-
-JointTable = Annotated[
-    ClampJoint
-    | PinToGroundJoint
-    | RevoluteJoint
-    | WeldJoint
-    | PrismaticJoint
-    | SlidingJoint
-    | PrescribedMotion
-    | Motor
-    | PrescribedNode,
-    Field(discriminator="type"),
-]
-
-
-# --- loads, springs, sensors --------------------------------------------------------------------------------------
-class ForceLoad(Table):
-    """F(t) = f(t)·force [N], global or, with ``follower``, in the marker's frame."""
-
-    type: Literal["force"]
-    at: MarkerTable
-    force: tuple[Force, Force]
-    follower: Flag = False
-    function: TimeFunction | None = None
-
-
-class MomentLoad(Table):
-    type: Literal["moment"]
-    at: MarkerTable
-    moment: Moment
-    function: TimeFunction | None = None
-
-
-class MovingForceLoad(Table):
-    """F(t) = f(t)·force [N], global frame, at arc length s(t) = ``position`` [m] of ``beam`` (off it outside)."""
-
-    type: Literal["moving_force"]
-    beam: ItemName
-    position: TimeFunction
-    force: tuple[Force, Force]
-    function: TimeFunction | None = None
-
-
-class DistributedLoad(Table):
-    """f(t)·load [N/m] per unit reference length along a whole beam, global frame."""
-
-    type: Literal["distributed"]
-    beam: ItemName
-    load: tuple[LineLoad, LineLoad]
-    function: TimeFunction | None = None
-
-
-LoadTable = Annotated[ForceLoad | MomentLoad | MovingForceLoad | DistributedLoad, Field(discriminator="type")]
-
-
-class TranslationalSpring(Table):
-    type: Literal["translational"]
-    a: MarkerTable
-    b: MarkerTable
-    stiffness: NonNegativeStiffness
-    damping: NonNegativeDamping = 0.0
-    rest_length: Annotated[Length, Ge(0)] | None = None
-
-
-class TorsionSpring(Table):
-    type: Literal["torsion"]
-    a: MarkerTable
-    b: MarkerTable
-    stiffness: NonNegativeRotationalStiffness
-    damping: NonNegativeRotationalDamping = 0.0
-    rest_angle: Angle | None = None
-
-
-SpringTable = Annotated[TranslationalSpring | TorsionSpring, Field(discriminator="type")]
-
-
-class ObstacleTable(Table):
-    """A rigid circle (``shape = "circle"``, ``radius``) about the point ``at``, or a line (``shape = "line"``) through
-    it at ``angle`` from its direction with the solid on the line's right; ``at`` on the ground or a rigid body."""
-
-    shape: Literal["circle", "line"]
-    at: MarkerTable
-    radius: Annotated[Length, Ge(0)] | None = None
-    angle: Angle = 0.0
-
-    @model_validator(mode="after")
-    def _radius(self) -> ObstacleTable:
-        if (self.shape == "circle") != (self.radius is not None):
-            raise ValueError("a circle needs a radius, a line none")
-        return self
-
-
-class ContactTable(Table):
-    """Contact of ``beam``'s surface (``offset`` from the centre line; default the section's outer fibre) with a rigid
-    ``obstacle``: line load p = max(0, kδ + cδ̇) [N/m] with ``stiffness`` k [N/m²] and ``damping`` c [N·s/m²] per
-    metre of beam, ``friction`` a coefficient μ or a table { coefficient, regularization_velocity }."""
-
-    beam: ItemName
-    obstacle: ObstacleTable
-    stiffness: PositiveLineStiffness
-    damping: NonNegativeLineDamping = 0.0
-    friction: Annotated[Number, Ge(0)] | FrictionTable | None = None
-    offset: Annotated[Length, Ge(0)] | None = None
-
-    def friction_law(self) -> Friction | float | None:
-        """The API's ``friction``."""
-        return self.friction.friction() if isinstance(self.friction, FrictionTable) else self.friction
-
-
-class SensorBase(Table):
-    """What every sensor table takes: ``output_interval`` [s], the time between its outputs (left out: every
-    output of the run)."""
-
-    output_interval: PositiveTime | None = Field(
-        None, description="time between the sensor's outputs (first output, then the first at or after each multiple)"
-    )
-
-
-class KinematicSensor(SensorBase):
-    """Position [m], velocity [m/s] or acceleration [m/s²] of a marker: columns NAME_x, NAME_y (_vx/_vy, _ax/_ay); a
-    position ``relative_to`` a second marker is in that marker's frame (x along its direction, y to its left)."""
-
-    type: Literal["position", "velocity", "acceleration"]
-    at: MarkerTable
-    relative_to: MarkerTable | None = None
-
-
-class ChordDeflectionSensor(SensorBase):
-    """Deflection [m] of a beam point from the chord through the beam's end points, positive to its left: column
-    NAME."""
-
-    type: Literal["chord_deflection"]
-    at: MarkerTable
-
-
-class StrainSensor(SensorBase):
-    """The element's ε and κ [1/m], and N [N], M [N·m] by the stress method ("equilibrium", or "curvature": EAε,
-    EIκ) at a beam point: columns NAME_strain, NAME_curvature, NAME_axial_force, NAME_bending_moment."""
-
-    type: Literal["strain"]
-    at: MarkerTable
-    method: StressMethod = "equilibrium"
-
-
-class StressSensor(SensorBase):
-    """Fibre stress σ = N/A − yM/I [Pa] at a beam point and fibre y [m] (or the outer fibre "top"/"bottom"), N and M
-    from equilibrium or (method "curvature") EAε, EIκ with κ "geometric" (Eq. 16) or "small_strain" (Eq. 17): column
-    NAME."""
-
-    type: Literal["stress"]
-    at: MarkerTable
-    fibre: FibrePosition = "top"
-    method: StressMethod = "equilibrium"
-    curvature: Literal["geometric", "small_strain"] = "geometric"
-
-
-class ReactionSensor(SensorBase):
-    """A joint's reaction on its first marker's body: columns NAME_fx, NAME_fy [N], NAME_mz [N·m]."""
-
-    type: Literal["reaction"]
-    joint: ItemName
-
-
-class ContactSensor(SensorBase):
-    """A contact's smallest gap [m] (negative: penetration), normal and friction force on the beam [N] and contact
-    point arc length [m]: columns NAME_gap, NAME_normal_force, NAME_friction_force, NAME_arc_length."""
-
-    type: Literal["contact"]
-    contact: ItemName
-
-
-class SlidingSensor(SensorBase):
-    """A sliding joint's arc length and rate, and the normal and tangential force on its marker: columns
-    NAME_arc_length [m], NAME_velocity [m/s], NAME_normal_force, NAME_tangential_force [N]."""
-
-    type: Literal["sliding"]
-    joint: ItemName
-
-
-SensorTable = Annotated[
-    KinematicSensor
-    | ChordDeflectionSensor
-    | StrainSensor
-    | StressSensor
-    | ReactionSensor
-    | SlidingSensor
-    | ContactSensor,
-    Field(discriminator="type"),
-]
+import re
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from flexmbd.errors import ModelError
+from flexmbd.model.bodies import beam_velocity
+from flexmbd.model.connections import MOTOR_RATES
+from flexmbd.model.description import FieldPath, FileValueError, ShortForm, in_core_terms
+from flexmbd.model.model import Model
+from flexmbd.model.sections import Material, Section
+from flexmbd.units import BY_UNIT, shown, to_si
+
+ITEMS = {
+    "beam": ("beams", "BeamSpec"),
+    "rigid_body": ("rigid_bodies", "RigidBodySpec"),
+    "joint": ("joints", "JointSpec"),
+    "load": ("loads", "LoadSpec"),
+    "spring": ("springs", "SpringSpec"),
+    "contact": ("contacts", "ContactSpec"),
+    "sensor": ("sensors", "SensorSpec"),
+}
+"""Each kind of table: the core's collection and item type, in the order the core builds them."""
+
+BEAM_POINT_SENSORS = ("chord_deflection", "strain", "stress")
+BEAM_FORMS = {"axial_points": ("integration", "axial_points"), "bending_points": ("integration", "bending_points")}
+BEAM_VELOCITY = {
+    "velocity": "translation",
+    "angular_velocity": "angular",
+    "about": "about",
+    "node_velocities": "values",
+}
+COMPOSITIONS = ("prescribed_motion", "motor", "prescribed_node")
+"""The joint types of the API's that declare one or more of the core's drivers."""
+
+
+class Moves:
+    """Where the fields of a core item come from in its table: core path prefixes moved from file paths."""
+
+    def __init__(self, moves: Mapping[FieldPath, FieldPath] | None = None) -> None:
+        self.moves = {("name",): (), **(moves or {})}  # the name is the table's key
+
+    def file_path(self, core_path: FieldPath) -> FieldPath:
+        """The table's field that the core's field ``core_path`` was written as."""
+        for n in range(len(core_path), 0, -1):
+            if core_path[:n] in self.moves:
+                return (*self.moves[core_path[:n]], *core_path[n:])
+        return core_path
+
+
+def declare(
+    model: Model,
+    kind: str,
+    name: str,
+    table: dict[str, Any],
+    sections: Mapping[str, Section],
+    materials: Mapping[str, Material],
+) -> None:
+    """Adds the table ``[kind.name]`` to ``model``; ``FileValueError`` at the table's field at fault."""
+    forms = short_forms(model)
+    if kind == "joint" and table.get("type") in ("prescribed_motion", "motor"):
+        _composition(model, name, table, forms)
+        return
+    collection, item_type = ITEMS[kind]
+    item, moves = _core_item(kind, name, table, sections, materials, forms["MarkerSpec"])
+    try:
+        model.add_described(collection, in_core_terms(item, {"$ref": f"#/$defs/{item_type}"}, forms))
+    except FileValueError as e:
+        raise FileValueError(moves.file_path(e.path), str(e)) from None
+    except ModelError as e:
+        raise FileValueError(moves.file_path(_path(e.parameter)), e.reason or str(e)) from None
+
+
+def short_forms(model: Model) -> dict[str, ShortForm]:
+    """The file's short forms, by the core type they stand for."""
+    return {"MarkerSpec": lambda v, p: _marker(model, v, p), "TimeFunction": _time_function, "Friction": _friction}
+
+
+def _core_item(
+    kind: str,
+    name: str,
+    table: dict[str, Any],
+    sections: Mapping[str, Section],
+    materials: Mapping[str, Material],
+    marker: ShortForm,
+) -> tuple[dict[str, Any], Moves]:
+    if kind == "beam":
+        return _beam(name, table, sections, materials)
+    if kind == "sensor":
+        return _sensor(name, table, marker)
+    if kind == "joint" and table.get("type") == "prescribed_node":
+        coordinate: dict[str, Any] = {"of": "beam_node"}
+        coordinate |= {k: table[k] for k in ("beam", "node", "coordinate") if k in table}
+        rest = {k: v for k, v in table.items() if k not in ("type", "beam", "node", "coordinate")}
+        moves: dict[FieldPath, FieldPath] = {("coordinate",): ()}
+        moves |= {("coordinate", k): (k,) for k in ("beam", "node", "coordinate")}
+        return {"type": "prescribed", "name": name, "coordinate": coordinate, **rest}, Moves(moves)
+    return {"name": name, **table}, Moves()
+
+
+def _beam(
+    name: str, table: dict[str, Any], sections: Mapping[str, Section], materials: Mapping[str, Material]
+) -> tuple[dict[str, Any], Moves]:
+    item: dict[str, Any] = {"name": name}
+    moves: dict[FieldPath, FieldPath] = {}
+    velocity: dict[str, Any] = {}
+    for key, value in table.items():
+        if key == "section" and isinstance(value, str):
+            item["section"] = _named(sections, "section", value).to_spec()
+        elif key == "material" and isinstance(value, str):
+            material = _named(materials, "material", value)
+            item |= {"material": value, "youngs_modulus": material.youngs_modulus, "density": material.density}
+            moves |= {("youngs_modulus",): ("material",), ("density",): ("material",)}
+        elif key in BEAM_FORMS:
+            item.setdefault("integration", {})[BEAM_FORMS[key][1]] = value
+            moves[BEAM_FORMS[key]] = (key,)
+        elif key in BEAM_VELOCITY and not (key == "velocity" and isinstance(value, dict)):
+            velocity[key] = value
+            moves[("velocity", BEAM_VELOCITY[key])] = (key,)
+        else:
+            item[key] = value
+    if velocity:
+        try:
+            item["velocity"] = beam_velocity(
+                velocity.get("velocity", (0.0, 0.0)),
+                velocity.get("angular_velocity", 0.0),
+                velocity.get("about"),
+                velocity.get("node_velocities"),
+                points=table.get("points"),
+            )
+        except ValueError as e:
+            raise FileValueError((next(iter(velocity)),), str(e)) from None
+    return item, Moves(moves)
+
+
+def _named(tables: Mapping[str, Any], kind: str, name: str) -> Any:
+    if name not in tables:
+        defined = ", ".join(map(shown, sorted(tables))) or "none"
+        raise FileValueError((kind,), f"no {kind} named {shown(name)}; defined: {defined} (add a [{kind}.NAME] table)")
+    return tables[name]
+
+
+def _sensor(name: str, table: dict[str, Any], marker: ShortForm) -> tuple[dict[str, Any], Moves]:
+    quantity = {k: v for k, v in table.items() if k != "output_interval"}
+    moves: dict[FieldPath, FieldPath] = {("quantity",): ()}
+    if quantity.get("type") in BEAM_POINT_SENSORS and "at" in quantity:
+        at = marker(quantity.pop("at"), ("at",))
+        if not isinstance(at, dict) or "beam" not in at:
+            raise FileValueError(
+                ("at",), f"a {quantity['type']} sensor is at a beam point: at = {{ beam = NAME, arc_length = s }}"
+            )
+        quantity |= {k: v for k, v in at.items()}
+        moves |= {("quantity", k): ("at", k) for k in at} | {("quantity", "arc_length"): ("at",)}
+    item = {"name": name, "quantity": quantity}
+    if "output_interval" in table:
+        item["output_interval"] = table["output_interval"]
+    return item, Moves(moves)
+
+
+def _composition(model: Model, name: str, table: dict[str, Any], forms: dict[str, ShortForm]) -> None:
+    """A ``prescribed_motion`` or ``motor`` table, declared through the API (one driver per coordinate)."""
+    motor = table["type"] == "motor"
+    functions = tuple(MOTOR_RATES) if motor else ("x", "y", "theta")
+    unknown = sorted(set(table) - {"type", "body", *functions})
+    if unknown:
+        allowed = ", ".join(("type", "body", *functions))
+        raise FileValueError((unknown[0],), f"unknown field {shown(unknown[0])}; the fields allowed here are {allowed}")
+    given: dict[str, Any] = {}
+    for key in functions:
+        value = table.get(key)
+        if motor and isinstance(value, str):
+            try:
+                value = to_si(value, BY_UNIT[MOTOR_RATES[key][1]])
+            except ValueError as e:
+                raise FileValueError((key,), str(e)) from None
+        given[key] = (
+            in_core_terms(value, {"$ref": "#/$defs/TimeFunction"}, forms, (key,))
+            if isinstance(value, dict | str)
+            else value
+        )
+    add: Callable[..., Any] = model.add_motor if motor else model.add_prescribed_motion
+    try:
+        add(name, table.get("body"), **given)
+    except ModelError as e:
+        driven = str(e.item or "").removeprefix(f"{name}.")
+        field = next((k for k in functions if (MOTOR_RATES[k][0] if motor else k) == driven), None)
+        path = _path(e.parameter)
+        at = (field, *path[1:]) if field and path[:1] == ("function",) else path
+        raise FileValueError(at, e.reason or str(e)) from None
+
+
+def _marker(model: Model, value: Any, path: FieldPath) -> Any:
+    """A beam marker's ``s`` (the arc length's short name), ``"start"``/``"end"`` or ``element``/``xi``, as its
+    ``arc_length``."""
+    if not isinstance(value, dict) or "beam" not in value:
+        return value
+    value = dict(value)
+    if "s" in value and "arc_length" not in value:
+        value["arc_length"] = value.pop("s")
+    beam = model.beams.get(value["beam"]) if isinstance(value["beam"], str) else None
+    if beam is None:
+        if "element" in value or value.get("arc_length") in ("start", "end"):
+            defined = ", ".join(map(shown, sorted(model.beams))) or "none"
+            raise FileValueError((*path, "beam"), f"no beam named {shown(value['beam'])}; defined: {defined}")
+        return value  # the core names the beam it does not know
+    if "element" in value or "xi" in value:
+        if "arc_length" in value:
+            raise FileValueError(path, "a beam marker takes arc_length or element and xi, not both")
+        element, xi = value.pop("element", None), value.pop("xi", None)
+        if not isinstance(element, int) or isinstance(element, bool) or not 0 <= element < beam.elements:
+            raise FileValueError(
+                (*path, "element"),
+                f"element = {shown(element)} is not allowed; beam {shown(beam.name)} has elements 0 … "
+                f"{beam.elements - 1}",
+            )
+        if not isinstance(xi, int | float) or isinstance(xi, bool) or not 0.0 <= xi <= 1.0:
+            raise FileValueError((*path, "xi"), f"xi = {shown(xi)} is not allowed; it must be a number from 0 to 1")
+        value["arc_length"] = beam.geometry.arc_length(element, float(xi))
+    if value.get("arc_length") in ("start", "end"):
+        value["arc_length"] = 0.0 if value["arc_length"] == "start" else beam.length
+    return value
+
+
+def _time_function(value: Any, path: FieldPath) -> Any:
+    """A string is an expression in t, a number a constant."""
+    if isinstance(value, str):
+        return {"kind": "expression", "text": value}
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return {"kind": "constant", "value": value}
+    return value
+
+
+def _friction(value: Any, path: FieldPath) -> Any:
+    """A number is the coefficient μ."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return {"coefficient": value}
+    return value
+
+
+def _path(parameter: str | None) -> FieldPath:
+    """The path of a core error's ``parameter`` (``quantity.fibre``, ``points[2]``)."""
+    parts: list[str | int] = []
+    for key, index in re.findall(r"([^.\[\]]+)|\[(\d+)\]", parameter or ""):
+        parts.append(int(index) if index else key)
+    return tuple(parts)

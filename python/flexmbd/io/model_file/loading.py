@@ -18,42 +18,14 @@ from pydantic import (
 
 from flexmbd.errors import ModelError, ModelFileError, OptionsError
 from flexmbd.io.model_file.fields import COLLECTIONS, listed, override_field
-from flexmbd.io.model_file.functions import _time_function
-from flexmbd.io.model_file.items import (
-    ChordDeflectionSensor,
-    ClampJoint,
-    ContactSensor,
-    ContactTable,
-    DistributedLoad,
-    ForceLoad,
-    JointTable,
-    KinematicSensor,
-    LoadTable,
-    Motor,
-    MovingForceLoad,
-    PinToGroundJoint,
-    PrescribedMotion,
-    PrescribedNode,
-    PrismaticJoint,
-    ReactionSensor,
-    RevoluteJoint,
-    SensorTable,
-    SlidingJoint,
-    SlidingSensor,
-    SpringTable,
-    StrainSensor,
-    TranslationalSpring,
-)
+from flexmbd.io.model_file.items import ITEMS, declare
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
-from flexmbd.io.model_file.parts import BeamTable, MarkerTable, RigidBodyTable, _section
+from flexmbd.io.model_file.schema import table_fields
+from flexmbd.io.model_file.sections import section
 from flexmbd.io.model_file.settings import ModelFile
-from flexmbd.model.contact import Circle, Line
-from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
+from flexmbd.model.description import FieldPath, FileValueError
 from flexmbd.model.model import Model
-from flexmbd.model.sections import (
-    Material,
-)
 from flexmbd.units import (
     clipped,
     shown,
@@ -65,8 +37,9 @@ if TYPE_CHECKING:
 
 # --- reading ------------------------------------------------------------------------------------------------------
 class LoadedModel:
-    """A validated model file: ``data`` (the TOML document after overrides, as written), ``spec`` (the validated
-    tables, SI values), ``path`` and the overrides applied; ``build()`` makes the ``Model``."""
+    """A read model file: ``data`` (the TOML document after overrides, as written), ``spec`` (its tables: the run's
+    settings validated, in SI; the items' tables as written, read when the model is built), ``path`` and the
+    overrides applied; ``build()`` makes the ``Model``, the core checking every item."""
 
     def __init__(
         self, path: str, data: dict[str, Any], spec: ModelFile, overrides: list[str], lines: SourceLines
@@ -135,47 +108,31 @@ class LoadedModel:
         return model.simulate(self.spec.solver.t_end, options, progress, results_file=results_file)
 
     def build(self) -> Model:
-        """The ``Model`` this file describes; cross-references and the model's own checks raise ``ModelFileError``
-        at the item concerned."""
+        """The ``Model`` this file describes; the core's checks of each item raise ``ModelFileError`` at the field
+        concerned."""
         spec = self.spec
         model = Model(gravity=spec.gravity)
-        for name, section in spec.section.items():
+        sections = {}
+        for name, table in spec.section.items():
             try:
-                _section(section)
+                sections[name] = section(table)
             except ModelError as e:
                 raise self.error(("section", name), str(e)) from None
             except OverflowError:
                 raise self.error(
                     ("section", name), "the section is too large: its second moment of area overflows (> 1.8e308 m⁴)"
                 ) from None
-        for name, beam in spec.beam.items():
-            for key, known in (("section", spec.section), ("material", spec.material)):
-                if getattr(beam, key) not in known:
-                    ref = shown(getattr(beam, key))
+        materials = {name: table.material(name) for name, table in spec.material.items()}
+        for kind in ITEMS:
+            for name, table in getattr(spec, kind).items():
+                try:
+                    declare(model, kind, name, table, sections, materials)
+                except FileValueError as e:
+                    raise self.error((kind, name, *e.path), _in_file_terms(str(e), kind, table, e.path)) from None
+                except ArithmeticError as e:  # e.g. a length times the element count beyond the float range
                     raise self.error(
-                        ("beam", name, key),
-                        f"no {key} named {ref}; defined: {listed(known)} (add a [{key}.NAME] table)",
-                    )
-        steps: list[tuple[str, str, Callable[[Model, str, Any], None]]] = [
-            *(("beam", n, self._add_beam) for n in spec.beam),
-            *(("rigid_body", n, self._add_rigid_body) for n in spec.rigid_body),
-            *(("joint", n, self._add_joint) for n in spec.joint),
-            *(("load", n, self._add_load) for n in spec.load),
-            *(("spring", n, self._add_spring) for n in spec.spring),
-            *(("contact", n, self._add_contact) for n in spec.contact),
-            *(("sensor", n, self._add_sensor) for n in spec.sensor),
-        ]
-        for kind, name, add in steps:
-            try:
-                add(model, name, getattr(spec, kind)[name])
-            except ModelFileError:
-                raise
-            except ModelError as e:
-                raise self.error((kind, name), e.reason) from None
-            except ArithmeticError as e:  # e.g. a length times the element count beyond the float range
-                raise self.error(
-                    (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
-                ) from None
+                        (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
+                    ) from None
         try:
             system = model.assemble()
         except ModelError as e:  # the core names the item at fault
@@ -186,187 +143,6 @@ class LoadedModel:
         columns = [column for column, *_ in system.sensor_columns]
         self._check_run_settings(model, columns)
         return model
-
-    # builders of the items
-    def _marker(self, model: Model, field: tuple[str, ...], m: MarkerTable) -> Marker:
-        if m.ground is not None:
-            return Ground(m.ground, m.angle or 0.0)
-        if m.body is not None:
-            if m.body not in model.rigid_bodies:
-                raise self.error(
-                    (*field, "body"), f"no rigid body named {shown(m.body)}; defined: {listed(model.rigid_bodies)}"
-                )
-            return BodyPoint(m.body, m.local or (0.0, 0.0), m.angle or 0.0)
-        assert m.beam is not None
-        if m.beam not in model.beams:
-            raise self.error((*field, "beam"), f"no beam named {shown(m.beam)}; defined: {listed(model.beams)}")
-        beam = model.beams[m.beam]
-        if m.element is not None:
-            if m.element >= beam.elements:
-                raise self.error(
-                    (*field, "element"),
-                    f"element = {shown(m.element)} is not allowed; beam {shown(m.beam)} has elements 0 … "
-                    f"{beam.elements - 1}",
-                )
-            return BeamPoint(m.beam, beam.geometry.arc_length(m.element, m.xi or 0.0))
-        s = {"start": 0.0, "end": beam.length}.get(m.s, m.s)  # type: ignore[arg-type]
-        if not 0.0 <= float(s) <= beam.length * (1 + 1e-12):  # type: ignore[arg-type]
-            raise self.error(
-                (*field, "s"), f"s = {m.s} m is not allowed; beam '{m.beam}' runs from s = 0 to {beam.length} m"
-            )
-        return BeamPoint(m.beam, float(s))  # type: ignore[arg-type]
-
-    def _add_beam(self, model: Model, name: str, b: BeamTable) -> None:
-        spec = self.spec
-        material = spec.material[b.material]
-        model.add_beam(
-            name,
-            b.points,
-            b.elements,
-            _section(spec.section[b.section]),
-            Material(youngs_modulus=material.youngs_modulus, density=material.density, name=b.material),
-            damping_beta=b.damping_beta,
-            axial_strain=b.axial_strain,
-            curvature=b.curvature,
-            axial_points=b.axial_points,
-            bending_points=b.bending_points,
-            velocity=b.velocity,
-            angular_velocity=b.angular_velocity,
-            about=b.about,
-            node_velocities=b.node_velocities,
-            prestrain=b.prestrain,
-            natural_length=b.natural_length,
-        )
-
-    def _add_rigid_body(self, model: Model, name: str, b: RigidBodyTable) -> None:
-        model.add_rigid_body(name, b.mass, b.inertia, b.position, angle=b.angle, velocity=b.velocity)
-
-    def _add_joint(self, model: Model, name: str, j: JointTable) -> None:
-        field = ("joint", name)
-        if isinstance(j, ClampJoint | PinToGroundJoint):
-            add = model.add_clamp if isinstance(j, ClampJoint) else model.add_pin_to_ground
-            add(name, self._marker(model, (*field, "at"), j.at))
-            return
-        if isinstance(j, PrescribedMotion):
-            if j.body not in model.rigid_bodies:
-                raise self.error(
-                    (*field, "body"), f"no rigid body named {shown(j.body)}; defined: {listed(model.rigid_bodies)}"
-                )
-            model.add_prescribed_motion(
-                name, j.body, x=_time_function(j.x), y=_time_function(j.y), theta=_time_function(j.theta)
-            )
-            return
-        if isinstance(j, Motor):
-            if j.body not in model.rigid_bodies:
-                raise self.error(
-                    (*field, "body"), f"no rigid body named {shown(j.body)}; defined: {listed(model.rigid_bodies)}"
-                )
-            model.add_motor(name, j.body, **j.rates())
-            return
-        if isinstance(j, SlidingJoint):
-            if j.beam not in model.beams:
-                raise self.error((*field, "beam"), f"no beam named {shown(j.beam)}; defined: {listed(model.beams)}")
-            at = self._marker(model, (*field, "at"), j.at)
-            model.add_sliding_joint(name, at, j.beam, position=_time_function(j.position), friction=j.friction_law())
-            return
-        if isinstance(j, PrescribedNode):
-            if j.beam not in model.beams:
-                raise self.error((*field, "beam"), f"no beam named {shown(j.beam)}; defined: {listed(model.beams)}")
-            if j.node > model.beams[j.beam].elements:
-                raise self.error(
-                    (*field, "node"),
-                    f"node = {shown(j.node)} is not allowed; beam {shown(j.beam)} has nodes 0 … "
-                    f"{model.beams[j.beam].elements}",
-                )
-            model.add_prescribed_node(name, j.beam, j.node, j.coordinate, _time_function(j.function))
-            return
-        a, b = self._marker(model, (*field, "a"), j.a), self._marker(model, (*field, "b"), j.b)
-        if isinstance(j, PrismaticJoint):
-            model.add_prismatic(name, a, b, axis_angle=j.axis_angle)
-        else:
-            (model.add_revolute if isinstance(j, RevoluteJoint) else model.add_weld)(name, a, b)
-
-    def _add_load(self, model: Model, name: str, load: LoadTable) -> None:
-        f = _time_function(load.function)
-        if isinstance(load, DistributedLoad | MovingForceLoad):
-            if load.beam not in model.beams:
-                raise self.error(
-                    ("load", name, "beam"), f"no beam named {shown(load.beam)}; defined: {listed(model.beams)}"
-                )
-            if isinstance(load, MovingForceLoad):
-                model.add_moving_force(name, load.beam, _time_function(load.position), load.force, function=f)
-            else:
-                model.add_distributed_load(name, load.beam, load.load, function=f)
-            return
-        at = self._marker(model, ("load", name, "at"), load.at)
-        if isinstance(load, ForceLoad):
-            model.add_force(name, at, load.force, follower=load.follower, function=f)
-        else:
-            model.add_moment(name, at, load.moment, function=f)
-
-    def _add_spring(self, model: Model, name: str, s: SpringTable) -> None:
-        a, b = self._marker(model, ("spring", name, "a"), s.a), self._marker(model, ("spring", name, "b"), s.b)
-        if isinstance(s, TranslationalSpring):
-            model.add_spring(name, a, b, s.stiffness, damping=s.damping, rest_length=s.rest_length)
-        else:
-            model.add_torsion_spring(name, a, b, s.stiffness, damping=s.damping, rest_angle=s.rest_angle)
-
-    def _add_contact(self, model: Model, name: str, c: ContactTable) -> None:
-        if c.beam not in model.beams:
-            known = listed(model.beams)
-            raise self.error(("contact", name, "beam"), f"no beam named {shown(c.beam)}; defined: {known}")
-        at = self._marker(model, ("contact", name, "obstacle", "at"), c.obstacle.at)
-        obstacle = Circle(at, c.obstacle.radius) if c.obstacle.radius is not None else Line(at, c.obstacle.angle)
-        model.add_contact(
-            name,
-            c.beam,
-            obstacle,
-            stiffness=c.stiffness,
-            damping=c.damping,
-            friction=c.friction_law(),
-            offset=c.offset,
-        )
-
-    def _add_sensor(self, model: Model, name: str, s: SensorTable) -> None:
-        if isinstance(s, ContactSensor):
-            if s.contact not in self.spec.contact:
-                raise self.error(
-                    ("sensor", name, "contact"),
-                    f"no contact named {shown(s.contact)}; defined: {listed(self.spec.contact)}",
-                )
-            model.add_contact_sensor(name, s.contact, output_interval=s.output_interval)
-            return
-        if isinstance(s, ReactionSensor | SlidingSensor):
-            joints = self.spec.joint if isinstance(s, ReactionSensor) else self._sliding_joints()
-            if s.joint not in joints:
-                what = "joint" if isinstance(s, ReactionSensor) else "sliding joint"
-                raise self.error(
-                    ("sensor", name, "joint"), f"no {what} named {shown(s.joint)}; defined: {listed(joints)}"
-                )
-            add = model.add_reaction_sensor if isinstance(s, ReactionSensor) else model.add_sliding_sensor
-            add(name, s.joint, output_interval=s.output_interval)
-            return
-        at = self._marker(model, ("sensor", name, "at"), s.at)
-        if isinstance(s, KinematicSensor):
-            relative = (
-                None if s.relative_to is None else self._marker(model, ("sensor", name, "relative_to"), s.relative_to)
-            )
-            model.add_sensor(name, s.type, at, relative_to=relative, output_interval=s.output_interval)
-            return
-        if not isinstance(at, BeamPoint):
-            raise self.error(("sensor", name, "at"), f"a {s.type} sensor needs a beam marker {{ beam = NAME, s = … }}")
-        every = s.output_interval
-        if isinstance(s, ChordDeflectionSensor):
-            model.add_chord_deflection_sensor(name, at.beam, at.arc_length, output_interval=every)
-        elif isinstance(s, StrainSensor):
-            model.add_strain_sensor(name, at.beam, at.arc_length, method=s.method, output_interval=every)
-        else:
-            model.add_stress_sensor(
-                name, at.beam, at.arc_length, s.fibre, method=s.method, curvature=s.curvature, output_interval=every
-            )
-
-    def _sliding_joints(self) -> list[str]:
-        return [name for name, j in self.spec.joint.items() if isinstance(j, SlidingJoint)]
 
     def _check_run_settings(self, model: Model, columns: list[str]) -> None:
         study = self.spec.report.mesh_study
@@ -399,11 +175,21 @@ class LoadedModel:
             )
 
 
+def _in_file_terms(reason: str, kind: str, table: dict[str, Any], path: FieldPath) -> str:
+    """The core's message about an unknown field, with the fields the file's table allows."""
+    found = re.fullmatch(r"unknown field `(.*?)`, expected (?:one of )?(.*)", reason, re.DOTALL)
+    if not found:
+        return reason
+    allowed = table_fields(kind, table.get("type")) if len(path) == 1 else re.findall(r"`([^`]*)`", found.group(2))
+    return f"unknown field {shown(found.group(1))}; the fields allowed here are {', '.join(allowed)}"
+
+
 def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> LoadedModel:
-    """Reads, overrides and validates a model file. ``overrides`` are ``key=value`` strings (``beam.FB.elements=12``;
-    the item name may be left out when the file has one item of that kind: ``beam.elements=12``); the value is
-    read as TOML (``12``, ``"207 GPa"``, ``[0, 0.4]``) or, failing that, as a string. ``ModelFileError`` on any
-    problem."""
+    """Reads a model file, applies the overrides and validates its settings and the form of its tables (each item is
+    checked by the core when the model is built: ``LoadedModel.build`` or ``prepare``). ``overrides`` are
+    ``key=value`` strings (``beam.FB.elements=12``; the item name may be left out when the file has one item of
+    that kind: ``beam.elements=12``); the value is read as TOML (``12``, ``"207 GPa"``, ``[0, 0.4]``) or, failing
+    that, as a string. ``ModelFileError`` on any problem."""
     name = str(path)
     text, data = read_toml(path, "a model file needs at least a [solver] table with t_end and the model's items")
     applied = [apply_override(data, o, name) for o in overrides]

@@ -3,7 +3,7 @@ solver's defaults and ranges are the core's."""
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from annotated_types import Ge, Gt, Le, Lt
 from pydantic import (
@@ -14,14 +14,7 @@ from pydantic import (
 )
 
 from flexmbd.io.model_file.fields import MAX_STEPS, Elements, Flag, ItemName, Name, Table
-from flexmbd.io.model_file.items import (
-    ContactTable,
-    JointTable,
-    LoadTable,
-    SensorTable,
-    SpringTable,
-)
-from flexmbd.io.model_file.parts import BeamTable, MaterialTable, RigidBodyTable, SectionTable
+from flexmbd.io.model_file.sections import MaterialTable, SectionTable
 from flexmbd.model.options import DEFAULTS, LinearSolver, NewtonSettings, SolverOptions
 from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
@@ -170,6 +163,10 @@ class FatigueTable(Table):
         return text
 
 
+ItemTable = dict[str, Any]
+"""A table of one of the model's items, read in the core's terms when the model is built (``items``)."""
+
+
 class ModelFile(Table):
     """A whole model file."""
 
@@ -181,13 +178,13 @@ class ModelFile(Table):
     )
     material: dict[ItemName, MaterialTable] = Field(default_factory=dict)
     section: dict[ItemName, SectionTable] = Field(default_factory=dict)
-    beam: dict[ItemName, BeamTable] = Field(default_factory=dict)
-    rigid_body: dict[ItemName, RigidBodyTable] = Field(default_factory=dict)
-    joint: dict[ItemName, JointTable] = Field(default_factory=dict)
-    load: dict[ItemName, LoadTable] = Field(default_factory=dict)
-    spring: dict[ItemName, SpringTable] = Field(default_factory=dict)
-    contact: dict[ItemName, ContactTable] = Field(default_factory=dict)
-    sensor: dict[ItemName, SensorTable] = Field(default_factory=dict)
+    beam: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    rigid_body: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    joint: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    load: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    spring: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    contact: dict[ItemName, ItemTable] = Field(default_factory=dict)
+    sensor: dict[ItemName, ItemTable] = Field(default_factory=dict)
     solver: SolverTable
     report: ReportTable = ReportTable()
     fatigue: FatigueTable | None = None

@@ -18,7 +18,7 @@ impl PartsBuilder<'_> {
             if m.dofs().is_empty() {
                 Err(Error::model(
                     item,
-                    "marker",
+                    "at",
                     "a load on the ground has no effect; attach it to a body or a beam",
                 ))
             } else {
@@ -27,14 +27,14 @@ impl PartsBuilder<'_> {
         };
         let (kind, dofs) = match l {
             LoadSpec::Force {
-                marker,
+                at: marker,
                 force,
                 follower,
                 function,
                 ..
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
-                let m = moving(self.resolve_marker(item, "marker", marker)?)?;
+                let m = moving(self.resolve_marker(item, "at", marker)?)?;
                 let f = Vec2::new(finite(item, "force[0]", force[0])?, finite(item, "force[1]", force[1])?);
                 let dofs = m.dofs().to_vec();
                 (
@@ -48,13 +48,13 @@ impl PartsBuilder<'_> {
                 )
             }
             LoadSpec::Moment {
-                marker,
+                at: marker,
                 moment,
                 function,
                 ..
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
-                let m = moving(self.resolve_marker(item, "marker", marker)?)?;
+                let m = moving(self.resolve_marker(item, "at", marker)?)?;
                 let dofs = m.dofs().to_vec();
                 (
                     LoadKind::Moment {
@@ -187,19 +187,19 @@ impl PartsBuilder<'_> {
             if matches!(m, Marker::Beam { .. }) {
                 return Err(Error::model(
                     item,
-                    "obstacle.marker",
+                    "obstacle.at",
                     "an obstacle is on the ground or on a rigid body, not on a beam",
                 ));
             }
             Ok(m)
         };
         let obstacle = match &c.obstacle {
-            ObstacleSpec::Circle { marker, radius } => Obstacle::Circle {
-                marker: rigid(self.resolve_marker(item, "obstacle.marker", marker)?)?,
+            ObstacleSpec::Circle { at: marker, radius } => Obstacle::Circle {
+                marker: rigid(self.resolve_marker(item, "obstacle.at", marker)?)?,
                 radius: non_negative(item, "obstacle.radius", *radius)?,
             },
-            ObstacleSpec::Line { marker, angle } => Obstacle::Line {
-                marker: rigid(self.resolve_marker(item, "obstacle.marker", marker)?)?,
+            ObstacleSpec::Line { at: marker, angle } => Obstacle::Line {
+                marker: rigid(self.resolve_marker(item, "obstacle.at", marker)?)?,
                 angle: finite(item, "obstacle.angle", *angle)?,
             },
         };

@@ -153,11 +153,11 @@ impl PartsBuilder<'_> {
         position: Option<&TimeFunction>,
         friction: Option<Friction>,
     ) -> Result<SlidingJoint> {
-        let m = self.resolve_marker(item, "marker", marker)?;
+        let m = self.resolve_marker(item, "at", marker)?;
         if matches!(m, Marker::Beam { .. }) {
             return Err(Error::model(
                 item,
-                "marker",
+                "at",
                 "a sliding joint holds a point of the ground or of a rigid body on a beam, not a beam point",
             ));
         }
@@ -180,7 +180,7 @@ impl PartsBuilder<'_> {
         if gap > self.position_tolerance {
             return Err(Error::model(
                 item,
-                "marker",
+                "at",
                 format!(
                     "the marker at ({:.6}, {:.6}) is {gap:.3e} m from beam '{beam}' (its point at s = {s0:.6} m is ({:.6}, {:.6})); it must start on the beam's centre line",
                     p0.x, p0.y, r0.x, r0.y
@@ -241,12 +241,12 @@ impl PartsBuilder<'_> {
                 let relative_angle = self.relative_angle(&a, &b);
                 ConstraintKind::Fixed { a, b, relative_angle }
             }
-            JointSpec::Clamp { marker, .. } | JointSpec::PinToGround { marker, .. } => {
-                let a = self.resolve_marker(item, "marker", marker)?;
+            JointSpec::Clamp { at: marker, .. } | JointSpec::PinToGround { at: marker, .. } => {
+                let a = self.resolve_marker(item, "at", marker)?;
                 if a.dofs().is_empty() {
                     return Err(Error::model(
                         item,
-                        "marker",
+                        "at",
                         "the marker is on the ground already; a joint needs at least one moving body",
                     ));
                 }
@@ -283,7 +283,7 @@ impl PartsBuilder<'_> {
                 }
             }
             JointSpec::Sliding {
-                marker,
+                at: marker,
                 beam,
                 position,
                 friction,

@@ -51,8 +51,11 @@ impl PartsBuilder<'_> {
     pub(super) fn sensor(&self, s: &SensorSpec, constraints: &[Constraint], contacts: &[Contact]) -> Result<Sensor> {
         let item = s.name.as_str();
         let kind = match &s.quantity {
-            SensorQuantity::Position { marker, relative_to } => {
-                let marker = self.resolve_marker(item, "quantity.marker", marker)?;
+            SensorQuantity::Position {
+                at: marker,
+                relative_to,
+            } => {
+                let marker = self.resolve_marker(item, "quantity.at", marker)?;
                 match relative_to {
                     None => SensorKind::Position(marker),
                     Some(frame) => {
@@ -80,11 +83,11 @@ impl PartsBuilder<'_> {
                     ],
                 }
             }
-            SensorQuantity::Velocity { marker } => {
-                SensorKind::Velocity(self.resolve_marker(item, "quantity.marker", marker)?)
+            SensorQuantity::Velocity { at: marker } => {
+                SensorKind::Velocity(self.resolve_marker(item, "quantity.at", marker)?)
             }
-            SensorQuantity::Acceleration { marker } => {
-                SensorKind::Acceleration(self.resolve_marker(item, "quantity.marker", marker)?)
+            SensorQuantity::Acceleration { at: marker } => {
+                SensorKind::Acceleration(self.resolve_marker(item, "quantity.at", marker)?)
             }
             SensorQuantity::Strain {
                 beam,

@@ -26,9 +26,9 @@ fn refusal(spec: &ModelSpec) -> (String, String, String) {
 
 #[test]
 fn sensor_columns_of_the_same_name_are_refused_instead_of_one_overwriting_the_other() {
-    let tip = json!({"on": "beam", "beam": "beam", "arc_length": 1.0});
+    let tip = json!({"beam": "beam", "arc_length": 1.0});
     let spec = rod_with(json!([
-        {"name": "tip", "quantity": {"type": "position", "marker": tip}},
+        {"name": "tip", "quantity": {"type": "position", "at": tip}},
         {"name": "tip_x", "quantity": {"type": "stress", "beam": "beam", "arc_length": 0.5, "fibre": "top"}},
     ]));
     let (item, parameter, message) = refusal(&spec);
@@ -92,7 +92,7 @@ fn a_contact_touches_at_the_sections_surface_unless_it_gives_its_offset() {
     let mut spec = rod_with(json!([]));
     spec.contacts = serde_json::from_value(json!([{
         "name": "floor", "beam": "beam", "stiffness": 1e6,
-        "obstacle": {"shape": "line", "marker": {"on": "ground", "position": [0.0, -0.1]}}}]))
+        "obstacle": {"shape": "line", "at": {"ground": [0.0, -0.1]}}}]))
     .unwrap();
     assert_eq!(System::new(&spec).unwrap().contacts[0].offset, 0.005);
     spec.contacts[0].offset = Some(0.0);

@@ -74,7 +74,7 @@ fn a_large_tip_load_gives_the_load_times_its_deformed_lever_arm() {
     for n in [2, 5, 16] {
         let load = LoadSpec::Force {
             name: "P".into(),
-            marker: tip(),
+            at: tip(),
             force: [p.x, p.y],
             follower: false,
             function: Default::default(),
@@ -119,7 +119,7 @@ fn a_tip_moment_gives_a_constant_moment() {
     let m = 0.5 * std::f64::consts::PI * E * inertia / LENGTH; // a quarter circle
     let load = LoadSpec::Moment {
         name: "M".into(),
-        marker: tip(),
+        at: tip(),
         moment: m,
         function: Default::default(),
     };
@@ -173,7 +173,7 @@ fn the_moment_at_the_clamp_is_the_clamps_reaction() {
     let (_, inertia) = section();
     let load = LoadSpec::Force {
         name: "P".into(),
-        marker: tip(),
+        at: tip(),
         force: [0.0, -3.0 * E * inertia / (LENGTH * LENGTH)],
         follower: false,
         function: Default::default(),
