@@ -30,7 +30,7 @@ def run(elements: int, t_end: float) -> fm.SimulationResult:
 
 
 def top(result: fm.SimulationResult, method: str) -> np.ndarray:
-    return result.section("FB", POINTS, ("top",), method).stress[:, :, 0]  # type: ignore[arg-type]
+    return result.section("FB", POINTS, ("top",), method=method).stress[:, :, 0]  # type: ignore[arg-type]
 
 
 def row(label: object, values: np.ndarray, digits: int = 2) -> str:
@@ -78,12 +78,12 @@ def three_seconds() -> None:
         print(f"{n}: shift", np.round(1e3 * (coarse[:k] - fine[:k]), 1))
     print("\nfatigue, eurocode3:160e6, hot-spot damage per repeat (the clamp, top fibre) and its error against 128")
     curve = parse_sn_curve("eurocode3:160e6")
-    converged = assess_beam(results[128], "FB", curve).worst[0]
+    converged = assess_beam(results[128], "FB", curve).worst.damage
     for n in (8, 16, 32, 64, 128):
         cells = []
         for m in METHODS:
             a = assess_beam(results[n], "FB", curve, method=m)
-            cells.append(f"{a.worst[0]:.4e} ({100 * (a.worst[0] / converged - 1):+.1f} %)")
+            cells.append(f"{a.worst.damage:.4e} ({100 * (a.worst.damage / converged - 1):+.1f} %)")
         print(f"| {n} | " + " | ".join(cells) + " |")
 
 

@@ -394,7 +394,7 @@ def test_a_window_assesses_only_its_outputs(tmp_path) -> None:
     assert beam.life_hours == pytest.approx(0.149 / damage / 3600, rel=1e-12)
     assert beam.to_dict()["window_s"] == list(beam.window)
     whole = fatigue.assess_beam(result, "FB", curve)
-    assert whole.window == (0.0, pytest.approx(0.3)) and whole.worst[0] != damage
+    assert whole.window == (0.0, pytest.approx(0.3)) and whole.worst.damage != damage
 
 
 @pytest.mark.parametrize(

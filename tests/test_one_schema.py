@@ -73,7 +73,7 @@ def test_a_core_error_about_a_contact_keeps_its_line_and_a_contact_override_take
 
 
 def test_the_fibre_rule_and_the_contact_surface_come_from_the_core() -> None:
-    """"top"/"bottom", the fibre-in-section check and the default contact offset were Python decisions the core
+    """ "top"/"bottom", the fibre-in-section check and the default contact offset were Python decisions the core
     could not see: the core now holds the section and decides them for the API and the file alike."""
     model = seed_model(2)
     model.add_stress_sensor("top", "FB", 0.1, "top")
@@ -251,7 +251,7 @@ def test_the_damage_along_a_beam_is_each_histories_damage_in_one_call() -> None:
     result = seed_model(2).simulate(0.05, fm.SolverOptions(dt=1e-3))
     curve = fm.fatigue.SNCurve.basquin(900e6, -0.1)  # no cut-off: every cycle counts
     assessed = fm.fatigue.assess_beam(result, "FB", curve, points_per_element=3)
-    table = result.stress_along("FB", 3, ("top", "bottom"), "equilibrium")
+    table = result.stress_along("FB", 3, ("top", "bottom"), method="equilibrium")
     for p in range(table.stress.shape[1]):
         for f in range(2):
             cycles = fm.fatigue.count_cycles(table.stress[:, p, f], residue="repeat")

@@ -23,7 +23,7 @@ def _run(elements: int, t_end: float) -> fm.SimulationResult:
 
 def _top(result: fm.SimulationResult, method: str = "equilibrium") -> np.ndarray:
     """Top-fibre stress histories at POINTS, (n_out, 4) [Pa]."""
-    return result.section("FB", POINTS, ("top",), method).stress[:, :, 0]  # type: ignore[arg-type]
+    return result.section("FB", POINTS, ("top",), method=method).stress[:, :, 0]  # type: ignore[arg-type]
 
 
 def _peaks(result: fm.SimulationResult, method: str = "equilibrium") -> np.ndarray:
@@ -141,8 +141,8 @@ def test_fatigue_damage_follows(full_runs: dict[int, fm.SimulationResult]) -> No
     curvature = assess_beam(full_runs[8], "FB", curve, method="curvature")
     curvature_jump = np.abs(curvature.damage[node] - curvature.damage[node + 1]).max() / curvature.damage.max()
     assert jump <= 1e-3 and curvature_jump >= 0.1
-    converged = assess_beam(full_runs[FINE], "FB", curve).worst[0]
-    sixteen = assess_beam(full_runs[16], "FB", curve).worst[0] / converged - 1
+    converged = assess_beam(full_runs[FINE], "FB", curve).worst.damage
+    sixteen = assess_beam(full_runs[16], "FB", curve).worst.damage / converged - 1
 
     def damage_until(result: fm.SimulationResult, t_end: float) -> float:
         history = _top(result)[result.t <= t_end, 0]

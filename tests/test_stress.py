@@ -166,7 +166,7 @@ def test_seed_sensors_equal_stresses_recomputed_from_the_state(method: str) -> N
     assert np.abs(other.stress - recomputed.stress).max() > 1e-3 * np.abs(recomputed.stress).max()
     np.testing.assert_array_equal(other.curvature, recomputed.curvature)  # κ is the element's either way
     peak = result.max_stress(method=method)
-    assert peak["beam"] == "FB" and peak["abs_stress"] >= np.max(np.abs(recomputed.stress))
+    assert peak is not None and peak.beam == "FB" and peak.abs_stress >= np.max(np.abs(recomputed.stress))
 
 
 def test_the_stress_along_a_beam_is_computed_once_per_solution(monkeypatch) -> None:
@@ -179,7 +179,8 @@ def test_the_stress_along_a_beam_is_computed_once_per_solution(monkeypatch) -> N
     monkeypatch.setattr(stress, "evaluate", lambda *args, **kwargs: calls.append(args[1]) or evaluate(*args, **kwargs))
     result = seed_model(4).simulate(0.01, fm.SolverOptions(dt=1e-3))
     first = result.stress_along("FB")
-    assert result.stress_along("FB") is first and result.max_stress()["beam"] == "FB"
+    peak = result.max_stress()
+    assert result.stress_along("FB") is first and peak is not None and peak.beam == "FB"
     result.stress_envelope("FB")
     assert calls == ["FB"]
     with pytest.raises(ValueError, match="read-only"):

@@ -65,7 +65,7 @@ def test_collected_values_equal_those_recomputed_from_each_case_file(swept):
     for _, row in outcome.table[outcome.table["status"] == "completed"].iterrows():
         _, result = read_results(out / "cases" / row["case"] / "results.h5")
         peak = result.max_stress()
-        assert row["max_stress"] == peak["abs_stress"] and row["max_stress_time"] == peak["time"]
+        assert peak is not None and row["max_stress"] == peak.abs_stress and row["max_stress_time"] == peak.time
         x, y = result.sensors["tip_x"], result.sensors["tip_y"]
         assert row["tip_max_deflection"] == pytest.approx(np.max(np.hypot(x - x[0], y - y[0])), rel=1e-15)
         assert row["tip_y_min"] == y.min() and row["tip_y_final"] == y[-1]
@@ -73,7 +73,7 @@ def test_collected_values_equal_those_recomputed_from_each_case_file(swept):
         for k, (damage, s, _, fibre) in enumerate(fatigue.hot_spots[:3], 1):
             spot = (row[f"hot_spot_{k}_damage"], row[f"hot_spot_{k}_arc_length"], row[f"hot_spot_{k}_fibre"])
             assert spot == (damage, s, fibre)
-        assert row["damage_per_repeat"] == row["hot_spot_1_damage"] == fatigue.worst[0] > row["hot_spot_3_damage"]
+        assert row["damage_per_repeat"] == row["hot_spot_1_damage"] == fatigue.worst.damage > row["hot_spot_3_damage"]
         assert result.t[-1] == pytest.approx(0.25)
     heavy, light = outcome.table["max_stress"].iloc[1], outcome.table["max_stress"].iloc[0]
     assert heavy > light  # a heavier tip body bends the wire more

@@ -76,7 +76,7 @@ def test_fatigue_hot_spots_worst_first(result: fm.SimulationResult) -> None:
     assert frame["damage_per_repeat"].is_monotonic_decreasing and len(frame) == len(beam.hot_spots)
     data = beam.to_xarray()
     assert np.array_equal(data["damage_per_repeat"].to_numpy(), beam.damage)
-    assert float(data["damage_per_repeat"].max()) == beam.worst[0]
+    assert float(data["damage_per_repeat"].max()) == beam.worst.damage
     assert data.attrs["window_s"] == list(beam.window)
 
 

@@ -56,7 +56,8 @@ def killed_file(tmp_path_factory) -> Path:
         "    calls.append(t)\n"
         "    if len(calls) == 3:\n"
         "        os.kill(os.getpid(), signal.SIGKILL)\n"
-        f"seed_model(8).simulate(50.0, fm.SolverOptions(output_interval=1e-3), progress, results_file={str(path)!r})\n"
+        "seed_model(8).simulate(50.0, fm.SolverOptions(output_interval=1e-3), progress=progress,\n"
+        f"    results_file={str(path)!r})\n"
     )
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
     assert done.returncode == -signal.SIGKILL, done.stderr

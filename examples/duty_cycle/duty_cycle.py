@@ -128,7 +128,7 @@ def check(short: bool = False) -> DutyCycle:
     assert arc_length == 0.0 and beam.window == (START_UP, t_end)
     for what, value in (("counted", counted), ("assess_beam", damage)):
         assert abs(value / analytic - 1) < 5e-3, f"{what} damage {value:.4e} against Σ n/N = {analytic:.4e}"
-    unwindowed = fm.fatigue.assess_beam(result, "strip", curve).worst[0]
+    unwindowed = fm.fatigue.assess_beam(result, "strip", curve).worst.damage
     assert unwindowed > (1 + 1e-2) * damage, "the start-up should count when the window is left open"
     print(
         f"duty_cycle: damage per duty {damage:.4e} ({fibre} fibre at the clamp) against Σ n_i/N_i = {analytic:.4e} "

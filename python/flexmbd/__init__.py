@@ -41,7 +41,9 @@ from flexmbd.model.time_functions import (
     Tabulated,
     UserFunction,
 )
+from flexmbd.post.fatigue import HotSpot
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
+from flexmbd.post.stress import MaxStress
 
 __all__ = [
     "Beam",
@@ -56,6 +58,7 @@ __all__ = [
     "Friction",
     "Ground",
     "Harmonic",
+    "HotSpot",
     "Integral",
     "InternalError",
     "Joint",
@@ -63,6 +66,7 @@ __all__ = [
     "Linear",
     "Load",
     "Material",
+    "MaxStress",
     "ModalResult",
     "Model",
     "ModelError",

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, cast
+from typing import TYPE_CHECKING, Annotated, Any, cast
 
 import typer
 from rich.console import Console
@@ -20,8 +20,9 @@ from rich.table import Table
 from flexmbd.progress import ProgressBars
 
 if TYPE_CHECKING:
-    from flexmbd.post.fatigue import Residue
-    from flexmbd.post.stress import Method
+    from flexmbd.io.model_file import LoadedModel
+    from flexmbd.model.model import Model
+    from flexmbd.post.fatigue import MeanStress, Residue, SNCurve
 
 app = typer.Typer(
     add_completion=False,
@@ -53,7 +54,7 @@ def _warning(
     typer.echo(f"warning: {' '.join(str(message).splitlines())}", err=True)
 
 
-def _load(model_file: Path, overrides: list[str] | None):
+def _load(model_file: Path, overrides: list[str] | None) -> tuple[LoadedModel, Model]:
     """The validated model file and its model, checked as far as a run goes before it simulates (the same for
     ``run`` and ``check``), or exit code 2 with the reason."""
     from flexmbd.io.model_file import ModelFileError, load_model_file
@@ -193,7 +194,7 @@ def sweep(
         with sigterm_interrupts() as sigterm, progress:
             task = progress.add_task("cases", total=len(study.cases), last="")
 
-            def advance(ended: int, total: int, row: dict | None) -> None:
+            def advance(ended: int, total: int, row: dict[str, object] | None) -> None:
                 last = f"{row['case']}: {row['status']}" if row else f"{ended} reused"
                 progress.update(task, completed=ended, last=last)
 
@@ -235,7 +236,7 @@ def report_command(run_dir: Annotated[Path, typer.Argument(help="a directory wri
     typer.echo(f"report: {path}")
 
 
-def parse_sn_curve(text: str):
+def parse_sn_curve(text: str) -> SNCurve:
     """``--sn`` as an S–N curve (see ``flexmbd.post.fatigue.parse_sn_curve``); exit code 2 with the reason."""
     from flexmbd.post.fatigue import parse_sn_curve as parse
     from flexmbd.units import shown
@@ -246,7 +247,7 @@ def parse_sn_curve(text: str):
         raise typer.BadParameter(f"--sn {shown(text)}: {e}") from None
 
 
-def parse_mean_stress(text: str):
+def parse_mean_stress(text: str) -> MeanStress:
     """``--mean-stress`` as a correction (``flexmbd.post.fatigue.parse_mean_stress``); exit code 2 with the reason."""
     from flexmbd.post.fatigue import parse_mean_stress as parse
     from flexmbd.units import shown
@@ -276,8 +277,9 @@ def fatigue(
     """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the
     assessed window, by default the whole run, and in hours of this duty). Stresses implausible for a beam's
     material are warned about on stderr and in the JSON summary."""
+    from flexmbd.errors import FatigueInputError
     from flexmbd.io.results_file import read_results
-    from flexmbd.post.fatigue import FatigueInputError, assess_beam
+    from flexmbd.post.fatigue import assess_beam
 
     curve = parse_sn_curve(sn)
     correction = parse_mean_stress(mean_stress)
@@ -288,7 +290,7 @@ def fatigue(
 
     if stress_method not in METHODS:
         raise typer.BadParameter(f"--stress-method {stress_method!r}: use equilibrium or curvature")
-    method = cast("Method", stress_method)
+    method = stress_method
     try:
         model, result = read_results(results)
     except (OSError, ValueError) as e:
@@ -299,7 +301,7 @@ def fatigue(
             f"{results}: the run kept no full state (record_state=False); stresses cannot be evaluated",
             param_hint="RESULTS",
         )
-    summary = {
+    summary: dict[str, Any] = {
         "results": str(results),
         "units": "SI (stress Pa, time s)",
         "sn_curve": curve.description,

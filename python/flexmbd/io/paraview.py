@@ -38,10 +38,10 @@ def _beam_series(
     fibres = OUTER_FIBRES
     for beam in result.model.beams:
         points, xy = result.centre_line(beam, points_per_element)
-        table = result.stress_along(beam, points_per_element, fibres, method)
+        table = result.stress_along(beam, points_per_element, fibres, method=method)
         error = (
-            result.stress_along(beam, points_per_element, fibres, "equilibrium").stress
-            - result.stress_along(beam, points_per_element, fibres, "curvature").stress
+            result.stress_along(beam, points_per_element, fibres, method="equilibrium").stress
+            - result.stress_along(beam, points_per_element, fibres, method="curvature").stress
         )
         xyz = np.concatenate([xy, np.zeros((*xy.shape[:-1], 1))], axis=-1)
         positions.append(xyz)

@@ -131,7 +131,7 @@ def _dataset(f: h5py.File, name: str, row: tuple[int, ...]) -> np.ndarray:
     d = f[name]
     if d.ndim != 1 + len(row) or tuple(d.shape[1:]) != row or d.dtype.kind not in "fiu":
         raise ValueError(f"the dataset {name} has shape {d.shape} and type {d.dtype}; expected (n, {row}) numbers")
-    return d[:].astype(np.float64, copy=False)
+    return np.asarray(d[:], dtype=np.float64)
 
 
 def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float]:

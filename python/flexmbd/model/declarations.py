@@ -107,7 +107,7 @@ class Declarations:
         """Adds ``item`` to ``collection`` once the core has checked the model with it (the compiled system is then
         out of date)."""
         try:
-            item = in_core_terms(item, core_schema()["properties"][collection]["items"])
+            item = dict(in_core_terms(item, core_schema()["properties"][collection]["items"]))
         except FileValueError as e:
             where = ".".join(map(str, e.path))
             name = item.get("name") if isinstance(item, dict) else None

@@ -93,6 +93,7 @@ class Model(Bodies, Connections, Sensors):
         self,
         t_end: float,
         options: SolverOptions | None = None,
+        *,
         progress: Callable[[float], None] | bool | None = None,
         results_file: str | Path | None = None,
     ) -> SimulationResult:

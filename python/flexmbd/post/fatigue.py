@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 import numpy as np
 
@@ -78,7 +78,7 @@ class Cycles:
     residue_indices: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.uint64))
 
     @classmethod
-    def _from_core(cls, raw: dict) -> Cycles:
+    def _from_core(cls, raw: dict[str, Any]) -> Cycles:
         return cls(**raw)
 
     def __len__(self) -> int:
@@ -89,7 +89,9 @@ class Cycles:
         counts, edges = np.histogram(self.range, bins=bins, weights=self.count)
         return counts, edges
 
-    def matrix(self, range_bins: int | np.ndarray = 16, mean_bins: int | np.ndarray = 16):
+    def matrix(
+        self, range_bins: int | np.ndarray = 16, mean_bins: int | np.ndarray = 16
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(counts (n_range, n_mean), range edges, mean edges): the range–mean (rainflow) matrix."""
         return np.histogram2d(self.range, self.mean, bins=(range_bins, mean_bins), weights=self.count)
 
@@ -146,6 +148,22 @@ def damage_equivalent_range(cycles: Cycles, m: float, n_eq: float) -> float:
     return _core.damage_equivalent_range(r, n, float(m), float(n_eq))
 
 
+class HotSpot(NamedTuple):
+    """A point and outer fibre of a beam with its damage per repeat of the assessed history."""
+
+    damage: float
+    arc_length: float
+    """Reference arc length s [m]."""
+    element: int
+    fibre: str
+    """"top" or "bottom"."""
+
+    @property
+    def life_repeats(self) -> float:
+        """Life in repeats of the history, 1/D (∞ for no damage)."""
+        return _core.life_repeats(self.damage)
+
+
 @dataclass(frozen=True)
 class BeamFatigue:
     """Damage at every evaluation point of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibre_y`` (2) [m],
@@ -162,7 +180,7 @@ class BeamFatigue:
     damage: np.ndarray
     history_duration: float
     window: tuple[float, float]
-    hot_spots: list[tuple[float, float, int, str]]
+    hot_spots: list[HotSpot]
     warnings: tuple[str, ...] = ()
     method: str = "equilibrium"
     sn_curve: str = ""
@@ -170,18 +188,19 @@ class BeamFatigue:
     residue: str = "repeat"
 
     @property
-    def worst(self) -> tuple[float, float, int, str]:
+    def worst(self) -> HotSpot:
+        """The most damaged point and fibre."""
         return self.hot_spots[0]
 
     @property
     def life_repeats(self) -> float:
         """Life in repeats of the history at the worst point, 1/D (∞ for no damage)."""
-        return _core.life_repeats(self.worst[0])
+        return self.worst.life_repeats
 
     @property
     def life_hours(self) -> float:
         """Life in hours at the worst point, (1/D) T/3600 with T the history's duration [s] (∞ for no damage)."""
-        return _core.life_hours(self.worst[0], self.history_duration)
+        return _core.life_hours(self.worst.damage, self.history_duration)
 
     def to_pandas(self) -> pd.DataFrame:
         """The hot spots, worst first, as a DataFrame: damage per repeat, arc length [m], element, fibre, life in
@@ -194,13 +213,17 @@ class BeamFatigue:
 
     def to_dict(self) -> dict[str, Any]:
         """The worst point, the life in repeats and hours (None when unlimited), the history's duration [s], the
-        hot spots as plain data (arc lengths in m, each with its life in repeats), the warnings and how the damage
-        was counted: the one summary of a beam's fatigue, for the CLI, the report and the studies."""
+        hot spots as plain data (arc lengths in m, each with its life in repeats and hours, as the worst point's),
+        the warnings and how the damage was counted: the one summary of a beam's fatigue, for the CLI, the report and
+        the studies."""
         d, s, element, fibre = self.worst
         life = self.life_repeats
 
         def finite(value: float) -> float | None:
             return value if math.isfinite(value) else None
+
+        def hours(spot: HotSpot) -> float | None:
+            return _core.life_hours(spot.damage, self.history_duration) if math.isfinite(spot.life_repeats) else None
 
         return {
             "worst_damage_per_repeat": d,
@@ -208,13 +231,17 @@ class BeamFatigue:
             "element": element,
             "fibre": fibre,
             "life_repeats": finite(life),
-            "life_hours": self.life_hours if math.isfinite(life) else None,
+            "life_hours": hours(self.worst),
             "history_duration_s": self.history_duration,
             "window_s": list(self.window),
             "stress_method": self.method,
             "hot_spots": [
-                {"damage": d, "arc_length": s, "element": e, "fibre": f, "life_repeats": finite(_core.life_repeats(d))}
-                for d, s, e, f in self.hot_spots
+                spot._asdict()
+                | {
+                    "life_repeats": finite(spot.life_repeats),
+                    "life_hours": hours(spot),
+                }
+                for spot in self.hot_spots
             ],
             "warnings": list(self.warnings),
             "sn_curve": self.sn_curve,
@@ -243,7 +270,7 @@ def assess_beam(
     is then the window. ``residue="repeat"`` treats the window as one repeat of a duty cycle. A point that cannot
     be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
     window = output_window(result.state_t, t_start, t_end)
-    table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
+    table = result.stress_along(beam, points_per_element, ("top", "bottom"), method=method)
     stress = table.stress[window]  # (n_t, n_points, 2)
     points = table.points
     fibres = ("top", "bottom")
@@ -260,7 +287,7 @@ def assess_beam(
         raise FatigueInputError(f"{where}: {reason}") from None
     order = np.argsort(damage, axis=None)[::-1]
     hot = [
-        (float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
+        HotSpot(float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
         for k in order[:10]
     ]
     first, last = float(result.state_t[window][0]), float(result.state_t[window][-1])

@@ -141,7 +141,7 @@ def parse_sn_curve(text: str) -> SNCurve:
         )
     numbers = [_value(v, dim, f"the {kind} {name}") for v, (name, dim) in zip(values, parameters, strict=True)]
     try:
-        curve = make(*numbers)
+        curve: SNCurve = make(*numbers)
     except FatigueInputError as e:
         raise FatigueInputError(f"{e}; write e.g. '{example}'") from None
     for option in options:

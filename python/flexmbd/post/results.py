@@ -207,7 +207,7 @@ class SimulationResult(_StateAccess, StressAccess):
     def _states(self) -> np.ndarray:
         if self.q is None:
             raise ValueError("the full state was not recorded; run with SolverOptions(record_state=True)")
-        return self.q
+        return np.asarray(self.q)
 
     def _times(self) -> np.ndarray:
         return self.state_t
@@ -215,7 +215,7 @@ class SimulationResult(_StateAccess, StressAccess):
     def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         if self.q is None or self.v is None or self.a is None or self.lam is None:
             raise ValueError("the full state was not recorded; run with SolverOptions(record_state=True)")
-        return self.q, self.v, self.a, self.lam
+        return np.asarray(self.q), self.v, self.a, self.lam
 
     def beam_nodes(self, beam: str) -> np.ndarray:
         """Nodal coordinates at the times ``state_t`` (n_states, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s."""

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal, get_args
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple, get_args
 
 import numpy as np
 
@@ -39,6 +39,28 @@ Motion = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 OUTER_FIBRES: tuple[Fibre, ...] = ("top", "bottom")
 BARLOW_POINTS = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
+
+
+class MaxStress(NamedTuple):
+    """The largest stress of a run: σ [Pa] (signed), at ``time`` [s], in ``beam`` at ``element``, arc length s [m]
+    and the outer fibre ``fibre`` ("top" or "bottom") at y = ``fibre_y`` [m]."""
+
+    stress: float
+    time: float
+    beam: str
+    element: int
+    arc_length: float
+    fibre: str
+    fibre_y: float
+
+    @property
+    def abs_stress(self) -> float:
+        """|σ| [Pa]."""
+        return abs(self.stress)
+
+    def to_dict(self) -> dict[str, Any]:
+        """As plain data, with ``abs_stress``."""
+        return {"abs_stress": self.abs_stress, **self._asdict()}
 
 
 @dataclass(frozen=True)
@@ -91,6 +113,7 @@ def evaluate(
     points: BeamPoints,
     fibres: list[float],
     motion: Motion,
+    *,
     method: Method = "equilibrium",
     curvature: Curvature = "geometric",
 ) -> SectionTable:
@@ -161,6 +184,7 @@ class StressAccess:
         beam: str,
         arc_lengths: float | np.ndarray,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> SectionTable:
@@ -173,7 +197,9 @@ class StressAccess:
         self, beam: str, points: BeamPoints, fibres: tuple[Fibre, ...], method: Method, curvature: Curvature
     ) -> SectionTable:
         fibre_y = self._fibres(beam, fibres)
-        return evaluate(self._system, beam, points, fibre_y, self._states_and_times(), method, curvature)
+        return evaluate(
+            self._system, beam, points, fibre_y, self._states_and_times(), method=method, curvature=curvature
+        )
 
     def section_at(
         self,
@@ -181,6 +207,7 @@ class StressAccess:
         element: int,
         xi: float,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> SectionTable:
@@ -195,17 +222,19 @@ class StressAccess:
         beam: str,
         arc_length: float,
         fibre: Fibre = "top",
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> np.ndarray:
         """Stress history σ(t) [Pa] at one point and fibre (paper Fig. 8)."""
-        return self.section(beam, arc_length, (fibre,), method, curvature).stress[:, 0, 0]
+        return self.section(beam, arc_length, (fibre,), method=method, curvature=curvature).stress[:, 0, 0]
 
     def stress_along(
         self,
         beam: str,
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> SectionTable:
@@ -228,17 +257,19 @@ class StressAccess:
         beam: str,
         points_per_element: int = 5,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> tuple[BeamPoints, np.ndarray, np.ndarray]:
         """(points, max over time, min over time) of the fibre stress at every point, (n_points, n_fibres) [Pa]."""
-        table = self.stress_along(beam, points_per_element, fibres, method, curvature)
+        table = self.stress_along(beam, points_per_element, fibres, method=method, curvature=curvature)
         return table.points, table.stress.max(axis=0), table.stress.min(axis=0)
 
     def barlow_stress(
         self,
         beam: str,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> SectionTable:
@@ -253,13 +284,14 @@ class StressAccess:
         self,
         beam: str,
         fibres: tuple[Fibre, ...] = ("top", "bottom"),
+        *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
     ) -> tuple[np.ndarray, np.ndarray]:
         """(arc lengths of the interior nodes, jump σ(left element end) − σ(right element start) with shape
         (n_states, n_nodes, n_fibres)) [Pa]. The exact stress is continuous; the curvature stress jumps by about
         its mesh error, the stress from equilibrium only where a joint or load acts at the node."""
-        table = self.stress_along(beam, 2, fibres, method, curvature)
+        table = self.stress_along(beam, 2, fibres, method=method, curvature=curvature)
         ends, starts = table.stress[:, 1:-1:2, :], table.stress[:, 2::2, :]
         return table.points.arc_length[2::2], ends - starts
 
@@ -267,31 +299,31 @@ class StressAccess:
         """The mesh-error indicator of each element of a beam, (n_elements,) [Pa]: the largest difference between the
         stress from equilibrium and the curvature stress, over the element's ``points_per_element`` points, both
         outer fibres and every output. The two agree as the mesh converges (docs/stress.md)."""
-        equilibrium = self.stress_along(beam, points_per_element, OUTER_FIBRES, "equilibrium")
-        curvature = self.stress_along(beam, points_per_element, OUTER_FIBRES, "curvature")
+        equilibrium = self.stress_along(beam, points_per_element, OUTER_FIBRES, method="equilibrium")
+        curvature = self.stress_along(beam, points_per_element, OUTER_FIBRES, method="curvature")
         difference = np.abs(equilibrium.stress - curvature.stress).max(axis=(0, 2))
         per_element = np.zeros(self._model.beams[beam].elements)
         np.maximum.at(per_element, equilibrium.points.element, difference)
         return per_element
 
-    def max_stress(self, points_per_element: int = 5, method: Method = "equilibrium") -> dict[str, object]:
-        """The largest |σ| over all beams, outer fibres, points and outputs, with where and when it occurs."""
-        best: dict[str, object] = {"abs_stress": -1.0}
+    def max_stress(self, points_per_element: int = 5, *, method: Method = "equilibrium") -> MaxStress | None:
+        """The largest |σ| over all beams, outer fibres, points and outputs, with where and when it occurs (None for
+        a model without beams)."""
+        best: MaxStress | None = None
         times = self._times()
         for name in self._model.beams:
-            table = self.stress_along(name, points_per_element, ("top", "bottom"), method)
+            table = self.stress_along(name, points_per_element, ("top", "bottom"), method=method)
             k = int(np.argmax(np.abs(table.stress)))
             it, ip, jf = np.unravel_index(k, table.stress.shape)
             value = float(table.stress[it, ip, jf])
-            if abs(value) > best["abs_stress"]:  # type: ignore[operator]
-                best = {
-                    "abs_stress": abs(value),
-                    "stress": value,
-                    "time": float(times[it]),
-                    "beam": name,
-                    "element": int(table.points.element[ip]),
-                    "arc_length": float(table.points.arc_length[ip]),
-                    "fibre": ("top", "bottom")[jf],
-                    "fibre_y": float(table.fibres[jf]),
-                }
+            if best is None or abs(value) > best.abs_stress:
+                best = MaxStress(
+                    value,
+                    float(times[it]),
+                    name,
+                    int(table.points.element[ip]),
+                    float(table.points.arc_length[ip]),
+                    ("top", "bottom")[jf],
+                    float(table.fibres[jf]),
+                )
         return best

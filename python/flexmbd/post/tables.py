@@ -126,13 +126,13 @@ def hot_spot_frame(fatigue: BeamFatigue) -> pd.DataFrame:
 
     from flexmbd import _core
 
-    damage = np.array([h[0] for h in fatigue.hot_spots])
+    damage = np.array([h.damage for h in fatigue.hot_spots])
     frame = pd.DataFrame(
         {
             "damage_per_repeat": damage,
-            "arc_length": [h[1] for h in fatigue.hot_spots],
-            "element": [h[2] for h in fatigue.hot_spots],
-            "fibre": [h[3] for h in fatigue.hot_spots],
+            "arc_length": [h.arc_length for h in fatigue.hot_spots],
+            "element": [h.element for h in fatigue.hot_spots],
+            "fibre": [h.fibre for h in fatigue.hot_spots],
             "life_repeats": [_core.life_repeats(d) for d in damage],
             "life_hours": [_core.life_hours(d, fatigue.history_duration) for d in damage],
         }

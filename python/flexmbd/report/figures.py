@@ -197,8 +197,8 @@ def stress_distribution(
     fig, axes = _figure(len(beams), size=(7.0, 1.0 + 3.2 * len(beams)))
     colours = colormaps["viridis"](np.linspace(0.0, 0.9, len(indices)))
     for ax, beam in zip(axes, beams, strict=True):
-        table = result.stress_along(beam, points_per_element, ("top", "bottom"), method)
-        compared = result.stress_along(beam, points_per_element, ("top", "bottom"), other)
+        table = result.stress_along(beam, points_per_element, ("top", "bottom"), method=method)
+        compared = result.stress_along(beam, points_per_element, ("top", "bottom"), method=other)
         s = table.points.arc_length
         for i, colour in zip(indices, colours, strict=True):
             ax.plot(s, table.stress[i, :, 0] * MPA, color=colour, lw=1.2, label=f"t = {result.state_t[i]:.3f} s")
@@ -324,7 +324,9 @@ def motion_animation(
     model, t = result.model, result.state_t
     indices = evenly_spaced_outputs(result, frames)
     shapes = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
-    stress = {beam: result.stress_along(beam, points_per_element, ("top",), method).stress[..., 0] for beam in shapes}
+    stress = {
+        beam: result.stress_along(beam, points_per_element, ("top",), method=method).stress[..., 0] for beam in shapes
+    }
     stress = {beam: values * MPA for beam, values in stress.items()}
     bodies = {body: result.body(body)[:, :2] for body in model.rigid_bodies}
     scale = max((float(np.abs(s[indices]).max()) for s in stress.values()), default=0.0) or 1.0

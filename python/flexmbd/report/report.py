@@ -94,7 +94,7 @@ def _fatigue(
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
     window = output_window(result.state_t, t_start, t_end)
-    history = result.stress_along(beam, ppe, ("top", "bottom"), method).stress[window, p, f]
+    history = result.stress_along(beam, ppe, ("top", "bottom"), method=method).stress[window, p, f]
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
     where = f"{beam}, s = {s:.4g} m, {fibre} fibre"

@@ -135,7 +135,7 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         deflection |= largest_change(result, columns)
     modes = min(settings["modes"], system.ndof - system.ncon)  # no more than the degrees of freedom
     method = settings["stress_method"]
-    stress = result.max_stress(settings["points_per_element"], method) if model.beams else None
+    stress = result.max_stress(settings["points_per_element"], method=method)
     return {
         "format": SUMMARY_FORMAT,
         "version": SUMMARY_VERSION,
@@ -153,7 +153,7 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "state_interval_chosen": run.get("state_interval") is None,
         "ndof": system.ndof,
         "ncon": system.ncon,
-        "max_stress": stress | {"method": method} if stress else None,
+        "max_stress": stress.to_dict() | {"method": method} if stress else None,
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.state_t[k])},

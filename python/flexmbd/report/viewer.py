@@ -38,7 +38,8 @@ def _rounded(values: np.ndarray, extent: float, digits: int = DIGITS) -> list[An
     decimals), so the JSON holds no more digits than that resolution."""
     decimals = digits - math.ceil(math.log10(extent)) if extent > 0 else digits
     rounded = np.round(values, decimals)
-    return (rounded.astype(np.int64) if decimals <= 0 else rounded).tolist()
+    out: list[Any] = (rounded.astype(np.int64) if decimals <= 0 else rounded).tolist()
+    return out
 
 
 def viewer_data(
@@ -54,7 +55,7 @@ def viewer_data(
     beams = {}
     for beam in model.beams:
         points, xy = result.centre_line(beam, points_per_element)
-        sigma = result.stress_along(beam, points_per_element, ("top",), method).stress[indices, :, 0]
+        sigma = result.stress_along(beam, points_per_element, ("top",), method=method).stress[indices, :, 0]
         beams[beam] = (points.arc_length, xy[indices], sigma)
     bodies = {body: result.body(body)[indices, :2] for body in model.rigid_bodies}
     every = np.concatenate([xy.reshape(-1, 2) for _, xy, _ in beams.values()] + list(bodies.values()))

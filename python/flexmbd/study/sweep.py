@@ -51,14 +51,15 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
     row: dict[str, Any] = {}
     if spec.max_stress:
         peak = result.max_stress()
-        row.update(
-            max_stress=peak["abs_stress"],
-            max_stress_signed=peak["stress"],
-            max_stress_time=peak["time"],
-            max_stress_beam=peak["beam"],
-            max_stress_arc_length=peak["arc_length"],
-            max_stress_fibre=peak["fibre"],
-        )
+        if peak is not None:
+            row.update(
+                max_stress=peak.abs_stress,
+                max_stress_signed=peak.stress,
+                max_stress_time=peak.time,
+                max_stress_beam=peak.beam,
+                max_stress_arc_length=peak.arc_length,
+                max_stress_fibre=peak.fibre,
+            )
     for sensor in spec.deflection:
         x, y = result.sensors[f"{sensor}_x"], result.sensors[f"{sensor}_y"]
         distance = np.hypot(x - x[0], y - y[0])
@@ -90,6 +91,7 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
         for k, spot in enumerate(summary["hot_spots"][: spec.hot_spots], 1):
             row[f"hot_spot_{k}_damage"] = spot["damage"]
             row[f"hot_spot_{k}_life_repeats"] = spot["life_repeats"]
+            row[f"hot_spot_{k}_life_hours"] = spot["life_hours"]
             row[f"hot_spot_{k}_arc_length"] = spot["arc_length"]
             row[f"hot_spot_{k}_fibre"] = spot["fibre"]
     return row

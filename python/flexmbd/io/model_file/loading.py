@@ -105,7 +105,7 @@ class LoadedModel:
         documentation."""
         model = self.build() if model is None else model
         options = self.spec.solver.options(record_state)
-        return model.simulate(self.spec.solver.t_end, options, progress, results_file=results_file)
+        return model.simulate(self.spec.solver.t_end, options, progress=progress, results_file=results_file)
 
     def build(self) -> Model:
         """The ``Model`` this file describes; the core's checks of each item raise ``ModelFileError`` at the field
