@@ -8,6 +8,7 @@ taken from flexmbd's own output.
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import flexmbd as fm
@@ -15,6 +16,7 @@ import numpy as np
 import pytest
 import reliability
 from flexmbd.examples import SEED_AREA, SEED_SECOND_MOMENT
+from flexmbd.report import figures
 from hypothesis import HealthCheck, settings
 from scipy.optimize import brentq
 
@@ -28,6 +30,15 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 settings.load_profile("flexmbd")
+
+
+def keep_for_gallery(result: fm.SimulationResult, name: str) -> None:
+    """With ``FLEXMBD_GALLERY`` set (by ``.ci/run``), the documentation gallery's figures of the model-file example
+    ``name`` from this test's run of it as the file is written, so that the site does not run it again."""
+    if os.environ.get("FLEXMBD_GALLERY"):
+        kept = Path(os.environ["FLEXMBD_GALLERY"])
+        kept.mkdir(parents=True, exist_ok=True)
+        figures.example_figures(result, kept, name)
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

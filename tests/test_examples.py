@@ -12,6 +12,7 @@ from pathlib import Path
 import flexmbd as fm
 import numpy as np
 import pytest
+from conftest import keep_for_gallery
 from flexmbd.io.model_file import load_model_file
 from scipy.integrate import solve_ivp
 
@@ -36,6 +37,7 @@ def test_the_resonant_cantilever_meets_the_mode_1_estimate() -> None:
     eta = force * 2.0 / (2 * zeta * w1**2 * rho * b * h * length)
     sigma = youngs * h / 2 * 2 * (BETA_L / length) ** 2 * eta
     result = loaded.simulate(model=model)
+    keep_for_gallery(result, "resonant_cantilever")
     steady = result.t >= 6.0
     amplitude = np.abs(result.sensors["root_stress"][steady]).max()
     assert amplitude == pytest.approx(sigma, rel=0.01)
@@ -102,6 +104,7 @@ def test_the_flexible_double_pendulum_keeps_its_energy() -> None:
     model = loaded.build()
     assert model.to_spec() == double_pendulum(0.0005).to_spec()
     result = loaded.simulate(model=model)
+    keep_for_gallery(result, "double_pendulum")
     energies = result.energies
     exchanged = np.abs(energies.gravity - energies.gravity[0]).max()
     assert exchanged > 0.08  # J: the strips (39 g) fall by about their length
@@ -157,6 +160,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
     assert frequencies[1] == pytest.approx(girder, rel=1e-4)
 
     result = loaded.simulate(model=model)
+    keep_for_gallery(result, "moving_load")
     assert result.t[-1] == pytest.approx(1.0) and result.sensors["axle_arc_length"][-1] == pytest.approx(length)
     deflection = -np.asarray(result.sensors["mid_deflection"])
     drop = 1.0 - result.body("body")[:, 1]
@@ -233,6 +237,7 @@ def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() 
     friction's couple; the patches round the peaks by 0.15 %)."""
     loaded = load_model_file(EXAMPLES / "contact" / "contact.toml")
     result = loaded.simulate()
+    keep_for_gallery(result, "contact")
     t, s, stats = result.t, result.sensors, result.stats
     assert stats["rejected_steps"] == 0 and stats["newton_iterations"] < 3.5 * stats["steps"]
     press, mu_roller, mu_pin, roller_radius, pin_radius, height = 2.0, 0.4, 0.15, 0.01, 0.003, 0.5e-3

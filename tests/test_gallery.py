@@ -4,6 +4,8 @@ the result against the expectation stated in its docstring, and its figure is wr
 from __future__ import annotations
 
 import importlib.util
+import os
+import shutil
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -29,7 +31,13 @@ def example(name: str) -> ModuleType:
 
 @pytest.mark.parametrize("name", GALLERY)
 def test_the_example_meets_its_expectation(name: str, tmp_path: Path) -> None:
+    """With ``FLEXMBD_GALLERY`` set (by ``.ci/run``), the figure is kept there for the documentation's gallery,
+    which then takes it instead of running the example a second time."""
     module = example(name)
     assert module.__doc__ and "SI units" in module.__doc__
     figure = module.main(tmp_path, short=True)
     assert figure == tmp_path / f"{name}.png" and figure.stat().st_size > 10_000
+    if os.environ.get("FLEXMBD_GALLERY"):
+        kept = Path(os.environ["FLEXMBD_GALLERY"])
+        kept.mkdir(parents=True, exist_ok=True)
+        shutil.copy(figure, kept / figure.name)

@@ -1,9 +1,12 @@
 """Generates the gallery's figures (gallery/<name>.png) at build time: each Python example of examples/ runs its
 shortened check, which asserts its expectation, and writes its figure; each model-file example
 (examples/NAME/NAME.toml) runs as its file says, and its deformed shapes and, if it has stress sensors, their
-histories are drawn (gallery/NAME.png, gallery/NAME_stress.png). All copied into the site (some seconds)."""
+histories are drawn (gallery/NAME.png, gallery/NAME_stress.png). All copied into the site (some seconds). A figure
+already made by the tests from their run of the example (``tests/test_gallery.py``, ``tests/test_examples.py``,
+into ``FLEXMBD_GALLERY`` as ``.ci/run`` sets it) is taken as it is, so that CI runs each example once."""
 
 import importlib.util
+import os
 import sys
 import tempfile
 from pathlib import Path
@@ -16,8 +19,14 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 GALLERY = tuple(sorted(p.stem for p in EXAMPLES.glob("*/*.py") if p.stem == p.parent.name))  # examples/NAME/NAME.py
 
 sys.dont_write_bytecode = True  # no __pycache__ in examples/
+MADE = Path(os.environ.get("FLEXMBD_GALLERY", "/nonexistent"))  # the figures the tests made
+
 with tempfile.TemporaryDirectory() as scratch:
     for name in GALLERY:
+        if (MADE / f"{name}.png").is_file():
+            with mkdocs_gen_files.open(f"gallery/{name}.png", "wb") as page:
+                page.write((MADE / f"{name}.png").read_bytes())
+            continue
         spec = importlib.util.spec_from_file_location(f"gallery_{name}", EXAMPLES / name / f"{name}.py")
         assert spec is not None and spec.loader is not None
         module = importlib.util.module_from_spec(spec)
@@ -27,11 +36,8 @@ with tempfile.TemporaryDirectory() as scratch:
         with mkdocs_gen_files.open(f"gallery/{name}.png", "wb") as page:
             page.write(figure.read_bytes())
     for toml in sorted(p for p in EXAMPLES.glob("*/*.toml") if p.stem == p.parent.name):
-        loaded = load_model_file(toml)
-        result = loaded.simulate()
-        drawn = [figures.deformed_shapes(result, Path(scratch) / f"{toml.stem}.png")]
-        if figures.stress_sensor_columns(result.model):
-            drawn.append(figures.stress_sensor_history(result, Path(scratch) / f"{toml.stem}_stress.png"))
+        made = sorted(MADE.glob(f"{toml.stem}.png")) + sorted(MADE.glob(f"{toml.stem}_stress.png"))
+        drawn = made or figures.example_figures(load_model_file(toml).simulate(), Path(scratch), toml.stem)
         for figure in drawn:
             with mkdocs_gen_files.open(f"gallery/{figure.name}", "wb") as page:
                 page.write(figure.read_bytes())

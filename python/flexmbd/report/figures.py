@@ -409,3 +409,12 @@ def rainflow_matrix(cycles: Cycles, path: str | Path, *, bins: int = 16, title: 
     ax.set(xlabel="mean stress σ_m [MPa]", ylabel="stress range Δσ [MPa]", title=title)
     fig.colorbar(mesh, ax=ax, label="cycles")
     return _save(fig, path)
+
+
+def example_figures(result: SimulationResult, directory: Path, name: str) -> list[Path]:
+    """The gallery's figures of a model-file example's run: its deformed shapes (``NAME.png``) and, if it has stress
+    sensors, their histories (``NAME_stress.png``) in ``directory``."""
+    drawn = [deformed_shapes(result, directory / f"{name}.png")]
+    if stress_sensor_columns(result.model):
+        drawn.append(stress_sensor_history(result, directory / f"{name}_stress.png"))
+    return drawn
