@@ -33,7 +33,25 @@ from flexmbd.progress import ProgressBars
 
 class Model(Bodies, Connections, Sensors):
     """A planar flexible multibody model (x–y plane); ``gravity`` [m/s²], None for the core's standard gravity
-    (0, −9.81)."""
+    (0, −9.81).
+
+    Examples
+    --------
+    A steel strip (10 × 5 mm, 0.5 m) clamped at one end, sagging under its own weight: the root's bending stress
+    is the beam theory's 3qL²/(bh²) with q = ρAg.
+
+    >>> import flexmbd as fm
+    >>> model = fm.Model()
+    >>> steel = fm.Material(youngs_modulus=210e9, density=7850.0, name="steel")
+    >>> b, h, length = 0.01, 0.005, 0.5
+    >>> strip = model.add_beam("strip", [(0.0, 0.0), (length, 0.0)], 8, fm.rectangular_section(b, h), steel)
+    >>> root = model.add_clamp("root", fm.BeamPoint("strip", 0.0))
+    >>> peak = model.solve_static().max_stress()
+    >>> f"{peak.abs_stress / 1e6:.3f} MPa at s = {peak.arc_length} m"
+    '11.551 MPa at s = 0.0 m'
+    >>> f"{3 * 7850.0 * b * h * 9.81 * length**2 / (b * h**2) / 1e6:.3f} MPa"
+    '11.551 MPa'
+    """
 
     def __init__(self, gravity: Sequence[float] | None = None) -> None:
         super().__init__(gravity)

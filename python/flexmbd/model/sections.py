@@ -53,7 +53,14 @@ class Section:
 
 
 def circular_section(diameter: float) -> Section:
-    """Solid circle of diameter d [m]: A = πd²/4, I = πd⁴/64, fibres at ±d/2."""
+    """Solid circle of diameter d [m]: A = πd²/4, I = πd⁴/64, fibres at ±d/2.
+
+    Examples
+    --------
+    >>> wire = circular_section(1e-3)
+    >>> f"A = {wire.area:.4e} m², I = {wire.second_moment:.4e} m⁴, fibres at ±{wire.fibre_top} m"
+    'A = 7.8540e-07 m², I = 4.9087e-14 m⁴, fibres at ±0.0005 m'
+    """
     d = _positive("circular section", "diameter", diameter)
     return Section(math.pi * d**2 / 4.0, math.pi * d**4 / 64.0, d / 2.0, -d / 2.0)
 

@@ -98,7 +98,17 @@ class Cycles:
 
 def count_cycles(signal: np.ndarray, *, hysteresis: float = 0.0, residue: Residue = "half_cycles") -> Cycles:
     """Rainflow cycles of a signal (Pa); a non-finite sample, or one beyond ±8.99e307 (where ranges overflow),
-    raises ``FatigueInputError`` naming its index."""
+    raises ``FatigueInputError`` naming its index.
+
+    Examples
+    --------
+    The four reversals of 0 → 100 → −50 → 80 → 0 MPa are four half cycles (ASTM E1049):
+
+    >>> import numpy as np
+    >>> cycles = count_cycles(np.array([0.0, 100e6, -50e6, 80e6, 0.0]))
+    >>> (cycles.range / 1e6).tolist(), cycles.count.tolist()
+    ([100.0, 150.0, 130.0, 80.0], [0.5, 0.5, 0.5, 0.5])
+    """
     return Cycles._from_core(_core.rainflow(_vector(signal, "the signal"), _hysteresis(hysteresis), residue))
 
 

@@ -123,7 +123,16 @@ def parse_sn_curve(text: str) -> SNCurve:
     """An S–N curve from its short text form: ``eurocode3:DETAIL_CATEGORY``, ``iiw:FAT``, ``basquin:SIGMA_F,B``,
     ``haibach:RANGE,CYCLES,M,KNEE``; an optional ``;cutoff=RANGE`` or ``;limit=CYCLES`` may follow. A stress is a
     plain number in Pa or a number with its unit (``eurocode3:71 MPa``). ``FatigueInputError`` (a ``ValueError``)
-    says what is wrong and what is allowed."""
+    says what is wrong and what is allowed.
+
+    Examples
+    --------
+    A detail category is the stress range that the detail endures for two million cycles:
+
+    >>> curve = parse_sn_curve("eurocode3:71 MPa")
+    >>> round(curve.cycles_to_failure(71e6))
+    2000000
+    """
     if not isinstance(text, str):
         raise FatigueInputError(f"an S–N curve is a text such as 'eurocode3:71 MPa', got {reprlib.repr(text)}")
     head, *options = text.split(";")
