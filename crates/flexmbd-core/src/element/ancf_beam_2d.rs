@@ -205,7 +205,11 @@ impl AncfBeam2d {
 
     /// Generalized force of a uniform load w [N/m] per unit reference length: ∫ Sᵀ w dx.
     pub fn distributed_load(&self, w: Vec2) -> Vec8 {
-        let l = self.length;
+        Self::uniform_load(self.length, w)
+    }
+
+    /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l`.
+    pub fn uniform_load(l: f64, w: Vec2) -> Vec8 {
         let c = [0.5 * l, l * l / 12.0, 0.5 * l, -l * l / 12.0];
         let mut q = Vec8::zeros();
         scatter_gradient(&mut q, &c, w, 1.0);

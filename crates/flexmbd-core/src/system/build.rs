@@ -47,6 +47,8 @@ struct PartsBuilder<'a> {
     v0: Vec<f64>,
     /// Tolerance for "coincident" joint points [m].
     position_tolerance: f64,
+    /// Whether the parts are built only to check the model (no elements).
+    check_only: bool,
 }
 
 impl PartsBuilder<'_> {
@@ -84,22 +86,27 @@ impl PartsBuilder<'_> {
             self.q0.extend_from_slice(n);
         }
         self.v0.extend(initial_velocities(b, &nodes)?.iter().flatten());
-        let (elements, element_dofs) = (0..geometry.elements())
+        let element_dofs: Vec<[usize; 8]> = (0..geometry.elements())
+            .map(|el| {
+                let [n0, n1] = geometry.element_nodes(el);
+                core::array::from_fn(|k| first_dof + 4 * if k < 4 { n0 } else { n1 } + k % 4)
+            })
+            .collect();
+        // a check builds no element: what it checks is decided by the geometry and the section
+        let elements = (0..if self.check_only { 0 } else { geometry.elements() })
             .map(|el| {
                 let [n0, n1] = geometry.element_nodes(el);
                 let reference = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
-                let element = AncfBeam2d::new(
+                AncfBeam2d::new(
                     geometry.element_length(el),
                     props,
                     b.axial_strain,
                     b.curvature,
                     b.integration,
                     &reference,
-                );
-                let dofs: [usize; 8] = core::array::from_fn(|k| first_dof + 4 * if k < 4 { n0 } else { n1 } + k % 4);
-                (element, dofs)
+                )
             })
-            .unzip();
+            .collect();
         self.beams.push(Beam {
             name: b.name.clone(),
             geometry,
@@ -195,7 +202,7 @@ impl PartsBuilder<'_> {
     /// The marker at the point (element, ξ) of beam `beam`; its direction is the beam's tangent.
     fn beam_marker(&self, item: &str, parameter: &str, beam: usize, (el, xi): (usize, f64)) -> Result<Marker> {
         let b = &self.beams[beam];
-        let shape = HermiteShape::at(xi, b.elements[el].length);
+        let shape = HermiteShape::at(xi, b.geometry.element_length(el));
         let d0 = shape.slope(&b.element_coordinates(el, &self.q0));
         if d0.norm() == 0.0 {
             return Err(Error::model(
@@ -215,8 +222,9 @@ impl PartsBuilder<'_> {
 }
 
 /// Validates `spec` and builds the system's parts: beams, then rigid bodies, then the welds at
-/// the beams' corners and the joints in order of their rows, loads, springs and sensors.
-pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
+/// the beams' corners and the joints in order of their rows, loads, springs and sensors. With
+/// `check_only` the beams' elements are left out (every check holds without them).
+pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemParts> {
     let gravity = Vec2::new(
         finite("model", "gravity[0]", spec.gravity[0])?,
         finite("model", "gravity[1]", spec.gravity[1])?,
@@ -235,6 +243,7 @@ pub(super) fn build_parts(spec: &ModelSpec) -> Result<SystemParts> {
         q0: Vec::new(),
         v0: Vec::new(),
         position_tolerance: 0.0,
+        check_only,
     };
     // the model's elements so far, refused at the beam that takes them past the memory
     let mut elements = 0.0;

@@ -95,14 +95,14 @@ impl System {
                 "the model has no beams and no rigid bodies",
             ));
         }
-        let parts = build::build_parts(spec)?;
+        let parts = build::build_parts(spec, false)?;
         Ok(Self::assemble(parts))
     }
 
     /// Checks every item, name and value of `spec` as [`System::new`] does, without assembling it;
     /// a model still being declared may have no beams and bodies yet.
     pub fn check(spec: &ModelSpec) -> crate::Result<()> {
-        build::build_parts(spec).map(drop)
+        build::build_parts(spec, true).map(drop)
     }
 
     /// Dimension of the Newton system (coordinates + multipliers).

@@ -2,6 +2,7 @@
 //! system's generalized forces, with the coordinates their state-dependent parts couple.
 
 use super::PartsBuilder;
+use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
 use crate::math::Vec2;
 use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, SpringSpec};
@@ -97,8 +98,8 @@ impl PartsBuilder<'_> {
                 let b = &self.beams[bi];
                 let w = Vec2::new(finite(item, "load[0]", load[0])?, finite(item, "load[1]", load[1])?);
                 let mut entries = Vec::new();
-                for (el, dofs) in b.elements.iter().zip(&b.element_dofs) {
-                    let q = el.distributed_load(w);
+                for (el, dofs) in b.element_dofs.iter().enumerate() {
+                    let q = AncfBeam2d::uniform_load(b.geometry.element_length(el), w);
                     entries.extend(dofs.iter().zip(q.iter()).map(|(&d, &v)| (d, v)));
                 }
                 (

@@ -194,7 +194,7 @@ impl PartsBuilder<'_> {
         let sdot0 = match position {
             Some(f) => f.evaluate(0.0).1,
             None => {
-                let shape = HermiteShape::at(point.1, b.elements[point.0].length);
+                let shape = HermiteShape::at(point.1, b.geometry.element_length(point.0));
                 let rs = shape.slope(&b.element_coordinates(point.0, &self.q0));
                 let relative =
                     m.velocity(&self.q0, &self.v0) - shape.position(&b.element_coordinates(point.0, &self.v0));

@@ -105,3 +105,30 @@ fn a_section_needs_its_fibres_on_either_side_of_the_centre_line() {
     spec.beams[0].section.fibre_bottom = 0.001;
     assert_eq!(refusal(&spec).1, "section.fibre_bottom");
 }
+
+/// A check builds no element; it refuses what the build refuses, with the same words, and
+/// accepts what the build accepts (a marker inside an element, a distributed load, a contact).
+#[test]
+fn a_check_without_elements_reaches_the_builds_verdict() {
+    let marker = |s: f64| json!({"beam": "beam", "arc_length": s});
+    let cases = [
+        json!({"loads": [{"type": "distributed", "name": "w", "beam": "beam", "load": [0.0, -1.0]}]}),
+        json!({"loads": [{"type": "force", "name": "f", "at": marker(0.37), "force": [0.0, 1.0]}]}),
+        json!({"loads": [{"type": "force", "name": "f", "at": marker(1.5), "force": [0.0, 1.0]}]}),
+        json!({"sensors": [{"name": "s", "quantity": {"type": "stress", "beam": "beam", "arc_length": 0.3, "fibre": 0.1}}]}),
+        json!({"contacts": [{"name": "c", "beam": "beam", "stiffness": 1e6,
+            "obstacle": {"shape": "line", "at": {"ground": [0.0, -0.1]}}}]}),
+        json!({"joints": [{"type": "revolute", "name": "pin", "a": marker(0.62), "b": {"ground": [0.62, 0.01]}}]}),
+    ];
+    for case in cases {
+        let mut spec = rod_with(json!([]));
+        let extra: ModelSpec = serde_json::from_value(case.clone()).unwrap();
+        spec.loads = extra.loads;
+        spec.sensors = extra.sensors;
+        spec.contacts = extra.contacts;
+        spec.joints.extend(extra.joints);
+        let checked = System::check(&spec).map_err(|e| e.to_string());
+        let built = System::new(&spec).map(drop).map_err(|e| e.to_string());
+        assert_eq!(checked, built, "{case}");
+    }
+}
