@@ -171,7 +171,7 @@ def test_a_multiline_title_kept_model_toml_from_parsing(tmp_path: Path, title: s
     from flexmbd.job import recorded_model
 
     loaded = load_model_file(SEED_FILE, [f"title={json.dumps(title)}", f"description={json.dumps(title)}"])
-    assert loaded.spec.title == title
+    assert loaded.tables.title == title
     text = recorded_model(loaded)
     assert tomllib.loads(text) == loaded.data
     assert text.splitlines()[0].startswith("# ") and text.count("\n# --set ") == 2

@@ -192,7 +192,7 @@ def test_the_moving_oscillator_meets_its_modal_equations_and_the_static_estimate
     assert creep.sensors["mid_stress"][-1] == pytest.approx(estimate, rel=3e-3)
     assert estimate / static - 1 > 3e-3  # the membrane stress is larger than the tolerance
 
-    settings = loaded.spec.fatigue
+    settings = loaded.tables.fatigue
     assert settings is not None
     curve = fm.fatigue.parse_sn_curve(settings.sn)
     mean = fm.fatigue.parse_mean_stress(settings.mean_stress)
@@ -304,7 +304,7 @@ def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() 
     estimate = mu_roller * press + mu_pin * (lower + upper)
     assert np.all((pull < estimate) & (pull > 0.99 * estimate))
 
-    settings = loaded.spec.fatigue
+    settings = loaded.tables.fatigue
     assert settings is not None
     curve = fm.fatigue.parse_sn_curve(settings.sn)
     beam = fm.fatigue.assess_beam(result, settings.beam, curve, t_start=settings.t_start)

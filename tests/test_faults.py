@@ -120,7 +120,7 @@ def test_sigkill_during_a_run_leaves_a_readable_results_file(tmp_path: Path):
     loaded = load_model_file(SEED_FILE, ["solver.t_end=24"])
     longest = max(p.t[-1] for p in partials.values())
     start = time.perf_counter()
-    reference = loaded.build().simulate(longest + 0.01, loaded.spec.solver.options(True))
+    reference = loaded.build().simulate(longest + 0.01, loaded.tables.solver.options(True))
     rate = reference.t[-1] / (time.perf_counter() - start)
     for partial in partials.values():
         n = len(partial.t)

@@ -119,20 +119,20 @@ def _close(a, b, path="model"):
 def test_every_item_kind_builds_the_api_model():
     loaded = load_model_file(FILES / "all_items.toml")
     _close(loaded.build().to_spec(), _all_items_by_api().to_spec())
-    options = loaded.spec.solver.options(record_state=False)
+    options = loaded.tables.solver.options(record_state=False)
     assert (options.dt, options.rho_inf, options.output_interval, options.min_step) == (5e-4, 0.8, 5e-3, 1e-6)
     assert (options.newton.relative_tolerance, options.newton.max_iterations, options.newton.modified) == (
         1e-9,
         20,
         False,
     )
-    assert loaded.spec.solver.t_end == pytest.approx(0.1)
+    assert loaded.tables.solver.t_end == pytest.approx(0.1)
 
 
 def test_the_all_items_model_runs():
     """The file's model is consistent (joints coincide, drivers agree with the initial state) and integrates."""
     loaded = load_model_file(FILES / "all_items.toml")
-    result = loaded.build().simulate(0.02, loaded.spec.solver.options(record_state=False))
+    result = loaded.build().simulate(0.02, loaded.tables.solver.options(record_state=False))
     assert result.t[-1] == pytest.approx(0.02)
     assert max(abs(result.constraint_violation)) < 1e-9
 
@@ -274,7 +274,7 @@ def test_a_beam_name_with_a_dot_and_an_equals_sign_runs_its_mesh_study(tmp_path:
     ).is_file()
     for override in ("beam.wire.v2=thin.elements=4", 'beam."wire.v2=thin".elements=4', "beam.elements=4"):
         loaded = load_model_file(path, [override])
-        assert loaded.spec.beam["wire.v2=thin"]["elements"] == 4
+        assert loaded.tables.beam["wire.v2=thin"]["elements"] == 4
         assert loaded.overrides == ['beam."wire.v2=thin".elements=4']
     with pytest.raises(ModelFileError, match=r"field 'beam.wire.v2=thin.elements'.*set by --set beam.\"wire"):
         load_model_file(path, ["beam.wire.v2=thin.elements=0"]).build()

@@ -185,7 +185,7 @@ def test_a_case_running_elsewhere_is_waited_for_not_run_twice(tmp_path):
     with open(directory / LOCK_FILE, "w") as held:
         fcntl.flock(held, fcntl.LOCK_EX)  # the other run holds the case
         waiting = threading.Thread(
-            target=lambda: rows.append(run_case(str(study.model_path), case, str(directory), study.spec.collect))
+            target=lambda: rows.append(run_case(str(study.model_path), case, str(directory), study.tables.collect))
         )
         waiting.start()
         waiting.join(1.0)

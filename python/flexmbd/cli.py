@@ -145,12 +145,12 @@ def check(
 
     loaded, model = _load(model_file, overrides)
     system = model.assemble()
-    solver = loaded.spec.solver
+    solver = loaded.tables.solver
     table = Table(title=Text(f"{model_file}: valid"), show_header=False)
     for key, value in (
         ("beams", ", ".join(f"{b.name} ({b.elements} elements, {b.length:g} m)" for b in model.beams.values())),
         ("rigid bodies", ", ".join(model.rigid_bodies) or "none"),
-        ("joints", ", ".join(loaded.spec.joint) or "none"),
+        ("joints", ", ".join(loaded.tables.joint) or "none"),
         ("coordinates / constraints", f"{system.ndof} / {system.ncon}"),
         ("sensor columns", ", ".join(column for column, *_ in system.sensor_columns) or "none"),
         ("simulation", f"{solver.t_end:g} s in steps of {solver.dt:g} s ({solver.t_end / solver.dt:.0f} steps)"),

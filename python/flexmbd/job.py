@@ -133,7 +133,7 @@ def _comment(text: str) -> str:
 def recorded_model(loaded: LoadedModel) -> str:
     """The text of ``model.toml``: comments saying what was run, then the document as run, which parses back to
     exactly ``loaded.data``."""
-    header = _comment(f"{loaded.spec.title or 'flexmbd model'}: {loaded.path} as run")
+    header = _comment(f"{loaded.tables.title or 'flexmbd model'}: {loaded.path} as run")
     return header + "".join(_comment(f"--set {o}") for o in loaded.overrides) + tomli_w.dumps(loaded.data)
 
 
@@ -186,31 +186,31 @@ def _simulate(
     except KeyboardInterrupt as e:  # Ctrl-C, or SIGTERM as Terminated
         return _Simulation(getattr(e, "results", None), "interrupted", str(e) or INTERRUPTED)
     if progress:
-        progress(loaded.spec.solver.t_end)
+        progress(loaded.tables.solver.t_end)
     return _Simulation(result, result.status, "; ".join(result.warnings))
 
 
 def _run_info(
     loaded: LoadedModel, status: str, message: str, wall_time: float | None, runs: list[dict[str, Any]]
 ) -> dict[str, Any]:
-    spec = loaded.spec
-    study, fatigue = spec.report.mesh_study, spec.fatigue
+    tables = loaded.tables
+    study, fatigue = tables.report.mesh_study, tables.fatigue
     return {
         "format": RUN_FORMAT,
         "version": RUN_VERSION,
         "units": "SI",
         "model_file": loaded.path,
-        "title": spec.title,
-        "description": spec.description,
-        "assumptions": list(spec.assumptions),
+        "title": tables.title,
+        "description": tables.description,
+        "assumptions": list(tables.assumptions),
         "overrides": list(loaded.overrides),
         "status": status,
         "message": message,
         "wall_time": wall_time,
-        "t_end": spec.solver.t_end,
-        "output_interval": spec.solver.output_interval,
-        "state_interval": spec.solver.state_interval,
-        "report": spec.report.model_dump(exclude={"mesh_study", "enabled"}),
+        "t_end": tables.solver.t_end,
+        "output_interval": tables.solver.output_interval,
+        "state_interval": tables.solver.state_interval,
+        "report": tables.report.model_dump(exclude={"mesh_study", "enabled"}),
         "mesh_study": None if study is None else {"beam": study.beam, "sensor": study.sensor, "runs": runs},
         "fatigue": None if fatigue is None else fatigue.model_dump(),
     }
@@ -224,7 +224,7 @@ def _mesh_study(
     loaded: LoadedModel, out: Path, progress: ProgressFactory | None, outcome: RunOutcome
 ) -> list[dict[str, Any]]:
     """Runs the mesh study into ``out/mesh_study``, recording failures in ``outcome``; the runs for run.json."""
-    study, t_end = loaded.spec.report.mesh_study, loaded.spec.solver.t_end
+    study, t_end = loaded.tables.report.mesh_study, loaded.tables.solver.t_end
     assert study is not None
     try:
         (out / "mesh_study").mkdir(exist_ok=True)
@@ -256,7 +256,7 @@ def run_model_file(
     report. Model errors raise ``ModelFileError`` and an unusable directory ``OutputError``, both before anything
     is computed; solver failures, Ctrl-C and files that cannot be written (a full disk) do not raise: they are in
     the outcome, with everything computed and written so far kept."""
-    spec = loaded.spec
+    tables = loaded.tables
     model = loaded.build()  # every model error surfaces before the directory is touched
     out = output_directory(out)
     start = time.perf_counter()
@@ -269,7 +269,7 @@ def run_model_file(
         raise OutputError(f"{out}: cannot write the run's files there: {_reason(e)}") from None
 
     label = Path(loaded.path).stem
-    bar = progress and progress(label, spec.solver.t_end)
+    bar = progress and progress(label, tables.solver.t_end)
     main = _simulate(loaded, model, out / "results.h5", True, bar)
     outcome = RunOutcome(out, main.status, main.message)
     if main.write_error:
@@ -280,7 +280,7 @@ def run_model_file(
         except OSError as e:
             outcome.write_errors["sensors.csv"] = f"cannot write {out / 'sensors.csv'}: {_reason(e)}"
 
-    study = spec.report.mesh_study is not None and main.status in COMPLETED and not outcome.write_errors
+    study = tables.report.mesh_study is not None and main.status in COMPLETED and not outcome.write_errors
     runs = _mesh_study(loaded, out, progress, outcome) if study else []
 
     info = _run_info(loaded, main.status, main.message, time.perf_counter() - start, runs)
@@ -293,7 +293,7 @@ def run_model_file(
         for name in ("model.toml", "run.json", "results.h5", "sensors.csv")
         if (out / name).is_file()
     ]
-    if report and spec.report.enabled and outcome.status != "interrupted" and not outcome.write_errors:
+    if report and tables.report.enabled and outcome.status != "interrupted" and not outcome.write_errors:
         from flexmbd.report.report import write_report
 
         try:

@@ -74,13 +74,13 @@ def _mesh_study(run_dir: Path, study: dict[str, Any]) -> tuple[dict[str, Simulat
 
 
 def _fatigue(
-    run_dir: Path, result: SimulationResult, spec: dict[str, Any], settings: dict[str, Any]
+    run_dir: Path, result: SimulationResult, fatigue: dict[str, Any], settings: dict[str, Any]
 ) -> tuple[dict[str, Any], list[Picture]]:
     """Damage along the beam, the hot spots and life, and the rainflow pictures of the hot spot's history."""
-    curve = parse_sn_curve(spec["sn"])
-    correction = parse_mean_stress(spec.get("mean_stress") or "none")
-    beam, ppe, method = spec["beam"], settings["points_per_element"], settings["stress_method"]
-    t_start, t_end = spec.get("t_start"), spec.get("t_end")
+    curve = parse_sn_curve(fatigue["sn"])
+    correction = parse_mean_stress(fatigue.get("mean_stress") or "none")
+    beam, ppe, method = fatigue["beam"], settings["points_per_element"], settings["stress_method"]
+    t_start, t_end = fatigue.get("t_start"), fatigue.get("t_end")
     assessment = assess_beam(
         result,
         beam,

@@ -135,7 +135,7 @@ class Study:
 
     path: Path
     model_path: Path
-    spec: StudyFile
+    tables: StudyFile
     cases: tuple[Case, ...]
 
 

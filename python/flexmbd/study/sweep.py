@@ -273,7 +273,7 @@ def run_study(
     try:
         if todo:
             with dask_client(scheduler, workers) as client:
-                model, collected = str(study.model_path), study.spec.collect
+                model, collected = str(study.model_path), study.tables.collect
                 futures: dict[Any, Case] = {}
 
                 def submit(case: Case) -> Any:
@@ -309,5 +309,5 @@ def run_study(
     if figures:
         from flexmbd.study.figures import write_study_figures
 
-        write_study_figures(table, list(study.spec.parameters), out / "figures")
+        write_study_figures(table, list(study.tables.parameters), out / "figures")
     return SweepOutcome(table, len(todo), len(study.cases) - len(todo), out)

@@ -59,7 +59,7 @@ impl Beam {
     pub fn nearest_point(&self, p: Vec2, q: &[f64]) -> (usize, f64) {
         let distance = |point: (usize, f64)| (self.position(point, q) - p).norm();
         let mut best = (0, 0.0);
-        for element in 0..self.elements.len() {
+        for element in 0..self.geometry.elements() {
             for k in 0..5 {
                 let point = (element, f64::from(k) / 4.0);
                 if distance(point) < distance(best) {
@@ -68,7 +68,7 @@ impl Beam {
             }
         }
         let (element, mut xi) = best;
-        let (e, l) = (self.element_coordinates(element, q), self.elements[element].length);
+        let (e, l) = (self.element_coordinates(element, q), self.geometry.element_length(element));
         for _ in 0..20 {
             let shape = HermiteShape::at(xi, l);
             let (d, rx, rxx) = (shape.position(&e) - p, shape.slope(&e), shape.second_derivative(&e));
@@ -84,6 +84,6 @@ impl Beam {
     /// Centre-line position r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m] at the point
     /// (element, ξ) for the coordinates q of the whole system.
     pub fn position(&self, (element, xi): (usize, f64), q: &[f64]) -> Vec2 {
-        HermiteShape::at(xi, self.elements[element].length).position(&self.element_coordinates(element, q))
+        HermiteShape::at(xi, self.geometry.element_length(element)).position(&self.element_coordinates(element, q))
     }
 }

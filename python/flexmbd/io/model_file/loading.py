@@ -37,14 +37,14 @@ if TYPE_CHECKING:
 
 # --- reading ------------------------------------------------------------------------------------------------------
 class LoadedModel:
-    """A read model file: ``data`` (the TOML document after overrides, as written), ``spec`` (its tables: the run's
+    """A read model file: ``data`` (the TOML document after overrides, as written), ``tables`` (its tables: the run's
     settings validated, in SI; the items' tables as written, read when the model is built), ``path`` and the
     overrides applied; ``build()`` makes the ``Model``, the core checking every item."""
 
     def __init__(
-        self, path: str, data: dict[str, Any], spec: ModelFile, overrides: list[str], lines: SourceLines
+        self, path: str, data: dict[str, Any], tables: ModelFile, overrides: list[str], lines: SourceLines
     ) -> None:
-        self.path, self.data, self.spec, self.overrides, self._lines = path, data, spec, overrides, lines
+        self.path, self.data, self.tables, self.overrides, self._lines = path, data, tables, overrides, lines
 
     def variant(self, override: str) -> LoadedModel:
         """This model with one more ``key=value`` override (e.g. another mesh)."""
@@ -54,7 +54,7 @@ class LoadedModel:
 
     def mesh_variant(self, elements: int) -> LoadedModel:
         """This model with the mesh study's beam meshed into ``elements`` elements."""
-        study = self.spec.report.mesh_study
+        study = self.tables.report.mesh_study
         assert study is not None, "the file defines no mesh study"
         return self.variant(f"beam.{study.beam}.elements={elements}")
 
@@ -64,10 +64,10 @@ class LoadedModel:
         problem."""
         model = self.build()
         try:
-            model.check_simulation(self.spec.solver.t_end, self.spec.solver.options(record_state=True))
+            model.check_simulation(self.tables.solver.t_end, self.tables.solver.options(record_state=True))
         except OptionsError as e:  # the core names the option
             raise self.error(("solver", *(e.option or "").split(".")), str(e)) from None
-        study = self.spec.report.mesh_study
+        study = self.tables.report.mesh_study
         if study is None:
             return model
         for n in study.elements:
@@ -104,16 +104,16 @@ class LoadedModel:
         in ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the studies, the tests and the
         documentation."""
         model = self.build() if model is None else model
-        options = self.spec.solver.options(record_state)
-        return model.simulate(self.spec.solver.t_end, options, progress=progress, results_file=results_file)
+        options = self.tables.solver.options(record_state)
+        return model.simulate(self.tables.solver.t_end, options, progress=progress, results_file=results_file)
 
     def build(self) -> Model:
         """The ``Model`` this file describes; the core's checks of each item raise ``ModelFileError`` at the field
         concerned."""
-        spec = self.spec
-        model = Model(gravity=spec.gravity)
+        tables = self.tables
+        model = Model(gravity=tables.gravity)
         sections = {}
-        for name, table in spec.section.items():
+        for name, table in tables.section.items():
             try:
                 sections[name] = section(table)
             except ModelError as e:
@@ -122,9 +122,9 @@ class LoadedModel:
                 raise self.error(
                     ("section", name), "the section is too large: its second moment of area overflows (> 1.8e308 m⁴)"
                 ) from None
-        materials = {name: table.material(name) for name, table in spec.material.items()}
+        materials = {name: table.material(name) for name, table in tables.material.items()}
         for kind in ITEMS:
-            for name, table in getattr(spec, kind).items():
+            for name, table in getattr(tables, kind).items():
                 try:
                     declare(model, kind, name, table, sections, materials)
                 except FileValueError as e:
@@ -136,7 +136,7 @@ class LoadedModel:
         try:
             system = model.assemble()
         except ModelError as e:  # the core names the item at fault
-            kinds = [k for k in COLLECTIONS if e.item is not None and e.item in getattr(spec, k)]
+            kinds = [k for k in COLLECTIONS if e.item is not None and e.item in getattr(tables, k)]
             if kinds:
                 raise self.error((kinds[0], str(e.item)), str(e)) from None
             raise ModelFileError(str(e), path=self.path) from None
@@ -145,7 +145,7 @@ class LoadedModel:
         return model
 
     def _check_run_settings(self, model: Model, columns: list[str]) -> None:
-        study = self.spec.report.mesh_study
+        study = self.tables.report.mesh_study
         if study is not None:
             if study.beam not in model.beams:
                 raise self.error(
@@ -157,21 +157,21 @@ class LoadedModel:
                     ("report", "mesh_study", "sensor"),
                     f"no sensor column named {shown(study.sensor)}; the model's sensor columns are {listed(columns)}",
                 )
-        fatigue = self.spec.fatigue
+        fatigue = self.tables.fatigue
         if fatigue is not None and fatigue.beam not in model.beams:
             raise self.error(
                 ("fatigue", "beam"), f"no beam named {shown(fatigue.beam)}; defined: {listed(model.beams)}"
             )
-        t_end = self.spec.solver.t_end
+        t_end = self.tables.solver.t_end
         if fatigue is not None and fatigue.t_start is not None and fatigue.t_start >= t_end:
             raise self.error(
                 ("fatigue", "t_start"), f"{fatigue.t_start} s is not before solver.t_end = {t_end} s: nothing to assess"
             )
-        times = self.spec.report.times or []
-        late = [t for t in times if t > self.spec.solver.t_end]
+        times = self.tables.report.times or []
+        late = [t for t in times if t > self.tables.solver.t_end]
         if late:
             raise self.error(
-                ("report", "times"), f"times {shown(late)} s lie after solver.t_end = {self.spec.solver.t_end} s"
+                ("report", "times"), f"times {shown(late)} s lie after solver.t_end = {self.tables.solver.t_end} s"
             )
 
 
@@ -227,7 +227,7 @@ def read_toml(path: str | Path, needs: str) -> tuple[str, dict[str, Any]]:
 
 def _validated(path: str, data: dict[str, Any], applied: list[str], lines: SourceLines) -> LoadedModel:
     try:
-        spec = ModelFile.model_validate(data)
+        tables = ModelFile.model_validate(data)
     except ValidationError as e:
         raise validation_error(e, path, lines, applied) from None
-    return LoadedModel(path, data, spec, applied, lines)
+    return LoadedModel(path, data, tables, applied, lines)

@@ -119,6 +119,8 @@ fn a_check_without_elements_reaches_the_builds_verdict() {
         json!({"contacts": [{"name": "c", "beam": "beam", "stiffness": 1e6,
             "obstacle": {"shape": "line", "at": {"ground": [0.0, -0.1]}}}]}),
         json!({"joints": [{"type": "revolute", "name": "pin", "a": marker(0.62), "b": {"ground": [0.62, 0.01]}}]}),
+        json!({"joints": [{"type": "sliding", "name": "slide", "at": {"ground": [0.55, 0.0]}, "beam": "beam"}]}),
+        json!({"joints": [{"type": "sliding", "name": "slide", "at": {"ground": [0.55, 0.2]}, "beam": "beam"}]}),
     ];
     for case in cases {
         let mut spec = rod_with(json!([]));
