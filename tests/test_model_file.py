@@ -235,7 +235,6 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
             'report.mesh_study={beam = "spring_strip", elements = [2], sensor = "tip_x"}',
             "field 'sensor.strip_stress.at.element', line 189: element = 3 is not allowed",
         ),
-        (SEED_FILE, "fatigue.t_start=0.5", "field 'fatigue.t_start': 0.5 s is not before solver.t_end = 0.002 s"),
         (
             SEED_FILE,
             'fatigue={beam = "FB", sn = "eurocode3:160e6", t_start = 0.001, t_end = 0.0005}',
@@ -249,7 +248,6 @@ def test_dt_larger_than_t_end_is_refused_by_check(tmp_path: Path):
         "min_step",
         "too_few_elements",
         "sensor_element",
-        "fatigue_after_the_run",
         "fatigue_window_reversed",
     ],
 )
@@ -322,13 +320,12 @@ def test_a_frequency_with_a_squared_angle_is_refused():
 # --- regressions: values echoed in messages, input that hung or crashed --------------------------------------------
 def test_a_huge_bad_value_is_echoed_cut_short():
     """A 1 MB bad value was echoed whole in the error message."""
-    for override in (
-        "material.steel.youngs_modulus=" + "x" * 1_000_000,
-        f"report.times=[{', '.join(['5'] * 200_000)}]",
-    ):
-        with pytest.raises(ModelFileError) as e:
-            load_model_file(SEED_FILE, [override]).prepare()
-        assert len(str(e.value)) < 600 and "…" in str(e.value), str(e.value)[:1000]
+    with pytest.raises(ModelFileError) as e:
+        load_model_file(SEED_FILE, ["material.steel.youngs_modulus=" + "x" * 1_000_000]).prepare()
+    assert len(str(e.value)) < 600 and "…" in str(e.value), str(e.value)[:1000]
+    with pytest.warns(fm.SettingsWarning) as caught:  # times after the run are left out, and said so briefly
+        load_model_file(SEED_FILE, [f"report.times=[{', '.join(['5'] * 200_000)}]"]).prepare()
+    assert len(str(caught[0].message)) < 600 and "…" in str(caught[0].message)
 
 
 def test_a_stress_fibre_outside_the_section_is_refused():
@@ -424,3 +421,19 @@ def test_a_line_break_in_a_value_or_key_stays_on_one_line(tmp_path: Path):
         with pytest.raises(ModelFileError) as e:
             load_model_file(where, overrides).build()
         assert "\n" not in str(e.value) and "'a\\nb'" in str(e.value), str(e.value)
+
+
+def test_a_short_trial_run_clips_the_settings_that_lie_beyond_it() -> None:
+    """``--set solver.t_end=0.2`` was refused for the report's times and the fatigue window of the full run; they
+    are now clipped to the run, with a ``SettingsWarning`` that says how."""
+    with pytest.warns(fm.SettingsWarning) as caught:
+        loaded = load_model_file(SEED_FILE, ["solver.t_end=0.25", "fatigue.t_start=1.5", "fatigue.t_end=3"])
+    said = " ".join(str(w.message) for w in caught)
+    assert "report.times [0.3, 0.4, 0.5, 0.6] s lie after solver.t_end = 0.25 s and are left out" in said
+    assert "fatigue.t_start = 1.5 s is not before solver.t_end = 0.25 s; the whole run is assessed" in said
+    assert loaded.tables.report.times == [0.1, 0.2] and loaded.tables.fatigue is not None
+    assert (loaded.tables.fatigue.t_start, loaded.tables.fatigue.t_end) == (None, None)
+    with pytest.warns(fm.SettingsWarning, match=r"fatigue.t_end = 3 s lies after solver.t_end = 0.25 s"):
+        load_model_file(
+            SEED_FILE, ["solver.t_end=0.25", "fatigue.t_start=0.1", "fatigue.t_end=3", "report.times=[0.1]"]
+        )

@@ -20,6 +20,7 @@ from flexmbd.errors import (
     QualityWarning,
     ResultsFileError,
     ResultsWriteError,
+    SettingsWarning,
     SolverError,
     UnfinishedRunWarning,
 )
@@ -81,6 +82,7 @@ __all__ = [
     "RigidBody",
     "Section",
     "Sensor",
+    "SettingsWarning",
     "SimulationResult",
     "SolverError",
     "SolverOptions",

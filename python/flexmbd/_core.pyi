@@ -86,6 +86,7 @@ class System:
         options: dict[str, Any],
         progress: Callable[[float], object] | None = None,
         on_outputs: Callable[[dict[str, Any]], object] | None = None,
+        start: NDArray[np.float64] | None = None,
     ) -> tuple[dict[str, Any], BaseException | None]: ...
 
 @final

@@ -105,6 +105,11 @@ class QualityWarning(UserWarning):
     """A completed run did not pass its own quality checks; the result may be inaccurate (see the message)."""
 
 
+class SettingsWarning(UserWarning):
+    """A run's setting was adapted to the run (a report time or a fatigue window beyond a shortened ``t_end``,
+    clipped to it); the message says which and how."""
+
+
 class ResultsFileError(FlexmbdError, ValueError):
     """A results file that cannot be read; the message names the file and what is wrong with it."""
 

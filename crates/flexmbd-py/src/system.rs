@@ -397,16 +397,19 @@ impl CompiledSystem {
     /// converged output in every case, and None or the exception the run ended with. About every
     /// 0.2 s of wall time the run checks for Ctrl-C, calls `progress(t)` if given, and passes the
     /// outputs added since the last call to `on_outputs(dict)` if given (the keys of the results).
-    #[pyo3(signature = (options, progress=None, on_outputs=None))]
+    /// With `start` (coordinates, one per degree of freedom) the run starts there at rest.
+    #[pyo3(signature = (options, progress=None, on_outputs=None, start=None))]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
         options: &Bound<'py, PyAny>,
         progress: Option<Py<PyAny>>,
         on_outputs: Option<Py<PyAny>>,
+        start: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<(Bound<'py, PyDict>, Option<PyErr>)> {
         guarded("simulate", || {
             let opts: DynamicOptions = self::options(options)?;
+            let start: Option<Vec<f64>> = start.map(|q| q.as_array().to_vec());
             let mut callback_error: Option<PyErr> = None;
             let mut delivered = 0usize;
             let system = &self.system;
@@ -443,7 +446,7 @@ impl CompiledSystem {
                         }
                     })
                 };
-                solver::simulate(system, &opts, &mut observer)
+                solver::simulate_from(system, &opts, start.as_deref(), &mut observer)
             });
             let raised = self.raised();
             let error = match status {

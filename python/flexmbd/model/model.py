@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from flexmbd import _core
-from flexmbd.errors import ModelError, QualityWarning, ResultsWriteError
+from flexmbd.errors import ModelError, OptionsError, QualityWarning, ResultsWriteError
 from flexmbd.io.results_writer import ResultsWriter
 from flexmbd.model.bodies import Bodies
 from flexmbd.model.connections import Connections
@@ -112,24 +112,27 @@ class Model(Bodies, Connections, Sensors):
         t_end: float,
         options: SolverOptions | None = None,
         *,
+        initial: StaticResult | None = None,
         progress: Callable[[float], None] | bool | None = None,
         results_file: str | Path | None = None,
     ) -> SimulationResult:
-        """Integrates from the initial state (released at rest unless velocities were given) to ``t_end`` [s] with
-        generalized-α. ``progress(t)`` is called about five times a second if given; ``progress=True`` shows a
-        progress bar (``flexmbd.progress``; in a terminal, and in Jupyter with ipywidgets) once the run has taken a
-        second. With ``results_file`` the
-        outputs are written to that HDF5 file while the run goes on (see ``flexmbd.io.results_file``). The GIL is
-        released during the run; Ctrl-C stops it and raises ``KeyboardInterrupt`` with ``.results``. A solver
-        failure raises ``SolverError`` with ``.results`` up to the last converged output; the results file then
-        holds the same outputs and says how the run ended."""
+        """Integrates from the initial state (released at rest unless velocities were given), or from the static
+        equilibrium ``initial`` at rest (``solve_static()``: a tensioned wire at its sag, a preloaded mechanism), to
+        ``t_end`` [s] with generalized-α. ``progress(t)`` is called about five times a second if given;
+        ``progress=True`` shows a progress bar (``flexmbd.progress``; in a terminal, and in Jupyter with ipywidgets)
+        once the run has taken a second. With ``results_file`` the outputs are written to that HDF5 file while the
+        run goes on (see ``flexmbd.io.results_file``). The GIL is released during the run; Ctrl-C stops it and
+        raises ``KeyboardInterrupt`` with ``.results``. A solver failure raises ``SolverError`` with ``.results``
+        up to the last converged output; the results file then holds the same outputs and says how the run
+        ended."""
+        start = _start(self, initial)
         spec = (options or SolverOptions()).to_spec(t_end)
         system = self.assemble()
         writer = ResultsWriter(results_file, self.to_dict(), system, spec) if results_file else None
         bars = ProgressBars()
         with bars.shown():
             update = bars("simulate", t_end) if progress is True else progress or None
-            raw, error = system.simulate(spec, update, writer.append if writer else None)
+            raw, error = system.simulate(spec, update, writer.append if writer else None, start)
         result = SimulationResult(self, system, raw)
         if writer:
             try:
@@ -149,3 +152,23 @@ class Model(Bodies, Connections, Sensors):
         for finding in result.warnings:
             warnings.warn(f"simulate: {finding}", QualityWarning, stacklevel=2)
         return result
+
+
+def _start(model: Model, initial: StaticResult | None) -> np.ndarray | None:
+    """The coordinates a run starts from at rest: those of the static equilibrium ``initial`` of ``model`` at
+    t = 0 (None: the model's initial state)."""
+    if initial is None:
+        return None
+    if not isinstance(initial, StaticResult) or initial.model is not model:
+        raise OptionsError(
+            f"initial = {type(initial).__name__}: a run starts from a static equilibrium of the same model "
+            "(model.solve_static())",
+            option="initial",
+        )
+    if initial.time != 0.0:
+        raise OptionsError(
+            f"initial: the static equilibrium is at t = {initial.time:g} s; a run starts at t = 0, so it starts from "
+            "the equilibrium at t = 0 (StaticOptions(time=0))",
+            option="initial",
+        )
+    return np.asarray(initial.coordinates, dtype=float)

@@ -195,13 +195,14 @@ impl<'a> Integrator<'a> {
         factorized
     }
 
-    /// Consistent initial state: positions and velocities projected onto the constraints
+    /// Consistent initial state from the model's initial coordinates and velocities, or from the
+    /// coordinates `start` at rest: positions and velocities projected onto the constraints
     /// (smallest M-norm correction), then [M Φ_qᵀ; Φ_q 0][q̈; λ] = [Q_e − f; −(Φ_q q̇)_q q̇ − Φ_tt].
-    pub(super) fn initial_state(&mut self) -> Result<State> {
+    pub(super) fn initial_state(&mut self, start: Option<&[f64]>) -> Result<State> {
         let s = self.system;
         let (n, m) = (s.ndof, s.ncon);
-        let mut q = s.q0.clone();
-        let mut v = s.v0.clone();
+        let mut q = start.map_or_else(|| s.q0.clone(), <[f64]>::to_vec);
+        let mut v = if start.is_some() { vec![0.0; n] } else { s.v0.clone() };
         let lambda0 = vec![0.0; m];
         let mass_only = MatrixCoefficients {
             mass: 1.0,

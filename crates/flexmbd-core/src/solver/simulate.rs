@@ -63,6 +63,20 @@ fn next_step(t: f64, output_time: f64, h_nominal: f64, controlled: bool) -> (f64
     }
 }
 
+/// `start` holds one finite number per coordinate of `system`.
+fn check_start(system: &System, start: Option<&[f64]>) -> Result<()> {
+    match start {
+        Some(q) if q.len() != system.ndof => Err(Error::options(
+            "initial",
+            format!("the start has {} coordinates; this model has {}", q.len(), system.ndof),
+        )),
+        Some(q) if !q.iter().all(|x| x.is_finite()) => {
+            Err(Error::options("initial", "the start's coordinates must be finite"))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Integrates from the initial state to `opts.t_end`.
 ///
 /// `observer(t, results)` is called after every step with the outputs so far and stops the run (as
@@ -73,13 +87,24 @@ pub fn simulate(
     opts: &DynamicOptions,
     observer: &mut dyn FnMut(f64, &Results) -> bool,
 ) -> (Results, Result<()>) {
+    simulate_from(system, opts, None, observer)
+}
+
+/// Integrates as [`simulate`] does, from the coordinates `start` at rest (a static equilibrium,
+/// [`super::solve_static`]) instead of the model's initial state when given.
+pub fn simulate_from(
+    system: &System,
+    opts: &DynamicOptions,
+    start: Option<&[f64]>,
+    observer: &mut dyn FnMut(f64, &Results) -> bool,
+) -> (Results, Result<()>) {
     let state_bytes = 8.0 * (3 * system.ndof + system.ncon) as f64;
     let mut recorder = Recorder::new(system, opts.record_state, opts.kept_state_interval(state_bytes));
-    if let Err(e) = check_run(system, opts) {
+    if let Err(e) = check_run(system, opts).and_then(|()| check_start(system, start)) {
         return (recorder.results, Err(e));
     }
     let mut integrator = Integrator::new(system, opts);
-    let mut state = match integrator.initial_state() {
+    let mut state = match integrator.initial_state(start) {
         Ok(s) => s,
         Err(e) => return (recorder.results, Err(e)),
     };

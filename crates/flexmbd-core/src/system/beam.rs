@@ -68,7 +68,10 @@ impl Beam {
             }
         }
         let (element, mut xi) = best;
-        let (e, l) = (self.element_coordinates(element, q), self.geometry.element_length(element));
+        let (e, l) = (
+            self.element_coordinates(element, q),
+            self.geometry.element_length(element),
+        );
         for _ in 0..20 {
             let shape = HermiteShape::at(xi, l);
             let (d, rx, rxx) = (shape.position(&e) - p, shape.slope(&e), shape.second_derivative(&e));

@@ -8,6 +8,7 @@ import re
 import sys
 import tomllib
 import typing
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -16,14 +17,14 @@ from pydantic import (
     ValidationError,
 )
 
-from flexmbd.errors import ModelError, ModelFileError, OptionsError
+from flexmbd.errors import ModelError, ModelFileError, OptionsError, SettingsWarning
 from flexmbd.io.model_file.fields import COLLECTIONS, listed, override_field
 from flexmbd.io.model_file.items import ITEMS, declare
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
 from flexmbd.io.model_file.schema import table_fields
 from flexmbd.io.model_file.sections import section
-from flexmbd.io.model_file.settings import ModelFile
+from flexmbd.io.model_file.settings import ModelFile, clipped_to_the_run
 from flexmbd.model.description import FieldPath, FileValueError
 from flexmbd.model.model import Model
 from flexmbd.units import (
@@ -50,7 +51,7 @@ class LoadedModel:
         """This model with one more ``key=value`` override (e.g. another mesh)."""
         data = copy.deepcopy(self.data)
         applied = apply_override(data, override, self.path)
-        return _validated(self.path, data, [*self.overrides, applied], self._lines)
+        return _validated(self.path, data, [*self.overrides, applied], self._lines, said=True)
 
     def mesh_variant(self, elements: int) -> LoadedModel:
         """This model with the mesh study's beam meshed into ``elements`` elements."""
@@ -100,12 +101,15 @@ class LoadedModel:
         results_file: str | Path | None = None,
     ) -> SimulationResult:
         """The run the file describes: its model (``model`` if it was built already) simulated to ``[solver] t_end``
-        [s] with its solver settings, the full state kept if ``record_state``; ``progress`` and ``results_file`` as
-        in ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the studies, the tests and the
+        [s] with its solver settings, from the model as drawn or (``[solver] start = "static"``) from its static
+        equilibrium at t = 0, the full state kept if ``record_state``; ``progress`` and ``results_file`` as in
+        ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the studies, the tests and the
         documentation."""
         model = self.build() if model is None else model
-        options = self.tables.solver.options(record_state)
-        return model.simulate(self.tables.solver.t_end, options, progress=progress, results_file=results_file)
+        solver = self.tables.solver
+        initial = model.solve_static() if solver.start == "static" else None
+        options = solver.options(record_state)
+        return model.simulate(solver.t_end, options, initial=initial, progress=progress, results_file=results_file)
 
     def build(self) -> Model:
         """The ``Model`` this file describes; the core's checks of each item raise ``ModelFileError`` at the field
@@ -162,17 +166,6 @@ class LoadedModel:
             raise self.error(
                 ("fatigue", "beam"), f"no beam named {shown(fatigue.beam)}; defined: {listed(model.beams)}"
             )
-        t_end = self.tables.solver.t_end
-        if fatigue is not None and fatigue.t_start is not None and fatigue.t_start >= t_end:
-            raise self.error(
-                ("fatigue", "t_start"), f"{fatigue.t_start} s is not before solver.t_end = {t_end} s: nothing to assess"
-            )
-        times = self.tables.report.times or []
-        late = [t for t in times if t > self.tables.solver.t_end]
-        if late:
-            raise self.error(
-                ("report", "times"), f"times {shown(late)} s lie after solver.t_end = {self.tables.solver.t_end} s"
-            )
 
 
 def _in_file_terms(reason: str, kind: str, table: dict[str, Any], path: FieldPath) -> str:
@@ -225,9 +218,15 @@ def read_toml(path: str | Path, needs: str) -> tuple[str, dict[str, Any]]:
         raise ModelFileError(f"not valid TOML: a number has more than {limit} digits", path=name, line=line) from None
 
 
-def _validated(path: str, data: dict[str, Any], applied: list[str], lines: SourceLines) -> LoadedModel:
+def _validated(
+    path: str, data: dict[str, Any], applied: list[str], lines: SourceLines, said: bool = False
+) -> LoadedModel:
+    """The model file's tables validated and clipped to the run, with a ``SettingsWarning`` for each clipped
+    setting unless it was ``said`` already (a variant of a loaded file)."""
     try:
-        tables = ModelFile.model_validate(data)
+        tables, notes = clipped_to_the_run(ModelFile.model_validate(data))
     except ValidationError as e:
         raise validation_error(e, path, lines, applied) from None
+    for note in [] if said else notes:
+        warnings.warn(f"{path}: {note}", SettingsWarning, stacklevel=3)
     return LoadedModel(path, data, tables, applied, lines)

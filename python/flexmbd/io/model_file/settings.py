@@ -3,7 +3,7 @@ solver's defaults and ranges are the core's."""
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from annotated_types import Ge, Gt, Le, Lt
 from pydantic import (
@@ -55,6 +55,11 @@ class SolverTable(Table):
     min_step: PositiveTime | None = _DYNAMIC["min_step"]
     linear_solver: LinearSolver = _DYNAMIC["linear_solver"]
     newton: NewtonTable = NewtonTable()
+    start: Literal["initial", "static"] = Field(
+        "initial",
+        description='where the run starts: "initial", the model as drawn (at rest unless velocities are given), or '
+        '"static", its static equilibrium at t = 0 (solve_static with its default load steps), at rest',
+    )
 
     @field_validator("dt", "output_interval")
     @classmethod
@@ -188,3 +193,31 @@ class ModelFile(Table):
     solver: SolverTable
     report: ReportTable = ReportTable()
     fatigue: FatigueTable | None = None
+
+
+def clipped_to_the_run(tables: ModelFile) -> tuple[ModelFile, list[str]]:
+    """``tables`` with the settings that lie beyond the run's ``t_end`` clipped to it (report times after it left
+    out, a fatigue window's end brought back to it, a fatigue window that starts after it widened to the whole
+    run), and what was changed: a short trial run (``--set solver.t_end=0.2``) is not refused for them."""
+    t_end, notes = tables.solver.t_end, []
+    report, fatigue = tables.report, tables.fatigue
+    late = [t for t in report.times or [] if t > t_end]
+    if late:
+        kept = [t for t in report.times or [] if t <= t_end] or None
+        notes.append(
+            f"report.times {shown(late)} s lie after solver.t_end = {t_end:g} s and are left out"
+            + ("" if kept else "; the report shows 6 evenly spaced times")
+        )
+        report = report.model_copy(update={"times": kept})
+    if fatigue is not None and fatigue.t_start is not None and fatigue.t_start >= t_end:
+        notes.append(
+            f"fatigue.t_start = {fatigue.t_start:g} s is not before solver.t_end = {t_end:g} s; the whole run is "
+            "assessed"
+        )
+        fatigue = fatigue.model_copy(update={"t_start": None, "t_end": None})
+    if fatigue is not None and fatigue.t_end is not None and fatigue.t_end > t_end:
+        notes.append(
+            f"fatigue.t_end = {fatigue.t_end:g} s lies after solver.t_end = {t_end:g} s and is brought back to it"
+        )
+        fatigue = fatigue.model_copy(update={"t_end": None})
+    return tables.model_copy(update={"report": report, "fatigue": fatigue}), notes

@@ -1,0 +1,66 @@
+"""Runs that start from a static equilibrium (``simulate(initial=model.solve_static())``, ``[solver] start =
+"static"``): a tensioned wire started at its sag stays there, where started straight it rings with the sag's
+amplitude. The sag is checked against the taut string's wL²/(8T)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import flexmbd as fm
+import numpy as np
+import pytest
+from flexmbd.io.model_file import load_model_file
+
+ROOT = Path(__file__).resolve().parents[1]
+LENGTH, DIAMETER, TENSION, ELEMENTS = 6.0, 0.01, 20e3, 24
+STEEL = fm.Material(youngs_modulus=210e9, density=7850.0, name="steel")
+
+
+def wire() -> fm.Model:
+    """A steel wire of 10 mm pinned at both ends under 20 kN (its mesh pre-strained by T/EA), sagging under its
+    weight, with a position sensor at mid-span."""
+    section = fm.circular_section(DIAMETER)
+    model = fm.Model()
+    prestrain = TENSION / (STEEL.youngs_modulus * section.area)
+    model.add_beam("wire", [(0.0, 0.0), (LENGTH, 0.0)], ELEMENTS, section, STEEL, prestrain=prestrain)
+    model.add_pin_to_ground("left", fm.BeamPoint("wire", 0.0))
+    model.add_pin_to_ground("right", fm.BeamPoint("wire", LENGTH))
+    model.add_sensor("mid", "position", fm.BeamPoint("wire", LENGTH / 2))
+    return model
+
+
+def test_a_wire_started_from_its_static_sag_stays_at_it_and_started_straight_rings() -> None:
+    """``simulate`` could not start from ``solve_static``'s result: a user ramped the weight in by hand and the
+    wire rang with 11 mm peak to peak under the pantograph. Started at its sag, the mid-span stays within 1e-6 of
+    the sag over 1 s; started straight, it swings by about twice the sag."""
+    model = wire()
+    static = model.solve_static()
+    weight = STEEL.density * fm.circular_section(DIAMETER).area * 9.81
+    options = fm.SolverOptions(dt=1e-3, output_interval=1e-2)
+    from_rest = model.simulate(1.0, options, initial=static)
+    y0 = from_rest.sensors["mid_y"][0]
+    assert -y0 == pytest.approx(weight * LENGTH**2 / (8 * TENSION), rel=2e-3)
+    assert np.abs(from_rest.sensors["mid_y"] - y0).max() <= 1e-6 * abs(y0)
+    straight = model.simulate(1.0, options)
+    assert np.ptp(straight.sensors["mid_y"]) > 1.5 * abs(y0)
+
+
+def test_a_run_starts_only_from_an_equilibrium_of_its_own_model_at_t_0() -> None:
+    model, other = wire(), wire()
+    with pytest.raises(fm.OptionsError, match="static equilibrium of the same model") as e:
+        model.simulate(0.01, initial=other.solve_static())
+    assert e.value.option == "initial"
+    with pytest.raises(fm.OptionsError, match=r"t = 0\.5 s; a run starts at t = 0"):
+        model.simulate(0.01, initial=model.solve_static(fm.StaticOptions(time=0.5)))
+
+
+def test_a_model_file_starts_from_its_static_equilibrium_when_its_solver_says_so(tmp_path: Path) -> None:
+    """``[solver] start = "static"``: the seed model's wire released from its static deflection under the tip
+    mass stays there (no load changes after t = 0)."""
+    seed = ROOT / "examples" / "seed" / "seed.toml"
+    loaded = load_model_file(seed, ["solver.t_end=0.05", 'solver.start="static"', "solver.dt=1e-3"])
+    result = loaded.simulate(record_state=False)
+    tip = result.sensors["tip_y"]
+    assert tip[0] < -0.01 and np.abs(tip - tip[0]).max() <= 1e-6 * abs(tip[0])
+    with pytest.raises(fm.ModelFileError, match=r"solver\.start"):
+        load_model_file(seed, ['solver.start="equilibrium"'])
