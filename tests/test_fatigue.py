@@ -425,3 +425,20 @@ def test_cli_assesses_a_window(tmp_path) -> None:
     bad = CliRunner().invoke(app, ["fatigue", str(path), "--sn", "eurocode3:71e6", "--from", "1"])
     assert bad.exit_code == 2 and "t_start = 1 s must be less than t_end = 0.3 s" in bad.output
     assert "Traceback" not in bad.output
+
+
+def test_an_sn_curve_is_given_as_a_stress_at_a_number_of_cycles_and_its_slope() -> None:
+    """S–N curves could not be entered as a point of the curve (``basquin:300 MPa@1e3,-0.1``), the way data sheets
+    give them; the point and the slope now define it: Basquin σ_a = σ_f′(2N)^b through σ_a at N, and the single
+    slope Δσ^m N = const through Δσ at N."""
+    basquin = fatigue.parse_sn_curve("basquin:300 MPa@1e3,-0.1")
+    assert basquin.cycles_to_failure(600e6) == pytest.approx(1e3, rel=1e-12)  # the range of a 300 MPa amplitude
+    assert basquin.cycles_to_failure(2 * 300e6 * 2**-0.1) == pytest.approx(2e3, rel=1e-12)  # (2N)^b at twice N
+    single = fatigue.parse_sn_curve("range:100 MPa@2e6,3")
+    assert single.cycles_to_failure(100e6) == pytest.approx(2e6, rel=1e-12)
+    assert single.cycles_to_failure(200e6) == pytest.approx(2e6 / 8, rel=1e-12)
+    assert fatigue.parse_sn_curve("range:71 MPa@2e6,3").cycles_to_failure(150e6) == pytest.approx(
+        fatigue.SNCurve.eurocode3(71e6).cycles_to_failure(150e6), rel=1e-12
+    )  # Eurocode 3's curve above its knee
+    with pytest.raises(fatigue.FatigueInputError, match="'eurocode3' takes no point STRESS@CYCLES"):
+        fatigue.parse_sn_curve("eurocode3:71 MPa@2e6")

@@ -81,11 +81,34 @@ _NUMBER = r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
 _FACTOR = r"[^\W\d_]+(?: *(?:\*\*|\^) *[+-]?[0-9]{1,2})?"
 _TOKEN = re.compile(rf" *(?P<number>{_NUMBER}) *(?P<unit>{_FACTOR}(?: *[*/] *{_FACTOR})*)? *")
 
+
 # Curve name → (constructor, its parameters as (name, dimension), an example).
+def _basquin_through(amplitude: float, cycles: float, b: float) -> SNCurve:
+    """Basquin's σ_a = σ_f′ (2N)^b through the stress amplitude σ_a at N cycles."""
+    if not cycles > 0:
+        raise FatigueInputError(f"the cycles of the basquin curve's point are {cycles:g}; they must be > 0")
+    return SNCurve.basquin(amplitude / (2.0 * cycles) ** b, b)
+
+
+def _range_through(stress_range: float, cycles: float, m: float) -> SNCurve:
+    """The single slope Δσ^m N = const through the stress range Δσ at N cycles."""
+    return SNCurve.piecewise(stress_range, cycles, [m], [])
+
+
 _CURVES: dict[str, tuple[Any, tuple[tuple[str, Dimension], ...], str]] = {
     "eurocode3": (SNCurve.eurocode3, (("detail category", PRESSURE),), "eurocode3:71 MPa"),
     "iiw": (SNCurve.iiw_steel, (("FAT class", PRESSURE),), "iiw:90 MPa"),
     "basquin": (SNCurve.basquin, (("sigma_f", PRESSURE), ("exponent b", DIMENSIONLESS)), "basquin:900 MPa,-0.09"),
+    "basquin@": (
+        _basquin_through,
+        (("amplitude", PRESSURE), ("cycles", DIMENSIONLESS), ("exponent b", DIMENSIONLESS)),
+        "basquin:300 MPa@1e3,-0.1",
+    ),
+    "range@": (
+        _range_through,
+        (("range", PRESSURE), ("cycles", DIMENSIONLESS), ("slope m", DIMENSIONLESS)),
+        "range:100 MPa@2e6,3",
+    ),
     "haibach": (
         SNCurve.haibach,
         (("range", PRESSURE), ("cycles", DIMENSIONLESS), ("slope m", DIMENSIONLESS), ("knee cycles", DIMENSIONLESS)),
@@ -120,10 +143,11 @@ def _value(text: str, dimension: Dimension, what: str) -> float:
 
 
 def parse_sn_curve(text: str) -> SNCurve:
-    """An S–N curve from its short text form: ``eurocode3:DETAIL_CATEGORY``, ``iiw:FAT``, ``basquin:SIGMA_F,B``,
-    ``haibach:RANGE,CYCLES,M,KNEE``; an optional ``;cutoff=RANGE`` or ``;limit=CYCLES`` may follow. A stress is a
-    plain number in Pa or a number with its unit (``eurocode3:71 MPa``). ``FatigueInputError`` (a ``ValueError``)
-    says what is wrong and what is allowed.
+    """An S–N curve from its short text form: ``eurocode3:DETAIL_CATEGORY``, ``iiw:FAT``, ``basquin:SIGMA_F,B``
+    or through a stress amplitude at N cycles ``basquin:AMPLITUDE@N,B``, a single slope through a stress range at
+    N cycles ``range:RANGE@N,M``, ``haibach:RANGE,CYCLES,M,KNEE``; an optional ``;cutoff=RANGE`` or
+    ``;limit=CYCLES`` may follow. A stress is a plain number in Pa or a number with its unit
+    (``eurocode3:71 MPa``). ``FatigueInputError`` (a ``ValueError``) says what is wrong and what is allowed.
 
     Examples
     --------
@@ -138,17 +162,24 @@ def parse_sn_curve(text: str) -> SNCurve:
     head, *options = text.split(";")
     kind, _, args = head.partition(":")
     kind = kind.strip()
+    if "@" in args or kind == "range":  # a point of the curve: AMPLITUDE@CYCLES (basquin) or RANGE@CYCLES
+        kind, args = f"{kind}@", args.replace("@", ",", 1)
     if kind not in _CURVES:
         examples = ", ".join(repr(example) for _, _, example in _CURVES.values())
+        if kind.endswith("@") and kind[:-1] in _CURVES:
+            raise FatigueInputError(f"'{kind[:-1]}' takes no point STRESS@CYCLES; use one of {examples}")
         raise FatigueInputError(f"unknown S–N curve {shown(kind)}; use one of {examples}")
     make, parameters, example = _CURVES[kind]
     values = args.split(",") if args.strip() else []
     if len(values) != len(parameters):
         names = ", ".join(name for name, _ in parameters)
         raise FatigueInputError(
-            f"'{kind}' takes {len(parameters)} value(s) ({names}), got {len(values)}; write e.g. '{example}'"
+            f"'{kind.rstrip('@')}' takes {len(parameters)} value(s) ({names}), got {len(values)}; write e.g. "
+            f"'{example}'"
         )
-    numbers = [_value(v, dim, f"the {kind} {name}") for v, (name, dim) in zip(values, parameters, strict=True)]
+    numbers = [
+        _value(v, dim, f"the {kind.rstrip('@')} {name}") for v, (name, dim) in zip(values, parameters, strict=True)
+    ]
     try:
         curve: SNCurve = make(*numbers)
     except FatigueInputError as e:
