@@ -399,3 +399,21 @@ def test_a_small_deflection_is_drawn_stretched_and_a_large_one_to_scale(tmp_path
     _, xy = result.centre_line("FB", 4)
     assert figures.drawn_to_scale(xy.reshape(-1, 2))
     assert figures.deformed_shapes(result, tmp_path / "shapes.png").stat().st_size > 10_000
+
+
+def test_the_damage_figure_shows_the_decades_that_matter(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The damage axis ran down to 1e-50 (the least damaged point), squeezing the hot spots into its top; it now
+    spans six decades below the largest damage."""
+    import dataclasses
+
+    import matplotlib.axes
+
+    result = seed_model(4).simulate(0.05, fm.SolverOptions(dt=1e-3))
+    assessed = fm.fatigue.assess_beam(result, "FB", fm.fatigue.SNCurve.eurocode3(71e6))
+    points = len(assessed.arc_length)  # damage from 1e-50 at the free end to 1e-3 at the clamp
+    assessed = dataclasses.replace(assessed, damage=np.repeat(np.geomspace(1e-3, 1e-50, points)[:, None], 2, axis=1))
+    limits: list[tuple[float, float]] = []
+    set_ylim = matplotlib.axes.Axes.set_ylim
+    monkeypatch.setattr(matplotlib.axes.Axes, "set_ylim", lambda ax, *a, **k: limits.append(a) or set_ylim(ax, *a, **k))
+    figures.fatigue_damage_along(assessed, tmp_path / "damage.png")
+    assert (1e-3 * 1e-6, 1e-3 * 2.0) in limits

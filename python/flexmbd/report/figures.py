@@ -376,6 +376,11 @@ def motion_animation(
     return path
 
 
+DAMAGE_DECADES = 1e-6
+"""The damage figure shows six decades below the largest damage: a point a million times less damaged than the hot
+spot does not matter for the life."""
+
+
 def fatigue_damage_along(fatigue: BeamFatigue, path: str | Path) -> Path:
     """Palmgren–Miner damage per repeat of the history [–] against arc length s [m], top and bottom fibre."""
     fig, (ax,) = _figure()
@@ -383,6 +388,8 @@ def fatigue_damage_along(fatigue: BeamFatigue, path: str | Path) -> Path:
         ax.plot(fatigue.arc_length, fatigue.damage[:, k], lw=1.2, marker=".", label=f"{fibre} fibre")
     if (fatigue.damage > 0).any():
         ax.set_yscale("log")
+        top = float(fatigue.damage.max())
+        ax.set_ylim(top * DAMAGE_DECADES, top * 2.0)  # the decades that matter, not down to the smallest damage
     ax.set(xlabel=f"arc length s of {fatigue.beam} [m]", ylabel="damage per repeat", title="fatigue damage")
     ax.grid(alpha=0.3, which="both")
     ax.legend()
