@@ -176,3 +176,15 @@ def test_follower_tension_with_tip_moment_loops_as_the_exact_solution() -> None:
     assert math.degrees(tip_angle) == pytest.approx(227.08, abs=0.01)  # the reference itself loops
     assert turned == pytest.approx(math.degrees(tip_angle), abs=0.01)
     assert error < 2e-5
+
+
+def test_a_static_failure_names_no_time_step() -> None:
+    """A static solve that failed said "… with step size h = 6.1e-5 s", a step statics does not take."""
+    model = fm.Model()
+    model.add_beam(
+        "free", [(0.0, 0.0), (1.0, 0.0)], 2, fm.circular_section(0.01), fm.Material(youngs_modulus=2e11, density=7850.0)
+    )
+    with pytest.raises(fm.SolverError) as e:
+        model.solve_static()
+    assert "step size" not in str(e.value) and e.value.step is None
+    assert "static equilibrium not found" in str(e.value)

@@ -83,8 +83,9 @@ class OptionsError(FlexmbdError, ValueError):
 
 
 class SolverError(FlexmbdError, RuntimeError):
-    """The solver could not continue: at ``time`` [s] with step size ``step`` [s]; ``residual`` is the last residual
-    norm (NaN where none applies). Raised by ``Model.simulate`` with ``.results``."""
+    """The solver could not continue: at ``time`` [s] with step size ``step`` [s] (None for a static or modal
+    solution, which takes no time steps); ``residual`` is the last residual norm (NaN where none applies). Raised by
+    ``Model.simulate`` with ``.results``, and by ``solve_static`` and ``modal``."""
 
     def __init__(
         self, message: str, *, time: float | None = None, step: float | None = None, residual: float | None = None

@@ -25,12 +25,12 @@ pub enum Error {
     },
     /// The solver could not continue: `message` names the criterion that failed and its value;
     /// `residual` is the last residual norm (NaN where none applies).
-    #[error("solver failed at t = {time:.6e} s with step size h = {step:.3e} s: {message}")]
+    #[error("solver failed at t = {time:.6e} s{}: {message}", step.map_or_else(String::new, |h| format!(" with step size h = {h:.3e} s")))]
     Solver {
         /// Time t at which the solver failed [s].
         time: f64,
-        /// Step size h of the failed step [s].
-        step: f64,
+        /// Step size h of the failed step [s] (None for a static or modal solution).
+        step: Option<f64>,
         /// Last residual norm (NaN where none applies).
         residual: f64,
         /// The criterion that failed and its value.

@@ -212,7 +212,7 @@ impl<'a> Integrator<'a> {
         let fail = |what: &str| {
             Error::Solver {
             time: 0.0,
-            step: self.opts.dt,
+            step: Some(self.opts.dt),
             residual: f64::NAN,
             message: format!(
                 "{what}: the matrix [M Φ_qᵀ; Φ_q 0] is singular (redundant constraints, a body without mass, or a body without inertia that is free to turn)"

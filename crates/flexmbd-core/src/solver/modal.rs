@@ -62,7 +62,7 @@ pub fn modal_analysis(system: &System, q: &[f64], lambda: &[f64], n_modes: usize
     let (c, _) = dense_blocks(system, q, lambda, damping);
     let failure = |what: &str| Error::Solver {
         time: 0.0,
-        step: 0.0,
+        step: None,
         residual: f64::NAN,
         message: format!("modal analysis: {what}"),
     };

@@ -198,7 +198,7 @@ pub fn simulate_from(
                 if let Err(message) = watch.observe(state.t, &e, phi) {
                     break Err(Error::Solver {
                         time: state.t,
-                        step: h,
+                        step: Some(h),
                         residual: f64::NAN,
                         message,
                     });
@@ -237,7 +237,7 @@ pub fn simulate_from(
             if h_nominal < min_step {
                 break Err(Error::Solver {
                     time: state.t,
-                    step: h,
+                    step: Some(h),
                     residual: integrator.last_residual,
                     message: format!(
                         "Newton's method did not converge within {} iterations ({}), and the step cannot be halved below min_step = {min_step:.3e} s",

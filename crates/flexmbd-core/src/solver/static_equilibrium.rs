@@ -90,7 +90,7 @@ pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolut
                 if ds < opts.min_load_increment {
                     return Err(Error::Solver {
                         time: opts.time,
-                        step: ds,
+                        step: None,
                         residual,
                         message: format!(
                             "static equilibrium not found: Newton did not converge within {} iterations at load factor {:.4} (last residual norm {residual:.3e}) even with load increment {:.2e}; the structure may be unstable or unconstrained",
