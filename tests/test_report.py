@@ -417,3 +417,17 @@ def test_the_damage_figure_shows_the_decades_that_matter(tmp_path: Path, monkeyp
     monkeypatch.setattr(matplotlib.axes.Axes, "set_ylim", lambda ax, *a, **k: limits.append(a) or set_ylim(ax, *a, **k))
     figures.fatigue_damage_along(assessed, tmp_path / "damage.png")
     assert (1e-3 * 1e-6, 1e-3 * 2.0) in limits
+
+
+def test_the_mesh_error_indicator_comes_with_its_advice() -> None:
+    """The report gave the mesh-error indicator (8.8 %) without saying what to do; it now names the elements above
+    5 % of the beam's largest stress to refine, or says that the mesh resolves the stress."""
+    from flexmbd.report.html import _refine
+    from flexmbd.report.summary import mesh_error
+
+    assert _refine([0, 1, 2, 5]) == "refine elements 0–2, 5 (above 5 % of max |σ|), e.g. twice as many elements there"
+    assert _refine([]) == "every element below 5 % of max |σ|: the mesh resolves the stress"
+    coarse = mesh_error(seed_model(2).simulate(0.2, fm.SolverOptions(dt=1e-3)), 5)["FB"]
+    fine = mesh_error(seed_model(16).simulate(0.2, fm.SolverOptions(dt=1e-3)), 5)["FB"]
+    assert coarse["relative"] > 0.05 and coarse["refine"] and coarse["element"] in coarse["refine"]
+    assert fine["relative"] < coarse["relative"]

@@ -14,6 +14,7 @@ from flexmbd import _core
 from flexmbd.io.results_format import UNFINISHED
 from flexmbd.model.model import Model
 from flexmbd.report import figures
+from flexmbd.report.summary import REFINE_SHARE
 
 STYLE = """
 body { font-family: system-ui, sans-serif; max-width: 62rem; margin: 2rem auto; padding: 0 1rem; color: #222; }
@@ -192,7 +193,7 @@ def numbers_section(numbers: dict[str, Any]) -> str:
             (
                 f"mesh-error indicator of {beam} (|equilibrium − curvature stress|)",
                 f"{e['largest'] * 1e-6:.6g} MPa ({100 * e['relative']:.3g} % of max |σ|)",
-                f"element {e['element']}",
+                f"element {e['element']}; " + _refine(e.get("refine", [])),
             )
         )
     if numbers["max_tip_deflection"]:
@@ -305,3 +306,18 @@ def fatigue_section(summary: dict[str, Any]) -> str:
         ((h["damage"], h["arc_length"], h["element"], h["fibre"]) for h in summary["hot_spots"][:5]),
     )
     return f"<h2>Fatigue of {escape(summary['beam'])}</h2>\n{text}{hot}"
+
+
+def _refine(elements: list[int]) -> str:
+    """The advice of the mesh-error indicator: the elements above its share of the beam's largest stress."""
+    share = f"{100 * REFINE_SHARE:g} % of max |σ|"
+    if not elements:
+        return f"every element below {share}: the mesh resolves the stress"
+    runs: list[list[int]] = []
+    for e in elements:
+        if runs and e == runs[-1][-1] + 1:
+            runs[-1].append(e)
+        else:
+            runs.append([e])
+    listed = ", ".join(f"{r[0]}" if len(r) == 1 else f"{r[0]}–{r[-1]}" for r in runs)
+    return f"refine elements {listed} (above {share}), e.g. twice as many elements there"

@@ -102,10 +102,15 @@ def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str
     }
 
 
+REFINE_SHARE = 0.05
+"""The share of a beam's largest |σ| above which an element's mesh-error indicator asks for a finer mesh there."""
+
+
 def mesh_error(result: SimulationResult, points_per_element: int) -> dict[str, Any]:
     """Per beam, the mesh-error indicator (``stress_mesh_error``: the largest difference between the stress from
-    equilibrium and the curvature stress) of every element [Pa], its largest value, where, and its ratio to the
-    beam's largest |σ| from equilibrium."""
+    equilibrium and the curvature stress) of every element [Pa], its largest value, where, its ratio to the
+    beam's largest |σ| from equilibrium, and the elements to refine (``refine``: those above ``REFINE_SHARE`` of
+    it)."""
     out = {}
     for beam in result.model.beams:
         per_element = result.stress_mesh_error(beam, points_per_element)
@@ -116,6 +121,7 @@ def mesh_error(result: SimulationResult, points_per_element: int) -> dict[str, A
             "largest": float(per_element[k]),
             "element": k,
             "relative": float(per_element[k] / peak) if peak > 0 else 0.0,
+            "refine": [int(e) for e in np.flatnonzero(per_element > REFINE_SHARE * peak)] if peak > 0 else [],
         }
     return out
 
