@@ -442,3 +442,21 @@ def test_an_sn_curve_is_given_as_a_stress_at_a_number_of_cycles_and_its_slope() 
     )  # Eurocode 3's curve above its knee
     with pytest.raises(fatigue.FatigueInputError, match="'eurocode3' takes no point STRESS@CYCLES"):
         fatigue.parse_sn_curve("eurocode3:71 MPa@2e6")
+
+
+def test_life_is_given_in_the_dutys_own_cycles(tmp_path) -> None:
+    """Life was given per "repeat" of the simulated window and in hours, not in the duty's own cycles (strokes);
+    with ``cycle`` [s] it is also (1/D)·T/cycle cycles, in the API, the CLI's table and its JSON."""
+    result, path = _seed_run(tmp_path)
+    beam = fatigue.assess_beam(result, "FB", fatigue.SNCurve.eurocode3(71e6), cycle=0.01)
+    assert beam.life_cycles == pytest.approx(beam.life_repeats * beam.history_duration / 0.01, rel=1e-14)
+    assert beam.to_dict()["life_cycles"] == beam.life_cycles and beam.to_dict()["cycle_s"] == 0.01
+    assert fatigue.assess_beam(result, "FB", fatigue.SNCurve.eurocode3(71e6)).life_cycles is None
+    out = tmp_path / "fatigue.json"
+    run = CliRunner().invoke(
+        app, ["fatigue", str(path), "--sn", "eurocode3:71e6", "--cycle", "0.01", "--json", str(out)]
+    )
+    assert run.exit_code == 0, run.output
+    assert json.loads(out.read_text())["beams"]["FB"]["life_cycles"] == pytest.approx(beam.life_cycles, rel=1e-12)
+    with pytest.raises(fatigue.FatigueInputError, match="cycle = 0 s is not allowed"):
+        fatigue.assess_beam(result, "FB", fatigue.SNCurve.eurocode3(71e6), cycle=0)

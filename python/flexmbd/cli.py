@@ -272,6 +272,9 @@ def fatigue(
         float | None, typer.Option("--from", help="first time [s] assessed, e.g. after the start-up (default: 0)")
     ] = None,
     t_end: Annotated[float | None, typer.Option("--to", help="last time [s] assessed (default: the run's end)")] = None,
+    cycle: Annotated[
+        float | None, typer.Option("--cycle", help="one of the duty's own cycles [s] (a stroke): life in them too")
+    ] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="write the summary as JSON")] = None,
 ) -> None:
     """Damage at every point of every beam, both outer fibres; ranked hot spots and life (per repeat of the
@@ -312,7 +315,8 @@ def fatigue(
         "beams": {},
     }
     table = Table(title=f"fatigue of {results}")
-    for col in ("beam", "worst damage / repeat", "at s [m]", "element", "fibre", "life [repeats]", "life [h]"):
+    columns = ["beam", "worst damage / repeat", "at s [m]", "element", "fibre", "life [repeats]", "life [h]"]
+    for col in columns + ([f"life [cycles of {cycle:g} s]"] if cycle is not None else []):
         table.add_column(col)
     for name in model.beams:
         try:
@@ -326,6 +330,7 @@ def fatigue(
                 method=method,
                 t_start=t_start,
                 t_end=t_end,
+                cycle=cycle,
             )
         except FatigueInputError as e:
             raise _fail(f"fatigue of {results}: {e}") from None
@@ -334,9 +339,9 @@ def fatigue(
         d, s, element, fibre = beam.worst
         table.title = f"fatigue of {results}, outputs from t = {beam.window[0]:g} s to {beam.window[1]:g} s"
         summary["beams"][name] = beam.to_dict()
-        table.add_row(
-            name, f"{d:.3e}", f"{s:.4f}", str(element), fibre, f"{beam.life_repeats:.3e}", f"{beam.life_hours:.3e}"
-        )
+        lives = [f"{beam.life_repeats:.3e}", f"{beam.life_hours:.3e}"]
+        lives += [] if beam.life_cycles is None else [f"{beam.life_cycles:.3e}"]
+        table.add_row(name, f"{d:.3e}", f"{s:.4f}", str(element), fibre, *lives)
     Console().print(table)
     if json_out:
         json_out.write_text(json.dumps(summary, indent=2))

@@ -196,6 +196,8 @@ class BeamFatigue:
     sn_curve: str = ""
     mean_stress: MeanStress = field(default_factory=MeanStress)
     residue: str = "repeat"
+    cycle: float | None = None
+    """The duration of one of the duty's own cycles [s] (a stroke, a revolution, a passage), if given."""
 
     @property
     def worst(self) -> HotSpot:
@@ -211,6 +213,12 @@ class BeamFatigue:
     def life_hours(self) -> float:
         """Life in hours at the worst point, (1/D) T/3600 with T the history's duration [s] (∞ for no damage)."""
         return _core.life_hours(self.worst.damage, self.history_duration)
+
+    @property
+    def life_cycles(self) -> float | None:
+        """Life in the duty's own cycles of ``cycle`` [s] at the worst point, (1/D) T/cycle (∞ for no damage; None
+        without a cycle)."""
+        return None if self.cycle is None else self.life_repeats * self.history_duration / self.cycle
 
     def to_pandas(self) -> pd.DataFrame:
         """The hot spots, worst first, as a DataFrame: damage per repeat, arc length [m], element, fibre, life in
@@ -242,6 +250,8 @@ class BeamFatigue:
             "fibre": fibre,
             "life_repeats": finite(life),
             "life_hours": hours(self.worst),
+            "cycle_s": self.cycle,
+            "life_cycles": None if self.life_cycles is None else finite(self.life_cycles),
             "history_duration_s": self.history_duration,
             "window_s": list(self.window),
             "stress_method": self.method,
@@ -272,13 +282,18 @@ def assess_beam(
     method: Method = "equilibrium",
     t_start: float | None = None,
     t_end: float | None = None,
+    cycle: float | None = None,
 ) -> BeamFatigue:
     """Damage per repeat of the simulated history at ``points_per_element`` points of every element and both outer
     fibres (needs the full state), from the stress of ``method`` (``flexmbd.post.stress``: from equilibrium, or the
     curvature stress of paper Eq. 16–18). Only the outputs from ``t_start`` to ``t_end`` [s] count (default: the
     whole run; see ``output_window``): a start-up transient is left out by a ``t_start`` after it, and one repeat
     is then the window. ``residue="repeat"`` treats the window as one repeat of a duty cycle. A point that cannot
-    be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it."""
+    be assessed (e.g. a mean stress above the ultimate strength) raises ``FatigueInputError`` naming it. With
+    ``cycle`` [s], the duration of one of the duty's own cycles (a stroke, a revolution), the life is also given in
+    those cycles (``life_cycles``)."""
+    if cycle is not None and not (math.isfinite(cycle) and cycle > 0):
+        raise FatigueInputError(f"cycle = {shown(cycle)} s is not allowed; it must be a duration > 0 s")
     window = output_window(result.state_t, t_start, t_end)
     table = result.stress_along(beam, points_per_element, ("top", "bottom"), method=method)
     stress = table.stress[window]  # (n_t, n_points, 2)
@@ -317,6 +332,7 @@ def assess_beam(
         curve.description,
         ms,
         residue,
+        cycle,
     )
 
 

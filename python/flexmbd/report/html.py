@@ -292,8 +292,10 @@ def mesh_section(study: dict[str, Any], rows: list[dict[str, Any]]) -> str:
 
 
 def fatigue_section(summary: dict[str, Any]) -> str:
-    life, hours = summary["life_repeats"], summary["life_hours"]
+    life, hours, cycles = summary["life_repeats"], summary["life_hours"], summary.get("life_cycles")
     life_text = "unlimited" if life is None else f"{life:.6g} repeats = {hours:.6g} h"
+    if life is not None and cycles is not None:
+        life_text += f" = {cycles:.6g} cycles of {summary['cycle_s']:.6g} s"
     text = (
         f"<p>{escape(summary['sn_curve'])}; mean-stress correction {escape(summary['mean_stress']['kind'])}; "
         f"one repeat = the outputs from t = {summary['window_s'][0]:.6g} s to {summary['window_s'][1]:.6g} s "

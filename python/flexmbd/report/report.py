@@ -91,6 +91,7 @@ def _fatigue(
         method=method,
         t_start=t_start,
         t_end=t_end,
+        cycle=fatigue.get("cycle"),
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
     window = output_window(result.state_t, t_start, t_end)

@@ -81,12 +81,14 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
             mean_stress=parse_mean_stress(f.mean_stress),
             t_start=f.t_start,
             t_end=f.t_end,
+            cycle=f.cycle,
         )
         summary = beam.to_dict()
         row.update(
             damage_per_repeat=summary["worst_damage_per_repeat"],
             life_repeats=summary["life_repeats"],
             life_hours=summary["life_hours"],
+            life_cycles=summary["life_cycles"],
         )
         for k, spot in enumerate(summary["hot_spots"][: spec.hot_spots], 1):
             row[f"hot_spot_{k}_damage"] = spot["damage"]

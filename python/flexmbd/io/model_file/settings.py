@@ -136,6 +136,9 @@ class FatigueTable(Table):
     mean_stress: Name = "none"
     t_start: NonNegativeTime | None = None
     t_end: PositiveTime | None = None
+    cycle: PositiveTime | None = Field(
+        None, description="one of the duty's own cycles [s] (a stroke, a revolution): the life is given in them too"
+    )
 
     @field_validator("sn")
     @classmethod
