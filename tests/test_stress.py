@@ -187,3 +187,17 @@ def test_the_stress_along_a_beam_is_computed_once_per_solution(monkeypatch) -> N
         first.stress[0, 0, 0] = 0.0
     result.stress_along("FB", 3)
     assert calls == ["FB", "FB"]
+
+
+def test_the_stress_envelope_is_taken_over_a_time_window() -> None:
+    """Envelopes were over the whole run only; a start-up transient could not be left out of them."""
+    result = seed_model(4).simulate(0.2, fm.SolverOptions(dt=1e-3))
+    _, high, low = result.stress_envelope("FB", t_start=0.1, t_end=0.2)
+    table = result.stress_along("FB")
+    later = result.t >= 0.1 - 1e-9
+    np.testing.assert_array_equal(high, table.stress[later].max(axis=0))
+    np.testing.assert_array_equal(low, table.stress[later].min(axis=0))
+    _, whole, _ = result.stress_envelope("FB")
+    assert (whole >= high).all() and (whole > high).any()
+    with pytest.raises(ValueError, match="must be less than"):
+        result.stress_envelope("FB", t_start=0.2, t_end=0.1)

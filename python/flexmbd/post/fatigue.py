@@ -29,7 +29,7 @@ import numpy as np
 
 from flexmbd import _core
 from flexmbd.errors import FatigueInputError
-from flexmbd.post import tables
+from flexmbd.post import tables, windows
 from flexmbd.post.fatigue_inputs import _CORRECTIONS, _STRENGTHS, _vector
 from flexmbd.post.fatigue_inputs import MeanStress as MeanStress  # the public names of this module
 from flexmbd.post.fatigue_inputs import parse_mean_stress as parse_mean_stress
@@ -51,8 +51,6 @@ Residue = Literal["half_cycles", "repeat", "discard", "return"]
 
 #: Plausible stresses of a curve or a strength, as fractions of Young's modulus (see ``plausibility_warnings``).
 PLAUSIBLE_FRACTION_OF_E = (1e-5, 2e-2)
-#: How close [s] a window's bound must be to an output time to include it (see ``output_window``).
-WINDOW_TOLERANCE = 1e-9
 
 
 def _hysteresis(value: Any) -> float:
@@ -337,27 +335,9 @@ def assess_beam(
 
 
 def output_window(t: np.ndarray, t_start: float | None = None, t_end: float | None = None) -> slice:
-    """The outputs at times ``t`` [s] with t_start ≤ t ≤ t_end (None: the first / last output; a time within
-    1e-9 s of an output counts as that output) as a slice; without bounds, every output. ``FatigueInputError`` when
-    a bound is not finite, the window is empty or reversed, or it holds fewer than two outputs."""
-    if t_start is None and t_end is None:
-        return slice(0, len(t))
-    for name, value in (("t_start", t_start), ("t_end", t_end)):
-        if value is not None and not math.isfinite(value):
-            raise FatigueInputError(f"{name} = {value!r} s: a finite time is needed")
-    first, last = float(t[0]), float(t[-1])
-    low = first if t_start is None else float(t_start)
-    high = last if t_end is None else float(t_end)
-    if low >= high:
-        raise FatigueInputError(f"t_start = {low:g} s must be less than t_end = {high:g} s")
-    i = int(np.searchsorted(t, low - WINDOW_TOLERANCE, "left"))
-    j = int(np.searchsorted(t, high + WINDOW_TOLERANCE, "right"))
-    if j - i < 2:
-        raise FatigueInputError(
-            f"the window {low:g} … {high:g} s holds {j - i} output(s) of the run, which has {len(t)} from "
-            f"{first:g} to {last:g} s; at least two are needed"
-        )
-    return slice(i, j)
+    """The outputs at times ``t`` [s] from t_start to t_end (``flexmbd.post.windows.output_window``);
+    ``FatigueInputError`` when the window cannot be assessed."""
+    return windows.output_window(t, t_start, t_end, FatigueInputError)
 
 
 def plausibility_warnings(curve: SNCurve, mean_stress: MeanStress, youngs_modulus: float) -> list[str]:

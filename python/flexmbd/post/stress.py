@@ -22,6 +22,7 @@ import numpy as np
 
 from flexmbd import _core
 from flexmbd.post import tables
+from flexmbd.post.windows import output_window
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -260,10 +261,14 @@ class StressAccess:
         *,
         method: Method = "equilibrium",
         curvature: Curvature = "geometric",
+        t_start: float | None = None,
+        t_end: float | None = None,
     ) -> tuple[BeamPoints, np.ndarray, np.ndarray]:
-        """(points, max over time, min over time) of the fibre stress at every point, (n_points, n_fibres) [Pa]."""
+        """(points, max over time, min over time) of the fibre stress at every point, (n_points, n_fibres) [Pa],
+        over the outputs from ``t_start`` to ``t_end`` [s] (default: every output; ``output_window``)."""
         table = self.stress_along(beam, points_per_element, fibres, method=method, curvature=curvature)
-        return table.points, table.stress.max(axis=0), table.stress.min(axis=0)
+        stress = table.stress[output_window(self._times(), t_start, t_end)]
+        return table.points, stress.max(axis=0), stress.min(axis=0)
 
     def barlow_stress(
         self,
