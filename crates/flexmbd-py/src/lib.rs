@@ -19,6 +19,7 @@ mod geometry;
 mod inputs;
 mod options;
 mod results;
+mod run;
 mod system;
 mod time_function;
 

@@ -5,9 +5,9 @@ use crate::callables::CallableError;
 use crate::description::bound_spec;
 use crate::errors::{self, options_error};
 use crate::inputs::{choice, options, rows, MotionArrays};
-use crate::{guarded, results::results_dict};
+use crate::{guarded, run};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
-use flexmbd_core::solver::{self, DynamicOptions, Results, StaticOptions};
+use flexmbd_core::solver::{self, DynamicOptions, StaticOptions};
 use flexmbd_core::system::stress::StressMethod;
 use flexmbd_core::system::System;
 use flexmbd_core::Error;
@@ -15,7 +15,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::time::{Duration, Instant};
 
 /// Points of a beam as numpy arrays: element numbers and ξ.
 type Points<'py> = (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
@@ -30,7 +29,7 @@ pub struct CompiledSystem {
 
 impl CompiledSystem {
     /// The exception a callable time function raised since the last call, if any.
-    fn raised(&self) -> Option<PyErr> {
+    pub(crate) fn raised(&self) -> Option<PyErr> {
         self.callable_error.lock().unwrap_or_else(|p| p.into_inner()).take()
     }
 }
@@ -410,58 +409,7 @@ impl CompiledSystem {
         guarded("simulate", || {
             let opts: DynamicOptions = self::options(options)?;
             let start: Option<Vec<f64>> = start.map(|q| q.as_array().to_vec());
-            let mut callback_error: Option<PyErr> = None;
-            let mut delivered = 0usize;
-            let system = &self.system;
-            let joints = system.constraints.len();
-            let started = Instant::now();
-            let (results, status) = py.detach(|| {
-                let mut last = Instant::now();
-                let mut observer = |t: f64, so_far: &Results| {
-                    if last.elapsed() < Duration::from_millis(200) {
-                        return true;
-                    }
-                    last = Instant::now();
-                    Python::attach(|py| {
-                        let outcome = py
-                            .check_signals()
-                            .and_then(|_| match &progress {
-                                Some(cb) => cb.call1(py, (t,)).map(|_| ()),
-                                None => Ok(()),
-                            })
-                            .and_then(|_| match &on_outputs {
-                                Some(cb) if so_far.len() > delivered => {
-                                    let chunk = results_dict(py, so_far.tail(delivered), joints)?;
-                                    delivered = so_far.len();
-                                    cb.call1(py, (chunk,)).map(|_| ())
-                                }
-                                _ => Ok(()),
-                            });
-                        match outcome {
-                            Ok(()) => true,
-                            Err(e) => {
-                                callback_error = Some(e);
-                                false
-                            }
-                        }
-                    })
-                };
-                solver::simulate_from(system, &opts, start.as_deref(), &mut observer)
-            });
-            let raised = self.raised();
-            let error = match status {
-                Ok(()) => None,
-                Err(Error::Interrupted { .. }) if callback_error.is_some() => callback_error,
-                Err(_) if raised.is_some() => raised,
-                Err(e) => Some(errors::from_core(&e)),
-            };
-            let wall_time = started.elapsed().as_secs_f64();
-            let d = results_dict(py, results, joints)?;
-            if let Some(stats) = d.get_item("stats")? {
-                stats.set_item("wall_time", wall_time)?;
-            }
-            d.set_item("delivered", delivered)?;
-            Ok((d, error))
+            run::simulate(py, self, &opts, start.as_deref(), progress, on_outputs)
         })
     }
 }
