@@ -4,6 +4,7 @@ amplitude. The sag is checked against the taut string's wL²/(8T)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import flexmbd as fm
@@ -64,3 +65,24 @@ def test_a_model_file_starts_from_its_static_equilibrium_when_its_solver_says_so
     assert tip[0] < -0.01 and np.abs(tip - tip[0]).max() <= 1e-6 * abs(tip[0])
     with pytest.raises(fm.ModelFileError, match=r"solver\.start"):
         load_model_file(seed, ['solver.start="equilibrium"'])
+
+
+def test_the_report_gives_the_modes_about_the_state_the_run_starts_from(tmp_path: Path) -> None:
+    """The report's natural frequencies were those of the unloaded initial state even for a run that starts from
+    its static equilibrium (a user's formed cable reported the straight cable's); they are now about the start,
+    and the report says which state."""
+    from flexmbd.cli import app
+    from typer.testing import CliRunner
+
+    seed = ROOT / "examples" / "seed" / "seed.toml"
+    overrides = ["solver.t_end=0.02", "solver.dt=1e-3", 'solver.start="static"', "report.times=[0.01]"]
+    args = [x for o in overrides for x in ("--set", o)]
+    ran = CliRunner().invoke(app, ["run", str(seed), "--out", str(tmp_path), *args])
+    assert ran.exit_code == 0, ran.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["modes_about"] == "the static equilibrium at t = 0"
+    model = load_model_file(seed, overrides).build()
+    expected = model.modal(3, about=model.solve_static()).frequencies
+    unloaded = model.modal(3).frequencies
+    np.testing.assert_allclose(summary["natural_frequencies"], expected, rtol=1e-12)
+    assert np.abs(np.asarray(summary["natural_frequencies"]) - unloaded).max() > 1e-6 * unloaded[0]

@@ -208,6 +208,7 @@ def _run_info(
         "message": message,
         "wall_time": wall_time,
         "t_end": tables.solver.t_end,
+        "start": tables.solver.start,
         "output_interval": tables.solver.output_interval,
         "state_interval": tables.solver.state_interval,
         "report": tables.report.model_dump(exclude={"mesh_study", "enabled"}),

@@ -210,7 +210,8 @@ def numbers_section(numbers: dict[str, Any]) -> str:
         ("maximum deformation (largest node displacement)", f"{m['node_displacement']:.6g} m", f"t = {m['time']:.6g} s")
     )
     freqs = ", ".join(f"{f:.6g}" for f in numbers["natural_frequencies"])
-    rows.append(("first natural frequencies (unloaded initial state)", f"{freqs} Hz" if freqs else "not asked", ""))
+    about = numbers.get("modes_about", "the unloaded initial state")
+    rows.append((f"first natural frequencies (about {about})", f"{freqs} Hz" if freqs else "not asked", ""))
     ratios = numbers.get("damping_ratios") or []
     if any(ratios):
         text = ", ".join("—" if z is None else f"{100 * z:.4g} %" for z in ratios)

@@ -34,7 +34,7 @@ def _check_table(table: type[ReportTable | FatigueTable], value: Any, where: str
 def _check_run(run: dict[str, Any]) -> None:
     """ValueError naming the first field of ``run.json`` that is not what the job runner writes."""
     kinds: dict[str, Any] = {"title": str, "description": str, "model_file": str, "status": str, "message": str}
-    kinds |= {"wall_time": float | int, "t_end": float | int, "assumptions": list, "overrides": list}
+    kinds |= {"wall_time": float | int, "t_end": float | int, "assumptions": list, "overrides": list, "start": str}
     for key, kind in kinds.items():
         value = run.get(key)
         if value is not None and (not isinstance(value, kind) or isinstance(value, bool)):
@@ -128,7 +128,7 @@ def mesh_error(result: SimulationResult, points_per_element: int) -> dict[str, A
 
 def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> dict[str, Any]:
     """The numbers of ``summary.json``: maximum |σ| with where and when, the maximum tip deflection, the maximum
-    deformation (largest node displacement), the first natural frequencies about the unloaded initial state,
+    deformation (largest node displacement), the first natural frequencies about the state the run starts from,
     model size and solver statistics. SI units."""
     settings = run["report"]
     system = model.assemble()
@@ -163,16 +163,19 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.state_t[k])},
-        **modal_numbers(model, modes),
+        **modal_numbers(model, modes, static_start=run.get("start") == "static"),
         "solver": result.stats,
     }
 
 
-def modal_numbers(model: Model, modes: int) -> dict[str, list[float | None]]:
-    """The first ``modes`` natural frequencies [Hz] about the unloaded initial state and their damping ratios (None
-    for a mode without a positive frequency)."""
+def modal_numbers(model: Model, modes: int, static_start: bool = False) -> dict[str, Any]:
+    """The first ``modes`` natural frequencies [Hz] and their damping ratios (None for a mode without a positive
+    frequency) about the state the run starts from, which ``modes_about`` names: the unloaded initial state, or
+    with ``static_start`` the static equilibrium at t = 0 (a tensioned wire's modes are those of its tension)."""
+    about = "the static equilibrium at t = 0" if static_start else "the unloaded initial state"
     if modes <= 0:
-        return {"natural_frequencies": [], "damping_ratios": []}
-    modal = model.modal(modes)
+        return {"natural_frequencies": [], "damping_ratios": [], "modes_about": about}
+    modal = model.modal(modes, about=model.solve_static() if static_start else None)
     ratios = [float(z) if math.isfinite(z) else None for z in modal.damping_ratios]
-    return {"natural_frequencies": [float(f) for f in modal.frequencies], "damping_ratios": ratios}
+    frequencies = [float(f) for f in modal.frequencies]
+    return {"natural_frequencies": frequencies, "damping_ratios": ratios, "modes_about": about}
