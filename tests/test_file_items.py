@@ -105,3 +105,15 @@ def test_a_marker_that_is_not_one_is_named_where_it_is_written() -> None:
         model.add_revolute("pin", fm.Ground((0.4, 0.0)), {"ground": [0.4, 0.0], "beam": "FB"})  # type: ignore[arg-type]
     assert refused.value.parameter == "b"
     assert "is not a marker; a marker is {ground = [x, y]" in str(refused.value)
+
+
+def test_an_unknown_field_or_type_is_told_in_the_files_words() -> None:
+    """The core's words leaked into file errors: the unknown field was not located, the allowed list held the
+    item's ``name`` (a table's key in a file), and an unknown type listed the older words too."""
+    with pytest.raises(fm.ModelFileError) as e:
+        load_model_file(SEED_FILE, ["joint.clamp.att=1"]).build()
+    assert e.value.field == "joint.clamp.att" and "the fields allowed here are at, type" in e.value.reason
+    with pytest.raises(fm.ModelFileError) as e:
+        load_model_file(SEED_FILE, ['sensor.tip.type="positon"']).build()
+    assert e.value.field == "sensor.tip.type" and "'position', 'chord_deflection'" in e.value.reason
+    assert "relative_position" not in e.value.reason and "beam_stress" not in e.value.reason

@@ -22,7 +22,7 @@ from flexmbd.io.model_file.fields import COLLECTIONS, listed, override_field
 from flexmbd.io.model_file.items import ITEMS, declare
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
-from flexmbd.io.model_file.schema import table_fields
+from flexmbd.io.model_file.schema import table_fields, table_types
 from flexmbd.io.model_file.sections import section
 from flexmbd.io.model_file.settings import ModelFile, clipped_to_the_run
 from flexmbd.model.description import FieldPath, FileValueError
@@ -132,7 +132,8 @@ class LoadedModel:
                 try:
                     declare(model, kind, name, table, sections, materials)
                 except FileValueError as e:
-                    raise self.error((kind, name, *e.path), _in_file_terms(str(e), kind, table, e.path)) from None
+                    field, message = _in_file_terms(str(e), kind, table, e.path)
+                    raise self.error((kind, name, *field), message) from None
                 except ArithmeticError as e:  # e.g. a length times the element count beyond the float range
                     raise self.error(
                         (kind, name), f"its values overflow the floating-point range (±1.8e308): {e}"
@@ -168,13 +169,21 @@ class LoadedModel:
             )
 
 
-def _in_file_terms(reason: str, kind: str, table: dict[str, Any], path: FieldPath) -> str:
-    """The core's message about an unknown field, with the fields the file's table allows."""
-    found = re.fullmatch(r"unknown field `(.*?)`, expected (?:one of )?(.*)", reason, re.DOTALL)
-    if not found:
-        return reason
-    allowed = table_fields(kind, table.get("type")) if len(path) == 1 else re.findall(r"`([^`]*)`", found.group(2))
-    return f"unknown field {shown(found.group(1))}; the fields allowed here are {', '.join(allowed)}"
+def _in_file_terms(reason: str, kind: str, table: dict[str, Any], path: FieldPath) -> tuple[FieldPath, str]:
+    """The field and message of the core's error about an unknown field or type of a table, in the file's terms:
+    the fields or types the file's table allows (the core's list holds the item's name and older words)."""
+    field = re.fullmatch(r"unknown field `(.*?)`, expected (?:one of )?(.*)", reason, re.DOTALL)
+    variant = re.fullmatch(r"unknown variant `(.*?)`, expected .*", reason, re.DOTALL)
+    if field and (not path or path == (field.group(1),)) and field.group(1) in table:
+        allowed = ", ".join(table_fields(kind, table.get("type")))
+        return (field.group(1),), f"unknown field {shown(field.group(1))}; the fields allowed here are {allowed}"
+    if field:
+        allowed = ", ".join(f for f in re.findall(r"`([^`]*)`", field.group(2)) if f != "name")
+        return path, f"unknown field {shown(field.group(1))}; the fields allowed here are {allowed}"
+    if variant and path in ((), ("type",)) and table.get("type") == variant.group(1):
+        allowed = ", ".join(repr(t) for t in table_types(kind))
+        return ("type",), f"type = {shown(variant.group(1))} is not allowed; use one of {allowed}"
+    return path, reason
 
 
 def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> LoadedModel:

@@ -39,6 +39,12 @@ def table_fields(kind: str, tag: Any) -> list[str]:
     return list((told or variants)[0]["properties"])
 
 
+def table_types(kind: str) -> list[str]:
+    """The types a ``[kind.NAME]`` table may have (its ``type`` values; none for one-type tables)."""
+    table = _schema()["properties"][kind]["additionalProperties"]
+    return [v["properties"]["type"]["const"] for v in table.get("oneOf", []) if "type" in v["properties"]]
+
+
 @functools.cache
 def _schema() -> Schema:
     schema = ModelFile.model_json_schema(mode="validation")
