@@ -14,6 +14,13 @@ from numpy.typing import ArrayLike
 
 from flexmbd import _core
 from flexmbd.errors import ModelError
+from flexmbd.model.description import definition
+
+
+def _default(kind: str, field: str) -> float:
+    """The core's default of a time function's field (its model description's schema)."""
+    (variant,) = [v for v in definition("TimeFunction")["oneOf"] if v["properties"]["kind"]["const"] == kind]
+    return float(variant["properties"][field]["default"])
 
 
 class _TimeFunction:
@@ -47,7 +54,7 @@ class Constant(_TimeFunction):
     """f(t) = value."""
 
     kind: ClassVar[str] = "constant"
-    value: float = 1.0
+    value: float = _default("constant", "value")
 
 
 @dataclass(frozen=True)
@@ -56,7 +63,7 @@ class Linear(_TimeFunction):
 
     kind: ClassVar[str] = "linear"
     slope: float
-    offset: float = 0.0
+    offset: float = _default("linear", "offset")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -67,8 +74,8 @@ class Ramp(_TimeFunction):
     kind: ClassVar[str] = "ramp"
     start_time: float
     end_time: float
-    start_value: float = 0.0
-    end_value: float = 1.0
+    start_value: float = _default("ramp", "start_value")
+    end_value: float = _default("ramp", "end_value")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,8 +86,8 @@ class Harmonic(_TimeFunction):
     kind: ClassVar[str] = "harmonic"
     amplitude: float
     frequency: float
-    phase: float = 0.0
-    offset: float = 0.0
+    phase: float = _default("harmonic", "phase")
+    offset: float = _default("harmonic", "offset")
 
 
 @dataclass(frozen=True)
@@ -174,7 +181,7 @@ class Integral(_TimeFunction):
 
     kind: ClassVar[str] = "integral"
     rate: Constant | Linear | Ramp | Harmonic | Tabulated | float
-    initial: float = 0.0
+    initial: float = _default("integral", "initial")
 
     def to_spec(self) -> dict[str, Any]:
         rate = Constant(self.rate) if isinstance(self.rate, int | float) else self.rate

@@ -22,7 +22,7 @@ from typing import Any
 from flexmbd.errors import ModelError
 from flexmbd.model.bodies import beam_velocity
 from flexmbd.model.connections import MOTOR_RATES
-from flexmbd.model.description import FieldPath, FileValueError, ShortForm, in_core_terms
+from flexmbd.model.description import FieldPath, FileValueError, ShortForm, definition, in_core_terms
 from flexmbd.model.model import Model
 from flexmbd.model.sections import Material, Section
 from flexmbd.units import BY_UNIT, shown, to_si
@@ -38,7 +38,12 @@ ITEMS = {
 }
 """Each kind of table: the core's collection and item type, in the order the core builds them."""
 
-BEAM_POINT_SENSORS = ("chord_deflection", "strain", "stress")
+BEAM_POINT_SENSORS = tuple(
+    q["properties"]["type"]["const"]
+    for q in definition("SensorQuantity")["oneOf"]
+    if {"beam", "arc_length"} <= set(q["properties"])
+)
+"""The core's sensors at a beam point (``beam``, ``arc_length``), which a file's table gives as ``at``."""
 BEAM_FORMS = {"axial_points": ("integration", "axial_points"), "bending_points": ("integration", "bending_points")}
 BEAM_VELOCITY = {
     "velocity": "translation",
