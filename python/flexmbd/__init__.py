@@ -30,6 +30,7 @@ from flexmbd.model.handles import Beam, Contact, Joint, Load, RigidBody, Sensor,
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
 from flexmbd.model.options import NewtonSettings, SolverOptions, StaticOptions
+from flexmbd.model.paths import arc, smooth
 from flexmbd.model.sections import Material, Section, circular_section, hollow_circular_section, rectangular_section
 from flexmbd.model.time_functions import (
     Constant,
@@ -94,10 +95,12 @@ __all__ = [
     "UnfinishedRunWarning",
     "UserFunction",
     "__version__",
+    "arc",
     "circular_section",
     "hollow_circular_section",
     "read_results",
     "rectangular_section",
+    "smooth",
 ]
 
 #: attribute → module, imported on first use (the figures bring matplotlib, the studies dask)

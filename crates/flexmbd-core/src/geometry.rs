@@ -1,26 +1,38 @@
-//! Reference geometry of a beam: its polyline, the straight segments it is meshed in, the corners
-//! between them, and the map from reference arc length s [m] to (element, ξ).
+//! Geometry of a beam: its path, the smooth pieces (segments) it is meshed in, the corners
+//! between them, its stress-free shape, and the map from arc length s [m] to (element, ξ).
 //!
-//! Collinear points are merged, so only real corners split a beam. Segment k gets
+//! Segment k (a straight line, an arc or a smooth curve of the [`Path`]) gets
 //! max(1, round(n·L_k/L)) of the beam's n elements (the longest segment takes the remainder), all
-//! of length L_k/n_k. Every segment has its own nodes; at a corner the last node of one segment and
-//! the first of the next are welded (see [`crate::system`]). Elements are numbered from 0 along
-//! the whole beam, nodes too, a corner's node being the last node of the segment before it.
+//! of arc length L_k/n_k, with the nodes on the curve and their slopes along its unit tangent.
+//! Where the path runs on smoothly two segments share a node; at a corner each has its own and
+//! the last node of one and the first of the next are welded (see [`crate::system`]). Elements
+//! are numbered from 0 along the whole beam, nodes too, a corner's node being the last node of the
+//! segment before it.
 
+mod curve;
+mod path;
+#[cfg(test)]
+mod tests;
+
+pub use curve::Curve;
+pub use path::{Path, SMOOTH_JOINT};
+
+use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
-use crate::math::Vec2;
+use crate::math::{Vec2, Vec8};
+use crate::model::{NamedShape, PathPoint, ReferenceShape};
 
-/// A straight run of a beam, meshed with equal elements.
+/// A smooth piece of a beam, meshed with elements of equal arc length.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Segment {
-    /// Reference arc length at the segment's start [m].
+    /// Arc length at the segment's start [m].
     pub start_arc_length: f64,
     /// Length [m].
     pub length: f64,
-    /// Start point [m].
-    pub start: Vec2,
-    /// Unit direction.
-    pub direction: Vec2,
+    /// The piece of the path.
+    pub curve: Curve,
+    /// Whether it continues the segment before it smoothly, sharing that segment's last node.
+    pub smooth_start: bool,
     /// Number of elements.
     pub elements: usize,
     /// Number of the segment's first element along the beam.
@@ -38,12 +50,12 @@ impl Segment {
     }
 }
 
-/// The reference geometry of a beam (SI units).
+/// The geometry of a beam (SI units).
 #[derive(Clone, Debug, PartialEq)]
 pub struct BeamGeometry {
     /// Name of the beam, for error messages.
     pub name: String,
-    /// The straight segments, in order along the beam.
+    /// The smooth segments, in order along the beam.
     pub segments: Vec<Segment>,
 }
 
@@ -52,65 +64,22 @@ fn error(item: &str, parameter: impl Into<String>, message: impl Into<String>) -
 }
 
 impl BeamGeometry {
-    /// Meshes the polyline `points` [m] with `elements` elements in all; errors name beam `name`.
-    pub fn new(name: &str, points: &[[f64; 2]], elements: usize) -> Result<Self> {
-        if points.len() < 2 {
-            return Err(error(
-                name,
-                "points",
-                format!("at least two points are needed, got {}", points.len()),
-            ));
-        }
-        for (i, p) in points.iter().enumerate() {
-            if !(p[0].is_finite() && p[1].is_finite()) {
-                return Err(error(name, format!("points[{i}]"), format!("{p:?} must be finite")));
-            }
-        }
-        if elements < points.len() - 1 {
+    /// Meshes the path `points` with `elements` elements in all; errors name beam `name`.
+    pub fn new(name: &str, points: &[PathPoint], elements: usize) -> Result<Self> {
+        let path = Path::new(name, "points", points)?;
+        let pieces = path.pieces.len();
+        if elements < pieces {
             return Err(error(
                 name,
                 "elements",
                 format!(
-                    "{elements} is not allowed; it must be an integer ≥ {} (at least one element per segment)",
-                    points.len() - 1
+                    "{elements} is not allowed; it must be an integer ≥ {pieces} (at least one element per segment)"
                 ),
             ));
         }
-        let pts: Vec<Vec2> = points.iter().map(|p| Vec2::new(p[0], p[1])).collect();
-        let distance = |a: Vec2, b: Vec2| (b.x - a.x).hypot(b.y - a.y);
-        let lengths: Vec<f64> = pts.windows(2).map(|w| distance(w[0], w[1])).collect();
-        if let Some(i) = lengths.iter().position(|l| !l.is_finite()) {
-            return Err(error(
-                name,
-                format!("points[{}]", i + 1),
-                format!(
-                    "points[{i}] and points[{}] give a length beyond the floating-point range (±1.8e308)",
-                    i + 1
-                ),
-            ));
-        }
-        if let Some(i) = lengths.iter().position(|&l| l <= 0.0) {
-            return Err(error(
-                name,
-                format!("points[{}]", i + 1),
-                format!("points[{i}] and points[{}] coincide; segments need a length > 0", i + 1),
-            ));
-        }
-        // straight runs [first point, last point]: only real corners split the beam
-        let mut runs: Vec<(usize, usize)> = vec![(0, 1)];
-        for i in 1..pts.len() - 1 {
-            let d0 = (pts[i] - pts[i - 1]) / lengths[i - 1];
-            let d1 = (pts[i + 1] - pts[i]) / lengths[i];
-            let run = runs.last_mut().expect("one run at least");
-            if (d0.x * d1.y - d0.y * d1.x).abs() < 1e-12 && d0.dot(&d1) > 0.0 {
-                run.1 = i + 1;
-            } else {
-                runs.push((i, i + 1));
-            }
-        }
-        let run_lengths: Vec<f64> = runs.iter().map(|&(a, b)| distance(pts[a], pts[b])).collect();
-        let total: f64 = run_lengths.iter().sum();
-        let shares: Vec<f64> = run_lengths.iter().map(|l| elements as f64 * l / total).collect();
+        let lengths: Vec<f64> = path.pieces.iter().map(Curve::length).collect();
+        let total: f64 = lengths.iter().sum();
+        let shares: Vec<f64> = lengths.iter().map(|l| elements as f64 * l / total).collect();
         if !(total.is_finite() && shares.iter().all(|x| x.is_finite())) {
             return Err(error(
                 name,
@@ -119,29 +88,27 @@ impl BeamGeometry {
             ));
         }
         let mut counts: Vec<i64> = shares.iter().map(|x| (x.round_ties_even() as i64).max(1)).collect();
-        let longest = (0..runs.len()).fold(0, |best, k| if run_lengths[k] > run_lengths[best] { k } else { best });
+        let longest = (0..pieces).fold(0, |best, k| if lengths[k] > lengths[best] { k } else { best });
         counts[longest] += elements as i64 - counts.iter().sum::<i64>();
         if counts.iter().any(|&n| n < 1) {
             return Err(error(
                 name,
                 "elements",
-                format!("{elements} is too few for {} segments", runs.len()),
+                format!("{elements} is too few for {pieces} segments"),
             ));
         }
-        let mut segments = Vec::with_capacity(runs.len());
-        let (mut s0, mut first_element, mut first_node) = (0.0, 0, 0);
-        for ((&(a, b), &length), &n) in runs.iter().zip(&run_lengths).zip(&counts) {
-            let n = n as usize;
-            let le = length / n as f64;
-            let mut node_arc_length = vec![0.0];
-            for i in 0..n {
-                node_arc_length.push(node_arc_length[i] + le);
-            }
+        let mut segments: Vec<Segment> = Vec::with_capacity(pieces);
+        let (mut s0, mut first_element, mut next_node) = (0.0, 0, 0);
+        for (k, (curve, &n)) in path.pieces.into_iter().zip(&counts).enumerate() {
+            let (n, length) = (n as usize, lengths[k]);
+            let smooth_start = k > 0 && path.smooth[k - 1];
+            let first_node = if smooth_start { next_node - 1 } else { next_node };
+            let node_arc_length = (0..=n).map(|i| length * i as f64 / n as f64).collect();
             segments.push(Segment {
                 start_arc_length: s0,
                 length,
-                start: pts[a],
-                direction: (pts[b] - pts[a]) / length,
+                curve,
+                smooth_start,
                 elements: n,
                 first_element,
                 first_node,
@@ -149,7 +116,7 @@ impl BeamGeometry {
             });
             s0 += length;
             first_element += n;
-            first_node += n + 1;
+            next_node = first_node + n + 1;
         }
         Ok(BeamGeometry {
             name: name.to_string(),
@@ -169,7 +136,8 @@ impl BeamGeometry {
 
     /// Number of nodes, a corner's node counted once for each segment it ends or starts.
     pub fn nodes(&self) -> usize {
-        self.segments.iter().map(|s| s.elements + 1).sum()
+        let last = self.segments.last().expect("a beam has a segment");
+        last.first_node + last.elements + 1
     }
 
     /// The segment holding element `element` and the element's index within it.
@@ -193,15 +161,95 @@ impl BeamGeometry {
         [seg.first_node + i, seg.first_node + i + 1]
     }
 
-    /// Reference nodal coordinates [x, y, ∂x/∂s, ∂y/∂s] of every node.
-    pub fn reference_nodes(&self) -> Vec<[f64; 4]> {
+    /// Nodal coordinates [x, y, ∂x/∂s, ∂y/∂s] of every node in the start shape: on the path, with
+    /// its unit tangent.
+    pub fn start_nodes(&self) -> Vec<[f64; 4]> {
         let mut out = Vec::with_capacity(self.nodes());
         for seg in &self.segments {
-            let le = seg.element_length();
-            let (p, d) = (seg.start, seg.direction);
-            out.extend((0..=seg.elements).map(|i| [p.x + i as f64 * le * d.x, p.y + i as f64 * le * d.y, d.x, d.y]));
+            let first = usize::from(seg.smooth_start);
+            out.extend(seg.node_arc_length[first..].iter().map(|&s| {
+                let (p, t) = seg.curve.at(s);
+                [p.x, p.y, t.x, t.y]
+            }));
         }
         out
+    }
+
+    /// The eight start coordinates [r_A, r′_A, r_B, r′_B] of element `element`.
+    pub fn start_coordinates(&self, element: usize) -> Vec8 {
+        let (seg, i) = self.segment_of(element);
+        let ((pa, ta), (pb, tb)) = (
+            seg.curve.at(seg.node_arc_length[i]),
+            seg.curve.at(seg.node_arc_length[i + 1]),
+        );
+        Vec8::from_column_slice(&[pa.x, pa.y, ta.x, ta.y, pb.x, pb.y, tb.x, tb.y])
+    }
+
+    /// The stress-free coordinates of every element in the reference shape `shape`; an error names
+    /// `reference_shape` when the shape cannot be laid on this beam.
+    pub fn stress_free_coordinates(&self, shape: &ReferenceShape) -> Result<Vec<Vec8>> {
+        let elements = 0..self.elements();
+        match shape {
+            ReferenceShape::Named(NamedShape::Start) => Ok(elements.map(|e| self.start_coordinates(e)).collect()),
+            ReferenceShape::Named(NamedShape::Straight) => {
+                if let Some((a, b)) = self.corners().next() {
+                    let (s, turn) = (b.start_arc_length, corner_turn(a, b));
+                    return Err(error(
+                        &self.name,
+                        "reference_shape",
+                        format!(
+                            "a straight reference shape needs a start path without corners; it turns by {:.4}° at s = {s} m (draw an arc there)",
+                            turn.to_degrees()
+                        ),
+                    ));
+                }
+                Ok(elements
+                    .map(|e| {
+                        let l = self.element_length(e);
+                        Vec8::from_column_slice(&[0.0, 0.0, 1.0, 0.0, l, 0.0, 1.0, 0.0])
+                    })
+                    .collect())
+            }
+            ReferenceShape::Path(points) => {
+                let path = Path::new(&self.name, "reference_shape", points)?;
+                let (length, own) = (self.length(), path.length());
+                if (own - length).abs() > 1e-6 * length {
+                    return Err(error(
+                        &self.name,
+                        "reference_shape",
+                        format!(
+                            "the reference shape is {own} m long and the start path {length} m; they must agree within 1e-6 (a stretch is `prestrain` or `natural_length`)"
+                        ),
+                    ));
+                }
+                let starts: Vec<(f64, f64)> = self
+                    .corners()
+                    .map(|(a, b)| (b.start_arc_length, corner_turn(a, b)))
+                    .collect();
+                let corners = path.corners();
+                let matches = |(s, t): &(f64, f64), (u, v): &(f64, f64)| {
+                    (s - u).abs() <= 1e-9 * length && (t - v).abs() < SMOOTH_JOINT
+                };
+                if corners.len() != starts.len() || !corners.iter().zip(&starts).all(|(a, b)| matches(a, b)) {
+                    return Err(error(
+                        &self.name,
+                        "reference_shape",
+                        format!(
+                            "its corners (arc length [m], turn [rad]) {corners:?} must be the start path's {starts:?}: a corner is a rigid weld"
+                        ),
+                    ));
+                }
+                Ok(elements
+                    .map(|e| {
+                        let (seg, i) = self.segment_of(e);
+                        let [sa, sb] = [i, i + 1].map(|j| seg.start_arc_length + seg.node_arc_length[j]);
+                        let nudge = 1e-6 * (sb - sa);
+                        let ((pa, ta), (pb, tb)) = (path.at(sa, sa + nudge), path.at(sb, sb - nudge));
+                        Vec8::from_column_slice(&[pa.x, pa.y, ta.x, ta.y, pb.x, pb.y, tb.x, tb.y])
+                    })
+                    .collect())
+            }
+        }
     }
 
     /// The node of each node number along the beam (0 … elements): every segment's nodes but
@@ -214,11 +262,12 @@ impl BeamGeometry {
         out
     }
 
-    /// The (last node before, first node after) of every corner.
-    pub fn corners(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+    /// The (segment before, segment after) of every corner.
+    pub fn corners(&self) -> impl Iterator<Item = (&Segment, &Segment)> + '_ {
         self.segments
             .windows(2)
-            .map(|w| (w[0].first_node + w[0].elements, w[1].first_node))
+            .filter(|w| !w[1].smooth_start)
+            .map(|w| (&w[0], &w[1]))
     }
 
     /// Element and ξ ∈ [0, 1] of the point at reference arc length s [m]: within a segment an
@@ -293,57 +342,19 @@ impl BeamGeometry {
             .collect()
     }
 
-    /// Reference position [m] and direction angle [rad] of the point ξ of element `element`.
+    /// Position [m] and direction angle [rad] in the start shape of the point ξ of element
+    /// `element`, as the element interpolates it.
     pub fn pose(&self, element: usize, xi: f64) -> (Vec2, f64) {
-        let (seg, i) = self.segment_of(element);
-        let along = seg.node_arc_length[i] + xi * seg.element_length();
-        (
-            seg.start + seg.direction * along,
-            seg.direction.y.atan2(seg.direction.x),
-        )
+        let (e, shape) = (
+            self.start_coordinates(element),
+            HermiteShape::at(xi, self.element_length(element)),
+        );
+        let slope = shape.slope(&e);
+        (shape.position(&e), slope.y.atan2(slope.x))
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn an_l_shaped_beam_splits_at_its_corner_and_merges_collinear_points() {
-        let g = BeamGeometry::new("L", &[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [1.0, 0.5]], 6).unwrap();
-        assert_eq!(g.segments.len(), 2);
-        assert_eq!((g.segments[0].elements, g.segments[1].elements), (4, 2));
-        assert_eq!(g.nodes(), 8);
-        assert_eq!(g.corners().collect::<Vec<_>>(), vec![(4, 5)]);
-        assert_eq!(g.distinct_nodes(), vec![0, 1, 2, 3, 4, 6, 7]);
-        // the corner belongs to the segment before it; just past it, the segment after
-        assert_eq!(g.locate(1.0), Some((3, 1.0)));
-        let (e, xi) = g.locate(1.0 + 0.125).unwrap();
-        assert_eq!(e, 4);
-        assert!((xi - 0.5).abs() < 1e-12);
-        assert!((g.arc_length(e, xi) - 1.125).abs() < 1e-15);
-        let (p, angle) = g.pose(e, xi);
-        assert!((p - Vec2::new(1.0, 0.125)).norm() < 1e-15);
-        assert!((angle - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-        assert_eq!(g.locate(1.5 + 1e-9), None);
-    }
-
-    #[test]
-    fn elements_are_shared_by_length_with_ties_to_even() {
-        // 5 elements over 1.5 m and 1 m: 3 and 2 (5 · 1/2.5 = 2.0)
-        let g = BeamGeometry::new("b", &[[0.0, 0.0], [1.5, 0.0], [1.5, 1.0]], 5).unwrap();
-        assert_eq!((g.segments[0].elements, g.segments[1].elements), (3, 2));
-        // 5 equal segments share 5 elements one each; 4 elements are too few
-        let zigzag: Vec<[f64; 2]> = (0..6).map(|i| [i as f64, (i % 2) as f64]).collect();
-        assert!(BeamGeometry::new("z", &zigzag, 5).is_ok());
-        assert!(BeamGeometry::new("z", &zigzag, 4).is_err());
-    }
-
-    #[test]
-    fn bad_polylines_are_refused_with_the_parameter() {
-        let e = BeamGeometry::new("b", &[[0.0, 0.0], [0.0, 0.0]], 2).unwrap_err();
-        assert!(e.to_string().contains("points[1]"), "{e}");
-        assert!(BeamGeometry::new("b", &[[0.0, 0.0]], 2).is_err());
-        assert!(BeamGeometry::new("b", &[[0.0, 0.0], [f64::NAN, 0.0]], 2).is_err());
-    }
+/// The angle [rad] the path turns through at the corner between segments `a` and `b`.
+fn corner_turn(a: &Segment, b: &Segment) -> f64 {
+    path::turn(&a.curve, &b.curve)
 }

@@ -13,6 +13,7 @@ pub mod math;
 pub mod memory;
 pub mod model;
 pub mod solver;
+pub mod spline;
 pub mod system;
 pub mod time_function;
 

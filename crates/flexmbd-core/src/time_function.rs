@@ -2,7 +2,8 @@
 //! exact integrals (a motor's angle from its angular velocity).
 
 mod expression;
-mod spline;
+
+use crate::spline;
 
 pub use expression::{Expression, Jet, ParseError};
 use schemars::JsonSchema;
@@ -109,7 +110,7 @@ pub enum TimeFunction {
         parsed: Prepared<Result<Expression, ParseError>>,
     },
     /// The C² cubic spline through (times[i], values[i]) with zero end slopes, constant beyond
-    /// the ends (see [`spline`]): measured or tabulated data with finite second derivatives.
+    /// the ends (see [`crate::spline`]): measured or tabulated data with finite second derivatives.
     Spline {
         /// Sample times [s], strictly increasing, at least two.
         #[schemars(extend("unit" = "s"))]
@@ -164,7 +165,7 @@ impl TimeFunction {
                 Err(_) => (f64::NAN, f64::NAN, f64::NAN), // refused by validate
             },
             TimeFunction::Spline { times, values, moments } => {
-                let m = moments.get(|| spline::moments(times, values));
+                let m = moments.get(|| spline::moments(times, values, spline::Ends::Flat));
                 let j = spline::evaluate(times, values, m, t);
                 (j.value, j.first, j.second)
             }

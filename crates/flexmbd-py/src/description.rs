@@ -51,6 +51,9 @@ fn model_spec(model: &Bound<'_, PyAny>) -> PyResult<ModelSpec> {
         };
         let message = if reason.contains("untagged enum MarkerSpec") {
             format!("{} is not a marker; {MARKER_FORMS}", shown_value(value.as_ref()))
+        } else if reason.starts_with("it must be") {
+            // an untagged item (a path's point or curve, a reference shape) that is none of its forms
+            format!("{} is not allowed; {reason}", shown_value(value.as_ref()))
         } else if reason.contains("Error: ") {
             // a Python value the conversion refused; a number too long to print is not shown
             format!("{} is not allowed; {}", shown_value(value.as_ref()), allowed(&reason))

@@ -1,11 +1,12 @@
-//! `_core.BeamGeometry`: a beam's polyline meshed as the core meshes it, so a model can check a
+//! `_core.BeamGeometry`: a beam's path meshed as the core meshes it, so a model can check a
 //! beam point when it is declared.
 
 use crate::errors;
 use flexmbd_core::geometry::BeamGeometry as Geometry;
+use flexmbd_core::model::BeamSpec;
 use pyo3::prelude::*;
 
-/// The reference geometry of a beam: segments, corners and the map from arc length to element.
+/// The geometry of a beam: segments, corners and the map from arc length to element.
 #[pyclass(name = "BeamGeometry", module = "flexmbd._core", frozen)]
 pub struct BeamGeometry {
     geometry: Geometry,
@@ -13,11 +14,15 @@ pub struct BeamGeometry {
 
 #[pymethods]
 impl BeamGeometry {
-    /// Meshes the polyline `points` [m] of beam `name` with `elements` elements in all;
-    /// `ModelError` naming the beam and the parameter otherwise.
+    /// Meshes the path of `beam`, a beam's description in the core's terms (SI units), as the core
+    /// does; `ModelError` naming the beam and the parameter otherwise.
     #[new]
-    fn new(name: &str, points: Vec<[f64; 2]>, elements: usize) -> PyResult<Self> {
-        let geometry = Geometry::new(name, &points, elements).map_err(|e| errors::from_core(&e))?;
+    fn new(beam: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let spec: BeamSpec =
+            pythonize::depythonize(beam).map_err(|e| errors::model_error(format!("not a beam's description: {e}")))?;
+        let geometry = Geometry::new(&spec.name, &spec.points, spec.elements)
+            .and_then(|g| g.stress_free_coordinates(&spec.reference_shape).map(|_| g))
+            .map_err(|e| errors::from_core(&e))?;
         Ok(BeamGeometry { geometry })
     }
 
@@ -33,7 +38,8 @@ impl BeamGeometry {
         self.geometry.elements()
     }
 
-    /// The straight segments: (start arc length [m], length [m], elements).
+    /// The segments (straight lines, arcs, smooth curves): (start arc length [m], length [m],
+    /// elements).
     #[getter]
     fn segments(&self) -> Vec<(f64, f64, usize)> {
         self.geometry
@@ -51,7 +57,7 @@ impl BeamGeometry {
             .map_err(|e| errors::from_core(&e))
     }
 
-    /// Reference position (x, y) [m] of the point at arc length s [m]; `ModelError` when it lies
+    /// Start position (x, y) [m] of the point at arc length s [m]; `ModelError` when it lies
     /// outside the beam.
     fn position(&self, arc_length: f64) -> PyResult<(f64, f64)> {
         let (element, xi) = self.locate(&self.geometry.name, "arc_length", arc_length)?;
@@ -59,7 +65,7 @@ impl BeamGeometry {
         Ok((p.x, p.y))
     }
 
-    /// Reference arc length [m] of the point ξ of element `element`.
+    /// Arc length [m] of the point ξ of element `element`.
     fn arc_length(&self, element: usize, xi: f64) -> PyResult<f64> {
         if element >= self.geometry.elements() || !(0.0..=1.0).contains(&xi) {
             return Err(errors::options_error(format!(

@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 from flexmbd.errors import ModelError
 from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.handles import Beam, RigidBody
+from flexmbd.model.paths import PathItem
 from flexmbd.model.sections import Material, Section
 
 
@@ -19,10 +20,9 @@ def beam_velocity(
     angular_velocity: float,
     about: Sequence[float] | None,
     node_velocities: ArrayLike | None,
-    points: Any,
 ) -> dict[str, Any] | None:
     """The core's description of a beam's initial velocity (None: at rest): the rigid motion with ``velocity`` [m/s]
-    of the point ``about`` [m] (default: the first of ``points``) and ``angular_velocity`` [rad/s], or
+    of the point ``about`` [m] (default: the beam's first point) and ``angular_velocity`` [rad/s], or
     ``node_velocities``; ``ValueError`` when both are given."""
     if node_velocities is not None:
         if tuple(velocity) != (0.0, 0.0) or angular_velocity != 0.0 or about is not None:
@@ -33,8 +33,7 @@ def beam_velocity(
     rigid = {"kind": "rigid_body", "translation": plain(velocity), "angular": plain(angular_velocity)}
     if about is None and rigid["translation"] == [0.0, 0.0] and rigid["angular"] == 0.0:
         return None
-    first = plain(points[0]) if isinstance(points, list | tuple | np.ndarray) and len(points) else [0.0, 0.0]
-    return rigid | {"about": plain(about) if about is not None else first}
+    return rigid | {"about": plain(about)}
 
 
 class Bodies(Declarations):
@@ -43,7 +42,7 @@ class Bodies(Declarations):
     def add_beam(
         self,
         name: str,
-        points: Sequence[Sequence[float]],
+        points: Sequence[PathItem],
         elements: int,
         section: Section,
         material: Material,
@@ -59,25 +58,34 @@ class Bodies(Declarations):
         node_velocities: ArrayLike | None = None,
         prestrain: float = 0.0,
         natural_length: float | None = None,
+        reference_shape: Literal["start", "straight"] | Sequence[PathItem] = "start",
     ) -> Beam:
-        """Adds a beam along the polyline ``points`` [m] meshed into ``elements`` ANCF elements in all (distributed
-        over the straight segments by length, at least one each; at a corner the segments are welded). Markers
-        address its points by the reference arc length s [m] from the first point. ``damping_beta`` [s] is
+        """Adds a beam along the path ``points`` — points (x, y) [m], :func:`~flexmbd.arc` and :func:`~flexmbd.smooth`
+        curves, joined by straight lines — meshed into ``elements`` ANCF elements in all (distributed over the
+        segments, the straight lines, arcs and curves, by length, at least one each), with the nodes on the path and
+        their slopes along its tangent. Where the path runs on smoothly the beam does; at a corner the segments are
+        welded. Markers address its points by the arc length s [m] from the first point.
+
+        ``reference_shape`` is the stress-free shape: ``"start"`` (as drawn), ``"straight"`` (the path's arc length
+        laid straight: a straight strip or cable installed bent; the path may have no corner) or another path of the
+        same length (a pre-formed part installed in another shape). A start shape that differs from it carries the
+        strain and stress it implies from the first output on; ``Model.solve_static`` or ``initial=`` of
+        ``Model.simulate`` let it settle first. ``damping_beta`` [s] is
         stiffness-proportional (Kelvin–Voigt) damping, σ_d = β E ε̇. ``axial_strain``: ε = |r′| − 1 or Green
         ½(r′·r′ − 1); ``curvature``: (r′ × r″)/|r′|² (material) or /|r′|³ (geometric); Gauss points for the axial
         and bending terms.
 
         Initial velocity (default: at rest): the rigid motion with ``velocity`` (vx, vy) [m/s] of the point
-        ``about`` [m] (default: the first point) and ``angular_velocity`` ω [rad/s], ṙ = v + ω ẑ × (r − about); or
-        ``node_velocities``, one row (ẋ, ẏ, ẋ′, ẏ′) [m/s, m/s, 1/s, 1/s] per node of the mesh (a corner's node
-        once for each segment it ends or starts). The start-up projects the velocities onto the joints and drivers (and
-        warns when it had to change them much): give the motion of the mechanism at t = 0.
+        ``about`` [m] (default: the beam's first point) and ``angular_velocity`` ω [rad/s],
+        ṙ = v + ω ẑ × (r − about); or ``node_velocities``, one row (ẋ, ẏ, ẋ′, ẏ′) [m/s, m/s, 1/s, 1/s] per node of
+        the mesh (a corner's node once for each segment it ends or starts). The start-up projects the velocities onto
+        the joints and drivers (and warns when it had to change them much): give the motion of the mechanism at t = 0.
 
         Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
         belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:
         ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag."""
         try:
-            initial = beam_velocity(velocity, angular_velocity, about, node_velocities, points)
+            initial = beam_velocity(velocity, angular_velocity, about, node_velocities)
         except ValueError as e:
             raise ModelError(f"beam '{name}': {e}", item=name, parameter="node_velocities") from None
         self._add(
@@ -97,6 +105,7 @@ class Bodies(Declarations):
                 "velocity": initial,
                 "prestrain": plain(prestrain),
                 "natural_length": plain(natural_length),
+                "reference_shape": plain(reference_shape),
             },
         )
         return self.beams[name]

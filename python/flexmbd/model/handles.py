@@ -58,11 +58,11 @@ class Sensor(Handle):
 
 @dataclass(frozen=True)
 class Beam:
-    """A declared beam: its polyline ``points`` [m], section, material and the core's meshing of it (segments,
-    corners, arc length → element)."""
+    """A declared beam: its path ``points`` (points [m], arcs, smooth curves in the core's terms), section,
+    material and the core's meshing of it (segments, corners, arc length → element)."""
 
     name: str
-    points: tuple[Vector, ...]
+    points: tuple[Any, ...]
     section: Section
     material: Material
     geometry: _core.BeamGeometry = field(repr=False, compare=False)
@@ -72,7 +72,7 @@ class Beam:
 
     @property
     def length(self) -> float:
-        """Reference length [m]."""
+        """Length [m] along the path."""
         return self.geometry.length
 
     @property
@@ -82,11 +82,11 @@ class Beam:
 
     @property
     def segments(self) -> list[tuple[float, float, int]]:
-        """The straight segments: (start arc length [m], length [m], elements)."""
+        """The segments (straight lines, arcs, smooth curves): (start arc length [m], length [m], elements)."""
         return self.geometry.segments
 
     def position(self, arc_length: float) -> Vector:
-        """Reference position [m] of the centre-line point at arc length s [m]."""
+        """Start position [m] of the centre-line point at arc length s [m]."""
         return self.geometry.position(float(arc_length))
 
 
@@ -100,6 +100,4 @@ def beam_handle(item: dict[str, Any]) -> Beam:
     material = Material(
         youngs_modulus=item["youngs_modulus"], density=item["density"], name=item.get("material") or "material"
     )
-    points = tuple((float(x), float(y)) for x, y in item["points"])
-    geometry = _core.BeamGeometry(item["name"], item["points"], item["elements"])
-    return Beam(item["name"], points, Section(**item["section"]), material, geometry)
+    return Beam(item["name"], tuple(item["points"]), Section(**item["section"]), material, _core.BeamGeometry(item))

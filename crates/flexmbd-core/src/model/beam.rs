@@ -1,25 +1,28 @@
-//! Flexible beams and their initial velocity.
+//! Flexible beams: their path, stress-free shape and initial velocity.
 
+use super::path::PathPoint;
 use super::section::SectionSpec;
 use crate::element::ancf_beam_2d::{AxialStrain, BeamIntegration, CurvatureMeasure};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// A flexible beam along a polyline, meshed with planar ANCF elements.
+/// A flexible beam along a path of points, arcs and smooth curves, meshed with planar ANCF
+/// elements.
 ///
-/// The reference (stress-free) centre line runs through `points` [m]. Collinear points are merged;
-/// each remaining straight run (segment) gets `elements` × its share of the length elements
-/// (rounded, at least one; the longest takes the remainder), and at an interior corner the
-/// segments are welded rigidly (a corner keeps its angle; the element's slope is continuous).
-/// Markers address a beam point by its reference arc length s from the first point.
+/// The beam starts along its path `points`. Collinear straight lines are merged; each straight
+/// line, arc or smooth curve (segment) gets `elements` × its share of the length elements
+/// (rounded, at least one; the longest takes the remainder), with its nodes on the curve and the
+/// nodal slopes along its tangent. Where the path runs on smoothly the segments share a node;
+/// at a corner they are welded rigidly (a corner keeps its angle). The stress-free shape is the
+/// start shape unless `reference_shape` says otherwise. Markers address a beam point by its arc
+/// length s along the path from its first point.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BeamSpec {
     /// Unique name of the beam.
     pub name: String,
-    /// Points of the reference centre line [m], at least two.
-    #[schemars(extend("unit" = "m"))]
-    pub points: Vec<[f64; 2]>,
+    /// The centre line the beam starts along: points [m], arcs and smooth curves, in order.
+    pub points: Vec<PathPoint>,
     /// Number of elements along the whole beam, at least one per polyline segment.
     pub elements: usize,
     /// Name of the material (shown in reports; E and ρ are the beam's own fields).
@@ -59,6 +62,43 @@ pub struct BeamSpec {
     #[serde(default)]
     #[schemars(extend("unit" = "m"))]
     pub natural_length: Option<f64>,
+    /// The beam's stress-free shape: its start shape, straight, or another path of the same
+    /// length. A start shape that differs from it carries the strain and stress it implies from
+    /// the first output on.
+    #[serde(default)]
+    pub reference_shape: ReferenceShape,
+}
+
+/// A beam's stress-free (reference) shape, element by element at the same arc lengths as the
+/// start shape: bending and stretching are measured from it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(
+    untagged,
+    expecting = "it must be \"start\", \"straight\" or a path of points, arcs and smooth curves"
+)]
+pub enum ReferenceShape {
+    /// A named shape.
+    Named(NamedShape),
+    /// A path as the beam's `points` (points [m], arcs, smooth curves), as long as the start path;
+    /// its corners must be the start path's, with the same angles.
+    Path(Vec<PathPoint>),
+}
+
+impl Default for ReferenceShape {
+    fn default() -> Self {
+        ReferenceShape::Named(NamedShape::Start)
+    }
+}
+
+/// The stress-free shapes that have a name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NamedShape {
+    /// The start shape: a beam is stress-free as drawn.
+    Start,
+    /// The path's arc length laid straight: a straight strip, cable or wire bent into its start
+    /// shape.
+    Straight,
 }
 
 /// Initial velocity of a beam's nodes. The start-up projects every velocity onto the joints and
@@ -77,10 +117,10 @@ pub enum BeamVelocity {
         #[serde(default)]
         #[schemars(extend("unit" = "rad/s"))]
         angular: f64,
-        /// The point c [m] that moves with v.
+        /// The point c [m] that moves with v (None: the beam's first point).
         #[serde(default)]
         #[schemars(extend("unit" = "m"))]
-        about: [f64; 2],
+        about: Option<[f64; 2]>,
     },
     /// [ẋ, ẏ, ẋ′, ẏ′] of every node [m/s, m/s, 1/s, 1/s], in the order of the mesh (a corner's
     /// node once for each segment it ends or starts).

@@ -19,7 +19,7 @@ use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
-use crate::math::{Vec2, Vec8};
+use crate::math::Vec2;
 use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
@@ -81,7 +81,7 @@ impl PartsBuilder<'_> {
             prestrain: prestrain(b, geometry.length())?,
         };
         let first_dof = self.q0.len();
-        let nodes = geometry.reference_nodes();
+        let nodes = geometry.start_nodes();
         for n in &nodes {
             self.q0.extend_from_slice(n);
         }
@@ -92,18 +92,17 @@ impl PartsBuilder<'_> {
                 core::array::from_fn(|k| first_dof + 4 * if k < 4 { n0 } else { n1 } + k % 4)
             })
             .collect();
+        let stress_free = geometry.stress_free_coordinates(&b.reference_shape)?;
         // a check builds no element: what it checks is decided by the geometry and the section
         let elements = (0..if self.check_only { 0 } else { geometry.elements() })
             .map(|el| {
-                let [n0, n1] = geometry.element_nodes(el);
-                let reference = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
                 AncfBeam2d::new(
                     geometry.element_length(el),
                     props,
                     b.axial_strain,
                     b.curvature,
                     b.integration,
-                    &reference,
+                    &stress_free[el],
                 )
             })
             .collect();
@@ -349,7 +348,7 @@ fn prestrain(b: &BeamSpec, length: f64) -> Result<f64> {
     }
 }
 
-/// The initial [ẋ, ẏ, ẋ′, ẏ′] of every node of beam `b`, whose reference nodes are `nodes`.
+/// The initial [ẋ, ẏ, ẋ′, ẏ′] of every node of beam `b`, whose start nodes are `nodes`.
 fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>> {
     let item = b.name.as_str();
     match &b.velocity {
@@ -359,6 +358,7 @@ fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>>
             angular,
             about,
         }) => {
+            let about = about.unwrap_or([nodes[0][0], nodes[0][1]]);
             for (field, x) in [
                 ("velocity.translation[0]", translation[0]),
                 ("velocity.translation[1]", translation[1]),

@@ -203,8 +203,13 @@ mod tests {
     use super::*;
 
     fn joint(position: Option<TimeFunction>) -> SlidingJoint {
-        let geometry = BeamGeometry::new("b", &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]], 4).unwrap();
-        let nodes = geometry.reference_nodes().len();
+        let geometry = BeamGeometry::new(
+            "b",
+            &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]].map(crate::model::PathPoint::Point),
+            4,
+        )
+        .unwrap();
+        let nodes = geometry.start_nodes().len();
         let element_dofs = (0..geometry.elements())
             .map(|el| {
                 let [a, b] = geometry.element_nodes(el);
@@ -231,7 +236,7 @@ mod tests {
 
     /// A deformed L-shaped beam, a body and s in the element `s`.
     fn state(j: &SlidingJoint, s: f64) -> Vec<f64> {
-        let mut q: Vec<f64> = j.geometry.reference_nodes().iter().flatten().copied().collect();
+        let mut q: Vec<f64> = j.geometry.start_nodes().iter().flatten().copied().collect();
         for (i, x) in q.iter_mut().enumerate() {
             *x += 0.03 * (1.7 * i as f64).sin();
         }

@@ -22,7 +22,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
         gravity: [0.0, 0.0],
         beams: vec![BeamSpec {
             name: "beam".into(),
-            points: vec![[0.0, 0.0], [length, 0.0]],
+            points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([length, 0.0])],
             elements: n,
             material: None,
             youngs_modulus: e,
@@ -35,6 +35,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             velocity: None,
             prestrain: 0.0,
             natural_length: None,
+            reference_shape: Default::default(),
         }],
         joints: vec![JointSpec::Weld {
             name: "clamp".into(),
@@ -375,3 +376,5 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
     let scale = sparse.iter().fold(0.0f64, |m, a| m.max(a.abs()));
     assert!(difference < 1e-8 * scale, "{difference:e} of {scale:e}");
 }
+
+mod curved_beams;

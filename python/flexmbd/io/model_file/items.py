@@ -147,7 +147,6 @@ def _beam(
                 velocity.get("angular_velocity", 0.0),
                 velocity.get("about"),
                 velocity.get("node_velocities"),
-                points=table.get("points"),
             )
         except ValueError as e:
             raise FileValueError((next(iter(velocity)),), str(e)) from None

@@ -1,5 +1,5 @@
 //! Joints of a model as constraint rows: revolute, fixed, prismatic, clamp, pin to the ground,
-//! sliding and prescribed motion, and the welds that keep a polyline beam's corners. Joint points must
+//! sliding and prescribed motion, and the welds that keep a beam's corners. Joint points must
 //! coincide and drivers must start from the initial configuration.
 
 use super::PartsBuilder;
@@ -19,10 +19,10 @@ impl PartsBuilder<'_> {
     pub(super) fn corner_welds(&self, beam: usize, row: &mut usize) -> Result<Vec<Constraint>> {
         let b = &self.beams[beam];
         let mut out = Vec::new();
-        for (k, w) in b.geometry.segments.windows(2).enumerate() {
+        for (k, (before, after)) in b.geometry.corners().enumerate() {
             let name = format!("{}:corner{}", b.name, k + 1);
-            let a = self.beam_marker(&name, "a", beam, (w[0].first_element + w[0].elements - 1, 1.0))?;
-            let c = self.beam_marker(&name, "b", beam, (w[1].first_element, 0.0))?;
+            let a = self.beam_marker(&name, "a", beam, (before.first_element + before.elements - 1, 1.0))?;
+            let c = self.beam_marker(&name, "b", beam, (after.first_element, 0.0))?;
             let relative_angle = self.relative_angle(&a, &c);
             let dofs = a.dofs().iter().chain(c.dofs()).copied().collect();
             out.push(Constraint {
