@@ -35,19 +35,23 @@ pub struct BeamProperties {
     pub prestrain: f64,
 }
 
+/// A Gauss point of the axial term: ε₀ − ε_p of the reference shape there, and of the start shape.
 #[derive(Clone, Debug)]
 struct AxialPoint {
     weight: f64,
     sx: [f64; 4],
     reference: f64,
+    start: f64,
 }
 
+/// A Gauss point of the bending term: κ₀ of the reference shape there, and of the start shape.
 #[derive(Clone, Debug)]
 struct BendingPoint {
     weight: f64,
     sx: [f64; 4],
     sxx: [f64; 4],
     reference: f64,
+    start: f64,
 }
 
 /// Integration orders of the element's elastic forces.
@@ -147,10 +151,12 @@ impl AncfBeam2d {
             .zip(w)
             .map(|(&xi, &w)| {
                 let sh = HermiteShape::at(xi, length);
+                let reference = axial_strain(strain, sh.slope(reference)).0 - properties.prestrain;
                 AxialPoint {
                     weight: w * length,
                     sx: sh.sx,
-                    reference: axial_strain(strain, sh.slope(reference)).0 - properties.prestrain,
+                    reference,
+                    start: reference,
                 }
             })
             .collect();
@@ -161,14 +167,52 @@ impl AncfBeam2d {
             .zip(w)
             .map(|(&xi, &w)| {
                 let sh = HermiteShape::at(xi, length);
+                let reference = self::curvature(n, sh.slope(reference), sh.second_derivative(reference)).0;
                 BendingPoint {
                     weight: w * length,
                     sx: sh.sx,
                     sxx: sh.sxx,
-                    reference: self::curvature(n, sh.slope(reference), sh.second_derivative(reference)).0,
+                    reference,
+                    start: reference,
                 }
             })
             .collect();
+        el
+    }
+
+    /// The element placed in the start shape `start` (nodal coordinates), which may differ from
+    /// its stress-free reference shape: a straight strip installed bent.
+    pub fn starting_from(mut self, start: &Vec8) -> Self {
+        let n = self.curvature.exponent();
+        for ap in &mut self.axial {
+            ap.start = axial_strain(self.strain, HermiteShape::combine(&ap.sx, start)).0 - self.properties.prestrain;
+        }
+        for bp in &mut self.bending {
+            let (rx, rxx) = (
+                HermiteShape::combine(&bp.sx, start),
+                HermiteShape::combine(&bp.sxx, start),
+            );
+            bp.start = curvature(n, rx, rxx).0;
+        }
+        self
+    }
+
+    /// Whether the start shape differs from the stress-free shape (ε₀ or κ₀ at a Gauss point).
+    pub fn is_formed(&self) -> bool {
+        self.axial.iter().any(|p| p.start != p.reference) || self.bending.iter().any(|p| p.start != p.reference)
+    }
+
+    /// The element whose stress-free state lies the share `s` ∈ [0, 1] of the way from its start
+    /// shape to its reference shape, ε₀ and κ₀ blended at each Gauss point: the forming path that
+    /// takes a static solve from the start shape, stress-free at s = 0, to the installed part.
+    pub fn formed(&self, s: f64) -> Self {
+        let mut el = self.clone();
+        for ap in &mut el.axial {
+            ap.reference = ap.start + s * (ap.reference - ap.start);
+        }
+        for bp in &mut el.bending {
+            bp.reference = bp.start + s * (bp.reference - bp.start);
+        }
         el
     }
 

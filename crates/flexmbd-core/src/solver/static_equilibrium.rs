@@ -62,7 +62,9 @@ fn newton(
     Err(residual_norm)
 }
 
-/// Solves for static equilibrium starting from the initial configuration.
+/// Solves for static equilibrium starting from the initial configuration, the loads (gravity,
+/// forces) and the forming of beams installed in a shape other than their stress-free one
+/// applied together in increments of the load factor s ∈ (0, 1].
 pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolution> {
     opts.validate()?;
     // no band layout: without mass the band part of the matrix is singular where only constraints hold a beam
@@ -71,10 +73,21 @@ pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolut
     let mut lambda = vec![0.0; system.ncon];
     let (mut s, mut ds) = (0.0, 1.0 / opts.load_steps as f64);
     let (mut increments, mut iterations) = (0, 0);
+    // a beam installed in a shape other than its stress-free one is formed along with the loads:
+    // stress-free in its start shape at s = 0, the part as installed at s = 1
+    let forming = system.is_formed();
     while s < 1.0 {
         let target = (s + ds).min(1.0);
         let (q_saved, l_saved) = (q.clone(), lambda.clone());
-        match newton(system, &mut lu, &mut q, &mut lambda, target, opts) {
+        let stage = forming.then(|| system.formed(target));
+        match newton(
+            stage.as_ref().unwrap_or(system),
+            &mut lu,
+            &mut q,
+            &mut lambda,
+            target,
+            opts,
+        ) {
             Ok(it) => {
                 s = target;
                 increments += 1;

@@ -104,6 +104,7 @@ impl PartsBuilder<'_> {
                     b.integration,
                     &stress_free[el],
                 )
+                .starting_from(&geometry.start_coordinates(el))
             })
             .collect();
         self.beams.push(Beam {

@@ -105,6 +105,24 @@ impl System {
         build::build_parts(spec, true).map(drop)
     }
 
+    /// Whether a beam starts in a shape other than its stress-free one (a straight strip
+    /// installed bent), so that a static solve forms it (see [`System::formed`]).
+    pub fn is_formed(&self) -> bool {
+        self.beams.iter().any(|b| b.elements.iter().any(|e| e.is_formed()))
+    }
+
+    /// The system whose beams are stress-free the share `s` of the way from their start shape to
+    /// their reference shape ([`crate::element::ancf_beam_2d::AncfBeam2d::formed`]).
+    pub fn formed(&self, s: f64) -> System {
+        let mut stage = self.clone();
+        for beam in &mut stage.beams {
+            for element in &mut beam.elements {
+                *element = element.formed(s);
+            }
+        }
+        stage
+    }
+
     /// Dimension of the Newton system (coordinates + multipliers).
     pub fn dim(&self) -> usize {
         self.ndof + self.ncon

@@ -226,3 +226,82 @@ fn a_straight_strip_bent_into_a_u_between_parallel_clamps_is_the_flattened_loop_
     assert!((apex_x / (2.0 * d / i1) - 1.0).abs() < 1e-3);
     assert!((peak / expected - 1.0).abs() < 2e-3);
 }
+
+#[test]
+fn a_straight_strip_installed_as_a_u_with_free_runs_is_formed_into_an_elastica() {
+    // A flat cable 0.5 m long clamped at (−0.35, 0) along +x and at (−0.1, D) along −x, installed as a U
+    // (a half circle of diameter D between the runs): nothing supports the runs, so the whole cable takes
+    // the elastica of its two clamps. Along an elastica without distributed load the internal force n is
+    // constant, and so is the first integral H = M²/(2EI) + n·t = M²/(2EI) + N (Kirchhoff's analogy).
+    // A full Newton step from the half circle fails; the forming path of the static solve gets there.
+    let (d, t, width) = (0.02, 0.2e-3f64, 0.02);
+    let (area, inertia) = (width * t, width * t.powi(3) / 12.0);
+    let (lower, upper, length) = (-0.35, -0.1, 0.5);
+    let turn = (length - PI * d / 2.0 + lower + upper) / 2.0;
+    let elements = 250;
+    let spec = curved(
+        vec![
+            PathPoint::Point([lower, 0.0]),
+            arc([turn, d / 2.0], d / 2.0, -FRAC_PI_2, FRAC_PI_2),
+            PathPoint::Point([upper, d]),
+        ],
+        elements,
+        area,
+        inertia,
+        ReferenceShape::Named(NamedShape::Straight),
+        vec![
+            clamp("frame", 0.0, [lower, 0.0], 0.0),
+            clamp("carriage", length, [upper, d], PI),
+        ],
+    );
+    let (system, sol) = solve(&spec, 1);
+    let points: Vec<(usize, f64)> = (0..elements).flat_map(|el| [0.0, 0.5].map(|x| (el, x))).collect();
+    let table = static_stress(&system, &sol, &points, &[0.0], StressMethod::Equilibrium);
+    let ei = E * inertia;
+    let h: Vec<f64> = table
+        .bending_moment
+        .iter()
+        .zip(&table.axial_force)
+        .map(|(m, n)| m * m / (2.0 * ei) + n)
+        .collect();
+    let peak = table
+        .bending_moment
+        .iter()
+        .fold(0.0f64, |a, m| a.max(m * m / (2.0 * ei)));
+    let spread = h.iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x)) - h.iter().fold(f64::INFINITY, |a, &x| a.min(x));
+    println!(
+        "H spread {:.2e} of the peak M²/2EI {peak:.3e} N, after {} increments and {} iterations",
+        spread / peak,
+        sol.load_increments,
+        sol.newton_iterations
+    );
+    assert!(sol.load_increments > 1, "formed in increments");
+    assert!(spread <= 1e-3 * peak);
+}
+
+#[test]
+fn a_straight_strip_installed_as_three_quarters_of_a_circle_springs_back_straight_in_statics() {
+    // clamped at its first point along +x and free: the equilibrium is the straight strip, stress-free,
+    // its tip a length L out along +x, however coiled the start.
+    let (r, t, width) = (0.1, 1e-3f64, 0.01);
+    let (area, inertia) = (width * t, width * t.powi(3) / 12.0);
+    let length = 1.5 * PI * r;
+    let spec = curved(
+        vec![arc([0.0, r], r, -FRAC_PI_2, PI)],
+        24,
+        area,
+        inertia,
+        ReferenceShape::Named(NamedShape::Straight),
+        vec![clamp("clamp", 0.0, [0.0, 0.0], 0.0)],
+    );
+    let system = System::new(&spec).unwrap();
+    assert!(system.is_formed());
+    let sol = solve_static(&system, &StaticOptions::default()).unwrap();
+    let beam = &system.beams[0];
+    let tip = beam.position(beam.locate(length).unwrap(), &sol.coordinates);
+    println!(
+        "tip {tip:?} after {} increments, {} iterations",
+        sol.load_increments, sol.newton_iterations
+    );
+    assert!((tip - Vec2::new(length, 0.0)).norm() < 1e-9 * length, "{tip:?}");
+}
