@@ -314,3 +314,47 @@ def test_the_strip_drawn_through_the_guide_meets_beam_theory_and_its_friction() 
     at = int(np.argmin(np.abs(beam.arc_length - 0.1225)))  # the stress sensor's section
     assert beam.damage[at, 0] == pytest.approx(1 / curve.cycles_to_failure(np.ptp(stress)), rel=0.01)
     assert np.ptp(stress) == pytest.approx((moment(x_roller) - moment(x_lower)) / modulus, rel=0.015)
+
+
+def test_the_printer_cable_loop_is_the_flattened_loop_elastica_through_its_strokes() -> None:
+    """examples/printer_cable: a flat cable (E = 10 GPa, 20 × 0.2 mm) made straight, installed as a U between plates
+    D = 20 mm apart, its runs clamped to the frame and to a carriage that strokes 0.2 m out and back at 2 Hz.
+
+    Between the plates the loop is the elastica EI κ²/2 = F sin ψ: κ = I₁/D at the apex (I₁ = 2.39628), the outer
+    fibre's stress E t I₁/(2D) = 119.81 MPa, the plates' push F = EI I₁²/(2D²) = 0.957 N at the lift-off points and
+    nothing on the flat runs, which carry no moment, so the clamps carry nothing. (1) At rest, from the static
+    solve, the peak stress is the elastica's within 0.5 % (measured +0.2 %: 22 elements over the loop; the core's
+    U-loop test has +0.1 % at 48; the plates' penetration, 2 × 0.7 µm, is 7e-5 of D), each plate's push F within
+    1 % (measured 1e-4) and the clamps' forces below 1e-4 F (measured 6e-5: the runs rest on the plates' penalty).
+    (2) Through the strokes the loop keeps its shape: the largest stress anywhere at any output is the elastica's
+    within 0.5 %, and the section 425 mm along the cable, which the loop rolls over in mid-stroke, reaches it on
+    each of the four passes and is flat again at the stroke's ends. (3) Fatigue: each pass is one cycle of the
+    section's stress range; the life in strokes is the curve's N(Δσ)/2 for the worst section within 1 %."""
+    youngs, thickness, gap = 10e9, 0.2e-3, 0.02
+    inertia = 0.02 * thickness**3 / 12
+    i1 = math.sqrt(math.pi) * math.gamma(0.75) / math.gamma(1.25)
+    elastica = youngs * thickness * i1 / (2 * gap)
+    push = youngs * inertia * i1**2 / (2 * gap**2)
+    assert elastica == pytest.approx(119.814e6, rel=1e-5) and push == pytest.approx(0.957, rel=1e-3)
+    loaded = load_model_file(EXAMPLES / "printer_cable" / "printer_cable.toml")
+    result = loaded.simulate()
+    keep_for_gallery(result, "printer_cable")
+    rest = result.initial
+    assert rest is not None
+    peak = rest.max_stress()
+    assert peak is not None and abs(peak.stress) == pytest.approx(elastica, rel=5e-3)
+    for plate in ("base", "guide"):
+        assert result.sensors[f"{plate}_push_normal_force"][0] == pytest.approx(push, rel=0.01)
+    assert all(np.abs(r[:2]).max() < 1e-4 * push for r in rest.reactions.values())
+    largest = result.max_stress()
+    assert largest is not None and abs(largest.stress) == pytest.approx(elastica, rel=5e-3)
+    section = np.abs(result.sensors["loop_stress"])
+    passes = [(0.0, 0.25), (0.25, 0.5), (0.5, 0.75), (0.75, 1.0)]
+    for start, end in passes:
+        window = (result.t >= start) & (result.t <= end)
+        assert section[window].max() == pytest.approx(elastica, rel=5e-3)
+    assert section[np.isclose(result.t % 0.25, 0.0, atol=1e-9)].max() < 1e-3 * elastica  # flat at the stroke's ends
+    curve = fm.fatigue.parse_sn_curve("basquin:70 MPa@1e8,-0.1")
+    beam = fm.fatigue.assess_beam(result, "cable", curve, cycle=0.5)
+    amplitude = abs(largest.stress) / 2
+    assert beam.life_cycles == pytest.approx(curve.cycles_to_failure(2 * amplitude) / 2, rel=0.01)

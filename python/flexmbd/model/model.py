@@ -133,7 +133,7 @@ class Model(Bodies, Connections, Sensors):
         with bars.shown():
             update = bars("simulate", t_end) if progress is True else progress or None
             raw, error = system.simulate(spec, update, writer.append if writer else None, start)
-        result = SimulationResult(self, system, raw)
+        result = SimulationResult(self, system, raw, initial)
         if writer:
             try:
                 writer.append(raw, first=raw["delivered"])

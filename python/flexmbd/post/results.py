@@ -156,11 +156,15 @@ class SimulationResult(_StateAccess, StressAccess):
     ``rejected_steps`` in all, of which ``newton_rejections`` by Newton and ``error_rejections`` by the error test,
     Newton iterations, iteration-matrix evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s],
     "newton" | "error") of the first 1000 rejected steps, largest relative energy drift ``energy_error``, largest
-    constraint residual, ``warnings``); ``warnings`` and ``status``.
+    constraint residual, ``warnings``); ``warnings`` and ``status``; ``initial``, the static equilibrium the run
+    started from (``Model.simulate(initial=…)``; None for a run from the model as drawn or read back from a file).
     """
 
-    def __init__(self, model: Model, system: _core.System, raw: dict[str, Any]) -> None:
+    def __init__(
+        self, model: Model, system: _core.System, raw: dict[str, Any], initial: StaticResult | None = None
+    ) -> None:
         super().__init__(model, system)
+        self.initial = initial
         self.t: np.ndarray = raw["t"]
         kept = np.asarray(raw.get("state_recorded", np.full(len(self.t), len(raw["q"]) > 0)), dtype=bool)
         recorded = len(self.t) > 0 and len(raw["q"]) == int(kept.sum()) > 0

@@ -14,7 +14,7 @@ import numpy as np
 from flexmbd.io.model_file import FatigueTable, ReportTable
 from flexmbd.io.run_record import RUN_FORMAT, RUN_VERSION
 from flexmbd.model.model import Model
-from flexmbd.post.results import SimulationResult
+from flexmbd.post.results import SimulationResult, StaticResult
 from flexmbd.report import figures
 
 SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
@@ -163,19 +163,24 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.state_t[k])},
-        **modal_numbers(model, modes, static_start=run.get("start") == "static"),
+        **modal_numbers(model, modes, static_start=run.get("start") == "static", start=result.initial),
         "solver": result.stats,
     }
 
 
-def modal_numbers(model: Model, modes: int, static_start: bool = False) -> dict[str, Any]:
+def modal_numbers(
+    model: Model, modes: int, static_start: bool = False, start: StaticResult | None = None
+) -> dict[str, Any]:
     """The first ``modes`` natural frequencies [Hz] and their damping ratios (None for a mode without a positive
     frequency) about the state the run starts from, which ``modes_about`` names: the unloaded initial state, or
-    with ``static_start`` the static equilibrium at t = 0 (a tensioned wire's modes are those of its tension)."""
+    with ``static_start`` the static equilibrium at t = 0 (a tensioned wire's modes are those of its tension), the
+    run's own ``start`` where it is known (solved again with the default options for a run read back)."""
     about = "the static equilibrium at t = 0" if static_start else "the unloaded initial state"
     if modes <= 0:
         return {"natural_frequencies": [], "damping_ratios": [], "modes_about": about}
-    modal = model.modal(modes, about=model.solve_static() if static_start else None)
+    if static_start and start is None:
+        start = model.solve_static()
+    modal = model.modal(modes, about=start if static_start else None)
     ratios = [float(z) if math.isfinite(z) else None for z in modal.damping_ratios]
     frequencies = [float(f) for f in modal.frequencies]
     return {"natural_frequencies": frequencies, "damping_ratios": ratios, "modes_about": about}

@@ -102,12 +102,12 @@ class LoadedModel:
     ) -> SimulationResult:
         """The run the file describes: its model (``model`` if it was built already) simulated to ``[solver] t_end``
         [s] with its solver settings, from the model as drawn or (``[solver] start = "static"``) from its static
-        equilibrium at t = 0, the full state kept if ``record_state``; ``progress`` and ``results_file`` as in
-        ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the studies, the tests and the
-        documentation."""
+        equilibrium at t = 0 (solved as ``[static]`` says), the full state kept if ``record_state``; ``progress``
+        and ``results_file`` as in ``Model.simulate``. The one way a model file is run: by ``flexmbd run``, the
+        studies, the tests and the documentation."""
         model = self.build() if model is None else model
         solver = self.tables.solver
-        initial = model.solve_static() if solver.start == "static" else None
+        initial = model.solve_static(self.tables.static.options()) if solver.start == "static" else None
         options = solver.options(record_state)
         return model.simulate(solver.t_end, options, initial=initial, progress=progress, results_file=results_file)
 

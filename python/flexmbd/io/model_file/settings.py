@@ -15,7 +15,7 @@ from pydantic import (
 
 from flexmbd.io.model_file.fields import MAX_STEPS, Elements, Flag, ItemName, Name, Table
 from flexmbd.io.model_file.sections import MaterialTable, SectionTable
-from flexmbd.model.options import DEFAULTS, LinearSolver, NewtonSettings, SolverOptions
+from flexmbd.model.options import DEFAULTS, LinearSolver, NewtonSettings, SolverOptions, StaticOptions
 from flexmbd.post.stress import Method as StressMethod
 from flexmbd.units import (
     Acceleration,
@@ -27,7 +27,7 @@ from flexmbd.units import (
 )
 
 # --- run settings -------------------------------------------------------------------------------------------------
-_DYNAMIC = DEFAULTS["dynamic"]
+_DYNAMIC, _STATIC = DEFAULTS["dynamic"], DEFAULTS["static"]
 _NEWTON = _DYNAMIC["newton"]
 
 
@@ -58,7 +58,7 @@ class SolverTable(Table):
     start: Literal["initial", "static"] = Field(
         "initial",
         description='where the run starts: "initial", the model as drawn (at rest unless velocities are given), or '
-        '"static", its static equilibrium at t = 0 (solve_static with its default load steps), at rest',
+        '"static", its static equilibrium at t = 0 (solved as [static] says), at rest',
     )
 
     @field_validator("dt", "output_interval")
@@ -97,6 +97,21 @@ class SolverTable(Table):
             linear_solver=self.linear_solver,
             newton=newton,
         )
+
+
+class StaticTable(Table):
+    """The static solve of ``[solver] start = "static"``: the loads and the forming of beams installed in another
+    shape than their stress-free one applied in ``load_steps`` equal increments to start with, halved on failure
+    down to ``min_load_increment``, each with at most ``max_iterations`` Newton iterations (a cable pressed onto
+    guides needs more than the default: its contacts close one after another); defaults are the core's."""
+
+    load_steps: Annotated[int, Strict(), Ge(1)] = _STATIC["load_steps"]
+    min_load_increment: Annotated[float, Gt(0), Le(1)] = _STATIC["min_load_increment"]
+    max_iterations: Annotated[int, Strict(), Ge(1), Le(1000)] = _STATIC["newton"]["max_iterations"]
+
+    def options(self) -> StaticOptions:
+        newton = NewtonSettings(**(_STATIC["newton"] | {"max_iterations": self.max_iterations}))
+        return StaticOptions(load_steps=self.load_steps, min_load_increment=self.min_load_increment, newton=newton)
 
 
 class MeshStudyTable(Table):
@@ -194,6 +209,7 @@ class ModelFile(Table):
     contact: dict[ItemName, ItemTable] = Field(default_factory=dict)
     sensor: dict[ItemName, ItemTable] = Field(default_factory=dict)
     solver: SolverTable
+    static: StaticTable = StaticTable()
     report: ReportTable = ReportTable()
     fatigue: FatigueTable | None = None
 
