@@ -28,6 +28,11 @@ pub const ENERGY_FAILURE: f64 = 0.5;
 pub const STEP_WARNING: f64 = 1e-3;
 /// A constraint residual above this multiple of `constraint_tolerance` at an output is reported.
 pub const CONSTRAINT_WARNING: f64 = 100.0;
+/// Steps rejected by Newton's method, as a share of the accepted steps, above which a run carries
+/// a warning: a resolved run rejects none or a few, at a sudden event; many mean the step does
+/// not resolve what happens (contacts closing and opening within a step, a point crossing
+/// elements faster than the step follows). Steps the error control rejects are its own working.
+pub const REJECTED_WARNING: f64 = 0.05;
 
 /// Running extremes of the quality measures over the outputs of one run.
 #[derive(Clone, Debug)]
@@ -165,6 +170,15 @@ impl QualityWatch {
                 stats.rejected_steps()
             ));
         }
+        if stats.newton_rejections as f64 > REJECTED_WARNING * stats.steps as f64 {
+            warnings.push(format!(
+                "rejected steps: Newton's method failed in {} steps, {:.1} % of the {} accepted ones, beyond the {:.0} % of a resolved run; the results are those of the smaller steps taken there, but the step does not follow what happens (contacts closing and opening, a point crossing elements); reduce dt",
+                stats.newton_rejections,
+                100.0 * stats.newton_rejections as f64 / stats.steps as f64,
+                stats.steps,
+                100.0 * REJECTED_WARNING
+            ));
+        }
         let limit = CONSTRAINT_WARNING * opts.newton.constraint_tolerance;
         if self.largest_violation > limit || self.largest_violation.is_nan() {
             warnings.push(format!(
@@ -278,8 +292,28 @@ mod tests {
             ..Default::default()
         };
         let warnings = w.warnings(&options(), &stats);
-        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert_eq!(warnings.len(), 3, "{warnings:?}");
         assert!(warnings[0].contains("3423 rejected steps"));
-        assert!(warnings[1].contains("constraints"));
+        assert!(warnings[1].starts_with("rejected steps: Newton's method failed in 3423 steps"));
+        assert!(warnings[2].contains("constraints"));
+    }
+
+    #[test]
+    fn many_steps_rejected_by_newton_are_a_warning_and_the_error_controls_are_not() {
+        let w = QualityWatch::new(&energies(0.0, 0.0));
+        let stats = |newton_rejections, error_rejections| SolverStats {
+            steps: 1000,
+            newton_rejections,
+            error_rejections,
+            smallest_step: 1e-3,
+            ..SolverStats::default()
+        };
+        let warned = |s: SolverStats| {
+            w.warnings(&options(), &s)
+                .iter()
+                .any(|m| m.starts_with("rejected steps"))
+        };
+        assert!(warned(stats(170, 0)));
+        assert!(!warned(stats(50, 0)) && !warned(stats(3, 400)));
     }
 }
