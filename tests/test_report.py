@@ -431,3 +431,24 @@ def test_the_mesh_error_indicator_comes_with_its_advice() -> None:
     fine = mesh_error(seed_model(16).simulate(0.2, fm.SolverOptions(dt=1e-3)), 5)["FB"]
     assert coarse["relative"] > 0.05 and coarse["refine"] and coarse["element"] in coarse["refine"]
     assert fine["relative"] < coarse["relative"]
+
+
+def test_the_tip_deflection_says_what_it_is_measured_from() -> None:
+    """A user's "maximum tip deflection 0.70 m" was the prescribed carriage travel: a position sensor on a driven
+    part measures the drive's motion too. The key number now says so, and takes a sensor relative to a base first."""
+    from flexmbd.report.summary import deflection_basis, deflection_columns
+
+    model = fm.Model(gravity=(0.0, 0.0))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0)
+    model.add_beam("arm", [(0.0, 0.0), (0.3, 0.0)], 4, fm.rectangular_section(0.02, 0.002), steel)
+    model.add_rigid_body("carriage", mass=1.0, inertia=1e-3, position=(0.0, 0.0))
+    model.add_prescribed_motion("stroke", "carriage", x=fm.Expression("0.1*t"), y=fm.Constant(0.0))
+    model.add_weld("grip", fm.BeamPoint("arm", 0.0), fm.BodyPoint("carriage"))
+    model.add_sensor("tip", "position", fm.BeamPoint("arm", 0.3))
+    columns = deflection_columns(model, {})
+    assert columns == ["tip_x", "tip_y"]
+    assert deflection_basis(model, columns).startswith("absolute: with the prescribed motion of stroke.x, stroke.y")
+    model.add_sensor("tip_on_carriage", "position", fm.BeamPoint("arm", 0.3), relative_to=fm.BodyPoint("carriage"))
+    columns = deflection_columns(model, {})
+    assert columns == ["tip_on_carriage_x", "tip_on_carriage_y"]
+    assert deflection_basis(model, columns) == "relative to body carriage"

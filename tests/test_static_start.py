@@ -46,13 +46,50 @@ def test_a_wire_started_from_its_static_sag_stays_at_it_and_started_straight_rin
     assert np.ptp(straight.sensors["mid_y"]) > 1.5 * abs(y0)
 
 
-def test_a_run_starts_only_from_an_equilibrium_of_its_own_model_at_t_0() -> None:
+def test_a_run_starts_only_from_a_state_of_its_own_model_before_its_end() -> None:
     model, other = wire(), wire()
-    with pytest.raises(fm.OptionsError, match="static equilibrium of the same model") as e:
+    with pytest.raises(fm.OptionsError, match="static equilibrium or an earlier run of the same model") as e:
         model.simulate(0.01, initial=other.solve_static())
     assert e.value.option == "initial"
-    with pytest.raises(fm.OptionsError, match=r"t = 0\.5 s; a run starts at t = 0"):
+    with pytest.raises(fm.OptionsError, match=r"the start is at t = 0\.5 s; a run from it needs t_end = 0\.01 s after"):
         model.simulate(0.01, initial=model.solve_static(fm.StaticOptions(time=0.5)))
+    unkept = model.simulate(0.01, fm.SolverOptions(dt=1e-3, record_state=False))
+    with pytest.raises(fm.OptionsError, match=r"did not keep its last state"):
+        model.simulate(0.02, initial=unkept)
+
+
+def test_a_run_continued_from_an_earlier_one_goes_on_as_the_run_in_one_go() -> None:
+    """``simulate(initial=result)`` starts at the earlier run's last output with its positions and velocities and
+    its time, so a drive goes on with its phase: a cantilever whose clamp is shaken at 20 Hz, run to 0.1 s and on to
+    0.2 s, follows the run to 0.2 s in one go. The restart takes the accelerations consistent with the state (the
+    one-go run carries generalized-α's algorithmic ones): the tip differs by 2.3e-7 of its swing at h = 2e-4 s and
+    1.0e-7 at 1e-4 s (measured)."""
+
+    def shaken(dt: float) -> tuple[fm.Model, fm.SolverOptions]:
+        model = fm.Model(gravity=(0.0, 0.0))
+        section = fm.rectangular_section(0.02, 0.002)
+        model.add_beam("strip", [(0.0, 0.0), (0.3, 0.0)], 8, section, STEEL)
+        model.add_rigid_body("base", mass=1.0, inertia=1e-3, position=(0.0, 0.0))
+        model.add_prescribed_motion(
+            "shaker", "base", x=fm.Constant(0.0), y=fm.Expression("0.005*(1 - cos(40*pi*t))"), theta=fm.Constant(0.0)
+        )
+        model.add_weld("clamp", fm.BeamPoint("strip", 0.0), fm.BodyPoint("base"))
+        model.add_sensor("tip", "position", fm.BeamPoint("strip", 0.3))
+        return model, fm.SolverOptions(dt=dt, output_interval=1e-3)
+
+    errors = []
+    for dt in (2e-4, 1e-4):
+        model, options = shaken(dt)
+        whole = model.simulate(0.2, options)
+        first = model.simulate(0.1, options)
+        rest = model.simulate(0.2, options, initial=first)
+        assert rest.initial is first and rest.t[0] == pytest.approx(0.1) and rest.t[-1] == pytest.approx(0.2)
+        base = rest.sensors["tip_y"][0]
+        assert base == pytest.approx(first.sensors["tip_y"][-1], abs=1e-12)
+        on = whole.t >= 0.1 - 1e-12
+        swing = np.ptp(whole.sensors["tip_y"])
+        errors.append(np.abs(rest.sensors["tip_y"] - whole.sensors["tip_y"][on]).max() / swing)
+    assert errors[0] < 1e-6 and errors[1] < errors[0]
 
 
 def test_a_model_file_starts_from_its_static_equilibrium_when_its_solver_says_so(tmp_path: Path) -> None:

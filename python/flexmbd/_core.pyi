@@ -87,11 +87,13 @@ class System:
         progress: Callable[[float], object] | None = None,
         on_outputs: Callable[[dict[str, Any]], object] | None = None,
         start: NDArray[np.float64] | None = None,
+        start_time: float = 0.0,
+        start_velocities: NDArray[np.float64] | None = None,
     ) -> tuple[dict[str, Any], BaseException | None]: ...
 
 @final
 class BeamGeometry:
-    """A beam's polyline meshed as the core meshes it."""
+    """A beam's path meshed as the core meshes it."""
 
     def __new__(cls, beam: dict[str, Any]) -> BeamGeometry: ...
     @property

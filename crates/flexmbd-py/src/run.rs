@@ -10,14 +10,14 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::time::{Duration, Instant};
 
-/// Integrates `compiled`'s system with `opts`, from `start` at rest if given. Returns (results,
+/// Integrates `compiled`'s system with `opts`, from `start` if given. Returns (results,
 /// error): the results up to the last converged output in every case, and None or the exception
 /// the run ended with (a callback's, a callable time function's, or the core's).
 pub(crate) fn simulate<'py>(
     py: Python<'py>,
     compiled: &CompiledSystem,
     opts: &DynamicOptions,
-    start: Option<&[f64]>,
+    start: Option<&solver::Start>,
     progress: Option<Py<PyAny>>,
     on_outputs: Option<Py<PyAny>>,
 ) -> PyResult<(Bound<'py, PyDict>, Option<PyErr>)> {

@@ -396,8 +396,10 @@ impl CompiledSystem {
     /// converged output in every case, and None or the exception the run ended with. About every
     /// 0.2 s of wall time the run checks for Ctrl-C, calls `progress(t)` if given, and passes the
     /// outputs added since the last call to `on_outputs(dict)` if given (the keys of the results).
-    /// With `start` (coordinates, one per degree of freedom) the run starts there at rest.
-    #[pyo3(signature = (options, progress=None, on_outputs=None, start=None))]
+    /// With `start` (coordinates, one per degree of freedom) the run starts there at `start_time`
+    /// [s], with `start_velocities` (at rest if None), and runs on to t_end.
+    #[pyo3(signature = (options, progress=None, on_outputs=None, start=None, start_time=0.0, start_velocities=None))]
+    #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
@@ -405,11 +407,19 @@ impl CompiledSystem {
         progress: Option<Py<PyAny>>,
         on_outputs: Option<Py<PyAny>>,
         start: Option<PyReadonlyArray1<'py, f64>>,
+        start_time: f64,
+        start_velocities: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<(Bound<'py, PyDict>, Option<PyErr>)> {
         guarded("simulate", || {
             let opts: DynamicOptions = self::options(options)?;
-            let start: Option<Vec<f64>> = start.map(|q| q.as_array().to_vec());
-            run::simulate(py, self, &opts, start.as_deref(), progress, on_outputs)
+            let q: Option<Vec<f64>> = start.map(|q| q.as_array().to_vec());
+            let v: Option<Vec<f64>> = start_velocities.map(|v| v.as_array().to_vec());
+            let start = q.as_deref().map(|coordinates| solver::Start {
+                time: start_time,
+                coordinates,
+                velocities: v.as_deref(),
+            });
+            run::simulate(py, self, &opts, start.as_ref(), progress, on_outputs)
         })
     }
 }

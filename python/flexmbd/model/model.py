@@ -112,19 +112,21 @@ class Model(Bodies, Connections, Sensors):
         t_end: float,
         options: SolverOptions | None = None,
         *,
-        initial: StaticResult | None = None,
+        initial: StaticResult | SimulationResult | None = None,
         progress: Callable[[float], None] | bool | None = None,
         results_file: str | Path | None = None,
     ) -> SimulationResult:
-        """Integrates from the initial state (released at rest unless velocities were given), or from the static
-        equilibrium ``initial`` at rest (``solve_static()``: a tensioned wire at its sag, a preloaded mechanism), to
-        ``t_end`` [s] with generalized-α. ``progress(t)`` is called about five times a second if given;
-        ``progress=True`` shows a progress bar (``flexmbd.progress``; in a terminal, and in Jupyter with ipywidgets)
-        once the run has taken a second. With ``results_file`` the outputs are written to that HDF5 file while the
-        run goes on (see ``flexmbd.io.results_file``). The GIL is released during the run; Ctrl-C stops it and
-        raises ``KeyboardInterrupt`` with ``.results``. A solver failure raises ``SolverError`` with ``.results``
-        up to the last converged output; the results file then holds the same outputs and says how the run
-        ended."""
+        """Integrates from the initial state at t = 0 (released at rest unless velocities were given), from the
+        static equilibrium ``initial`` at rest at its time (``solve_static()``: a tensioned wire at its sag, a
+        preloaded mechanism), or on from the last state of an earlier run ``initial`` of this model (its positions
+        and velocities at its last output, which it must have kept: ``SolverOptions(record_state=True)``), to
+        ``t_end`` [s] with generalized-α; the outputs start at the start's time. ``progress(t)`` is called about
+        five times a second if given; ``progress=True`` shows a progress bar (``flexmbd.progress``; in a terminal,
+        and in Jupyter with ipywidgets) once the run has taken a second. With ``results_file`` the outputs are
+        written to that HDF5 file while the run goes on (see ``flexmbd.io.results_file``). The GIL is released
+        during the run; Ctrl-C stops it and raises ``KeyboardInterrupt`` with ``.results``. A solver failure raises
+        ``SolverError`` with ``.results`` up to the last converged output; the results file then holds the same
+        outputs and says how the run ended."""
         start = _start(self, initial)
         spec = (options or SolverOptions()).to_spec(t_end)
         system = self.assemble()
@@ -132,7 +134,7 @@ class Model(Bodies, Connections, Sensors):
         bars = ProgressBars()
         with bars.shown():
             update = bars("simulate", t_end) if progress is True else progress or None
-            raw, error = system.simulate(spec, update, writer.append if writer else None, start)
+            raw, error = system.simulate(spec, update, writer.append if writer else None, **start)
         result = SimulationResult(self, system, raw, initial)
         if writer:
             try:
@@ -154,21 +156,22 @@ class Model(Bodies, Connections, Sensors):
         return result
 
 
-def _start(model: Model, initial: StaticResult | None) -> np.ndarray | None:
-    """The coordinates a run starts from at rest: those of the static equilibrium ``initial`` of ``model`` at
-    t = 0 (None: the model's initial state)."""
+def _start(model: Model, initial: StaticResult | SimulationResult | None) -> dict[str, Any]:
+    """The state a run of ``model`` starts from, as ``System.simulate`` takes it: the static equilibrium ``initial``
+    at rest at its time, or the last state of the run ``initial`` (none: the model's initial state at t = 0)."""
     if initial is None:
-        return None
-    if not isinstance(initial, StaticResult) or initial.model is not model:
+        return {}
+    if not isinstance(initial, StaticResult | SimulationResult) or initial.model is not model:
         raise OptionsError(
-            f"initial = {type(initial).__name__}: a run starts from a static equilibrium of the same model "
-            "(model.solve_static())",
+            f"initial = {type(initial).__name__}: a run starts from a static equilibrium or an earlier run of the same "
+            "model (model.solve_static(), model.simulate())",
             option="initial",
         )
-    if initial.time != 0.0:
+    if isinstance(initial, StaticResult):
+        return {"start": np.asarray(initial.coordinates, dtype=float), "start_time": initial.time}
+    if initial.q is None or initial.v is None or initial.state_t[-1] != initial.t[-1]:
         raise OptionsError(
-            f"initial: the static equilibrium is at t = {initial.time:g} s; a run starts at t = 0, so it starts from "
-            "the equilibrium at t = 0 (StaticOptions(time=0))",
+            "initial: the earlier run did not keep its last state; run it with SolverOptions(record_state=True)",
             option="initial",
         )
-    return np.asarray(initial.coordinates, dtype=float)
+    return {"start": initial.q[-1], "start_time": float(initial.t[-1]), "start_velocities": initial.v[-1]}

@@ -156,12 +156,16 @@ class SimulationResult(_StateAccess, StressAccess):
     ``rejected_steps`` in all, of which ``newton_rejections`` by Newton and ``error_rejections`` by the error test,
     Newton iterations, iteration-matrix evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s],
     "newton" | "error") of the first 1000 rejected steps, largest relative energy drift ``energy_error``, largest
-    constraint residual, ``warnings``); ``warnings`` and ``status``; ``initial``, the static equilibrium the run
-    started from (``Model.simulate(initial=…)``; None for a run from the model as drawn or read back from a file).
+    constraint residual, ``warnings``); ``warnings`` and ``status``; ``initial``, the static equilibrium or the earlier
+    run it started from (``Model.simulate(initial=…)``; None for a run from the model as drawn or read back).
     """
 
     def __init__(
-        self, model: Model, system: _core.System, raw: dict[str, Any], initial: StaticResult | None = None
+        self,
+        model: Model,
+        system: _core.System,
+        raw: dict[str, Any],
+        initial: StaticResult | SimulationResult | None = None,
     ) -> None:
         super().__init__(model, system)
         self.initial = initial

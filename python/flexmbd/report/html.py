@@ -200,7 +200,7 @@ def numbers_section(numbers: dict[str, Any]) -> str:
         d = numbers["max_tip_deflection"]
         rows.append(
             (
-                f"maximum tip deflection |Δ({', '.join(d['columns'])})|",
+                f"maximum tip deflection |Δ({', '.join(d['columns'])})|, {d.get('measured', 'absolute')}",
                 f"{d['change']:.6g} {d['unit']}",
                 f"t = {d['time']:.6g} s",
             )

@@ -81,12 +81,39 @@ def read_run(run_dir: Path) -> dict[str, Any]:
 
 def deflection_columns(model: Model, run: dict[str, Any]) -> list[str]:
     """The sensor columns whose change from t = 0 is the tip deflection: the mesh study's sensor, else the x and y
-    columns of the first position sensor (none if there is neither)."""
+    columns of the first position sensor relative to a base (``relative_to``), else of the first position sensor
+    (none if there is neither)."""
     if run.get("mesh_study"):
         return [run["mesh_study"]["sensor"]]
-    columns = figures.sensor_columns(model)
-    first = next((name for name, kind, _ in columns.values() if kind == "position"), None)
-    return [] if first is None else [f"{first}_x", f"{first}_y"]
+    positions = [s for s in model.items["sensors"] if s["quantity"]["type"] == "position"]
+    relative = [s for s in positions if s["quantity"].get("relative_to") is not None]
+    chosen = relative or positions
+    return [f"{chosen[0]['name']}_x", f"{chosen[0]['name']}_y"] if chosen else []
+
+
+def deflection_basis(model: Model, columns: Sequence[str]) -> str:
+    """What the tip deflection of ``columns`` is measured from: a base the sensor is relative to, or the ground,
+    with the drivers that move the model (their prescribed motion is in an absolute deflection)."""
+    sensor = next((s for s in model.items["sensors"] if columns and columns[0] in (f"{s['name']}_x", s["name"])), None)
+    base = sensor["quantity"].get("relative_to") if sensor and sensor["quantity"]["type"] == "position" else None
+    if base is not None:
+        return f"relative to {_marker_text(base)}"
+    drivers = [j["name"] for j in model.items["joints"] if j["type"] == "prescribed" or j.get("position") is not None]
+    if drivers:
+        return (
+            f"absolute: with the prescribed motion of {', '.join(drivers)} (a position sensor with relative_to "
+            "measures the deflection from its base)"
+        )
+    return "absolute"
+
+
+def _marker_text(marker: dict[str, Any]) -> str:
+    """A marker as the report names it: "body carriage", "beam cable at s = 0.5 m", "the ground at (x, y) m"."""
+    if "body" in marker:
+        return f"body {marker['body']}"
+    if "beam" in marker:
+        return f"beam {marker['beam']} at s = {marker['arc_length']:g} m"
+    return f"the ground at ({marker['ground'][0]:g}, {marker['ground'][1]:g}) m"
 
 
 def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str, float]:
@@ -137,7 +164,11 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
     columns = deflection_columns(model, run)
     deflection: dict[str, Any] | None = None
     if columns:
-        deflection = {"columns": columns, "unit": figures.sensor_columns(model)[columns[0]][2]}
+        deflection = {
+            "columns": columns,
+            "unit": figures.sensor_columns(model)[columns[0]][2],
+            "measured": deflection_basis(model, columns),
+        }
         deflection |= largest_change(result, columns)
     modes = min(settings["modes"], system.ndof - system.ncon)  # no more than the degrees of freedom
     method = settings["stress_method"]
@@ -163,9 +194,13 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.state_t[k])},
-        **modal_numbers(model, modes, static_start=run.get("start") == "static", start=result.initial),
+        **modal_numbers(model, modes, static_start=run.get("start") == "static", start=_static(result.initial)),
         "solver": result.stats,
     }
+
+
+def _static(initial: StaticResult | SimulationResult | None) -> StaticResult | None:
+    return initial if isinstance(initial, StaticResult) else None
 
 
 def modal_numbers(

@@ -13,6 +13,7 @@ use super::newton_failure::NewtonFailure;
 use super::options::DynamicOptions;
 use super::recorder::Recorder;
 use super::results::SolverStats;
+use super::simulate::Start;
 use super::start_up::StartUpCorrection;
 use crate::error::{Error, Result};
 use crate::linalg::Lu;
@@ -195,14 +196,18 @@ impl<'a> Integrator<'a> {
         factorized
     }
 
-    /// Consistent initial state from the model's initial coordinates and velocities, or from the
-    /// coordinates `start` at rest: positions and velocities projected onto the constraints
+    /// Consistent initial state from the model's initial coordinates and velocities at t = 0, or
+    /// from `start` at its time: positions and velocities projected onto the constraints
     /// (smallest M-norm correction), then [M Φ_qᵀ; Φ_q 0][q̈; λ] = [Q_e − f; −(Φ_q q̇)_q q̇ − Φ_tt].
-    pub(super) fn initial_state(&mut self, start: Option<&[f64]>) -> Result<State> {
+    pub(super) fn initial_state(&mut self, start: Option<&Start>) -> Result<State> {
         let s = self.system;
         let (n, m) = (s.ndof, s.ncon);
-        let mut q = start.map_or_else(|| s.q0.clone(), <[f64]>::to_vec);
-        let mut v = if start.is_some() { vec![0.0; n] } else { s.v0.clone() };
+        let t0 = start.map_or(0.0, |start| start.time);
+        let mut q = start.map_or_else(|| s.q0.clone(), |start| start.coordinates.to_vec());
+        let mut v = match start {
+            Some(start) => start.velocities.map_or_else(|| vec![0.0; n], <[f64]>::to_vec),
+            None => s.v0.clone(),
+        };
         let lambda0 = vec![0.0; m];
         let mass_only = MatrixCoefficients {
             mass: 1.0,
@@ -211,7 +216,7 @@ impl<'a> Integrator<'a> {
         };
         let fail = |what: &str| {
             Error::Solver {
-            time: 0.0,
+            time: t0,
             step: Some(self.opts.dt),
             residual: f64::NAN,
             message: format!(
@@ -222,11 +227,11 @@ impl<'a> Integrator<'a> {
         let mut rhs = vec![0.0; n + m];
         let mut phi = vec![0.0; m];
         for _ in 0..10 {
-            s.constraint_values(&q, 0.0, &mut phi);
+            s.constraint_values(&q, t0, &mut phi);
             if phi.iter().all(|x| x.abs() <= 1e-13) {
                 break;
             }
-            if !self.factorize(&q, &v, &lambda0, 0.0, mass_only) {
+            if !self.factorize(&q, &v, &lambda0, t0, mass_only) {
                 return Err(fail("initial position projection"));
             }
             rhs.fill(0.0);
@@ -240,13 +245,13 @@ impl<'a> Integrator<'a> {
                 q[i] += rhs[i];
             }
         }
-        if !self.factorize(&q, &v, &lambda0, 0.0, mass_only) {
+        if !self.factorize(&q, &v, &lambda0, t0, mass_only) {
             return Err(fail("consistent initial conditions"));
         }
         let (mut phi_t, mut phi_tt) = (vec![0.0; m], vec![0.0; m]);
-        s.constraint_time_derivatives(0.0, &mut phi_t, &mut phi_tt);
+        s.constraint_time_derivatives(t0, &mut phi_t, &mut phi_tt);
         let mut jv = vec![0.0; m];
-        s.constraint_jacobian_mul(&q, 0.0, &v, &mut jv);
+        s.constraint_jacobian_mul(&q, t0, &v, &mut jv);
         rhs.fill(0.0);
         for i in 0..m {
             rhs[n + i] = -(jv[i] + phi_t[i]);
@@ -260,7 +265,7 @@ impl<'a> Integrator<'a> {
         self.start_up = StartUpCorrection::new(&rhs[..n], &v);
         let mut conv = vec![0.0; m];
         s.constraint_convective_term(&q, &v, &mut conv);
-        s.residual(&q, &v, None, &lambda0, 0.0, 1.0, &mut rhs);
+        s.residual(&q, &v, None, &lambda0, t0, 1.0, &mut rhs);
         for x in rhs[..n].iter_mut() {
             *x = -*x;
         }
@@ -272,7 +277,7 @@ impl<'a> Integrator<'a> {
             .map_err(|_| fail("consistent initial accelerations"))?;
         self.factored_for = None;
         Ok(State {
-            t: 0.0,
+            t: t0,
             step: self.opts.dt,
             acc: rhs[..n].to_vec(),
             a: rhs[..n].to_vec(),

@@ -16,5 +16,5 @@ mod step_control;
 pub use modal::{modal_analysis, ModalResult};
 pub use options::{DynamicOptions, NewtonOptions, StaticOptions};
 pub use results::{Rejection, RejectionCause, Results, SolverStats};
-pub use simulate::{check_run, simulate, simulate_from};
+pub use simulate::{check_run, simulate, simulate_from, Start};
 pub use static_equilibrium::{solve_static, StaticSolution};

@@ -63,18 +63,60 @@ fn next_step(t: f64, output_time: f64, h_nominal: f64, controlled: bool) -> (f64
     }
 }
 
-/// `start` holds one finite number per coordinate of `system`.
-fn check_start(system: &System, start: Option<&[f64]>) -> Result<()> {
-    match start {
-        Some(q) if q.len() != system.ndof => Err(Error::options(
-            "initial",
-            format!("the start has {} coordinates; this model has {}", q.len(), system.ndof),
-        )),
-        Some(q) if !q.iter().all(|x| x.is_finite()) => {
-            Err(Error::options("initial", "the start's coordinates must be finite"))
+/// The state a run starts from instead of the model's initial one: a static equilibrium at rest
+/// ([`super::solve_static`]), or the last state of an earlier run, which it continues.
+#[derive(Clone, Copy, Debug)]
+pub struct Start<'a> {
+    /// The time t₀ [s] the run starts at; it runs on to `t_end`, its time functions from t₀.
+    pub time: f64,
+    /// Coordinates q(t₀).
+    pub coordinates: &'a [f64],
+    /// Velocities q̇(t₀) (None: at rest).
+    pub velocities: Option<&'a [f64]>,
+}
+
+impl<'a> Start<'a> {
+    /// At rest in `coordinates` at t = 0.
+    pub fn at_rest(coordinates: &'a [f64]) -> Self {
+        Start {
+            time: 0.0,
+            coordinates,
+            velocities: None,
         }
-        _ => Ok(()),
     }
+}
+
+/// `start` holds one finite number per coordinate (and velocity) of `system`, at a time before
+/// `t_end`.
+fn check_start(system: &System, opts: &DynamicOptions, start: Option<&Start>) -> Result<()> {
+    let Some(start) = start else { return Ok(()) };
+    for (what, values) in [
+        ("coordinates", Some(start.coordinates)),
+        ("velocities", start.velocities),
+    ] {
+        match values {
+            Some(x) if x.len() != system.ndof => {
+                return Err(Error::options(
+                    "initial",
+                    format!("the start has {} {what}; this model has {}", x.len(), system.ndof),
+                ))
+            }
+            Some(x) if !x.iter().all(|x| x.is_finite()) => {
+                return Err(Error::options("initial", format!("the start's {what} must be finite")))
+            }
+            _ => {}
+        }
+    }
+    if !(start.time.is_finite() && start.time >= 0.0 && start.time < opts.t_end) {
+        return Err(Error::options(
+            "initial",
+            format!(
+                "the start is at t = {} s; a run from it needs t_end = {} s after it",
+                start.time, opts.t_end
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Integrates from the initial state to `opts.t_end`.
@@ -90,17 +132,17 @@ pub fn simulate(
     simulate_from(system, opts, None, observer)
 }
 
-/// Integrates as [`simulate`] does, from the coordinates `start` at rest (a static equilibrium,
-/// [`super::solve_static`]) instead of the model's initial state when given.
+/// Integrates as [`simulate`] does, from `start` instead of the model's initial state when given:
+/// from its time t₀ to `opts.t_end`, with outputs at t₀ + k·`output_interval`.
 pub fn simulate_from(
     system: &System,
     opts: &DynamicOptions,
-    start: Option<&[f64]>,
+    start: Option<&Start>,
     observer: &mut dyn FnMut(f64, &Results) -> bool,
 ) -> (Results, Result<()>) {
     let state_bytes = 8.0 * (3 * system.ndof + system.ncon) as f64;
     let mut recorder = Recorder::new(system, opts.record_state, opts.kept_state_interval(state_bytes));
-    if let Err(e) = check_run(system, opts).and_then(|()| check_start(system, start)) {
+    if let Err(e) = check_run(system, opts).and_then(|()| check_start(system, opts, start)) {
         return (recorder.results, Err(e));
     }
     let mut integrator = Integrator::new(system, opts);
@@ -120,7 +162,7 @@ pub fn simulate_from(
     // (work of loads and drivers, dissipated energy) since t = 0, trapezoidal rule per step
     let mut work = (0.0, 0.0);
     let mut power = if work_terms {
-        system.powers_with(&state.q, &state.v, &state.lambda, 0.0, &mut load_forces)
+        system.powers_with(&state.q, &state.v, &state.lambda, state.t, &mut load_forces)
     } else {
         (0.0, 0.0)
     };
@@ -128,6 +170,7 @@ pub fn simulate_from(
     let mut watch = QualityWatch::new(&recorder.results.energies[0]);
 
     let output_interval = opts.output_interval.unwrap_or(opts.dt);
+    let t_start = state.t;
     let min_step = opts.min_step.unwrap_or(opts.dt / 1024.0);
     let time_tol = 1e-9 * opts.dt;
     let mut next_output = 1usize;
@@ -139,7 +182,7 @@ pub fn simulate_from(
         if state.t >= opts.t_end - time_tol {
             break Ok(());
         }
-        let output_time = (next_output as f64 * output_interval).min(opts.t_end);
+        let output_time = (t_start + next_output as f64 * output_interval).min(opts.t_end);
         let (h, t_next) = next_step(state.t, output_time, h_nominal, control.is_some());
         if control.is_some() {
             state.rescale_to(h);
