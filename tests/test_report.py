@@ -451,4 +451,4 @@ def test_the_tip_deflection_says_what_it_is_measured_from() -> None:
     model.add_sensor("tip_on_carriage", "position", fm.BeamPoint("arm", 0.3), relative_to=fm.BodyPoint("carriage"))
     columns = deflection_columns(model, {})
     assert columns == ["tip_on_carriage_x", "tip_on_carriage_y"]
-    assert deflection_basis(model, columns) == "relative to body carriage"
+    assert deflection_basis(model, columns) == "relative to carriage at local (0, 0) m"

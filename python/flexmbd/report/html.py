@@ -14,7 +14,7 @@ from flexmbd import _core
 from flexmbd.io.results_format import UNFINISHED
 from flexmbd.model.model import Model
 from flexmbd.report import figures
-from flexmbd.report.summary import REFINE_SHARE
+from flexmbd.report.summary import REFINE_SHARE, marker_text
 
 STYLE = """
 body { font-family: system-ui, sans-serif; max-width: 62rem; margin: 2rem auto; padding: 0 1rem; color: #222; }
@@ -79,14 +79,6 @@ def picture(picture: Picture) -> str:
     )
 
 
-def _marker(marker: dict[str, Any]) -> str:
-    if "beam" in marker:
-        return f"{marker['beam']} at s = {marker['arc_length']:.6g} m"
-    if "body" in marker:
-        return f"{marker['body']} at local {_text(marker['local'])} m"
-    return f"ground at {_text(marker['ground'])} m"
-
-
 def _where(item: dict[str, Any]) -> str:
     """Where a joint, load, spring or sensor acts, in words."""
     if "coordinate" in item:
@@ -94,15 +86,15 @@ def _where(item: dict[str, Any]) -> str:
         owner = c.get("body") or f"{c['beam']} node {c['node']}"
         return f"{owner}, coordinate {c['coordinate']}"
     if "a" in item:
-        return f"{_marker(item['a'])} – {_marker(item['b'])}"
+        return f"{marker_text(item['a'])} – {marker_text(item['b'])}"
     if "at" in item:
-        return _marker(item["at"])
+        return marker_text(item["at"])
     if "joint" in item:
         return f"joint {item['joint']}"
     if "contact" in item:
         return f"contact {item['contact']}"
     if "obstacle" in item:
-        return f"{item['beam']} – {item['obstacle']['shape']} at {_marker(item['obstacle']['at'])}"
+        return f"{item['beam']} – {item['obstacle']['shape']} at {marker_text(item['obstacle']['at'])}"
     where = f"{item['beam']} at s = {item['arc_length']:.6g} m" if "arc_length" in item else f"beam {item['beam']}"
     fibre = item.get("fibre")
     if fibre is None:

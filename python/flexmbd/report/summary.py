@@ -97,7 +97,7 @@ def deflection_basis(model: Model, columns: Sequence[str]) -> str:
     sensor = next((s for s in model.items["sensors"] if columns and columns[0] in (f"{s['name']}_x", s["name"])), None)
     base = sensor["quantity"].get("relative_to") if sensor and sensor["quantity"]["type"] == "position" else None
     if base is not None:
-        return f"relative to {_marker_text(base)}"
+        return f"relative to {marker_text(base)}"
     drivers = [j["name"] for j in model.items["joints"] if j["type"] == "prescribed" or j.get("position") is not None]
     if drivers:
         return (
@@ -107,13 +107,14 @@ def deflection_basis(model: Model, columns: Sequence[str]) -> str:
     return "absolute"
 
 
-def _marker_text(marker: dict[str, Any]) -> str:
-    """A marker as the report names it: "body carriage", "beam cable at s = 0.5 m", "the ground at (x, y) m"."""
-    if "body" in marker:
-        return f"body {marker['body']}"
+def marker_text(marker: dict[str, Any]) -> str:
+    """A marker of the core's description in words: "cable at s = 0.5 m", "carriage at local (0, 0) m",
+    "ground at (0, 0) m"."""
     if "beam" in marker:
-        return f"beam {marker['beam']} at s = {marker['arc_length']:g} m"
-    return f"the ground at ({marker['ground'][0]:g}, {marker['ground'][1]:g}) m"
+        return f"{marker['beam']} at s = {marker['arc_length']:.6g} m"
+    if "body" in marker:
+        return f"{marker['body']} at local ({marker['local'][0]:.6g}, {marker['local'][1]:.6g}) m"
+    return f"ground at ({marker['ground'][0]:.6g}, {marker['ground'][1]:.6g}) m"
 
 
 def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str, float]:
