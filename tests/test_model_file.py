@@ -7,6 +7,7 @@ import json
 import math
 import re
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -437,3 +438,10 @@ def test_a_short_trial_run_clips_the_settings_that_lie_beyond_it() -> None:
         load_model_file(
             SEED_FILE, ["solver.t_end=0.25", "fatigue.t_start=0.1", "fatigue.t_end=3", "report.times=[0.1]"]
         )
+
+
+def test_a_file_without_a_report_has_no_report_settings_to_clip() -> None:
+    """A file whose report is off still warned that the report's times lay after a shortened run."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", fm.SettingsWarning)
+        load_model_file(SEED_FILE, ["solver.t_end=0.05", "report.enabled=false"])

@@ -217,10 +217,11 @@ class ModelFile(Table):
 def clipped_to_the_run(tables: ModelFile) -> tuple[ModelFile, list[str]]:
     """``tables`` with the settings that lie beyond the run's ``t_end`` clipped to it (report times after it left
     out, a fatigue window's end brought back to it, a fatigue window that starts after it widened to the whole
-    run), and what was changed: a short trial run (``--set solver.t_end=0.2``) is not refused for them."""
+    run), and what was changed: a short trial run (``--set solver.t_end=0.2``) is not refused for them. A report
+    that is off (``report.enabled = false``) has no settings to clip."""
     t_end, notes = tables.solver.t_end, []
     report, fatigue = tables.report, tables.fatigue
-    late = [t for t in report.times or [] if t > t_end]
+    late = [t for t in report.times or [] if t > t_end] if report.enabled else []
     if late:
         kept = [t for t in report.times or [] if t <= t_end] or None
         notes.append(
