@@ -440,8 +440,16 @@ def test_a_short_trial_run_clips_the_settings_that_lie_beyond_it() -> None:
         )
 
 
-def test_a_file_without_a_report_has_no_report_settings_to_clip() -> None:
-    """A file whose report is off still warned that the report's times lay after a shortened run."""
+def test_a_run_without_a_report_has_no_report_settings_to_clip(tmp_path: Path) -> None:
+    """``--no-report`` still warned that the report's times lay after a shortened run."""
+    from flexmbd.cli import app
+    from typer.testing import CliRunner
+
     with warnings.catch_warnings():
         warnings.simplefilter("error", fm.SettingsWarning)
         load_model_file(SEED_FILE, ["solver.t_end=0.05", "report.enabled=false"])
+        load_model_file(SEED_FILE, ["solver.t_end=0.05"], report=False)
+    args = ["run", str(SEED_FILE), "--out", str(tmp_path), "--no-report", "--set", "solver.t_end=0.01"]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    assert "report.times" not in result.output

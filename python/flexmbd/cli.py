@@ -54,13 +54,13 @@ def _warning(
     typer.echo(f"warning: {' '.join(str(message).splitlines())}", err=True)
 
 
-def _load(model_file: Path, overrides: list[str] | None) -> tuple[LoadedModel, Model]:
+def _load(model_file: Path, overrides: list[str] | None, report: bool = True) -> tuple[LoadedModel, Model]:
     """The validated model file and its model, checked as far as a run goes before it simulates (the same for
     ``run`` and ``check``), or exit code 2 with the reason."""
     from flexmbd.io.model_file import ModelFileError, load_model_file
 
     try:
-        loaded = load_model_file(model_file, overrides or ())
+        loaded = load_model_file(model_file, overrides or (), report=report)
         model = loaded.prepare()
     except ModelFileError as e:
         raise _fail(str(e)) from None
@@ -98,7 +98,7 @@ def run(
     from flexmbd.io.results_format import INTERRUPTED
     from flexmbd.job import run_model_file, sigterm_interrupts
 
-    loaded, _ = _load(model_file, overrides)
+    loaded, _ = _load(model_file, overrides, report)
     console = Console(stderr=True)
     bars = ProgressBars(console)
     try:

@@ -186,16 +186,17 @@ def _in_file_terms(reason: str, kind: str, table: dict[str, Any], path: FieldPat
     return path, reason
 
 
-def load_model_file(path: str | Path, overrides: typing.Sequence[str] = ()) -> LoadedModel:
+def load_model_file(path: str | Path, overrides: typing.Sequence[str] = (), *, report: bool = True) -> LoadedModel:
     """Reads a model file, applies the overrides and validates its settings and the form of its tables (each item is
     checked by the core when the model is built: ``LoadedModel.build`` or ``prepare``). ``overrides`` are
     ``key=value`` strings (``beam.FB.elements=12``; the item name may be left out when the file has one item of
     that kind: ``beam.elements=12``); the value is read as TOML (``12``, ``"207 GPa"``, ``[0, 0.4]``) or, failing
-    that, as a string. ``ModelFileError`` on any problem."""
+    that, as a string. With ``report=False`` (``flexmbd run --no-report``) the report is off whatever the file
+    says, so its settings are not clipped to the run. ``ModelFileError`` on any problem."""
     name = str(path)
     text, data = read_toml(path, "a model file needs at least a [solver] table with t_end and the model's items")
     applied = [apply_override(data, o, name) for o in overrides]
-    return _validated(name, data, applied, SourceLines(text))
+    return _validated(name, data, applied, SourceLines(text), report=report)
 
 
 def read_toml(path: str | Path, needs: str) -> tuple[str, dict[str, Any]]:
@@ -228,12 +229,15 @@ def read_toml(path: str | Path, needs: str) -> tuple[str, dict[str, Any]]:
 
 
 def _validated(
-    path: str, data: dict[str, Any], applied: list[str], lines: SourceLines, said: bool = False
+    path: str, data: dict[str, Any], applied: list[str], lines: SourceLines, said: bool = False, report: bool = True
 ) -> LoadedModel:
-    """The model file's tables validated and clipped to the run, with a ``SettingsWarning`` for each clipped
-    setting unless it was ``said`` already (a variant of a loaded file)."""
+    """The model file's tables validated (the report off unless ``report``) and clipped to the run, with a
+    ``SettingsWarning`` for each clipped setting unless it was ``said`` already (a variant of a loaded file)."""
     try:
-        tables, notes = clipped_to_the_run(ModelFile.model_validate(data))
+        tables = ModelFile.model_validate(data)
+        if not report:
+            tables = tables.model_copy(update={"report": tables.report.model_copy(update={"enabled": False})})
+        tables, notes = clipped_to_the_run(tables)
     except ValidationError as e:
         raise validation_error(e, path, lines, applied) from None
     for note in [] if said else notes:
