@@ -116,3 +116,13 @@ def test_the_static_table_sets_the_static_solve_of_a_run_from_equilibrium(tmp_pa
     assert result.initial is not None and result.initial.load_increments >= 1
     with pytest.raises(fm.SolverError, match="within 1 iterations"):
         load_model_file(u_file(tmp_path, static="[static]\nmax_iterations = 1\nmin_load_increment = 0.5")).simulate()
+
+
+def test_a_file_grades_a_mesh_with_one_count_per_segment(tmp_path: Path) -> None:
+    text = u_file(tmp_path).read_text().replace("elements = 40", "elements = [10, 20, 10]")
+    graded = tmp_path / "graded.toml"
+    graded.write_text(text)
+    cable = load_model_file(graded).build().beams["cable"]
+    assert [n for _, _, n in cable.segments] == [10, 20, 10] and cable.elements == 40
+    with pytest.raises(fm.ModelFileError, match=r"field 'beam\.cable\.elements': 2 counts given; the path has 3"):
+        load_model_file(graded, ["beam.cable.elements=[10, 20]"]).build()

@@ -288,7 +288,7 @@ def test_every_example_file_names_the_schema_and_a_toml_validator_accepts_it(pat
 @pytest.mark.parametrize(
     ("change", "says"),
     [
-        (("elements = 8", 'elements = "many"'), '"many" is not of type "integer"'),
+        (("elements = 8", 'elements = "many"'), '"many" is not valid under any of the schemas'),
         (("elements = 8", "elemnts = 8"), "'elemnts' was unexpected"),
         (('type = "clamp"', 'type = "hinge"'), "is not valid under any of the schemas"),
         (('mass = "20 g"', "mass = true"), "is not valid under any of the schemas"),

@@ -20,7 +20,7 @@ pub use path::{Path, SMOOTH_JOINT};
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec8};
-use crate::model::{NamedShape, PathPoint, ReferenceShape};
+use crate::model::{Elements, NamedShape, PathPoint, ReferenceShape};
 
 /// A smooth piece of a beam, meshed with elements of equal arc length.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,43 +64,38 @@ fn error(item: &str, parameter: impl Into<String>, message: impl Into<String>) -
 }
 
 impl BeamGeometry {
-    /// Meshes the path `points` with `elements` elements in all; errors name beam `name`.
-    pub fn new(name: &str, points: &[PathPoint], elements: usize) -> Result<Self> {
-        let path = Path::new(name, "points", points)?;
+    /// Meshes the path `points` with `elements` (in all, or per segment); errors name beam `name`.
+    pub fn new(name: &str, points: &[PathPoint], elements: &Elements) -> Result<Self> {
+        let path = Path::new(name, "points", points, matches!(elements, Elements::Total(_)))?;
         let pieces = path.pieces.len();
-        if elements < pieces {
-            return Err(error(
-                name,
-                "elements",
-                format!(
-                    "{elements} is not allowed; it must be an integer ≥ {pieces} (at least one element per segment)"
-                ),
-            ));
-        }
         let lengths: Vec<f64> = path.pieces.iter().map(Curve::length).collect();
-        let total: f64 = lengths.iter().sum();
-        let shares: Vec<f64> = lengths.iter().map(|l| elements as f64 * l / total).collect();
-        if !(total.is_finite() && shares.iter().all(|x| x.is_finite())) {
-            return Err(error(
-                name,
-                "elements",
-                "the length times the element count overflows the floating-point range (±1.8e308)",
-            ));
-        }
-        let mut counts: Vec<i64> = shares.iter().map(|x| (x.round_ties_even() as i64).max(1)).collect();
-        let longest = (0..pieces).fold(0, |best, k| if lengths[k] > lengths[best] { k } else { best });
-        counts[longest] += elements as i64 - counts.iter().sum::<i64>();
-        if counts.iter().any(|&n| n < 1) {
-            return Err(error(
-                name,
-                "elements",
-                format!("{elements} is too few for {pieces} segments"),
-            ));
-        }
+        let counts = match elements {
+            Elements::Total(n) => shared_by_length(name, *n, &lengths)?,
+            Elements::PerSegment(counts) => {
+                if counts.len() != pieces {
+                    return Err(error(
+                        name,
+                        "elements",
+                        format!(
+                            "{} counts given; the path has {pieces} segments (its straight lines, arcs and smooth curves, in order), one count each",
+                            counts.len()
+                        ),
+                    ));
+                }
+                if let Some(k) = counts.iter().position(|&n| n < 1) {
+                    return Err(error(
+                        name,
+                        format!("elements[{k}]"),
+                        "0 is not allowed; every segment needs at least one element",
+                    ));
+                }
+                counts.clone()
+            }
+        };
         let mut segments: Vec<Segment> = Vec::with_capacity(pieces);
         let (mut s0, mut first_element, mut next_node) = (0.0, 0, 0);
         for (k, (curve, &n)) in path.pieces.into_iter().zip(&counts).enumerate() {
-            let (n, length) = (n as usize, lengths[k]);
+            let length = lengths[k];
             let smooth_start = k > 0 && path.smooth[k - 1];
             let first_node = if smooth_start { next_node - 1 } else { next_node };
             let node_arc_length = (0..=n).map(|i| length * i as f64 / n as f64).collect();
@@ -211,7 +206,7 @@ impl BeamGeometry {
                     .collect())
             }
             ReferenceShape::Path(points) => {
-                let path = Path::new(&self.name, "reference_shape", points)?;
+                let path = Path::new(&self.name, "reference_shape", points, true)?;
                 let (length, own) = (self.length(), path.length());
                 if (own - length).abs() > 1e-6 * length {
                     return Err(error(
@@ -352,6 +347,39 @@ impl BeamGeometry {
         let slope = shape.slope(&e);
         (shape.position(&e), slope.y.atan2(slope.x))
     }
+}
+
+/// `elements` shared over segments of `lengths` [m]: max(1, round(n·L_k/L)) each (ties to even),
+/// the longest taking the remainder.
+fn shared_by_length(name: &str, elements: usize, lengths: &[f64]) -> Result<Vec<usize>> {
+    let pieces = lengths.len();
+    if elements < pieces {
+        return Err(error(
+            name,
+            "elements",
+            format!("{elements} is not allowed; it must be an integer ≥ {pieces} (at least one element per segment)"),
+        ));
+    }
+    let total: f64 = lengths.iter().sum();
+    let shares: Vec<f64> = lengths.iter().map(|l| elements as f64 * l / total).collect();
+    if !(total.is_finite() && shares.iter().all(|x| x.is_finite())) {
+        return Err(error(
+            name,
+            "elements",
+            "the length times the element count overflows the floating-point range (±1.8e308)",
+        ));
+    }
+    let mut counts: Vec<i64> = shares.iter().map(|x| (x.round_ties_even() as i64).max(1)).collect();
+    let longest = (0..pieces).fold(0, |best, k| if lengths[k] > lengths[best] { k } else { best });
+    counts[longest] += elements as i64 - counts.iter().sum::<i64>();
+    if counts.iter().any(|&n| n < 1) {
+        return Err(error(
+            name,
+            "elements",
+            format!("{elements} is too few for {pieces} segments"),
+        ));
+    }
+    Ok(counts.into_iter().map(|n| n as usize).collect())
 }
 
 /// The angle [rad] the path turns through at the corner between segments `a` and `b`.

@@ -20,7 +20,7 @@ impl BeamGeometry {
     fn new(beam: &Bound<'_, PyAny>) -> PyResult<Self> {
         let spec: BeamSpec =
             pythonize::depythonize(beam).map_err(|e| errors::model_error(format!("not a beam's description: {e}")))?;
-        let geometry = Geometry::new(&spec.name, &spec.points, spec.elements)
+        let geometry = Geometry::new(&spec.name, &spec.points, &spec.elements)
             .and_then(|g| g.stress_free_coordinates(&spec.reference_shape).map(|_| g))
             .map_err(|e| errors::from_core(&e))?;
         Ok(BeamGeometry { geometry })

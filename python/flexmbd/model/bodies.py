@@ -43,7 +43,7 @@ class Bodies(Declarations):
         self,
         name: str,
         points: Sequence[PathItem],
-        elements: int,
+        elements: int | Sequence[int],
         section: Section,
         material: Material,
         *,
@@ -62,9 +62,11 @@ class Bodies(Declarations):
     ) -> Beam:
         """Adds a beam along the path ``points`` — points (x, y) [m], :func:`~flexmbd.arc` and :func:`~flexmbd.smooth`
         curves, joined by straight lines — meshed into ``elements`` ANCF elements in all (distributed over the
-        segments, the straight lines, arcs and curves, by length, at least one each), with the nodes on the path and
-        their slopes along its tangent. Where the path runs on smoothly the beam does; at a corner the segments are
-        welded. Markers address its points by the arc length s [m] from the first point.
+        segments, the straight lines, arcs and curves, by length, at least one each; collinear lines are one
+        segment), or into one count per segment (``elements=[12, 4]``: a graded mesh, collinear lines kept apart),
+        with the nodes on the path and their slopes along its tangent. Where the path runs on smoothly the beam
+        does; at a corner the segments are welded. Markers address its points by the arc length s [m] from the
+        first point.
 
         ``reference_shape`` is the stress-free shape: ``"start"`` (as drawn), ``"straight"`` (the path's arc length
         laid straight: a straight strip or cable installed bent; the path may have no corner) or another path of the

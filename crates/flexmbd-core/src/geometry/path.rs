@@ -95,8 +95,9 @@ fn smooth(item: &str, at: &str, s: &Smooth) -> Result<Curve> {
 }
 
 impl Path {
-    /// The path through `points` of `item`'s `parameter` (`points` or `reference_shape`).
-    pub fn new(item: &str, parameter: &str, points: &[PathPoint]) -> Result<Path> {
+    /// The path through `points` of `item`'s `parameter` (`points` or `reference_shape`), its
+    /// consecutive collinear lines merged into one where `merge`.
+    pub fn new(item: &str, parameter: &str, points: &[PathPoint], merge: bool) -> Result<Path> {
         let curves = points
             .iter()
             .enumerate()
@@ -167,7 +168,7 @@ impl Path {
                 ),
             ));
         }
-        let merged = merge_collinear_lines(pieces);
+        let merged = if merge { merge_collinear_lines(pieces) } else { pieces };
         let smooth = merged
             .windows(2)
             .map(|w| turn(&w[0], &w[1]).abs() < SMOOTH_JOINT)

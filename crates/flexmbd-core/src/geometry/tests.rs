@@ -8,7 +8,12 @@ fn polyline(points: &[[f64; 2]]) -> Vec<PathPoint> {
 
 #[test]
 fn an_l_shaped_beam_splits_at_its_corner_and_merges_collinear_points() {
-    let g = BeamGeometry::new("L", &polyline(&[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [1.0, 0.5]]), 6).unwrap();
+    let g = BeamGeometry::new(
+        "L",
+        &polyline(&[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [1.0, 0.5]]),
+        &crate::model::Elements::Total(6),
+    )
+    .unwrap();
     assert_eq!(g.segments.len(), 2);
     assert_eq!((g.segments[0].elements, g.segments[1].elements), (4, 2));
     assert_eq!(g.nodes(), 8);
@@ -34,20 +39,35 @@ fn an_l_shaped_beam_splits_at_its_corner_and_merges_collinear_points() {
 #[test]
 fn elements_are_shared_by_length_with_ties_to_even() {
     // 5 elements over 1.5 m and 1 m: 3 and 2 (5 · 1/2.5 = 2.0)
-    let g = BeamGeometry::new("b", &polyline(&[[0.0, 0.0], [1.5, 0.0], [1.5, 1.0]]), 5).unwrap();
+    let g = BeamGeometry::new(
+        "b",
+        &polyline(&[[0.0, 0.0], [1.5, 0.0], [1.5, 1.0]]),
+        &crate::model::Elements::Total(5),
+    )
+    .unwrap();
     assert_eq!((g.segments[0].elements, g.segments[1].elements), (3, 2));
     // 5 equal segments share 5 elements one each; 4 elements are too few
     let zigzag: Vec<PathPoint> = (0..6).map(|i| PathPoint::Point([i as f64, (i % 2) as f64])).collect();
-    assert!(BeamGeometry::new("z", &zigzag, 5).is_ok());
-    assert!(BeamGeometry::new("z", &zigzag, 4).is_err());
+    assert!(BeamGeometry::new("z", &zigzag, &crate::model::Elements::Total(5)).is_ok());
+    assert!(BeamGeometry::new("z", &zigzag, &crate::model::Elements::Total(4)).is_err());
 }
 
 #[test]
 fn bad_polylines_are_refused_with_the_parameter() {
-    let e = BeamGeometry::new("b", &polyline(&[[0.0, 0.0], [0.0, 0.0]]), 2).unwrap_err();
+    let e = BeamGeometry::new(
+        "b",
+        &polyline(&[[0.0, 0.0], [0.0, 0.0]]),
+        &crate::model::Elements::Total(2),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("points[1]"), "{e}");
-    assert!(BeamGeometry::new("b", &polyline(&[[0.0, 0.0]]), 2).is_err());
-    assert!(BeamGeometry::new("b", &polyline(&[[0.0, 0.0], [f64::NAN, 0.0]]), 2).is_err());
+    assert!(BeamGeometry::new("b", &polyline(&[[0.0, 0.0]]), &crate::model::Elements::Total(2)).is_err());
+    assert!(BeamGeometry::new(
+        "b",
+        &polyline(&[[0.0, 0.0], [f64::NAN, 0.0]]),
+        &crate::model::Elements::Total(2)
+    )
+    .is_err());
 }
 
 /// The U of a flat cable: a lower run along +x, a half circle of radius r, an upper run back.
@@ -67,7 +87,7 @@ fn u_loop(run: f64, r: f64) -> Vec<PathPoint> {
 #[test]
 fn a_u_of_lines_tangent_to_an_arc_is_one_smooth_beam_with_its_nodes_on_the_curve() {
     let (run, r) = (0.3, 0.05);
-    let g = BeamGeometry::new("cable", &u_loop(run, r), 40).unwrap();
+    let g = BeamGeometry::new("cable", &u_loop(run, r), &crate::model::Elements::Total(40)).unwrap();
     let half = std::f64::consts::PI * r;
     assert_eq!(g.segments.len(), 3);
     assert!((g.length() - (2.0 * run + half)).abs() < 1e-15);
@@ -93,7 +113,7 @@ fn a_u_of_lines_tangent_to_an_arc_is_one_smooth_beam_with_its_nodes_on_the_curve
 
 #[test]
 fn a_straight_reference_shape_lays_the_arc_length_straight_and_refuses_corners() {
-    let g = BeamGeometry::new("cable", &u_loop(0.3, 0.05), 20).unwrap();
+    let g = BeamGeometry::new("cable", &u_loop(0.3, 0.05), &crate::model::Elements::Total(20)).unwrap();
     let straight = g
         .stress_free_coordinates(&ReferenceShape::Named(NamedShape::Straight))
         .unwrap();
@@ -101,7 +121,12 @@ fn a_straight_reference_shape_lays_the_arc_length_straight_and_refuses_corners()
         let l = g.element_length(e);
         assert_eq!(c.as_slice(), &[0.0, 0.0, 1.0, 0.0, l, 0.0, 1.0, 0.0]);
     }
-    let l_shape = BeamGeometry::new("L", &polyline(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]), 4).unwrap();
+    let l_shape = BeamGeometry::new(
+        "L",
+        &polyline(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]),
+        &crate::model::Elements::Total(4),
+    )
+    .unwrap();
     let e = l_shape
         .stress_free_coordinates(&ReferenceShape::Named(NamedShape::Straight))
         .unwrap_err();
@@ -115,7 +140,12 @@ fn a_straight_reference_shape_lays_the_arc_length_straight_and_refuses_corners()
 fn a_reference_path_is_laid_at_the_start_shapes_arc_lengths_and_must_be_as_long() {
     // a straight start and a quarter circle of the same length as the stress-free shape
     let r = 2.0 / std::f64::consts::PI;
-    let g = BeamGeometry::new("b", &polyline(&[[0.0, 0.0], [1.0, 0.0]]), 8).unwrap();
+    let g = BeamGeometry::new(
+        "b",
+        &polyline(&[[0.0, 0.0], [1.0, 0.0]]),
+        &crate::model::Elements::Total(8),
+    )
+    .unwrap();
     let quarter = vec![PathPoint::Arc(Arc {
         centre: [0.0, r],
         radius: r,
@@ -131,7 +161,12 @@ fn a_reference_path_is_laid_at_the_start_shapes_arc_lengths_and_must_be_as_long(
             assert!((Vec2::new(c[node], c[node + 1] - r) - Vec2::new(theta.cos(), theta.sin()) * r).norm() < 1e-14);
         }
     }
-    let long = BeamGeometry::new("b", &polyline(&[[0.0, 0.0], [1.1, 0.0]]), 8).unwrap();
+    let long = BeamGeometry::new(
+        "b",
+        &polyline(&[[0.0, 0.0], [1.1, 0.0]]),
+        &crate::model::Elements::Total(8),
+    )
+    .unwrap();
     let e = long
         .stress_free_coordinates(&ReferenceShape::Path(quarter))
         .unwrap_err();
@@ -147,7 +182,12 @@ fn a_smooth_curve_through_points_of_a_parabola_converges_to_it_at_fourth_order()
         .iter()
         .map(|&n| {
             let points: Vec<[f64; 2]> = (0..=n).map(|i| i as f64 / n as f64).map(|x| [x, x * x / 2.0]).collect();
-            let g = BeamGeometry::new("p", &[PathPoint::Smooth(Smooth { smooth: points })], 2 * n).unwrap();
+            let g = BeamGeometry::new(
+                "p",
+                &[PathPoint::Smooth(Smooth { smooth: points })],
+                &crate::model::Elements::Total(2 * n),
+            )
+            .unwrap();
             let deviation = (0..=200)
                 .map(|k| g.segments[0].curve.at(g.length() * k as f64 / 200.0).0)
                 .map(|p| (p.y - p.x * p.x / 2.0).abs())
@@ -194,10 +234,39 @@ fn bad_arcs_and_curves_are_refused_with_the_field() {
             "points[0].smooth[2]",
         ),
     ] {
-        let e = BeamGeometry::new("b", &points, 4).unwrap_err();
+        let e = BeamGeometry::new("b", &points, &crate::model::Elements::Total(4)).unwrap_err();
         assert!(e.to_string().contains(field), "{e}");
     }
     // a full turn is one closed circle
-    let circle = BeamGeometry::new("ring", &arc(1.0, std::f64::consts::TAU), 32).unwrap();
+    let circle = BeamGeometry::new(
+        "ring",
+        &arc(1.0, std::f64::consts::TAU),
+        &crate::model::Elements::Total(32),
+    )
+    .unwrap();
     assert!((circle.length() - std::f64::consts::TAU).abs() < 1e-15);
+}
+
+#[test]
+fn one_count_per_segment_grades_the_mesh_without_merging_collinear_lines() {
+    let points = polyline(&[[0.0, 0.0], [0.1, 0.0], [0.4, 0.0]]);
+    let g = BeamGeometry::new("b", &points, &Elements::PerSegment(vec![12, 4])).unwrap();
+    assert_eq!(g.segments.len(), 2);
+    assert_eq!((g.elements(), g.nodes(), g.corners().count()), (16, 17, 0));
+    assert!((g.element_length(0) - 0.1 / 12.0).abs() < 1e-15 && (g.element_length(15) - 0.075).abs() < 1e-15);
+    for (counts, says) in [
+        (vec![12], "1 counts given; the path has 2 segments"),
+        (vec![12, 0], "elements[1]"),
+    ] {
+        let e = BeamGeometry::new("b", &points, &Elements::PerSegment(counts)).unwrap_err();
+        assert!(e.to_string().contains(says), "{e}");
+    }
+    // one count for the whole beam merges the collinear lines as before
+    assert_eq!(
+        BeamGeometry::new("b", &points, &Elements::Total(16))
+            .unwrap()
+            .segments
+            .len(),
+        1
+    );
 }

@@ -23,8 +23,10 @@ pub struct BeamSpec {
     pub name: String,
     /// The centre line the beam starts along: points [m], arcs and smooth curves, in order.
     pub points: Vec<PathPoint>,
-    /// Number of elements along the whole beam, at least one per polyline segment.
-    pub elements: usize,
+    /// The mesh: a number of elements for the whole beam, shared over its segments by length (at
+    /// least one each), or one count per segment of the path in order, collinear lines not merged
+    /// (a graded mesh: finer where the stress changes fast).
+    pub elements: Elements,
     /// Name of the material (shown in reports; E and ρ are the beam's own fields).
     #[serde(default)]
     pub material: Option<String>,
@@ -67,6 +69,35 @@ pub struct BeamSpec {
     /// the first output on.
     #[serde(default)]
     pub reference_shape: ReferenceShape,
+}
+
+/// How many elements a beam is meshed with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(
+    untagged,
+    expecting = "it must be a whole number of elements, or a list of them, one per segment"
+)]
+pub enum Elements {
+    /// Elements along the whole beam, shared over its segments by length.
+    Total(usize),
+    /// Elements of each segment (line, arc or smooth curve) of the path, in order.
+    PerSegment(Vec<usize>),
+}
+
+impl Elements {
+    /// Elements along the whole beam.
+    pub fn total(&self) -> f64 {
+        match self {
+            Elements::Total(n) => *n as f64,
+            Elements::PerSegment(counts) => counts.iter().map(|&n| n as f64).sum(),
+        }
+    }
+}
+
+impl From<usize> for Elements {
+    fn from(n: usize) -> Self {
+        Elements::Total(n)
+    }
 }
 
 /// A beam's stress-free (reference) shape, element by element at the same arc lengths as the

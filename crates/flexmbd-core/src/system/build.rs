@@ -55,7 +55,7 @@ impl PartsBuilder<'_> {
     /// Adds beam `b`: its nodes' coordinates and initial velocities, and its elements.
     fn add_beam(&mut self, b: &crate::model::BeamSpec) -> Result<()> {
         let item = b.name.as_str();
-        let geometry = BeamGeometry::new(item, &b.points, b.elements)?;
+        let geometry = BeamGeometry::new(item, &b.points, &b.elements)?;
         let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
         let rho = positive(item, "density", b.density)?;
         let section = checked_section(item, &b.section)?;
@@ -248,7 +248,7 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
     // the model's elements so far, refused at the beam that takes them past the memory
     let mut elements = 0.0;
     for beam in &spec.beams {
-        elements += beam.elements as f64;
+        elements += beam.elements.total();
         crate::memory::check_elements(&beam.name, elements)?;
     }
     for beam in &spec.beams {

@@ -206,7 +206,7 @@ mod tests {
         let geometry = BeamGeometry::new(
             "b",
             &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]].map(crate::model::PathPoint::Point),
-            4,
+            &crate::model::Elements::Total(4),
         )
         .unwrap();
         let nodes = geometry.start_nodes().len();

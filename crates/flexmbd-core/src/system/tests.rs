@@ -23,7 +23,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
         beams: vec![BeamSpec {
             name: "beam".into(),
             points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([length, 0.0])],
-            elements: n,
+            elements: n.into(),
             material: None,
             youngs_modulus: e,
             density,
@@ -120,6 +120,30 @@ fn elastica_tip_load_slender_beam() {
         );
         assert!((v - v_ref).abs() < 1e-3 && (u - u_ref).abs() < 1e-3);
     }
+}
+
+#[test]
+fn a_graded_mesh_of_unequal_elements_is_exact_for_a_tip_loaded_cantilever() {
+    // a cubic element is exact for the linear moment of a tip load, whatever its length: three short
+    // elements over the first 5 % of the beam and one over the rest give δ = PL³/(3EI) to the
+    // linear theory's (δ/L)² = 1e-8 (measured 4.9e-8)
+    let (length, d, e) = (0.4, 1e-3, 2.07e11);
+    let (area, inertia) = (
+        std::f64::consts::PI * d * d / 4.0,
+        std::f64::consts::PI * d.powi(4) / 64.0,
+    );
+    let force = 1e-4 * e * inertia / (length * length);
+    let mut spec = tip_loaded(4, length, e, area, inertia, [0.0, -force]);
+    spec.beams[0].points = [0.0, 0.05 * length, length]
+        .map(|x| PathPoint::Point([x, 0.0]))
+        .to_vec();
+    spec.beams[0].elements = Elements::PerSegment(vec![3, 1]);
+    let (system, sol) = solve(&spec, 1);
+    assert_eq!(system.beams[0].elements.len(), 4);
+    let deflection = -tip_position(&system, &sol.coordinates).y;
+    let exact = force * length.powi(3) / (3.0 * e * inertia);
+    println!("graded tip deflection {deflection:.9e} m, exact {exact:.9e} m");
+    assert!((deflection / exact - 1.0).abs() < 1e-6);
 }
 
 #[test]

@@ -79,7 +79,7 @@ fn a_smooth_arc_cantilever_deflects_as_the_arc_not_as_its_polygon() {
     let force = Vec2::new(0.3, 1.0) * (1e-5 * 4.0 * ei / (PI * r.powi(3)));
     let exact = arc_tip_displacement(r, ea, ei, force);
     let tip_load = |mut spec: ModelSpec| {
-        let tip = crate::geometry::BeamGeometry::new("beam", &spec.beams[0].points, spec.beams[0].elements)
+        let tip = crate::geometry::BeamGeometry::new("beam", &spec.beams[0].points, &spec.beams[0].elements)
             .unwrap()
             .length();
         spec.loads.push(LoadSpec::Force {
