@@ -171,12 +171,16 @@ impl BeamGeometry {
     }
 
     /// The eight start coordinates [r_A, r′_A, r_B, r′_B] of element `element`.
+    /// A node shared by two segments is the first one's end, as in [`BeamGeometry::start_nodes`].
     pub fn start_coordinates(&self, element: usize) -> Vec8 {
         let (seg, i) = self.segment_of(element);
-        let ((pa, ta), (pb, tb)) = (
-            seg.curve.at(seg.node_arc_length[i]),
-            seg.curve.at(seg.node_arc_length[i + 1]),
-        );
+        let (pa, ta) = if i == 0 && seg.smooth_start {
+            let before = self.segment_of(element - 1).0;
+            before.curve.at(before.length)
+        } else {
+            seg.curve.at(seg.node_arc_length[i])
+        };
+        let (pb, tb) = seg.curve.at(seg.node_arc_length[i + 1]);
         Vec8::from_column_slice(&[pa.x, pa.y, ta.x, ta.y, pb.x, pb.y, tb.x, tb.y])
     }
 

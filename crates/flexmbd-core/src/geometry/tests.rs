@@ -104,6 +104,13 @@ fn a_u_of_lines_tangent_to_an_arc_is_one_smooth_beam_with_its_nodes_on_the_curve
         assert!((p.norm() - r).abs() < 1e-15 && p.dot(&t).abs() < 1e-15 && (t.norm() - 1.0).abs() < 1e-15);
         assert!(crate::math::cross(p, t) > 0.0, "counter-clockwise");
     }
+    // an element's start coordinates are its nodes', a shared node's those of the segment before it
+    let nodes = g.start_nodes();
+    for e in 0..g.elements() {
+        let [a, b] = g.element_nodes(e);
+        let expected: Vec<f64> = nodes[a].iter().chain(&nodes[b]).copied().collect();
+        assert_eq!(g.start_coordinates(e).as_slice(), expected.as_slice(), "element {e}");
+    }
     // the apex at s = run + πr/2, its direction straight up
     let (e, xi) = g.locate(run + half / 2.0).unwrap();
     let (p, angle) = g.pose(e, xi);

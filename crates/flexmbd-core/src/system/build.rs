@@ -19,7 +19,7 @@ use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
-use crate::math::Vec2;
+use crate::math::{Vec2, Vec8};
 use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
@@ -96,6 +96,8 @@ impl PartsBuilder<'_> {
         // a check builds no element: what it checks is decided by the geometry and the section
         let elements = (0..if self.check_only { 0 } else { geometry.elements() })
             .map(|el| {
+                let [n0, n1] = geometry.element_nodes(el);
+                let start = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
                 AncfBeam2d::new(
                     geometry.element_length(el),
                     props,
@@ -104,7 +106,7 @@ impl PartsBuilder<'_> {
                     b.integration,
                     &stress_free[el],
                 )
-                .starting_from(&geometry.start_coordinates(el))
+                .starting_from(&start)
             })
             .collect();
         self.beams.push(Beam {
