@@ -163,3 +163,35 @@ def test_bad_contacts_get_clear_errors() -> None:
         m.add_contact_sensor("s", "nothing")
     assert not m.items["contacts"] and not m.items["sensors"], "a refused item is not kept"
     m.solve_static()
+
+
+def rope_on_drum(stiffness: float) -> fm.StaticResult:
+    """A slack rope (E = 1e7 Pa, d = 10 mm) clamped at (±1, 0) m settles under its weight onto a drum whose top just
+    touches its lower surface at mid-span."""
+    m = fm.Model(gravity=(0.0, -9.81))
+    rope = fm.Material(youngs_modulus=1e7, density=1000.0)
+    m.add_beam("rope", [(-1.0, 0.0), (1.0, 0.0)], 20, fm.circular_section(0.01), rope)
+    m.add_clamp("left", fm.BeamPoint("rope", 0.0))
+    m.add_clamp("right", fm.BeamPoint("rope", 2.0))
+    m.add_contact("drum", "rope", fm.Circle(fm.Ground((0.0, -0.755)), 0.75), stiffness=stiffness)
+    m.add_contact_sensor("on_drum", "drum")
+    return m.solve_static()
+
+
+def test_a_static_result_gives_its_contacts_and_warns_of_a_deep_penetration() -> None:
+    """The drum carries the rope's weight less what the clamps hold: the normal force ∫p ds is that vertical load
+    over the mean cos θ of the wrap (θ ≤ 0.14 rad, so within 0.3 % and never below it); the contact sensor at the
+    equilibrium reads the same; a soft drum that lets the rope sink by most of its half depth (5 mm) is
+    a warning that names it."""
+    result = rope_on_drum(1e6)
+    gap, normal, friction, arc_length = result.contacts["drum"]
+    weight = 1000.0 * math.pi * 0.01**2 / 4 * 9.81 * 2.0
+    clamps = result.reactions["left"][1] + result.reactions["right"][1]
+    assert 1.0 < normal / (weight - clamps) < 1.003
+    assert friction == 0.0 and arc_length == pytest.approx(1.0, abs=1e-9)
+    assert -5e-4 < gap < 0.0 and result.warnings == []
+    assert result.sensors["on_drum_normal_force"] == normal and result.sensors["on_drum_gap"] == gap
+    soft = rope_on_drum(1e3)
+    assert -soft.contacts["drum"][0] > 5e-4
+    (warning,) = soft.warnings
+    assert "contact 'drum'" in warning and "raise the stiffness" in warning

@@ -188,3 +188,23 @@ def test_a_static_failure_names_no_time_step() -> None:
         model.solve_static()
     assert "step size" not in str(e.value) and e.value.step is None
     assert "static equilibrium not found" in str(e.value)
+
+
+def test_a_redundant_sliding_joint_is_named_in_statics_as_in_dynamics() -> None:
+    """A body pinned where it also slides on a wire that is pinned there too holds one direction twice: statics said
+    "the structure may be unstable or unconstrained", dynamics only that its matrix was singular. Both now name the
+    joints."""
+    model = fm.Model()
+    model.add_beam(
+        "wire", [(0.0, 0.0), (2.0, 0.0)], 8, fm.circular_section(0.01), fm.Material(youngs_modulus=2e11, density=7850.0)
+    )
+    model.add_clamp("root", fm.BeamPoint("wire", 0.0))
+    model.add_pin_to_ground("mid", fm.BeamPoint("wire", 1.0))
+    model.add_rigid_body("bead", mass=1.0, inertia=1e-3, position=(1.0, 0.0))
+    model.add_sliding_joint("slide", fm.BodyPoint("bead"), "wire")
+    model.add_pin_to_ground("held", fm.BodyPoint("bead"))
+    for solve in (model.solve_static, lambda: model.simulate(0.01)):
+        with pytest.raises(fm.ModelError) as e:
+            solve()
+        assert e.value.item == "held"
+        assert "redundant constraints" in str(e.value) and "'mid', 'slide'" in str(e.value)

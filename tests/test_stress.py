@@ -119,6 +119,9 @@ def test_stretched_arc_curvature_ratio() -> None:
             "reactions": np.zeros((1, 3)),
             "load_increments": 0,
             "newton_iterations": 0,
+            "contacts": np.zeros((0, 4)),
+            "sensors": np.zeros(0),
+            "warnings": [],
         },
     )
     exact = state.barlow_stress("beam", curvature="geometric")

@@ -8,6 +8,7 @@ use crate::inputs::{choice, options, rows, MotionArrays};
 use crate::{guarded, run};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
 use flexmbd_core::solver::{self, DynamicOptions, StaticOptions};
+use flexmbd_core::system::section_forces::State;
 use flexmbd_core::system::stress::StressMethod;
 use flexmbd_core::system::System;
 use flexmbd_core::Error;
@@ -88,6 +89,12 @@ impl CompiledSystem {
     #[getter]
     fn joints(&self) -> Vec<String> {
         self.system.constraints.iter().map(|c| c.name.clone()).collect()
+    }
+
+    /// Names of the contacts in the order of their resultants.
+    #[getter]
+    fn contacts(&self) -> Vec<String> {
+        self.system.contacts.iter().map(|c| c.name.clone()).collect()
     }
 
     /// Every sensor column: (column name, sensor name, quantity type, SI unit).
@@ -318,7 +325,9 @@ impl CompiledSystem {
     }
 
     /// Static equilibrium: dict with `coordinates`, `multipliers`, `reactions` (n_joints, 3),
-    /// `load_increments`, `newton_iterations`.
+    /// `load_increments`, `newton_iterations`, `contacts` (n_contacts, 4: gap [m], normal and
+    /// friction force [N], arc length [m]), `sensors` (every sensor column at the equilibrium)
+    /// and `warnings`.
     fn solve_static<'py>(&self, py: Python<'py>, options: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
         guarded("solve_static", || {
             let opts: StaticOptions = self::options(options)?;
@@ -335,11 +344,34 @@ impl CompiledSystem {
                 "reactions",
                 reactions.into_pyarray(py).reshape([self.system.constraints.len(), 3])?,
             )?;
-            d.set_item("coordinates", sol.coordinates.into_pyarray(py))?;
-            d.set_item("multipliers", sol.multipliers.into_pyarray(py))?;
             d.set_item("load_increments", sol.load_increments)?;
             d.set_item("time", opts.time)?;
             d.set_item("newton_iterations", sol.newton_iterations)?;
+            let zeros = vec![0.0; self.system.ndof];
+            let contacts: Vec<f64> = self
+                .system
+                .contact_resultants(&sol.coordinates, &zeros)
+                .iter()
+                .flat_map(|r| [r.gap, r.normal, r.friction, r.arc_length])
+                .collect();
+            d.set_item(
+                "contacts",
+                contacts.into_pyarray(py).reshape([self.system.contacts.len(), 4])?,
+            )?;
+            let mut sensors = Vec::with_capacity(self.system.sensor_width());
+            let state = State {
+                q: &sol.coordinates,
+                v: &zeros,
+                a: &zeros,
+                lambda: &sol.multipliers,
+                t: opts.time,
+            };
+            self.system
+                .record_sensors(&state, &vec![true; self.system.sensors.len()], &mut sensors);
+            d.set_item("sensors", sensors.into_pyarray(py))?;
+            d.set_item("warnings", sol.warnings)?;
+            d.set_item("coordinates", sol.coordinates.into_pyarray(py))?;
+            d.set_item("multipliers", sol.multipliers.into_pyarray(py))?;
             Ok(d)
         })
     }

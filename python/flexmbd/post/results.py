@@ -97,7 +97,11 @@ class StepHistory:
 
 class StaticResult(_StateAccess, StressAccess):
     """A static equilibrium: ``coordinates`` q, ``multipliers`` λ, ``reactions`` (joint name → (Fx, Fy [N],
-    Mz [N·m]) on the joint's first marker's body, moment about that marker's point) and solver counts."""
+    Mz [N·m]) on the joint's first marker's body, moment about that marker's point), ``contacts`` (contact name →
+    (gap [m], negative where the beam sinks into the obstacle, normal and friction force [N], arc length [m] of the
+    contact point), as a contact sensor records them), ``sensors`` (column name → the model's sensors' values at
+    the equilibrium, SI units), ``warnings`` (a contact whose beam sinks deeper than a tenth of its section's half
+    depth) and solver counts."""
 
     def __init__(self, model: Model, system: _core.System, raw: dict[str, Any]) -> None:
         super().__init__(model, system)
@@ -108,6 +112,11 @@ class StaticResult(_StateAccess, StressAccess):
         #: the time the loads and drivers were evaluated at [s]
         self.time: float = raw.get("time", 0.0)
         self.newton_iterations: int = raw["newton_iterations"]
+        self.contacts: dict[str, np.ndarray] = dict(zip(system.contacts, raw["contacts"], strict=True))
+        self.sensors: dict[str, float] = {
+            column: float(value) for (column, *_), value in zip(system.sensor_columns, raw["sensors"], strict=True)
+        }
+        self.warnings: list[str] = list(raw["warnings"])
 
     def _states(self) -> np.ndarray:
         return self.coordinates[None, :]

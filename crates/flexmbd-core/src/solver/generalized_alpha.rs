@@ -214,15 +214,17 @@ impl<'a> Integrator<'a> {
             damping: 0.0,
             stiffness: 0.0,
         };
-        let fail = |what: &str| {
-            Error::Solver {
-            time: t0,
-            step: Some(self.opts.dt),
-            residual: f64::NAN,
-            message: format!(
-                "{what}: the matrix [M Φ_qᵀ; Φ_q 0] is singular (redundant constraints, a body without mass, or a body without inertia that is free to turn)"
-            ),
-        }
+        // redundant constraints are named; otherwise the matrix's possible causes
+        let dt = self.opts.dt;
+        let fail = |what: &str, q: &[f64]| {
+            s.redundancy_error(q, t0).unwrap_or_else(|| Error::Solver {
+                time: t0,
+                step: Some(dt),
+                residual: f64::NAN,
+                message: format!(
+                    "{what}: the matrix [M Φ_qᵀ; Φ_q 0] is singular (a body without mass, or a body without inertia that is free to turn; the constraints are independent)"
+                ),
+            })
         };
         let mut rhs = vec![0.0; n + m];
         let mut phi = vec![0.0; m];
@@ -232,7 +234,7 @@ impl<'a> Integrator<'a> {
                 break;
             }
             if !self.factorize(&q, &v, &lambda0, t0, mass_only) {
-                return Err(fail("initial position projection"));
+                return Err(fail("initial position projection", &q));
             }
             rhs.fill(0.0);
             for i in 0..m {
@@ -240,13 +242,13 @@ impl<'a> Integrator<'a> {
             }
             self.lu
                 .solve_in_place(&mut rhs)
-                .map_err(|_| fail("initial position projection"))?;
+                .map_err(|_| fail("initial position projection", &q))?;
             for i in 0..n {
                 q[i] += rhs[i];
             }
         }
         if !self.factorize(&q, &v, &lambda0, t0, mass_only) {
-            return Err(fail("consistent initial conditions"));
+            return Err(fail("consistent initial conditions", &q));
         }
         let (mut phi_t, mut phi_tt) = (vec![0.0; m], vec![0.0; m]);
         s.constraint_time_derivatives(t0, &mut phi_t, &mut phi_tt);
@@ -258,7 +260,7 @@ impl<'a> Integrator<'a> {
         }
         self.lu
             .solve_in_place(&mut rhs)
-            .map_err(|_| fail("initial velocity projection"))?;
+            .map_err(|_| fail("initial velocity projection", &q))?;
         for i in 0..n {
             v[i] += rhs[i];
         }
@@ -274,7 +276,7 @@ impl<'a> Integrator<'a> {
         }
         self.lu
             .solve_in_place(&mut rhs)
-            .map_err(|_| fail("consistent initial accelerations"))?;
+            .map_err(|_| fail("consistent initial accelerations", &q))?;
         self.factored_for = None;
         Ok(State {
             t: t0,

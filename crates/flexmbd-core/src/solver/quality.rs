@@ -13,7 +13,7 @@
 
 use super::options::DynamicOptions;
 use super::results::SolverStats;
-use crate::system::Energies;
+use crate::system::{Energies, System};
 
 /// Relative energy drift |E − E(0)|/S above which a completed run carries a warning.
 pub const ENERGY_WARNING: f64 = 0.01;
@@ -33,6 +33,35 @@ pub const CONSTRAINT_WARNING: f64 = 100.0;
 /// not resolve what happens (contacts closing and opening within a step, a point crossing
 /// elements faster than the step follows). Steps the error control rejects are its own working.
 pub const REJECTED_WARNING: f64 = 0.05;
+/// A contact whose beam sinks into its obstacle by more than this share of its section's half
+/// depth carries a warning: the penalty then shifts the contact by a visible part of the
+/// section, and its line load ∝ the stiffness k is too soft for the force it carries.
+pub const PENETRATION_WARNING: f64 = 0.1;
+
+/// The warnings of the contacts whose beam sinks deeper than [`PENETRATION_WARNING`] of its
+/// section's half depth at q (at rest).
+pub fn penetration_warnings(system: &System, q: &[f64]) -> Vec<String> {
+    let zeros = vec![0.0; q.len()];
+    system
+        .contact_resultants(q, &zeros)
+        .iter()
+        .zip(&system.contacts)
+        .filter_map(|(r, c)| {
+            let half_depth = system.beams[c.beam].section.surface();
+            let share = -r.gap / half_depth;
+            (share > PENETRATION_WARNING).then(|| {
+                format!(
+                    "contact '{}': the beam sinks {:.3e} m into the obstacle, {:.0} % of its section's half depth {half_depth:.3e} m (more than {:.0} %); raise the stiffness (now {:.3e} N/m²)",
+                    c.name,
+                    -r.gap,
+                    100.0 * share,
+                    100.0 * PENETRATION_WARNING,
+                    c.stiffness
+                )
+            })
+        })
+        .collect()
+}
 
 /// Running extremes of the quality measures over the outputs of one run.
 #[derive(Clone, Debug)]

@@ -1,8 +1,16 @@
 //! Static equilibrium f(q) − s Q_e(q) + Φ_qᵀλ = 0, Φ(q) = 0 by Newton's method with the
 //! analytic tangent, applying the loads in increments of the load factor s ∈ (0, 1] that are
 //! halved when an increment fails and doubled again after easy ones.
+//!
+//! Without mass a Newton step can be long: a slack rope's first step is its bending deflection,
+//! metres where it hangs by centimetres. Across a contact such a step would pass the beam through
+//! the obstacle into an equilibrium beyond it, which the penalty cannot tell from a true one. So
+//! an increment is cut as soon as one of its steps would take a beam deeper into an obstacle than
+//! its section's half depth beyond where it was ([`System::contact_step_length`]); the shorter
+//! increment's steps are shorter in proportion, and the contact meets the beam on its way.
 
 use super::options::StaticOptions;
+use super::quality::penetration_warnings;
 use crate::error::{Error, Result};
 use crate::linalg::Lu;
 use crate::system::{MatrixCoefficients, System};
@@ -18,9 +26,22 @@ pub struct StaticSolution {
     pub load_increments: usize,
     /// Newton iterations of the converged increments.
     pub newton_iterations: usize,
+    /// What the equilibrium's checks found (contacts sunk too deep, see
+    /// [`super::quality::penetration_warnings`]).
+    pub warnings: Vec<String>,
 }
 
-/// Newton iterations at a fixed load factor; Ok(iterations) or Err(residual norm).
+/// Why an increment failed.
+enum Failure {
+    /// Newton's method did not converge: the last residual norm.
+    Newton(f64),
+    /// The iteration matrix was singular.
+    Singular(f64),
+    /// A step would have taken the beam of this contact into its obstacle.
+    Contact(usize),
+}
+
+/// Newton iterations at a fixed load factor; Ok(iterations) or why not.
 fn newton(
     system: &System,
     lu: &mut Lu,
@@ -28,7 +49,7 @@ fn newton(
     lambda: &mut [f64],
     s: f64,
     opts: &StaticOptions,
-) -> std::result::Result<usize, f64> {
+) -> std::result::Result<usize, Failure> {
     let (n, dim) = (system.ndof, system.dim());
     let zeros = vec![0.0; n];
     let mut values = vec![0.0; system.pattern.nnz()];
@@ -43,11 +64,16 @@ fn newton(
         system.residual(q, &zeros, None, lambda, opts.time, s, &mut r);
         residual_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
         system.iteration_matrix(q, &zeros, lambda, opts.time, s, coefficients, &mut values);
-        if lu.factorize(&values).is_err() {
-            return Err(residual_norm);
+        if lu.factorize(&values).is_err() || lu.solve_in_place(&mut r).is_err() {
+            return Err(Failure::Singular(residual_norm));
         }
-        if lu.solve_in_place(&mut r).is_err() {
-            return Err(residual_norm);
+        if !system.contacts.is_empty() {
+            let next: Vec<f64> = q.iter().zip(&r).map(|(q, dq)| q - dq).collect();
+            if let (alpha, Some(contact)) = system.contact_step_length(q, &next) {
+                if alpha < 1.0 {
+                    return Err(Failure::Contact(contact));
+                }
+            }
         }
         for i in 0..n {
             q[i] -= r[i];
@@ -59,7 +85,7 @@ fn newton(
             return Ok(it);
         }
     }
-    Err(residual_norm)
+    Err(Failure::Newton(residual_norm))
 }
 
 /// Solves for static equilibrium starting from the initial configuration, the loads (gravity,
@@ -96,30 +122,54 @@ pub fn solve_static(system: &System, opts: &StaticOptions) -> Result<StaticSolut
                     ds *= 2.0;
                 }
             }
-            Err(residual) => {
+            Err(failure) => {
+                if let (Failure::Singular(_), Some(redundant)) =
+                    (&failure, system.redundancy_error(&q_saved, opts.time))
+                {
+                    return Err(redundant);
+                }
                 q = q_saved;
                 lambda = l_saved;
                 ds *= 0.5;
                 if ds < opts.min_load_increment {
-                    return Err(Error::Solver {
-                        time: opts.time,
-                        step: None,
-                        residual,
-                        message: format!(
-                            "static equilibrium not found: Newton did not converge within {} iterations at load factor {:.4} (last residual norm {residual:.3e}) even with load increment {:.2e}; the structure may be unstable or unconstrained",
-                            opts.newton.max_iterations,
-                            target,
-                            2.0 * ds
-                        ),
-                    });
+                    return Err(static_failure(system, opts, &failure, target, 2.0 * ds));
                 }
             }
         }
     }
     Ok(StaticSolution {
+        warnings: penetration_warnings(system, &q),
         coordinates: q,
         multipliers: lambda,
         load_increments: increments,
         newton_iterations: iterations,
     })
+}
+
+/// The error of an increment that failed at the smallest load increment `ds`.
+fn static_failure(system: &System, opts: &StaticOptions, failure: &Failure, target: f64, ds: f64) -> Error {
+    let (residual, message) = match failure {
+        Failure::Newton(residual) | Failure::Singular(residual) => (
+            *residual,
+            format!(
+                "static equilibrium not found: Newton did not converge within {} iterations at load factor {target:.4} (last residual norm {residual:.3e}) even with load increment {ds:.2e}; the structure may be unstable or unconstrained",
+                opts.newton.max_iterations
+            ),
+        ),
+        Failure::Contact(k) => (
+            f64::NAN,
+            format!(
+                "static equilibrium not found: at load factor {target:.4}, even with load increment {ds:.2e}, a Newton step would take beam '{}' deeper into the obstacle of contact '{}' than its section's half depth; the contact may be too soft for the load (stiffness {:.3e} N/m²)",
+                system.beams[system.contacts[*k].beam].name,
+                system.contacts[*k].name,
+                system.contacts[*k].stiffness
+            ),
+        ),
+    };
+    Error::Solver {
+        time: opts.time,
+        step: None,
+        residual,
+        message,
+    }
 }

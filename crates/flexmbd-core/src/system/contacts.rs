@@ -231,6 +231,39 @@ impl System {
         out
     }
 
+    /// The largest α ∈ [0, 1] for which the step from q₀ towards q₁ takes no contact's beam deeper
+    /// into its obstacle than the section's half depth beyond where it was (see
+    /// [`Contact::step_length`]); the broad phase boxes both states together.
+    pub fn contact_step_length(&self, q0: &[f64], q1: &[f64]) -> (f64, Option<usize>) {
+        let zeros = vec![0.0; q0.len()];
+        let (boxes0, boxes1) = (self.contact_boxes(q0), self.contact_boxes(q1));
+        let mut out = (1.0, None);
+        for (k, c) in self.contacts.iter().enumerate() {
+            let beam = &self.beams[c.beam];
+            let o = [&c.obstacle_state(q0, &zeros), &c.obstacle_state(q1, &zeros)];
+            let (b0, b1) = (
+                boxes0[c.beam].as_ref().expect("the boxes of a beam with contacts"),
+                boxes1[c.beam].as_ref().expect("the boxes of a beam with contacts"),
+            );
+            let depth = beam.section.surface();
+            for element in 0..beam.elements.len() {
+                let swept = b0.elements[element].union(&b1.elements[element]);
+                if c.clearance(o[0], &swept) >= 0.0 && c.clearance(o[1], &swept) >= 0.0 {
+                    continue;
+                }
+                let e = [
+                    &beam.element_coordinates(element, q0),
+                    &beam.element_coordinates(element, q1),
+                ];
+                let alpha = c.step_length(o, e, beam.elements[element].length, depth);
+                if alpha < out.0 {
+                    out = (alpha, Some(k));
+                }
+            }
+        }
+        out
+    }
+
     /// The contacts' loads inside element `element` of beam `beam`: the generalized force of each
     /// Gauss point, at its ξ.
     pub(super) fn contact_points(&self, beam: usize, element: usize, q: &[f64], v: &[f64]) -> Vec<(f64, Vec8)> {

@@ -15,6 +15,7 @@ mod contacts;
 mod energy;
 pub mod force;
 pub mod marker;
+mod redundancy;
 pub mod section_forces;
 mod sensor;
 pub mod sliding;

@@ -402,3 +402,4 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
 }
 
 mod curved_beams;
+mod static_contact;

@@ -161,6 +161,51 @@ impl Contact {
         out
     }
 
+    /// The largest α ∈ [0, 1] for which an element moving from `e[0]` towards `e[1]` (its obstacle from
+    /// `o[0]` towards `o[1]`, both linearly) takes none of its samples deeper into the obstacle than
+    /// `depth` [m] beyond where it was, max(δ₀, 0), or where the obstacle alone takes it, the sample
+    /// at `e[0]` against `o[1]` (a driven obstacle pressed in): a longer step could carry the
+    /// surface into or through it.
+    pub fn step_length(&self, o: [&ObstacleState; 2], e: [&Vec8; 2], l: f64, depth: f64) -> f64 {
+        let mut alpha: f64 = 1.0;
+        for k in 0..=SAMPLES {
+            let shape = HermiteShape::at(k as f64 / SAMPLES as f64, l);
+            let (r0, r1) = (shape.position(e[0]), shape.position(e[1]));
+            match o[0].shape {
+                Shape::Line(n0) => {
+                    let n1 = match o[1].shape {
+                        Shape::Line(n) => n,
+                        Shape::Circle(_) => n0,
+                    };
+                    let d0 = self.offset - n0.dot(&(r0 - o[0].point));
+                    let d1 = self.offset - n1.dot(&(r1 - o[1].point));
+                    let pressed = self.offset - n1.dot(&(r0 - o[1].point));
+                    let limit = d0.max(pressed).max(0.0) + depth;
+                    if d1 > limit {
+                        alpha = alpha.min((limit - d0) / (d1 - d0));
+                    }
+                }
+                Shape::Circle(radius) => {
+                    // |d₀ + α Δ| = ρ, the distance from the centre at the allowed depth
+                    let d0 = r0 - o[0].point;
+                    let step = (r1 - o[1].point) - d0;
+                    let pressed = radius + self.offset - (r0 - o[1].point).norm();
+                    let was = (radius + self.offset - d0.norm()).max(pressed).max(0.0);
+                    let rho = radius + self.offset - (was + depth);
+                    let (a, b, c) = (step.norm_squared(), 2.0 * d0.dot(&step), d0.norm_squared() - rho * rho);
+                    let discriminant = b * b - 4.0 * a * c;
+                    if rho > 0.0 && b < 0.0 && discriminant >= 0.0 {
+                        let root = (-b - discriminant.sqrt()) / (2.0 * a);
+                        if root < 1.0 {
+                            alpha = alpha.min(root.max(0.0));
+                        }
+                    }
+                }
+            }
+        }
+        alpha
+    }
+
     /// The smallest gap over the element and the ξ where it is (samples and maxima of δ).
     pub fn element_gap(&self, o: &ObstacleState, e: &Vec8, l: f64) -> (f64, f64) {
         let mut best = (f64::INFINITY, 0.0);
