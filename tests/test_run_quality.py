@@ -116,3 +116,23 @@ def test_flexmbd_run_of_an_unresolved_model_is_not_a_plain_success(tmp_path: Pat
     assert stored.status == "completed_with_warnings" and stored.warnings
     page = (out / "report.html").read_text()
     assert "Run completed with warnings" in page and "energy balance" in page
+
+
+@pytest.mark.parametrize("rho_inf", [1.0, 0.9])
+def test_a_damped_axial_run_after_a_sudden_load_is_not_flagged_as_gaining_energy(rho_inf: float) -> None:
+    """A damped bar pulled by a 0.1 ms step of force: the solution does not change when dt is quartered, yet its
+    balance "grew 5.5 %": the trapezoidal rule on the damping's power counted h/4 ΔvᵀCΔv per step too much in the
+    axial modes that die within a step. Counted as the work of the damping force along the step, the dissipation is
+    the trapezoidal rule's own energy identity: with ρ∞ = 1 the balance closes to round-off, with ρ∞ = 0.9 to 4e-4
+    of the energy exchanged (generalized-α's own departure from it)."""
+    model = fm.Model(gravity=(0.0, 0.0))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0)
+    model.add_beam("bar", [(0.0, 0.0), (1.0, 0.0)], 8, fm.rectangular_section(0.01, 0.01), steel, damping_beta=1e-4)
+    model.add_clamp("root", fm.BeamPoint("bar", 0.0))
+    model.add_force("pull", fm.BeamPoint("bar", 1.0), (1e4, 0.0), function=fm.Expression("if(t < 1e-4, 1, 0)"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", fm.QualityWarning)
+        result = model.simulate(0.01, fm.SolverOptions(dt=1e-5, rho_inf=rho_inf, record_state=False))
+    drift = energy_drift(result)
+    assert result.energies.dissipated[-1] > 0.5 * max(result.energies.external_work)
+    assert abs(drift) < (1e-9 if rho_inf == 1.0 else 1e-3)

@@ -207,7 +207,11 @@ def test_a_sliding_joint_without_numerical_damping_is_warned_about() -> None:
 def test_a_point_driven_across_a_corner_of_a_polyline_rail() -> None:
     """A 1 kg cart driven at 0.5 m/s along a clamped rail with a 10° corner at s = 1 m: on either side it presses
     with its weight's normal part, mg and then mg cos 10°, and past the corner the drive holds mg sin 10° along the
-    rail; the point stays on the centre line through the corner (where its velocity turns by 10°, an impulse)."""
+    rail; the point stays on the centre line through the corner (where its velocity turns by 10°, an impulse). That
+    impulse is a plastic impact of the cart on the rail: the energy balance falls by at most ½m(v sin 10°)², the
+    kinetic energy of the cart's velocity across the new segment (all of it on a rigid rail, less where the rail's
+    own mass takes part: 0.69 of it here). It was reported as a growth while the rail's damping was counted by the
+    trapezoidal rule on its power. The rail rings, and the cart's normal force with it: a spike warning."""
     alpha = math.radians(10.0)
     m = fm.Model()
     points = [(0.0, 0.0), (1.0, 0.0), (1.0 + math.cos(alpha), math.sin(alpha))]
@@ -217,8 +221,13 @@ def test_a_point_driven_across_a_corner_of_a_polyline_rail() -> None:
     m.add_rigid_body("cart", mass=1.0, inertia=1e-3, position=(0.5, 0.0), velocity=(0.5, 0.0, 0.0))
     m.add_sliding_joint("drive", fm.BodyPoint("cart"), "rail", position=fm.Linear(0.5, offset=0.5))
     m.add_sliding_sensor("slider", "drive")
-    with pytest.warns(fm.QualityWarning, match="energy balance"):  # the corner's impulse rings the rail
+    with pytest.warns(fm.QualityWarning, match="normal force spikes") as caught:  # the corner's impulse rings the rail
         result = m.simulate(2.0, fm.SolverOptions(dt=1e-3))
+    assert len(caught) == 1
+    e = result.energies
+    balance = e.kinetic + e.strain + e.gravity + e.spring - e.external_work + e.dissipated
+    lost = balance[0] - balance[-1]
+    assert 0.5 < lost / (0.5 * 1.0 * (0.5 * math.sin(alpha)) ** 2) < 1.0
     t, normal = result.t, result.sensors["slider_normal_force"]
     before, after = (t > 0.2) & (t < 0.9), t > 1.2
     assert np.mean(normal[before]) == pytest.approx(9.81, rel=1e-3)

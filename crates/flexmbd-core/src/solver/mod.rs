@@ -9,6 +9,7 @@ pub mod quality;
 mod recorder;
 pub mod results;
 mod simulate;
+pub mod spikes;
 pub mod start_up;
 pub mod static_equilibrium;
 mod step_control;

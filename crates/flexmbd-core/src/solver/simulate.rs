@@ -7,9 +7,10 @@ use super::options::DynamicOptions;
 use super::quality::QualityWatch;
 use super::recorder::Recorder;
 use super::results::{Rejection, RejectionCause, Results};
+use super::spikes::SpikeWatch;
 use super::step_control::{StepControl, REDUCTION};
 use crate::error::{Error, Result};
-use crate::system::System;
+use crate::system::{System, WorkMeter};
 
 /// Checks that `opts` can run on `system` before anything is computed: the options' ranges and
 /// the memory the outputs will need.
@@ -155,19 +156,13 @@ pub fn simulate_from(
         .map(|tol| StepControl::new(tol, opts.t_end, &state.q, &integrator.method));
     let largest = |l: &[f64]| l.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     integrator.multiplier_scale = largest(&state.lambda);
-    let work_terms = system.has_work_terms();
-    // workspaces of the step loop, allocated once: the next state and the loads' Q_e
+    // the workspace of the next state, allocated once
     let mut next = state.clone();
-    let mut load_forces = vec![0.0; system.ndof];
-    // (work of loads and drivers, dissipated energy) since t = 0, trapezoidal rule per step
-    let mut work = (0.0, 0.0);
-    let mut power = if work_terms {
-        system.powers_with(&state.q, &state.v, &state.lambda, state.t, &mut load_forces)
-    } else {
-        (0.0, 0.0)
-    };
-    state.record(&mut recorder, work, &integrator.stats);
+    let mut work = WorkMeter::new(system, &state.q, &state.v, &state.lambda, state.t);
+    state.record(&mut recorder, work.work(), &integrator.stats);
     let mut watch = QualityWatch::new(&recorder.results.energies[0]);
+    let mut spikes = SpikeWatch::new(system);
+    spikes.observe(system, state.t, &state.q, &state.lambda);
 
     let output_interval = opts.output_interval.unwrap_or(opts.dt);
     let t_start = state.t;
@@ -221,12 +216,7 @@ pub fn simulate_from(
             integrator.stats.steps += 1;
             integrator.stats.smallest_step = integrator.stats.smallest_step.min(h);
             integrator.stats.largest_step = integrator.stats.largest_step.max(h);
-            if work_terms {
-                let p = system.powers_with(&next.q, &next.v, &next.lambda, next.t, &mut load_forces);
-                work.0 += 0.5 * h * (power.0 + p.0);
-                work.1 += 0.5 * h * (power.1 + p.1);
-                power = p;
-            }
+            work.step(system, h, &state.q, (&next.q, &next.v, &next.lambda, next.t));
             integrator.multiplier_scale = integrator.multiplier_scale.max(largest(&next.lambda));
             if let Some(c) = &mut control {
                 c.accept(next.t, &next.q);
@@ -234,10 +224,11 @@ pub fn simulate_from(
             // the accepted state becomes the current one; the old one is the next step's workspace
             std::mem::swap(&mut state, &mut next);
             if state.t == output_time {
-                state.record(&mut recorder, work, &integrator.stats);
+                state.record(&mut recorder, work.work(), &integrator.stats);
                 next_output += 1;
                 let r = &recorder.results;
                 let (e, phi) = (r.energies[r.len() - 1], r.constraint_violation[r.len() - 1]);
+                spikes.observe(system, state.t, &state.q, &state.lambda);
                 if let Err(message) = watch.observe(state.t, &e, phi) {
                     break Err(Error::Solver {
                         time: state.t,
@@ -292,13 +283,14 @@ pub fn simulate_from(
     };
     // the last converged state is always kept, even between output times
     if recorder.results.times.last() != Some(&state.t) {
-        state.record(&mut recorder, work, &integrator.stats);
+        state.record(&mut recorder, work.work(), &integrator.stats);
     }
     let mut stats = integrator.stats;
     stats.energy_error = watch.energy_error();
     stats.largest_constraint_violation = watch.largest_violation();
     if outcome.is_ok() {
         recorder.results.warnings = watch.warnings(opts, &stats);
+        recorder.results.warnings.extend(spikes.warnings(system));
     }
     recorder.results.warnings.extend(integrator.start_up.warning(system));
     recorder.results.warnings.extend(sliding_damping_warning(system, opts));

@@ -80,18 +80,10 @@ impl System {
             || self.contacts.iter().any(Contact::dissipates)
     }
 
-    /// (P_ext, P_diss): power of loads and drivers, and dissipated power [W].
-    pub fn powers(&self, q: &[f64], v: &[f64], lambda: &[f64], t: f64) -> (f64, f64) {
-        self.powers_with(q, v, lambda, t, &mut vec![0.0; self.ndof])
-    }
-
-    /// [`Self::powers`] with `qe` (ndof values, overwritten) as the workspace for the loads' Q_e.
-    pub(crate) fn powers_with(&self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, qe: &mut [f64]) -> (f64, f64) {
-        qe.fill(0.0);
-        for load in &self.loads {
-            load.kind.add_force(q, t, 1.0, qe);
-        }
-        let mut p_ext: f64 = qe.iter().zip(v).map(|(f, v)| f * v).sum();
+    /// (P_ext, P_diss): power of the drivers, and power dissipated by the springs, contacts and
+    /// friction [W] (the loads' work and the beams' damping are the [`WorkMeter`]'s own).
+    fn powers(&self, q: &[f64], v: &[f64], lambda: &[f64], t: f64) -> (f64, f64) {
+        let mut p_ext = 0.0;
         let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
         // contacts without damping or friction dissipate nothing: no narrow phase for them here
         if self.contacts.iter().any(Contact::dissipates) {
@@ -107,6 +99,27 @@ impl System {
                 p_diss += j.friction_force(q, v, l).map_or(0.0, |f| f.value * v[j.coordinate]);
             }
         }
+        (p_ext, p_diss)
+    }
+
+    /// The loads' generalized forces Q_e(q, t) into `out` (ndof).
+    fn load_forces(&self, q: &[f64], t: f64, out: &mut [f64]) {
+        out.fill(0.0);
+        for load in &self.loads {
+            load.kind.add_force(q, t, 1.0, out);
+        }
+    }
+
+    /// Whether a beam has Kelvin–Voigt damping.
+    fn has_beam_damping(&self) -> bool {
+        self.beams
+            .iter()
+            .any(|b| b.elements.iter().any(|e| e.properties.damping_beta != 0.0))
+    }
+
+    /// The beams' Kelvin–Voigt damping forces f_d(q, q̇) = f(q, q̇) − f(q, 0) into `out` (ndof).
+    fn beam_damping_forces(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
         let (mut with, mut without) = (ElementForces::default(), ElementForces::default());
         for beam in &self.beams {
             for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
@@ -117,9 +130,92 @@ impl System {
                 let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
                 el.evaluate(&e, &ed, false, &mut with);
                 el.evaluate(&e, &Vec8::zeros(), false, &mut without);
-                p_diss += ed.dot(&(with.force - without.force));
+                for (i, &d) in dofs.iter().enumerate() {
+                    out[d] += with.force[i] - without.force[i];
+                }
             }
         }
-        (p_ext, p_diss)
+    }
+}
+
+/// The work W_ext of loads and drivers and the dissipation D since the start, step by step. The
+/// loads' work and the beams' damping are the work of their forces along the step,
+/// ½(f_n + f_n+1)·(q_n+1 − q_n): for the trapezoidal rule (ρ∞ = 1) on a linear model that is the
+/// integrator's own energy identity, so the balance holds to round-off, and with ρ∞ < 1 what is
+/// left is the numerical damping the check is for. The trapezoidal rule on the powers instead,
+/// ½h(P_n + P_n+1), counts h/4 (q̇_n+1 − q̇_n)ᵀC(q̇_n+1 − q̇_n) more dissipation: in a damped mode that
+/// decays within one step (c h/m ≫ 1, the axial modes of a fine mesh after a sudden load) about
+/// ½ c v² h, many times the ½ m v² the mode had, and the balance seemed to grow. The drivers'
+/// power and the springs', contacts' and friction's dissipation keep the trapezoidal rule.
+pub struct WorkMeter {
+    work: (f64, f64),
+    power: (f64, f64),
+    /// The loads' Q_e and the beams' damping forces f_d at the last state and the workspaces for
+    /// the next (each empty where it does no work).
+    loads: [Vec<f64>; 2],
+    damping: [Vec<f64>; 2],
+    active: bool,
+}
+
+impl WorkMeter {
+    /// The meter at the start state (q, q̇, λ, t).
+    pub fn new(system: &System, q: &[f64], v: &[f64], lambda: &[f64], t: f64) -> Self {
+        let active = system.has_work_terms();
+        let power = if active {
+            system.powers(q, v, lambda, t)
+        } else {
+            (0.0, 0.0)
+        };
+        let sized = |on: bool| if on { system.ndof } else { 0 };
+        let n = sized(!system.loads.is_empty());
+        let mut loads = [vec![0.0; n], vec![0.0; n]];
+        if n > 0 {
+            system.load_forces(q, t, &mut loads[0]);
+        }
+        let n = sized(system.has_beam_damping());
+        let mut damping = [vec![0.0; n], vec![0.0; n]];
+        if n > 0 {
+            system.beam_damping_forces(q, v, &mut damping[0]);
+        }
+        WorkMeter {
+            work: (0.0, 0.0),
+            power,
+            loads,
+            damping,
+            active,
+        }
+    }
+
+    /// Adds the step of size h from coordinates `q` to the state (q_next, q̇, λ, t).
+    pub fn step(&mut self, system: &System, h: f64, q: &[f64], next: (&[f64], &[f64], &[f64], f64)) {
+        if !self.active {
+            return;
+        }
+        let (q_next, v, lambda, t) = next;
+        let p = system.powers(q_next, v, lambda, t);
+        self.work.0 += 0.5 * h * (self.power.0 + p.0);
+        self.work.1 += 0.5 * h * (self.power.1 + p.1);
+        self.power = p;
+        // ½(f_n + f_n+1)·Δq
+        let along = |[old, new]: &[Vec<f64>; 2]| {
+            0.5 * (0..old.len())
+                .map(|i| (old[i] + new[i]) * (q_next[i] - q[i]))
+                .sum::<f64>()
+        };
+        if !self.loads[0].is_empty() {
+            system.load_forces(q_next, t, &mut self.loads[1]);
+            self.work.0 += along(&self.loads);
+            self.loads.swap(0, 1);
+        }
+        if !self.damping[0].is_empty() {
+            system.beam_damping_forces(q_next, v, &mut self.damping[1]);
+            self.work.1 += along(&self.damping);
+            self.damping.swap(0, 1);
+        }
+    }
+
+    /// (W_ext, D) since the start [J].
+    pub fn work(&self) -> (f64, f64) {
+        self.work
     }
 }

@@ -28,7 +28,7 @@ pub use assembly::MatrixCoefficients;
 pub use beam::Beam;
 use constraint::{Constraint, ConstraintKind};
 use contact::Contact;
-pub use energy::Energies;
+pub use energy::{Energies, WorkMeter};
 use force::{Load, Spring};
 pub use sensor::{Sensor, SensorKind};
 
