@@ -35,8 +35,9 @@ BETA = 2 * TENSION / WAVE_SPEED
 T_END = 0.15
 
 
-def run(elements: int, shoe: bool = True) -> tuple[fm.SimulationResult, float]:
-    """The head from x = 7.5 m at v = c/2 under F, on a contact (``shoe``) or a sliding joint; (result, its lift)."""
+def run(elements: int, shoe: bool = True, sensors: bool = False) -> tuple[fm.SimulationResult, float]:
+    """The head from x = 7.5 m at v = c/2 under F, on a contact (``shoe``) or a sliding joint; with ``sensors`` the
+    wire's stress under the head (top and bottom fibres), 8 m behind it and where the head ends; (result, lift)."""
     m = fm.Model(gravity=(0.0, 0.0))
     copper = fm.Material(youngs_modulus=E, density=LINE_MASS / SECTION.area)
     m.add_beam("wire", [(0.0, 0.0), (LENGTH, 0.0)], elements, SECTION, copper, prestrain=TENSION / (E * SECTION.area))
@@ -53,6 +54,11 @@ def run(elements: int, shoe: bool = True) -> tuple[fm.SimulationResult, float]:
         m.add_sliding_sensor("touch", "run")
     m.add_force("push", fm.BodyPoint("head"), (0.0, -FORCE))
     m.add_sensor("head", "position", fm.BodyPoint("head"))
+    if sensors:
+        for fibre in ("top", "bottom"):
+            m.add_stress_sensor(f"under_{fibre}", "wire", 0.0, fibre, follows="shoe" if shoe else "run")
+        m.add_stress_sensor("behind", "wire", -8.0, "top", follows="shoe" if shoe else "run")
+        m.add_stress_sensor("end", "wire", START + SPEED * T_END, "top")
     options = fm.SolverOptions(dt=(LENGTH / elements) / SPEED / 10, output_interval=1e-3, state_interval=T_END)
     return m.simulate(T_END, options), lift
 
@@ -97,3 +103,38 @@ def test_a_head_on_a_sliding_joint_at_speed_is_warned_about() -> None:
     spikes = [str(w.message) for w in caught if "normal force spikes" in str(w.message)]
     assert len(spikes) == 1 and "sliding joint 'run'" in spikes[0] and "add_contact" in spikes[0]
 
+
+def test_a_stress_sensor_follows_the_head() -> None:
+    """A stress sensor that follows the contact reads the section under the head at every output. Its bending moment
+    M = (σ_bottom − σ_top) I/D is that of the wire as a beam under the moving frame's effective tension
+    T(1 − v²/c²): a point load N gives M = N ℓ/2, ℓ = √(EI/(T(1 − v²/c²))) = 9.6 cm, and the contact's parabolic
+    pressure over its patch a = 2√(2(R + h)δ) ≈ 2 cm takes the mean of (Nℓ/2) e^(−|x|/ℓ) over it (0.96): within 1 %
+    (0.04 % measured). At the last output it reads what a fixed sensor where
+    the head then is reads; 8 m behind the head it is off the beam (NaN) until the head has run 0.5 m."""
+    result, _ = run(300, sensors=True)
+    t, sensors = result.t, result.sensors
+    settled = t > 0.06
+    moment = (sensors["under_bottom"] - sensors["under_top"])[settled] * SECTION.second_moment / DIAMETER
+    ell = math.sqrt(E * SECTION.second_moment / (TENSION * (1 - (SPEED / WAVE_SPEED) ** 2)))
+    patch = 2 * np.sqrt(2 * (RADIUS + DIAMETER / 2) * -sensors["touch_gap"][settled])
+    x = np.linspace(-0.5, 0.5, 2001)[None, :] * patch[:, None]
+    pressure = 1 - (2 * x / patch[:, None]) ** 2
+    spread = np.trapezoid(pressure * np.exp(-np.abs(x) / ell), x, axis=1) / np.trapezoid(pressure, x, axis=1)
+    expected = sensors["touch_normal_force"][settled] * ell / 2 * spread
+    assert np.mean(moment / expected) == pytest.approx(1.0, abs=0.01)
+    assert np.std(moment / expected) < 0.01
+    assert sensors["under_top"][-1] == pytest.approx(sensors["end"][-1], rel=1e-4)
+    behind = sensors["behind"]
+    assert np.all(np.isnan(behind[SPEED * t < 0.5 - 1e-9])) and np.all(np.isfinite(behind[SPEED * t > 0.5 + 1e-3]))
+    report("stress under the head", moment_over_expected=float(np.mean(moment / expected)))
+
+
+def test_a_stress_sensor_follows_only_a_point_of_its_beam() -> None:
+    """Following a name that is not a contact or sliding joint of the beam is refused, naming those it has."""
+    m = fm.Model()
+    m.add_beam("wire", [(0.0, 0.0), (1.0, 0.0)], 4, SECTION, fm.Material(youngs_modulus=E, density=8900.0))
+    m.add_clamp("root", fm.BeamPoint("wire", 0.0))
+    m.add_contact("pin", "wire", fm.Circle(fm.Ground((0.5, -0.1)), 0.05), stiffness=1e6)
+    with pytest.raises(fm.ModelError) as e:
+        m.add_stress_sensor("moving", "wire", 0.0, follows="root")
+    assert e.value.parameter == "quantity.follows" and "'root'" in str(e.value) and '["pin"]' in str(e.value)

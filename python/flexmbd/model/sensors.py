@@ -11,7 +11,7 @@ from typing import Any, Literal
 
 from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.declarations import marker as encode_marker
-from flexmbd.model.handles import Beam, Sensor, name_of
+from flexmbd.model.handles import Beam, Contact, Joint, Sensor, name_of
 from flexmbd.model.markers import Marker
 from flexmbd.post.stress import Method as StressMethod
 
@@ -76,12 +76,16 @@ class Sensors(Declarations):
         *,
         method: StressMethod = "equilibrium",
         curvature: Literal["geometric", "small_strain"] = "geometric",
+        follows: str | Contact | Joint | None = None,
         output_interval: float | None = None,
     ) -> Sensor:
         """Records the fibre stress σ = N/A − yM/I [Pa] of a beam at arc length s [m] and fibre y [m] along the left
         normal (or ``"top"``/``"bottom"``, the section's outer fibres) as column ``name``. N and M come from
         equilibrium (``method="equilibrium"``, docs/stress.md) or from the element's curvature
-        (``"curvature"``, σ = E(ε − yκ), κ by Eq. 16 ``"geometric"`` or Eq. 17 ``"small_strain"``)."""
+        (``"curvature"``, σ = E(ε − yκ), κ by Eq. 16 ``"geometric"`` or Eq. 17 ``"small_strain"``). With
+        ``follows`` (a contact or sliding joint on the beam) the section moves with its point: at every output it
+        lies ``arc_length`` [m] along the beam from the contact point (the centre of its normal force) or the joint's
+        s (0: at it, negative: behind it); NaN while that is off the beam."""
         quantity = {
             "type": "stress",
             "beam": name_of(beam),
@@ -90,6 +94,8 @@ class Sensors(Declarations):
             "method": method,
             "curvature": curvature,
         }
+        if follows is not None:
+            quantity["follows"] = str(follows)
         return self._add_sensor(name, quantity, output_interval)
 
     def add_reaction_sensor(self, name: str, joint: str, *, output_interval: float | None = None) -> Sensor:

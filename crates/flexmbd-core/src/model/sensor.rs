@@ -91,14 +91,20 @@ pub enum SensorQuantity {
     },
     /// Fibre stress σ = N/A − yM/I [Pa] (relative to the reference shape) of a beam at arc length
     /// s [m] and fibre y [m] along the left normal, N and M by the stress method; one column named
-    /// like the sensor.
+    /// like the sensor. With `follows` the section moves with a contact's or a sliding joint's point.
     #[serde(alias = "beam_stress")]
     Stress {
         /// Name of the beam.
         beam: String,
-        /// Reference arc length s [m].
+        /// Reference arc length s [m]; with `follows`, the distance along the beam from the point
+        /// followed (0: at it, negative: behind it).
         #[schemars(extend("unit" = "m"))]
         arc_length: f64,
+        /// A contact or sliding joint on this beam whose point the section follows: at every output
+        /// it lies `arc_length` from the contact point (the centre of its normal force, the nearest
+        /// point while apart) or the joint's s (None: fixed; NaN while off the beam).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        follows: Option<String>,
         /// The fibre: y [m] from the centre line along the left normal, within the section, or
         /// `top` / `bottom`.
         #[serde(default)]

@@ -30,7 +30,7 @@ use constraint::{Constraint, ConstraintKind};
 use contact::Contact;
 pub use energy::{Energies, WorkMeter};
 use force::{Load, Spring};
-pub use sensor::{Sensor, SensorKind};
+pub use sensor::{Follow, MovingPoint, Sensor, SensorKind};
 
 /// A rigid body of the assembled system with coordinates [x, y, θ] at `first_dof`.
 #[derive(Clone, Debug)]

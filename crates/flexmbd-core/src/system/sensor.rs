@@ -45,11 +45,31 @@ pub enum SensorKind {
     },
     /// Fibre stress σ = N/A − yM/I [Pa] of a beam.
     BeamStress {
-        /// Where and how.
+        /// Where and how (where it follows a point, its place is found at each output).
         section: BeamSection,
         /// Fibre distance y from the centre line along the left normal [m].
         fibre: f64,
+        /// The point it follows, if any.
+        follows: Option<Follow>,
     },
+}
+
+/// A moving point of a beam that a sensor's section follows, at `offset` [m] along the beam.
+#[derive(Clone, Copy, Debug)]
+pub struct Follow {
+    /// The point's kind and index.
+    pub point: MovingPoint,
+    /// Distance along the beam from the point [m].
+    pub offset: f64,
+}
+
+/// A point that moves along a beam.
+#[derive(Clone, Copy, Debug)]
+pub enum MovingPoint {
+    /// A contact's point (index in [`System::contacts`]).
+    Contact(usize),
+    /// A sliding joint's s (index in [`System::constraints`]).
+    Sliding(usize),
 }
 
 /// A sensor of the assembled system and the columns it writes.
@@ -113,8 +133,31 @@ impl System {
                     let (n, m) = self.section_moments(section, s, &mut cache);
                     out.extend_from_slice(&[d.axial, d.curvature, n, m]);
                 }
-                SensorKind::BeamStress { section, fibre } => {
-                    let (n, m) = self.section_moments(section, s, &mut cache);
+                SensorKind::BeamStress {
+                    section,
+                    fibre,
+                    follows,
+                } => {
+                    let mut section = *section;
+                    if let Some(f) = follows {
+                        let along = match f.point {
+                            MovingPoint::Contact(k) => {
+                                contacts.get_or_insert_with(|| self.contact_resultants(q, v))[k].arc_length
+                            }
+                            MovingPoint::Sliding(k) => match &self.constraints[k].kind {
+                                ConstraintKind::Sliding(j) => q[j.coordinate],
+                                _ => f64::NAN,
+                            },
+                        };
+                        match self.beams[section.beam].locate(along + f.offset) {
+                            Some(point) => section.point = point,
+                            None => {
+                                out.push(f64::NAN);
+                                continue;
+                            }
+                        }
+                    }
+                    let (n, m) = self.section_moments(&section, s, &mut cache);
                     out.push(self.beams[section.beam].fibre_stress(n, m, *fibre));
                 }
                 SensorKind::Reaction { constraint } => {

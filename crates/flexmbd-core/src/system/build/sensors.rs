@@ -6,9 +6,10 @@ use crate::error::{Error, Result};
 use crate::model::{Fibre, MarkerSpec, SensorQuantity, SensorSpec, StressMethod};
 use crate::system::checks::{finite, positive};
 use crate::system::constraint::Constraint;
+use crate::system::constraint::ConstraintKind;
 use crate::system::contact::Contact;
 use crate::system::stress::BeamSection;
-use crate::system::{Sensor, SensorKind};
+use crate::system::{Follow, MovingPoint, Sensor, SensorKind};
 
 impl PartsBuilder<'_> {
     /// The section of a sensor at reference arc length `s` of the beam named `beam`.
@@ -27,6 +28,35 @@ impl PartsBuilder<'_> {
             method,
             curvature,
         })
+    }
+
+    /// The contact or sliding joint named `name` on beam `bi`, whose point a sensor follows.
+    fn moving_point(
+        &self,
+        item: &str,
+        bi: usize,
+        name: &str,
+        constraints: &[Constraint],
+        contacts: &[Contact],
+    ) -> Result<MovingPoint> {
+        if let Some(k) = contacts.iter().position(|c| c.name == name && c.beam == bi) {
+            return Ok(MovingPoint::Contact(k));
+        }
+        let on_beam = |c: &Constraint| matches!(&c.kind, ConstraintKind::Sliding(j) if j.beam == bi);
+        if let Some(k) = constraints.iter().position(|c| c.name == name && on_beam(c)) {
+            return Ok(MovingPoint::Sliding(k));
+        }
+        let known: Vec<&str> = (contacts.iter().filter(|c| c.beam == bi).map(|c| c.name.as_str()))
+            .chain(constraints.iter().filter(|c| on_beam(c)).map(|c| c.name.as_str()))
+            .collect();
+        Err(Error::model(
+            item,
+            "quantity.follows",
+            format!(
+                "no contact or sliding joint named '{name}' on beam '{}'; those on it are {known:?}",
+                self.beams[bi].name
+            ),
+        ))
     }
 
     /// The distance y [m] of `fibre` in the section of beam `bi`, checked to lie within it.
@@ -103,6 +133,7 @@ impl PartsBuilder<'_> {
             SensorQuantity::Stress {
                 beam,
                 arc_length,
+                follows,
                 fibre,
                 method,
                 curvature,
@@ -114,9 +145,29 @@ impl PartsBuilder<'_> {
                         "\"small_strain\" sets the curvature of the curvature method; it needs method \"curvature\", not \"equilibrium\"",
                     ));
                 }
-                let section = self.beam_section(item, beam, *arc_length, *method, *curvature)?;
+                let (section, follows) = match follows {
+                    None => (self.beam_section(item, beam, *arc_length, *method, *curvature)?, None),
+                    Some(point) => {
+                        let bi = self.beam_index(item, "quantity.beam", beam)?;
+                        let follow = Follow {
+                            point: self.moving_point(item, bi, point, constraints, contacts)?,
+                            offset: finite(item, "quantity.arc_length", *arc_length)?,
+                        };
+                        let section = BeamSection {
+                            beam: bi,
+                            point: (0, 0.0),
+                            method: *method,
+                            curvature: *curvature,
+                        };
+                        (section, Some(follow))
+                    }
+                };
                 let fibre = self.fibre(item, section.beam, *fibre)?;
-                SensorKind::BeamStress { section, fibre }
+                SensorKind::BeamStress {
+                    section,
+                    fibre,
+                    follows,
+                }
             }
             SensorQuantity::Reaction { joint } => SensorKind::Reaction {
                 constraint: constraints
