@@ -32,9 +32,11 @@ from conftest import (
 from flexmbd.examples import SEED_SECOND_MOMENT, seed_model
 from flexmbd.io.model_file import load_model_file
 from flexmbd.io.paraview import write_vtk_series
-from flexmbd.report import figures
+from flexmbd.report import figures, summary
 from flexmbd.report.report import write_report
 from PIL import Image
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
 
 OPTIONS = fm.SolverOptions(dt=1e-3, rho_inf=0.9, output_interval=5e-3, record_state=True)
 T_END = 0.5  # s
@@ -452,3 +454,20 @@ def test_the_tip_deflection_says_what_it_is_measured_from() -> None:
     columns = deflection_columns(model, {})
     assert columns == ["tip_on_carriage_x", "tip_on_carriage_y"]
     assert deflection_basis(model, columns) == "relative to carriage at local (0, 0) m"
+
+
+def test_a_run_read_back_solves_its_static_start_as_its_static_table_says(tmp_path: Path) -> None:
+    """The report's modes of a run started from its static equilibrium are about that equilibrium; for a run read
+    back from its directory it is solved again, and it was solved with the default options, which the printer
+    cable's pressed loop does not meet (its contacts close one after another: [static] max_iterations = 100). The
+    run record now keeps the [static] table and the report solves it as the file did."""
+    loaded = load_model_file(EXAMPLES / "printer_cable" / "printer_cable.toml")
+    model = loaded.build()
+    with pytest.raises(fm.SolverError):
+        model.solve_static()
+    record = {"start": "static", "static": loaded.tables.static.model_dump()}
+    assert record["static"]["max_iterations"] == 100
+    static = summary._static(None, model, record)
+    assert static is not None and static.newton_iterations > 25
+    with pytest.raises(ValueError, match="static"):
+        summary._check_run({**record, "static": {"max_iterations": 0}})

@@ -209,6 +209,7 @@ def _run_info(
         "wall_time": wall_time,
         "t_end": tables.solver.t_end,
         "start": tables.solver.start,
+        "static": tables.static.model_dump() if tables.solver.start == "static" else None,
         "output_interval": tables.solver.output_interval,
         "state_interval": tables.solver.state_interval,
         "report": tables.report.model_dump(exclude={"mesh_study", "enabled"}),

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from flexmbd.io.model_file import FatigueTable, ReportTable
+from flexmbd.io.model_file import FatigueTable, ReportTable, StaticTable
 from flexmbd.io.run_record import RUN_FORMAT, RUN_VERSION
 from flexmbd.model.model import Model
 from flexmbd.post.results import SimulationResult, StaticResult
@@ -21,7 +21,7 @@ SUMMARY_FORMAT, SUMMARY_VERSION = "flexmbd-report-summary", 1
 REPORT_DEFAULTS = ReportTable().model_dump(exclude={"mesh_study", "enabled"})
 
 
-def _check_table(table: type[ReportTable | FatigueTable], value: Any, where: str) -> None:
+def _check_table(table: type[ReportTable | FatigueTable | StaticTable], value: Any, where: str) -> None:
     from pydantic import ValidationError
 
     try:
@@ -48,6 +48,8 @@ def _check_run(run: dict[str, Any]) -> None:
         fatigue = {**fatigue, "mean_stress": fatigue.get("mean_stress") or "none"}
     if fatigue is not None:
         _check_table(FatigueTable, fatigue, "fatigue")
+    if run.get("static") is not None:
+        _check_table(StaticTable, run["static"], "static")
     study = run.get("mesh_study")
     if study is None:
         return
@@ -195,13 +197,19 @@ def key_numbers(model: Model, result: SimulationResult, run: dict[str, Any]) -> 
         "stress_mesh_error": mesh_error(result, settings["points_per_element"]),
         "max_tip_deflection": deflection,
         "max_deformation": {"node_displacement": float(displacement[k]), "time": float(result.state_t[k])},
-        **modal_numbers(model, modes, static_start=run.get("start") == "static", start=_static(result.initial)),
+        **modal_numbers(
+            model, modes, static_start=run.get("start") == "static", start=_static(result.initial, model, run)
+        ),
         "solver": result.stats,
     }
 
 
-def _static(initial: StaticResult | SimulationResult | None) -> StaticResult | None:
-    return initial if isinstance(initial, StaticResult) else None
+def _static(initial: StaticResult | SimulationResult | None, model: Model, run: dict[str, Any]) -> StaticResult | None:
+    """The static start of a run: its own, or for a run read back, solved again as its ``[static]`` table said."""
+    if isinstance(initial, StaticResult):
+        return initial
+    table = run.get("static")
+    return model.solve_static(StaticTable(**table).options()) if run.get("start") == "static" and table else None
 
 
 def modal_numbers(
@@ -210,7 +218,7 @@ def modal_numbers(
     """The first ``modes`` natural frequencies [Hz] and their damping ratios (None for a mode without a positive
     frequency) about the state the run starts from, which ``modes_about`` names: the unloaded initial state, or
     with ``static_start`` the static equilibrium at t = 0 (a tensioned wire's modes are those of its tension), the
-    run's own ``start`` where it is known (solved again with the default options for a run read back)."""
+    run's own ``start`` (solved again with the default options where it is not known)."""
     about = "the static equilibrium at t = 0" if static_start else "the unloaded initial state"
     if modes <= 0:
         return {"natural_frequencies": [], "damping_ratios": [], "modes_about": about}

@@ -18,7 +18,7 @@ from flexmbd.io.model_file.fields import COLLECTIONS
 from flexmbd.io.model_file.loading import LoadedModel, load_model_file, read_toml
 from flexmbd.io.model_file.locations import SourceLines, validation_error
 from flexmbd.io.model_file.overrides import apply_override
-from flexmbd.io.model_file.settings import FatigueTable, ModelFile, ReportTable
+from flexmbd.io.model_file.settings import FatigueTable, ModelFile, ReportTable, StaticTable
 
 __all__ = [
     "COLLECTIONS",
@@ -28,6 +28,7 @@ __all__ = [
     "ModelFileError",
     "ReportTable",
     "SourceLines",
+    "StaticTable",
     "apply_override",
     "load_model_file",
     "read_toml",
