@@ -190,3 +190,14 @@ def test_the_recorded_model_of_a_run_parses_back_to_the_data_run(tmp_path: Path)
     loaded = load_model_file(SEED_FILE, [*overrides, "report.mesh_study.elements=[2]"])
     assert tomllib.loads((tmp_path / "model.toml").read_text()) == loaded.data
     assert "second" not in tomllib.loads((tmp_path / "model.toml").read_text())
+
+
+def test_check_solves_the_static_start():
+    """A file that starts from its static equilibrium is checked up to it: found (in how many increments), or exit
+    code 1 with the solver's reason (the printer cable without its [static] max_iterations = 100)."""
+    cable = ROOT / "examples" / "printer_cable" / "printer_cable.toml"
+    result = CliRunner().invoke(app, ["check", str(cable)])
+    assert result.exit_code == 0, result.output
+    assert "static start" in result.stdout and "load increments" in result.stdout
+    failed = CliRunner().invoke(app, ["check", str(cable), "--set", "static.max_iterations=25"])
+    assert failed.exit_code == 1 and "the static start fails" in failed.stderr

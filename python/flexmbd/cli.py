@@ -140,12 +140,23 @@ def check(
     model_file: Annotated[Path, typer.Argument(help="the model file (TOML)")],
     overrides: Overrides = None,
 ) -> None:
-    """Validates a model file (exit code 2 with the reason when it is invalid) and summarises the model."""
+    """Validates a model file (exit code 2 with the reason when it is invalid) and summarises the model; with
+    ``[solver] start = "static"`` it solves the static start too (exit code 1 with the reason if that fails)."""
     from rich.text import Text
+
+    from flexmbd.errors import SolverError
 
     loaded, model = _load(model_file, overrides)
     system = model.assemble()
     solver = loaded.tables.solver
+    rows = []
+    if solver.start == "static":
+        try:
+            rest = model.solve_static(loaded.tables.static.options())
+        except SolverError as e:
+            raise _fail(f"{model_file}: the static start fails: {e}", EXIT_SOLVER) from None
+        found = f"found in {rest.load_increments} load increments, {rest.newton_iterations} Newton iterations"
+        rows.append(("static start", "; ".join([found, *rest.warnings])))
     table = Table(title=Text(f"{model_file}: valid"), show_header=False)
     for key, value in (
         ("beams", ", ".join(f"{b.name} ({b.elements} elements, {b.length:g} m)" for b in model.beams.values())),
@@ -154,6 +165,7 @@ def check(
         ("coordinates / constraints", f"{system.ndof} / {system.ncon}"),
         ("sensor columns", ", ".join(column for column, *_ in system.sensor_columns) or "none"),
         ("simulation", f"{solver.t_end:g} s in steps of {solver.dt:g} s ({solver.t_end / solver.dt:.0f} steps)"),
+        *rows,
     ):
         table.add_row(key, Text(value))  # names are text, not markup
     Console().print(table)
