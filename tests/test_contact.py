@@ -6,6 +6,7 @@ input. The dynamics (friction over a pulley, an impact) are in test_contact_dyna
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 
 import flexmbd as fm
@@ -165,9 +166,9 @@ def test_bad_contacts_get_clear_errors() -> None:
     m.solve_static()
 
 
-def rope_on_drum(stiffness: float) -> fm.StaticResult:
-    """A slack rope (E = 1e7 Pa, d = 10 mm) clamped at (±1, 0) m settles under its weight onto a drum whose top just
-    touches its lower surface at mid-span."""
+def rope_on_drum_model(stiffness: float) -> fm.Model:
+    """A slack rope (E = 1e7 Pa, d = 10 mm) clamped at (±1, 0) m over a drum whose top just touches its lower
+    surface at mid-span, under its weight."""
     m = fm.Model(gravity=(0.0, -9.81))
     rope = fm.Material(youngs_modulus=1e7, density=1000.0)
     m.add_beam("rope", [(-1.0, 0.0), (1.0, 0.0)], 20, fm.circular_section(0.01), rope)
@@ -175,7 +176,12 @@ def rope_on_drum(stiffness: float) -> fm.StaticResult:
     m.add_clamp("right", fm.BeamPoint("rope", 2.0))
     m.add_contact("drum", "rope", fm.Circle(fm.Ground((0.0, -0.755)), 0.75), stiffness=stiffness)
     m.add_contact_sensor("on_drum", "drum")
-    return m.solve_static()
+    return m
+
+
+def rope_on_drum(stiffness: float) -> fm.StaticResult:
+    """The rope settled onto the drum."""
+    return rope_on_drum_model(stiffness).solve_static()
 
 
 def test_a_static_result_gives_its_contacts_and_warns_of_a_deep_penetration() -> None:
@@ -195,3 +201,15 @@ def test_a_static_result_gives_its_contacts_and_warns_of_a_deep_penetration() ->
     assert -soft.contacts["drum"][0] > 5e-4
     (warning,) = soft.warnings
     assert "contact 'drum'" in warning and "raise the stiffness" in warning
+
+
+def test_the_rope_started_on_the_drum_from_its_static_equilibrium_stays_there() -> None:
+    """Statics and dynamics share the contact's law: run from the static equilibrium, the rope on the drum does not
+    move (within 1e-12 m over 0.5 s) and the drum keeps carrying what the static result said."""
+    model = rope_on_drum_model(1e6)
+    rest = model.solve_static()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", fm.QualityWarning)
+        run = model.simulate(0.5, fm.SolverOptions(dt=1e-3), initial=rest)
+    assert run.q is not None and np.max(np.abs(run.q - rest.coordinates)) < 1e-12
+    assert run.sensors["on_drum_normal_force"] == pytest.approx(rest.contacts["drum"][1], rel=1e-9)
