@@ -284,10 +284,14 @@ class Connections(Declarations):
         *,
         damping: float = 0.0,
         rest_length: float | None = None,
+        tension_only: bool = False,
     ) -> Spring:
         """Translational spring–damper between two points: k [N/m], c [N·s/m], rest length [m] (initial distance
-        if None)."""
-        return self._spring("translational", name, a, b, stiffness, damping, rest_length=rest_length)
+        if None). With ``tension_only`` it only pulls, max(0, k(L − L₀) + cL̇) while longer than L₀, and is slack
+        while shorter (a dropper, a cable)."""
+        return self._spring(
+            "translational", name, a, b, stiffness, damping, rest_length=rest_length, tension_only=tension_only
+        )
 
     def add_torsion_spring(
         self,
@@ -304,7 +308,7 @@ class Connections(Declarations):
         return self._spring("torsion", name, a, b, stiffness, damping, rest_angle=rest_angle)
 
     def _spring(
-        self, kind: str, name: str, a: Marker, b: Marker, stiffness: float, damping: float, **rest: float | None
+        self, kind: str, name: str, a: Marker, b: Marker, stiffness: float, damping: float, **rest: float | bool | None
     ) -> Spring:
         self._add(
             "springs",

@@ -9,7 +9,8 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SpringSpec {
     /// Axial spring–damper: force k (L − L₀) + c L̇ along the line between the points;
-    /// k [N/m], c [N·s/m], L₀ [m] (initial distance when absent).
+    /// k [N/m], c [N·s/m], L₀ [m] (initial distance when absent). With `tension_only` it only
+    /// pulls: max(0, k (L − L₀) + c L̇) while L > L₀, nothing while slack (a dropper, a cable).
     Translational {
         /// Unique name of the spring.
         name: String,
@@ -28,6 +29,9 @@ pub enum SpringSpec {
         #[serde(default)]
         #[schemars(extend("unit" = "m"))]
         rest_length: Option<f64>,
+        /// Whether it only pulls, and goes slack when shorter than L₀.
+        #[serde(default)]
+        tension_only: bool,
     },
     /// Torsional spring–damper: moment k (φ_b − φ_a − φ₀) + c (φ̇_b − φ̇_a);
     /// k [N·m/rad], c [N·m·s/rad], φ₀ [rad] (initial relative angle when absent).

@@ -178,7 +178,8 @@ impl LoadKind {
 /// The law of a spring–damper.
 #[derive(Clone, Debug)]
 pub enum SpringKind {
-    /// Axial: force k (L − L₀) + c L̇ along the line from a's point to b's.
+    /// Axial: force k (L − L₀) + c L̇ along the line from a's point to b's; with `tension_only`
+    /// max(0, k (L − L₀) + c L̇) while L > L₀ and none while slack.
     Translational {
         /// First end.
         a: Marker,
@@ -190,6 +191,8 @@ pub enum SpringKind {
         damping: f64,
         /// Rest length L₀ [m].
         rest_length: f64,
+        /// Whether it only pulls.
+        tension_only: bool,
     },
     /// Torsional: moment k (φ_b − φ_a − φ₀) + c (φ̇_b − φ̇_a).
     Rotational {
@@ -262,6 +265,7 @@ impl Spring {
                 stiffness,
                 damping,
                 rest_length,
+                tension_only,
             } => {
                 let (ka, kb) = (a.kinematics(q), b.kinematics(q));
                 let (na, nb) = (a.dofs().len(), b.dofs().len());
@@ -282,6 +286,15 @@ impl Spring {
                 let stretch = length - rest_length;
                 let rate = u.dot(&gap_rate);
                 let f = stiffness * stretch + damping * rate;
+                if *tension_only && (stretch <= 0.0 || f <= 0.0) {
+                    // slack, or pushed by its damping while it shortens: no force, and the elastic
+                    // energy it still holds (L > L₀) is released as the damping's work
+                    if stretch > 0.0 {
+                        out.potential = 0.5 * stiffness * stretch * stretch;
+                        out.dissipation_power = -stiffness * stretch * rate;
+                    }
+                    return out;
+                }
                 out.force = j.transpose() * (u * f);
                 out.potential = 0.5 * stiffness * stretch * stretch;
                 out.dissipation_power = damping * rate * rate;

@@ -131,11 +131,13 @@ impl PartsBuilder<'_> {
                 stiffness,
                 damping,
                 rest_length,
+                tension_only,
                 ..
             } => {
                 let (a, b) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
                 let initial = (b.kinematics(&self.q0).position - a.kinematics(&self.q0).position).norm();
                 SpringKind::Translational {
+                    tension_only: *tension_only,
                     stiffness: non_negative(item, "stiffness", *stiffness)?,
                     damping: non_negative(item, "damping", *damping)?,
                     rest_length: match rest_length {

@@ -77,14 +77,18 @@ fn load_stiffness_matches_central_differences() {
 
 #[test]
 fn spring_derivatives_match_central_differences() {
+    let translational = |tension_only| SpringKind::Translational {
+        a: beam_marker(),
+        b: rigid_marker(),
+        stiffness: 40.0,
+        damping: 0.7,
+        rest_length: 0.1,
+        tension_only,
+    };
     let springs = [
-        SpringKind::Translational {
-            a: beam_marker(),
-            b: rigid_marker(),
-            stiffness: 40.0,
-            damping: 0.7,
-            rest_length: 0.1,
-        },
+        translational(false),
+        // taut: the same law and derivatives as a two-way spring
+        translational(true),
         SpringKind::Rotational {
             a: beam_marker(),
             b: rigid_marker(),
@@ -134,4 +138,26 @@ fn spring_derivatives_match_central_differences() {
             }
         }
     }
+}
+
+#[test]
+fn a_tension_only_spring_pulls_when_stretched_and_is_slack_when_short() {
+    let spring = |rest_length: f64| Spring {
+        name: "dropper".into(),
+        kind: SpringKind::Translational {
+            a: beam_marker(),
+            b: rigid_marker(),
+            stiffness: 40.0,
+            damping: 0.0,
+            rest_length,
+            tension_only: true,
+        },
+        dofs: (0..11).collect(),
+    };
+    let (q, zero) = (state(), vec![0.0; 11]);
+    let taut = spring(0.1).evaluate(&q, &zero);
+    assert!(taut.potential > 0.0 && taut.force.iter().any(|f| f.abs() > 1.0));
+    let slack = spring(10.0).evaluate(&q, &zero);
+    assert!(slack.potential == 0.0 && slack.force.iter().all(|&f| f == 0.0));
+    assert!(slack.stiffness.iter().all(|&k| k == 0.0));
 }
