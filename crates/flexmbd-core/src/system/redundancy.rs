@@ -16,14 +16,25 @@ impl System {
     /// those joints; empty where Φ_q has full row rank.
     pub fn redundant_constraints(&self, q: &[f64], t: f64) -> Vec<(String, Vec<String>)> {
         let m = self.ncon;
-        let mut transposed = DMatrix::<f64>::zeros(self.ndof, m);
+        // only the coordinates some constraint holds, so that a long beam held at a few points stays small
+        let mut column = vec![usize::MAX; self.ndof];
+        let mut held = 0;
+        for c in &self.constraints {
+            for &d in c.local_dofs(q).iter() {
+                if column[d] == usize::MAX {
+                    column[d] = held;
+                    held += 1;
+                }
+            }
+        }
+        let mut transposed = DMatrix::<f64>::zeros(held, m);
         let (mut phi, mut jac) = ([0.0; 3], ConstraintJacobian::zeros());
         let mut owner = vec![0; m];
         for (k, c) in self.constraints.iter().enumerate() {
             c.kind.evaluate(q, t, &mut phi, &mut jac);
             for (j, &d) in c.local_dofs(q).iter().enumerate() {
                 for i in 0..c.kind.rows() {
-                    transposed[(d, c.row + i)] += jac[(i, j)];
+                    transposed[(column[d], c.row + i)] += jac[(i, j)];
                 }
             }
             owner[c.row..c.row + c.kind.rows()].fill(k);
@@ -33,7 +44,7 @@ impl System {
         let mut order = DMatrix::from_fn(1, m, |_, j| j as f64);
         qr.p().permute_columns(&mut order);
         let largest = r.diagonal().amax();
-        let rank = (0..m.min(self.ndof))
+        let rank = (0..m.min(held))
             .take_while(|&i| r[(i, i)].abs() > RANK_TOLERANCE * largest)
             .count();
         if rank == m {

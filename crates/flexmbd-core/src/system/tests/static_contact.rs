@@ -1,6 +1,7 @@
 //! Statics with contact: a slack rope clamped at both ends settles onto a circle beneath it, and
 //! whatever the number of load steps it meets the circle on its way down instead of passing
-//! through it to hang below (its first Newton step, at no tension, is metres long).
+//! through it to hang below (its first Newton step, at no tension, is metres long). And a point
+//! held twice, whose constraints are named.
 
 use super::*;
 use std::f64::consts::PI;
@@ -75,4 +76,19 @@ fn statics_do_not_pass_the_rope_through_the_circle() {
             "{steps} load steps: mid-span at {other} m, 1 step {y} m"
         );
     }
+}
+
+#[test]
+fn a_point_clamped_twice_is_named_as_redundant() {
+    let mut spec = cantilever(4, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
+    let again = spec.joints[0].clone();
+    if let JointSpec::Weld { name, .. } = &mut spec.joints[0] {
+        *name = "first".into();
+    }
+    spec.joints.push(again);
+    let system = System::new(&spec).unwrap();
+    let found = system.redundant_constraints(&system.q0, 0.0);
+    assert_eq!(found, vec![("clamp".to_string(), vec!["first".to_string()])]);
+    let single = System::new(&cantilever(4, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0)).unwrap();
+    assert!(single.redundant_constraints(&single.q0, 0.0).is_empty());
 }
