@@ -80,18 +80,27 @@ pub(super) fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64)
 }
 
 impl Contact {
+    /// Penetration δ of the surface at centre-line point r: h − n·(r − p₀) for a line,
+    /// R + h − |r − c| for a circle.
+    fn penetration_at(&self, o: &ObstacleState, r: Vec2) -> f64 {
+        match o.shape {
+            Shape::Line(n) => self.offset - n.dot(&(r - o.point)),
+            Shape::Circle(radius) => radius + self.offset - (r - o.point).norm(),
+        }
+    }
+
     /// Penetration δ and dδ/dξ at ξ of an element of length l with coordinates e.
     pub(super) fn penetration(&self, o: &ObstacleState, e: &Vec8, l: f64, xi: f64) -> (f64, f64) {
         let shape = HermiteShape::at(xi, l);
         let (r, r_xi) = (shape.position(e), shape.slope(e) * l);
-        match o.shape {
-            Shape::Line(n) => (self.offset - n.dot(&(r - o.point)), -n.dot(&r_xi)),
-            Shape::Circle(radius) => {
+        let rate = match o.shape {
+            Shape::Line(n) => -n.dot(&r_xi),
+            Shape::Circle(_) => {
                 let d = r - o.point;
-                let dist = d.norm();
-                (radius + self.offset - dist, -d.dot(&r_xi) / dist)
+                -d.dot(&r_xi) / d.norm()
             }
-        }
+        };
+        (self.penetration_at(o, r), rate)
     }
 
     /// A lower bound of the gap between the obstacle and the surface of any centre line inside the box
@@ -171,26 +180,21 @@ impl Contact {
         for k in 0..=SAMPLES {
             let shape = HermiteShape::at(k as f64 / SAMPLES as f64, l);
             let (r0, r1) = (shape.position(e[0]), shape.position(e[1]));
+            let was = self
+                .penetration_at(o[0], r0)
+                .max(self.penetration_at(o[1], r0))
+                .max(0.0);
             match o[0].shape {
-                Shape::Line(n0) => {
-                    let n1 = match o[1].shape {
-                        Shape::Line(n) => n,
-                        Shape::Circle(_) => n0,
-                    };
-                    let d0 = self.offset - n0.dot(&(r0 - o[0].point));
-                    let d1 = self.offset - n1.dot(&(r1 - o[1].point));
-                    let pressed = self.offset - n1.dot(&(r0 - o[1].point));
-                    let limit = d0.max(pressed).max(0.0) + depth;
-                    if d1 > limit {
-                        alpha = alpha.min((limit - d0) / (d1 - d0));
+                Shape::Line(_) => {
+                    let (d0, d1) = (self.penetration_at(o[0], r0), self.penetration_at(o[1], r1));
+                    if d1 > was + depth {
+                        alpha = alpha.min((was + depth - d0) / (d1 - d0));
                     }
                 }
                 Shape::Circle(radius) => {
                     // |d₀ + α Δ| = ρ, the distance from the centre at the allowed depth
                     let d0 = r0 - o[0].point;
                     let step = (r1 - o[1].point) - d0;
-                    let pressed = radius + self.offset - (r0 - o[1].point).norm();
-                    let was = (radius + self.offset - d0.norm()).max(pressed).max(0.0);
                     let rho = radius + self.offset - (was + depth);
                     let (a, b, c) = (step.norm_squared(), 2.0 * d0.dot(&step), d0.norm_squared() - rho * rho);
                     let discriminant = b * b - 4.0 * a * c;
