@@ -124,7 +124,7 @@ fn a_band_singular_but_for_its_border_is_refused_and_solved_by_the_sparse_lu() {
             let mut lu = Lu::new(&pattern, Some(&layout), LinearSolver::Banded, false);
             lu.factorize(&values).unwrap_or_else(|e| panic!("{what}: {e:?}"));
             assert!(
-                matches!(lu, Lu::Banded { fallback: Some(_), .. }),
+                lu.fell_back(),
                 "{what}: no fallback"
             );
             let mut x = b.clone();
@@ -140,7 +140,7 @@ fn a_band_singular_but_for_its_border_is_refused_and_solved_by_the_sparse_lu() {
             let dense = dense_reference(&next, &b).unwrap_or_else(|| panic!("{what}: singular"));
             lu.factorize(&values).unwrap_or_else(|e| panic!("{what}: {e:?}"));
             assert!(
-                matches!(lu, Lu::Banded { fallback: Some(_), .. }),
+                lu.fell_back(),
                 "{what}: fallback dropped"
             );
             let mut x = b.clone();
@@ -243,7 +243,7 @@ fn refactorizations_with_border_couplings_coming_and_going_stay_accurate() {
             .unwrap_or_else(|e| panic!("{what}: {e:?}"));
         worst.check(&format!("{what}, bordered"), &matrix, &b, &x, &dense);
         lu.factorize(&values).unwrap_or_else(|e| panic!("{what}: {e:?}"));
-        assert!(matches!(lu, Lu::Banded { fallback: None, .. }), "{what}: fell back");
+        assert!(lu.is_banded() && !lu.fell_back(), "{what}: fell back");
         let mut x = b.clone();
         lu.solve_in_place(&mut x).unwrap_or_else(|e| panic!("{what}: {e:?}"));
         worst.check(&format!("{what}, front end"), &matrix, &b, &x, &dense);

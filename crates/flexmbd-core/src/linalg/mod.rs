@@ -1,19 +1,22 @@
 //! Linear algebra below the system and the solvers: a fixed sparsity pattern assembled through
 //! precomputed value indices, and the direct solution of the Newton systems — faer's dense LU for
 //! small systems, a bordered band LU for the beams' chains of nodes in dynamics, faer's sparse LU
-//! (symbolic factorization once) otherwise.
+//! (symbolic factorization once) otherwise, and the sparse LU of the pattern widened by entries
+//! outside it while two beams touch.
 
 mod band_lu;
 mod bordered_lu;
 mod dense_lu;
 mod pattern;
 mod sparse_lu;
+mod widened_lu;
 
 pub use band_lu::BandLu;
 pub use bordered_lu::{BandLayout, BorderedLu, MAX_BANDWIDTH, MAX_BORDER};
 pub use dense_lu::DenseLu;
 pub use pattern::SparsityPattern;
 pub use sparse_lu::SparseLu;
+pub use widened_lu::{Coupling, WidenedLu};
 
 use serde::{Deserialize, Serialize};
 
@@ -54,8 +57,18 @@ pub enum LinearSolver {
 /// (dense 1.1–1.4×).
 pub const DENSE_LIMIT: usize = 40;
 
-/// An LU factorization of matrices sharing one sparsity pattern.
-pub enum Lu {
+/// An LU factorization of matrices sharing one sparsity pattern, widened while a matrix has
+/// entries outside it (see [`WidenedLu`]).
+pub struct Lu {
+    factorization: Factorization,
+    pattern: SparsityPattern,
+    widened: Option<Box<WidenedLu>>,
+    /// The last factorization was the widened one.
+    widened_last: bool,
+}
+
+/// The factorization of the fixed pattern.
+enum Factorization {
     /// Dense, see [`DenseLu`].
     Dense(DenseLu),
     /// Sparse, see [`SparseLu`].
@@ -81,23 +94,30 @@ impl Lu {
         every_iteration: bool,
     ) -> Self {
         let small = every_iteration && pattern.dim() <= DENSE_LIMIT;
-        match (choice, band) {
-            (LinearSolver::Dense, _) => Lu::Dense(DenseLu::new(pattern)),
-            (LinearSolver::Auto, _) if small => Lu::Dense(DenseLu::new(pattern)),
-            (LinearSolver::Auto | LinearSolver::Banded, Some(layout)) => Lu::Banded {
+        let factorization = match (choice, band) {
+            (LinearSolver::Dense, _) => Factorization::Dense(DenseLu::new(pattern)),
+            (LinearSolver::Auto, _) if small => Factorization::Dense(DenseLu::new(pattern)),
+            (LinearSolver::Auto | LinearSolver::Banded, Some(layout)) => Factorization::Banded {
                 lu: Box::new(BorderedLu::new(pattern, layout.clone())),
                 fallback: None,
             },
-            _ => Lu::Sparse(Box::new(SparseLu::new(pattern))),
+            _ => Factorization::Sparse(Box::new(SparseLu::new(pattern))),
+        };
+        Lu {
+            factorization,
+            pattern: pattern.clone(),
+            widened: None,
+            widened_last: false,
         }
     }
 
     /// Numeric factorization of the matrix with `values` (in pattern order).
     pub fn factorize(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
-        match self {
-            Lu::Dense(lu) => lu.factorize(values),
-            Lu::Sparse(lu) => lu.factorize(values),
-            Lu::Banded { lu, fallback } => {
+        self.widened_last = false;
+        match &mut self.factorization {
+            Factorization::Dense(lu) => lu.factorize(values),
+            Factorization::Sparse(lu) => lu.factorize(values),
+            Factorization::Banded { lu, fallback } => {
                 if fallback.is_none() && lu.factorize(values).is_ok() {
                     return Ok(());
                 }
@@ -108,13 +128,33 @@ impl Lu {
         }
     }
 
+    /// Numeric factorization of the matrix with `values` (in pattern order) plus `coupling`, the
+    /// entries outside the pattern: by the sparse LU of the pattern widened by them where there
+    /// are any.
+    pub fn factorize_coupled(&mut self, values: &[f64], coupling: &Coupling) -> Result<(), LinearSolveError> {
+        if coupling.is_empty() {
+            return self.factorize(values);
+        }
+        let widened = match self.widened.take() {
+            Some(w) if w.holds(coupling) => w,
+            Some(w) => Box::new(w.widen(&self.pattern, coupling)),
+            None => Box::new(WidenedLu::new(&self.pattern, coupling)),
+        };
+        let widened = self.widened.insert(widened);
+        self.widened_last = true;
+        widened.factorize(values, coupling)
+    }
+
     /// Solves A x = b in place with the last factorization; the result is checked for finiteness.
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinearSolveError> {
-        match self {
-            Lu::Dense(lu) => lu.solve_in_place(rhs),
-            Lu::Sparse(lu) => lu.solve_in_place(rhs),
-            Lu::Banded { lu, fallback: None } => lu.solve_in_place(rhs),
-            Lu::Banded {
+        if self.widened_last {
+            return self.widened.as_mut().expect("a widened factorization").solve_in_place(rhs);
+        }
+        match &mut self.factorization {
+            Factorization::Dense(lu) => lu.solve_in_place(rhs),
+            Factorization::Sparse(lu) => lu.solve_in_place(rhs),
+            Factorization::Banded { lu, fallback: None } => lu.solve_in_place(rhs),
+            Factorization::Banded {
                 fallback: Some(sparse), ..
             } => sparse.solve_in_place(rhs),
         }
@@ -122,16 +162,16 @@ impl Lu {
 
     /// True for the dense factorization.
     pub fn is_dense(&self) -> bool {
-        matches!(self, Lu::Dense(_))
+        matches!(self.factorization, Factorization::Dense(_))
     }
 
     /// The sparse LU for the rest of the run in place of the band LU (no change for the others);
     /// the next call factorizes.
     pub fn fall_back(&mut self) {
-        if let Lu::Banded {
+        if let Factorization::Banded {
             lu,
             fallback: fallback @ None,
-        } = self
+        } = &mut self.factorization
         {
             *fallback = Some(Box::new(SparseLu::new(lu.pattern())));
         }
@@ -139,18 +179,26 @@ impl Lu {
 
     /// True when a factorization costs about as much as a Newton iteration: a band LU without a
     /// border (for 2056 unknowns 280 µs, where the residual and a solve take 220), or a dense LU
-    /// of a small system.
+    /// of a small system; never while the pattern is widened.
     pub fn refactorization_is_cheap(&self) -> bool {
-        match self {
-            Lu::Dense(_) => true,
-            Lu::Sparse(_) => false,
-            Lu::Banded { lu, fallback } => fallback.is_none() && lu.border() == 0,
+        if self.widened_last {
+            return false;
         }
+        match &self.factorization {
+            Factorization::Dense(_) => true,
+            Factorization::Sparse(_) => false,
+            Factorization::Banded { lu, fallback } => fallback.is_none() && lu.border() == 0,
+        }
+    }
+
+    /// True once the sparse LU has taken over from the band LU.
+    pub fn fell_back(&self) -> bool {
+        matches!(self.factorization, Factorization::Banded { fallback: Some(_), .. })
     }
 
     /// True for the bordered band factorization.
     pub fn is_banded(&self) -> bool {
-        matches!(self, Lu::Banded { .. })
+        matches!(self.factorization, Factorization::Banded { .. })
     }
 }
 
@@ -299,5 +347,35 @@ mod tests {
             ((MAX_BORDER * REACH, MAX_BORDER), (1, 1))
         );
         assert!(BandLayout::new(&bordered_chain(MAX_BORDER + 1)).is_none());
+    }
+
+    #[test]
+    fn entries_outside_the_pattern_are_factorized_in_a_widened_pattern() {
+        // the saddle point without its (0, 2) and (2, 0) entries in the pattern, given as coupling:
+        // the same solution; a coupling at new positions widens the pattern again
+        let (pattern, values) = saddle_point();
+        let x = [0.5, -1.25, 2.0, 3.0];
+        let dense_times = |extra: f64| {
+            let mut b = vec![0.0; 4];
+            pattern.mul_add(&values, &x, &mut b);
+            b[0] += extra * x[2];
+            b[2] += extra * x[0];
+            b
+        };
+        for choice in CHOICES {
+            let mut lu = Lu::new(&pattern, Some(&layout(&pattern)), choice, true);
+            for (extra, coupling) in [
+                (0.5, vec![(0, 2, 0.25), (2, 0, 0.5), (0, 2, 0.25)]),
+                (-0.75, vec![(0, 2, -0.75), (2, 0, -0.75)]),
+                (0.0, vec![]),
+            ] {
+                let mut b = dense_times(extra);
+                lu.factorize_coupled(&values, &coupling).unwrap();
+                lu.solve_in_place(&mut b).unwrap();
+                for i in 0..4 {
+                    assert!((b[i] - x[i]).abs() < 1e-14, "{choice:?} {extra}: {b:?}");
+                }
+            }
+        }
     }
 }

@@ -51,8 +51,13 @@ impl SparsityPattern {
 
     /// Index of entry (r, c) in the value array; the entry must be in the pattern.
     pub fn index(&self, r: usize, c: usize) -> usize {
+        self.find(r, c).expect("entry registered in the sparsity pattern")
+    }
+
+    /// Index of entry (r, c) in the value array, None where the pattern has no such entry.
+    pub fn find(&self, r: usize, c: usize) -> Option<usize> {
         let col = &self.row_idx[self.col_ptr[c]..self.col_ptr[c + 1]];
-        self.col_ptr[c] + col.binary_search(&r).expect("entry registered in the sparsity pattern")
+        col.binary_search(&r).ok().map(|k| self.col_ptr[c] + k)
     }
 
     /// The (row, column) of every stored entry, column by column.

@@ -323,5 +323,5 @@ pub fn front_end_solve(
     let mut x = b.to_vec();
     lu.solve_in_place(&mut x)
         .unwrap_or_else(|e| panic!("{what}: {choice:?} solve failed: {e:?}"));
-    (x, matches!(lu, Lu::Banded { fallback: Some(_), .. }))
+    (x, lu.fell_back())
 }
