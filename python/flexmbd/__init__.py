@@ -25,7 +25,7 @@ from flexmbd.errors import (
     UnfinishedRunWarning,
 )
 from flexmbd.io.results_file import read_results
-from flexmbd.model.contact import Circle, Friction, Line
+from flexmbd.model.contact import BeamSurface, Circle, Friction, Line
 from flexmbd.model.handles import Beam, Contact, Joint, Load, RigidBody, Sensor, Spring
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
 from flexmbd.model.model import Model
@@ -50,6 +50,7 @@ from flexmbd.post.stress import MaxStress
 __all__ = [
     "Beam",
     "BeamPoint",
+    "BeamSurface",
     "BodyPoint",
     "Circle",
     "Constant",

@@ -123,10 +123,7 @@ fn a_band_singular_but_for_its_border_is_refused_and_solved_by_the_sparse_lu() {
             );
             let mut lu = Lu::new(&pattern, Some(&layout), LinearSolver::Banded, false);
             lu.factorize(&values).unwrap_or_else(|e| panic!("{what}: {e:?}"));
-            assert!(
-                lu.fell_back(),
-                "{what}: no fallback"
-            );
+            assert!(lu.fell_back(), "{what}: no fallback");
             let mut x = b.clone();
             lu.solve_in_place(&mut x).unwrap_or_else(|e| panic!("{what}: {e:?}"));
             worst.check(&what, &matrix, &b, &x, &dense);
@@ -139,10 +136,7 @@ fn a_band_singular_but_for_its_border_is_refused_and_solved_by_the_sparse_lu() {
             let (_, values) = next.pattern_and_values();
             let dense = dense_reference(&next, &b).unwrap_or_else(|| panic!("{what}: singular"));
             lu.factorize(&values).unwrap_or_else(|e| panic!("{what}: {e:?}"));
-            assert!(
-                lu.fell_back(),
-                "{what}: fallback dropped"
-            );
+            assert!(lu.fell_back(), "{what}: fallback dropped");
             let mut x = b.clone();
             lu.solve_in_place(&mut x).unwrap_or_else(|e| panic!("{what}: {e:?}"));
             worst.check(&format!("{what}, next matrix"), &next, &b, &x, &dense);

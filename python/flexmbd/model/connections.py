@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any, Literal
 
 from flexmbd.errors import ModelError
-from flexmbd.model.contact import Circle, Friction, Line, Obstacle, friction_spec
+from flexmbd.model.contact import BeamSurface, Circle, Friction, Line, Obstacle, friction_spec
 from flexmbd.model.declarations import Declarations, plain
 from flexmbd.model.declarations import function as encode_function
 from flexmbd.model.declarations import marker as encode_marker
@@ -81,20 +81,26 @@ class Connections(Declarations):
         friction: Friction | float | None = None,
         offset: float | None = None,
     ) -> Contact:
-        """Unilateral contact of a beam's surface with a rigid obstacle (``Circle(at, radius)`` or
-        ``Line(at, angle)`` on the ground or a rigid body), anywhere along the beam. The surface lies ``offset``
-        [m] from the centre line (None: the section's outer fibre). Where it penetrates the obstacle by δ [m], the
-        obstacle presses with the line load p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c
-        [N·s/m²] per metre of beam, with Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the
-        surface. Choose k so that the penetration kδ = p is small for the expected line load p (the contact force
-        over the contact length). ``add_contact_sensor`` records the gap, the forces and the contact point."""
-        shape: dict[str, Any] = {"at": encode_marker(getattr(obstacle, "at", None))}
+        """Unilateral contact of a beam's surface with an obstacle, anywhere along the beam: a rigid
+        ``Circle(at, radius)`` or ``Line(at, angle)`` on the ground or a rigid body, or a ``BeamSurface(beam)``,
+        another beam's surface or this beam's own. The surface lies ``offset`` [m] from the centre line (None: the
+        section's outer fibre). Where it penetrates the obstacle by δ [m], the obstacle presses with the line load
+        p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c [N·s/m²] per metre of beam, with
+        Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the surface. Choose k so that the
+        penetration kδ = p is small for the expected line load p (the contact force over the contact length).
+        ``add_contact_sensor`` records the gap, the forces and the contact point."""
+        shape: dict[str, Any]
         if isinstance(obstacle, Circle):
-            shape |= {"shape": "circle", "radius": plain(obstacle.radius)}
+            shape = {"shape": "circle", "at": encode_marker(obstacle.at), "radius": plain(obstacle.radius)}
         elif isinstance(obstacle, Line):
-            shape |= {"shape": "line", "angle": plain(obstacle.angle)}
+            shape = {"shape": "line", "at": encode_marker(obstacle.at), "angle": plain(obstacle.angle)}
+        elif isinstance(obstacle, BeamSurface):
+            shape = {"shape": "beam", "beam": name_of(obstacle.beam), "offset": plain(obstacle.offset)}
         else:
-            raise ModelError(f"contact '{name}': obstacle {obstacle!r} must be a Circle(at, radius) or Line(at, angle)")
+            raise ModelError(
+                f"contact '{name}': obstacle {obstacle!r} must be a Circle(at, radius), Line(at, angle) or "
+                "BeamSurface(beam)"
+            )
         self._add(
             "contacts",
             {

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from flexmbd.model.handles import Beam
 from flexmbd.model.markers import Marker
 
 
@@ -58,4 +59,16 @@ class Line:
     angle: float = 0.0
 
 
-Obstacle = Circle | Line
+@dataclass(frozen=True)
+class BeamSurface:
+    """The surface of a beam, ``offset`` [m] from its centre line (None: its section's outer fibre): another beam,
+    or the contact's own (self-contact: a cable's upper run on its lower run, a strip folded onto itself). Each
+    point of the contact's beam presses on the nearest point of this surface, which takes the opposite force
+    there; the beam's ends are rounded. In self-contact each point meets the part of the beam that begins
+    π(h + h_o)/2 beyond it (the arc of a fold whose runs just touch), so each pair of touching points counts once."""
+
+    beam: str | Beam
+    offset: float | None = None
+
+
+Obstacle = Circle | Line | BeamSurface

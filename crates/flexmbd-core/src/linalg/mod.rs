@@ -148,7 +148,11 @@ impl Lu {
     /// Solves A x = b in place with the last factorization; the result is checked for finiteness.
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinearSolveError> {
         if self.widened_last {
-            return self.widened.as_mut().expect("a widened factorization").solve_in_place(rhs);
+            return self
+                .widened
+                .as_mut()
+                .expect("a widened factorization")
+                .solve_in_place(rhs);
         }
         match &mut self.factorization {
             Factorization::Dense(lu) => lu.solve_in_place(rhs),

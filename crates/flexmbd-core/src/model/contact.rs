@@ -1,11 +1,11 @@
-//! Contacts of a beam's surface with rigid obstacles.
+//! Contacts of a beam's surface with rigid obstacles and with beams' surfaces.
 
 use super::joint::Friction;
 use super::marker::MarkerSpec;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// Unilateral contact of a beam's surface (at `offset` from its centre line) with a rigid obstacle:
+/// Unilateral contact of a beam's surface (at `offset` from its centre line) with an obstacle:
 /// a penalty line load p = max(0, kδ + cδ̇) per unit length where the penetration δ is positive,
 /// with Coulomb friction along the surface.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -34,7 +34,7 @@ pub struct ContactSpec {
     pub offset: Option<f64>,
 }
 
-/// A rigid obstacle on the ground or on a rigid body.
+/// An obstacle: rigid, on the ground or on a rigid body, or the surface of a beam.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObstacleSpec {
@@ -55,5 +55,18 @@ pub enum ObstacleSpec {
         #[serde(default)]
         #[schemars(extend("unit" = "rad"))]
         angle: f64,
+    },
+    /// The surface of a beam: another one, or the contact's own beam (self-contact). The contact's
+    /// beam is the one whose surface points are tested: each presses on the nearest point of this
+    /// beam's surface, which takes the opposite force there; the beam's ends are rounded. In
+    /// self-contact each point is tested against the part of the beam that begins π(h + h_o)/2
+    /// beyond it (the arc of a fold whose runs just touch): each pair of touching points once.
+    Beam {
+        /// Name of the beam.
+        beam: String,
+        /// Distance of its surface from its centre line [m] (None: its section's outer fibre).
+        #[serde(default)]
+        #[schemars(extend("unit" = "m"))]
+        offset: Option<f64>,
     },
 }

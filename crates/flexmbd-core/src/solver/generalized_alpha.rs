@@ -104,6 +104,8 @@ pub(super) struct Integrator<'a> {
     pub(super) method: GeneralizedAlpha,
     pub(super) lu: Lu,
     values: Vec<f64>,
+    /// The factorized matrix's entries outside the pattern (beams in contact with each other).
+    coupling: Vec<(usize, usize, f64)>,
     /// The factorized matrix without its contact tangents (empty without contacts): a change of
     /// the touching set updates only those.
     base_values: Vec<f64>,
@@ -143,6 +145,7 @@ impl<'a> Integrator<'a> {
                 !opts.newton.modified,
             ),
             values: vec![0.0; system.pattern.nnz()],
+            coupling: Vec::new(),
             base_values: if system.contacts.is_empty() {
                 Vec::new()
             } else {
@@ -170,7 +173,8 @@ impl<'a> Integrator<'a> {
     fn factorize(&mut self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, c: MatrixCoefficients) -> bool {
         self.stats.jacobian_evaluations += 1;
         if self.base_values.is_empty() {
-            self.system.iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values);
+            self.system
+                .iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values, &mut self.coupling);
             return self.factorize_values();
         }
         self.system
@@ -183,12 +187,12 @@ impl<'a> Integrator<'a> {
     fn update_contacts(&mut self, q: &[f64], v: &[f64], c: MatrixCoefficients) -> bool {
         self.values.copy_from_slice(&self.base_values);
         self.system
-            .add_contact_tangents(q, v, c.stiffness, c.damping, &mut self.values);
+            .add_contact_tangents(q, v, c.stiffness, c.damping, &mut self.values, &mut self.coupling);
         self.factorize_values()
     }
 
     fn factorize_values(&mut self) -> bool {
-        let factorized = self.lu.factorize(&self.values).is_ok();
+        let factorized = self.lu.factorize_coupled(&self.values, &self.coupling).is_ok();
         if !factorized {
             self.factored_for = None;
             self.failure = NewtonFailure::Singular;

@@ -25,10 +25,14 @@ pub struct ModalResult {
 
 fn dense_blocks(system: &System, q: &[f64], lambda: &[f64], c: MatrixCoefficients) -> (Mat<f64>, Mat<f64>) {
     let n = system.ndof;
-    let mut values = vec![0.0; system.pattern.nnz()];
-    system.iteration_matrix(q, &vec![0.0; n], lambda, 0.0, 1.0, c, &mut values);
+    let (mut values, mut coupling) = (vec![0.0; system.pattern.nnz()], Vec::new());
+    system.iteration_matrix(q, &vec![0.0; n], lambda, 0.0, 1.0, c, &mut values, &mut coupling);
     let mut k = Mat::<f64>::zeros(n, n);
     let mut g = Mat::<f64>::zeros(system.ncon, n);
+    let coupled = coupling.into_iter().filter(|&(r, col, _)| r < n && col < n);
+    for (r, col, v) in coupled {
+        k[(r, col)] += v;
+    }
     system.pattern.for_each(&values, |r, col, v| {
         if r < n && col < n {
             k[(r, col)] += v;

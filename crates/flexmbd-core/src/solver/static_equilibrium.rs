@@ -52,7 +52,7 @@ fn newton(
 ) -> std::result::Result<usize, Failure> {
     let (n, dim) = (system.ndof, system.dim());
     let zeros = vec![0.0; n];
-    let mut values = vec![0.0; system.pattern.nnz()];
+    let (mut values, mut coupling) = (vec![0.0; system.pattern.nnz()], Vec::new());
     let mut r = vec![0.0; dim];
     let coefficients = MatrixCoefficients {
         mass: 0.0,
@@ -63,8 +63,17 @@ fn newton(
     for it in 1..=opts.newton.max_iterations {
         system.residual(q, &zeros, None, lambda, opts.time, s, &mut r);
         residual_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
-        system.iteration_matrix(q, &zeros, lambda, opts.time, s, coefficients, &mut values);
-        if lu.factorize(&values).is_err() || lu.solve_in_place(&mut r).is_err() {
+        system.iteration_matrix(
+            q,
+            &zeros,
+            lambda,
+            opts.time,
+            s,
+            coefficients,
+            &mut values,
+            &mut coupling,
+        );
+        if lu.factorize_coupled(&values, &coupling).is_err() || lu.solve_in_place(&mut r).is_err() {
             return Err(Failure::Singular(residual_norm));
         }
         if !system.contacts.is_empty() {

@@ -278,7 +278,8 @@ impl System {
         touching
     }
 
-    /// Writes the iteration matrix into `values` (pattern order):
+    /// Writes the iteration matrix into `values` (pattern order) and `coupling` (its entries outside
+    /// the pattern, see [`Self::add_contact_tangents`]):
     /// [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] with C = ∂f/∂q̇ and K = ∂(f − s Q_e + Φ_qᵀλ)/∂q.
     #[allow(clippy::too_many_arguments)]
     pub fn iteration_matrix(
@@ -290,9 +291,10 @@ impl System {
         load_factor: f64,
         c: MatrixCoefficients,
         values: &mut [f64],
+        coupling: &mut Vec<(usize, usize, f64)>,
     ) {
         self.iteration_matrix_without_contacts(q, v, lambda, t, load_factor, c, values);
-        self.add_contact_tangents(q, v, c.stiffness, c.damping, values);
+        self.add_contact_tangents(q, v, c.stiffness, c.damping, values, coupling);
     }
 
     /// [`Self::iteration_matrix`] without the contacts' tangents (see

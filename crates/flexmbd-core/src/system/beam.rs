@@ -67,21 +67,12 @@ impl Beam {
                 }
             }
         }
-        let (element, mut xi) = best;
+        let (element, xi) = best;
         let (e, l) = (
             self.element_coordinates(element, q),
             self.geometry.element_length(element),
         );
-        for _ in 0..20 {
-            let shape = HermiteShape::at(xi, l);
-            let (d, rx, rxx) = (shape.position(&e) - p, shape.slope(&e), shape.second_derivative(&e));
-            let step = d.dot(&rx) / (rx.norm_squared() + d.dot(&rxx)) / l;
-            xi = (xi - step).clamp(0.0, 1.0);
-            if step.abs() < 1e-14 {
-                break;
-            }
-        }
-        (element, xi)
+        (element, refine_nearest(p, &e, l, xi))
     }
 
     /// Centre-line position r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m] at the point
@@ -89,4 +80,30 @@ impl Beam {
     pub fn position(&self, (element, xi): (usize, f64), q: &[f64]) -> Vec2 {
         HermiteShape::at(xi, self.geometry.element_length(element)).position(&self.element_coordinates(element, q))
     }
+}
+
+/// ξ ∈ [0, 1] of the point of an element (coordinates e, length l) nearest to p [m]: the nearest of
+/// five points, refined by Newton's method on |r(ξ) − p|².
+pub fn nearest_on_element(p: Vec2, e: &Vec8, l: f64) -> f64 {
+    let distance = |xi: f64| (HermiteShape::at(xi, l).position(e) - p).norm_squared();
+    let start = (0..5)
+        .map(|k| f64::from(k) / 4.0)
+        .min_by(|a, b| distance(*a).total_cmp(&distance(*b)))
+        .expect("five samples");
+    refine_nearest(p, e, l, start)
+}
+
+/// Newton's method on d/dξ |r(ξ) − p|² = 0 from ξ, within [0, 1].
+fn refine_nearest(p: Vec2, e: &Vec8, l: f64, mut xi: f64) -> f64 {
+    for _ in 0..20 {
+        let shape = HermiteShape::at(xi, l);
+        let (d, rx, rxx) = (shape.position(e) - p, shape.slope(e), shape.second_derivative(e));
+        let curvature = rx.norm_squared() + d.dot(&rxx);
+        let step = d.dot(&rx) / curvature.max(0.5 * rx.norm_squared()) / l;
+        xi = (xi - step).clamp(0.0, 1.0);
+        if step.abs() < 1e-14 {
+            break;
+        }
+    }
+    xi
 }

@@ -20,6 +20,7 @@
 //! positions, not those of the friction direction, the couple or the section's turn (Newton's
 //! method then converges linearly where friction acts).
 
+pub mod beam_surface;
 mod penetration;
 mod point;
 
@@ -36,6 +37,13 @@ const GAUSS_POINTS: usize = 5;
 /// The shape of an obstacle.
 #[derive(Clone, Debug)]
 pub enum Obstacle {
+    /// The surface of a beam (see [`beam_surface`]).
+    Beam {
+        /// Index of the beam.
+        beam: usize,
+        /// Distance h_o of its surface from its centre line [m].
+        offset: f64,
+    },
     /// A circle of radius R [m] about the marker's point.
     Circle {
         /// Centre.
@@ -146,12 +154,23 @@ impl Contact {
                 Marker::Rigid { dofs, .. } => Some(*dofs),
                 _ => None,
             },
+            Obstacle::Beam { .. } => None,
         }
     }
 
-    /// The obstacle's place and motion at (q, q̇).
+    /// The beam whose surface is the obstacle and that surface's offset [m], if it is one.
+    pub fn surface(&self) -> Option<(usize, f64)> {
+        match self.obstacle {
+            Obstacle::Beam { beam, offset } => Some((beam, offset)),
+            _ => None,
+        }
+    }
+
+    /// The rigid obstacle's place and motion at (q, q̇) (a beam's surface has one per point of
+    /// the contact's beam, see [`beam_surface`]).
     pub fn obstacle_state(&self, q: &[f64], v: &[f64]) -> ObstacleState {
         let (marker, shape) = match &self.obstacle {
+            Obstacle::Beam { .. } => unreachable!("a beam's surface has a state per point"),
             Obstacle::Circle { marker, radius } => (marker, Shape::Circle(*radius)),
             Obstacle::Line { marker, angle } => {
                 let k = marker.kinematics(q);

@@ -378,7 +378,16 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
     };
     let lambda = vec![0.0; system.ncon];
     let mut values = vec![0.0; system.pattern.nnz()];
-    system.iteration_matrix(&system.q0, &system.v0, &lambda, 0.0, 1.0, c, &mut values);
+    system.iteration_matrix(
+        &system.q0,
+        &system.v0,
+        &lambda,
+        0.0,
+        1.0,
+        c,
+        &mut values,
+        &mut Vec::new(),
+    );
     let x: Vec<f64> = (0..system.dim()).map(|i| (0.37 * i as f64).sin()).collect();
     let mut b = vec![0.0; system.dim()];
     system.pattern.mul_add(&values, &x, &mut b);
@@ -401,5 +410,6 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
     assert!(difference < 1e-8 * scale, "{difference:e} of {scale:e}");
 }
 
+mod beam_contact;
 mod curved_beams;
 mod static_contact;

@@ -205,6 +205,16 @@ impl PartsBuilder<'_> {
                 marker: rigid(self.resolve_marker(item, "obstacle.at", marker)?)?,
                 angle: finite(item, "obstacle.angle", *angle)?,
             },
+            ObstacleSpec::Beam { beam: other, offset } => {
+                let other = self.beam_index(item, "obstacle.beam", other)?;
+                Obstacle::Beam {
+                    beam: other,
+                    offset: match offset {
+                        Some(offset) => non_negative(item, "obstacle.offset", *offset)?,
+                        None => self.beams[other].section.surface(),
+                    },
+                }
+            }
         };
         if let Some(f) = &c.friction {
             non_negative(item, "friction.coefficient", f.coefficient)?;

@@ -6,7 +6,7 @@ use crate::element::hermite::HermiteShape;
 use crate::math::{Vec2, Vec8};
 
 /// Samples of the penetration per element.
-const SAMPLES: usize = 8;
+pub(super) const SAMPLES: usize = 8;
 
 /// An axis-aligned box [min, max] [m].
 #[derive(Clone, Copy, Debug)]
@@ -33,6 +33,12 @@ impl BoundingBox {
                 min: b.min.inf(p),
                 max: b.max.sup(p),
             })
+    }
+
+    /// The distance between this box and `other` (0 where they overlap) [m].
+    pub fn distance(&self, other: &Self) -> f64 {
+        let gap = (other.min - self.max).sup(&(self.min - other.max)).sup(&Vec2::zeros());
+        gap.norm()
     }
 
     /// The box around this and `other`.
@@ -77,6 +83,49 @@ pub(super) fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64)
         }
     }
     0.5 * (a + b)
+}
+
+/// (ξ, δ) at the samples and at the maxima of δ between them, in order, of δ(ξ) given with dδ/dξ
+/// by `at`: δ is monotone between them.
+fn breaks(at: &impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
+    let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
+    let mut previous = (0.0, at(0.0));
+    breaks.push((0.0, previous.1 .0));
+    for k in 1..=SAMPLES {
+        let xi = k as f64 / SAMPLES as f64;
+        let here = (xi, at(xi));
+        if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
+            // a maximum of δ between the samples, where dδ/dξ changes sign
+            let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
+            breaks.push((m, at(m).0));
+        }
+        breaks.push((xi, here.1 .0));
+        previous = here;
+    }
+    breaks
+}
+
+/// The intervals of ξ ∈ [0, 1] where δ(ξ) > 0, δ and dδ/dξ given by `at` (continuous in ξ).
+pub(super) fn penetrated_intervals(at: impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
+    let breaks = breaks(&at);
+    // δ is monotone between breaks: one root where it changes sign
+    let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
+    let mut out = Vec::new();
+    let mut start = (breaks[0].1 > 0.0).then_some(0.0);
+    for w in breaks.windows(2) {
+        let (inside_a, inside_b) = (w[0].1 > 0.0, w[1].1 > 0.0);
+        if inside_a != inside_b {
+            let x = root(w[0], w[1]);
+            match start.take() {
+                Some(s) => out.push((s, x)),
+                None => start = Some(x),
+            }
+        }
+    }
+    if let Some(s) = start {
+        out.push((s, 1.0));
+    }
+    out
 }
 
 impl Contact {
@@ -126,48 +175,9 @@ impl Contact {
         self.clearance(o, &BoundingBox::of_element(e, l)) < 0.0
     }
 
-    /// (ξ, δ) at the samples and at the maxima of δ between them, in order: δ is monotone between them.
-    pub(super) fn breaks(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
-        let at = |xi: f64| self.penetration(o, e, l, xi);
-        let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
-        let mut previous = (0.0, at(0.0));
-        breaks.push((0.0, previous.1 .0));
-        for k in 1..=SAMPLES {
-            let xi = k as f64 / SAMPLES as f64;
-            let here = (xi, at(xi));
-            if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
-                // a maximum of δ between the samples, where dδ/dξ changes sign
-                let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
-                breaks.push((m, at(m).0));
-            }
-            breaks.push((xi, here.1 .0));
-            previous = here;
-        }
-        breaks
-    }
-
     /// The intervals of ξ ∈ [0, 1] where δ > 0.
     pub(super) fn penetrated(&self, o: &ObstacleState, e: &Vec8, l: f64) -> Vec<(f64, f64)> {
-        let at = |xi: f64| self.penetration(o, e, l, xi);
-        let breaks = self.breaks(o, e, l);
-        // δ is monotone between breaks: one root where it changes sign
-        let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
-        let mut out = Vec::new();
-        let mut start = (breaks[0].1 > 0.0).then_some(0.0);
-        for w in breaks.windows(2) {
-            let (inside_a, inside_b) = (w[0].1 > 0.0, w[1].1 > 0.0);
-            if inside_a != inside_b {
-                let x = root(w[0], w[1]);
-                match start.take() {
-                    Some(s) => out.push((s, x)),
-                    None => start = Some(x),
-                }
-            }
-        }
-        if let Some(s) = start {
-            out.push((s, 1.0));
-        }
-        out
+        penetrated_intervals(|xi| self.penetration(o, e, l, xi))
     }
 
     /// The largest α ∈ [0, 1] for which an element moving from `e[0]` towards `e[1]` (its obstacle from

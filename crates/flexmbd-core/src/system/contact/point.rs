@@ -226,8 +226,7 @@ impl Contact {
         if tangent && p.friction != 0.0 {
             let (t_map, n_map) = (s.transpose() * p.tangent, s.transpose() * -perp(p.tangent));
             let h = self.offset;
-            let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose()
-                - turn * turn.transpose() * h)
+            let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose() - turn * turn.transpose() * h)
                 * (h * p.friction_rate * ds)
                 - turn * n_map.transpose() * (h * p.friction * self.damping / p.pressure * ds);
             let mut view = act.damping.fixed_view_mut::<8, 8>(0, 0);

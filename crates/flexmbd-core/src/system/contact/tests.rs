@@ -157,3 +157,74 @@ fn the_penetrated_interval_ends_where_the_penetration_vanishes() {
     let (gap, xi) = c.element_gap(&o, &e, l);
     assert!(gap < 0.0 && xi > a && xi < b);
 }
+
+/// The element of [`element`] pressing on a straight element of another beam beneath it, both
+/// moving: Q over the two elements' coordinates.
+fn pair_forces(c: &Contact, q: &[f64], v: &[f64]) -> (Vec<f64>, Option<beam_surface::PairContact>) {
+    let state = |k: usize, length: f64| beam_surface::ElementState {
+        index: k,
+        e: Vec8::from_fn(|i, _| q[8 * k + i]),
+        edot: Vec8::from_fn(|i, _| v[8 * k + i]),
+        length,
+        start: 0.0,
+    };
+    let pairs = c.pair_contacts(&state(0, 0.5), &[state(1, 0.7)], true);
+    assert!(pairs.len() <= 1);
+    let pair = pairs.into_iter().next();
+    let forces = pair.as_ref().map_or(vec![0.0; 16], |p| {
+        p.force.iter().chain(p.other_force.iter()).copied().collect()
+    });
+    (forces, pair)
+}
+
+#[test]
+fn the_tangent_between_two_beams_matches_central_differences() {
+    let (e, edot, _) = element();
+    let mut q: Vec<f64> = e.iter().copied().collect();
+    q.extend_from_slice(&[-0.1, -0.022, 1.0, 0.01, 0.6, -0.021, 1.0, -0.02]);
+    let mut v: Vec<f64> = edot.iter().copied().collect();
+    v.extend_from_slice(&[0.1, 0.05, 0.0, -0.1, 0.0, 0.02, 0.1, 0.2]);
+    let h = 1e-7;
+    for damping in [0.0, 30.0] {
+        let c = Contact {
+            obstacle: Obstacle::Beam { beam: 1, offset: 0.003 },
+            damping,
+            friction: None,
+            ..contacts()[0].clone()
+        };
+        let (forces, pair) = pair_forces(&c, &q, &v);
+        let pair = pair.expect("in contact");
+        assert!(pair.normal > 0.0);
+        // the forces balance: Σ over x and y of both elements' position coordinates
+        for axis in 0..2 {
+            let sum: f64 = [0, 4, 8, 12].iter().map(|&k| forces[k + axis]).sum();
+            assert!(sum.abs() < 1e-12 * pair.normal, "{sum}");
+        }
+        let matrix = if damping == 0.0 { &pair.stiffness } else { &pair.damping };
+        for j in 0..16 {
+            let (mut p, mut m) = if damping == 0.0 {
+                (q.clone(), q.clone())
+            } else {
+                (v.clone(), v.clone())
+            };
+            p[j] += h;
+            m[j] -= h;
+            let (fp, fm) = if damping == 0.0 {
+                (pair_forces(&c, &p, &v).0, pair_forces(&c, &m, &v).0)
+            } else {
+                (pair_forces(&c, &q, &p).0, pair_forces(&c, &q, &m).0)
+            };
+            for i in 0..16 {
+                let fd = -(fp[i] - fm[i]) / (2.0 * h);
+                // the nearest point's motion ∂ξ_o/∂q is left out: terms of the order of the
+                // obstacle's curvature and the penetration
+                let scale = 1e-3 * matrix.amax();
+                assert!(
+                    (fd - matrix[(i, j)]).abs() < scale,
+                    "c = {damping} ({i},{j}): {fd} vs {}",
+                    matrix[(i, j)]
+                );
+            }
+        }
+    }
+}
