@@ -96,8 +96,9 @@ dt = 1e-3
     path = tmp_path / "strips.toml"
     path.write_text(text)
     m = fm.Model(gravity=(0.0, 0.0))
-    m.add_beam("upper", [(0.0, 0.001), (1.0, 0.001)], 4, STRIP, fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel"))
-    m.add_beam("lower", [(0.0, 0.0), (1.0, 0.0)], 4, STRIP, fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel"))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
+    m.add_beam("upper", [(0.0, 0.001), (1.0, 0.001)], 4, STRIP, steel)
+    m.add_beam("lower", [(0.0, 0.0), (1.0, 0.0)], 4, STRIP, steel)
     m.add_contact("touch", "upper", fm.BeamSurface("lower", offset=0.5e-3), stiffness=1e8)
     from_file = load_model_file(path).build().to_spec()
     assert from_file["contacts"] == m.to_spec()["contacts"]
