@@ -240,8 +240,10 @@ impl Contact {
                 for k in 0..3 {
                     out.body_force[k] += p.body_force[k];
                 }
-                out.stiffness += p.stiffness;
-                out.damping += p.damping;
+                if let Some(t) = &p.tangents {
+                    out.stiffness += t.stiffness;
+                    out.damping += t.damping;
+                }
             }
         }
         Some(out)

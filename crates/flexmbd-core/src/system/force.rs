@@ -88,7 +88,7 @@ impl PointForce {
     fn evaluate(&self, q: &[f64], t: f64, s: f64) -> (MarkerKinematics, Vec2) {
         let k = self.marker.kinematics(q);
         let f = if self.follower {
-            rotate(k.angle, self.force)
+            rotate(self.marker.angle(q).angle, self.force)
         } else {
             self.force
         };
@@ -123,10 +123,10 @@ impl LoadKind {
                 moment,
                 function,
             } => {
-                let k = marker.kinematics(q);
+                let gradient = marker.angle(q).gradient;
                 let m = moment * s * function.value(t);
                 for (i, &d) in marker.dofs().iter().enumerate() {
-                    out[d] += m * k.angle_gradient[i];
+                    out[d] += m * gradient[i];
                 }
             }
             LoadKind::Moving(m) => {
@@ -152,7 +152,7 @@ impl LoadKind {
                 let (k, f) = p.evaluate(q, t, s);
                 let mut h = p.marker.position_hessian(q, f);
                 if p.follower {
-                    h += k.position_jacobian.transpose() * perp(f) * k.angle_gradient.transpose();
+                    h += k.position_jacobian.transpose() * perp(f) * p.marker.angle(q).gradient.transpose();
                 }
                 h
             }
@@ -313,14 +313,14 @@ impl Spring {
                 damping,
                 rest_angle,
             } => {
-                let (ka, kb) = (a.kinematics(q), b.kinematics(q));
+                let (ka, kb) = (a.angle(q), b.angle(q));
                 let (na, nb) = (a.dofs().len(), b.dofs().len());
                 let mut g = LocalVector::zeros();
                 for c in 0..na {
-                    g[c] = -ka.angle_gradient[c];
+                    g[c] = -ka.gradient[c];
                 }
                 for c in 0..nb {
-                    g[na + c] = kb.angle_gradient[c];
+                    g[na + c] = kb.gradient[c];
                 }
                 let twist = kb.angle - ka.angle - rest_angle;
                 let rate = g.dot(&vl);

@@ -31,7 +31,9 @@ pub enum Marker {
         /// Direction angle α relative to the body [rad].
         angle: f64,
     },
-    /// p = S(ξ) e, direction r′ = S_x(ξ) e, angle φ_ref + ∠(d_ref, r′).
+    /// p = S(ξ) e, direction r′ = S_x(ξ) e, angle φ_ref + ∠(d_ref, r′). At a node (ξ = 0 or 1)
+    /// it depends on that node's four coordinates only (the other node's weights are exactly
+    /// zero there), which keeps a joint at a node out of the next node's band.
     Beam {
         /// Global indices of the element's eight coordinates.
         dofs: [usize; 8],
@@ -46,7 +48,7 @@ pub enum Marker {
     },
 }
 
-/// Position, direction and angle of a marker with their Jacobians.
+/// Position and direction of a marker with their Jacobians.
 #[derive(Clone, Debug)]
 pub struct MarkerKinematics {
     /// Position p [m].
@@ -57,17 +59,34 @@ pub struct MarkerKinematics {
     pub direction: Vec2,
     /// ∂d/∂q.
     pub direction_jacobian: MarkerJacobian,
+}
+
+/// Angle of a marker's direction with its gradient (apart from its kinematics: the joints need
+/// only the direction, and a beam's angle costs an arc tangent).
+#[derive(Clone, Debug)]
+pub struct MarkerAngle {
     /// Angle φ of the direction [rad]; on a beam φ_ref + ∠(d_ref, r′).
     pub angle: f64,
     /// ∂φ/∂q.
-    pub angle_gradient: MarkerGradient,
+    pub gradient: MarkerGradient,
 }
 
-fn beam_jacobian(w: &[f64; 4]) -> MarkerJacobian {
+/// The weights of a beam marker's coordinates among the four of the element's shape functions
+/// w: all four inside the element, the node's two at a node.
+fn active_weights(w: &[f64; 4], xi: f64) -> &[f64] {
+    match xi {
+        0.0 => &w[..2],
+        1.0 => &w[2..],
+        _ => w,
+    }
+}
+
+/// ∂(Σ wᵢ eᵢ)/∂q over a beam marker's coordinates.
+fn beam_jacobian(w: &[f64; 4], xi: f64) -> MarkerJacobian {
     let mut j = MarkerJacobian::zeros();
-    for i in 0..4 {
-        j[(0, 2 * i)] = w[i];
-        j[(1, 2 * i + 1)] = w[i];
+    for (i, &wi) in active_weights(w, xi).iter().enumerate() {
+        j[(0, 2 * i)] = wi;
+        j[(1, 2 * i + 1)] = wi;
     }
     j
 }
@@ -78,7 +97,11 @@ impl Marker {
         match self {
             Marker::Ground { .. } => &[],
             Marker::Rigid { dofs, .. } => dofs,
-            Marker::Beam { dofs, .. } => dofs,
+            Marker::Beam { dofs, xi, .. } => match xi {
+                0.0 => &dofs[..4],
+                1.0 => &dofs[4..],
+                _ => dofs,
+            },
         }
     }
 
@@ -86,7 +109,7 @@ impl Marker {
         Vec8::from_fn(|i, _| q[dofs[i]])
     }
 
-    /// Position, direction and angle with their derivatives for the coordinates q.
+    /// Position and direction with their derivatives for the coordinates q.
     pub fn kinematics(&self, q: &[f64]) -> MarkerKinematics {
         match self {
             Marker::Ground { position, angle } => MarkerKinematics {
@@ -94,8 +117,6 @@ impl Marker {
                 position_jacobian: MarkerJacobian::zeros(),
                 direction: Vec2::new(angle.cos(), angle.sin()),
                 direction_jacobian: MarkerJacobian::zeros(),
-                angle: *angle,
-                angle_gradient: MarkerGradient::zeros(),
             },
             Marker::Rigid { dofs, local, angle } => {
                 let theta = q[dofs[2]];
@@ -107,36 +128,51 @@ impl Marker {
                 jp.set_column(2, &perp(arm));
                 let mut jd = MarkerJacobian::zeros();
                 jd.set_column(2, &perp(direction));
-                let mut ja = MarkerGradient::zeros();
-                ja[2] = 1.0;
                 MarkerKinematics {
                     position: Vec2::new(q[dofs[0]], q[dofs[1]]) + arm,
                     position_jacobian: jp,
                     direction,
                     direction_jacobian: jd,
-                    angle: theta + angle,
-                    angle_gradient: ja,
+                }
+            }
+            Marker::Beam { dofs, xi, shape, .. } => {
+                let e = Self::beam_coordinates(dofs, q);
+                MarkerKinematics {
+                    position: shape.position(&e),
+                    position_jacobian: beam_jacobian(&shape.s, *xi),
+                    direction: shape.slope(&e),
+                    direction_jacobian: beam_jacobian(&shape.sx, *xi),
+                }
+            }
+        }
+    }
+
+    /// Angle of the direction with its gradient for the coordinates q.
+    pub fn angle(&self, q: &[f64]) -> MarkerAngle {
+        let mut gradient = MarkerGradient::zeros();
+        match self {
+            Marker::Ground { angle, .. } => MarkerAngle {
+                angle: *angle,
+                gradient,
+            },
+            Marker::Rigid { dofs, angle, .. } => {
+                gradient[2] = 1.0;
+                MarkerAngle {
+                    angle: q[dofs[2]] + angle,
+                    gradient,
                 }
             }
             Marker::Beam {
                 dofs,
+                xi,
                 shape,
                 reference_direction,
                 reference_angle,
-                ..
             } => {
-                let e = Self::beam_coordinates(dofs, q);
-                let d = shape.slope(&e);
-                let jd = beam_jacobian(&shape.sx);
-                let s = d.norm_squared();
-                let ja = jd.transpose() * (perp(d) / s);
-                MarkerKinematics {
-                    position: shape.position(&e),
-                    position_jacobian: beam_jacobian(&shape.s),
-                    direction: d,
-                    direction_jacobian: jd,
+                let d = shape.slope(&Self::beam_coordinates(dofs, q));
+                MarkerAngle {
                     angle: reference_angle + cross(*reference_direction, d).atan2(reference_direction.dot(&d)),
-                    angle_gradient: ja,
+                    gradient: beam_jacobian(&shape.sx, *xi).transpose() * (perp(d) / d.norm_squared()),
                 }
             }
         }
@@ -163,13 +199,13 @@ impl Marker {
     /// c · ∂²φ/∂q² of the marker angle.
     pub fn angle_hessian(&self, q: &[f64], c: f64) -> MarkerHessian {
         match self {
-            Marker::Beam { dofs, shape, .. } => {
+            Marker::Beam { dofs, xi, shape, .. } => {
                 // ∂(d⊥/|d|²)/∂d = P/|d|² − 2 d⊥ dᵀ/|d|⁴, P = [[0, −1], [1, 0]]
                 let d = shape.slope(&Self::beam_coordinates(dofs, q));
                 let s = d.norm_squared();
                 let p = Matrix2::new(0.0, -1.0, 1.0, 0.0);
                 let g = p / s - perp(d) * d.transpose() * (2.0 / (s * s));
-                let jd = beam_jacobian(&shape.sx);
+                let jd = beam_jacobian(&shape.sx, *xi);
                 jd.transpose() * (g * c) * jd
             }
             _ => MarkerHessian::zeros(),
@@ -227,22 +263,23 @@ mod tests {
         let mu = Vec2::new(0.7, -1.3);
         for m in markers() {
             let q = state();
-            let k = m.kinematics(&q);
+            let (k, a) = (m.kinematics(&q), m.angle(&q));
             for (j, &dof) in m.dofs().iter().enumerate() {
                 let (mut qp, mut qm) = (q.clone(), q.clone());
                 qp[dof] += h;
                 qm[dof] -= h;
                 let (kp, km) = (m.kinematics(&qp), m.kinematics(&qm));
+                let (ap, am) = (m.angle(&qp), m.angle(&qm));
                 let dp = (kp.position - km.position) / (2.0 * h);
                 let dd = (kp.direction - km.direction) / (2.0 * h);
-                let da = (kp.angle - km.angle) / (2.0 * h);
+                let da = (ap.angle - am.angle) / (2.0 * h);
                 assert!((dp - k.position_jacobian.column(j)).amax() < 1e-8);
                 assert!((dd - k.direction_jacobian.column(j)).amax() < 1e-8);
-                assert!((da - k.angle_gradient[j]).abs() < 1e-8);
+                assert!((da - a.gradient[j]).abs() < 1e-8);
                 // Hessian columns from differences of the gradients
                 let hp = (kp.position_jacobian.transpose() * mu - km.position_jacobian.transpose() * mu) / (2.0 * h);
                 let hd = (kp.direction_jacobian.transpose() * mu - km.direction_jacobian.transpose() * mu) / (2.0 * h);
-                let ha = (kp.angle_gradient - km.angle_gradient) * (2.5 / (2.0 * h));
+                let ha = (ap.gradient - am.gradient) * (2.5 / (2.0 * h));
                 assert!((hp - m.position_hessian(&q, mu).column(j)).amax() < 1e-7);
                 assert!((hd - m.direction_hessian(&q, mu).column(j)).amax() < 1e-7);
                 assert!((ha - m.angle_hessian(&q, 2.5).column(j)).amax() < 1e-6);

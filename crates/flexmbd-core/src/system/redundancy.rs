@@ -43,7 +43,8 @@ impl System {
         let r = qr.r();
         let mut order = DMatrix::from_fn(1, m, |_, j| j as f64);
         qr.p().permute_columns(&mut order);
-        let largest = r.diagonal().amax();
+        // R is held × m: more rows than held coordinates make it wide, its diagonal min(held, m) long
+        let largest = (0..m.min(held)).fold(0.0f64, |a, i| a.max(r[(i, i)].abs()));
         let rank = (0..m.min(held))
             .take_while(|&i| r[(i, i)].abs() > RANK_TOLERANCE * largest)
             .count();

@@ -157,7 +157,7 @@ impl PartsBuilder<'_> {
                 ..
             } => {
                 let (a, b) = (self.resolve_marker(item, "a", a)?, self.resolve_marker(item, "b", b)?);
-                let initial = b.kinematics(&self.q0).angle - a.kinematics(&self.q0).angle;
+                let initial = b.angle(&self.q0).angle - a.angle(&self.q0).angle;
                 SpringKind::Rotational {
                     stiffness: non_negative(item, "stiffness", *stiffness)?,
                     damping: non_negative(item, "damping", *damping)?,

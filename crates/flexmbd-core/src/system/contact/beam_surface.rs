@@ -219,8 +219,8 @@ impl Contact {
                 c.moment_along += xi * l * p.normal;
                 c.energy += p.energy;
                 c.dissipation += p.dissipation;
-                if tangent {
-                    for (m, k) in [(&mut c.stiffness, &p.stiffness), (&mut c.damping, &p.damping)] {
+                if let Some(t) = &p.tangents {
+                    for (m, k) in [(&mut c.stiffness, &t.stiffness), (&mut c.damping, &t.damping)] {
                         let (ee, eb) = (k.fixed_view::<8, 8>(0, 0), k.fixed_view::<8, 3>(0, 8));
                         let (be, bb) = (k.fixed_view::<3, 8>(8, 0), k.fixed_view::<3, 3>(8, 8));
                         let mut view = m.fixed_view_mut::<8, 8>(0, 0);

@@ -56,10 +56,8 @@ pub(super) struct PointAction {
     pub force: Vec8,
     /// Generalized force on the carrier [F_x, F_y, M_z].
     pub body_force: [f64; 3],
-    /// −∂Q/∂q.
-    pub stiffness: Block11,
-    /// −∂Q/∂q̇.
-    pub damping: Block11,
+    /// The derivatives, where asked for.
+    pub tangents: Option<Box<PointTangents>>,
     /// p ds, τ ds [N].
     pub normal: f64,
     /// See `normal`.
@@ -68,6 +66,14 @@ pub(super) struct PointAction {
     pub energy: f64,
     /// See `energy`.
     pub dissipation: f64,
+}
+
+/// −∂Q/∂q and −∂Q/∂q̇ of a [`PointAction`].
+pub(super) struct PointTangents {
+    /// −∂Q/∂q.
+    pub stiffness: Block11,
+    /// −∂Q/∂q̇.
+    pub damping: Block11,
 }
 
 impl Contact {
@@ -210,45 +216,44 @@ impl Contact {
         let couple = -self.offset * p.friction;
         let sx = shape_matrix(&shape.sx);
         let turn = sx.transpose() * (perp(slope) / slope.norm_squared()); // ∂φ/∂e = ∂φ̇/∂ė
-        let mut act = PointAction {
-            force: s.transpose() * p.force * ds + turn * (couple * ds),
-            body_force: [0.0; 3],
-            stiffness: Block11::zeros(),
-            damping: Block11::zeros(),
-            normal: p.pressure * ds,
-            friction: p.friction * ds,
-            energy: p.energy * ds,
-            dissipation: p.dissipation * ds,
-        };
-        // the friction's and the couple's rates through the slip's −hφ̇: with T = Sᵀt, G = ∂φ/∂e,
-        // ∂w/∂ė = T − hG, −∂(Tτ − hGτ)/∂ė ⊃ h τ_w (T Gᵀ + G Tᵀ − h G Gᵀ)
-        // and the couple's rate through p's damping part: −∂(−hGτ)/∂ė ⊃ −h(τc/p) G (Sᵀn)ᵀ
-        if tangent && p.friction != 0.0 {
-            let (t_map, n_map) = (s.transpose() * p.tangent, s.transpose() * -perp(p.tangent));
-            let h = self.offset;
-            let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose() - turn * turn.transpose() * h)
-                * (h * p.friction_rate * ds)
-                - turn * n_map.transpose() * (h * p.friction * self.damping / p.pressure * ds);
-            let mut view = act.damping.fixed_view_mut::<8, 8>(0, 0);
-            view += block;
-        }
-        // −∂Q/∂q: the beam block, the beam–body blocks and the body block, where the body
-        // takes −F at the surface point: Q_b = −G F, G = [I; (x_s − x_b)⊥ᵀ]
+                                                                          // −∂Q/∂q: the beam block, the beam–body blocks and the body block, where the body
+                                                                          // takes −F at the surface point: Q_b = −G F, G = [I; (x_s − x_b)⊥ᵀ]
         let mut g = SMatrix::<f64, 3, 2>::zeros();
         let arm = o.body.map_or(Vec2::zeros(), |b| p.surface - b.position);
         g[(0, 0)] = 1.0;
         g[(1, 1)] = 1.0;
         g.set_row(2, &perp(arm).transpose());
         let fb = -(g * p.force) * ds;
-        act.body_force = [fb[0], fb[1], fb[2]];
+        let mut act = PointAction {
+            force: s.transpose() * p.force * ds + turn * (couple * ds),
+            body_force: [fb[0], fb[1], fb[2]],
+            tangents: None,
+            normal: p.pressure * ds,
+            friction: p.friction * ds,
+            energy: p.energy * ds,
+            dissipation: p.dissipation * ds,
+        };
         if !tangent {
             return Some(act);
         }
-        let blocks = [
-            (&mut act.stiffness, p.dr, p.dq_body),
-            (&mut act.damping, p.dv, p.dv_body),
-        ];
-        for (m, d_beam, d_body) in blocks {
+        let mut t = Box::new(PointTangents {
+            stiffness: Block11::zeros(),
+            damping: Block11::zeros(),
+        });
+        // the friction's and the couple's rates through the slip's −hφ̇: with T = Sᵀt, G = ∂φ/∂e,
+        // ∂w/∂ė = T − hG, −∂(Tτ − hGτ)/∂ė ⊃ h τ_w (T Gᵀ + G Tᵀ − h G Gᵀ)
+        // and the couple's rate through p's damping part: −∂(−hGτ)/∂ė ⊃ −h(τc/p) G (Sᵀn)ᵀ
+        if p.friction != 0.0 {
+            let (t_map, n_map) = (s.transpose() * p.tangent, s.transpose() * -perp(p.tangent));
+            let h = self.offset;
+            let block: Block8 = (t_map * turn.transpose() + turn * t_map.transpose() - turn * turn.transpose() * h)
+                * (h * p.friction_rate * ds)
+                - turn * n_map.transpose() * (h * p.friction * self.damping / p.pressure * ds);
+            let mut view = t.damping.fixed_view_mut::<8, 8>(0, 0);
+            view += block;
+        }
+        let PointTangents { stiffness, damping } = &mut *t;
+        for (m, d_beam, d_body) in [(&mut *stiffness, p.dr, p.dq_body), (&mut *damping, p.dv, p.dv_body)] {
             let beam: Block8 = -(s.transpose() * d_beam * s) * ds;
             let mut view = m.fixed_view_mut::<8, 8>(0, 0);
             view += beam;
@@ -264,14 +269,15 @@ impl Contact {
         if o.body.is_some() {
             // the moment's arm x_s − x_b moves too: −∂(−arm × F)/∂q = −F⊥ᵀ ∂arm/∂q
             let f = perp(p.force).transpose() * ds;
-            let mut row = act.stiffness.fixed_view_mut::<1, 8>(10, 0);
+            let mut row = stiffness.fixed_view_mut::<1, 8>(10, 0);
             row -= f * p.surface_dr * s;
             let mut arm_db = p.surface_db;
             arm_db[(0, 0)] -= 1.0;
             arm_db[(1, 1)] -= 1.0;
-            let mut row = act.stiffness.fixed_view_mut::<1, 3>(10, 8);
+            let mut row = stiffness.fixed_view_mut::<1, 3>(10, 8);
             row -= f * arm_db;
         }
+        act.tangents = Some(t);
         Some(act)
     }
 }

@@ -92,3 +92,34 @@ fn a_point_clamped_twice_is_named_as_redundant() {
     let single = System::new(&cantilever(4, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0)).unwrap();
     assert!(single.redundant_constraints(&single.q0, 0.0).is_empty());
 }
+
+#[test]
+fn a_body_welded_twice_is_named_as_redundant() {
+    // six rows on the body's three coordinates: Φ_qᵀ is wider than tall (its QR's R was taken square)
+    let mut spec = cantilever(2, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
+    spec.rigid_bodies.push(RigidBodySpec {
+        name: "block".into(),
+        mass: 1.0,
+        inertia: 1e-3,
+        position: [0.0, 1.0],
+        angle: 0.0,
+        velocity: [0.0; 3],
+    });
+    for name in ["once", "twice"] {
+        spec.joints.push(JointSpec::Weld {
+            name: name.into(),
+            a: MarkerSpec::Body {
+                body: "block".into(),
+                local: [0.0, 0.0],
+                angle: 0.0,
+            },
+            b: MarkerSpec::Ground {
+                position: [0.0, 1.0],
+                angle: 0.0,
+            },
+        });
+    }
+    let system = System::new(&spec).unwrap();
+    let found = system.redundant_constraints(&system.q0, 0.0);
+    assert_eq!(found, vec![("twice".to_string(), vec!["once".to_string()])]);
+}
