@@ -47,9 +47,12 @@ enum Block {
 /// The unknowns of a pattern split into a band and a border. The border holds the unknowns
 /// coupled with more than 2·[`MAX_BANDWIDTH`] others (a body that may touch every element of a
 /// beam, a sliding joint's arc length), then those coupled with the border only (a body's
-/// driving constraints); the band is the rest in Cuthill–McKee order (breadth first from an
-/// unknown of least degree, neighbours by increasing degree), which follows a beam's chain of
-/// nodes and places each joint's multipliers beside the coordinates they hold.
+/// driving constraints); the band is the rest, in Cuthill–McKee order (breadth first from an
+/// unknown of least degree, neighbours by increasing degree) or in the unknowns' own order by the
+/// median of each neighbourhood, whichever band is narrower. Both follow a beam's chain of nodes and
+/// place each joint's multipliers beside the coordinates they hold; the second keeps a node's
+/// coordinates together where breadth-first levels mix them with multipliers (a beam with two
+/// pins: 7 diagonals on either side where Cuthill–McKee gives 8).
 #[derive(Clone, Debug)]
 pub struct BandLayout {
     /// Unknown at each position: the band's, then the border's.
@@ -104,22 +107,35 @@ impl BandLayout {
             }
         }
         let band = order.len();
-        order.extend((0..n).filter(|&u| border[u]));
         if n - band > MAX_BORDER || band < n - band {
             return None;
         }
-        let mut position = vec![0; n];
-        for (k, &u) in order.iter().enumerate() {
-            position[u] = k;
-        }
-        let (mut kl, mut ku) = (0, 0);
-        for (r, c) in pattern.entries() {
-            let (i, j) = (position[r], position[c]);
-            if i < band && j < band {
-                kl = kl.max(i.saturating_sub(j));
-                ku = ku.max(j.saturating_sub(i));
-            }
-        }
+        // the band in the unknowns' own order, each placed by the median of its neighbourhood: a
+        // beam's nodes in turn, a joint's multipliers beside the nodes they hold (between a corner's
+        // two nodes, beside a clamped end), far-numbered multipliers no pull on the node they hold:
+        // often narrower than the breadth-first order, whose levels hold a node's coordinates and
+        // multipliers together
+        let reach = |u: usize| {
+            let mut inside: Vec<usize> = neighbours[u]
+                .iter()
+                .copied()
+                .filter(|&w| !border[w])
+                .chain([u])
+                .collect();
+            inside.sort_unstable();
+            (inside[(inside.len() - 1) / 2], u)
+        };
+        let mut along = order.clone();
+        along.sort_by_key(|&u| reach(u));
+        let (kl, ku, order) = [order, along]
+            .into_iter()
+            .map(|mut order| {
+                order.extend((0..n).filter(|&u| border[u]));
+                let (kl, ku) = band_width(pattern, &order, band);
+                (kl, ku, order)
+            })
+            .min_by_key(|(kl, ku, _)| kl + ku)
+            .expect("two orders");
         (kl <= MAX_BANDWIDTH && ku <= MAX_BANDWIDTH).then_some(BandLayout { order, band, kl, ku })
     }
 
@@ -132,6 +148,23 @@ impl BandLayout {
     pub fn sizes(&self) -> (usize, usize) {
         (self.band, self.order.len() - self.band)
     }
+}
+
+/// The sub- and superdiagonals (kl, ku) of the first `band` unknowns of `order` in `pattern`.
+fn band_width(pattern: &SparsityPattern, order: &[usize], band: usize) -> (usize, usize) {
+    let mut position = vec![0; order.len()];
+    for (k, &u) in order.iter().enumerate() {
+        position[u] = k;
+    }
+    let (mut kl, mut ku) = (0, 0);
+    for (r, c) in pattern.entries() {
+        let (i, j) = (position[r], position[c]);
+        if i < band && j < band {
+            kl = kl.max(i.saturating_sub(j));
+            ku = ku.max(j.saturating_sub(i));
+        }
+    }
+    (kl, ku)
 }
 
 /// LU of bordered band matrices sharing one pattern and layout; the blocks are allocated once.

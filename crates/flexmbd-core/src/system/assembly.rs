@@ -52,23 +52,37 @@ fn block_entries(dofs: &[usize]) -> impl Iterator<Item = (usize, usize)> + '_ {
 }
 
 /// Value indices of a constraint's blocks whose coordinates do not change: Φ_q (rows), Φ_qᵀ
-/// (columns), row-major over (row, local coordinate), and the Hessian, row-major.
+/// (columns), row-major over (row, local coordinate), and the Hessian's entries that can be
+/// nonzero, as (local row-major index, value index).
 #[derive(Clone, Debug)]
 pub(super) struct ConstraintMaps {
     rows: Vec<usize>,
     cols: Vec<usize>,
-    hessian: Vec<usize>,
+    hessian: Vec<(usize, usize)>,
 }
 
 impl ConstraintMaps {
     fn new(pattern: &SparsityPattern, ndof: usize, c: &Constraint) -> Self {
         let pairs = || (0..c.kind.rows()).flat_map(|i| c.dofs.iter().map(move |&d| (ndof + c.row + i, d)));
+        let n = c.dofs.len();
         ConstraintMaps {
             rows: pairs().map(|(r, d)| pattern.index(r, d)).collect(),
             cols: pairs().map(|(r, d)| pattern.index(d, r)).collect(),
-            hessian: block_map(pattern, &c.dofs),
+            hessian: hessian_pairs(c)
+                .into_iter()
+                .map(|(r, k)| (r * n + k, pattern.index(c.dofs[r], c.dofs[k])))
+                .collect(),
         }
     }
+}
+
+/// The local pairs of a constraint's Hessian in the pattern: those that can be nonzero, or its
+/// whole block.
+fn hessian_pairs(c: &Constraint) -> Vec<(usize, usize)> {
+    let n = c.dofs.len();
+    c.kind
+        .hessian_entries()
+        .unwrap_or_else(|| (0..n).flat_map(|r| (0..n).map(move |k| (r, k))).collect())
 }
 
 impl System {
@@ -104,7 +118,7 @@ impl System {
                         entries.extend(block_entries(&dofs));
                     }
                 }
-                _ => entries.extend(block_entries(&c.dofs)),
+                _ => entries.extend(hessian_pairs(c).into_iter().map(|(r, k)| (c.dofs[r], c.dofs[k]))),
             }
         }
         for l in &p.loads {
@@ -361,7 +375,7 @@ impl System {
                     }
                 }
                 if let Some(h) = hessian {
-                    for (k, &idx) in maps.hessian.iter().enumerate() {
+                    for &(k, idx) in &maps.hessian {
                         values[idx] += c.stiffness * h[(k / n, k % n)];
                     }
                 }

@@ -201,8 +201,14 @@ impl PartsBuilder<'_> {
         }
     }
 
-    /// The marker at the point (element, ξ) of beam `beam`; its direction is the beam's tangent.
+    /// The marker at the point (element, ξ) of beam `beam`; its direction is the beam's tangent. A
+    /// ξ within 1e-12 of a node (an arc length summed from a curve's pieces) is the node.
     fn beam_marker(&self, item: &str, parameter: &str, beam: usize, (el, xi): (usize, f64)) -> Result<Marker> {
+        let xi = match xi {
+            x if x < 1e-12 => 0.0,
+            x if x > 1.0 - 1e-12 => 1.0,
+            x => x,
+        };
         let b = &self.beams[beam];
         let shape = HermiteShape::at(xi, b.geometry.element_length(el));
         let d0 = shape.slope(&b.element_coordinates(el, &self.q0));

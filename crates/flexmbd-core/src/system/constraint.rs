@@ -195,6 +195,33 @@ impl ConstraintKind {
         }
     }
 
+    /// The local (row, column) pairs where the Hessian Σ λ_i ∂²Φ_i/∂q² can be nonzero, None where
+    /// it may fill the whole block: for a revolute or fixed joint the second derivatives of its
+    /// bodies' lever arms and directions, and the fixed joint's d_a × R(β)d_b, bilinear in the two
+    /// directions. Kept out of the pattern, the rest keeps a corner weld's two nodes (whose positions
+    /// and directions are linear) in a narrow band.
+    pub fn hessian_entries(&self) -> Option<Vec<(usize, usize)>> {
+        let (a, b, fixed) = match self {
+            ConstraintKind::Revolute { a, b } => (a, b, false),
+            ConstraintKind::Fixed { a, b, .. } => (a, b, true),
+            _ => return None,
+        };
+        let na = a.dofs().len();
+        let mut out: Vec<(usize, usize)> = [a.curved_dof(), b.curved_dof().map(|d| na + d)]
+            .into_iter()
+            .flatten()
+            .map(|d| (d, d))
+            .collect();
+        if fixed {
+            for i in a.direction_dofs() {
+                for j in b.direction_dofs().into_iter().map(|j| na + j) {
+                    out.extend([(i, j), (j, i)]);
+                }
+            }
+        }
+        Some(out)
+    }
+
     /// Whether the constraint dissipates energy (a sliding joint with friction).
     pub fn dissipates(&self) -> bool {
         matches!(self, ConstraintKind::Sliding(j) if j.friction.is_some())

@@ -147,6 +147,27 @@ impl Marker {
         }
     }
 
+    /// The local coordinates the direction depends on (a rigid body's θ; on a beam those with a
+    /// nonzero weight of S_x at ξ: at a node only its slope).
+    pub fn direction_dofs(&self) -> Vec<usize> {
+        match self {
+            Marker::Ground { .. } => Vec::new(),
+            Marker::Rigid { .. } => vec![2],
+            Marker::Beam { xi, shape, .. } => active_weights(&shape.sx, *xi)
+                .iter()
+                .enumerate()
+                .filter(|(_, w)| **w != 0.0)
+                .flat_map(|(i, _)| [2 * i, 2 * i + 1])
+                .collect(),
+        }
+    }
+
+    /// The local coordinate with a second derivative of the position or the direction (a rigid
+    /// body's θ; none on a beam, where both are linear in the coordinates).
+    pub fn curved_dof(&self) -> Option<usize> {
+        matches!(self, Marker::Rigid { .. }).then_some(2)
+    }
+
     /// Angle of the direction with its gradient for the coordinates q.
     pub fn angle(&self, q: &[f64]) -> MarkerAngle {
         let mut gradient = MarkerGradient::zeros();

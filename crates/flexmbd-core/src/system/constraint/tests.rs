@@ -95,6 +95,12 @@ fn jacobian_and_hessian_match_central_differences() {
         let (mut phi, mut jac) = (vec![0.0; 3], ConstraintJacobian::zeros());
         kind.evaluate(&q, 0.3, &mut phi, &mut jac);
         let hess = kind.hessian(&q, &lambda[..m]);
+        // the Hessian vanishes outside the entries the pattern holds for it
+        if let Some(entries) = kind.hessian_entries() {
+            for (r, c) in (0..dofs.len()).flat_map(|r| (0..dofs.len()).map(move |c| (r, c))) {
+                assert!(entries.contains(&(r, c)) || hess[(r, c)] == 0.0, "{kind:?} ({r},{c})");
+            }
+        }
         for (j, &dof) in dofs.iter().enumerate() {
             let (mut qp, mut qm) = (q.clone(), q.clone());
             qp[dof] += h;
