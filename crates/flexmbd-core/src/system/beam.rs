@@ -100,8 +100,11 @@ fn refine_nearest(p: Vec2, e: &Vec8, l: f64, mut xi: f64) -> f64 {
         let (d, rx, rxx) = (shape.position(e) - p, shape.slope(e), shape.second_derivative(e));
         let curvature = rx.norm_squared() + d.dot(&rxx);
         let step = d.dot(&rx) / curvature.max(0.5 * rx.norm_squared()) / l;
-        xi = (xi - step).clamp(0.0, 1.0);
-        if step.abs() < 1e-14 {
+        let next = (xi - step).clamp(0.0, 1.0);
+        // converged, or held at an end of the element
+        let moved = (next - xi).abs();
+        xi = next;
+        if moved < 1e-14 {
             break;
         }
     }

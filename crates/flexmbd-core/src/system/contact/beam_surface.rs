@@ -14,7 +14,7 @@
 //! about r_o would turn it by p/|r − r_o| per metre, a term that sliding cancels). What the matrix
 //! leaves out, the terms of ∂ξ_o/∂q, is of the order δ/l and δκ_o of the normal stiffness k.
 
-use super::penetration::{penetrated_intervals, SAMPLES};
+use super::penetration::{penetrated_intervals, BoundingBox, SAMPLES};
 use super::point::shape_matrix;
 use super::{Body, Contact, ObstacleState, Shape, GAUSS_POINTS};
 use crate::element::hermite::HermiteShape;
@@ -25,8 +25,8 @@ use nalgebra::SMatrix;
 /// A block over the two elements' 16 coordinates: the contact beam's, then the obstacle beam's.
 pub type Block16 = SMatrix<f64, 16, 16>;
 
-/// An element at one state: its index in its beam, coordinates, velocities, length [m] and the arc
-/// length of its first node [m].
+/// An element at one state: its index in its beam, coordinates, velocities, length [m], the arc
+/// length of its first node [m] and the box of its centre line.
 #[derive(Clone, Debug)]
 pub struct ElementState {
     /// Index in its beam.
@@ -39,9 +39,23 @@ pub struct ElementState {
     pub length: f64,
     /// Arc length of ξ = 0 [m].
     pub start: f64,
+    bounds: BoundingBox,
 }
 
 impl ElementState {
+    /// The element `index` with coordinates e, velocities ė, length l [m], starting at arc length
+    /// `start` [m].
+    pub fn new(index: usize, e: Vec8, edot: Vec8, length: f64, start: f64) -> Self {
+        ElementState {
+            index,
+            bounds: BoundingBox::of_element(&e, length),
+            e,
+            edot,
+            length,
+            start,
+        }
+    }
+
     /// Arc length of the point ξ [m].
     pub fn arc_length(&self, xi: f64) -> f64 {
         self.start + xi * self.length
@@ -109,7 +123,14 @@ impl Contact {
     /// (`exclusion`), of the part of the beam beyond s + exclusion: each pair of points once.
     fn nearest(&self, r: Vec2, s: f64, others: &[ElementState], exclusion: Option<f64>) -> Option<Nearest> {
         let mut best: Option<Nearest> = None;
-        for (k, o) in others.iter().enumerate() {
+        // nearest box first: an element whose box lies farther than the best point cannot hold a nearer one
+        let mut order: Vec<(f64, usize)> = others.iter().map(|o| o.bounds.distance_to(r)).zip(0..).collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (bound, k) in order {
+            if best.is_some_and(|b| bound >= b.distance) {
+                break;
+            }
+            let o = &others[k];
             let xi = nearest_on_element(r, &o.e, o.length);
             if exclusion.is_some_and(|x| o.arc_length(xi) - s < x) {
                 continue;

@@ -41,6 +41,11 @@ impl BoundingBox {
         gap.norm()
     }
 
+    /// The distance from the point p to this box (0 inside) [m].
+    pub fn distance_to(&self, p: Vec2) -> f64 {
+        (p - p.sup(&self.min).inf(&self.max)).norm()
+    }
+
     /// The box around this and `other`.
     pub fn union(&self, other: &Self) -> Self {
         BoundingBox {
@@ -86,7 +91,8 @@ pub(super) fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64)
 }
 
 /// (ξ, δ) at the samples and at the maxima of δ between them, in order, of δ(ξ) given with dδ/dξ
-/// by `at`: δ is monotone between them.
+/// by `at`, the maxima only between samples that both lie clear: between breaks δ changes sign at
+/// most once.
 fn breaks(at: &impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
     let mut breaks: Vec<(f64, f64)> = Vec::with_capacity(2 * SAMPLES + 1);
     let mut previous = (0.0, at(0.0));
@@ -94,8 +100,10 @@ fn breaks(at: &impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
     for k in 1..=SAMPLES {
         let xi = k as f64 / SAMPLES as f64;
         let here = (xi, at(xi));
-        if previous.1 .1 > 0.0 && here.1 .1 < 0.0 {
-            // a maximum of δ between the samples, where dδ/dξ changes sign
+        if previous.1 .1 > 0.0 && here.1 .1 < 0.0 && previous.1 .0 <= 0.0 && here.1 .0 <= 0.0 {
+            // a maximum of δ between samples that both lie clear, where dδ/dξ changes sign: a
+            // penetration between them (where either penetrates, the sign change brackets the
+            // one root without it)
             let m = bracketed_root(|x| at(x).1, (previous.0, previous.1 .1), (xi, here.1 .1));
             breaks.push((m, at(m).0));
         }
@@ -108,7 +116,7 @@ fn breaks(at: &impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
 /// The intervals of ξ ∈ [0, 1] where δ(ξ) > 0, δ and dδ/dξ given by `at` (continuous in ξ).
 pub(super) fn penetrated_intervals(at: impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
     let breaks = breaks(&at);
-    // δ is monotone between breaks: one root where it changes sign
+    // δ changes sign at most once between breaks: one root where it does
     let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);
     let mut out = Vec::new();
     let mut start = (breaks[0].1 > 0.0).then_some(0.0);

@@ -161,12 +161,14 @@ fn the_penetrated_interval_ends_where_the_penetration_vanishes() {
 /// The element of [`element`] pressing on a straight element of another beam beneath it, both
 /// moving: Q over the two elements' coordinates.
 fn pair_forces(c: &Contact, q: &[f64], v: &[f64]) -> (Vec<f64>, Option<beam_surface::PairContact>) {
-    let state = |k: usize, length: f64| beam_surface::ElementState {
-        index: k,
-        e: Vec8::from_fn(|i, _| q[8 * k + i]),
-        edot: Vec8::from_fn(|i, _| v[8 * k + i]),
-        length,
-        start: 0.0,
+    let state = |k: usize, length: f64| {
+        beam_surface::ElementState::new(
+            k,
+            Vec8::from_fn(|i, _| q[8 * k + i]),
+            Vec8::from_fn(|i, _| v[8 * k + i]),
+            length,
+            0.0,
+        )
     };
     let pairs = c.pair_contacts(&state(0, 0.5), &[state(1, 0.7)], true);
     assert!(pairs.len() <= 1);

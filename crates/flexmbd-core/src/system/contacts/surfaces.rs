@@ -4,20 +4,20 @@
 
 use super::super::contact::beam_surface::{ElementState, PairContact};
 use super::super::contact::Contact;
-use super::{BeamBoxes, BLOCK};
+use super::{BeamBoxes, BoundingBox, BLOCK};
 use crate::system::System;
 
 impl System {
     /// Element `element` of beam `beam` at (q, q̇).
     fn element_state(&self, beam: usize, element: usize, q: &[f64], v: &[f64]) -> ElementState {
         let b = &self.beams[beam];
-        ElementState {
-            index: element,
-            e: b.element_coordinates(element, q),
-            edot: b.element_coordinates(element, v),
-            length: b.elements[element].length,
-            start: b.geometry.arc_length(element, 0.0),
-        }
+        ElementState::new(
+            element,
+            b.element_coordinates(element, q),
+            b.element_coordinates(element, v),
+            b.elements[element].length,
+            b.geometry.arc_length(element, 0.0),
+        )
     }
 
     /// Whether, in self-contact, the second element of `pair` lies wholly before the part of the
@@ -36,28 +36,25 @@ impl System {
             boxes[c.beam].as_ref().expect("the boxes of a beam with contacts"),
             boxes[other].as_ref().expect("the boxes of a beam with contacts"),
         );
-        let mut out: Vec<(usize, Vec<usize>)> = Vec::new();
-        for (ba, box_a) in own.blocks.iter().enumerate() {
-            for (bb, box_b) in theirs.blocks.iter().enumerate() {
-                if box_a.distance(box_b) >= reach {
-                    continue;
-                }
-                for i in ba * BLOCK..((ba + 1) * BLOCK).min(own.elements.len()) {
-                    let near = (bb * BLOCK..((bb + 1) * BLOCK).min(theirs.elements.len())).filter(|&j| {
+        let mut near: Vec<Vec<usize>> = vec![Vec::new(); own.elements.len()];
+        for (ba, bb) in block_pairs(&own.blocks, &theirs.blocks, reach) {
+            for (i, list) in near
+                .iter_mut()
+                .enumerate()
+                .take(((ba + 1) * BLOCK).min(own.elements.len()))
+                .skip(ba * BLOCK)
+            {
+                list.extend(
+                    (bb * BLOCK..((bb + 1) * BLOCK).min(theirs.elements.len())).filter(|&j| {
                         own.elements[i].distance(&theirs.elements[j]) < reach && !self.excluded(c, (i, j))
-                    });
-                    let near: Vec<usize> = near.collect();
-                    if near.is_empty() {
-                        continue;
-                    }
-                    match out.iter_mut().find(|(e, _)| *e == i) {
-                        Some((_, list)) => list.extend(near),
-                        None => out.push((i, near)),
-                    }
-                }
+                    }),
+                );
             }
         }
-        out
+        near.into_iter()
+            .enumerate()
+            .filter(|(_, list)| !list.is_empty())
+            .collect()
     }
 
     /// The reach h + h_o [m] of a contact with a beam's surface.
@@ -161,5 +158,80 @@ impl System {
             alpha = alpha.min(c.pair_step_length([&own[0], &own[1]], [&others[0], &others[1]], depth));
         }
         alpha
+    }
+}
+
+/// The pairs (own block, their block) whose boxes come within `reach` [m] of each other: their
+/// blocks sorted along the axis (x or y) over which their centres spread most, each of ours
+/// compared only with those whose extent along it can reach it (sweep and prune), so that two
+/// beams along each other cost a few box tests per block.
+fn block_pairs(own: &[BoundingBox], theirs: &[BoundingBox], reach: f64) -> Vec<(usize, usize)> {
+    let spread = |axis: usize| {
+        let centres = theirs.iter().map(|b| 0.5 * (b.min[axis] + b.max[axis]));
+        centres.clone().fold(f64::NEG_INFINITY, f64::max) - centres.fold(f64::INFINITY, f64::min)
+    };
+    let axis = if spread(1) > spread(0) { 1 } else { 0 };
+    let mut sorted: Vec<usize> = (0..theirs.len()).collect();
+    sorted.sort_by(|&a, &b| theirs[a].min[axis].total_cmp(&theirs[b].min[axis]));
+    let widest = theirs.iter().map(|b| b.max[axis] - b.min[axis]).fold(0.0, f64::max);
+    let mut out = Vec::new();
+    for (ba, box_a) in own.iter().enumerate() {
+        let from = sorted.partition_point(|&k| theirs[k].min[axis] < box_a.min[axis] - reach - widest);
+        for &bb in &sorted[from..] {
+            if theirs[bb].min[axis] > box_a.max[axis] + reach {
+                break;
+            }
+            if box_a.distance(&theirs[bb]) < reach {
+                out.push((ba, bb));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vec2;
+
+    /// Boxes along a spiral (its turns pass near each other) and along a line across it.
+    fn boxes(turns: f64, n: usize, size: f64) -> Vec<BoundingBox> {
+        (0..n)
+            .map(|k| {
+                let t = turns * std::f64::consts::TAU * k as f64 / n as f64;
+                let c = Vec2::new(t.cos(), t.sin()) * (1.0 + 0.1 * t);
+                BoundingBox {
+                    min: c - Vec2::repeat(size),
+                    max: c + Vec2::repeat(size),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn sweep_and_prune_finds_the_pairs_that_all_pairs_find() {
+        let spiral = boxes(3.0, 200, 0.04);
+        let line: Vec<BoundingBox> = (0..50)
+            .map(|k| {
+                let c = Vec2::new(-2.0 + 0.08 * k as f64, 0.3);
+                BoundingBox {
+                    min: c - Vec2::new(0.05, 0.01),
+                    max: c + Vec2::new(0.05, 0.01),
+                }
+            })
+            .collect();
+        for (own, theirs) in [(&spiral, &spiral), (&line, &spiral), (&spiral, &line)] {
+            for reach in [0.0, 0.02, 0.3] {
+                let mut all: Vec<(usize, usize)> = (0..own.len())
+                    .flat_map(|a| (0..theirs.len()).map(move |b| (a, b)))
+                    .filter(|&(a, b)| own[a].distance(&theirs[b]) < reach)
+                    .collect();
+                let mut pruned = block_pairs(own, theirs, reach);
+                all.sort_unstable();
+                pruned.sort_unstable();
+                assert!(!all.is_empty() || reach == 0.0);
+                assert_eq!(pruned, all, "reach {reach}");
+            }
+        }
     }
 }
