@@ -93,14 +93,15 @@ pub struct PairContact {
     pub dissipation: f64,
 }
 
-/// The obstacle beam's nearest point: which of the elements, its ξ, its centre-line point [m] and
-/// the distance to it [m].
+/// The obstacle beam's nearest point: which of the elements, its ξ, its centre-line point [m],
+/// the distance to it [m] and, once known, the unit normal n from it to the point.
 #[derive(Clone, Copy, Debug)]
 struct Nearest {
     element: usize,
     xi: f64,
     point: Vec2,
     distance: f64,
+    normal: Vec2,
 }
 
 impl Contact {
@@ -143,6 +144,7 @@ impl Contact {
                     xi,
                     point,
                     distance,
+                    normal: Vec2::zeros(),
                 });
             }
         }
@@ -165,7 +167,7 @@ impl Contact {
             Some(n) if n.distance > 0.0 => {
                 let normal = (r - n.point) / n.distance;
                 let rate = -normal.dot(&shape.slope(&element.e)) * element.length;
-                ((reach - n.distance, rate), Some(n))
+                ((reach - n.distance, rate), Some(Nearest { normal, ..n }))
             }
             _ => ((-reach, 0.0), None),
         }
@@ -188,11 +190,9 @@ impl Contact {
                 let other = &others[n.element];
                 let shape = HermiteShape::at(n.xi, other.length);
                 let (slope, slope_rate) = (shape.slope(&other.e), shape.slope(&other.edot));
-                let r = HermiteShape::at(xi, l).position(&element.e);
-                let normal = (r - n.point) / n.distance;
                 let o = ObstacleState {
-                    point: n.point + normal * offset,
-                    shape: Shape::Line(normal),
+                    point: n.point + n.normal * offset,
+                    shape: Shape::Line(n.normal),
                     body: Some(Body {
                         position: n.point,
                         velocity: shape.position(&other.edot),
