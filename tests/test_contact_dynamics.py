@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import itertools
 import math
+from pathlib import Path
 
 import flexmbd as fm
 import numpy as np
 import pytest
 from conftest import report
+from flexmbd.io.model_file import load_model_file
 
 STEEL = fm.Material(youngs_modulus=2.1e11, density=7850.0)
 
@@ -436,3 +438,19 @@ def test_a_roller_driven_across_the_elements_presses_smoothly(mu: float) -> None
     # the roller slides forward (+x): the friction on the strip drags it along, +x = e_z × n for n pointing down
     np.testing.assert_allclose(friction, mu * normal[rolling], rtol=1e-5, atol=0.0)
     assert stats["rejected_steps"] == 0 and stats["newton_iterations"] < 2.2 * stats["steps"]
+
+
+# --- under-resolved impacts ---------------------------------------------------------------------------------------
+def test_under_resolved_impacts_end_alike_with_every_linear_solver() -> None:
+    """The all-items model at dt = 5e-4 s, where its strip's impacts on the stop (k = 1e8 N/m²) are under-resolved
+    and a fifth of the steps are halved: Newton iterates that grow with a matrix formed at the previous iterate are
+    rejected at once, before they reach a NaN residual (which a band LU's round-off once led to). Every linear
+    solver ends the run, and the arm's tip ends at the same place to 1e-9 m."""
+    model = load_model_file(Path(__file__).parent / "model_files" / "all_items.toml").build()
+    ends = []
+    for solver in ("auto", "sparse", "banded", "dense"):
+        with pytest.warns(fm.QualityWarning, match="rejected steps"):
+            run = model.simulate(0.1, fm.SolverOptions(dt=5e-4, output_interval=5e-3, linear_solver=solver))
+        assert run.t[-1] == pytest.approx(0.1)
+        ends.append((run.sensors["tip_x"][-1], run.sensors["tip_y"][-1]))
+    assert np.ptp(np.array(ends), axis=0).max() < 1e-9

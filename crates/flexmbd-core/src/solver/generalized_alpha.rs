@@ -408,8 +408,10 @@ impl<'a> Integrator<'a> {
             }
             if rate >= 1.0 && error > 1.0 && fresh && modified && !previous_error.is_infinite() {
                 // diverging with a matrix of this step: fail fast, unless contacts, whose piecewise force
-                // may first overshoot, want the matrix of this iterate
-                if sys.contacts.is_empty() {
+                // may first overshoot, want the matrix of this iterate; diverging from a matrix formed at
+                // the previous iterate fails too (iterating on would carry the iterates off to where the
+                // residual is NaN)
+                if sys.contacts.is_empty() || formed_at == Some(iteration - 1) {
                     self.failure = NewtonFailure::Diverged { error, rate };
                     return false;
                 }
