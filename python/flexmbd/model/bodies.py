@@ -59,6 +59,7 @@ class Bodies(Declarations):
         prestrain: float = 0.0,
         natural_length: float | None = None,
         reference_shape: Literal["start", "straight"] | Sequence[PathItem] = "start",
+        point_masses: Sequence[tuple[float, float]] = (),
     ) -> Beam:
         """Adds a beam along the path ``points`` — points (x, y) [m], :func:`~flexmbd.arc` and :func:`~flexmbd.smooth`
         curves, joined by straight lines — meshed into ``elements`` ANCF elements in all (distributed over the
@@ -85,7 +86,10 @@ class Bodies(Declarations):
 
         Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
         belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:
-        ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag."""
+        ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag.
+
+        ``point_masses``: (s, m) pairs, a mass m [kg] lumped at arc length s [m] (a clamp, a fitting, a dropper's
+        end): it moves with the centre line, has its weight, and the section forces jump by m(g − r̈) there."""
         try:
             initial = beam_velocity(velocity, angular_velocity, about, node_velocities)
         except ValueError as e:
@@ -108,6 +112,7 @@ class Bodies(Declarations):
                 "prestrain": plain(prestrain),
                 "natural_length": plain(natural_length),
                 "reference_shape": plain(reference_shape),
+                "point_masses": [{"arc_length": plain(s), "mass": plain(m)} for s, m in point_masses],
             },
         )
         return self.beams[name]

@@ -69,6 +69,23 @@ pub struct BeamSpec {
     /// the first output on.
     #[serde(default)]
     pub reference_shape: ReferenceShape,
+    /// Masses lumped at points of the centre line: clamps, fittings, the ends of droppers. Each adds
+    /// m SᵀS to its element's mass matrix and its weight m g, and the section forces jump by its
+    /// inertia and weight there.
+    #[serde(default)]
+    pub point_masses: Vec<PointMass>,
+}
+
+/// A mass lumped at a point of a beam's centre line.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PointMass {
+    /// Arc length s of the point along the beam's path [m].
+    #[schemars(extend("unit" = "m"))]
+    pub arc_length: f64,
+    /// Mass m [kg].
+    #[schemars(extend("unit" = "kg"))]
+    pub mass: f64,
 }
 
 /// How many elements a beam is meshed with.

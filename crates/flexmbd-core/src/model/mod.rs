@@ -17,7 +17,7 @@ mod section;
 mod sensor;
 mod spring;
 
-pub use beam::{BeamSpec, BeamVelocity, Elements, NamedShape, ReferenceShape};
+pub use beam::{BeamSpec, BeamVelocity, Elements, NamedShape, PointMass, ReferenceShape};
 pub use body::RigidBodySpec;
 pub use contact::{ContactSpec, ObstacleSpec};
 pub use joint::{Friction, JointSpec};

@@ -144,7 +144,13 @@ impl System {
         let element_mass: Vec<Vec<Mat8>> = p
             .beams
             .iter()
-            .map(|b| b.elements.iter().map(|e| e.mass_matrix()).collect())
+            .map(|b| {
+                let mut masses: Vec<Mat8> = b.elements.iter().map(|e| e.mass_matrix()).collect();
+                for p in &b.point_masses {
+                    masses[p.element] += p.mass_matrix();
+                }
+                masses
+            })
             .collect();
         let mut mass_values = vec![0.0; pattern.nnz()];
         for (bi, beam) in p.beams.iter().enumerate() {
@@ -174,6 +180,14 @@ impl System {
                 let q = el.distributed_load(p.gravity * el.properties.mass_per_length);
                 for i in 0..8 {
                     gravity_force[dofs[i]] += q[i];
+                }
+            }
+        }
+        for beam in &p.beams {
+            for m in &beam.point_masses {
+                let q = m.generalized(p.gravity * m.mass);
+                for (&d, f) in beam.element_dofs[m.element].iter().zip(q.iter()) {
+                    gravity_force[d] += f;
                 }
             }
         }

@@ -4,7 +4,7 @@
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
-use crate::math::{Vec2, Vec8};
+use crate::math::{Mat8, Vec2, Vec8};
 use crate::model::SectionSpec;
 
 /// A beam of the assembled system. Node j of the beam (see [`BeamGeometry`]) has the coordinates
@@ -25,6 +25,46 @@ pub struct Beam {
     pub youngs_modulus: f64,
     /// The cross-section (area A [m²], second moment I [m⁴], outer fibres [m]).
     pub section: SectionSpec,
+    /// Masses lumped on the centre line.
+    pub point_masses: Vec<LumpedMass>,
+}
+
+/// A mass m [kg] lumped at ξ of an element (at a node: of the element that starts there, the
+/// beam's last node apart).
+#[derive(Clone, Debug)]
+pub struct LumpedMass {
+    /// The element.
+    pub element: usize,
+    /// Local coordinate ξ ∈ [0, 1].
+    pub xi: f64,
+    /// Shape functions at ξ.
+    pub shape: HermiteShape,
+    /// Mass m [kg].
+    pub mass: f64,
+}
+
+impl LumpedMass {
+    /// m SᵀS, its part of the element's mass matrix (S the 2×8 matrix of the shape functions).
+    pub fn mass_matrix(&self) -> Mat8 {
+        let s = &self.shape.s;
+        Mat8::from_fn(|i, j| {
+            if i % 2 == j % 2 {
+                self.mass * s[i / 2] * s[j / 2]
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Sᵀ f: the generalized force of a force f [N] at the mass's point.
+    pub fn generalized(&self, f: Vec2) -> Vec8 {
+        Vec8::from_fn(|i, _| self.shape.s[i / 2] * f[i % 2])
+    }
+
+    /// S e: the point's acceleration [m/s²] for the element's accelerations e.
+    pub fn acceleration(&self, a: &Vec8) -> Vec2 {
+        self.shape.position(a)
+    }
 }
 
 impl Beam {

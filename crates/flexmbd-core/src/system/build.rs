@@ -9,6 +9,7 @@ mod sensors;
 #[cfg(test)]
 mod tests;
 
+use super::beam::LumpedMass;
 use super::checks::{finite, names, non_negative, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
@@ -109,6 +110,23 @@ impl PartsBuilder<'_> {
                 .starting_from(&start)
             })
             .collect();
+        let mut point_masses = Vec::with_capacity(b.point_masses.len());
+        for (k, p) in b.point_masses.iter().enumerate() {
+            let parameter = format!("point_masses[{k}]");
+            let mass = positive(item, &format!("{parameter}.mass"), p.mass)?;
+            let (element, xi) = match geometry.locate_for(item, &format!("{parameter}.arc_length"), p.arc_length)? {
+                (el, xi) if xi > 1.0 - 1e-12 && el + 1 < geometry.elements() => (el + 1, 0.0),
+                (el, xi) if xi > 1.0 - 1e-12 => (el, 1.0),
+                (el, xi) if xi < 1e-12 => (el, 0.0),
+                point => point,
+            };
+            point_masses.push(LumpedMass {
+                element,
+                xi,
+                shape: HermiteShape::at(xi, geometry.element_length(element)),
+                mass,
+            });
+        }
         self.beams.push(Beam {
             name: b.name.clone(),
             geometry,
@@ -117,6 +135,7 @@ impl PartsBuilder<'_> {
             first_dof,
             youngs_modulus: e,
             section,
+            point_masses,
         });
         Ok(())
     }

@@ -223,7 +223,16 @@ impl System {
         let rho_a = el.properties.mass_per_length;
         let f = self.gravity * rho_a + self.distributed_load(beam, s.t);
         let mut nodal = self.element_mass[beam][element] * a + forces.force - el.distributed_load(f);
-        let inside = self.interior_forces(beam, element, s);
+        let mut inside = self.interior_forces(beam, element, s);
+        // a point mass belongs to the part of the element beyond it: its weight and inertia act
+        // there as a force m (g − r̈), and its part of the element's mass matrix is taken out
+        for m in b.point_masses.iter().filter(|m| m.element == element) {
+            nodal -= m.mass_matrix() * a;
+            inside.push(InteriorForce {
+                xi: m.xi,
+                force: m.generalized((self.gravity - m.acceleration(&a)) * m.mass),
+            });
+        }
         for m in &inside {
             nodal -= m.force;
         }
