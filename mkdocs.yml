@@ -53,6 +53,7 @@ nav:
       - Model files and the command: model_files.md
       - Report: report.md
       - Parameter studies: studies.md
+      - Overhead contact lines: catenary.md
   - Examples: gallery.md
   - Theory:
       - Engine: engine.md

@@ -25,6 +25,7 @@ from flexmbd.errors import (
     UnfinishedRunWarning,
 )
 from flexmbd.io.results_file import read_results
+from flexmbd.model.catenary import Droppers, Support, Wire
 from flexmbd.model.contact import BeamSurface, Circle, Friction, Line
 from flexmbd.model.handles import Beam, Contact, Joint, Load, RigidBody, Sensor, Spring
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground
@@ -55,6 +56,7 @@ __all__ = [
     "Circle",
     "Constant",
     "Contact",
+    "Droppers",
     "Expression",
     "FatigueInputError",
     "FlexmbdError",
@@ -92,9 +94,11 @@ __all__ = [
     "Spring",
     "StaticOptions",
     "StaticResult",
+    "Support",
     "Tabulated",
     "UnfinishedRunWarning",
     "UserFunction",
+    "Wire",
     "__version__",
     "arc",
     "circular_section",

@@ -5,6 +5,7 @@
 // Index loops over element and constraint coordinates mirror the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod catenary;
 pub mod element;
 pub mod error;
 pub mod geometry;

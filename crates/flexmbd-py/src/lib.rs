@@ -47,6 +47,18 @@ fn model_schema(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     Ok(pythonize::pythonize(py, &flexmbd_core::model::model_schema())?)
 }
 
+/// The items (a model description's collections, SI units) of the catenary `catenary` (its
+/// description as a dict) without its shape finding: straight wires, no preloads.
+#[pyfunction]
+fn expand_catenary<'py>(py: Python<'py>, catenary: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    guarded("expand_catenary", || {
+        let spec: flexmbd_core::model::CatenarySpec = pythonize::depythonize(catenary)
+            .map_err(|e| errors::model_error(format!("not a catenary's description: {e}")))?;
+        let items = flexmbd_core::catenary::expand(&spec).map_err(|e| errors::from_core(&e))?;
+        Ok(pythonize::pythonize(py, &items)?)
+    })
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::CompiledSystem>()?;
@@ -55,6 +67,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(results::energy_balance, m)?)?;
     m.add_function(wrap_pyfunction!(options::option_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(model_schema, m)?)?;
+    m.add_function(wrap_pyfunction!(expand_catenary, m)?)?;
     m.add_function(wrap_pyfunction!(options::check_options, m)?)?;
     fatigue::register(m)?;
     m.add("DENSE_LIMIT", flexmbd_core::linalg::DENSE_LIMIT)?;

@@ -73,6 +73,14 @@ impl CompiledSystem {
         self.system.ncon
     }
 
+    /// What each catenary's shape finding found: its name, droppers (name, x, contact_height,
+    /// rest_length, length [m], force [N]), supports (x [m], steady_arm_force, messenger_force
+    /// [N]) and height_error [m].
+    #[getter]
+    fn catenaries<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(pythonize::pythonize(py, &self.system.catenaries)?)
+    }
+
     /// Stored entries of the iteration matrix.
     #[getter]
     fn nnz(&self) -> usize {

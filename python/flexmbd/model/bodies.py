@@ -60,6 +60,7 @@ class Bodies(Declarations):
         natural_length: float | None = None,
         reference_shape: Literal["start", "straight"] | Sequence[PathItem] = "start",
         point_masses: Sequence[tuple[float, float]] = (),
+        node_coordinates: ArrayLike | None = None,
     ) -> Beam:
         """Adds a beam along the path ``points`` — points (x, y) [m], :func:`~flexmbd.arc` and :func:`~flexmbd.smooth`
         curves, joined by straight lines — meshed into ``elements`` ANCF elements in all (distributed over the
@@ -89,7 +90,11 @@ class Bodies(Declarations):
         ε_p = L/L₀ − 1 (``axial_strain="green"``: ½((L/L₀)² − 1)). A static solve then gives the sag.
 
         ``point_masses``: (s, m) pairs, a mass m [kg] lumped at arc length s [m] (a clamp, a fitting, a dropper's
-        end): it moves with the centre line, has its weight, and the section forces jump by m(g − r̈) there."""
+        end): it moves with the centre line, has its weight, and the section forces jump by m(g − r̈) there.
+
+        ``node_coordinates``: one row (x, y, ∂x/∂s, ∂y/∂s) [m, m, –, –] per node of the mesh, the coordinates the beam
+        starts at (default: the path's nodes), e.g. an equilibrium found before; the path still gives the stress-free
+        shape and the arc lengths."""
         try:
             initial = beam_velocity(velocity, angular_velocity, about, node_velocities)
         except ValueError as e:
@@ -113,6 +118,7 @@ class Bodies(Declarations):
                 "natural_length": plain(natural_length),
                 "reference_shape": plain(reference_shape),
                 "point_masses": [{"arc_length": plain(s), "mass": plain(m)} for s, m in point_masses],
+                "node_coordinates": None if node_coordinates is None else plain(np.asarray(node_coordinates)),
             },
         )
         return self.beams[name]

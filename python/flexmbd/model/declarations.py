@@ -18,7 +18,7 @@ from flexmbd.model.handles import Beam, beam_handle
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
 from flexmbd.model.time_functions import Constant, TimeFunction, UserFunction, _TimeFunction
 
-COLLECTIONS = ("beams", "rigid_bodies", "joints", "loads", "springs", "contacts", "sensors")
+COLLECTIONS = ("catenaries", "beams", "rigid_bodies", "joints", "loads", "springs", "contacts", "sensors")
 """The collections of the core's model description, in the order the core builds them."""
 
 
@@ -121,6 +121,9 @@ class Declarations:
         self._system = None
         if collection == "beams":
             self.beams[item["name"]] = beam_handle(item)
+        if collection == "catenaries":
+            for beam in _core.expand_catenary(item)["beams"]:
+                self.beams[beam["name"]] = beam_handle(beam)
         return item
 
     def add_described(self, collection: str, item: dict[str, Any]) -> None:

@@ -21,6 +21,7 @@ from flexmbd import _core
 from flexmbd.errors import ModelError, OptionsError, QualityWarning, ResultsWriteError
 from flexmbd.io.results_writer import ResultsWriter
 from flexmbd.model.bodies import Bodies
+from flexmbd.model.catenary import Catenaries
 from flexmbd.model.connections import Connections
 from flexmbd.model.declarations import numbered
 from flexmbd.model.encoding import named, replayed, unnamed
@@ -31,7 +32,7 @@ from flexmbd.post.results import ModalResult, SimulationResult, StaticResult, ra
 from flexmbd.progress import ProgressBars
 
 
-class Model(Bodies, Connections, Sensors):
+class Model(Catenaries, Bodies, Connections, Sensors):
     """A planar flexible multibody model (x–y plane); ``gravity`` [m/s²], None for the core's standard gravity
     (0, −9.81).
 

@@ -69,6 +69,13 @@ pub struct BeamSpec {
     /// the first output on.
     #[serde(default)]
     pub reference_shape: ReferenceShape,
+    /// The coordinates [x, y, ∂x/∂s, ∂y/∂s] [m, m, 1, 1] each node starts at, one row per node in
+    /// the order of the mesh (None: the path's nodes): a part that starts deformed, as in an
+    /// equilibrium found before. The path still gives the stress-free shape (with `reference_shape`
+    /// and the pre-strain) and the arc lengths.
+    #[serde(default)]
+    #[schemars(extend("unit" = "m"))]
+    pub node_coordinates: Option<Vec<[f64; 4]>>,
     /// Masses lumped at points of the centre line: clamps, fittings, the ends of droppers. Each adds
     /// m SᵀS to its element's mass matrix and its weight m g, and the section forces jump by its
     /// inertia and weight there.

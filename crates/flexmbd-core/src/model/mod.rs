@@ -8,6 +8,7 @@
 
 mod beam;
 mod body;
+mod catenary;
 mod contact;
 mod joint;
 mod load;
@@ -19,6 +20,7 @@ mod spring;
 
 pub use beam::{BeamSpec, BeamVelocity, Elements, NamedShape, PointMass, ReferenceShape};
 pub use body::RigidBodySpec;
+pub use catenary::{CatenarySpec, DropperSpec, SupportSpec, WireSpec};
 pub use contact::{ContactSpec, ObstacleSpec};
 pub use joint::{Friction, JointSpec};
 pub use load::LoadSpec;
@@ -40,6 +42,10 @@ pub struct ModelSpec {
     #[serde(default = "default_gravity")]
     #[schemars(extend("unit" = "m/s²"))]
     pub gravity: [f64; 2],
+    /// Overhead contact lines, each expanded into beams, springs, loads and joints named after it
+    /// (its items come first in their collections), its droppers' lengths found by statics.
+    #[serde(default)]
+    pub catenaries: Vec<CatenarySpec>,
     /// Flexible beams.
     #[serde(default)]
     pub beams: Vec<BeamSpec>,

@@ -208,6 +208,7 @@ impl System {
             gravity: p.gravity,
             q0: p.q0,
             v0: p.v0,
+            catenaries: Vec::new(),
             gravity_force,
             element_mass,
             pattern,

@@ -83,9 +83,7 @@ impl PartsBuilder<'_> {
         };
         let first_dof = self.q0.len();
         let nodes = geometry.start_nodes();
-        for n in &nodes {
-            self.q0.extend_from_slice(n);
-        }
+        self.q0.extend(start_coordinates(b, &nodes)?.iter().flatten());
         self.v0.extend(initial_velocities(b, &nodes)?.iter().flatten());
         let element_dofs: Vec<[usize; 8]> = (0..geometry.elements())
             .map(|el| {
@@ -377,6 +375,39 @@ fn prestrain(b: &BeamSpec, length: f64) -> Result<f64> {
 }
 
 /// The initial [ẋ, ẏ, ẋ′, ẏ′] of every node of beam `b`, whose start nodes are `nodes`.
+/// The coordinates beam `b` starts at: its `node_coordinates`, checked against the mesh's `nodes`,
+/// or the nodes themselves.
+fn start_coordinates<'a>(b: &'a BeamSpec, nodes: &'a [[f64; 4]]) -> Result<&'a [[f64; 4]]> {
+    let Some(given) = &b.node_coordinates else {
+        return Ok(nodes);
+    };
+    let item = b.name.as_str();
+    if given.len() != nodes.len() {
+        return Err(Error::model(
+            item,
+            "node_coordinates",
+            format!(
+                "{} rows given; the mesh has {} nodes (a corner's node once for each segment it ends or starts)",
+                given.len(),
+                nodes.len()
+            ),
+        ));
+    }
+    for (j, row) in given.iter().enumerate() {
+        for (k, x) in row.iter().enumerate() {
+            finite(item, &format!("node_coordinates[{j}][{k}]"), *x)?;
+        }
+        if row[2] == 0.0 && row[3] == 0.0 {
+            return Err(Error::model(
+                item,
+                format!("node_coordinates[{j}]"),
+                "the slope (∂x/∂s, ∂y/∂s) is zero; a node's slope is the centre line's tangent, about unit length",
+            ));
+        }
+    }
+    Ok(given)
+}
+
 fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>> {
     let item = b.name.as_str();
     match &b.velocity {

@@ -72,6 +72,8 @@ pub struct System {
     pub q0: Vec<f64>,
     /// Initial velocities q̇₀.
     pub v0: Vec<f64>,
+    /// What the shape finding of each catenary found.
+    pub catenaries: Vec<crate::catenary::CatenaryDesign>,
     gravity_force: Vec<f64>,
     element_mass: Vec<Vec<Mat8>>,
     /// Sparsity pattern of the iteration matrix (ndof + ncon rows).
@@ -89,6 +91,11 @@ pub struct System {
 impl System {
     /// Validates the model and assembles the system; errors name the item and parameter.
     pub fn new(spec: &ModelSpec) -> crate::Result<Self> {
+        let lines = crate::catenary::with_lines(spec, true)?;
+        let (spec, catenaries) = match &lines {
+            Some((expanded, designs)) => (expanded, designs.clone()),
+            None => (spec, Vec::new()),
+        };
         if spec.beams.is_empty() && spec.rigid_bodies.is_empty() {
             return Err(crate::Error::model(
                 "model",
@@ -97,13 +104,17 @@ impl System {
             ));
         }
         let parts = build::build_parts(spec, false)?;
-        Ok(Self::assemble(parts))
+        Ok(Self {
+            catenaries,
+            ..Self::assemble(parts)
+        })
     }
 
     /// Checks every item, name and value of `spec` as [`System::new`] does, without assembling it;
     /// a model still being declared may have no beams and bodies yet.
     pub fn check(spec: &ModelSpec) -> crate::Result<()> {
-        build::build_parts(spec, true).map(drop)
+        let lines = crate::catenary::with_lines(spec, false)?;
+        build::build_parts(lines.as_ref().map_or(spec, |(expanded, _)| expanded), true).map(drop)
     }
 
     /// Whether a beam starts in a shape other than its stress-free one (a straight strip

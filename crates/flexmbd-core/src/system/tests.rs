@@ -36,6 +36,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             prestrain: 0.0,
             natural_length: None,
             reference_shape: Default::default(),
+            node_coordinates: None,
             point_masses: Vec::new(),
         }],
         joints: vec![JointSpec::Weld {

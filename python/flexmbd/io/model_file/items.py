@@ -4,6 +4,7 @@ its key (schema/model-description.schema.json; docs/model_files.md), with the fi
 - a quantity may be a string with its unit ("1 mm"), wherever the core's schema gives the number a unit;
 - a beam marker may give ``arc_length = "start"`` or ``"end"``, or ``element`` and ``xi`` ∈ [0, 1];
 - a time function may be a string (an expression in t) or a number (a constant); friction a number (μ);
+- a catenary's wires, like a beam, name their ``section`` and ``material`` tables;
 - a beam names its ``section`` and ``material`` tables, and takes ``axial_points``, ``bending_points``,
   ``velocity = [vx, vy]``, ``angular_velocity``, ``about`` or ``node_velocities`` as ``add_beam`` does;
 - a sensor's fields are those of the quantity it records, a beam point's sensor takes ``at = {beam, arc_length}``;
@@ -28,6 +29,7 @@ from flexmbd.model.sections import Material, Section
 from flexmbd.units import BY_UNIT, shown, to_si
 
 ITEMS = {
+    "catenary": ("catenaries", "CatenarySpec"),
     "beam": ("beams", "BeamSpec"),
     "rigid_body": ("rigid_bodies", "RigidBodySpec"),
     "joint": ("joints", "JointSpec"),
@@ -107,6 +109,8 @@ def _core_item(
 ) -> tuple[dict[str, Any], Moves]:
     if kind == "beam":
         return _beam(name, table, sections, materials)
+    if kind == "catenary":
+        return _catenary(name, table, sections, materials)
     if kind == "sensor":
         return _sensor(name, table, marker)
     if kind == "joint" and table.get("type") == "prescribed_node":
@@ -150,6 +154,33 @@ def _beam(
             )
         except ValueError as e:
             raise FileValueError((next(iter(velocity)),), str(e)) from None
+    return item, Moves(moves)
+
+
+def _catenary(
+    name: str, table: dict[str, Any], sections: Mapping[str, Section], materials: Mapping[str, Material]
+) -> tuple[dict[str, Any], Moves]:
+    """A catenary's table: each wire may name its ``section`` and ``material`` tables."""
+    item: dict[str, Any] = {"name": name, **table}
+    moves: dict[FieldPath, FieldPath] = {}
+    for wire in ("contact_wire", "messenger"):
+        given = table.get(wire)
+        if not isinstance(given, dict):
+            continue
+        spec = dict(given)
+        if isinstance(spec.get("section"), str):
+            try:
+                spec["section"] = _named(sections, "section", spec["section"]).to_spec()
+            except FileValueError as e:
+                raise FileValueError((wire, *e.path), str(e)) from None
+        if isinstance(spec.get("material"), str):
+            try:
+                material = _named(materials, "material", spec.pop("material"))
+            except FileValueError as e:
+                raise FileValueError((wire, *e.path), str(e)) from None
+            spec |= {"youngs_modulus": material.youngs_modulus, "density": material.density}
+            moves |= {(wire, "youngs_modulus"): (wire, "material"), (wire, "density"): (wire, "material")}
+        item[wire] = spec
     return item, Moves(moves)
 
 

@@ -60,7 +60,9 @@ def _schema() -> Schema:
         ],
     }
     defs["Friction"] = {"anyOf": [defs["Friction"], {"type": "number", "minimum": 0, "description": "μ"}]}
+    defs["WireSpec"] = _wire(defs["WireSpec"])
     tables = {
+        "catenary": _unnamed(defs["CatenarySpec"]),
         "beam": _beam(defs),
         "rigid_body": _unnamed(defs["RigidBodySpec"]),
         "joint": {"oneOf": [*map(_unnamed, defs["JointSpec"]["oneOf"]), *_compositions(defs)]},
@@ -143,6 +145,17 @@ def _beam(defs: dict[str, Schema]) -> Schema:
         properties[key] = (nodes if field == "values" else rigid)["properties"][field]
     required = ["points", "elements", "section", "material"]
     return {**beam, "properties": properties, "required": required}
+
+
+def _wire(wire: Schema) -> Schema:
+    """A catenary's wire, naming its ``section`` and ``material`` tables or giving their numbers."""
+    properties = dict(wire["properties"])
+    properties["section"] = {
+        "anyOf": [properties["section"], {"type": "string", "description": "Name of a [section.NAME] table."}]
+    }
+    properties["material"] = {"type": "string", "description": "Name of a [material.NAME] table (E and ρ)."}
+    required = [r for r in wire.get("required", []) if r not in ("youngs_modulus", "density")]
+    return {**wire, "properties": properties, "required": required}
 
 
 def _sensors(defs: dict[str, Schema]) -> list[Schema]:

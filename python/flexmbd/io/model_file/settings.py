@@ -201,6 +201,7 @@ class ModelFile(Table):
     )
     material: dict[ItemName, MaterialTable] = Field(default_factory=dict)
     section: dict[ItemName, SectionTable] = Field(default_factory=dict)
+    catenary: dict[ItemName, ItemTable] = Field(default_factory=dict)
     beam: dict[ItemName, ItemTable] = Field(default_factory=dict)
     rigid_body: dict[ItemName, ItemTable] = Field(default_factory=dict)
     joint: dict[ItemName, ItemTable] = Field(default_factory=dict)
