@@ -64,7 +64,8 @@ def test_the_line_hangs_with_its_contact_wire_at_the_designed_heights() -> None:
     pre-sag parabola 4·55 mm·ξ(1 − ξ), to 1e-6 m at every dropper (the issue's target: 1 mm); the droppers are
     shortest at mid-span; the dropper lengths, rest lengths and forces are reported; a static solve from the start
     the line was given moves it by less than 1e-6 m."""
-    model = load_model_file(EXAMPLE).build()
+    model = fm.Model()
+    reference_line(model)
     (line,) = model.assemble().catenaries
     assert line["height_error"] < 1e-6
     droppers = line["droppers"]

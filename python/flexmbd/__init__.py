@@ -44,6 +44,7 @@ from flexmbd.model.time_functions import (
     Tabulated,
     UserFunction,
 )
+from flexmbd.post.contact_force import ContactForceStatistics, contact_force_statistics
 from flexmbd.post.fatigue import HotSpot
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 from flexmbd.post.stress import MaxStress
@@ -56,6 +57,7 @@ __all__ = [
     "Circle",
     "Constant",
     "Contact",
+    "ContactForceStatistics",
     "Droppers",
     "Expression",
     "FatigueInputError",
@@ -102,6 +104,7 @@ __all__ = [
     "__version__",
     "arc",
     "circular_section",
+    "contact_force_statistics",
     "hollow_circular_section",
     "read_results",
     "rectangular_section",

@@ -699,41 +699,6 @@ pub fn design(spec: &CatenarySpec, gravity: [f64; 2]) -> Result<(ModelSpec, Cate
     Ok((items, design))
 }
 
-/// `spec` with its catenaries expanded into their items (each collection's first), shape-found
-/// where `find` (else as [`expand`] gives them), and what each shape finding found; None without
-/// catenaries.
-pub fn with_lines(spec: &ModelSpec, find: bool) -> Result<Option<(ModelSpec, Vec<CatenaryDesign>)>> {
-    if spec.catenaries.is_empty() {
-        return Ok(None);
-    }
-    let mut model = ModelSpec {
-        gravity: spec.gravity,
-        ..ModelSpec::default()
-    };
-    let mut designs = Vec::new();
-    for c in &spec.catenaries {
-        let items = if find {
-            let (items, design) = design(c, spec.gravity)?;
-            designs.push(design);
-            items
-        } else {
-            expand(c)?
-        };
-        model.beams.extend(items.beams);
-        model.joints.extend(items.joints);
-        model.loads.extend(items.loads);
-        model.springs.extend(items.springs);
-    }
-    model.beams.extend(spec.beams.iter().cloned());
-    model.rigid_bodies = spec.rigid_bodies.clone();
-    model.joints.extend(spec.joints.iter().cloned());
-    model.loads.extend(spec.loads.iter().cloned());
-    model.springs.extend(spec.springs.iter().cloned());
-    model.contacts = spec.contacts.clone();
-    model.sensors = spec.sensors.clone();
-    Ok(Some((model, designs)))
-}
-
 /// The static equilibrium of the whole line `items`, kept as its start: the largest distance of
 /// the contact wire from its designed heights at the stations [m].
 fn check_heights(spec: &CatenarySpec, items: &mut ModelSpec, stations: &[(Station, f64)], n: usize) -> Result<f64> {

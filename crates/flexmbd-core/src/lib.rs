@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod catenary;
+pub mod composite;
 pub mod element;
 pub mod error;
 pub mod geometry;
@@ -13,6 +14,7 @@ pub mod linalg;
 pub mod math;
 pub mod memory;
 pub mod model;
+pub mod pantograph;
 pub mod solver;
 pub mod spline;
 pub mod system;

@@ -1,6 +1,7 @@
-"""Declaring an overhead contact line (a catenary; SI units: m, N, kg, Pa, N/m, N·s/m, s): the core expands it into
-ordinary beams, springs, loads and joints named after it and finds its droppers' lengths by statics
-(``CatenarySpec`` in the core's model description; docs/catenary.md)."""
+"""Declaring an overhead contact line (a catenary) and the pantographs that run along it (SI units: m, N, kg, Pa,
+N/m, N·s/m, s): the core expands a line into ordinary beams, springs, loads and joints named after it and finds its
+droppers' lengths by statics, and a pantograph into bodies, drivers, springs, a load and a point contact
+(``CatenarySpec`` and ``PantographSpec`` in the core's model description; docs/catenary.md)."""
 
 from __future__ import annotations
 
@@ -68,7 +69,7 @@ class Support:
 
 
 class Catenaries(Declarations):
-    """The ``add_catenary`` declaration."""
+    """The ``add_catenary`` and ``add_pantograph`` declarations."""
 
     def add_catenary(
         self,
@@ -120,3 +121,47 @@ class Catenaries(Declarations):
             },
         )
         return item
+
+    def add_pantograph(
+        self,
+        name: str,
+        wire: str,
+        *,
+        start: float,
+        speed: float,
+        masses: Sequence[float],
+        stiffnesses: Sequence[float],
+        dampings: Sequence[float],
+        static_force: float,
+        aerodynamic: Sequence[float] = (0.0, 0.0, 0.0),
+        contact_stiffness: float = 5e4,
+        contact_damping: float = 0.0,
+    ) -> dict[str, Any]:
+        """Adds a pantograph running at ``speed`` v [m/s] along the contact ``wire`` (a beam along +x), its head at
+        arc length ``start`` [m] at t = 0: lumped ``masses`` m₁ (the head) … m_N [kg] stacked below it, spring i
+        (``stiffnesses`` [N/m], ``dampings`` [N·s/m]) joining mass i to mass i + 1 and the last to the base that rides
+        along; the uplift F = ``static_force`` F₀ + a v² + b v + c (``aerodynamic`` = (a, b, c)) lifts the lowest
+        mass, the masses' weights compensated, so that the head presses the wire with F at standstill, through a
+        point contact of ``contact_stiffness`` [N/m] and ``contact_damping`` [N·s/m] (a loss of contact: no force).
+        It starts in its own equilibrium on the wire's start shape: ``solve_static()`` lets the wire take the uplift,
+        then ``simulate(initial=…)`` runs it at speed.
+
+        Its items are the bodies ``NAME.mass.I`` (I from 1, the head) and ``NAME.base``, their drivers, the springs
+        ``NAME.spring.I``, the load ``NAME.uplift`` and the point contact ``NAME.contact``, which a contact sensor
+        records and a stress sensor may follow. Returns the core's description of the pantograph."""
+        return self._add(
+            "pantographs",
+            {
+                "name": name,
+                "wire": wire,
+                "start": plain(start),
+                "speed": plain(speed),
+                "masses": plain(masses),
+                "stiffnesses": plain(stiffnesses),
+                "dampings": plain(dampings),
+                "static_force": plain(static_force),
+                "aerodynamic": plain(aerodynamic),
+                "contact_stiffness": plain(contact_stiffness),
+                "contact_damping": plain(contact_damping),
+            },
+        )

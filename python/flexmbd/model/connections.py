@@ -115,6 +115,40 @@ class Connections(Declarations):
         )
         return Contact(name)
 
+    def add_point_contact(
+        self,
+        name: str,
+        at: Marker,
+        beam: str | Beam,
+        position: TimeFunction | UserFunction,
+        *,
+        stiffness: float,
+        damping: float = 0.0,
+        offset: float | None = None,
+        direction: Sequence[float] = (0.0, 1.0),
+    ) -> Contact:
+        """A point ``at`` (a body's) pressing ``beam`` at the beam point at reference arc length s(t) = ``position``
+        [m], the point under it as it runs along the beam (a pantograph's head on a contact wire). While the
+        penetration δ = offset − (r(s) − p)·d [m] is positive, F = max(0, kδ + cδ̇) [N] pushes the beam along the unit
+        ``direction`` d (default upwards) and the point against it, with ``stiffness`` k [N/m] and ``damping`` c
+        [N·s/m]; apart (a loss of contact), nothing. ``offset`` [m] is where the beam is touched from its centre line
+        (None: the section's outer fibre). ``add_contact_sensor`` records the gap, the force (as the normal force)
+        and s(t); a stress sensor may follow its point."""
+        self._add(
+            "point_contacts",
+            {
+                "name": name,
+                "at": encode_marker(at),
+                "beam": name_of(beam),
+                "position": encode_function(position),
+                "stiffness": plain(stiffness),
+                "damping": plain(damping),
+                "offset": plain(offset),
+                "direction": plain(direction),
+            },
+        )
+        return Contact(name)
+
     def add_prescribed_motion(
         self,
         name: str,

@@ -18,7 +18,18 @@ from flexmbd.model.handles import Beam, beam_handle
 from flexmbd.model.markers import BeamPoint, BodyPoint, Ground, Marker
 from flexmbd.model.time_functions import Constant, TimeFunction, UserFunction, _TimeFunction
 
-COLLECTIONS = ("catenaries", "beams", "rigid_bodies", "joints", "loads", "springs", "contacts", "sensors")
+COLLECTIONS = (
+    "catenaries",
+    "pantographs",
+    "beams",
+    "rigid_bodies",
+    "joints",
+    "loads",
+    "springs",
+    "contacts",
+    "point_contacts",
+    "sensors",
+)
 """The collections of the core's model description, in the order the core builds them."""
 
 

@@ -118,7 +118,8 @@ class Model(Catenaries, Bodies, Connections, Sensors):
         results_file: str | Path | None = None,
     ) -> SimulationResult:
         """Integrates from the initial state at t = 0 (released at rest unless velocities were given), from the
-        static equilibrium ``initial`` at rest at its time (``solve_static()``: a tensioned wire at its sag, a
+        static equilibrium ``initial`` at its time with the model's initial velocities (at rest unless velocities
+        were given, e.g. a pantograph's head at its running speed; ``solve_static()``: a tensioned wire at its sag, a
         preloaded mechanism), or on from the last state of an earlier run ``initial`` of this model (its positions
         and velocities at its last output, which it must have kept: ``SolverOptions(record_state=True)``), to
         ``t_end`` [s] with generalized-α; the outputs start at the start's time. ``progress(t)`` is called about

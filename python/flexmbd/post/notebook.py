@@ -44,6 +44,8 @@ def model_html(model: Model) -> str:
         ("loads", [load["type"] for load in model.items["loads"]]),
         ("springs", [s["type"] for s in model.items["springs"]]),
         ("contacts", ["contact" for _ in model.items["contacts"]]),
+        ("point contacts", ["point contact" for _ in model.items["point_contacts"]]),
+        ("catenaries", ["catenary" for _ in model.items["catenaries"]]),
         ("sensors", [s["quantity"]["type"] for s in model.items["sensors"]]),
     ]
     counts = [(what, ", ".join(f"{n} {kind}" for kind, n in Counter(kinds).items())) for what, kinds in items if kinds]

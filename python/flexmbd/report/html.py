@@ -115,7 +115,7 @@ def _value(item: dict[str, Any]) -> str:
         mu = item["friction"]["coefficient"] if item["friction"] else 0.0
         return f"k = {item['stiffness']:.6g} N/m², c = {item['damping']:.6g} N·s/m², μ = {mu:.6g}"
     if "stiffness" in item:
-        k, c = ("N/m", "N·s/m") if item["type"] == "translational" else ("N·m/rad", "N·m·s/rad")
+        k, c = ("N·m/rad", "N·m·s/rad") if item.get("type") == "torsion" else ("N/m", "N·s/m")
         return f"k = {item['stiffness']:.6g} {k}, c = {item['damping']:.6g} {c}"
     return f"f(t) ({item['function']['kind']})" if "function" in item else ""
 
@@ -143,10 +143,11 @@ def model_section(model: Model, numbers: dict[str, Any]) -> str:
         ("rigid body", "m [kg]", "J [kg·m²]", "position [m]", "angle [rad]"),
         ((b["name"], b["mass"], b["inertia"], b["position"], b["angle"]) for b in model.rigid_bodies.values()),
     )
-    items = [(kind, item) for kind in ("joints", "loads", "springs", "contacts") for item in spec[kind]]
+    kinds = ("joints", "loads", "springs", "contacts", "point_contacts")
+    items = [(kind, item) for kind in kinds for item in spec[kind]]
     connections = _table(
         ("item", "name", "type", "where", "value"),
-        ((k[:-1], i["name"], i.get("type", "penalty"), _where(i), _value(i)) for k, i in items),
+        ((k[:-1].replace("_", " "), i["name"], i.get("type", "penalty"), _where(i), _value(i)) for k, i in items),
     )
     columns = figures.sensor_columns(model)
     sensors = _table(

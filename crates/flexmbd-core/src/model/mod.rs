@@ -13,7 +13,9 @@ mod contact;
 mod joint;
 mod load;
 mod marker;
+mod pantograph;
 mod path;
+mod point_contact;
 mod section;
 mod sensor;
 mod spring;
@@ -25,7 +27,9 @@ pub use contact::{ContactSpec, ObstacleSpec};
 pub use joint::{Friction, JointSpec};
 pub use load::LoadSpec;
 pub use marker::{BodyCoordinate, CoordinateSpec, MarkerSpec, NodeCoordinate};
+pub use pantograph::PantographSpec;
 pub use path::{Arc, PathPoint, Smooth};
+pub use point_contact::PointContactSpec;
 pub use section::{Fibre, OuterFibre, SectionSpec};
 pub use sensor::{SensorQuantity, SensorSpec, StressMethod};
 pub use spring::SpringSpec;
@@ -46,6 +50,10 @@ pub struct ModelSpec {
     /// (its items come first in their collections), its droppers' lengths found by statics.
     #[serde(default)]
     pub catenaries: Vec<CatenarySpec>,
+    /// Pantographs running along contact wires, each expanded into bodies, drivers, springs, a
+    /// load and a point contact named after it.
+    #[serde(default)]
+    pub pantographs: Vec<PantographSpec>,
     /// Flexible beams.
     #[serde(default)]
     pub beams: Vec<BeamSpec>,
@@ -64,6 +72,9 @@ pub struct ModelSpec {
     /// Contacts between beams and rigid obstacles.
     #[serde(default)]
     pub contacts: Vec<ContactSpec>,
+    /// Points pressing beams where they run along them (pantograph heads on contact wires).
+    #[serde(default)]
+    pub point_contacts: Vec<PointContactSpec>,
     /// Quantities recorded at every output time.
     #[serde(default)]
     pub sensors: Vec<SensorSpec>,
@@ -91,6 +102,7 @@ impl ModelSpec {
                 LoadSpec::MovingForce { position, function, .. } => out.extend([position, function]),
             }
         }
+        out.extend(self.point_contacts.iter().map(|c| &c.position));
         out
     }
 }

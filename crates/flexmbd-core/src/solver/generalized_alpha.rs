@@ -209,7 +209,7 @@ impl<'a> Integrator<'a> {
         let t0 = start.map_or(0.0, |start| start.time);
         let mut q = start.map_or_else(|| s.q0.clone(), |start| start.coordinates.to_vec());
         let mut v = match start {
-            Some(start) => start.velocities.map_or_else(|| vec![0.0; n], <[f64]>::to_vec),
+            Some(start) => start.velocities.map_or_else(|| s.v0.clone(), <[f64]>::to_vec),
             None => s.v0.clone(),
         };
         let lambda0 = vec![0.0; m];

@@ -72,19 +72,9 @@ pub struct Start<'a> {
     pub time: f64,
     /// Coordinates q(t₀).
     pub coordinates: &'a [f64],
-    /// Velocities q̇(t₀) (None: at rest).
+    /// Velocities q̇(t₀) (None: the model's initial velocities, at rest unless the bodies and beams
+    /// were given some: a pantograph's head at its running speed).
     pub velocities: Option<&'a [f64]>,
-}
-
-impl<'a> Start<'a> {
-    /// At rest in `coordinates` at t = 0.
-    pub fn at_rest(coordinates: &'a [f64]) -> Self {
-        Start {
-            time: 0.0,
-            coordinates,
-            velocities: None,
-        }
-    }
 }
 
 /// `start` holds one finite number per coordinate (and velocity) of `system`, at a time before

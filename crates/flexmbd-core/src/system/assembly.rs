@@ -128,6 +128,14 @@ impl System {
             entries.extend(block_entries(&s.dofs));
         }
         entries.extend(System::contact_pattern_entries(&p.contacts, &p.beams));
+        // the pressing point with each element of its beam in turn
+        for c in &p.point_contacts {
+            for element in &c.element_dofs {
+                let mut dofs = c.marker.dofs().to_vec();
+                dofs.extend_from_slice(element);
+                entries.extend(block_entries(&dofs));
+            }
+        }
         let pattern = SparsityPattern::new(ndof + ncon, entries);
         let band_layout = BandLayout::new(&pattern);
 
@@ -204,6 +212,7 @@ impl System {
             loads: p.loads,
             springs: p.springs,
             contacts: p.contacts,
+            point_contacts: p.point_contacts,
             sensors: p.sensors,
             gravity: p.gravity,
             q0: p.q0,
@@ -287,6 +296,7 @@ impl System {
             load.kind.add_force(q, t, -load_factor, rq);
         }
         let touching = self.add_contact_forces(q, v, -1.0, rq);
+        self.add_point_contact_forces(q, v, t, rq);
         let mut phi = [0.0; 3];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
@@ -371,6 +381,7 @@ impl System {
                     }
                 }
             }
+            self.add_point_contact_tangents(q, v, t, c, values);
         }
         let mut phi = [0.0; 3];
         let mut jac = ConstraintJacobian::zeros();
@@ -471,6 +482,40 @@ fn add_element_tangent(
         values[idx] += c.stiffness * ef.stiffness[(r, col)];
         if damped {
             values[idx] += c.damping * ef.damping[(r, col)];
+        }
+    }
+}
+
+impl System {
+    /// Adds the point contacts' generalized forces (their internal forces, see
+    /// [`super::point_contact`]) at (q, q̇, t) to the residual `rq`.
+    fn add_point_contact_forces(&self, q: &[f64], v: &[f64], t: f64, rq: &mut [f64]) {
+        for c in &self.point_contacts {
+            if let Some(touch) = c.touch(q, v, t).filter(|touch| touch.force > 0.0) {
+                for (d, f) in c.dofs(&touch).into_iter().zip(c.forces(q, &touch)) {
+                    rq[d] += f;
+                }
+            }
+        }
+    }
+
+    /// Adds c_K ∂f/∂q + c_C ∂f/∂q̇ of the point contacts to the iteration matrix `values`. (Kept
+    /// with the rest of the matrix in modified Newton: beside a head's M/(βh²) its contact
+    /// stiffness is small, so a matrix formed before the contact closed or moved on converges.)
+    fn add_point_contact_tangents(&self, q: &[f64], v: &[f64], t: f64, c: MatrixCoefficients, values: &mut [f64]) {
+        for pc in &self.point_contacts {
+            let Some(touch) = pc.touch(q, v, t).filter(|touch| touch.force > 0.0) else {
+                continue;
+            };
+            let dofs = pc.dofs(&touch);
+            let n = dofs.len();
+            let (stiffness, damping) = pc.tangents(q, &touch);
+            for (r, &dr) in dofs.iter().enumerate() {
+                for (k, &dk) in dofs.iter().enumerate() {
+                    values[self.pattern.index(dr, dk)] +=
+                        c.stiffness * stiffness[r * n + k] + c.damping * damping[r * n + k];
+                }
+            }
         }
     }
 }

@@ -15,6 +15,7 @@ use super::constraint::Constraint;
 use super::contact::Contact;
 use super::force::{Load, Spring};
 use super::marker::Marker;
+use super::point_contact::PointContact;
 use super::{Beam, RigidBody, Sensor};
 use crate::element::ancf_beam_2d::{AncfBeam2d, BeamProperties};
 use crate::element::hermite::HermiteShape;
@@ -32,6 +33,7 @@ pub(super) struct SystemParts {
     pub loads: Vec<Load>,
     pub springs: Vec<Spring>,
     pub contacts: Vec<Contact>,
+    pub point_contacts: Vec<PointContact>,
     pub sensors: Vec<Sensor>,
     pub gravity: Vec2,
     pub q0: Vec<f64>,
@@ -259,7 +261,13 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
     names("joints", spec.joints.iter().map(|j| j.name()))?;
     names("loads", spec.loads.iter().map(|l| l.name()))?;
     names("springs", spec.springs.iter().map(|s| s.name()))?;
-    names("contacts", spec.contacts.iter().map(|c| c.name.as_str()))?;
+    names(
+        "contacts",
+        spec.contacts
+            .iter()
+            .map(|c| c.name.as_str())
+            .chain(spec.point_contacts.iter().map(|c| c.name.as_str())),
+    )?;
     names("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
     let mut b = PartsBuilder {
         spec,
@@ -309,11 +317,17 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         .iter()
         .map(|c| b.contact(c))
         .collect::<Result<Vec<_>>>()?;
+    let point_contacts = b
+        .spec
+        .point_contacts
+        .iter()
+        .map(|c| b.point_contact(c))
+        .collect::<Result<Vec<_>>>()?;
     let sensors = b
         .spec
         .sensors
         .iter()
-        .map(|s| b.sensor(s, &constraints, &contacts))
+        .map(|s| b.sensor(s, &constraints, &contacts, &point_contacts))
         .collect::<Result<Vec<_>>>()?;
     sensors::distinct_columns(&sensors)?;
     Ok(SystemParts {
@@ -323,6 +337,7 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         loads,
         springs,
         contacts,
+        point_contacts,
         sensors,
         gravity,
         q0: b.q0,

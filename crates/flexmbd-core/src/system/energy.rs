@@ -78,16 +78,28 @@ impl System {
                 .iter()
                 .any(|c| c.kind.time_derivatives(0.0).is_some() || c.kind.dissipates())
             || self.contacts.iter().any(Contact::dissipates)
+            || !self.point_contacts.is_empty()
     }
 
-    /// (P_ext, P_diss): power of the drivers, and power dissipated by the springs, contacts and
-    /// friction [W] (the loads' work and the beams' damping are the [`WorkMeter`]'s own).
+    /// (P_ext, P_diss): power of the drivers and the point contacts, and power dissipated by the
+    /// springs, contacts and friction [W] (the loads' work and the beams' damping are the [`WorkMeter`]'s own).
     fn powers(&self, q: &[f64], v: &[f64], lambda: &[f64], t: f64) -> (f64, f64) {
         let mut p_ext = 0.0;
         let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
         // contacts without damping or friction dissipate nothing: no narrow phase for them here
         if self.contacts.iter().any(Contact::dissipates) {
             p_diss += self.contact_energy(q, v).1;
+        }
+        // a point contact's force pair on the coordinates (its point moves along the beam by s(t))
+        for c in &self.point_contacts {
+            if let Some(touch) = c.touch(q, v, t).filter(|touch| touch.force > 0.0) {
+                p_ext -= c
+                    .dofs(&touch)
+                    .iter()
+                    .zip(c.forces(q, &touch))
+                    .map(|(&d, f)| f * v[d])
+                    .sum::<f64>();
+            }
         }
         for c in &self.constraints {
             let l = &lambda[c.row..c.row + c.kind.rows()];

@@ -15,6 +15,7 @@ mod contacts;
 mod energy;
 pub mod force;
 pub mod marker;
+pub mod point_contact;
 mod redundancy;
 pub mod section_forces;
 mod sensor;
@@ -64,6 +65,8 @@ pub struct System {
     pub springs: Vec<Spring>,
     /// Beam–obstacle contacts.
     pub contacts: Vec<Contact>,
+    /// Points pressing beams where they run along them.
+    pub point_contacts: Vec<point_contact::PointContact>,
     /// Sensors, in the order of their columns.
     pub sensors: Vec<Sensor>,
     /// Gravitational acceleration g [m/s²].
@@ -91,7 +94,7 @@ pub struct System {
 impl System {
     /// Validates the model and assembles the system; errors name the item and parameter.
     pub fn new(spec: &ModelSpec) -> crate::Result<Self> {
-        let lines = crate::catenary::with_lines(spec, true)?;
+        let lines = crate::composite::expanded(spec, true)?;
         let (spec, catenaries) = match &lines {
             Some((expanded, designs)) => (expanded, designs.clone()),
             None => (spec, Vec::new()),
@@ -113,7 +116,7 @@ impl System {
     /// Checks every item, name and value of `spec` as [`System::new`] does, without assembling it;
     /// a model still being declared may have no beams and bodies yet.
     pub fn check(spec: &ModelSpec) -> crate::Result<()> {
-        let lines = crate::catenary::with_lines(spec, false)?;
+        let lines = crate::composite::expanded(spec, false)?;
         build::build_parts(lines.as_ref().map_or(spec, |(expanded, _)| expanded), true).map(drop)
     }
 

@@ -184,6 +184,17 @@ impl System {
             out.extend(interior(a, dofs, reaction, 0));
             out.extend(interior(b, dofs, reaction, a.dofs().len()));
         }
+        for c in self.point_contacts.iter().filter(|c| c.beam == beam) {
+            if let Some(touch) = c.touch(s.q, s.v, s.t) {
+                if touch.element == element && touch.xi > 0.0 && touch.xi < 1.0 && touch.force > 0.0 {
+                    let f = c.direction * touch.force;
+                    out.push(InteriorForce {
+                        xi: touch.xi,
+                        force: Vec8::from_fn(|i, _| touch.shape.s[i / 2] * f[i % 2]),
+                    });
+                }
+            }
+        }
         out.extend(
             self.contact_points(beam, element, s.q, s.v)
                 .into_iter()

@@ -38,6 +38,11 @@ pub enum SensorKind {
         /// Index of the contact in [`System::contacts`].
         contact: usize,
     },
+    /// Gap, force (and a zero friction force) and arc length of a point contact.
+    PointContact {
+        /// Index of the contact in [`System::point_contacts`].
+        contact: usize,
+    },
     /// s, ṡ, normal and tangential force of a sliding joint.
     Sliding {
         /// Index of the joint in [`System::constraints`].
@@ -70,6 +75,8 @@ pub enum MovingPoint {
     Contact(usize),
     /// A sliding joint's s (index in [`System::constraints`]).
     Sliding(usize),
+    /// A point contact's s(t) (index in [`System::point_contacts`]).
+    PointContact(usize),
 }
 
 /// A sensor of the assembled system and the columns it writes.
@@ -148,6 +155,7 @@ impl System {
                                 ConstraintKind::Sliding(j) => q[j.coordinate],
                                 _ => f64::NAN,
                             },
+                            MovingPoint::PointContact(k) => self.point_contacts[k].position.value(s.t),
                         };
                         match self.beams[section.beam].locate(along + f.offset) {
                             Some(point) => section.point = point,
@@ -168,6 +176,10 @@ impl System {
                     let r = &contacts.get_or_insert_with(|| self.contact_resultants(q, v))[*contact];
                     out.extend_from_slice(&[r.gap, r.normal, r.friction, r.arc_length]);
                 }
+                SensorKind::PointContact { contact } => match self.point_contacts[*contact].touch(q, v, s.t) {
+                    Some(touch) => out.extend_from_slice(&[touch.gap, touch.force, 0.0, touch.arc_length]),
+                    None => out.extend_from_slice(&[f64::NAN, 0.0, 0.0, f64::NAN]),
+                },
                 SensorKind::Sliding { constraint } => {
                     let c = &self.constraints[*constraint];
                     if let ConstraintKind::Sliding(j) = &c.kind {

@@ -30,7 +30,20 @@ Point = tuple[Length, Length]
 
 
 # the collections of named items, in the order they are built
-COLLECTIONS = ("material", "section", "catenary", "beam", "rigid_body", "joint", "load", "spring", "contact", "sensor")
+COLLECTIONS = (
+    "material",
+    "section",
+    "catenary",
+    "pantograph",
+    "beam",
+    "rigid_body",
+    "joint",
+    "load",
+    "spring",
+    "contact",
+    "point_contact",
+    "sensor",
+)
 
 
 class Table(BaseModel):

@@ -30,12 +30,14 @@ from flexmbd.units import BY_UNIT, shown, to_si
 
 ITEMS = {
     "catenary": ("catenaries", "CatenarySpec"),
+    "pantograph": ("pantographs", "PantographSpec"),
     "beam": ("beams", "BeamSpec"),
     "rigid_body": ("rigid_bodies", "RigidBodySpec"),
     "joint": ("joints", "JointSpec"),
     "load": ("loads", "LoadSpec"),
     "spring": ("springs", "SpringSpec"),
     "contact": ("contacts", "ContactSpec"),
+    "point_contact": ("point_contacts", "PointContactSpec"),
     "sensor": ("sensors", "SensorSpec"),
 }
 """Each kind of table: the core's collection and item type, in the order the core builds them."""

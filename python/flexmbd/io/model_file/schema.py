@@ -63,12 +63,14 @@ def _schema() -> Schema:
     defs["WireSpec"] = _wire(defs["WireSpec"])
     tables = {
         "catenary": _unnamed(defs["CatenarySpec"]),
+        "pantograph": _unnamed(defs["PantographSpec"]),
         "beam": _beam(defs),
         "rigid_body": _unnamed(defs["RigidBodySpec"]),
         "joint": {"oneOf": [*map(_unnamed, defs["JointSpec"]["oneOf"]), *_compositions(defs)]},
         "load": {"oneOf": [_unnamed(v) for v in defs["LoadSpec"]["oneOf"]]},
         "spring": {"oneOf": [_unnamed(v) for v in defs["SpringSpec"]["oneOf"]]},
         "contact": _unnamed(defs["ContactSpec"]),
+        "point_contact": _unnamed(defs["PointContactSpec"]),
         "sensor": {"oneOf": _sensors(defs)},
     }
     for kind, (collection, item_type) in ITEMS.items():

@@ -5,11 +5,12 @@ use super::PartsBuilder;
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
 use crate::math::Vec2;
-use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, SpringSpec};
+use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, PointContactSpec, SpringSpec};
 use crate::system::checks::{finite, non_negative, positive};
 use crate::system::contact::{Contact, Obstacle};
 use crate::system::force::{Load, LoadKind, MovingForce, PointForce, Spring, SpringKind};
 use crate::system::marker::Marker;
+use crate::system::point_contact::PointContact;
 
 impl PartsBuilder<'_> {
     /// The load that `l` declares (the state-dependent part keeps its coordinates).
@@ -231,6 +232,51 @@ impl PartsBuilder<'_> {
                 Some(offset) => non_negative(item, "offset", offset)?,
                 None => self.beams[beam].section.surface(),
             },
+        })
+    }
+}
+
+impl PartsBuilder<'_> {
+    /// The point contact that `c` declares.
+    pub(super) fn point_contact(&self, c: &PointContactSpec) -> Result<PointContact> {
+        let item = c.name.as_str();
+        c.position.validate().map_err(|m| Error::model(item, "position", m))?;
+        let marker = self.resolve_marker(item, "at", &c.at)?;
+        let beam = self.beam_index(item, "beam", &c.beam)?;
+        let b = &self.beams[beam];
+        if marker
+            .dofs()
+            .iter()
+            .any(|d| (b.first_dof..b.first_dof + 4 * b.geometry.nodes()).contains(d))
+        {
+            return Err(Error::model(item, "at", "the pressing point is on the beam it presses"));
+        }
+        let d = Vec2::new(
+            finite(item, "direction[0]", c.direction[0])?,
+            finite(item, "direction[1]", c.direction[1])?,
+        );
+        if (d.norm() - 1.0).abs() > 1e-9 {
+            return Err(Error::model(
+                item,
+                "direction",
+                format!("|d| = {} is not allowed; the direction must be a unit vector", d.norm()),
+            ));
+        }
+        let offset = match c.offset {
+            Some(h) => non_negative(item, "offset", h)?,
+            None => b.section.surface(),
+        };
+        Ok(PointContact {
+            name: c.name.clone(),
+            marker,
+            beam,
+            geometry: b.geometry.clone(),
+            element_dofs: b.element_dofs.clone(),
+            position: c.position.clone(),
+            stiffness: positive(item, "stiffness", c.stiffness)?,
+            damping: non_negative(item, "damping", c.damping)?,
+            offset,
+            direction: d,
         })
     }
 }

@@ -8,6 +8,7 @@ use crate::system::checks::{finite, positive};
 use crate::system::constraint::Constraint;
 use crate::system::constraint::ConstraintKind;
 use crate::system::contact::Contact;
+use crate::system::point_contact::PointContact;
 use crate::system::stress::BeamSection;
 use crate::system::{Follow, MovingPoint, Sensor, SensorKind};
 
@@ -38,15 +39,20 @@ impl PartsBuilder<'_> {
         name: &str,
         constraints: &[Constraint],
         contacts: &[Contact],
+        point_contacts: &[PointContact],
     ) -> Result<MovingPoint> {
         if let Some(k) = contacts.iter().position(|c| c.name == name && c.beam == bi) {
             return Ok(MovingPoint::Contact(k));
+        }
+        if let Some(k) = point_contacts.iter().position(|c| c.name == name && c.beam == bi) {
+            return Ok(MovingPoint::PointContact(k));
         }
         let on_beam = |c: &Constraint| matches!(&c.kind, ConstraintKind::Sliding(j) if j.beam == bi);
         if let Some(k) = constraints.iter().position(|c| c.name == name && on_beam(c)) {
             return Ok(MovingPoint::Sliding(k));
         }
         let known: Vec<&str> = (contacts.iter().filter(|c| c.beam == bi).map(|c| c.name.as_str()))
+            .chain(point_contacts.iter().filter(|c| c.beam == bi).map(|c| c.name.as_str()))
             .chain(constraints.iter().filter(|c| on_beam(c)).map(|c| c.name.as_str()))
             .collect();
         Err(Error::model(
@@ -78,7 +84,13 @@ impl PartsBuilder<'_> {
     }
 
     /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
-    pub(super) fn sensor(&self, s: &SensorSpec, constraints: &[Constraint], contacts: &[Contact]) -> Result<Sensor> {
+    pub(super) fn sensor(
+        &self,
+        s: &SensorSpec,
+        constraints: &[Constraint],
+        contacts: &[Contact],
+        point_contacts: &[PointContact],
+    ) -> Result<Sensor> {
         let item = s.name.as_str();
         let kind = match &s.quantity {
             SensorQuantity::Position {
@@ -150,7 +162,7 @@ impl PartsBuilder<'_> {
                     Some(point) => {
                         let bi = self.beam_index(item, "quantity.beam", beam)?;
                         let follow = Follow {
-                            point: self.moving_point(item, bi, point, constraints, contacts)?,
+                            point: self.moving_point(item, bi, point, constraints, contacts, point_contacts)?,
                             offset: finite(item, "quantity.arc_length", *arc_length)?,
                         };
                         let section = BeamSection {
@@ -175,16 +187,22 @@ impl PartsBuilder<'_> {
                     .position(|c| &c.name == joint)
                     .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
             },
-            SensorQuantity::Contact { contact } => SensorKind::Contact {
-                contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
-                    let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
-                    Error::model(
+            SensorQuantity::Contact { contact } => {
+                if let Some(k) = contacts.iter().position(|c| &c.name == contact) {
+                    SensorKind::Contact { contact: k }
+                } else if let Some(k) = point_contacts.iter().position(|c| &c.name == contact) {
+                    SensorKind::PointContact { contact: k }
+                } else {
+                    let known: Vec<&str> = (contacts.iter().map(|c| c.name.as_str()))
+                        .chain(point_contacts.iter().map(|c| c.name.as_str()))
+                        .collect();
+                    return Err(Error::model(
                         item,
                         "quantity.contact",
                         format!("no contact named '{contact}'; contacts are {known:?}"),
-                    )
-                })?,
-            },
+                    ));
+                }
+            }
             SensorQuantity::Sliding { joint } => SensorKind::Sliding {
                 constraint: constraints
                     .iter()

@@ -1,0 +1,110 @@
+"""Benchmark and validation run: the EN 50318:2002 reference case (examples/catenary: ten spans of 60 m, the
+2-mass pantograph at 120 N) at 250 and 300 km/h, its contact-force statistics over the two central spans beside the
+standard's acceptance ranges (as published in a peer-reviewed validation table; the inputs are those commonly
+reproduced in the literature, see docs/catenary.md), with the run's wall time, Newton iterations and cost per
+element-step.
+
+The pantograph starts 30 m into the line and runs to 60 m before its end (the statistics need the wave field of
+the spans before the section); the evaluation section is 240–360 m; the uplift is the largest rise of the contact
+wire above its static position at the supports 240, 300 and 360 m. The force is filtered at 20 Hz, zero-phase
+(``fm.contact_force_statistics``).
+
+Usage: python benches/catenary_en50318.py [--speeds 250 300] [--elements 4] [--dt 5e-4]
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import time
+from pathlib import Path
+
+import flexmbd as fm
+import numpy as np
+from flexmbd.io.model_file import load_model_file
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "catenary" / "catenary.toml"
+SECTION = (240.0, 360.0)
+SUPPORTS = (240.0, 300.0, 360.0)
+RANGES = {  # EN 50318:2002, reference model: (250 km/h, 300 km/h)
+    "mean": ((110, 120), (110, 120)),
+    "std": ((26, 31), (32, 40)),
+    "statistical_max": ((190, 210), (210, 230)),
+    "statistical_min": ((20, 40), (-5, 20)),
+    "max": ((175, 210), (190, 225)),
+    "min": ((50, 75), (30, 55)),
+    "uplift": ((48, 55), (55, 65)),
+    "loss_of_contact": ((0, 0), (0, 0)),
+}
+
+
+def run(speed_kmh: float, elements: int, dt: float) -> dict:
+    """The reference case at ``speed_kmh``: its statistics [N, mm, %] and the run's figures."""
+    model = load_model_file(EXAMPLE).build()
+    line = model.items["catenaries"][0] | {"elements_per_interval": elements}
+    model = fm.Model()
+    model.add_described("catenaries", line)
+    speed = speed_kmh / 3.6
+    model.add_pantograph(
+        "panto",
+        "line.contact_wire",
+        start=30.0,
+        speed=speed,
+        masses=[7.2, 15.0],
+        stiffnesses=[4200.0, 50.0],
+        dampings=[10.0, 90.0],
+        static_force=120.0,
+    )
+    model.add_contact_sensor("head", "panto.contact")
+    for s in SUPPORTS:
+        model.add_sensor(f"support{s:.0f}", "position", fm.BeamPoint("line.contact_wire", s))
+    static = model.solve_static()
+    start = time.perf_counter()
+    result = model.simulate(
+        (600.0 - 60.0 - 30.0) / speed, fm.SolverOptions(dt=dt, output_interval=dt, record_state=False), initial=static
+    )
+    wall = time.perf_counter() - start
+    stats = fm.contact_force_statistics(
+        result.t, result.sensors["head_normal_force"], result.sensors["head_arc_length"], SECTION
+    )
+    uplift = max(np.max(result.sensors[f"support{s:.0f}_y"] - static.sensors[f"support{s:.0f}_y"]) for s in SUPPORTS)
+    n_elements = sum(b.elements for b in model.beams.values())
+    steps = result.stats["steps"]
+    return {
+        **{k: getattr(stats, k) for k in ("mean", "std", "statistical_max", "statistical_min", "max", "min")},
+        "uplift": 1e3 * uplift,
+        "loss_of_contact": stats.loss_of_contact,
+        "wall": wall,
+        "steps": steps,
+        "iterations": result.stats["newton_iterations"] / steps,
+        "element_step_us": 1e6 * wall / (steps * n_elements),
+        "elements": n_elements,
+        "memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+    }
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--speeds", type=float, nargs="+", default=[250.0, 300.0])
+    p.add_argument("--elements", type=int, default=4, help="elements per interval between droppers")
+    p.add_argument("--dt", type=float, default=5e-4)
+    args = p.parse_args()
+    results = {v: run(v, args.elements, args.dt) for v in args.speeds}
+    print(f"{args.elements} elements per interval, dt = {args.dt:g} s")
+    print("| quantity | " + " | ".join(f"{v:g} km/h | range" for v in args.speeds) + " |")
+    for key, ranges in RANGES.items():
+        cells = []
+        for v in args.speeds:
+            low, high = ranges[0 if v == 250.0 else 1] if v in (250.0, 300.0) else ("", "")
+            cells.append(f"{results[v][key]:.1f} | {low}–{high}")
+        print(f"| {key} | " + " | ".join(cells) + " |")
+    for v in args.speeds:
+        r = results[v]
+        print(
+            f"{v:g} km/h: {r['elements']} elements, {r['steps']} steps, {r['iterations']:.2f} iterations per step, "
+            f"{r['wall']:.1f} s, {r['element_step_us']:.3f} µs per element-step, peak memory {r['memory_mb']:.0f} MB"
+        )
+
+
+if __name__ == "__main__":
+    main()
