@@ -9,7 +9,10 @@ the spans before the section); the evaluation section is 240–360 m; the uplift
 wire above its static position at the supports 240, 300 and 360 m. The force is filtered at 20 Hz, zero-phase
 (``fm.contact_force_statistics``).
 
-Usage: python benches/catenary_en50318.py [--speeds 250 300] [--elements 4] [--dt 5e-4]
+With --sensitivity it runs 250 km/h once more for each variant of the line's support and clamp modelling in
+VARIANTS (each value illustrative, not the standard's), to show how much each moves the statistics.
+
+Usage: python benches/catenary_en50318.py [--speeds 250 300] [--elements 4] [--dt 5e-4] [--sensitivity]
 """
 
 from __future__ import annotations
@@ -38,10 +41,26 @@ RANGES = {  # EN 50318:2002, reference model: (250 km/h, 300 km/h)
 }
 
 
-def run(speed_kmh: float, elements: int, dt: float) -> dict:
-    """The reference case at ``speed_kmh``: its statistics [N, mm, %] and the run's figures."""
+VARIANTS = {
+    "steady arms of 1 kg": {"steady_arm": {"mass": 1.0, "stiffness": 0.0, "damping": 0.0}},
+    "droppers of 0.2 kg, clamps of 0.165 kg (contact wire) and 0.195 kg (messenger)": {
+        "droppers": {"mass": 0.2},
+        "contact_wire": {"clamp_mass": 0.165},
+        "messenger": {"clamp_mass": 0.195},
+    },
+    "messenger supports of 2 kg on 1 MN/m": {"messenger_support": {"mass": 2.0, "stiffness": 1e6, "damping": 0.0}},
+    "droppers damped, 10 N·s/m": {"droppers": {"damping": 10.0}},
+}
+"""Changes to the line's description (merged into its fields) whose effect --sensitivity shows."""
+
+
+def run(speed_kmh: float, elements: int, dt: float, changes: dict | None = None) -> dict:
+    """The reference case at ``speed_kmh`` with the line's description changed by ``changes``: its statistics
+    [N, mm, %] and the run's figures."""
     model = load_model_file(EXAMPLE).build()
     line = model.items["catenaries"][0] | {"elements_per_interval": elements}
+    for key, value in (changes or {}).items():
+        line[key] = (line[key] or {}) | value if isinstance(value, dict) else value
     model = fm.Model()
     model.add_described("catenaries", line)
     speed = speed_kmh / 3.6
@@ -88,7 +107,15 @@ def main() -> None:
     p.add_argument("--speeds", type=float, nargs="+", default=[250.0, 300.0])
     p.add_argument("--elements", type=int, default=4, help="elements per interval between droppers")
     p.add_argument("--dt", type=float, default=5e-4)
+    p.add_argument("--sensitivity", action="store_true", help="the variants of VARIANTS at 250 km/h")
     args = p.parse_args()
+    if args.sensitivity:
+        keys = ("mean", "std", "statistical_max", "statistical_min", "max", "min", "uplift", "loss_of_contact")
+        print("| line | " + " | ".join(keys) + " |")
+        for name, changes in {"as in examples/catenary": {}, **VARIANTS}.items():
+            r = run(250.0, args.elements, args.dt, changes)
+            print(f"| {name} | " + " | ".join(f"{r[k]:.1f}" for k in keys) + " |")
+        return
     results = {v: run(v, args.elements, args.dt) for v in args.speeds}
     print(f"{args.elements} elements per interval, dt = {args.dt:g} s")
     print("| quantity | " + " | ".join(f"{v:g} km/h | range" for v in args.speeds) + " |")
