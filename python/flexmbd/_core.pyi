@@ -22,6 +22,7 @@ __all__ = [
     "energy_balance",
     "equivalent_ranges",
     "evaluate_time_function",
+    "expand_catenary",
     "history_damage",
     "life_hours",
     "life_repeats",
