@@ -69,7 +69,7 @@ pub struct BeamSpec {
     /// the first output on.
     #[serde(default)]
     pub reference_shape: ReferenceShape,
-    /// The coordinates [x, y, ∂x/∂s, ∂y/∂s] [m, m, 1, 1] each node starts at, one row per node in
+    /// The coordinates (x, y, ∂x/∂s, ∂y/∂s) [m, m, 1, 1] each node starts at, one row per node in
     /// the order of the mesh (None: the path's nodes): a part that starts deformed, as in an
     /// equilibrium found before. The path still gives the stress-free shape (with `reference_shape`
     /// and the pre-strain) and the arc lengths.

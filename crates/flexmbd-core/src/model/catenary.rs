@@ -23,7 +23,7 @@ pub struct CatenarySpec {
     /// Length of a span L [m].
     #[schemars(extend("unit" = "m"))]
     pub span_length: f64,
-    /// The contact wire's point at the first support [x, y] [m].
+    /// The contact wire's point (x, y) at the first support [m].
     #[serde(default)]
     #[schemars(extend("unit" = "m"))]
     pub start: [f64; 2],

@@ -36,7 +36,7 @@ pub struct PantographSpec {
     /// Static uplift force F₀ [N]: the contact force at standstill.
     #[schemars(extend("unit" = "N"))]
     pub static_force: f64,
-    /// Aerodynamic uplift a v² + b v + c: [a, b, c] [N·s²/m², N·s/m, N].
+    /// Aerodynamic uplift a v² + b v + c, given as (a, b, c) [N·s²/m², N·s/m, N].
     #[serde(default)]
     #[schemars(extend("unit" = ["N·s²/m²", "N·s/m", "N"]))]
     pub aerodynamic: [f64; 3],
