@@ -22,6 +22,7 @@ use crate::model::{
     PathPoint, PointMass, SpringSpec, SupportSpec, WireSpec,
 };
 use crate::solver::{solve_static, StaticOptions};
+use crate::system::checks::{finite, non_negative, positive};
 use crate::system::System;
 use crate::time_function::TimeFunction;
 use serde::Serialize;
@@ -140,28 +141,8 @@ impl CatenarySpec {
 
     fn check(&self) -> Result<()> {
         let item = self.name.as_str();
-        let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(Error::model(
-                    item,
-                    field,
-                    format!("{v} is not allowed; it must be a finite number > 0"),
-                ))
-            }
-        };
-        let non_negative = |field: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(Error::model(
-                    item,
-                    field,
-                    format!("{v} is not allowed; it must be a finite number ≥ 0"),
-                ))
-            }
-        };
+        let positive = |field: &str, v: f64| positive(item, field, v).map(drop);
+        let non_negative = |field: &str, v: f64| non_negative(item, field, v).map(drop);
         if self.spans == 0 {
             return Err(Error::model(item, "spans", "a line needs at least one span"));
         }
@@ -176,9 +157,7 @@ impl CatenarySpec {
         positive("encumbrance", self.encumbrance)?;
         non_negative("presag", self.presag)?;
         for (k, v) in self.start.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(Error::model(item, format!("start[{k}]"), "must be finite"));
-            }
+            finite(item, &format!("start[{k}]"), *v)?;
         }
         for (wire, w) in [("contact_wire", &self.contact_wire), ("messenger", &self.messenger)] {
             positive(&format!("{wire}.tension"), w.tension)?;

@@ -15,6 +15,7 @@ use crate::model::{
     BeamSpec, BodyCoordinate, CoordinateSpec, JointSpec, LoadSpec, MarkerSpec, ModelSpec, PantographSpec,
     PointContactSpec, RigidBodySpec, SpringSpec,
 };
+use crate::system::checks::{finite, non_negative, positive};
 use crate::time_function::TimeFunction;
 
 /// Spacing of the masses below the head [m] (the springs' lengths; vertical, so they do not matter).
@@ -49,35 +50,22 @@ impl PantographSpec {
                 ));
             }
         }
-        let finite = |field: String, v: f64, positive: bool| {
-            if v.is_finite() && (v > 0.0 || (!positive && v == 0.0)) {
-                Ok(())
-            } else {
-                let allowed = if positive { "> 0" } else { "≥ 0" };
-                Err(Error::model(
-                    item,
-                    field,
-                    format!("{v} is not allowed; it must be a finite number {allowed}"),
-                ))
-            }
-        };
         for i in 0..n {
-            finite(format!("masses[{i}]"), self.masses[i], true)?;
+            positive(item, &format!("masses[{i}]"), self.masses[i])?;
             // the last spring may be absent (k = 0): the uplift alone holds the chain
-            finite(format!("stiffnesses[{i}]"), self.stiffnesses[i], i + 1 < n)?;
-            finite(format!("dampings[{i}]"), self.dampings[i], false)?;
-        }
-        finite("contact_stiffness".into(), self.contact_stiffness, true)?;
-        finite("contact_damping".into(), self.contact_damping, false)?;
-        for (field, v) in [("start", self.start), ("speed", self.speed)] {
-            if !v.is_finite() {
-                return Err(Error::model(item, field, "must be finite"));
+            if i + 1 < n {
+                positive(item, &format!("stiffnesses[{i}]"), self.stiffnesses[i])?;
+            } else {
+                non_negative(item, &format!("stiffnesses[{i}]"), self.stiffnesses[i])?;
             }
+            non_negative(item, &format!("dampings[{i}]"), self.dampings[i])?;
         }
+        positive(item, "contact_stiffness", self.contact_stiffness)?;
+        non_negative(item, "contact_damping", self.contact_damping)?;
+        finite(item, "start", self.start)?;
+        finite(item, "speed", self.speed)?;
         for (k, v) in self.aerodynamic.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(Error::model(item, format!("aerodynamic[{k}]"), "must be finite"));
-            }
+            finite(item, &format!("aerodynamic[{k}]"), *v)?;
         }
         if self.contact_force() <= 0.0 {
             return Err(Error::model(

@@ -5,7 +5,7 @@ use crate::error::{Error, Result};
 use std::collections::HashSet;
 
 /// `v` if it is finite.
-pub(super) fn finite(item: &str, parameter: &str, v: f64) -> Result<f64> {
+pub(crate) fn finite(item: &str, parameter: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -18,7 +18,7 @@ pub(super) fn finite(item: &str, parameter: &str, v: f64) -> Result<f64> {
 }
 
 /// `v` if it is finite and > 0.
-pub(super) fn positive(item: &str, parameter: &str, v: f64) -> Result<f64> {
+pub(crate) fn positive(item: &str, parameter: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
@@ -31,7 +31,7 @@ pub(super) fn positive(item: &str, parameter: &str, v: f64) -> Result<f64> {
 }
 
 /// `v` if it is finite and ≥ 0.
-pub(super) fn non_negative(item: &str, parameter: &str, v: f64) -> Result<f64> {
+pub(crate) fn non_negative(item: &str, parameter: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {

@@ -7,7 +7,7 @@
 mod assembly;
 mod beam;
 mod build;
-mod checks;
+pub(crate) mod checks;
 pub mod constraint;
 mod constraint_rows;
 pub mod contact;
