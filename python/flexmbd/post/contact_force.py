@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import butter, sosfiltfilt
 
 CUTOFF = 20.0
 """The low-pass filter's cut-off frequency [Hz] of EN 50318."""
@@ -35,6 +34,8 @@ class ContactForceStatistics:
 def filtered(t: np.ndarray, force: np.ndarray, cutoff: float = CUTOFF, order: int = 4) -> np.ndarray:
     """``force`` [N] at the equally spaced times ``t`` [s] low-pass filtered at ``cutoff`` [Hz], zero-phase (a
     Butterworth filter of ``order`` run forward and backward)."""
+    from scipy.signal import butter, sosfiltfilt  # imported here: scipy takes longer to import than flexmbd
+
     t, force = np.asarray(t, dtype=float), np.asarray(force, dtype=float)
     steps = np.diff(t)
     if len(t) < 3 * (2 * order + 1) or not np.allclose(steps, steps[0], rtol=1e-6):
