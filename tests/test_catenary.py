@@ -28,6 +28,8 @@ def reference_line(
     positions: list[float] = POSITIONS,
     name: str = "line",
     steady_arm: fm.Support | None = None,
+    elements_per_interval: int = 8,
+    clamp_element_length: float | None = 0.05,
 ) -> None:
     """The example's line, declared through the API."""
     model.add_catenary(
@@ -40,6 +42,8 @@ def reference_line(
         messenger=wire(16e3, 1.07, 131.7, 1.0e11, 1.2e-4, 0.0126),
         droppers=fm.Droppers(positions, 1e5),
         steady_arm=steady_arm,
+        elements_per_interval=elements_per_interval,
+        clamp_element_length=clamp_element_length,
     )
 
 

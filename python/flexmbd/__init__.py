@@ -46,6 +46,7 @@ from flexmbd.model.time_functions import (
 )
 from flexmbd.post.contact_force import ContactForceStatistics, contact_force_statistics
 from flexmbd.post.fatigue import HotSpot
+from flexmbd.post.passage import Passage, passage
 from flexmbd.post.results import ModalResult, SimulationResult, StaticResult
 from flexmbd.post.stress import MaxStress
 
@@ -81,6 +82,7 @@ __all__ = [
     "NewtonSettings",
     "OptionsError",
     "OutputError",
+    "Passage",
     "QualityWarning",
     "Ramp",
     "ResultsFileError",
@@ -106,6 +108,7 @@ __all__ = [
     "circular_section",
     "contact_force_statistics",
     "hollow_circular_section",
+    "passage",
     "read_results",
     "rectangular_section",
     "smooth",

@@ -16,10 +16,12 @@
 //! line then starts in its equilibrium; a static solve of it checks the heights
 //! ([`CatenaryDesign::height_error`]).
 
+use crate::element::ancf_beam_2d::StressCurvature;
 use crate::error::{Error, Result};
 use crate::model::{
-    BeamSpec, CatenarySpec, CoordinateSpec, Elements, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NodeCoordinate,
-    PathPoint, PointMass, SpringSpec, SupportSpec, WireSpec,
+    BeamSpec, CatenarySpec, CoordinateSpec, Elements, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
+    NodeCoordinate, OuterFibre, PathPoint, PointMass, SensorQuantity, SensorSpec, SpringSpec, StressMethod,
+    SupportSpec, WireSpec,
 };
 use crate::solver::{solve_static, StaticOptions};
 use crate::system::checks::{finite, non_negative, positive};
@@ -39,6 +41,26 @@ pub struct CatenaryDesign {
     /// Largest |y − designed y| of the contact wire at the droppers and supports in the static
     /// equilibrium of the whole line [m].
     pub height_error: f64,
+    /// The evaluation section's first and last span, from 1.
+    pub evaluation_spans: [usize; 2],
+    /// The evaluation section's start and end along the contact wire: arc lengths [m].
+    pub evaluation_section: [f64; 2],
+    /// The evaluation section's supports, where the line records the contact wire's position.
+    pub evaluation_supports: Vec<SensorPoint>,
+    /// The evaluation section's droppers' clamps and steady arms, in order along the line, where
+    /// the line records the contact wire's outer fibres' stress (sensors `SENSOR.top`, `.bottom`).
+    pub evaluation_clamps: Vec<SensorPoint>,
+}
+
+/// A point of the contact wire that the line records.
+#[derive(Clone, Debug, Serialize)]
+pub struct SensorPoint {
+    /// What stands there: `support K`, `steady arm K` or `dropper S.J`.
+    pub name: String,
+    /// Its sensor's name (of a stress: the prefix of the two sensors' names).
+    pub sensor: String,
+    /// Its arc length along the contact wire [m].
+    pub arc_length: f64,
 }
 
 /// A dropper as the shape finding found it.
@@ -48,6 +70,8 @@ pub struct DropperDesign {
     pub name: String,
     /// Its position x along the line [m].
     pub x: f64,
+    /// Its clamp's arc length along the contact wire [m].
+    pub arc_length: f64,
     /// The contact wire's designed height there [m].
     pub contact_height: f64,
     /// Its unstretched length [m].
@@ -63,6 +87,8 @@ pub struct DropperDesign {
 pub struct SupportDesign {
     /// Its position x along the line [m].
     pub x: f64,
+    /// The contact wire's arc length there [m].
+    pub arc_length: f64,
     /// The upward force holding the contact wire at its height: the steady arm's preload [N]
     /// (0 at the line's ends, which are held).
     pub steady_arm_force: f64,
@@ -86,11 +112,56 @@ struct Wire<'a> {
     y: f64,
     /// The path's x of each station (arc length + the first's x).
     path_x: Vec<f64>,
+    /// The elements beside the stations [m] (None: equal elements).
+    smallest: Option<f64>,
     nodes: Option<Vec<[f64; 4]>>,
 }
 
 /// The holds of a wire alone: (station, held y), and the forces on it: (station, F_y).
 type Holds = Vec<(usize, f64)>;
+
+/// The nodes' x [m] of a wire with n elements between each pair of neighbouring `stations` [m]:
+/// equal elements, or elements growing from `smallest` [m] at both stations towards the
+/// interval's middle by a common ratio r ≥ 1, Σₖ smallest·r^min(k, n−1−k) = the interval's length.
+fn mesh_x(stations: &[f64], n: usize, smallest: Option<f64>) -> Vec<f64> {
+    let mut x = Vec::with_capacity((stations.len() - 1) * n + 1);
+    for w in stations.windows(2) {
+        let length = w[1] - w[0];
+        let sizes = element_sizes(n, smallest.filter(|&h| h * (n as f64) < length), length);
+        let mut at = w[0];
+        for h in sizes {
+            x.push(at);
+            at += h;
+        }
+    }
+    x.push(stations[stations.len() - 1]);
+    x
+}
+
+/// The n element lengths of an interval of `length` [m] (see [`mesh_x`]).
+fn element_sizes(n: usize, smallest: Option<f64>, length: f64) -> Vec<f64> {
+    let Some(h) = smallest else {
+        return vec![length / n as f64; n];
+    };
+    let sizes = |r: f64| -> Vec<f64> { (0..n).map(|k| h * r.powi(k.min(n - 1 - k) as i32)).collect() };
+    let total = |r: f64| -> f64 { sizes(r).iter().sum() };
+    let (mut low, mut high) = (1.0, 2.0);
+    while total(high) < length {
+        high *= 2.0;
+    }
+    for _ in 0..100 {
+        let r = 0.5 * (low + high);
+        if total(r) < length {
+            low = r;
+        } else {
+            high = r;
+        }
+    }
+    let mut out = sizes(0.5 * (low + high));
+    let scale = length / out.iter().sum::<f64>();
+    out.iter_mut().for_each(|s| *s *= scale);
+    out
+}
 
 impl CatenarySpec {
     /// The stations along the line and their target x [m].
@@ -123,20 +194,17 @@ impl CatenarySpec {
     }
 
     /// The contact wire's nodes on its designed profile, n per interval between the stations at x
-    /// `stations`: [x, y, cos φ, sin φ] along the parabolas.
+    /// `stations` ([`mesh_x`]): [x, y, cos φ, sin φ] along the parabolas.
     fn designed_nodes(&self, stations: &[f64], n: usize) -> Vec<[f64; 4]> {
         let node = |x: f64| {
             let slope = -self.presag * 4.0 * (1.0 - 2.0 * self.in_span(x)) / self.span_length;
             let c = 1.0 / slope.hypot(1.0);
             [x, self.designed_height(x), c, slope * c]
         };
-        let mut nodes: Vec<[f64; 4]> = stations
-            .windows(2)
-            .flat_map(|w| (0..n).map(move |k| w[0] + (w[1] - w[0]) * k as f64 / n as f64))
+        mesh_x(stations, n, self.clamp_element_length)
+            .into_iter()
             .map(node)
-            .collect();
-        nodes.push(node(*stations.last().expect("stations")));
-        nodes
+            .collect()
     }
 
     fn check(&self) -> Result<()> {
@@ -145,6 +213,18 @@ impl CatenarySpec {
         let non_negative = |field: &str, v: f64| non_negative(item, field, v).map(drop);
         if self.spans == 0 {
             return Err(Error::model(item, "spans", "a line needs at least one span"));
+        }
+        if let Some([a, b]) = self.evaluation_spans {
+            if !(1 <= a && a <= b && b <= self.spans) {
+                return Err(Error::model(
+                    item,
+                    "evaluation_spans",
+                    format!(
+                        "[{a}, {b}] is not allowed; the first and the last span of the section, from 1, with 1 ≤ first ≤ last ≤ spans = {}",
+                        self.spans
+                    ),
+                ));
+            }
         }
         if self.elements_per_interval == 0 {
             return Err(Error::model(
@@ -155,6 +235,9 @@ impl CatenarySpec {
         }
         positive("span_length", self.span_length)?;
         positive("encumbrance", self.encumbrance)?;
+        if let Some(h) = self.clamp_element_length {
+            positive("clamp_element_length", h)?;
+        }
         non_negative("presag", self.presag)?;
         for (k, v) in self.start.iter().enumerate() {
             finite(item, &format!("start[{k}]"), *v)?;
@@ -210,12 +293,13 @@ impl CatenarySpec {
 }
 
 impl<'a> Wire<'a> {
-    fn new(name: String, spec: &'a WireSpec, y: f64, stations: &[(Station, f64)]) -> Self {
+    fn new(name: String, spec: &'a WireSpec, y: f64, stations: &[(Station, f64)], smallest: Option<f64>) -> Self {
         Wire {
             name,
             spec,
             y,
             path_x: stations.iter().map(|(_, x)| *x).collect(),
+            smallest,
             nodes: None,
         }
     }
@@ -237,8 +321,11 @@ impl<'a> Wire<'a> {
         let w = self.spec;
         BeamSpec {
             name: self.name.clone(),
-            points: self.path_x.iter().map(|&x| PathPoint::Point([x, self.y])).collect(),
-            elements: Elements::PerSegment(vec![n; self.path_x.len() - 1]),
+            points: mesh_x(&self.path_x, n, self.smallest)
+                .into_iter()
+                .map(|x| PathPoint::Point([x, self.y]))
+                .collect(),
+            elements: Elements::PerSegment(vec![1; (self.path_x.len() - 1) * n]),
             material: None,
             youngs_modulus: w.youngs_modulus,
             density: w.density,
@@ -475,8 +562,15 @@ impl<'a> Line<'a> {
                 &spec.contact_wire,
                 spec.start[1],
                 &stations,
+                spec.clamp_element_length,
             ),
-            messenger: Wire::new(format!("{item}.messenger"), &spec.messenger, top, &stations),
+            messenger: Wire::new(
+                format!("{item}.messenger"),
+                &spec.messenger,
+                top,
+                &stations,
+                spec.clamp_element_length,
+            ),
             contact_masses: masses(spec.contact_wire.clamp_mass, Some(&spec.steady_arm)),
             messenger_masses: masses(spec.messenger.clamp_mass, spec.messenger_support.as_ref()),
             contact_holds: stations
@@ -634,6 +728,7 @@ impl<'a> Line<'a> {
             droppers.push(DropperDesign {
                 name,
                 x: self.stations[i].1,
+                arc_length: contact.arc_length(i),
                 contact_height: spec.designed_height(self.stations[i].1),
                 rest_length,
                 length,
@@ -643,16 +738,100 @@ impl<'a> Line<'a> {
         let supports = self
             .stations
             .iter()
-            .filter_map(|(s, x)| match s {
+            .enumerate()
+            .filter_map(|(i, (s, x))| match s {
                 Station::Support(k) => Some(SupportDesign {
                     x: *x,
+                    arc_length: contact.arc_length(i),
                     steady_arm_force: steady_arm[*k],
                     messenger_force: messenger_force[*k],
                 }),
                 Station::Dropper(..) => None,
             })
             .collect();
+        items.sensors.extend(self.sensors());
         Ok((items, droppers, supports))
+    }
+
+    /// The stations of the evaluation section, in order: (index, station).
+    fn evaluated(&self) -> impl Iterator<Item = (usize, Station)> + '_ {
+        let [a, b] = self.spec.evaluation_spans();
+        self.stations.iter().enumerate().filter_map(move |(i, &(station, _))| {
+            let inside = match station {
+                Station::Support(k) => a - 1 <= k && k <= b,
+                Station::Dropper(s, _) => a - 1 <= s && s < b,
+            };
+            inside.then_some((i, station))
+        })
+    }
+
+    /// The evaluation section's recorded points, in order along the line: its supports (position
+    /// sensors) and its droppers' clamps and steady arms (stress sensors, `.top` and `.bottom`).
+    fn evaluation_points(&self) -> (Vec<SensorPoint>, Vec<SensorPoint>) {
+        let item = self.spec.name.as_str();
+        let (mut supports, mut clamps) = (Vec::new(), Vec::new());
+        for (i, station) in self.evaluated() {
+            let arc_length = self.contact.arc_length(i);
+            let point = |name: String, sensor: String| SensorPoint {
+                name,
+                sensor,
+                arc_length,
+            };
+            match station {
+                Station::Support(k) => {
+                    supports.push(point(format!("support {k}"), format!("{item}.support.{k}")));
+                    if 0 < k && k < self.spec.spans {
+                        clamps.push(point(
+                            format!("steady arm {k}"),
+                            format!("{item}.steady_arm_stress.{k}"),
+                        ));
+                    }
+                }
+                Station::Dropper(s, j) => {
+                    let (s, j) = (s + 1, j + 1);
+                    clamps.push(point(
+                        format!("dropper {s}.{j}"),
+                        format!("{item}.clamp_stress.{s}.{j}"),
+                    ));
+                }
+            }
+        }
+        (supports, clamps)
+    }
+
+    /// The evaluation section's sensors: the contact wire's position at each support, and its
+    /// outer fibres' stress at each dropper's clamp and steady arm.
+    fn sensors(&self) -> Vec<SensorSpec> {
+        let sensor = |name: String, quantity| SensorSpec {
+            name,
+            quantity,
+            output_interval: None,
+        };
+        let (supports, clamps) = self.evaluation_points();
+        let mut sensors: Vec<SensorSpec> = supports
+            .into_iter()
+            .map(|p| {
+                let at = MarkerSpec::Beam {
+                    beam: self.contact.name.clone(),
+                    arc_length: p.arc_length,
+                };
+                sensor(p.sensor, SensorQuantity::Position { at, relative_to: None })
+            })
+            .collect();
+        for p in clamps {
+            for (side, fibre) in [("top", OuterFibre::Top), ("bottom", OuterFibre::Bottom)] {
+                let quantity = SensorQuantity::Stress {
+                    beam: self.contact.name.clone(),
+                    arc_length: p.arc_length,
+                    follows: None,
+                    fibre: Fibre::Outer(fibre),
+                    method: StressMethod::default(),
+                    curvature: StressCurvature::default(),
+                };
+                sensors.push(sensor(format!("{}.{side}", p.sensor), quantity));
+            }
+        }
+        sensors
     }
 }
 
@@ -669,11 +848,16 @@ pub fn design(spec: &CatenarySpec, gravity: [f64; 2]) -> Result<(ModelSpec, Cate
     let found = line.find(gravity)?;
     let (mut items, droppers, supports) = line.items(gravity, Some(&found))?;
     let height_error = check_heights(spec, &mut items, &line.stations, line.n)?;
+    let (supports_in, clamps) = line.evaluation_points();
     let design = CatenaryDesign {
         name: spec.name.clone(),
         droppers,
         supports,
         height_error,
+        evaluation_spans: spec.evaluation_spans(),
+        evaluation_section: [supports_in[0].arc_length, supports_in[supports_in.len() - 1].arc_length],
+        evaluation_supports: supports_in,
+        evaluation_clamps: clamps,
     };
     Ok((items, design))
 }

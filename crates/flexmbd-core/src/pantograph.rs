@@ -13,7 +13,7 @@ use crate::geometry::BeamGeometry;
 use crate::math::Vec8;
 use crate::model::{
     BeamSpec, BodyCoordinate, CoordinateSpec, JointSpec, LoadSpec, MarkerSpec, ModelSpec, PantographSpec,
-    PointContactSpec, RigidBodySpec, SpringSpec,
+    PointContactSpec, RigidBodySpec, SensorQuantity, SensorSpec, SpringSpec,
 };
 use crate::system::checks::{finite, non_negative, positive};
 use crate::time_function::TimeFunction;
@@ -204,5 +204,25 @@ pub fn expand(spec: &PantographSpec, beams: &[BeamSpec], gravity: [f64; 2]) -> R
         offset: None,
         direction: [0.0, 1.0],
     });
+    let sensor = |name: String, quantity| SensorSpec {
+        name,
+        quantity,
+        output_interval: None,
+    };
+    items.sensors.extend([
+        sensor(
+            format!("{item}.contact"),
+            SensorQuantity::Contact {
+                contact: format!("{item}.contact"),
+            },
+        ),
+        sensor(
+            format!("{item}.head"),
+            SensorQuantity::Position {
+                at: centre(&names[0]),
+                relative_to: None,
+            },
+        ),
+    ]);
     Ok(items)
 }

@@ -86,6 +86,8 @@ class Catenaries(Declarations):
         steady_arm: Support | None = None,
         messenger_support: Support | None = None,
         elements_per_interval: int = 4,
+        clamp_element_length: float | None = None,
+        evaluation_spans: Sequence[int] | None = None,
     ) -> dict[str, Any]:
         """Adds a contact line of ``spans`` spans of ``span_length`` [m] along +x from the contact wire's point
         ``start`` [m] at the first support: the contact wire hung from the ``messenger`` by ``droppers``, the
@@ -102,7 +104,9 @@ class Catenaries(Declarations):
         The line's items are named ``NAME.contact_wire`` and ``NAME.messenger`` (beams), ``NAME.dropper.S.J`` (span
         S, dropper J, from 1; springs), ``NAME.steady_arm.K`` and ``NAME.messenger_support.K`` (support K from 0:
         a spring where it has stiffness or damping, a ``.preload`` force) and ``NAME.contact_wire.tension`` …;
-        sensors, contacts and loads address them as any other. Returns the core's description of the line."""
+        sensors, contacts and loads address them as any other. Its sensors are ``NAME.support.K`` (position [m]),
+        ``NAME.clamp_stress.S.J.top|bottom`` and ``NAME.steady_arm_stress.K.top|bottom`` (fibre stress [Pa]).
+        Returns the core's description of the line."""
         item = self._add(
             "catenaries",
             {
@@ -118,7 +122,9 @@ class Catenaries(Declarations):
                 "steady_arm": (steady_arm or Support()).to_spec(),
                 "messenger_support": None if messenger_support is None else messenger_support.to_spec(),
                 "elements_per_interval": plain(elements_per_interval),
-            },
+            }
+            | ({} if clamp_element_length is None else {"clamp_element_length": plain(clamp_element_length)})
+            | ({} if evaluation_spans is None else {"evaluation_spans": plain(evaluation_spans)}),
         )
         return item
 
@@ -147,8 +153,9 @@ class Catenaries(Declarations):
         then ``simulate(initial=…)`` runs it at speed.
 
         Its items are the bodies ``NAME.mass.I`` (I from 1, the head) and ``NAME.base``, their drivers, the springs
-        ``NAME.spring.I``, the load ``NAME.uplift`` and the point contact ``NAME.contact``, which a contact sensor
-        records and a stress sensor may follow. Returns the core's description of the pantograph."""
+        ``NAME.spring.I``, the load ``NAME.uplift`` and the point contact ``NAME.contact``, which a stress sensor may
+        follow. It records the sensors ``NAME.contact`` (the contact's gap, forces [N] and arc length [m]) and
+        ``NAME.head`` (the head's position [m]). Returns the core's description of the pantograph."""
         return self._add(
             "pantographs",
             {

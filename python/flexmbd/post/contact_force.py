@@ -56,7 +56,14 @@ def contact_force_statistics(
     """The statistics of the contact ``force`` [N] recorded at times ``t`` [s] with its point at ``arc_length`` [m]
     along the wire (a contact sensor's columns), over the evaluation ``section`` (s₀, s₁) [m] of the wire."""
     raw = np.asarray(force, dtype=float)
-    smooth = filtered(t, raw, cutoff)
+    return statistics_of(filtered(t, raw, cutoff), raw, arc_length, section)
+
+
+def statistics_of(
+    smooth: np.ndarray, raw: np.ndarray, arc_length: np.ndarray, section: tuple[float, float]
+) -> ContactForceStatistics:
+    """The statistics over ``section`` (s₀, s₁) [m] of a force [N] already ``filtered`` (``smooth``), its
+    ``raw`` samples counting the losses of contact."""
     s = np.asarray(arc_length, dtype=float)
     inside = (s >= section[0]) & (s <= section[1])
     if inside.sum() < 2:
@@ -70,5 +77,5 @@ def contact_force_statistics(
         statistical_min=mean - 3 * std,
         max=float(f.max()),
         min=float(f.min()),
-        loss_of_contact=100.0 * float(np.mean(raw[inside] <= 0.0)),
+        loss_of_contact=100.0 * float(np.mean(np.asarray(raw)[inside] <= 0.0)),
     )

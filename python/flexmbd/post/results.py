@@ -49,6 +49,12 @@ class _StateAccess:
         """The model that was solved."""
         return self._model
 
+    @property
+    def catenaries(self) -> list[dict[str, Any]]:
+        """What each catenary's shape finding found (``Model.assemble().catenaries``): its droppers' lengths and
+        forces, its supports' preloads, its evaluation section and the points it records there."""
+        return self._system.catenaries
+
     def _states(self) -> np.ndarray:
         """The coordinates of every state (n_states, ndof); each result defines it."""
         raise NotImplementedError

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib import colormaps, patheffects
+from matplotlib import colormaps
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.cm import ScalarMappable
 from matplotlib.collections import LineCollection
@@ -338,15 +338,14 @@ def motion_animation(
     ax.set(xlim=(low[0] - pad, high[0] + pad), ylim=(low[1] - pad, high[1] + pad), aspect="equal")
     ax.set(xlabel="x [m]", ylabel="y [m]")
     ax.grid(alpha=0.3)
-    # a dark rim keeps beams at low stress (near white in the colour map) visible
-    rim = [patheffects.Stroke(linewidth=4.0, foreground="0.35"), patheffects.Normal()]
-    lines = {
-        beam: ax.add_collection(LineCollection([], cmap=cmap, norm=norm, lw=2.5, path_effects=rim)) for beam in shapes
-    }
+    # a dark rim under each beam keeps beams at low stress (near white in the colour map) visible: one wider line,
+    # not a path effect, which matplotlib draws segment by segment (minutes for a line of a thousand elements)
+    rims = {beam: ax.plot([], [], color="0.35", lw=4.0, solid_capstyle="round")[0] for beam in shapes}
+    lines = {beam: ax.add_collection(LineCollection([], cmap=cmap, norm=norm, lw=2.5)) for beam in shapes}
     markers = {body: ax.plot([], [], "ks", ms=7)[0] for body in bodies}
     fig.colorbar(ScalarMappable(norm, cmap), ax=ax, label="top-fibre stress σ_top [MPa]")
     ax.set_title(f"t = {t[indices[-1]]:.3f} s")  # the layout leaves room for the title it is drawn with
-    moving = [*lines.values(), *markers.values(), ax.title]
+    moving = [*rims.values(), *lines.values(), *markers.values(), ax.title]
     for artist in moving:
         artist.set_animated(True)
     # blitting: the still parts are drawn once, each frame redraws only the moving artists (a full redraw per
@@ -361,6 +360,7 @@ def motion_animation(
         canvas.restore_region(background)
         for beam, line in lines.items():
             xy, sigma = shapes[beam][i], stress[beam][i]
+            rims[beam].set_data(xy[:, 0], xy[:, 1])
             line.set_segments(np.stack([xy[:-1], xy[1:]], axis=1))
             line.set_array(0.5 * (sigma[:-1] + sigma[1:]))
         for body, marker in markers.items():

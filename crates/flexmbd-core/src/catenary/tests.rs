@@ -40,7 +40,50 @@ fn line(presag: f64, n: usize) -> CatenarySpec {
         steady_arm: SupportSpec::default(),
         messenger_support: None,
         elements_per_interval: n,
+        clamp_element_length: None,
+        evaluation_spans: None,
     }
+}
+
+#[test]
+fn graded_elements_grow_from_the_clamps_and_fill_each_interval() {
+    let sizes = element_sizes(8, Some(0.05), 6.5);
+    assert!((sizes.iter().sum::<f64>() - 6.5).abs() < 1e-12);
+    assert!((sizes[0] - 0.05).abs() < 1e-9 && (sizes[7] - 0.05).abs() < 1e-9);
+    let r = sizes[1] / sizes[0];
+    for k in 1..4 {
+        assert!((sizes[k] / sizes[k - 1] - r).abs() < 1e-9, "a common ratio");
+        assert!((sizes[7 - k] - sizes[k]).abs() < 1e-12, "symmetric");
+    }
+    assert_eq!(element_sizes(4, None, 6.0), vec![1.5; 4]);
+    // elements too long for a grading: equal ones
+    let x = mesh_x(&[0.0, 1.0, 3.0], 4, Some(0.3));
+    assert_eq!(x.len(), 9);
+    assert!((x[1] - 0.25).abs() < 1e-12 && (x[5] - 1.3).abs() < 1e-9);
+}
+
+#[test]
+fn the_evaluation_section_is_the_two_central_spans_unless_given() {
+    let spans = |n: usize, given: Option<[usize; 2]>| {
+        let mut spec = line(0.0, 2);
+        spec.spans = n;
+        spec.evaluation_spans = given;
+        spec.evaluation_spans()
+    };
+    assert_eq!(spans(10, None), [5, 6]);
+    assert_eq!(spans(3, None), [1, 2]);
+    assert_eq!(spans(1, None), [1, 1]);
+    assert_eq!(spans(10, Some([2, 2])), [2, 2]);
+    let mut spec = line(0.0, 2);
+    let (items, d) = design(&spec, [0.0, -G]).unwrap();
+    assert_eq!(d.evaluation_section, [d.supports[0].arc_length, d.supports[2].arc_length]);
+    assert_eq!(d.evaluation_supports.len(), 3);
+    // four droppers in each of spans 1 and 2 and the steady arms at supports 1 and 2, two fibres
+    // each (support 0 is the line's held end)
+    assert_eq!(d.evaluation_clamps.len(), 10);
+    assert_eq!(items.sensors.len(), 3 + 2 * 10);
+    spec.evaluation_spans = Some([3, 4]);
+    assert!(design(&spec, [0.0, -G]).unwrap_err().to_string().contains("evaluation_spans"));
 }
 
 const G: f64 = 9.81;

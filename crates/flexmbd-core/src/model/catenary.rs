@@ -51,6 +51,19 @@ pub struct CatenarySpec {
     /// Elements of each wire between neighbouring droppers or a support and a dropper.
     #[serde(default = "default_elements_per_interval")]
     pub elements_per_interval: usize,
+    /// Length of the elements beside each dropper's clamp and support [m]; the others grow
+    /// geometrically towards the middle of each interval (None: equal elements). The wire's
+    /// bending at a clamp decays over √(EI/T) (0.1 m for 20 kN and 195 N·m²): elements of about
+    /// half that resolve the clamp's stress.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(extend("unit" = "m"))]
+    pub clamp_element_length: Option<f64>,
+    /// The evaluation section: its first and last span, from 1 (None: the two central spans,
+    /// EN 50318). The line records there, at every output, the contact wire's position at each
+    /// support (sensor `NAME.support.K`) and its fibre stress at each dropper's clamp and steady
+    /// arm (`NAME.clamp_stress.S.J.top|bottom`, `NAME.steady_arm_stress.K.top|bottom`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub evaluation_spans: Option<[usize; 2]>,
 }
 
 /// A wire of the line: an ANCF beam under a tension held by a balance weight.
@@ -119,4 +132,15 @@ pub struct SupportSpec {
 
 fn default_elements_per_interval() -> usize {
     4
+}
+
+impl CatenarySpec {
+    /// The evaluation section's first and last span (from 1): `evaluation_spans`, or the two
+    /// central spans (the one span of a one-span line).
+    pub fn evaluation_spans(&self) -> [usize; 2] {
+        self.evaluation_spans.unwrap_or_else(|| {
+            let first = self.spans.saturating_sub(2) / 2 + 1;
+            [first, (first + 1).min(self.spans)]
+        })
+    }
 }

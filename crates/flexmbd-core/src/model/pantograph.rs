@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct PantographSpec {
     /// Unique name; its items are `NAME.mass.I` (I from 1, the head), `NAME.base`, `NAME.spring.I`,
-    /// `NAME.uplift` and `NAME.contact`.
+    /// `NAME.uplift` and `NAME.contact`, and it records the sensors `NAME.contact` (the contact
+    /// force and point) and `NAME.head` (the head's position).
     pub name: String,
     /// Name of the contact wire (a beam running along +x).
     pub wire: String,
