@@ -7,10 +7,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import flexmbd as fm
 import numpy as np
 import pandas as pd
 import pytest
 from flexmbd.cli import app
+from flexmbd.io.model_file import ModelFileError
 from flexmbd.io.results_file import read_results
 from flexmbd.post.fatigue import SNCurve, assess_beam
 from flexmbd.study.study import load_study
@@ -203,3 +205,45 @@ def test_a_study_file_with_a_number_too_long_for_python_is_a_clear_error(tmp_pat
     result = CliRunner().invoke(app, ["sweep", str(study), "--out", str(tmp_path / "out")])
     assert result.exit_code == 2, result.output
     assert "study.toml" in result.output and "more than 4300 digits" in result.output and "line 5" in result.output
+
+
+def test_a_list_study_takes_each_parameters_kth_value_in_case_k(tmp_path):
+    """``sampling = "list"`` pairs the parameters' values (a speed with the end time that goes with it); lists of
+    different lengths, or a range, are named."""
+    path = tmp_path / "list.toml"
+    path.write_text(
+        f'[study]\nmodel = "{SEED_FILE}"\nsampling = "list"\n[parameters]\n'
+        '"rigid_body.RB.mass" = ["10 g", "20 g", "30 g"]\n"solver.t_end" = [0.1, 0.2, 0.3]\n'
+    )
+    cases = load_study(path).cases
+    assert [c.values["rigid_body.RB.mass"] for c in cases] == pytest.approx([0.01, 0.02, 0.03])
+    assert [c.values["solver.t_end"] for c in cases] == [0.1, 0.2, 0.3]
+    path.write_text(path.read_text().replace("[0.1, 0.2, 0.3]", "[0.1, 0.2]"))
+    with pytest.raises(ModelFileError, match="all of one length") as e:
+        load_study(path)
+    assert e.value.field == "parameters.solver.t_end"
+
+
+CATENARY_FILE = Path(__file__).resolve().parents[1] / "examples" / "catenary" / "catenary.toml"
+
+
+def test_a_speed_study_collects_each_pantographs_statistics(tmp_path):
+    """The catenary example on three spans at 200 and 300 km/h, the head from 30 m to 130 m: each row's
+    statistics and uplift are those of ``fm.passage`` on the case's own results file, and one figure draws them
+    against the speed."""
+    path = tmp_path / "speeds.toml"
+    path.write_text(
+        f'[study]\nmodel = "{CATENARY_FILE}"\nsampling = "list"\n[parameters]\n'
+        '"pantograph.panto.speed" = ["200 km/h", "300 km/h"]\n"solver.t_end" = ["1.8 s", "1.2 s"]\n'
+        '"catenary.line.spans" = [3, 3]\n[collect]\nmax_stress = false\npassages = true\n'
+    )
+    table = run_study(load_study(path), tmp_path / "out", workers=2).table
+    assert list(table["status"]) == ["completed", "completed"]
+    for _, row in table.iterrows():
+        _, result = read_results(tmp_path / "out" / "cases" / row["case"] / "results.h5")
+        passage = fm.passage(result)
+        assert passage.statistics is not None
+        for key, value in vars(passage.statistics).items():
+            assert row[f"panto_{key}"] == pytest.approx(value, rel=1e-12), key
+        assert row["panto_max_uplift"] == pytest.approx(passage.max_uplift.max(), rel=1e-12)
+    assert (tmp_path / "out" / "figures" / "passage_panto.png").is_file()

@@ -64,7 +64,8 @@ class ClampFatigue:
 class Passage:
     """Pantograph ``pantograph`` on line ``catenary`` at the outputs ``t`` [s]: the head's arc length ``position``
     [m] along the contact wire, the raw contact ``force`` [N] and the same ``filtered`` at 20 Hz, zero-phase; the
-    ``statistics`` over the evaluation ``section`` (start, end arc length [m]); the head's rise ``head_rise`` [m]
+    ``statistics`` over the evaluation ``section`` (start, end arc length [m]; None while the head has not reached
+    it); the head's rise ``head_rise`` [m]
     above its first height; the contact wire's ``uplift`` [m], (n_outputs, n_supports), at the section's
     supports (arc lengths ``supports`` [m]); the fibre ``stress`` [Pa], (n_outputs, n_clamps, 2) for (top,
     bottom), at the section's ``clamps``."""
@@ -76,7 +77,7 @@ class Passage:
     position: np.ndarray
     force: np.ndarray
     filtered: np.ndarray
-    statistics: ContactForceStatistics
+    statistics: ContactForceStatistics | None
     head_rise: np.ndarray
     supports: np.ndarray
     uplift: np.ndarray
@@ -110,7 +111,7 @@ class Passage:
             "pantograph": self.pantograph,
             "catenary": self.catenary,
             "section": list(self.section),
-            "statistics": vars(self.statistics),
+            "statistics": None if self.statistics is None else vars(self.statistics),
             "max_uplift": dict(zip((f"{s:.3f}" for s in self.supports), map(float, self.max_uplift), strict=True)),
             "stress_range": dict(zip((c.name for c in self.clamps), by_fibre, strict=True)),
         }
@@ -154,6 +155,7 @@ def passage(result: SimulationResult, pantograph: str | None = None) -> Passage:
         [np.stack([_column(result, f"{c.sensor}.{f}", "a clamp's stress") for f in FIBRES], -1) for c in clamps], 1
     )
     smooth = filtered(t, force)
+    inside = (position >= section[0]) & (position <= section[1])
     return Passage(
         pantograph=pantograph,
         catenary=design["name"],
@@ -162,7 +164,7 @@ def passage(result: SimulationResult, pantograph: str | None = None) -> Passage:
         position=position,
         force=force,
         filtered=smooth,
-        statistics=statistics_of(smooth, force, position, (section[0], section[1])),
+        statistics=statistics_of(smooth, force, position, (section[0], section[1])) if inside.sum() >= 2 else None,
         head_rise=head - head[0],
         supports=np.array([p["arc_length"] for p in points]),
         uplift=heights - heights[0],

@@ -34,8 +34,10 @@ from flexmbd.post.fatigue import (
     parse_mean_stress,
     parse_sn_curve,
 )
+from flexmbd.post.passage import pantographs, passage
 from flexmbd.post.results import SimulationResult
 from flexmbd.report import figures
+from flexmbd.report import passage as passage_report
 from flexmbd.report.html import (
     PAGE,
     STYLE,
@@ -120,6 +122,32 @@ def _fatigue(
         ),
     ]
     return summary, pictures
+
+
+def _passages(run_dir: Path, result: SimulationResult, run: dict[str, Any]) -> tuple[list[dict[str, Any]], str]:
+    """Each pantograph's passage along its catenary: its key numbers and its section of the page (tables and
+    figures), its clamps' fatigue by the run's S–N curve where it has one."""
+    settings, fatigue = run["report"], run.get("fatigue")
+    numbers, html = [], ""
+    for name in pantographs(result):
+        p = passage(result, name)
+        damage = None
+        if fatigue:
+            damage = p.fatigue(parse_sn_curve(fatigue["sn"]), parse_mean_stress(fatigue.get("mean_stress") or "none"))
+        pictures = passage_report.pictures(
+            result,
+            p,
+            run_dir / "figures",
+            points_per_element=settings["points_per_element"],
+            method=settings["stress_method"],
+        )
+        summary = p.to_dict()
+        if damage is not None:
+            clamp, fibre, worst = damage.worst
+            summary["fatigue"] = {"sn_curve": damage.description, "clamp": clamp.name, "fibre": fibre, "damage": worst}
+        numbers.append(summary)
+        html += passage_report.section(p, damage) + "".join(picture(q) for q in pictures)
+    return numbers, html
 
 
 def _figures(
@@ -251,6 +279,7 @@ def write_report(run_dir: str | Path, result: SimulationResult | None = None) ->
     pictures = _figures(run_dir, result, run, study_results)
     settings = run["report"]
     numbers["fatigue"], fatigue_pictures = _fatigue(run_dir, result, fatigue, settings) if fatigue else (None, [])
+    numbers["passages"], passages = _passages(run_dir, result, run)
     if model.beams:
         stride = settings.get("paraview_stride") or math.ceil(len(result.state_t) / PARAVIEW_FILES)
         write_vtk_series(
@@ -264,6 +293,8 @@ def write_report(run_dir: str | Path, result: SimulationResult | None = None) ->
     if study:
         sections.append(mesh_section(study, numbers["mesh_study"]))
     sections.append("<h2>Figures</h2>\n" + "".join(picture(p) for p in pictures) + _motion(run_dir, result, settings))
+    if passages:
+        sections.append(passages)
     if fatigue:
         sections.append(fatigue_section(numbers["fatigue"]) + "".join(picture(p) for p in fatigue_pictures))
     sections.append(solver_section(numbers))

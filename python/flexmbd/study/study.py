@@ -4,7 +4,8 @@ parameter value is a plain number in SI or a string with its unit ("20 g"), exac
 ```toml
 [study]
 model = "seed.toml"            # the base model file, relative to the study file
-sampling = "grid"              # full factorial over the parameters' values, or "latin_hypercube"
+sampling = "grid"              # full factorial over the parameters' values, "latin_hypercube", or "list"
+                               # (every parameter a list of the same length: case k takes each one's k-th value)
 samples = 16                   # latin_hypercube: number of cases
 seed = 1                       # latin_hypercube: random seed
 
@@ -18,6 +19,8 @@ deflection = ["tip"]           # position sensors: largest distance from the ini
 sensors = [{ column = "tip_y", statistics = ["min", "max", "final"] }]
 fatigue = { beam = "FB", sn = "eurocode3:160e6", mean_stress = "none" }  # damage and life at the hot spots
 hot_spots = 3                  # with fatigue: how many of the most damaged points (and fibres) get columns
+passages = true                # each pantograph P's EN 50318 statistics: P_mean, P_std, P_statistical_max,
+                               # P_statistical_min, P_max, P_min [N], P_loss_of_contact [%], P_max_uplift [m]
 ```
 
 Each case is the base model with one ``key=value`` override per parameter.
@@ -76,7 +79,7 @@ class Range(_Table):
 
 class StudyTable(_Table):
     model: str
-    sampling: Literal["grid", "latin_hypercube"] = "grid"
+    sampling: Literal["grid", "latin_hypercube", "list"] = "grid"
     samples: Annotated[int, Strict(), Ge(1)] | None = None
     seed: Annotated[int, Strict()] = 0
 
@@ -98,6 +101,7 @@ class CollectTable(_Table):
     sensors: list[SensorStatistics] = []
     fatigue: FatigueTable | None = None
     hot_spots: Annotated[int, Strict(), Ge(1), Le(10)] = 3
+    passages: Annotated[bool, Strict()] = False
 
 
 class StudyFile(_Table):
@@ -184,6 +188,21 @@ def _latin_hypercube(parameters: dict[str, Any], samples: int, seed: int) -> lis
     return [{k: columns[k][i] for k in parameters} for i in range(samples)]
 
 
+def _listed(parameters: dict[str, Any], path: Path) -> list[dict[str, Any]]:
+    """Case k takes every parameter's k-th value; ``ModelFileError`` unless each is a list of one length."""
+    lengths = {k: len(v) for k, v in parameters.items() if not isinstance(v, Range)}
+    for key, value in parameters.items():
+        if isinstance(value, Range) or lengths[key] != max(lengths.values()):
+            raise ModelFileError(
+                f'sampling = "list" takes each parameter as a list of values, all of one length (case k takes '
+                f"the k-th of each); the lengths are {lengths} and ranges are not lists",
+                path=str(path),
+                field=f"parameters.{key}",
+            )
+    count = next(iter(lengths.values()))
+    return [{k: v[i] for k, v in parameters.items()} for i in range(count)]
+
+
 def load_study(path: str | Path) -> Study:
     """Reads and validates a study file and its base model file; ``ModelFileError`` naming the file, line and field
     on any problem, including a case whose overrides make the model invalid for every case (checked on the first)."""
@@ -202,6 +221,8 @@ def load_study(path: str | Path) -> Study:
         except ValueError as e:
             raise ModelFileError(str(e), path=str(path), field="parameters") from None
         points = [dict(zip(axes, combo, strict=True)) for combo in itertools.product(*axes.values())]
+    elif spec.study.sampling == "list":
+        points = _listed(parameters, path)
     else:
         points = _latin_hypercube(parameters, spec.study.samples or 1, spec.study.seed)
     width = len(str(len(points)))

@@ -96,6 +96,14 @@ def collect(result: Any, spec: CollectTable) -> dict[str, Any]:
             row[f"hot_spot_{k}_life_hours"] = spot["life_hours"]
             row[f"hot_spot_{k}_arc_length"] = spot["arc_length"]
             row[f"hot_spot_{k}_fibre"] = spot["fibre"]
+    if spec.passages:
+        from flexmbd.post.passage import pantographs, passage
+
+        for pantograph in pantographs(result):
+            p = passage(result, pantograph)
+            statistics = {} if p.statistics is None else vars(p.statistics)
+            row.update({f"{pantograph}_{key}": float(value) for key, value in statistics.items()})
+            row[f"{pantograph}_max_uplift"] = float(p.max_uplift.max())
     return row
 
 
