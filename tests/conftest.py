@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import reliability
 from flexmbd.examples import SEED_AREA, SEED_SECOND_MOMENT
-from flexmbd.report import figures
+from flexmbd.report.gallery import example_figures
 from hypothesis import HealthCheck, settings
 from scipy.optimize import brentq
 
@@ -38,7 +38,7 @@ def keep_for_gallery(result: fm.SimulationResult, name: str) -> None:
     if os.environ.get("FLEXMBD_GALLERY"):
         kept = Path(os.environ["FLEXMBD_GALLERY"])
         kept.mkdir(parents=True, exist_ok=True)
-        figures.example_figures(result, kept, name)
+        example_figures(result, kept, name)
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

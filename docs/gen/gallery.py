@@ -1,9 +1,9 @@
 """Generates the gallery's figures (gallery/<name>.png) at build time: each Python example of examples/ runs its
 shortened check, which asserts its expectation, and writes its figure; each model-file example
-(examples/NAME/NAME.toml) runs as its file says, and its deformed shapes and, if it has stress sensors, their
-histories are drawn (gallery/NAME.png, gallery/NAME_stress.png). All copied into the site (some seconds). A figure
-already made by the tests from their run of the example (``tests/test_gallery.py``, ``tests/test_examples.py``,
-into ``FLEXMBD_GALLERY`` as ``.ci/run`` sets it) is taken as it is, so that CI runs each example once."""
+(examples/NAME/NAME.toml) runs as its file says, and its figures are drawn (``flexmbd.report.gallery``: NAME.png and
+NAME_*.png). All copied into the site (some seconds; the catenary's passage more than a minute). A figure already
+made by the tests from their run of the example (``tests/test_gallery.py``, ``tests/test_examples.py``, into
+``FLEXMBD_GALLERY`` as ``.ci/run`` sets it) is taken as it is, so that CI runs each example once."""
 
 import importlib.util
 import os
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import mkdocs_gen_files
 from flexmbd.io.model_file import load_model_file
-from flexmbd.report import figures
+from flexmbd.report.gallery import example_figures
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 GALLERY = tuple(sorted(p.stem for p in EXAMPLES.glob("*/*.py") if p.stem == p.parent.name))  # examples/NAME/NAME.py
@@ -36,8 +36,8 @@ with tempfile.TemporaryDirectory() as scratch:
         with mkdocs_gen_files.open(f"gallery/{name}.png", "wb") as page:
             page.write(figure.read_bytes())
     for toml in sorted(p for p in EXAMPLES.glob("*/*.toml") if p.stem == p.parent.name):
-        made = sorted(MADE.glob(f"{toml.stem}.png")) + sorted(MADE.glob(f"{toml.stem}_stress.png"))
-        drawn = made or figures.example_figures(load_model_file(toml).simulate(), Path(scratch), toml.stem)
+        made = sorted(MADE.glob(f"{toml.stem}.png")) + sorted(MADE.glob(f"{toml.stem}_*.png"))
+        drawn = made or example_figures(load_model_file(toml).simulate(), Path(scratch), toml.stem)
         for figure in drawn:
             with mkdocs_gen_files.open(f"gallery/{figure.name}", "wb") as page:
                 page.write(figure.read_bytes())

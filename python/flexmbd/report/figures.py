@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from flexmbd.post.stress import Method
 
 MPA = 1e-6  # MPa per Pa
+LEGEND_ENTRIES = 12  # more lines than this are drawn without a legend, which would cover the axes
 DPI = 110
 
 
@@ -145,9 +146,13 @@ def stress_sensor_history(result: SimulationResult, path: str | Path) -> Path:
     fig, (ax,) = _figure()
     for column in columns:
         ax.plot(result.sensor_times[column], result.sensors[column] * MPA, lw=1.0, label=column)
-    ax.set(xlabel="t [s]", ylabel="σ [MPa]", title="stress at the stress sensors")
+    title = "stress at the stress sensors"
+    ax.set(
+        xlabel="t [s]", ylabel="σ [MPa]", title=title if len(columns) <= LEGEND_ENTRIES else f"{title} ({len(columns)})"
+    )
     ax.grid(alpha=0.3)
-    ax.legend()
+    if len(columns) <= LEGEND_ENTRIES:
+        ax.legend()
     return _save(fig, path)
 
 
@@ -416,12 +421,3 @@ def rainflow_matrix(cycles: Cycles, path: str | Path, *, bins: int = 16, title: 
     ax.set(xlabel="mean stress σ_m [MPa]", ylabel="stress range Δσ [MPa]", title=title)
     fig.colorbar(mesh, ax=ax, label="cycles")
     return _save(fig, path)
-
-
-def example_figures(result: SimulationResult, directory: Path, name: str) -> list[Path]:
-    """The gallery's figures of a model-file example's run: its deformed shapes (``NAME.png``) and, if it has stress
-    sensors, their histories (``NAME_stress.png``) in ``directory``."""
-    drawn = [deformed_shapes(result, directory / f"{name}.png")]
-    if stress_sensor_columns(result.model):
-        drawn.append(stress_sensor_history(result, directory / f"{name}_stress.png"))
-    return drawn

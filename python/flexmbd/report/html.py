@@ -204,7 +204,8 @@ def numbers_section(numbers: dict[str, Any]) -> str:
     )
     freqs = ", ".join(f"{f:.6g}" for f in numbers["natural_frequencies"])
     about = numbers.get("modes_about", "the unloaded initial state")
-    rows.append((f"first natural frequencies (about {about})", f"{freqs} Hz" if freqs else "not asked", ""))
+    shown = f"{freqs} Hz" if freqs else numbers.get("modes_skipped", "not asked")
+    rows.append((f"first natural frequencies (about {about})", shown, ""))
     ratios = numbers.get("damping_ratios") or []
     if any(ratios):
         text = ", ".join("—" if z is None else f"{100 * z:.4g} %" for z in ratios)

@@ -212,6 +212,11 @@ def _static(initial: StaticResult | SimulationResult | None, model: Model, run: 
     return model.solve_static(StaticTable(**table).options()) if run.get("start") == "static" and table else None
 
 
+MODAL_COORDINATES = 3000
+"""The report's natural frequencies are computed for models of up to this many coordinates: the modal analysis is
+dense, O(n³) (12 s for 3,200 coordinates here)."""
+
+
 def modal_numbers(
     model: Model, modes: int, static_start: bool = False, start: StaticResult | None = None
 ) -> dict[str, Any]:
@@ -222,6 +227,10 @@ def modal_numbers(
     about = "the static equilibrium at t = 0" if static_start else "the unloaded initial state"
     if modes <= 0:
         return {"natural_frequencies": [], "damping_ratios": [], "modes_about": about}
+    ndof = model.assemble().ndof
+    if ndof > MODAL_COORDINATES:
+        skipped = f"not computed: the dense modal analysis of {ndof} coordinates takes minutes; Model.modal() gives it"
+        return {"natural_frequencies": [], "damping_ratios": [], "modes_about": about, "modes_skipped": skipped}
     if static_start and start is None:
         start = model.solve_static()
     modal = model.modal(modes, about=start if static_start else None)
