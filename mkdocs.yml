@@ -73,6 +73,7 @@ nav:
           - Results: api/results.md
           - Stress: api/stress.md
           - Fatigue: api/fatigue.md
+          - Overhead lines: api/passage.md
           - Tables: api/tables.md
           - Results files: api/results-file.md
           - Errors: api/errors.md

@@ -10,6 +10,7 @@ import flexmbd as fm
 import numpy as np
 import pytest
 from flexmbd.post.fatigue import count_cycles, miner_damage
+from flexmbd.post.passage import pantographs
 from test_catenary import reference_line
 from test_pantograph import PANTOGRAPH
 
@@ -54,7 +55,8 @@ def test_two_pantographs_at_a_spacing_each_press_with_their_static_force_on_aver
 ) -> None:
     """Over the two central spans each pantograph's mean contact force is the static force of one standing there,
     within 2 % (its springs and dampers carry no mean force), the force never pulls, and the trailing one, running
-    in the leading one's waves, sees another σ."""
+    in the leading one's waves, sees another σ. Crossing 160 m of wire, some 500 element boundaries and 27 clamps
+    each, with losses of contact, Newton never failed a step (the rejections are counted)."""
     standing = fm.Model()
     reference_line(standing, spans=4)
     standing.add_pantograph("panto", "line.contact_wire", start=120.0, speed=0.0, **PANTOGRAPH)
@@ -64,6 +66,10 @@ def test_two_pantographs_at_a_spacing_each_press_with_their_static_force_on_aver
         assert p.statistics.mean == pytest.approx(static_force, rel=0.02), p.pantograph
         assert p.force.min() >= 0.0
     assert abs(trailing.statistics.std / leading.statistics.std - 1) > 0.05
+    assert trailing.statistics.loss_of_contact > 0
+    assert two_pantographs.stats["newton_rejections"] == 0 and two_pantographs.stats["steps"] == round(
+        160.0 / SPEED / 5e-4
+    )
 
 
 def test_a_passage_is_what_its_sensors_and_states_say(two_pantographs: fm.SimulationResult) -> None:
@@ -108,3 +114,4 @@ def test_a_passage_names_what_it_lacks(two_pantographs: fm.SimulationResult) -> 
     run = model.simulate(0.01, fm.SolverOptions(dt=1e-3))
     with pytest.raises(fm.ModelError, match="not on a catenary's contact wire"):
         fm.passage(run)
+    assert pantographs(run) == []  # the report and the studies show no passage of it

@@ -124,8 +124,9 @@ def _column(result: SimulationResult, column: str, what: str) -> np.ndarray:
 
 
 def pantographs(result: SimulationResult) -> list[str]:
-    """The names of the model's pantographs."""
-    return [p["name"] for p in result.model.items["pantographs"]]
+    """The names of the model's pantographs that run on a catenary's contact wire: those with a passage."""
+    wires = {f"{c['name']}.contact_wire" for c in result.catenaries} if result.model.items["pantographs"] else set()
+    return [p["name"] for p in result.model.items["pantographs"] if p["wire"] in wires]
 
 
 def passage(result: SimulationResult, pantograph: str | None = None) -> Passage:
