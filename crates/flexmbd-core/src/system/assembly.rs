@@ -284,7 +284,7 @@ impl System {
             self.rigid_mass_mul_add(a, rq);
         }
         for s in &self.springs {
-            let sf = s.evaluate(q, v);
+            let sf = s.force(q, v);
             for (i, &d) in s.dofs.iter().enumerate() {
                 rq[d] += sf.force[i];
             }
@@ -362,7 +362,7 @@ impl System {
                 beam_tangents(beam, maps, q, v, c, values);
             }
             for (s, map) in self.springs.iter().zip(&self.spring_map) {
-                let sf = s.evaluate(q, v);
+                let sf = s.tangents(q, v);
                 let n = s.dofs.len();
                 for (k, &idx) in map.iter().enumerate() {
                     let (r, col) = (k / n, k % n);

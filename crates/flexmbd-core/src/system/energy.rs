@@ -52,7 +52,7 @@ impl System {
             .map(|(el, dofs)| el.strain_energy(&Vec8::from_fn(|i, _| q[dofs[i]])))
             .sum();
         let gravity = -self.gravity_force.iter().zip(q).map(|(g, x)| g * x).sum::<f64>();
-        let spring = self.springs.iter().map(|s| s.evaluate(q, v).potential).sum::<f64>() + self.contact_energy(q, v).0;
+        let spring = self.springs.iter().map(|s| s.force(q, v).potential).sum::<f64>() + self.contact_energy(q, v).0;
         Energies {
             kinetic,
             strain,
@@ -85,7 +85,7 @@ impl System {
     /// springs, contacts and friction [W] (the loads' work and the beams' damping are the [`WorkMeter`]'s own).
     fn powers(&self, q: &[f64], v: &[f64], lambda: &[f64], t: f64) -> (f64, f64) {
         let mut p_ext = 0.0;
-        let mut p_diss: f64 = self.springs.iter().map(|s| s.evaluate(q, v).dissipation_power).sum();
+        let mut p_diss: f64 = self.springs.iter().map(|s| s.force(q, v).dissipation_power).sum();
         // contacts without damping or friction dissipate nothing: no narrow phase for them here
         if self.contacts.iter().any(Contact::dissipates) {
             p_diss += self.contact_energy(q, v).1;

@@ -220,18 +220,22 @@ pub struct Spring {
     pub dofs: Vec<usize>,
 }
 
-/// Internal force of a spring–damper over its local coordinates with its derivatives.
-pub struct SpringForces {
+/// Internal force of a spring–damper over its local coordinates, with its energy terms.
+pub struct SpringForce {
     /// Internal force f (N on positions, N·m on slopes and angles).
     pub force: LocalVector,
-    /// Stiffness ∂f/∂q, without the damping force's dependence on q.
-    pub stiffness: LocalMatrix,
-    /// Damping matrix ∂f/∂q̇.
-    pub damping: LocalMatrix,
     /// Potential energy V = ½ k Δ² [J], Δ the stretch L − L₀ or twist φ_b − φ_a − φ₀.
     pub potential: f64,
     /// Power dissipated by the damper c Δ̇² [W].
     pub dissipation_power: f64,
+}
+
+/// Derivatives of a spring–damper's internal force over its local coordinates.
+pub struct SpringTangents {
+    /// Stiffness ∂f/∂q, without the damping force's dependence on q.
+    pub stiffness: LocalMatrix,
+    /// Damping matrix ∂f/∂q̇.
+    pub damping: LocalMatrix,
 }
 
 fn local_velocity(dofs: &[usize], v: &[f64]) -> LocalVector {
@@ -246,15 +250,93 @@ fn add_marker_block(m: &mut LocalMatrix, block: &MarkerHessian, n: usize, offset
     }
 }
 
+/// A translational spring at (q, q̇): the Jacobian J = ∂(p_b − p_a)/∂q, the unit vector u along
+/// p_b − p_a, its length L, the rate J q̇ and the law's parts, f = k (L − L₀) + c L̇.
+struct Axial {
+    j: SMatrix<f64, 2, MAX_LOCAL>,
+    u: Vec2,
+    length: f64,
+    gap_rate: Vec2,
+    stretch: f64,
+    rate: f64,
+    force: f64,
+    /// A tension-only spring that is slack, or pushed by its damping while it shortens: no force,
+    /// and the elastic energy it still holds (L > L₀) is released as the damping's work.
+    slack: bool,
+}
+
+/// A rotational spring at (q, q̇): the gradient g = ∂(φ_b − φ_a)/∂q, the twist, its rate and the
+/// moment.
+struct Torsion {
+    g: LocalVector,
+    twist: f64,
+    rate: f64,
+    moment: f64,
+}
+
 impl Spring {
-    /// Internal (restoring) force f = ∂V/∂q + damping over the local coordinates; the
-    /// stiffness omits the damping force's dependence on q.
-    pub fn evaluate(&self, q: &[f64], v: &[f64]) -> SpringForces {
-        let vl = local_velocity(&self.dofs, v);
-        let mut out = SpringForces {
+    /// The translational spring with `law` (k, c, L₀, tension only) at (q, q̇); None for
+    /// coincident points (no defined direction, no force).
+    fn axial(&self, a: &Marker, b: &Marker, law: (f64, f64, f64, bool), q: &[f64], v: &[f64]) -> Option<Axial> {
+        let (stiffness, damping, rest_length, tension_only) = law;
+        let (ka, kb) = (a.kinematics(q), b.kinematics(q));
+        let na = a.dofs().len();
+        let mut j = SMatrix::<f64, 2, MAX_LOCAL>::zeros();
+        for c in 0..na {
+            j.set_column(c, &(-ka.position_jacobian.column(c)));
+        }
+        for c in 0..b.dofs().len() {
+            j.set_column(na + c, &kb.position_jacobian.column(c));
+        }
+        let gap = kb.position - ka.position;
+        let length = gap.norm();
+        if length <= f64::EPSILON * (1.0 + rest_length) {
+            return None;
+        }
+        let u = gap / length;
+        let gap_rate = j * local_velocity(&self.dofs, v);
+        let stretch = length - rest_length;
+        let rate = u.dot(&gap_rate);
+        let force = stiffness * stretch + damping * rate;
+        Some(Axial {
+            j,
+            u,
+            length,
+            gap_rate,
+            stretch,
+            rate,
+            force,
+            slack: tension_only && (stretch <= 0.0 || force <= 0.0),
+        })
+    }
+
+    /// The rotational spring with `law` (k, c, φ₀) at (q, q̇).
+    fn torsion(&self, a: &Marker, b: &Marker, law: (f64, f64, f64), q: &[f64], v: &[f64]) -> Torsion {
+        let (stiffness, damping, rest_angle) = law;
+        let (ka, kb) = (a.angle(q), b.angle(q));
+        let na = a.dofs().len();
+        let mut g = LocalVector::zeros();
+        for c in 0..na {
+            g[c] = -ka.gradient[c];
+        }
+        for c in 0..b.dofs().len() {
+            g[na + c] = kb.gradient[c];
+        }
+        let twist = kb.angle - ka.angle - rest_angle;
+        let rate = g.dot(&local_velocity(&self.dofs, v));
+        Torsion {
+            g,
+            twist,
+            rate,
+            moment: stiffness * twist + damping * rate,
+        }
+    }
+
+    /// Internal (restoring) force f = ∂V/∂q + damping over the local coordinates, with V and the
+    /// damper's power (no derivatives: the residual and the energy balance need none).
+    pub fn force(&self, q: &[f64], v: &[f64]) -> SpringForce {
+        let mut out = SpringForce {
             force: LocalVector::zeros(),
-            stiffness: LocalMatrix::zeros(),
-            damping: LocalMatrix::zeros(),
             potential: 0.0,
             dissipation_power: 0.0,
         };
@@ -267,44 +349,20 @@ impl Spring {
                 rest_length,
                 tension_only,
             } => {
-                let (ka, kb) = (a.kinematics(q), b.kinematics(q));
-                let (na, nb) = (a.dofs().len(), b.dofs().len());
-                let mut j = SMatrix::<f64, 2, MAX_LOCAL>::zeros();
-                for c in 0..na {
-                    j.set_column(c, &(-ka.position_jacobian.column(c)));
-                }
-                for c in 0..nb {
-                    j.set_column(na + c, &kb.position_jacobian.column(c));
-                }
-                let gap = kb.position - ka.position;
-                let length = gap.norm();
-                if length <= f64::EPSILON * (1.0 + rest_length) {
-                    return out; // coincident points: no defined direction, no force
-                }
-                let u = gap / length;
-                let gap_rate = j * vl;
-                let stretch = length - rest_length;
-                let rate = u.dot(&gap_rate);
-                let f = stiffness * stretch + damping * rate;
-                if *tension_only && (stretch <= 0.0 || f <= 0.0) {
-                    // slack, or pushed by its damping while it shortens: no force, and the elastic
-                    // energy it still holds (L > L₀) is released as the damping's work
-                    if stretch > 0.0 {
-                        out.potential = 0.5 * stiffness * stretch * stretch;
-                        out.dissipation_power = -stiffness * stretch * rate;
+                let law = (*stiffness, *damping, *rest_length, *tension_only);
+                match self.axial(a, b, law, q, v) {
+                    Some(s) if !s.slack => {
+                        out.force = s.j.transpose() * (s.u * s.force);
+                        out.potential = 0.5 * stiffness * s.stretch * s.stretch;
+                        out.dissipation_power = damping * s.rate * s.rate;
                     }
-                    return out;
+                    // slack while stretched: the energy it holds, released as the damping's work
+                    Some(s) if s.stretch > 0.0 => {
+                        out.potential = 0.5 * stiffness * s.stretch * s.stretch;
+                        out.dissipation_power = -stiffness * s.stretch * s.rate;
+                    }
+                    _ => {}
                 }
-                out.force = j.transpose() * (u * f);
-                out.potential = 0.5 * stiffness * stretch * stretch;
-                out.dissipation_power = damping * rate * rate;
-                let proj = (nalgebra::Matrix2::identity() - u * u.transpose()) / length;
-                let df_dgap = u * *stiffness + proj * gap_rate * *damping;
-                let dg = u * df_dgap.transpose() + proj * f;
-                out.stiffness = j.transpose() * dg * j;
-                add_marker_block(&mut out.stiffness, &a.position_hessian(q, u * f), na, 0, -1.0);
-                add_marker_block(&mut out.stiffness, &b.position_hessian(q, u * f), nb, na, 1.0);
-                out.damping = j.transpose() * (u * u.transpose() * *damping) * j;
             }
             SpringKind::Rotational {
                 a,
@@ -313,25 +371,57 @@ impl Spring {
                 damping,
                 rest_angle,
             } => {
-                let (ka, kb) = (a.angle(q), b.angle(q));
+                let s = self.torsion(a, b, (*stiffness, *damping, *rest_angle), q, v);
+                out.force = s.g * s.moment;
+                out.potential = 0.5 * stiffness * s.twist * s.twist;
+                out.dissipation_power = damping * s.rate * s.rate;
+            }
+        }
+        out
+    }
+
+    /// ∂f/∂q (without the damping force's dependence on q) and ∂f/∂q̇ of [`Self::force`].
+    pub fn tangents(&self, q: &[f64], v: &[f64]) -> SpringTangents {
+        let mut out = SpringTangents {
+            stiffness: LocalMatrix::zeros(),
+            damping: LocalMatrix::zeros(),
+        };
+        match &self.kind {
+            SpringKind::Translational {
+                a,
+                b,
+                stiffness,
+                damping,
+                rest_length,
+                tension_only,
+            } => {
+                let law = (*stiffness, *damping, *rest_length, *tension_only);
+                let Some(s) = self.axial(a, b, law, q, v).filter(|s| !s.slack) else {
+                    return out;
+                };
                 let (na, nb) = (a.dofs().len(), b.dofs().len());
-                let mut g = LocalVector::zeros();
-                for c in 0..na {
-                    g[c] = -ka.gradient[c];
-                }
-                for c in 0..nb {
-                    g[na + c] = kb.gradient[c];
-                }
-                let twist = kb.angle - ka.angle - rest_angle;
-                let rate = g.dot(&vl);
-                let m = stiffness * twist + damping * rate;
-                out.force = g * m;
-                out.potential = 0.5 * stiffness * twist * twist;
-                out.dissipation_power = damping * rate * rate;
-                out.stiffness = g * g.transpose() * *stiffness;
-                add_marker_block(&mut out.stiffness, &a.angle_hessian(q, m), na, 0, -1.0);
-                add_marker_block(&mut out.stiffness, &b.angle_hessian(q, m), nb, na, 1.0);
-                out.damping = g * g.transpose() * *damping;
+                let (u, f) = (s.u, s.force);
+                let proj = (nalgebra::Matrix2::identity() - u * u.transpose()) / s.length;
+                let df_dgap = u * *stiffness + proj * s.gap_rate * *damping;
+                let dg = u * df_dgap.transpose() + proj * f;
+                out.stiffness = s.j.transpose() * dg * s.j;
+                add_marker_block(&mut out.stiffness, &a.position_hessian(q, u * f), na, 0, -1.0);
+                add_marker_block(&mut out.stiffness, &b.position_hessian(q, u * f), nb, na, 1.0);
+                out.damping = s.j.transpose() * (u * u.transpose() * *damping) * s.j;
+            }
+            SpringKind::Rotational {
+                a,
+                b,
+                stiffness,
+                damping,
+                rest_angle,
+            } => {
+                let s = self.torsion(a, b, (*stiffness, *damping, *rest_angle), q, v);
+                let (na, nb) = (a.dofs().len(), b.dofs().len());
+                out.stiffness = s.g * s.g.transpose() * *stiffness;
+                add_marker_block(&mut out.stiffness, &a.angle_hessian(q, s.moment), na, 0, -1.0);
+                add_marker_block(&mut out.stiffness, &b.angle_hessian(q, s.moment), nb, na, 1.0);
+                out.damping = s.g * s.g.transpose() * *damping;
             }
         }
         out

@@ -150,7 +150,7 @@ impl System {
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
                 continue;
             }
-            let f = spring.evaluate(s.q, s.v).force;
+            let f = spring.force(s.q, s.v).force;
             out.extend(interior(a, dofs, |i| -f[i], 0));
             out.extend(interior(b, dofs, |i| -f[i], a.dofs().len()));
         }

@@ -107,33 +107,33 @@ fn spring_derivatives_match_central_differences() {
             kind,
             dofs: dofs.clone(),
         };
-        let at = spring.evaluate(&q, &v);
+        let at = spring.tangents(&q, &v);
         // force = ∂V/∂q + damping; check the potential's gradient at zero velocity
-        let rest = spring.evaluate(&q, &vec![0.0; q.len()]);
+        let zero = vec![0.0; q.len()];
+        let (rest, rest_tangents) = (spring.force(&q, &zero), spring.tangents(&q, &zero));
         for j in 0..dofs.len() {
             let (mut qp, mut qm) = (q.clone(), q.clone());
             qp[j] += h;
             qm[j] -= h;
-            let zero = vec![0.0; q.len()];
-            let dv = (spring.evaluate(&qp, &zero).potential - spring.evaluate(&qm, &zero).potential) / (2.0 * h);
+            let dv = (spring.force(&qp, &zero).potential - spring.force(&qm, &zero).potential) / (2.0 * h);
             assert!((dv - rest.force[j]).abs() < 1e-6, "{:?} gradient {j}", spring.kind);
             // damping matrix: the force is linear in q̇
             let (mut vp, mut vm) = (v.clone(), v.clone());
             vp[j] += h;
             vm[j] -= h;
-            let (fp, fm) = (spring.evaluate(&q, &vp).force, spring.evaluate(&q, &vm).force);
+            let (fp, fm) = (spring.force(&q, &vp).force, spring.force(&q, &vm).force);
             for i in 0..dofs.len() {
                 assert!(((fp[i] - fm[i]) / (2.0 * h) - at.damping[(i, j)]).abs() < 1e-6);
             }
             // stiffness of the elastic part at zero velocity
-            let (fp, fm) = (spring.evaluate(&qp, &zero).force, spring.evaluate(&qm, &zero).force);
+            let (fp, fm) = (spring.force(&qp, &zero).force, spring.force(&qm, &zero).force);
             for i in 0..dofs.len() {
                 let fd = (fp[i] - fm[i]) / (2.0 * h);
                 assert!(
-                    (fd - rest.stiffness[(i, j)]).abs() < 1e-5,
+                    (fd - rest_tangents.stiffness[(i, j)]).abs() < 1e-5,
                     "{:?} ({i},{j}): {fd} vs {}",
                     spring.kind,
-                    rest.stiffness[(i, j)]
+                    rest_tangents.stiffness[(i, j)]
                 );
             }
         }
@@ -155,9 +155,9 @@ fn a_tension_only_spring_pulls_when_stretched_and_is_slack_when_short() {
         dofs: (0..11).collect(),
     };
     let (q, zero) = (state(), vec![0.0; 11]);
-    let taut = spring(0.1).evaluate(&q, &zero);
+    let taut = spring(0.1).force(&q, &zero);
     assert!(taut.potential > 0.0 && taut.force.iter().any(|f| f.abs() > 1.0));
-    let slack = spring(10.0).evaluate(&q, &zero);
+    let slack = spring(10.0).force(&q, &zero);
     assert!(slack.potential == 0.0 && slack.force.iter().all(|&f| f == 0.0));
-    assert!(slack.stiffness.iter().all(|&k| k == 0.0));
+    assert!(spring(10.0).tangents(&q, &zero).stiffness.iter().all(|&k| k == 0.0));
 }
