@@ -32,6 +32,14 @@ pub struct BandLu {
     u_top: Vec<usize>,
     /// 1 / U(j, j): a product in the back substitution instead of a division on its chain.
     inverse_diagonal: Vec<f64>,
+    /// L below the diagonal and U above it, column by column, each column's profile contiguous:
+    /// the solves stream them in order, where in the band storage they lie a column's height
+    /// (2kl + ku + 1 entries) apart.
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    /// Where each column starts in `lower` and `upper` (n + 1 offsets).
+    lower_start: Vec<usize>,
+    upper_start: Vec<usize>,
 }
 
 impl BandLu {
@@ -64,6 +72,10 @@ impl BandLu {
             first_row,
             u_top: vec![0; n],
             inverse_diagonal: vec![0.0; n],
+            lower: Vec::new(),
+            upper: Vec::new(),
+            lower_start: vec![0; n + 1],
+            upper_start: vec![0; n + 1],
         }
     }
 
@@ -148,34 +160,46 @@ impl BandLu {
                 }
             }
         }
+        self.compact();
         Ok(())
+    }
+
+    /// Copies the factors' profiles out of the band storage into `lower` and `upper`.
+    fn compact(&mut self) {
+        let (kv, ld) = (self.kl + self.ku, self.ld());
+        self.lower.clear();
+        self.upper.clear();
+        for j in 0..self.n {
+            let diag = j * ld + kv;
+            self.lower
+                .extend_from_slice(&self.ab[diag + 1..=diag + self.l_bottom[j] - j]);
+            self.upper.extend_from_slice(&self.ab[diag - (j - self.u_top[j])..diag]);
+            self.lower_start[j + 1] = self.lower.len();
+            self.upper_start[j + 1] = self.upper.len();
+        }
     }
 
     /// Solves A x = b in place with the factors.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let (n, kl, ld) = (self.n, self.kl, self.ld());
-        let kv = kl + self.ku;
-        for j in 0..n {
+        for j in 0..self.n {
             let p = self.pivots[j];
             if p != j {
                 b.swap(p, j);
             }
-            let km = self.l_bottom[j] - j;
             let bj = b[j];
             if bj != 0.0 {
-                let l = &self.ab[j * ld + kv + 1..=j * ld + kv + km];
-                for (x, l) in b[j + 1..=j + km].iter_mut().zip(l) {
+                let l = &self.lower[self.lower_start[j]..self.lower_start[j + 1]];
+                for (x, l) in b[j + 1..=j + l.len()].iter_mut().zip(l) {
                     *x -= l * bj;
                 }
             }
         }
-        for j in (0..n).rev() {
+        for j in (0..self.n).rev() {
             b[j] *= self.inverse_diagonal[j];
             let bj = b[j];
             if bj != 0.0 {
-                let top = self.u_top[j];
-                let u = &self.ab[j * ld + kv - (j - top)..j * ld + kv];
-                for (x, u) in b[top..j].iter_mut().zip(u) {
+                let u = &self.upper[self.upper_start[j]..self.upper_start[j + 1]];
+                for (x, u) in b[j - u.len()..j].iter_mut().zip(u) {
                     *x -= u * bj;
                 }
             }
