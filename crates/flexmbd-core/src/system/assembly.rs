@@ -9,6 +9,7 @@ use super::System;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
 use crate::linalg::{BandLayout, SparsityPattern};
 use crate::math::{Mat8, Vec8};
+use nalgebra::Matrix4;
 
 /// The element's eight values out of a system vector x.
 #[inline]
@@ -21,6 +22,37 @@ fn gather(x: &[f64], dofs: &[usize; 8]) -> Vec8 {
 fn scatter(f: &Vec8, dofs: &[usize; 8], y: &mut [f64]) {
     for i in 0..8 {
         y[dofs[i]] += f[i];
+    }
+}
+
+/// An element's mass matrix M₄ ⊗ I₂: x and y do not couple and share one 4×4 block over
+/// (r_A, r′_A, r_B, r′_B), as in the consistent mass and in a lumped mass's m SᵀS. Its product
+/// takes half the dense 8×8 one's operations, each entry summed over the block's columns in the
+/// dense product's order (the skipped terms are zeros).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct ElementMass(Matrix4<f64>);
+
+impl ElementMass {
+    /// The block of `m`, a matrix of this form.
+    fn new(m: &Mat8) -> Self {
+        let block = Matrix4::from_fn(|i, j| m[(2 * i, 2 * j)]);
+        debug_assert!((0..64).all(|k| {
+            let (r, c) = (k / 8, k % 8);
+            m[(r, c)] == if r % 2 == c % 2 { block[(r / 2, c / 2)] } else { 0.0 }
+        }));
+        ElementMass(block)
+    }
+
+    /// M x.
+    pub(super) fn mul(&self, x: &Vec8) -> Vec8 {
+        Vec8::from_fn(|r, _| {
+            let (i, k) = (r / 2, r % 2);
+            let mut y = self.0[(i, 0)] * x[k];
+            for j in 1..4 {
+                y += self.0[(i, j)] * x[2 * j + k];
+            }
+            y
+        })
     }
 }
 
@@ -168,6 +200,10 @@ impl System {
                 }
             }
         }
+        let element_mass = element_mass
+            .iter()
+            .map(|masses| masses.iter().map(ElementMass::new).collect())
+            .collect();
         for body in &p.rigid_bodies {
             let d = body.first_dof;
             mass_values[pattern.index(d, d)] += body.mass;
@@ -234,7 +270,7 @@ impl System {
     pub fn mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
         for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
             for (dofs, m) in beam.element_dofs.iter().zip(mass) {
-                scatter(&(m * gather(x, dofs)), dofs, y);
+                scatter(&m.mul(&gather(x, dofs)), dofs, y);
             }
         }
         self.rigid_mass_mul_add(x, y);
@@ -438,10 +474,10 @@ impl System {
 
 /// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of `beam` to `rq`,
 /// element by element in one thread.
-fn beam_forces(beam: &super::Beam, mass: &[Mat8], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
+fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
     if let Some(a) = acc {
         for (dofs, m) in beam.element_dofs.iter().zip(mass) {
-            scatter(&(m * gather(a, dofs)), dofs, rq);
+            scatter(&m.mul(&gather(a, dofs)), dofs, rq);
         }
     }
     let mut ef = ElementForces::default();

@@ -23,7 +23,7 @@ pub mod sliding;
 pub mod stress;
 
 use crate::linalg::{BandLayout, SparsityPattern};
-use crate::math::{Mat8, Vec2};
+use crate::math::Vec2;
 use crate::model::ModelSpec;
 pub use assembly::MatrixCoefficients;
 pub use beam::Beam;
@@ -78,7 +78,7 @@ pub struct System {
     /// What the shape finding of each catenary found.
     pub catenaries: Vec<crate::catenary::CatenaryDesign>,
     gravity_force: Vec<f64>,
-    element_mass: Vec<Vec<Mat8>>,
+    element_mass: Vec<Vec<assembly::ElementMass>>,
     /// Sparsity pattern of the iteration matrix (ndof + ncon rows).
     pub pattern: SparsityPattern,
     /// The iteration matrix's band (the beams' nodes and the joints beside them) and border (see

@@ -233,7 +233,7 @@ impl System {
         el.evaluate(&q, &v, false, &mut forces);
         let rho_a = el.properties.mass_per_length;
         let f = self.gravity * rho_a + self.distributed_load(beam, s.t);
-        let mut nodal = self.element_mass[beam][element] * a + forces.force - el.distributed_load(f);
+        let mut nodal = self.element_mass[beam][element].mul(&a) + forces.force - el.distributed_load(f);
         let mut inside = self.interior_forces(beam, element, s);
         // a point mass belongs to the part of the element beyond it: its weight and inertia act
         // there as a force m (g − r̈), and its part of the element's mass matrix is taken out
