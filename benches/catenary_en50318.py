@@ -12,19 +12,29 @@ wire above its static position at the supports 240, 300 and 360 m. The force is 
 With --sensitivity it runs 250 km/h once more for each variant of the line's support and clamp modelling in
 VARIANTS (each value illustrative, not the standard's), to show how much each moves the statistics.
 
+With --compare-seed it runs the seed model (seed_case.py, its defaults but 512 elements) and the reference case at
+each speed alternately, --repeats times, and prints both costs per element-step and the median of their ratios
+(alternating pairs share the machine's state: a ratio is steadier than either time).
+
 Usage: python benches/catenary_en50318.py [--speeds 250 300] [--elements 4] [--dt 5e-4] [--sensitivity]
+       python benches/catenary_en50318.py --compare-seed [--repeats 3] --speeds 300 --elements 8 --dt 2.5e-4
 """
 
 from __future__ import annotations
 
 import argparse
 import resource
+import sys
 import time
 from pathlib import Path
+from statistics import median
 
 import flexmbd as fm
 import numpy as np
 from flexmbd.io.model_file import load_model_file
+
+sys.path.insert(0, str(Path(__file__).parent))
+import seed_case
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "catenary" / "catenary.toml"
 SECTION = (240.0, 360.0)
@@ -52,6 +62,9 @@ VARIANTS = {
     "droppers damped, 10 N·s/m": {"droppers": {"damping": 10.0}},
 }
 """Changes to the line's description (merged into its fields) whose effect --sensitivity shows."""
+
+SEED_ELEMENTS = 512
+"""Elements of the seed model that --compare-seed runs."""
 
 
 def run(speed_kmh: float, elements: int, dt: float, changes: dict | None = None) -> dict:
@@ -102,13 +115,43 @@ def run(speed_kmh: float, elements: int, dt: float, changes: dict | None = None)
     }
 
 
+def compare_seed(speeds: list[float], elements: int, dt: float, repeats: int) -> None:
+    """The seed model at SEED_ELEMENTS elements and the reference case at each of ``speeds``, alternately,
+    ``repeats`` times: the medians of both costs per element-step [µs], of their iterations per step, and the median
+    of the ratios of the pairs with their range."""
+    seed_args = seed_case.parser().parse_args(["--elements", str(SEED_ELEMENTS)])
+    for v in speeds:
+        seeds, lines = [], []
+        for _ in range(repeats):
+            seeds.append(seed_case.run_flexmbd(seed_args))
+            lines.append(run(v, elements, dt))
+        seed_cost = [r["us_per_step"] / r["n"] for r in seeds]
+        line_cost = [r["element_step_us"] for r in lines]
+        ratios = [a / b for a, b in zip(line_cost, seed_cost, strict=True)]
+        print(
+            f"{v:g} km/h, {lines[0]['elements']} elements: {median(line_cost):.3f} µs per element-step, "
+            f"{median(r['iterations'] for r in lines):.2f} iterations per step; seed model, {SEED_ELEMENTS} elements: "
+            f"{median(seed_cost):.3f} µs, {median(r['newton'] / r['steps'] for r in seeds):.2f} iterations per step; "
+            f"ratio {median(ratios):.3f} (median of {repeats} alternating pairs; range {min(ratios):.3f}…"
+            f"{max(ratios):.3f})",
+            flush=True,
+        )
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--speeds", type=float, nargs="+", default=[250.0, 300.0])
     p.add_argument("--elements", type=int, default=4, help="elements per interval between droppers")
     p.add_argument("--dt", type=float, default=5e-4)
     p.add_argument("--sensitivity", action="store_true", help="the variants of VARIANTS at 250 km/h")
+    p.add_argument(
+        "--compare-seed", action="store_true", help="cost per element-step beside the seed model's, runs alternating"
+    )
+    p.add_argument("--repeats", type=int, default=3, help="pairs of runs of --compare-seed")
     args = p.parse_args()
+    if args.compare_seed:
+        compare_seed(args.speeds, args.elements, args.dt, args.repeats)
+        return
     if args.sensitivity:
         keys = ("mean", "std", "statistical_max", "statistical_min", "max", "min", "uplift", "loss_of_contact")
         print("| line | " + " | ".join(keys) + " |")

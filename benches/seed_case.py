@@ -149,7 +149,8 @@ def stress_overhead(args: argparse.Namespace, repeats: int = 7) -> None:
         )
 
 
-def main() -> None:
+def parser() -> argparse.ArgumentParser:
+    """The command line's options (their defaults: the seed model's run as documented)."""
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--elements", type=int, default=8)
     p.add_argument("--t-end", type=float, default=3.0)
@@ -176,7 +177,11 @@ def main() -> None:
     )
     p.add_argument("--sizes", action="store_true")
     p.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
-    args = p.parse_args()
+    return p
+
+
+def main() -> None:
+    args = parser().parse_args()
     if args.sizes:
         sizes_table(args)
         return
