@@ -76,14 +76,20 @@ fn the_evaluation_section_is_the_two_central_spans_unless_given() {
     assert_eq!(spans(10, Some([2, 2])), [2, 2]);
     let mut spec = line(0.0, 2);
     let (items, d) = design(&spec, [0.0, -G]).unwrap();
-    assert_eq!(d.evaluation_section, [d.supports[0].arc_length, d.supports[2].arc_length]);
+    assert_eq!(
+        d.evaluation_section,
+        [d.supports[0].arc_length, d.supports[2].arc_length]
+    );
     assert_eq!(d.evaluation_supports.len(), 3);
     // four droppers in each of spans 1 and 2 and the steady arms at supports 1 and 2, two fibres
     // each (support 0 is the line's held end)
     assert_eq!(d.evaluation_clamps.len(), 10);
     assert_eq!(items.sensors.len(), 3 + 2 * 10);
     spec.evaluation_spans = Some([3, 4]);
-    assert!(design(&spec, [0.0, -G]).unwrap_err().to_string().contains("evaluation_spans"));
+    assert!(design(&spec, [0.0, -G])
+        .unwrap_err()
+        .to_string()
+        .contains("evaluation_spans"));
 }
 
 const G: f64 = 9.81;
