@@ -4,15 +4,19 @@ two pantographs at a spacing, and the errors a user meets (SI units)."""
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 
 import flexmbd as fm
 import numpy as np
 import pytest
+from flexmbd.cli import app
 from flexmbd.post.fatigue import count_cycles, miner_damage
 from flexmbd.post.passage import pantographs
 from test_catenary import reference_line
 from test_pantograph import PANTOGRAPH
+from typer.testing import CliRunner
 
 SPEED = 250 / 3.6
 T, EI, LINE_MASS, C, SECOND_MOMENT = 20e3, 195.0, 1.35, 6.6e-3, 1.625e-9  # the reference contact wire
@@ -115,3 +119,21 @@ def test_a_passage_names_what_it_lacks(two_pantographs: fm.SimulationResult) -> 
     with pytest.raises(fm.ModelError, match="not on a catenary's contact wire"):
         fm.passage(run)
     assert pantographs(run) == []  # the report and the studies show no passage of it
+
+
+@pytest.mark.slow
+def test_the_report_of_a_pantograph_run_shows_its_passage(tmp_path: Path) -> None:
+    """``flexmbd run`` of the catenary example on three spans: the report has the passage's section (statistics,
+    uplift, clamps) and its four figures, and summary.json its numbers, equal to ``fm.passage`` of the results."""
+    example = Path(__file__).parents[1] / "examples" / "catenary" / "catenary.toml"
+    out = tmp_path / "run"
+    overrides = ["catenary.line.spans=3", "catenary.line.elements_per_interval=4", "solver.t_end=1.73"]
+    result = CliRunner().invoke(app, ["run", str(example), "--out", str(out), *(f"--set={o}" for o in overrides)])
+    assert result.exit_code == 0, result.output
+    page = (out / "report.html").read_text()
+    assert "Passage of panto along line" in page and "dropper 2.9" in page
+    for figure in ("contact_force", "uplift", "wave_pattern", "stress_along"):
+        assert (out / "figures" / f"panto_{figure}.png").stat().st_size > 10_000
+    (summary,) = json.loads((out / "summary.json").read_text())["passages"]
+    _, results = fm.read_results(out / "results.h5")
+    assert summary["statistics"] == vars(fm.passage(results).statistics)
