@@ -89,3 +89,27 @@ def test_a_model_file_declares_the_pantograph_the_api_does() -> None:
     assert file.keys() == api.keys()
     for key, value in api.items():
         assert file[key] == (value if isinstance(value, str) else pytest.approx(value, rel=1e-9)), key
+
+
+def test_a_three_mass_pantograph_presses_with_its_static_force_less_the_base_springs_share() -> None:
+    """A 3-mass chain (head 6 kg on 8 kN/m, upper frame 9 kg on 5 kN/m, lower frame 17 kg on 80 N/m to the base) at
+    rest on the reference line: the inner springs carry the uplift through, so the head presses with F₀ less the
+    base spring's pull k₃Δy₃ as the lowest mass rises by Δy₃ with the wire, to 1e-6."""
+    model = fm.Model()
+    reference_line(model, spans=3)
+    model.add_pantograph(
+        "panto",
+        "line.contact_wire",
+        start=90.0,
+        speed=0.0,
+        masses=[6.0, 9.0, 17.0],
+        stiffnesses=[8000.0, 5000.0, 80.0],
+        dampings=[10.0, 20.0, 70.0],
+        static_force=120.0,
+    )
+    model.add_sensor("lowest", "position", fm.BodyPoint("panto.mass.3"))
+    start = model.assemble().q0[model.assemble().rigid_bodies["panto.mass.3"] + 1]
+    static = model.solve_static()
+    rise = static.sensors["lowest_y"] - start
+    assert rise > 0.02
+    assert static.sensors["panto.contact_normal_force"] == pytest.approx(120.0 - 80.0 * rise, rel=1e-6)
