@@ -21,6 +21,8 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from PIL import Image
 
+from flexmbd.post.stress import OUTER_FIBRES
+
 if TYPE_CHECKING:
     from flexmbd.model.model import Model
     from flexmbd.post.fatigue import BeamFatigue, Cycles
@@ -330,7 +332,9 @@ def motion_animation(
     indices = evenly_spaced_outputs(result, frames)
     shapes = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
     stress = {
-        beam: result.stress_along(beam, points_per_element, ("top",), method=method).stress[..., 0] for beam in shapes
+        # the table of both outer fibres, which the other figures use too (it is computed once)
+        beam: result.stress_along(beam, points_per_element, OUTER_FIBRES, method=method).stress[..., 0]
+        for beam in shapes
     }
     stress = {beam: values * MPA for beam, values in stress.items()}
     bodies = {body: result.body(body)[:, :2] for body in model.rigid_bodies}

@@ -18,6 +18,7 @@ import numpy as np
 from matplotlib import colormaps
 from matplotlib.colors import to_hex
 
+from flexmbd.post.stress import OUTER_FIBRES
 from flexmbd.report import figures
 
 if TYPE_CHECKING:
@@ -55,7 +56,8 @@ def viewer_data(
     beams = {}
     for beam in model.beams:
         points, xy = result.centre_line(beam, points_per_element)
-        sigma = result.stress_along(beam, points_per_element, ("top",), method=method).stress[indices, :, 0]
+        # the top fibre of the table of both, which the report's figures use too (it is computed once)
+        sigma = result.stress_along(beam, points_per_element, OUTER_FIBRES, method=method).stress[indices, :, 0]
         beams[beam] = (points.arc_length, xy[indices], sigma)
     bodies = {body: result.body(body)[indices, :2] for body in model.rigid_bodies}
     every = np.concatenate([xy.reshape(-1, 2) for _, xy, _ in beams.values()] + list(bodies.values()))
