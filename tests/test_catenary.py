@@ -30,6 +30,7 @@ def reference_line(
     steady_arm: fm.Support | None = None,
     elements_per_interval: int = 8,
     clamp_element_length: float | None = 0.05,
+    evaluation_spans: list[int] | None = None,
 ) -> None:
     """The example's line, declared through the API."""
     model.add_catenary(
@@ -44,6 +45,7 @@ def reference_line(
         steady_arm=steady_arm,
         elements_per_interval=elements_per_interval,
         clamp_element_length=clamp_element_length,
+        evaluation_spans=evaluation_spans,
     )
 
 

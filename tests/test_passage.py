@@ -107,7 +107,8 @@ def test_a_passage_is_what_its_sensors_and_states_say(two_pantographs: fm.Simula
 
 def test_a_passage_names_what_it_lacks(two_pantographs: fm.SimulationResult) -> None:
     """Two pantographs need a name; a pantograph that is not the model's, or one on a beam that is no catenary's
-    contact wire, is named with what there is."""
+    contact wire, is named with what there is; a head that has not reached the evaluation section has no
+    statistics."""
     with pytest.raises(fm.ModelError, match="name the pantograph"):
         fm.passage(two_pantographs)
     with pytest.raises(fm.ModelError, match="no pantograph named 'head'"):
@@ -119,6 +120,11 @@ def test_a_passage_names_what_it_lacks(two_pantographs: fm.SimulationResult) -> 
     with pytest.raises(fm.ModelError, match="not on a catenary's contact wire"):
         fm.passage(run)
     assert pantographs(run) == []  # the report and the studies show no passage of it
+    model = fm.Model()
+    reference_line(model, spans=2, evaluation_spans=[2, 2])
+    model.add_pantograph("panto", "line.contact_wire", start=10.0, speed=SPEED, **PANTOGRAPH)
+    early = fm.passage(model.simulate(0.05, fm.SolverOptions(dt=1e-3)))
+    assert early.statistics is None and early.section == pytest.approx((60.0, 120.0), abs=1e-3)
 
 
 @pytest.mark.slow

@@ -147,7 +147,7 @@ def passage(result: SimulationResult, pantograph: str | None = None) -> Passage:
     t = np.asarray(result.t, dtype=float)
     force = _column(result, f"{pantograph}.contact_normal_force", "the contact force")
     position = _column(result, f"{pantograph}.contact_arc_length", "the contact point")
-    section = tuple(map(float, design["evaluation_section"]))
+    section = (float(design["evaluation_section"][0]), float(design["evaluation_section"][1]))
     head = _column(result, f"{pantograph}.head_y", "the head's height")
     points = design["evaluation_supports"]
     heights = np.stack([_column(result, f"{p['sensor']}_y", "a support's height") for p in points], 1)
@@ -156,16 +156,19 @@ def passage(result: SimulationResult, pantograph: str | None = None) -> Passage:
         [np.stack([_column(result, f"{c.sensor}.{f}", "a clamp's stress") for f in FIBRES], -1) for c in clamps], 1
     )
     smooth = filtered(t, force)
-    inside = (position >= section[0]) & (position <= section[1])
+    try:
+        statistics: ContactForceStatistics | None = statistics_of(smooth, force, position, section)
+    except ValueError:  # the head has not reached the section
+        statistics = None
     return Passage(
         pantograph=pantograph,
         catenary=design["name"],
-        section=(section[0], section[1]),
+        section=section,
         t=t,
         position=position,
         force=force,
         filtered=smooth,
-        statistics=statistics_of(smooth, force, position, (section[0], section[1])) if inside.sum() >= 2 else None,
+        statistics=statistics,
         head_rise=head - head[0],
         supports=np.array([p["arc_length"] for p in points]),
         uplift=heights - heights[0],
