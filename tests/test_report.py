@@ -219,6 +219,12 @@ def test_vtk_series_with_a_stride_lists_every_stride_th_output(stored: tuple, tm
     assert [float(d.get("timestep")) for d in datasets] == list(result.t[::7])
     assert all((tmp_path / d.get("file")).exists() for d in datasets)
     assert len(list(tmp_path.glob("*.vtu"))) == len(datasets)
+    # each file holds its own output's values (only the written outputs are evaluated)
+    table = result.stress_along("FB", 3, ("top", "bottom"))
+    for k in (1, len(datasets) - 1):
+        data = meshio.read(tmp_path / datasets[k].get("file")).point_data
+        np.testing.assert_array_equal(data["stress_top"], table.stress[7 * k, :, 0])
+        np.testing.assert_array_equal(data["axial_force"], table.axial_force[7 * k])
 
 
 # --- summary.json -------------------------------------------------------------------------------------------------

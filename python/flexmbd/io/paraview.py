@@ -31,32 +31,33 @@ SERIES = "beams"
 
 
 def _beam_series(
-    result: SimulationResult, points_per_element: int, method: Method
+    result: SimulationResult, points_per_element: int, method: Method, rows: slice
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """Positions (n_out, n_points, 3) [m] and point data (n_out, n_points[, 3]) of all beams, one after another."""
+    """Positions (n_written, n_points, 3) [m] and point data (n_written, n_points[, 3]) of all beams, one after
+    another, at the outputs ``rows`` (only those: the whole run's would take gigabytes for a long line)."""
     positions, data = [], []
     fibres = OUTER_FIBRES
     for beam in result.model.beams:
         points, xy = result.centre_line(beam, points_per_element)
         table = result.stress_along(beam, points_per_element, fibres, method=method)
         error = (
-            result.stress_along(beam, points_per_element, fibres, method="equilibrium").stress
-            - result.stress_along(beam, points_per_element, fibres, method="curvature").stress
+            result.stress_along(beam, points_per_element, fibres, method="equilibrium").stress[rows]
+            - result.stress_along(beam, points_per_element, fibres, method="curvature").stress[rows]
         )
         xyz = np.concatenate([xy, np.zeros((*xy.shape[:-1], 1))], axis=-1)
-        positions.append(xyz)
+        positions.append(xyz[rows])
         data.append(
             {
-                "arc_length": np.broadcast_to(points.arc_length, table.strain.shape),
-                "axial_strain": table.strain,
-                "curvature": table.curvature,
-                "axial_force": table.axial_force,
-                "bending_moment": table.bending_moment,
-                "stress_top": table.stress[..., 0],
-                "stress_bottom": table.stress[..., 1],
+                "arc_length": np.broadcast_to(points.arc_length, table.strain[rows].shape),
+                "axial_strain": table.strain[rows],
+                "curvature": table.curvature[rows],
+                "axial_force": table.axial_force[rows],
+                "bending_moment": table.bending_moment[rows],
+                "stress_top": table.stress[rows, :, 0],
+                "stress_bottom": table.stress[rows, :, 1],
                 "mesh_error_top": error[..., 0],
                 "mesh_error_bottom": error[..., 1],
-                "displacement": xyz - xyz[0],
+                "displacement": xyz[rows] - xyz[0],
             }
         )
     fields = {key: np.concatenate([d[key] for d in data], axis=1) for key in data[0]}
@@ -78,15 +79,16 @@ def write_vtk_series(
         raise ValueError(f"stride = {stride} must be an integer ≥ 1")
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    positions, fields = _beam_series(result, points_per_element, method)
+    rows = slice(0, len(result.state_t), stride)
+    positions, fields = _beam_series(result, points_per_element, method, rows)
     n_points = positions.shape[1]
     starts = np.arange(0, n_points, points_per_element)[:, None] + np.arange(points_per_element - 1)
     cells = [("line", np.stack([starts.ravel(), starts.ravel() + 1], axis=1))]
     root = ET.Element("VTKFile", type="Collection", version="0.1", byte_order="LittleEndian")
     collection = ET.SubElement(root, "Collection")
-    for i in range(0, len(result.state_t), stride):
+    for k, i in enumerate(range(0, len(result.state_t), stride)):
         name = f"{SERIES}_{i:06d}.vtu"
-        mesh = meshio.Mesh(positions[i], cells, point_data={key: values[i] for key, values in fields.items()})
+        mesh = meshio.Mesh(positions[k], cells, point_data={key: values[k] for key, values in fields.items()})
         mesh.write(directory / name)
         ET.SubElement(collection, "DataSet", timestep=repr(float(result.state_t[i])), group="", part="0", file=name)
     ET.indent(root)
