@@ -91,7 +91,7 @@ def run(speed_kmh: float, elements: int, clamp: float, dt: float, changes: dict 
     passage = fm.passage(result)
     stats = passage.statistics
     assert stats is not None
-    ranges = 1e-6 * (passage.stress.max(axis=0) - passage.stress.min(axis=0)).max(axis=1)
+    ranges = 1e-6 * passage.stress_range.max(axis=1)
     n_elements = sum(b.elements for b in model.beams.values())
     steps = result.stats["steps"]
     return {

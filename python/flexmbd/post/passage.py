@@ -89,6 +89,11 @@ class Passage:
         """The largest uplift [m] at each support of the section."""
         return np.asarray(self.uplift.max(axis=0))
 
+    @property
+    def stress_range(self) -> np.ndarray:
+        """max − min of the stress over the outputs [Pa] at each clamp and fibre, (n_clamps, 2)."""
+        return np.asarray(self.stress.max(axis=0) - self.stress.min(axis=0))
+
     def fatigue(self, curve: SNCurve, mean_stress: MeanStress | None = None) -> ClampFatigue:
         """Damage per passage at every clamp and fibre: rainflow cycles of the stress history (its residue closed
         as a repeat: passages follow one another), Palmgren–Miner with ``curve`` (in stress range) and
@@ -105,8 +110,7 @@ class Passage:
     def to_dict(self) -> dict[str, Any]:
         """The key numbers as plain data: the statistics [N, %], the largest uplift at each support [m] and the
         stress range at each clamp [Pa]."""
-        ranges = self.stress.max(axis=0) - self.stress.min(axis=0)
-        by_fibre = (dict(zip(FIBRES, map(float, r), strict=True)) for r in ranges)
+        by_fibre = (dict(zip(FIBRES, map(float, r), strict=True)) for r in self.stress_range)
         return {
             "pantograph": self.pantograph,
             "catenary": self.catenary,

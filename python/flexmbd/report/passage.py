@@ -175,7 +175,7 @@ def section(passage: Passage, fatigue: ClampFatigue | None) -> str:
         ("support at s [m]", "largest uplift [mm]"),
         ((float(s), MM * float(u)) for s, u in zip(passage.supports, passage.max_uplift, strict=True)),
     )
-    ranges = MPA * (passage.stress.max(axis=0) - passage.stress.min(axis=0))
+    ranges = MPA * passage.stress_range
     header = ["clamp", "s [m]", "range top [MPa]", "range bottom [MPa]"]
     rows: list[list[Any]] = [
         [c.name, c.arc_length, *map(float, r)] for c, r in zip(passage.clamps, ranges, strict=True)
