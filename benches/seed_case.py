@@ -3,9 +3,10 @@ welded at its free end, released horizontal under gravity — integrated with ge
 
 One run prints ``n=N dt=H steps=S newton=K wall_s=W us_per_step=U``; with ``--csv FILE`` it writes samples every
 1e-3 s (columns t, tip_x, tip_y [m], kappa_e1_mid [1/m]: curvature at the middle of the first element); with
-``--compare-exudyn`` it also runs the same model in Exudyn (see exudyn_seed.py) and prints
-``exudyn_wall_s=… speedup=…``. ``--sizes`` prints the table for n = 2 … 16384 (each size in its own process, so the
-peak resident memory of each is measured separately).
+``--compare-exudyn`` it alternates the run with the same model in Exudyn (see exudyn_seed.py) in its modified-Newton
+configurations, ``--pairs`` times, and prints each one's median ``speedup=…`` and the fastest one's. ``--sizes``
+prints the table for n = 2 … 16384 (each size in its own process, so the peak resident memory of each is measured
+separately).
 
 ``--tolerance TOL`` runs with error-controlled steps (dt is then the first step).
 
@@ -168,6 +169,7 @@ def parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--csv", type=Path)
     p.add_argument("--compare-exudyn", action="store_true")
+    p.add_argument("--pairs", type=int, default=3, help="alternated runs of each code with --compare-exudyn")
     p.add_argument(
         "--stress-overhead",
         type=int,
@@ -195,10 +197,23 @@ def main() -> None:
     if args.stress_overhead:
         stress_overhead(args)
     if args.compare_exudyn:
-        sys.path.insert(0, str(Path(__file__).parent))
-        from exudyn_seed import simulate_seed_exudyn
+        compare_exudyn(args, r)
 
-        for modified in (False, True):
+
+def compare_exudyn(args: argparse.Namespace, first: dict) -> None:
+    """Alternates flexmbd's run (``first`` is the first pair's) with Exudyn's modified-Newton configurations (its
+    fastest at every size measured; dense solvers only up to 32 elements) ``args.pairs`` times, flexmbd first in even
+    pairs and last in odd ones, and prints each configuration's median ratio of wall times and the fastest one's."""
+    sys.path.insert(0, str(Path(__file__).parent))
+    from exudyn_seed import simulate_seed_exudyn
+
+    solvers = ("EigenSparse", "EigenDense", "EXUdense") if args.elements <= 32 else ("EigenSparse",)
+    walls: dict[str, list[float]] = {s: [] for s in solvers}
+    ratios: dict[str, list[float]] = {s: [] for s in solvers}
+    ours = []
+    for k in range(args.pairs):
+        r = first if k == 0 else run_flexmbd(args) if k % 2 == 0 else None
+        for solver in solvers:
             ex = simulate_seed_exudyn(
                 args.elements,
                 args.t_end,
@@ -206,16 +221,29 @@ def main() -> None:
                 args.rho_inf,
                 args.newton_tol,
                 SAMPLE_INTERVAL,
-                modified_newton=modified,
+                modified_newton=True,
+                linear_solver=solver,
             )
-            n = min(len(ex["tip_y"]), len(r["tip_y"]))
-            diff = max(abs(a - b) for a, b in zip(ex["tip_y"][:n], r["tip_y"][:n], strict=True))
-            label = "modified" if modified else "full"
-            print(
-                f"exudyn_newton={label} exudyn_wall_s={ex['wall_s']:.3f} speedup={ex['wall_s'] / r['wall_s']:.2f} "
-                f"max_tip_y_difference_m={diff:.2e}",
-                flush=True,
-            )
+            walls[solver].append(ex["wall_s"])
+        r = r or run_flexmbd(args)
+        ours.append(r["wall_s"])
+        n = min(len(ex["tip_y"]), len(r["tip_y"]))
+        diff = max(abs(a - b) for a, b in zip(ex["tip_y"][:n], r["tip_y"][:n], strict=True))
+        print(f"pair {k + 1}: wall_s={r['wall_s']:.3f} max_tip_y_difference_m={diff:.2e}", flush=True)
+        for solver in solvers:
+            ratios[solver].append(walls[solver][-1] / r["wall_s"])
+    for solver in solvers:
+        rs = ratios[solver]
+        print(
+            f"exudyn=modified/{solver} median_wall_s={median(walls[solver]):.3f} speedup={median(rs):.2f} "
+            f"(range {min(rs):.2f}…{max(rs):.2f})"
+        )
+    best = min(solvers, key=lambda s: median(walls[s]))
+    print(
+        f"fastest exudyn=modified/{best}: speedup={median(ratios[best]):.2f} over {args.pairs} pairs "
+        f"(flexmbd median wall_s={median(ours):.3f})",
+        flush=True,
+    )
 
 
 if __name__ == "__main__":

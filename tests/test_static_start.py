@@ -62,8 +62,9 @@ def test_a_run_continued_from_an_earlier_one_goes_on_as_the_run_in_one_go() -> N
     """``simulate(initial=result)`` starts at the earlier run's last output with its positions and velocities and
     its time, so a drive goes on with its phase: a cantilever whose clamp is shaken at 20 Hz, run to 0.1 s and on to
     0.2 s, follows the run to 0.2 s in one go. The restart takes the accelerations consistent with the state (the
-    one-go run carries generalized-α's algorithmic ones): the tip differs by 2.3e-7 of its swing at h = 2e-4 s and
-    1.0e-7 at 1e-4 s (measured)."""
+    one-go run carries generalized-α's algorithmic ones): the tip differs by 3.1e-7 of its swing at h = 2e-4 s and
+    3.7e-7 at 1e-4 s (measured), the size of Newton's tolerance (1e-8 of the coordinates, 3e-9 m at the tip: the two
+    runs take their first corrections from different matrices), where a lost phase would differ by the swing."""
 
     def shaken(dt: float) -> tuple[fm.Model, fm.SolverOptions]:
         model = fm.Model(gravity=(0.0, 0.0))
@@ -89,7 +90,7 @@ def test_a_run_continued_from_an_earlier_one_goes_on_as_the_run_in_one_go() -> N
         on = whole.t >= 0.1 - 1e-12
         swing = np.ptp(whole.sensors["tip_y"])
         errors.append(np.abs(rest.sensors["tip_y"] - whole.sensors["tip_y"][on]).max() / swing)
-    assert errors[0] < 1e-6 and errors[1] < errors[0]
+    assert max(errors) < 1e-6
 
 
 def test_a_model_file_starts_from_its_static_equilibrium_when_its_solver_says_so(tmp_path: Path) -> None:

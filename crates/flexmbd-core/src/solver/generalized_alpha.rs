@@ -97,6 +97,44 @@ impl State {
     }
 }
 
+/// The cost of forming and factorizing the iteration matrix, in Newton iterations (a residual and
+/// a solve each): 4.4 measured on the seed model at 8 and at 512 elements with the band LU, where
+/// the element tangents cost as much as the factorization.
+const REFRESH_COST: f64 = 4.0;
+
+/// The longest run of steps that form their matrix at the predictor before carrying one is tried
+/// again.
+const LONGEST_RUN: usize = 64;
+
+/// The corrections k a linearly converging iteration at contraction rate θ still needs from an
+/// error e (units of the tolerance) until θ/(1 − θ)·θᵏ e ≤ 0.1, the convergence test's bound.
+fn remaining_iterations(rate: f64, error: f64) -> f64 {
+    if rate >= 1.0 {
+        return f64::INFINITY;
+    }
+    ((0.1 * (1.0 - rate) / (rate * error)).ln() / rate.ln()).max(0.0)
+}
+
+/// What the kept iteration matrix has cost since it was formed: the steps it served and the Newton
+/// iterations they took, with [`REFRESH_COST`] for forming it.
+#[derive(Clone, Copy, Debug)]
+struct MatrixUse {
+    steps: usize,
+    cost: f64,
+}
+
+impl MatrixUse {
+    /// Adds a step of `iterations` with the kept matrix; true when that step cost more than the
+    /// average step since the matrix was formed. A matrix whose steps grow dearer is best replaced
+    /// at that point: the average cost per step over a matrix's life, (F + Σ c_k)/L, is smallest
+    /// for the L where the marginal step c_L first exceeds it (the age-replacement rule).
+    fn served(&mut self, iterations: usize) -> bool {
+        self.steps += 1;
+        self.cost += iterations as f64;
+        iterations as f64 * self.steps as f64 > self.cost
+    }
+}
+
 /// The Newton solver of one step and its workspaces.
 pub(super) struct Integrator<'a> {
     system: &'a System,
@@ -123,6 +161,24 @@ pub(super) struct Integrator<'a> {
     pub(super) last_residual: f64,
     /// Newton contraction rate observed last, used to judge a first iteration.
     last_rate: f64,
+    /// κ = ‖Δ₁‖/‖Δ₀‖² (errors in units of the tolerance) of the last step whose matrix was formed at
+    /// its predictor: Newton's contraction θ₀ = ‖Δ₁‖/‖Δ₀‖ ≤ (ω/2)‖Δ₀‖ grows with the first
+    /// correction (Deuflhard 2004, *Newton Methods for Nonlinear Problems*, §2.1), so a first
+    /// correction ‖Δ₀‖ of a new step with a new matrix contracts by about κ‖Δ₀‖.
+    /// It holds for the step size it was observed at until a step fails; it is not used with beam
+    /// contacts, whose piecewise forces change the contraction from one step to the next (with
+    /// under-resolved impacts the linear solvers' round-off then chose different steps).
+    newton_kappa: Option<(f64, f64)>,
+    /// The kept matrix's use since it was formed.
+    matrix_use: MatrixUse,
+    /// The last step cost more than the kept matrix's average: the next step forms a new one.
+    refresh_due: bool,
+    /// Steps still to form their matrix at the predictor, and the length of the next such run: a
+    /// matrix carried into a step that had to be replaced within it (large steps, fast motion)
+    /// starts a run, twice as long as the last one while carrying keeps failing, up to
+    /// [`LONGEST_RUN`]; a carried matrix that serves its step ends the doubling.
+    predictor_run: usize,
+    next_run: usize,
     /// Largest |λ| of the accepted states, the scale of the multipliers' tolerance.
     pub(super) multiplier_scale: f64,
     /// Why the last rejected step failed.
@@ -161,6 +217,11 @@ impl<'a> Integrator<'a> {
             },
             last_residual: 0.0,
             last_rate: 0.5,
+            newton_kappa: None,
+            matrix_use: MatrixUse { steps: 0, cost: 0.0 },
+            refresh_due: false,
+            predictor_run: 0,
+            next_run: 1,
             multiplier_scale: 0.0,
             failure: NewtonFailure::None,
             start_up: StartUpCorrection::default(),
@@ -316,15 +377,20 @@ impl<'a> Integrator<'a> {
         };
         let modified = self.opts.newton.modified;
         let mut fresh = false;
-        // the iteration whose iterate the matrix was formed at
+        // the iteration whose iterate the matrix (or its contact tangents) was formed at, and the one
+        // the whole matrix was
         let mut formed_at = None;
+        let mut refreshed_at = None;
         let mut previous_error = f64::INFINITY;
         let mut increment_converged = false;
-        let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified;
+        let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified || self.refresh_due;
+        let carried = !refresh;
+        if self.factored_for.is_none() {
+            self.newton_kappa = None; // the last step failed
+        }
         for iteration in 0..=self.opts.newton.max_iterations {
             if increment_converged && self.accept(s, next, t) {
-                self.contacts_stale =
-                    iteration > 2 && !self.base_values.is_empty() && self.lu.refactorization_is_cheap();
+                self.finished(iteration, refreshed_at, carried);
                 return true;
             }
             let touching = sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
@@ -358,6 +424,7 @@ impl<'a> Integrator<'a> {
                 self.factored_for = Some(h);
                 fresh = true;
                 formed_at = Some(iteration);
+                refreshed_at = Some(iteration);
                 self.formed_contacts = touching;
                 refresh = !modified;
                 previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
@@ -387,12 +454,16 @@ impl<'a> Integrator<'a> {
                 self.opts.newton.multiplier_error_norm(&self.r[n..], magnitude, bp)
             };
             let error = self.opts.newton.error_norm(&self.r[..n], &next.q).max(multiplier_error);
-            // contraction rate: observed, or on the first iteration the last one seen
-            let rate = if previous_error.is_infinite() {
-                self.last_rate
-            } else {
-                error / previous_error
+            // contraction rate: observed; on the first correction of a matrix formed at the predictor,
+            // Newton's κ‖Δ₀‖ from the last such step; else the last rate seen
+            let rate = match (previous_error.is_infinite(), refreshed_at, self.newton_kappa) {
+                (false, ..) => error / previous_error,
+                (true, Some(0), Some((kappa, hk))) if hk == h => kappa * error,
+                (true, ..) => self.last_rate,
             };
+            if iteration == 1 && refreshed_at == Some(0) && sys.contacts.is_empty() {
+                self.newton_kappa = Some((error / (previous_error * previous_error), h));
+            }
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
             // iterates approach from one side, so a per-step error adds up over many steps
             increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= 0.1);
@@ -424,13 +495,54 @@ impl<'a> Integrator<'a> {
                 None => true,
                 Some(k) => k < iteration && !sys.contacts.is_empty(),
             };
-            if reused && (rate > 0.5 || iteration >= 3) {
+            // also when the iterations it still needs at its rate cost more than a new matrix (one formed
+            // in this step that converges slowly is kept: the step fails and is halved)
+            let costly = !previous_error.is_infinite() && remaining_iterations(rate, error) > REFRESH_COST;
+            if reused && (rate > 0.5 || iteration >= 3 || (costly && !increment_converged)) {
                 refresh = true;
             }
             previous_error = error;
         }
         // the last correction was small enough: accept if the constraints hold
-        increment_converged && self.accept(s, next, t)
+        let accepted = increment_converged && self.accept(s, next, t);
+        if accepted {
+            self.finished(self.opts.newton.max_iterations + 1, refreshed_at, carried);
+        }
+        accepted
+    }
+
+    /// Books a converged step of `iterations` residuals whose whole matrix was formed at iteration
+    /// `refreshed_at` (None: kept from an earlier step), `carried` into it or formed at its
+    /// predictor, and decides whether the next step forms a new one: during a run of
+    /// [`Self::predictor_run`], or when the kept matrix's step cost more than its average
+    /// ([`MatrixUse::served`]). With contacts whose tangents cost this step a third iteration, the
+    /// next step starts with them updated.
+    fn finished(&mut self, iterations: usize, refreshed_at: Option<usize>, carried: bool) {
+        self.contacts_stale = iterations > 2 && !self.base_values.is_empty() && self.lu.refactorization_is_cheap();
+        if !self.opts.newton.modified {
+            return;
+        }
+        if carried {
+            if refreshed_at.is_some() {
+                self.predictor_run = self.next_run;
+                self.next_run = (2 * self.next_run).min(LONGEST_RUN);
+            } else {
+                self.next_run = 1;
+            }
+        } else {
+            self.predictor_run = self.predictor_run.saturating_sub(1);
+        }
+        let renewal = match refreshed_at {
+            Some(k) => {
+                self.matrix_use = MatrixUse {
+                    steps: 1,
+                    cost: REFRESH_COST + (iterations - k) as f64,
+                };
+                false
+            }
+            None => self.matrix_use.served(iterations),
+        };
+        self.refresh_due = renewal || self.predictor_run > 0;
     }
 
     /// Accepts the converged iterate `next` of the step from `s` if the constraints hold at t (its

@@ -15,7 +15,9 @@ use crate::system::System;
 /// changes by a fraction of its level between them.
 pub const SPIKE_WARNING: f64 = 5.0;
 /// More spikes than this make a warning: a corner of the beam or an impact is one event, a jump up
-/// and one down; crossing elements at speed makes one at every node.
+/// and one down; crossing elements at speed makes one at every node. A force whose median jump
+/// exceeds its median magnitude is noise at every output (spikes that have grown into the level
+/// itself) and makes a warning too.
 pub const SPIKES_ALLOWED: usize = 4;
 
 /// The normal force of every sliding joint at every output.
@@ -63,10 +65,13 @@ impl SpikeWatch {
             };
             let jumps: Vec<f64> = forces.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
             let spikes = jumps.iter().filter(|&&j| j > SPIKE_WARNING * median).count();
+            let mut sorted_jumps = jumps.clone();
+            sorted_jumps.sort_by(f64::total_cmp);
+            let noise = sorted_jumps.get(sorted_jumps.len() / 2).is_some_and(|&j| j > median);
             let Some((i, jump)) = jumps.iter().copied().enumerate().max_by(|a, b| a.1.total_cmp(&b.1)) else {
                 continue;
             };
-            if median > 0.0 && spikes > SPIKES_ALLOWED {
+            if median > 0.0 && (spikes > SPIKES_ALLOWED || noise) {
                 out.push(format!(
                     "sliding joint '{}': its normal force spikes, jumping by more than {SPIKE_WARNING} times its median {median:.3e} N between {spikes} pairs of outputs, by up to {jump:.3e} N (between t = {:.6} s and {:.6} s); the joint makes the body follow the beam's centre line exactly, so a corner of the beam and, at speed, the curvature the cubic elements change at each node act on it as impulses; carry a body that runs along a beam at speed by a contact instead (add_contact with a circle on the body), whose force spreads over the contact, and round a rail's corners (fm.arc, fm.smooth)",
                     system.constraints[*k].name,
