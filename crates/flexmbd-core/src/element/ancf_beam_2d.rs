@@ -379,5 +379,7 @@ impl AncfBeam2d {
     }
 }
 
+pub mod lanes;
+
 #[cfg(test)]
 mod tests;

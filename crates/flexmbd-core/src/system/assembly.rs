@@ -473,12 +473,16 @@ impl System {
 }
 
 /// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of `beam` to `rq`,
-/// element by element in one thread.
+/// by the batched kernel where the beam has its data, else element by element, in one thread.
 fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
     if let Some(a) = acc {
         for (dofs, m) in beam.element_dofs.iter().zip(mass) {
             scatter(&m.mul(&gather(a, dofs)), dofs, rq);
         }
+    }
+    if let Some(lanes) = beam.elements.lanes() {
+        lanes.add_forces(&beam.element_dofs, q, v, rq);
+        return;
     }
     let mut ef = ElementForces::default();
     for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {

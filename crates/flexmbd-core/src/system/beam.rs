@@ -1,6 +1,7 @@
 //! A beam of the assembled system: its reference geometry, its elements and where their
 //! coordinates are.
 
+use crate::element::ancf_beam_2d::lanes::ElementLanes;
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
@@ -16,7 +17,7 @@ pub struct Beam {
     /// Segments, corners and the map from arc length to element.
     pub geometry: BeamGeometry,
     /// Elements in order along the beam.
-    pub elements: Vec<AncfBeam2d>,
+    pub elements: BeamElements,
     /// The eight coordinates of each element: its first node's, then its second's.
     pub element_dofs: Vec<[usize; 8]>,
     /// Index of the first coordinate of node 0.
@@ -27,6 +28,51 @@ pub struct Beam {
     pub section: SectionSpec,
     /// Masses lumped on the centre line.
     pub point_masses: Vec<LumpedMass>,
+}
+
+/// A beam's elements with their Gauss-point data laid out lane by lane for the batched kernel
+/// ([`ElementLanes`]); read-only, so the two cannot disagree.
+#[derive(Clone, Debug)]
+pub struct BeamElements {
+    elements: Vec<AncfBeam2d>,
+    lanes: Option<ElementLanes>,
+}
+
+impl BeamElements {
+    /// The elements, evaluated by the batched kernel where they share their strain measures and
+    /// integration orders.
+    pub fn new(elements: Vec<AncfBeam2d>) -> Self {
+        let lanes = ElementLanes::new(&elements);
+        BeamElements { elements, lanes }
+    }
+
+    /// The elements, each evaluated by [`AncfBeam2d::evaluate`] (the reference of the batched
+    /// kernel).
+    pub fn scalar(elements: Vec<AncfBeam2d>) -> Self {
+        BeamElements { elements, lanes: None }
+    }
+
+    /// The batched kernel's data, None where the elements are evaluated one by one.
+    pub fn lanes(&self) -> Option<&ElementLanes> {
+        self.lanes.as_ref()
+    }
+
+    /// The elements whose stress-free state lies the share `s` of the way from their start shape
+    /// to their reference shape ([`AncfBeam2d::formed`]), evaluated as these are.
+    pub fn formed(&self, s: f64) -> Self {
+        let elements = self.elements.iter().map(|e| e.formed(s)).collect();
+        match self.lanes {
+            Some(_) => Self::new(elements),
+            None => Self::scalar(elements),
+        }
+    }
+}
+
+impl std::ops::Deref for BeamElements {
+    type Target = [AncfBeam2d];
+    fn deref(&self) -> &[AncfBeam2d] {
+        &self.elements
+    }
 }
 
 /// A mass m [kg] lumped at ξ of an element (at a node: of the element that starts there, the

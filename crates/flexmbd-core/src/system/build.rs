@@ -9,7 +9,7 @@ mod sensors;
 #[cfg(test)]
 mod tests;
 
-use super::beam::LumpedMass;
+use super::beam::{BeamElements, LumpedMass};
 use super::checks::{finite, names, non_negative, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
@@ -95,7 +95,7 @@ impl PartsBuilder<'_> {
             .collect();
         let stress_free = geometry.stress_free_coordinates(&b.reference_shape)?;
         // a check builds no element: what it checks is decided by the geometry and the section
-        let elements = (0..if self.check_only { 0 } else { geometry.elements() })
+        let elements: Vec<_> = (0..if self.check_only { 0 } else { geometry.elements() })
             .map(|el| {
                 let [n0, n1] = geometry.element_nodes(el);
                 let start = Vec8::from_iterator(nodes[n0].iter().chain(&nodes[n1]).copied());
@@ -130,7 +130,7 @@ impl PartsBuilder<'_> {
         self.beams.push(Beam {
             name: b.name.clone(),
             geometry,
-            elements,
+            elements: BeamElements::new(elements),
             element_dofs,
             first_dof,
             youngs_modulus: e,

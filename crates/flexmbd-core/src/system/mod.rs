@@ -26,7 +26,7 @@ use crate::linalg::{BandLayout, SparsityPattern};
 use crate::math::Vec2;
 use crate::model::ModelSpec;
 pub use assembly::MatrixCoefficients;
-pub use beam::Beam;
+pub use beam::{Beam, BeamElements};
 use constraint::{Constraint, ConstraintKind};
 use contact::Contact;
 pub use energy::{Energies, WorkMeter};
@@ -131,9 +131,7 @@ impl System {
     pub fn formed(&self, s: f64) -> System {
         let mut stage = self.clone();
         for beam in &mut stage.beams {
-            for element in &mut beam.elements {
-                *element = element.formed(s);
-            }
+            beam.elements = beam.elements.formed(s);
         }
         stage
     }

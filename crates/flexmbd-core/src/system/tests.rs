@@ -149,6 +149,75 @@ fn a_graded_mesh_of_unequal_elements_is_exact_for_a_tip_loaded_cantilever() {
 }
 
 #[test]
+fn batched_residual_matches_the_element_by_element_one() {
+    // a graded, damped, pre-tensioned wire of 3 + 10 elements (not a multiple of the lanes) with
+    // each strain measure and curvature, bent, moving and accelerating; the two residuals differ
+    // by the round-off of the element forces (see the element's test), neighbours' forces nearly
+    // cancelling at the shared nodes
+    use crate::element::ancf_beam_2d::{AxialStrain, CurvatureMeasure};
+    let (length, d) = (0.4, 1e-3);
+    let (area, inertia) = (
+        std::f64::consts::PI * d * d / 4.0,
+        std::f64::consts::PI * d.powi(4) / 64.0,
+    );
+    for strain in [AxialStrain::Engineering, AxialStrain::Green] {
+        for curvature in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
+            let mut spec = cantilever(4, length, 2.1e11, area, inertia, 7850.0);
+            let beam = &mut spec.beams[0];
+            beam.points = [0.0, 0.1 * length, length].map(|x| PathPoint::Point([x, 0.0])).to_vec();
+            beam.elements = Elements::PerSegment(vec![3, 10]);
+            beam.damping_beta = 1e-3;
+            beam.prestrain = 1e-4;
+            beam.axial_strain = strain;
+            beam.curvature = curvature;
+            beam.integration = BeamIntegration {
+                axial_points: 5,
+                bending_points: 3,
+            };
+            let batched = System::new(&spec).unwrap();
+            assert!(batched.beams[0].elements.lanes().is_some());
+            let mut scalar = batched.clone();
+            scalar.beams[0].elements = BeamElements::scalar(batched.beams[0].elements.to_vec());
+            let n = batched.q0.len();
+            let q: Vec<f64> = (0..n)
+                .map(|i| {
+                    batched.q0[i]
+                        + if i % 4 == 1 {
+                            0.01 * (i as f64 / n as f64).powi(2)
+                        } else {
+                            0.0
+                        }
+                })
+                .collect();
+            let v: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64).sin()).collect();
+            let a: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
+            let lambda = vec![0.0; batched.dim() - n];
+            let (mut r_batched, mut r_scalar) = (vec![0.0; batched.dim()], vec![0.0; batched.dim()]);
+            batched.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_batched);
+            scalar.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_scalar);
+            let scale = r_scalar.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let err = r_batched
+                .iter()
+                .zip(&r_scalar)
+                .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+                / scale;
+            assert!(err <= 1e-12, "{strain:?} {curvature:?}: {err:e}");
+            // the formed stages keep the batched data in step with their elements
+            let (stage_batched, stage_scalar) = (batched.formed(0.5), scalar.formed(0.5));
+            assert!(stage_batched.beams[0].elements.lanes().is_some());
+            stage_batched.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_batched);
+            stage_scalar.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_scalar);
+            let err = r_batched
+                .iter()
+                .zip(&r_scalar)
+                .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+                / scale;
+            assert!(err <= 1e-12, "formed, {strain:?} {curvature:?}: {err:e}");
+        }
+    }
+}
+
+#[test]
 fn gerstmayr_irschik_extensible_benchmark() {
     // L = 2 m, b = h = 0.1 m, E = 2.07e11 Pa, P = 3EI/L² in −y (SPEC §6)
     let (length, e, b) = (2.0, 2.07e11, 0.1f64);

@@ -229,3 +229,97 @@ fn hermite_arc_curvature_converges_at_second_order() {
     let ratio = max_error(0.04) / max_error(0.02);
     assert!((ratio - 4.0).abs() < 0.3, "error ratio {ratio}");
 }
+
+/// A stretched, bent and moved element: stretch 0.9–1.1, curvature up to 1/l, any rotation,
+/// slightly off the arc so that no symmetry hides a wrong term.
+fn random_bent(rng: &mut Splitmix, l: f64) -> Vec8 {
+    let (stretch, kappa) = (1.0 + 0.1 * rng.next(), rng.next() / l);
+    let phi = kappa * stretch * l;
+    let end = if kappa.abs() < 1e-9 {
+        Vec2::new(stretch * l, 0.0)
+    } else {
+        Vec2::new(phi.sin(), 1.0 - phi.cos()) / kappa
+    };
+    let slope = Vec2::new(phi.cos(), phi.sin()) * stretch;
+    let e = Vec8::from_column_slice(&[0.0, 0.0, stretch, 0.0, end.x, end.y, slope.x, slope.y]);
+    let mut e = rigid_motion(&e, std::f64::consts::PI * rng.next(), Vec2::new(rng.next(), rng.next()));
+    for i in 0..8 {
+        e[i] += if i % 4 < 2 { 0.01 * l } else { 0.01 } * rng.next();
+    }
+    e
+}
+
+#[test]
+fn batched_forces_match_the_element_kernel() {
+    // Every force component is a sum of a few Gauss-point terms, each a chain of ten or so
+    // roundings; fused multiply–adds round each step once instead of twice, so the two kernels
+    // differ by a few units in the last place of the largest term, ε − ε₀ taken from |r′| ≈ 1
+    // included: about 1e-15 of the force's largest component here, held to 1e-13.
+    const TOL: f64 = 1e-13;
+    let mut rng = Splitmix(11);
+    let mut worst: f64 = 0.0;
+    for strain in [AxialStrain::Engineering, AxialStrain::Green] {
+        for curv in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
+            for beta in [0.0, 0.05] {
+                for count in [1, 3, 4, 7, 13] {
+                    let elements: Vec<AncfBeam2d> = (0..count)
+                        .map(|k| {
+                            // graded lengths about those of the 0.4 m wire of 512 elements
+                            let l = 0.4 / 512.0 * (1.0 + 0.5 * rng.next());
+                            let p = BeamProperties {
+                                damping_beta: beta,
+                                prestrain: 1e-3 * rng.next(),
+                                ..props()
+                            };
+                            let integration = BeamIntegration {
+                                axial_points: 5,
+                                bending_points: 3,
+                            };
+                            let reference = if k % 2 == 0 { straight(l) } else { arc(l, 3.0 * l) };
+                            // start and reference shapes differ, so ε₀ and κ₀ vary by Gauss point
+                            AncfBeam2d::new(l, p, strain, curv, integration, &reference)
+                                .starting_from(&random_bent(&mut rng, l))
+                                .formed(0.5)
+                        })
+                        .collect();
+                    let dofs: Vec<[usize; 8]> = (0..count).map(|k| core::array::from_fn(|i| 8 * k + i)).collect();
+                    let q: Vec<f64> = elements
+                        .iter()
+                        .flat_map(|el| random_bent(&mut rng, el.length).data.0[0])
+                        .collect();
+                    let v: Vec<f64> = elements
+                        .iter()
+                        .flat_map(|el| {
+                            (0..8)
+                                .map(|i| if i % 4 < 2 { el.length } else { 1.0 })
+                                .collect::<Vec<_>>()
+                        })
+                        .map(|scale| scale * rng.next())
+                        .collect();
+                    let lanes = lanes::ElementLanes::new(&elements).expect("uniform elements");
+                    let mut batched = vec![vec![0.0; 8 * count]; 2];
+                    lanes.add_forces(&dofs, &q, &v, &mut batched[0]);
+                    lanes.add_forces_with(lanes::Portable, &dofs, &q, &v, &mut batched[1]);
+                    let mut out = ElementForces::default();
+                    for (k, el) in elements.iter().enumerate() {
+                        let (e, e_dot) = (
+                            Vec8::from_column_slice(&q[8 * k..8 * k + 8]),
+                            Vec8::from_column_slice(&v[8 * k..8 * k + 8]),
+                        );
+                        el.evaluate(&e, &e_dot, false, &mut out);
+                        let scale = out.force.amax();
+                        for b in &batched {
+                            let err = (Vec8::from_column_slice(&b[8 * k..8 * k + 8]) - out.force).amax() / scale;
+                            worst = worst.max(err);
+                            assert!(
+                                err <= TOL,
+                                "{strain:?} {curv:?} β={beta} {count} elements, element {k}: {err:e}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!("largest relative difference {worst:e}");
+}

@@ -1,0 +1,144 @@
+//! Time per element of the beam forces: the element-by-element kernel against the batched one,
+//! on a 0.4 m steel wire of 1 mm diameter in 512 elements (5 axial and 3 bending Gauss points),
+//! clamped and slightly bent. Prints medians in µs per element per call of
+//! (a) the elastic forces alone and (b) the whole residual M q̈ + f − Q_e + Φ_qᵀλ.
+//! Run with `cargo bench -p flexmbd-core --bench element_kernel`.
+
+use flexmbd_core::element::ancf_beam_2d::{BeamIntegration, ElementForces};
+use flexmbd_core::math::Vec8;
+use flexmbd_core::model::{BeamSpec, JointSpec, MarkerSpec, ModelSpec, PathPoint, SectionSpec};
+use flexmbd_core::system::{BeamElements, System};
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::time::Instant;
+
+const ELEMENTS: usize = 512;
+const LENGTH: f64 = 0.4;
+const REPEATS: usize = 2001;
+
+fn wire() -> ModelSpec {
+    let d = 1e-3;
+    ModelSpec {
+        gravity: [0.0, -9.81],
+        beams: vec![BeamSpec {
+            name: "wire".into(),
+            points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([LENGTH, 0.0])],
+            elements: ELEMENTS.into(),
+            material: None,
+            youngs_modulus: 2.1e11,
+            density: 7850.0,
+            section: SectionSpec {
+                area: PI / 4.0 * d * d,
+                second_moment: PI / 64.0 * d.powi(4),
+                fibre_top: d / 2.0,
+                fibre_bottom: -d / 2.0,
+            },
+            damping_beta: 0.0,
+            axial_strain: Default::default(),
+            curvature: Default::default(),
+            integration: BeamIntegration {
+                axial_points: 5,
+                bending_points: 3,
+            },
+            velocity: None,
+            prestrain: 0.0,
+            natural_length: None,
+            reference_shape: Default::default(),
+            node_coordinates: None,
+            point_masses: Vec::new(),
+        }],
+        joints: vec![JointSpec::Weld {
+            name: "clamp".into(),
+            a: MarkerSpec::Beam {
+                beam: "wire".into(),
+                arc_length: 0.0,
+            },
+            b: MarkerSpec::Ground {
+                position: [0.0, 0.0],
+                angle: 0.0,
+            },
+        }],
+        ..ModelSpec::default()
+    }
+}
+
+/// Median of `REPEATS` timings of `f`, in µs per element.
+fn median(times: &mut [f64]) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2] * 1e6 / ELEMENTS as f64
+}
+
+fn main() {
+    let batched = System::new(&wire()).expect("the wire builds");
+    let mut scalar = batched.clone();
+    for beam in &mut scalar.beams {
+        beam.elements = BeamElements::scalar(beam.elements.to_vec());
+    }
+    // bent 1 cm at the tip and stretched 1e-4, moving and accelerating a little
+    let mut q = batched.q0.clone();
+    let beam = &batched.beams[0];
+    for node in 0..=ELEMENTS {
+        let (d, x) = (beam.first_dof + 4 * node, LENGTH * node as f64 / ELEMENTS as f64);
+        let w = 0.01 * (x / LENGTH).powi(2);
+        q[d] = x * (1.0 + 1e-4);
+        q[d + 1] = w;
+        q[d + 2] = 1.0 + 1e-4;
+        q[d + 3] = 0.02 * x / (LENGTH * LENGTH);
+    }
+    let v: Vec<f64> = (0..q.len()).map(|i| 1e-3 * (i as f64).sin()).collect();
+    let a: Vec<f64> = (0..q.len()).map(|i| (i as f64).cos()).collect();
+    let lambda = vec![0.0; batched.dim() - batched.q0.len()];
+    let lanes = beam.elements.lanes().expect("uniform elements");
+    let n = q.len();
+
+    let elastic_scalar = |out: &mut [f64]| {
+        let mut ef = ElementForces::default();
+        for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+            let gather = |x: &[f64]| Vec8::from_fn(|i, _| x[dofs[i]]);
+            el.evaluate(&gather(&q), &gather(&v), false, &mut ef);
+            for i in 0..8 {
+                out[dofs[i]] += ef.force[i];
+            }
+        }
+    };
+    let elastic_batched = |out: &mut [f64]| lanes.add_forces(&beam.element_dofs, &q, &v, out);
+    let residual = |system: &System, r: &mut [f64]| {
+        system.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, r);
+    };
+
+    let (mut out_s, mut out_b) = (vec![0.0; n], vec![0.0; n]);
+    let (mut r_s, mut r_b) = (vec![0.0; batched.dim()], vec![0.0; batched.dim()]);
+    let mut times = [(); 4].map(|_| Vec::with_capacity(REPEATS));
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        f();
+        start.elapsed().as_secs_f64()
+    };
+    for _ in 0..REPEATS {
+        out_s.fill(0.0);
+        out_b.fill(0.0);
+        times[0].push(time(&mut || elastic_scalar(black_box(&mut out_s))));
+        times[1].push(time(&mut || elastic_batched(black_box(&mut out_b))));
+        times[2].push(time(&mut || residual(black_box(&scalar), &mut r_s)));
+        times[3].push(time(&mut || residual(black_box(&batched), &mut r_b)));
+    }
+    let diff = |x: &[f64], y: &[f64]| {
+        let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        x.iter().zip(y).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs())) / scale
+    };
+    let [es, eb, rs, rb] = times.each_mut().map(|t| median(t));
+    println!("{ELEMENTS} elements, 5 axial and 3 bending Gauss points, median of {REPEATS} calls, µs per element:");
+    println!(
+        "elastic forces   element by element {es:.4}   batched {eb:.4}   ({:.2}×)",
+        es / eb
+    );
+    println!(
+        "whole residual   element by element {rs:.4}   batched {rb:.4}   ({:.2}×)",
+        rs / rb
+    );
+    println!(
+        "largest difference, relative to the largest component: elastic {:.1e}, residual {:.1e}",
+        diff(&out_s, &out_b),
+        diff(&r_s, &r_b)
+    );
+}
