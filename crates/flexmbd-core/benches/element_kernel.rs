@@ -62,7 +62,7 @@ fn wire() -> ModelSpec {
     }
 }
 
-/// Median of `REPEATS` timings of `f`, in µs per element.
+/// The median of timings in seconds, in µs per element.
 fn median(times: &mut [f64]) -> f64 {
     times.sort_by(f64::total_cmp);
     times[times.len() / 2] * 1e6 / ELEMENTS as f64

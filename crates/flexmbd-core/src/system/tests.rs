@@ -202,7 +202,7 @@ fn batched_residual_matches_the_element_by_element_one() {
                 .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
                 / scale;
             assert!(err <= 1e-12, "{strain:?} {curvature:?}: {err:e}");
-            // the formed stages keep the batched data in step with their elements
+            // a formed stage is evaluated by the batched kernel too
             let (stage_batched, stage_scalar) = (batched.formed(0.5), scalar.formed(0.5));
             assert!(stage_batched.beams[0].elements.lanes().is_some());
             stage_batched.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_batched);
