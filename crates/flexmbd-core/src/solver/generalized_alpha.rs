@@ -458,7 +458,7 @@ impl<'a> Integrator<'a> {
             // Newton's κ‖Δ₀‖ from the last such step; else the last rate seen
             let rate = match (previous_error.is_infinite(), refreshed_at, self.newton_kappa) {
                 (false, ..) => error / previous_error,
-                (true, Some(0), Some((kappa, hk))) if hk == h => kappa * error,
+                (true, Some(0), Some((kappa, hk))) if (hk - h).abs() <= 1e-6 * h => kappa * error,
                 (true, ..) => self.last_rate,
             };
             if iteration == 1 && refreshed_at == Some(0) && sys.contacts.is_empty() {
