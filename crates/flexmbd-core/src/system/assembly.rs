@@ -492,7 +492,8 @@ fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], a
 }
 
 /// Adds c_K K_e + c_D C_e of every element of `beam` to the iteration matrix `values` at the
-/// value indices `maps`, element by element in one thread.
+/// value indices `maps`, by the batched kernel where the beam has its data, else element by
+/// element, in one thread.
 fn beam_tangents(
     beam: &super::Beam,
     maps: &[[usize; 64]],
@@ -501,6 +502,10 @@ fn beam_tangents(
     c: MatrixCoefficients,
     values: &mut [f64],
 ) {
+    if let Some(lanes) = beam.elements.lanes() {
+        lanes.add_tangents(&beam.element_dofs, maps, q, c.stiffness, c.damping, values);
+        return;
+    }
     let mut ef = ElementForces::default();
     for ((el, dofs), map) in beam.elements.iter().zip(&beam.element_dofs).zip(maps) {
         el.evaluate(&gather(q, dofs), &gather(v, dofs), true, &mut ef);

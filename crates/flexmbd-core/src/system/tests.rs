@@ -148,73 +148,114 @@ fn a_graded_mesh_of_unequal_elements_is_exact_for_a_tip_loaded_cantilever() {
     assert!((deflection / exact - 1.0).abs() < 1e-6);
 }
 
-#[test]
-fn batched_residual_matches_the_element_by_element_one() {
-    // a graded, damped, pre-tensioned wire of 3 + 10 elements (not a multiple of the lanes) with
-    // each strain measure and curvature, bent, moving and accelerating; the two residuals differ
-    // by the round-off of the element forces (see the element's test), neighbours' forces nearly
-    // cancelling at the shared nodes
-    use crate::element::ancf_beam_2d::{AxialStrain, CurvatureMeasure};
+/// A graded, damped, pre-tensioned wire of 3 + 10 elements (not a multiple of the lanes) with
+/// the strain measure and curvature given, evaluated by the batched kernel and element by element,
+/// with coordinates bent from the start ones and velocities.
+fn graded_wire(
+    strain: crate::element::ancf_beam_2d::AxialStrain,
+    curvature: crate::element::ancf_beam_2d::CurvatureMeasure,
+) -> (System, System, Vec<f64>, Vec<f64>) {
     let (length, d) = (0.4, 1e-3);
     let (area, inertia) = (
         std::f64::consts::PI * d * d / 4.0,
         std::f64::consts::PI * d.powi(4) / 64.0,
     );
+    let mut spec = cantilever(4, length, 2.1e11, area, inertia, 7850.0);
+    let beam = &mut spec.beams[0];
+    beam.points = [0.0, 0.1 * length, length].map(|x| PathPoint::Point([x, 0.0])).to_vec();
+    beam.elements = Elements::PerSegment(vec![3, 10]);
+    beam.damping_beta = 1e-3;
+    beam.prestrain = 1e-4;
+    beam.axial_strain = strain;
+    beam.curvature = curvature;
+    beam.integration = BeamIntegration {
+        axial_points: 5,
+        bending_points: 3,
+    };
+    let batched = System::new(&spec).unwrap();
+    assert!(batched.beams[0].elements.lanes().is_some());
+    let mut scalar = batched.clone();
+    scalar.beams[0].elements = BeamElements::scalar(batched.beams[0].elements.to_vec());
+    let n = batched.q0.len();
+    let q: Vec<f64> = (0..n)
+        .map(|i| {
+            batched.q0[i]
+                + if i % 4 == 1 {
+                    0.01 * (i as f64 / n as f64).powi(2)
+                } else {
+                    0.0
+                }
+        })
+        .collect();
+    let v: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64).sin()).collect();
+    (batched, scalar, q, v)
+}
+
+/// The largest difference of x and y relative to the largest entry of y.
+fn relative_difference(x: &[f64], y: &[f64]) -> f64 {
+    let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    x.iter().zip(y).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs())) / scale
+}
+
+#[test]
+fn batched_residual_matches_the_element_by_element_one() {
+    // the wire bent, moving and accelerating, with each strain measure and curvature; the two
+    // residuals differ by the round-off of the element forces (see the element's test),
+    // neighbours' forces nearly cancelling at the shared nodes
+    use crate::element::ancf_beam_2d::{AxialStrain, CurvatureMeasure};
     for strain in [AxialStrain::Engineering, AxialStrain::Green] {
         for curvature in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
-            let mut spec = cantilever(4, length, 2.1e11, area, inertia, 7850.0);
-            let beam = &mut spec.beams[0];
-            beam.points = [0.0, 0.1 * length, length].map(|x| PathPoint::Point([x, 0.0])).to_vec();
-            beam.elements = Elements::PerSegment(vec![3, 10]);
-            beam.damping_beta = 1e-3;
-            beam.prestrain = 1e-4;
-            beam.axial_strain = strain;
-            beam.curvature = curvature;
-            beam.integration = BeamIntegration {
-                axial_points: 5,
-                bending_points: 3,
-            };
-            let batched = System::new(&spec).unwrap();
-            assert!(batched.beams[0].elements.lanes().is_some());
-            let mut scalar = batched.clone();
-            scalar.beams[0].elements = BeamElements::scalar(batched.beams[0].elements.to_vec());
-            let n = batched.q0.len();
-            let q: Vec<f64> = (0..n)
-                .map(|i| {
-                    batched.q0[i]
-                        + if i % 4 == 1 {
-                            0.01 * (i as f64 / n as f64).powi(2)
-                        } else {
-                            0.0
-                        }
-                })
-                .collect();
-            let v: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64).sin()).collect();
+            let (batched, scalar, q, v) = graded_wire(strain, curvature);
+            let n = q.len();
             let a: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
             let lambda = vec![0.0; batched.dim() - n];
             let (mut r_batched, mut r_scalar) = (vec![0.0; batched.dim()], vec![0.0; batched.dim()]);
             batched.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_batched);
             scalar.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_scalar);
-            let scale = r_scalar.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-            let err = r_batched
-                .iter()
-                .zip(&r_scalar)
-                .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
-                / scale;
+            let err = relative_difference(&r_batched, &r_scalar);
             assert!(err <= 1e-12, "{strain:?} {curvature:?}: {err:e}");
             // a formed stage is evaluated by the batched kernel too
             let (stage_batched, stage_scalar) = (batched.formed(0.5), scalar.formed(0.5));
             assert!(stage_batched.beams[0].elements.lanes().is_some());
             stage_batched.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_batched);
             stage_scalar.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, &mut r_scalar);
-            let err = r_batched
-                .iter()
-                .zip(&r_scalar)
-                .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
-                / scale;
+            let err = relative_difference(&r_batched, &r_scalar);
             assert!(err <= 1e-12, "formed, {strain:?} {curvature:?}: {err:e}");
         }
     }
+}
+
+#[test]
+fn batched_iteration_matrix_matches_the_element_by_element_one() {
+    // the wire bent, with each strain measure and curvature, for a static step (K alone), the
+    // damping matrix alone and a dynamic step's c_M M + c_C C + c_K K (h = 1e-4 s, Newmark
+    // β = 1/4, γ = 1/2); the element matrices differ by their round-off (about 1e-15 of the
+    // largest entry, see the element's test), summed over the two elements at a node
+    use crate::element::ancf_beam_2d::{AxialStrain, CurvatureMeasure};
+    let h: f64 = 1e-4;
+    let coefficients = [(0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (4.0 / (h * h), 2.0 / h, 1.0)];
+    let mut worst: f64 = 0.0;
+    for strain in [AxialStrain::Engineering, AxialStrain::Green] {
+        for curvature in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
+            let (batched, scalar, q, v) = graded_wire(strain, curvature);
+            let lambda = vec![0.0; batched.dim() - q.len()];
+            for (mass, damping, stiffness) in coefficients {
+                let c = MatrixCoefficients {
+                    mass,
+                    damping,
+                    stiffness,
+                };
+                let nnz = batched.pattern.nnz();
+                let (mut m_batched, mut m_scalar) = (vec![0.0; nnz], vec![0.0; nnz]);
+                batched.iteration_matrix_without_contacts(&q, &v, &lambda, 0.0, 1.0, c, &mut m_batched);
+                scalar.iteration_matrix_without_contacts(&q, &v, &lambda, 0.0, 1.0, c, &mut m_scalar);
+                let err = relative_difference(&m_batched, &m_scalar);
+                worst = worst.max(err);
+                assert!(err <= 1e-12, "{strain:?} {curvature:?} {c:?}: {err:e}");
+            }
+        }
+    }
+    println!("largest relative difference {worst:e}");
 }
 
 #[test]

@@ -1,5 +1,5 @@
-//! The elastic and Kelvin–Voigt damping forces of [`LANES`] elements of a beam at once, one SIMD
-//! lane per element, with the Gauss-point data of the elements stored lane by lane.
+//! The elastic and Kelvin–Voigt damping forces of [`LANES`] elements of a beam at once, and their
+//! tangents, one SIMD lane per element, with the Gauss-point data of the elements stored lane by lane.
 //!
 //! The mechanics are those of [`AncfBeam2d::evaluate`]. At an axial Gauss point, with r′ = S′ e,
 //! ε = |r′| − 1 and ∂ε/∂r′ = r′/|r′| (engineering) or ε = ½(r′·r′ − 1) and ∂ε/∂r′ = r′ (Green),
@@ -8,6 +8,10 @@
 //! geometric curvature), c = e_z·(r′ × r″) and κ = c h, the gradients are
 //! ∂κ/∂r′ = h (r″_y, −r″_x) − n h c r′/s and ∂κ/∂r″ = h (−r′_y, r′_x); the moment
 //! M = w EI (κ − κ₀ + β (∂κ/∂r′·ṙ′ + ∂κ/∂r″·ṙ″)) adds S′ᵢ M ∂κ/∂r′ + S″ᵢ M ∂κ/∂r″.
+//! The tangent c_K K + c_D C adds, per axial point, S′ᵢ S′ⱼ w EA (m g gᵀ + c_K (ε − ε₀) ∂²ε/∂r′²)
+//! to the block of node vectors (i, j), g = ∂ε/∂r′, and per bending point
+//! Bᵀ w EI (m g gᵀ + c_K (κ − κ₀) ∂²κ/∂z²) B, g = ∂κ/∂z, z = (r′, r″) = B e, with
+//! m = c_K + c_D β: K without the damping force's dependence on e, and C = β × its material part.
 //! Fused multiply–adds round differently from the element's own products and sums, so the two
 //! agree to round-off, not bit for bit.
 
@@ -138,7 +142,7 @@ struct BendingLanes {
 }
 
 /// The Gauss-point data of a beam's elements, [`LANES`] elements per group; the last group is
-/// filled up with copies of the last element, whose forces are left out.
+/// filled up with copies of the last element, whose forces and tangents are left out.
 #[derive(Clone, Debug)]
 pub struct ElementLanes {
     strain: AxialStrain,
@@ -220,25 +224,86 @@ impl ElementLanes {
     /// [`Self::add_forces`] with the operations of `s`.
     #[inline(always)]
     pub(super) fn add_forces_with<S: Lanes>(&self, s: S, dofs: &[[usize; 8]], q: &[f64], v: &[f64], out: &mut [f64]) {
-        assert_eq!(dofs.len(), self.elements, "one set of coordinates per element");
-        let groups = self
-            .axial
-            .chunks_exact(self.axial_points)
-            .zip(self.bending.chunks_exact(self.bending_points));
-        for (g, (axial, bending)) in groups.enumerate() {
-            let first = g * LANES;
-            let lanes: [&[usize; 8]; LANES] = core::array::from_fn(|j| &dofs[(first + j).min(dofs.len() - 1)]);
-            let gather = |x: &[f64]| -> [S::V; 8] { core::array::from_fn(|i| s.load(&lanes.map(|d| x[d[i]]))) };
-            let e = gather(q);
-            let damping = self.beta.as_ref().map(|beta| (s.load(&beta[g]), gather(v)));
-            let f = self.group_forces(s, axial, bending, &e, damping.as_ref());
+        for group in self.groups(dofs) {
+            let e = group.gather(s, q);
+            let damping = self
+                .beta
+                .as_ref()
+                .map(|beta| (s.load(&beta[group.index]), group.gather(s, v)));
+            let f = self.group_forces(s, group.axial, group.bending, &e, damping.as_ref());
             let f: [Block; 8] = f.map(|x| s.store(x));
-            for (j, d) in lanes.iter().enumerate().take(self.elements - first) {
+            for (j, d) in group.dofs.iter().enumerate().take(group.used) {
                 for i in 0..8 {
                     out[d[i]] += f[i][j];
                 }
             }
         }
+    }
+
+    /// Adds c_K K + c_D C of every element to the matrix `values` at its value indices `maps`
+    /// (row-major over its coordinates `dofs`), for the system's coordinates q: the tangent
+    /// stiffness K = ∂Q/∂e without the damping force's dependence on e, and the damping matrix
+    /// C = ∂Q/∂ė, as [`AncfBeam2d::evaluate`] forms them.
+    pub fn add_tangents(
+        &self,
+        dofs: &[[usize; 8]],
+        maps: &[[usize; 64]],
+        q: &[f64],
+        c_stiffness: f64,
+        c_damping: f64,
+        values: &mut [f64],
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(simd) = pulp::x86::V3::try_new() {
+            return simd.vectorize(|| self.add_tangents_with(simd, dofs, maps, q, c_stiffness, c_damping, values));
+        }
+        self.add_tangents_with(Portable, dofs, maps, q, c_stiffness, c_damping, values);
+    }
+
+    /// [`Self::add_tangents`] with the operations of `s`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(super) fn add_tangents_with<S: Lanes>(
+        &self,
+        s: S,
+        dofs: &[[usize; 8]],
+        maps: &[[usize; 64]],
+        q: &[f64],
+        c_stiffness: f64,
+        c_damping: f64,
+        values: &mut [f64],
+    ) {
+        assert_eq!(maps.len(), self.elements, "one map per element");
+        for group in self.groups(dofs) {
+            let e = group.gather(s, q);
+            let beta = self.beta.as_ref().map(|beta| s.load(&beta[group.index]));
+            let k = self.group_tangent(s, group.axial, group.bending, &e, c_stiffness, c_damping, beta);
+            let k: [Block; 64] = k.map(|x| s.store(x));
+            for (j, map) in maps[group.index * LANES..].iter().enumerate().take(group.used) {
+                for (kk, &idx) in map.iter().enumerate() {
+                    values[idx] += k[kk][j];
+                }
+            }
+        }
+    }
+
+    /// The groups of elements with their Gauss points and coordinates `dofs` (one per element).
+    fn groups<'a>(&'a self, dofs: &'a [[usize; 8]]) -> impl Iterator<Item = Group<'a>> {
+        assert_eq!(dofs.len(), self.elements, "one set of coordinates per element");
+        self.axial
+            .chunks_exact(self.axial_points)
+            .zip(self.bending.chunks_exact(self.bending_points))
+            .enumerate()
+            .map(move |(index, (axial, bending))| {
+                let first = index * LANES;
+                Group {
+                    index,
+                    dofs: core::array::from_fn(|j| &dofs[(first + j).min(dofs.len() - 1)]),
+                    used: (dofs.len() - first).min(LANES),
+                    axial,
+                    bending,
+                }
+            })
     }
 
     /// The forces of one group of elements with coordinates e and, if damped, β and ė.
@@ -251,20 +316,6 @@ impl ElementLanes {
         e: &[S::V; 8],
         damping: Option<&(S::V, [S::V; 8])>,
     ) -> [S::V; 8] {
-        // Σᵢ wᵢ (e_{2i}, e_{2i+1}): r′ or r″ from the nodal vectors, rounded as
-        // `HermiteShape::combine` rounds it; the sum cancels (r″ of a short element far from the
-        // origin: terms ~ |r|/l² for a result ~ κ), so a fused sum would differ by far more
-        // than the rest of the kernel
-        let combine = |w: &[Block; 4], e: &[S::V; 8]| {
-            let w: [S::V; 4] = w.each_ref().map(|w| s.load(w));
-            let mut x = s.mul(w[0], e[0]);
-            let mut y = s.mul(w[0], e[1]);
-            for i in 1..4 {
-                x = s.add(x, s.mul(w[i], e[2 * i]));
-                y = s.add(y, s.mul(w[i], e[2 * i + 1]));
-            }
-            (x, y)
-        };
         // f_{2i} += wᵢ gx, f_{2i+1} += wᵢ gy
         let scatter = |f: &mut [S::V; 8], w: &[Block; 4], gx: S::V, gy: S::V| {
             for i in 0..4 {
@@ -273,54 +324,27 @@ impl ElementLanes {
                 f[2 * i + 1] = s.mul_add(w, gy, f[2 * i + 1]);
             }
         };
-        let one = s.splat(1.0);
-        let half = s.splat(0.5);
         let mut f = [s.splat(0.0); 8];
         for p in axial {
-            let (rx, ry) = combine(&p.sx, e);
-            let stretch2 = s.mul_add(rx, rx, s.mul(ry, ry));
-            let (eps, gx, gy) = match self.strain {
-                AxialStrain::Engineering => {
-                    let stretch = s.sqrt(stretch2);
-                    let inv = s.div(one, stretch);
-                    (s.sub(stretch, one), s.mul(rx, inv), s.mul(ry, inv))
-                }
-                AxialStrain::Green => (s.mul(half, s.sub(stretch2, one)), rx, ry),
-            };
+            let (rx, ry) = combine(s, &p.sx, e);
+            let (eps, [gx, gy], _) = axial_strain(s, self.strain, rx, ry);
             let stiffness = s.load(&p.stiffness);
             let mut stress = s.mul(stiffness, s.sub(eps, s.load(&p.reference)));
             if let Some((beta, e_dot)) = damping {
-                let (vx, vy) = combine(&p.sx, e_dot);
+                let (vx, vy) = combine(s, &p.sx, e_dot);
                 let rate = s.mul_add(gx, vx, s.mul(gy, vy));
                 stress = s.mul_add(s.mul(*beta, stiffness), rate, stress);
             }
             scatter(&mut f, &p.sx, s.mul(stress, gx), s.mul(stress, gy));
         }
-        let n = s.splat(-f64::from(self.exponent));
         for p in bending {
-            let (rx, ry) = combine(&p.sx, e);
-            let (qx, qy) = combine(&p.sxx, e);
-            let stretch2 = s.mul_add(rx, rx, s.mul(ry, ry));
-            let inv = s.div(one, stretch2);
-            let h = if self.exponent == 2 {
-                inv
-            } else {
-                s.mul(inv, s.sqrt(inv))
-            };
-            let c = s.sub(s.mul(rx, qy), s.mul(ry, qx));
-            // −n h c / s, the factor of r′ in ∂κ/∂r′
-            let dc = s.mul(s.mul(n, s.mul(h, inv)), c);
-            let g = [
-                s.mul_add(qy, h, s.mul(rx, dc)),
-                s.sub(s.mul(ry, dc), s.mul(qx, h)),
-                s.mul(s.sub(s.splat(0.0), ry), h),
-                s.mul(rx, h),
-            ];
+            let b = bending_terms(s, self.exponent, p, e);
+            let g = b.g;
             let stiffness = s.load(&p.stiffness);
-            let mut moment = s.mul(stiffness, s.sub(s.mul(c, h), s.load(&p.reference)));
+            let mut moment = s.mul(stiffness, s.sub(s.mul(b.c, b.h), s.load(&p.reference)));
             if let Some((beta, e_dot)) = damping {
-                let (vx, vy) = combine(&p.sx, e_dot);
-                let (wx, wy) = combine(&p.sxx, e_dot);
+                let (vx, vy) = combine(s, &p.sx, e_dot);
+                let (wx, wy) = combine(s, &p.sxx, e_dot);
                 let rate = s.mul_add(g[0], vx, s.mul_add(g[1], vy, s.mul_add(g[2], wx, s.mul(g[3], wy))));
                 moment = s.mul_add(s.mul(*beta, stiffness), rate, moment);
             }
@@ -328,5 +352,199 @@ impl ElementLanes {
             scatter(&mut f, &p.sxx, s.mul(moment, g[2]), s.mul(moment, g[3]));
         }
         f
+    }
+
+    /// c_K K + c_D C of one group of elements with coordinates e and, if damped, β, row-major.
+    /// With the material factor m = c_K + c_D β, an axial point adds S′ᵢ S′ⱼ A to the block of
+    /// node vectors (i, j), A = w EA (m g gᵀ + c_K (ε − ε₀) H_ε), g = ∂ε/∂r′, H_ε = ∂²ε/∂r′²;
+    /// a bending point adds Bᵀ A B, A = w EI (m g gᵀ + c_K (κ − κ₀) H_κ), g = ∂κ/∂z,
+    /// H_κ = ∂²κ/∂z², z = (r′, r″) = B e. The products are formed in full: the element's own
+    /// Bᵀ H B is not symmetric to the last bit.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn group_tangent<S: Lanes>(
+        &self,
+        s: S,
+        axial: &[AxialLanes],
+        bending: &[BendingLanes],
+        e: &[S::V; 8],
+        c_stiffness: f64,
+        c_damping: f64,
+        beta: Option<S::V>,
+    ) -> [S::V; 64] {
+        let zero = s.splat(0.0);
+        let one = s.splat(1.0);
+        let delta = |k: usize, l: usize| if k == l { one } else { zero };
+        let ck = s.splat(c_stiffness);
+        let m = beta.map_or(ck, |beta| s.mul_add(s.splat(c_damping), beta, ck));
+        let mut k = [zero; 64];
+        for p in axial {
+            let (rx, ry) = combine(s, &p.sx, e);
+            let (eps, g, inv) = axial_strain(s, self.strain, rx, ry);
+            let stiffness = s.load(&p.stiffness);
+            let material = s.mul(m, stiffness);
+            let geometric = s.mul(ck, s.mul(stiffness, s.sub(eps, s.load(&p.reference))));
+            let a: [[S::V; 2]; 2] = core::array::from_fn(|r| {
+                core::array::from_fn(|c| {
+                    let gg = s.mul(g[r], g[c]);
+                    // H_ε = (I − g gᵀ)/|r′| (engineering) or I (Green)
+                    let hessian = inv.map_or(delta(r, c), |inv| s.mul(s.sub(delta(r, c), gg), inv));
+                    s.mul_add(material, gg, s.mul(geometric, hessian))
+                })
+            });
+            // A S′ⱼ, then S′ᵢ (A S′ⱼ)
+            let t: [[S::V; 8]; 2] =
+                core::array::from_fn(|r| core::array::from_fn(|c| s.mul(a[r][c % 2], s.load(&p.sx[c / 2]))));
+            for row in 0..8 {
+                let w = s.load(&p.sx[row / 2]);
+                for c in 0..8 {
+                    k[8 * row + c] = s.mul_add(w, t[row % 2][c], k[8 * row + c]);
+                }
+            }
+        }
+        let n = f64::from(self.exponent);
+        for p in bending {
+            let b = bending_terms(s, self.exponent, p, e);
+            let stiffness = s.load(&p.stiffness);
+            let material = s.mul(m, stiffness);
+            let geometric = s.mul(ck, s.mul(stiffness, s.sub(s.mul(b.c, b.h), s.load(&p.reference))));
+            // ∂h/∂r′ = dh r′, ∂²h/∂r′² = dh (I − (n + 2) r′ r′ᵀ/s), ∂c/∂r′ = (r″_y, −r″_x) and
+            // ∂c/∂r″ = (−r′_y, r′_x), ∂²c/∂r′∂r″ = [[0, 1], [−1, 0]]; then
+            // ∂²κ/∂r′² = ∂c/∂r′ ∂h/∂r′ᵀ + ∂h/∂r′ ∂c/∂r′ᵀ + c ∂²h/∂r′²,
+            // ∂²κ/∂r′∂r″ = h ∂²c/∂r′∂r″ + ∂h/∂r′ ∂c/∂r″ᵀ, ∂²κ/∂r″² = 0
+            let [rx, ry] = b.r;
+            let dc = [b.q[1], s.sub(zero, b.q[0])];
+            let db = [s.sub(zero, ry), rx];
+            let dh = [s.mul(rx, b.dh), s.mul(ry, b.dh)];
+            let n2 = s.mul(s.splat(n + 2.0), b.inv);
+            let h11 = |r: usize, c: usize| {
+                let hh = s.mul(b.dh, s.sub(delta(r, c), s.mul(n2, s.mul(b.r[r], b.r[c]))));
+                s.add(s.mul_add(dc[r], dh[c], s.mul(dh[r], dc[c])), s.mul(b.c, hh))
+            };
+            let h12 = |r: usize, c: usize| {
+                let cross = match (r, c) {
+                    (0, 1) => b.h,
+                    (1, 0) => s.sub(zero, b.h),
+                    _ => zero,
+                };
+                s.mul_add(dh[r], db[c], cross)
+            };
+            let a: [[S::V; 4]; 4] = core::array::from_fn(|r| {
+                core::array::from_fn(|c| {
+                    let hessian = match (r < 2, c < 2) {
+                        (true, true) => h11(r, c),
+                        (true, false) => h12(r, c - 2),
+                        (false, true) => h12(c, r - 2),
+                        (false, false) => zero,
+                    };
+                    s.mul_add(material, s.mul(b.g[r], b.g[c]), s.mul(geometric, hessian))
+                })
+            });
+            // A B, then Bᵀ (A B); B maps e to z with z_k = Σⱼ S′ⱼ e_{2j+k}, z_{2+k} = Σⱼ S″ⱼ e_{2j+k}
+            let t: [[S::V; 8]; 4] = core::array::from_fn(|r| {
+                core::array::from_fn(|c| {
+                    let (j, l) = (c / 2, c % 2);
+                    s.mul_add(a[r][l], s.load(&p.sx[j]), s.mul(a[r][2 + l], s.load(&p.sxx[j])))
+                })
+            });
+            for row in 0..8 {
+                let (i, r) = (row / 2, row % 2);
+                let (w1, w2) = (s.load(&p.sx[i]), s.load(&p.sxx[i]));
+                for c in 0..8 {
+                    k[8 * row + c] = s.mul_add(w1, t[r][c], s.mul_add(w2, t[2 + r][c], k[8 * row + c]));
+                }
+            }
+        }
+        k
+    }
+}
+
+/// A group of elements: its index, its elements' coordinates (the last repeated to fill the
+/// group), how many of its lanes hold elements, and its Gauss points.
+struct Group<'a> {
+    index: usize,
+    dofs: [&'a [usize; 8]; LANES],
+    used: usize,
+    axial: &'a [AxialLanes],
+    bending: &'a [BendingLanes],
+}
+
+impl Group<'_> {
+    /// The eight values of each element out of a system vector x.
+    #[inline(always)]
+    fn gather<S: Lanes>(&self, s: S, x: &[f64]) -> [S::V; 8] {
+        core::array::from_fn(|i| s.load(&self.dofs.map(|d| x[d[i]])))
+    }
+}
+
+/// Σᵢ wᵢ (e_{2i}, e_{2i+1}): r′ or r″ from the nodal vectors, rounded as
+/// `HermiteShape::combine` rounds it; the sum cancels (r″ of a short element far from the
+/// origin: terms ~ |r|/l² for a result ~ κ), so a fused sum would differ by far more than the
+/// rest of the kernel.
+#[inline(always)]
+fn combine<S: Lanes>(s: S, w: &[Block; 4], e: &[S::V; 8]) -> (S::V, S::V) {
+    let w: [S::V; 4] = w.each_ref().map(|w| s.load(w));
+    let mut x = s.mul(w[0], e[0]);
+    let mut y = s.mul(w[0], e[1]);
+    for i in 1..4 {
+        x = s.add(x, s.mul(w[i], e[2 * i]));
+        y = s.add(y, s.mul(w[i], e[2 * i + 1]));
+    }
+    (x, y)
+}
+
+/// ε, ∂ε/∂r′ and, for the engineering strain, 1/|r′| at r′ = (rx, ry).
+#[inline(always)]
+fn axial_strain<S: Lanes>(s: S, strain: AxialStrain, rx: S::V, ry: S::V) -> (S::V, [S::V; 2], Option<S::V>) {
+    let one = s.splat(1.0);
+    let stretch2 = s.mul_add(rx, rx, s.mul(ry, ry));
+    match strain {
+        AxialStrain::Engineering => {
+            let stretch = s.sqrt(stretch2);
+            let inv = s.div(one, stretch);
+            (s.sub(stretch, one), [s.mul(rx, inv), s.mul(ry, inv)], Some(inv))
+        }
+        AxialStrain::Green => (s.mul(s.splat(0.5), s.sub(stretch2, one)), [rx, ry], None),
+    }
+}
+
+/// The curvature κ = c h at a bending point: r′, r″, c = e_z·(r′ × r″), h = s^(−n/2) with
+/// s = r′·r′, 1/s, dh = −n h/s (so ∂h/∂r′ = dh r′) and g = ∂κ/∂(r′, r″).
+struct BendingTerms<V> {
+    r: [V; 2],
+    q: [V; 2],
+    c: V,
+    h: V,
+    inv: V,
+    dh: V,
+    g: [V; 4],
+}
+
+/// [`BendingTerms`] of the point `p` for coordinates e and the curvature exponent n.
+#[inline(always)]
+fn bending_terms<S: Lanes>(s: S, exponent: i32, p: &BendingLanes, e: &[S::V; 8]) -> BendingTerms<S::V> {
+    let (rx, ry) = combine(s, &p.sx, e);
+    let (qx, qy) = combine(s, &p.sxx, e);
+    let stretch2 = s.mul_add(rx, rx, s.mul(ry, ry));
+    let inv = s.div(s.splat(1.0), stretch2);
+    let h = if exponent == 2 { inv } else { s.mul(inv, s.sqrt(inv)) };
+    let c = s.sub(s.mul(rx, qy), s.mul(ry, qx));
+    let dh = s.mul(s.splat(-f64::from(exponent)), s.mul(h, inv));
+    // dh c, the factor of r′ in ∂κ/∂r′
+    let dc = s.mul(dh, c);
+    let g = [
+        s.mul_add(qy, h, s.mul(rx, dc)),
+        s.sub(s.mul(ry, dc), s.mul(qx, h)),
+        s.mul(s.sub(s.splat(0.0), ry), h),
+        s.mul(rx, h),
+    ];
+    BendingTerms {
+        r: [rx, ry],
+        q: [qx, qy],
+        c,
+        h,
+        inv,
+        dh,
+        g,
     }
 }

@@ -249,6 +249,50 @@ fn random_bent(rng: &mut Splitmix, l: f64) -> Vec8 {
     e
 }
 
+/// `count` elements of graded lengths about those of the 0.4 m wire of 512 elements, pre-strained,
+/// straight and curved in turn, with start and reference shapes that differ (so ε₀ and κ₀ vary
+/// by Gauss point), and bent coordinates and velocities for each, one element after the other.
+fn graded_elements(
+    rng: &mut Splitmix,
+    strain: AxialStrain,
+    curv: CurvatureMeasure,
+    beta: f64,
+    count: usize,
+) -> (Vec<AncfBeam2d>, Vec<f64>, Vec<f64>) {
+    let elements: Vec<AncfBeam2d> = (0..count)
+        .map(|k| {
+            let l = 0.4 / 512.0 * (1.0 + 0.5 * rng.next());
+            let p = BeamProperties {
+                damping_beta: beta,
+                prestrain: 1e-3 * rng.next(),
+                ..props()
+            };
+            let integration = BeamIntegration {
+                axial_points: 5,
+                bending_points: 3,
+            };
+            let reference = if k % 2 == 0 { straight(l) } else { arc(l, 3.0 * l) };
+            AncfBeam2d::new(l, p, strain, curv, integration, &reference)
+                .starting_from(&random_bent(rng, l))
+                .formed(0.5)
+        })
+        .collect();
+    let q: Vec<f64> = elements
+        .iter()
+        .flat_map(|el| random_bent(rng, el.length).data.0[0])
+        .collect();
+    let v: Vec<f64> = elements
+        .iter()
+        .flat_map(|el| {
+            (0..8)
+                .map(|i| if i % 4 < 2 { el.length } else { 1.0 })
+                .collect::<Vec<_>>()
+        })
+        .map(|scale| scale * rng.next())
+        .collect();
+    (elements, q, v)
+}
+
 #[test]
 fn batched_forces_match_the_element_kernel() {
     // Every force component is a sum of a few Gauss-point terms, each a chain of ten or so
@@ -262,40 +306,8 @@ fn batched_forces_match_the_element_kernel() {
         for curv in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
             for beta in [0.0, 0.05] {
                 for count in [1, 3, 4, 7, 13] {
-                    let elements: Vec<AncfBeam2d> = (0..count)
-                        .map(|k| {
-                            // graded lengths about those of the 0.4 m wire of 512 elements
-                            let l = 0.4 / 512.0 * (1.0 + 0.5 * rng.next());
-                            let p = BeamProperties {
-                                damping_beta: beta,
-                                prestrain: 1e-3 * rng.next(),
-                                ..props()
-                            };
-                            let integration = BeamIntegration {
-                                axial_points: 5,
-                                bending_points: 3,
-                            };
-                            let reference = if k % 2 == 0 { straight(l) } else { arc(l, 3.0 * l) };
-                            // start and reference shapes differ, so ε₀ and κ₀ vary by Gauss point
-                            AncfBeam2d::new(l, p, strain, curv, integration, &reference)
-                                .starting_from(&random_bent(&mut rng, l))
-                                .formed(0.5)
-                        })
-                        .collect();
+                    let (elements, q, v) = graded_elements(&mut rng, strain, curv, beta, count);
                     let dofs: Vec<[usize; 8]> = (0..count).map(|k| core::array::from_fn(|i| 8 * k + i)).collect();
-                    let q: Vec<f64> = elements
-                        .iter()
-                        .flat_map(|el| random_bent(&mut rng, el.length).data.0[0])
-                        .collect();
-                    let v: Vec<f64> = elements
-                        .iter()
-                        .flat_map(|el| {
-                            (0..8)
-                                .map(|i| if i % 4 < 2 { el.length } else { 1.0 })
-                                .collect::<Vec<_>>()
-                        })
-                        .map(|scale| scale * rng.next())
-                        .collect();
                     let lanes = lanes::ElementLanes::new(&elements).expect("uniform elements");
                     let mut batched = vec![vec![0.0; 8 * count]; 2];
                     lanes.add_forces(&dofs, &q, &v, &mut batched[0]);
@@ -315,6 +327,65 @@ fn batched_forces_match_the_element_kernel() {
                                 err <= TOL,
                                 "{strain:?} {curv:?} β={beta} {count} elements, element {k}: {err:e}"
                             );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!("largest relative difference {worst:e}");
+}
+
+#[test]
+fn batched_tangents_match_the_element_kernel() {
+    // Every entry of K or C is a sum of eight Gauss-point terms, each a product of two shape
+    // values and an entry of w EA (g gᵀ + (ε − ε₀) H) or w EI (g gᵀ + (κ − κ₀) H), a chain of
+    // some fifteen roundings; the batched kernel fuses and orders them differently, so the two
+    // differ by tens of units in the last place of the largest term. The terms are bounded by the
+    // matrix's largest entry (a diagonal one, where the material part's terms add up), so the
+    // difference is about 1e-15 of that entry here; held to 1e-12.
+    const TOL: f64 = 1e-12;
+    let mut rng = Splitmix(17);
+    let mut worst: f64 = 0.0;
+    for strain in [AxialStrain::Engineering, AxialStrain::Green] {
+        for curv in [CurvatureMeasure::Material, CurvatureMeasure::Geometric] {
+            for beta in [0.0, 0.05] {
+                for count in [1, 3, 4, 7, 13] {
+                    let (elements, q, _) = graded_elements(&mut rng, strain, curv, beta, count);
+                    let dofs: Vec<[usize; 8]> = (0..count).map(|k| core::array::from_fn(|i| 8 * k + i)).collect();
+                    // each element's matrix in a block of its own, row-major
+                    let maps: Vec<[usize; 64]> = (0..count).map(|k| core::array::from_fn(|i| 64 * k + i)).collect();
+                    let lanes = lanes::ElementLanes::new(&elements).expect("uniform elements");
+                    // K alone (c_K = 1, c_D = 0) and C alone, by the SIMD and the portable operations
+                    let batched = |c_stiffness: f64, c_damping: f64| {
+                        let mut values = vec![vec![0.0; 64 * count]; 2];
+                        lanes.add_tangents(&dofs, &maps, &q, c_stiffness, c_damping, &mut values[0]);
+                        let portable = lanes::Portable;
+                        lanes.add_tangents_with(portable, &dofs, &maps, &q, c_stiffness, c_damping, &mut values[1]);
+                        values
+                    };
+                    let (stiffness, damping) = (batched(1.0, 0.0), batched(0.0, 1.0));
+                    let mut out = ElementForces::default();
+                    for (k, el) in elements.iter().enumerate() {
+                        let e = Vec8::from_column_slice(&q[8 * k..8 * k + 8]);
+                        el.evaluate(&e, &Vec8::zeros(), true, &mut out);
+                        let block = |values: &[f64]| Mat8::from_row_slice(&values[64 * k..64 * k + 64]);
+                        for (name, reference, values) in
+                            [("K", &out.stiffness, &stiffness), ("C", &out.damping, &damping)]
+                        {
+                            let scale = reference.amax();
+                            for v in values {
+                                let err = if beta == 0.0 && name == "C" {
+                                    block(v).amax()
+                                } else {
+                                    (block(v) - reference).amax() / scale
+                                };
+                                worst = worst.max(err);
+                                assert!(
+                                    err <= TOL,
+                                    "{name}: {strain:?} {curv:?} β={beta} {count} elements, element {k}: {err:e}"
+                                );
+                            }
                         }
                     }
                 }
