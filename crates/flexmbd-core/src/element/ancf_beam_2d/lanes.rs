@@ -253,9 +253,18 @@ impl ElementLanes {
         c_damping: f64,
         values: &mut [f64],
     ) {
+        let c = (c_stiffness, c_damping);
         #[cfg(target_arch = "x86_64")]
         if let Some(simd) = pulp::x86::V3::try_new() {
-            return simd.vectorize(|| self.add_tangents_with(simd, dofs, maps, q, c_stiffness, c_damping, values));
+            return simd.vectorize(Tangents {
+                lanes: self,
+                simd,
+                dofs,
+                maps,
+                q,
+                c,
+                values,
+            });
         }
         self.add_tangents_with(Portable, dofs, maps, q, c_stiffness, c_damping, values);
     }
@@ -374,7 +383,6 @@ impl ElementLanes {
     ) -> [S::V; 64] {
         let zero = s.splat(0.0);
         let one = s.splat(1.0);
-        let delta = |k: usize, l: usize| if k == l { one } else { zero };
         let ck = s.splat(c_stiffness);
         let m = beta.map_or(ck, |beta| s.mul_add(s.splat(c_damping), beta, ck));
         let mut k = [zero; 64];
@@ -384,17 +392,28 @@ impl ElementLanes {
             let stiffness = s.load(&p.stiffness);
             let material = s.mul(m, stiffness);
             let geometric = s.mul(ck, s.mul(stiffness, s.sub(eps, s.load(&p.reference))));
-            let a: [[S::V; 2]; 2] = core::array::from_fn(|r| {
-                core::array::from_fn(|c| {
-                    let gg = s.mul(g[r], g[c]);
-                    // H_ε = (I − g gᵀ)/|r′| (engineering) or I (Green)
-                    let hessian = inv.map_or(delta(r, c), |inv| s.mul(s.sub(delta(r, c), gg), inv));
-                    s.mul_add(material, gg, s.mul(geometric, hessian))
-                })
-            });
+            let gg = [s.mul(g[0], g[0]), s.mul(g[0], g[1]), s.mul(g[1], g[1])];
+            // H_ε = (I − g gᵀ)/|r′| (engineering) or I (Green), entries 00, 01, 11
+            let hessian = match inv {
+                Some(inv) => [
+                    s.mul(s.sub(one, gg[0]), inv),
+                    s.mul(s.sub(zero, gg[1]), inv),
+                    s.mul(s.sub(one, gg[2]), inv),
+                ],
+                None => [one, zero, one],
+            };
+            let mut a = [zero; 3];
+            for i in 0..3 {
+                a[i] = s.mul_add(material, gg[i], s.mul(geometric, hessian[i]));
+            }
+            let a = [[a[0], a[1]], [a[1], a[2]]];
             // A S′ⱼ, then S′ᵢ (A S′ⱼ)
-            let t: [[S::V; 8]; 2] =
-                core::array::from_fn(|r| core::array::from_fn(|c| s.mul(a[r][c % 2], s.load(&p.sx[c / 2]))));
+            let mut t = [[zero; 8]; 2];
+            for (r, t) in t.iter_mut().enumerate() {
+                for c in 0..8 {
+                    t[c] = s.mul(a[r][c % 2], s.load(&p.sx[c / 2]));
+                }
+            }
             for row in 0..8 {
                 let w = s.load(&p.sx[row / 2]);
                 for c in 0..8 {
@@ -417,36 +436,40 @@ impl ElementLanes {
             let db = [s.sub(zero, ry), rx];
             let dh = [s.mul(rx, b.dh), s.mul(ry, b.dh)];
             let n2 = s.mul(s.splat(n + 2.0), b.inv);
-            let h11 = |r: usize, c: usize| {
-                let hh = s.mul(b.dh, s.sub(delta(r, c), s.mul(n2, s.mul(b.r[r], b.r[c]))));
-                s.add(s.mul_add(dc[r], dh[c], s.mul(dh[r], dc[c])), s.mul(b.c, hh))
-            };
-            let h12 = |r: usize, c: usize| {
-                let cross = match (r, c) {
-                    (0, 1) => b.h,
-                    (1, 0) => s.sub(zero, b.h),
-                    _ => zero,
-                };
-                s.mul_add(dh[r], db[c], cross)
-            };
-            let a: [[S::V; 4]; 4] = core::array::from_fn(|r| {
-                core::array::from_fn(|c| {
-                    let hessian = match (r < 2, c < 2) {
-                        (true, true) => h11(r, c),
-                        (true, false) => h12(r, c - 2),
-                        (false, true) => h12(c, r - 2),
-                        (false, false) => zero,
-                    };
-                    s.mul_add(material, s.mul(b.g[r], b.g[c]), s.mul(geometric, hessian))
-                })
-            });
+            let cdh = s.mul(b.c, b.dh);
+            let mut hessian = [[zero; 4]; 4];
+            for r in 0..2 {
+                for c in 0..2 {
+                    let identity = if r == c { one } else { zero };
+                    let hh = s.sub(identity, s.mul(n2, s.mul(b.r[r], b.r[c])));
+                    hessian[r][c] = s.mul_add(cdh, hh, s.mul_add(dc[r], dh[c], s.mul(dh[r], dc[c])));
+                }
+            }
+            let minus_h = s.sub(zero, b.h);
+            let h12 = [
+                [s.mul(dh[0], db[0]), s.mul_add(dh[0], db[1], b.h)],
+                [s.mul_add(dh[1], db[0], minus_h), s.mul(dh[1], db[1])],
+            ];
+            for r in 0..2 {
+                for c in 0..2 {
+                    hessian[r][2 + c] = h12[r][c];
+                    hessian[2 + c][r] = h12[r][c];
+                }
+            }
+            let mut a = [[zero; 4]; 4];
+            for r in 0..4 {
+                for c in 0..4 {
+                    a[r][c] = s.mul_add(material, s.mul(b.g[r], b.g[c]), s.mul(geometric, hessian[r][c]));
+                }
+            }
             // A B, then Bᵀ (A B); B maps e to z with z_k = Σⱼ S′ⱼ e_{2j+k}, z_{2+k} = Σⱼ S″ⱼ e_{2j+k}
-            let t: [[S::V; 8]; 4] = core::array::from_fn(|r| {
-                core::array::from_fn(|c| {
+            let mut t = [[zero; 8]; 4];
+            for (r, t) in t.iter_mut().enumerate() {
+                for c in 0..8 {
                     let (j, l) = (c / 2, c % 2);
-                    s.mul_add(a[r][l], s.load(&p.sx[j]), s.mul(a[r][2 + l], s.load(&p.sxx[j])))
-                })
-            });
+                    t[c] = s.mul_add(a[r][l], s.load(&p.sx[j]), s.mul(a[r][2 + l], s.load(&p.sxx[j])));
+                }
+            }
             for row in 0..8 {
                 let (i, r) = (row / 2, row % 2);
                 let (w1, w2) = (s.load(&p.sx[i]), s.load(&p.sxx[i]));
@@ -456,6 +479,35 @@ impl ElementLanes {
             }
         }
         k
+    }
+}
+
+/// A call of [`ElementLanes::add_tangents_with`] with c = (c_K, c_D), made whole within the
+/// processor's vector instructions (a closure's body of this size is not).
+struct Tangents<'a, S> {
+    lanes: &'a ElementLanes,
+    simd: S,
+    dofs: &'a [[usize; 8]],
+    maps: &'a [[usize; 64]],
+    q: &'a [f64],
+    c: (f64, f64),
+    values: &'a mut [f64],
+}
+
+impl<S: Lanes> pulp::NullaryFnOnce for Tangents<'_, S> {
+    type Output = ();
+    #[inline(always)]
+    fn call(self) {
+        let (c_stiffness, c_damping) = self.c;
+        self.lanes.add_tangents_with(
+            self.simd,
+            self.dofs,
+            self.maps,
+            self.q,
+            c_stiffness,
+            c_damping,
+            self.values,
+        );
     }
 }
 
