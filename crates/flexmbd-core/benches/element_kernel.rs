@@ -1,13 +1,15 @@
-//! Time per element of the beam forces: the element-by-element kernel against the batched one,
-//! on a 0.4 m steel wire of 1 mm diameter in 512 elements (5 axial and 3 bending Gauss points),
-//! clamped and slightly bent. Prints medians in µs per element per call of
-//! (a) the elastic forces alone and (b) the whole residual M q̈ + f − Q_e + Φ_qᵀλ.
+//! Time per element of the beam forces and tangents: the element-by-element kernel against the
+//! batched one, on a 0.4 m steel wire of 1 mm diameter in 512 elements (5 axial and 3 bending
+//! Gauss points), clamped and slightly bent. Prints medians in µs per element per call of
+//! (a) the elastic forces alone, (b) the whole residual M q̈ + f − Q_e + Φ_qᵀλ, (c) the element
+//! tangents c_K K alone, added into the matrix, and (d) the whole iteration matrix
+//! [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] of a dynamic step.
 //! Run with `cargo bench -p flexmbd-core --bench element_kernel`.
 
 use flexmbd_core::element::ancf_beam_2d::{BeamIntegration, ElementForces};
 use flexmbd_core::math::Vec8;
 use flexmbd_core::model::{BeamSpec, JointSpec, MarkerSpec, ModelSpec, PathPoint, SectionSpec};
-use flexmbd_core::system::{BeamElements, System};
+use flexmbd_core::system::{BeamElements, MatrixCoefficients, System};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Instant;
@@ -105,10 +107,40 @@ fn main() {
     let residual = |system: &System, r: &mut [f64]| {
         system.residual(&q, &v, Some(&a), &lambda, 0.0, 1.0, r);
     };
+    // the value indices of each element's 8×8 block, row-major
+    let maps: Vec<[usize; 64]> = beam
+        .element_dofs
+        .iter()
+        .map(|d| core::array::from_fn(|k| batched.pattern.index(d[k / 8], d[k % 8])))
+        .collect();
+    let tangent_scalar = |values: &mut [f64]| {
+        let mut ef = ElementForces::default();
+        for ((el, dofs), map) in beam.elements.iter().zip(&beam.element_dofs).zip(&maps) {
+            let gather = |x: &[f64]| Vec8::from_fn(|i, _| x[dofs[i]]);
+            el.evaluate(&gather(&q), &gather(&v), true, &mut ef);
+            for (k, &idx) in map.iter().enumerate() {
+                values[idx] += ef.stiffness[(k / 8, k % 8)];
+            }
+        }
+    };
+    let tangent_batched = |values: &mut [f64]| lanes.add_tangents(&beam.element_dofs, &maps, &q, 1.0, 0.0, values);
+    // Newmark β = 1/4, γ = 1/2 with h = 1e-4 s
+    let h = 1e-4;
+    let coefficients = MatrixCoefficients {
+        mass: 4.0 / (h * h),
+        damping: 2.0 / h,
+        stiffness: 1.0,
+    };
+    let matrix = |system: &System, values: &mut [f64]| {
+        system.iteration_matrix_without_contacts(&q, &v, &lambda, 0.0, 1.0, coefficients, values);
+    };
+    let nnz = batched.pattern.nnz();
 
     let (mut out_s, mut out_b) = (vec![0.0; n], vec![0.0; n]);
     let (mut r_s, mut r_b) = (vec![0.0; batched.dim()], vec![0.0; batched.dim()]);
-    let mut times = [(); 4].map(|_| Vec::with_capacity(REPEATS));
+    let (mut k_s, mut k_b) = (vec![0.0; nnz], vec![0.0; nnz]);
+    let (mut m_s, mut m_b) = (vec![0.0; nnz], vec![0.0; nnz]);
+    let mut times = [(); 8].map(|_| Vec::with_capacity(REPEATS));
     let time = |f: &mut dyn FnMut()| {
         let start = Instant::now();
         f();
@@ -121,12 +153,18 @@ fn main() {
         times[1].push(time(&mut || elastic_batched(black_box(&mut out_b))));
         times[2].push(time(&mut || residual(black_box(&scalar), &mut r_s)));
         times[3].push(time(&mut || residual(black_box(&batched), &mut r_b)));
+        k_s.fill(0.0);
+        k_b.fill(0.0);
+        times[4].push(time(&mut || tangent_scalar(black_box(&mut k_s))));
+        times[5].push(time(&mut || tangent_batched(black_box(&mut k_b))));
+        times[6].push(time(&mut || matrix(black_box(&scalar), &mut m_s)));
+        times[7].push(time(&mut || matrix(black_box(&batched), &mut m_b)));
     }
     let diff = |x: &[f64], y: &[f64]| {
         let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         x.iter().zip(y).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs())) / scale
     };
-    let [es, eb, rs, rb] = times.each_mut().map(|t| median(t));
+    let [es, eb, rs, rb, ks, kb, ms, mb] = times.each_mut().map(|t| median(t));
     println!("{ELEMENTS} elements, 5 axial and 3 bending Gauss points, median of {REPEATS} calls, µs per element:");
     println!(
         "elastic forces   element by element {es:.4}   batched {eb:.4}   ({:.2}×)",
@@ -137,8 +175,19 @@ fn main() {
         rs / rb
     );
     println!(
-        "largest difference, relative to the largest component: elastic {:.1e}, residual {:.1e}",
+        "element tangents element by element {ks:.4}   batched {kb:.4}   ({:.2}×)",
+        ks / kb
+    );
+    println!(
+        "iteration matrix element by element {ms:.4}   batched {mb:.4}   ({:.2}×)",
+        ms / mb
+    );
+    println!(
+        "largest difference, relative to the largest component: elastic {:.1e}, residual {:.1e}, \
+         tangents {:.1e}, iteration matrix {:.1e}",
         diff(&out_s, &out_b),
-        diff(&r_s, &r_b)
+        diff(&r_s, &r_b),
+        diff(&k_s, &k_b),
+        diff(&m_s, &m_b)
     );
 }
