@@ -52,9 +52,14 @@ def test_hanging_pendulum_reaction_is_the_weight() -> None:
 @pytest.mark.parametrize("dt", [1e-3, 2.5e-4])
 def test_swinging_pendulum_reaction(dt: float, newton: str) -> None:
     """Large swing (θ0 = 2 rad) with the default ρ∞ = 0.9: the pivot force on the bob is m (a_c − g), with a_c from
-    the exact ω²(θ) (energy) and α(θ) (equation of motion), evaluated at the computed angle."""
+    the exact ω²(θ) (energy) and α(θ) (equation of motion), evaluated at the computed angle. Modified Newton runs at
+    a relative tolerance of 1e-10: a correction δq within the tolerance moves the velocities by γ/(βh)·δq, so at the
+    default 1e-8 the centripetal force carries Newton's error, 2.8e-3 N (4e-5 of the peak) at h = 0.25 ms, above the
+    method's own 3.6e-5 N; full Newton converges far below its tolerance."""
     theta0 = 2.0
-    settings = fm.NewtonSettings() if newton == "default" else fm.NewtonSettings(modified=False)
+    settings = (
+        fm.NewtonSettings(relative_tolerance=1e-10) if newton == "default" else fm.NewtonSettings(modified=False)
+    )
     result = rigid_pendulum(theta0).simulate(2.0, fm.SolverOptions(dt=dt, newton=settings))
     exact = pendulum_reaction(result.body("bob")[:, 2], theta0)
     error = float(np.max(np.abs(result.reactions["pin"][:, :2] - exact)))

@@ -382,6 +382,7 @@ impl<'a> Integrator<'a> {
         let mut formed_at = None;
         let mut refreshed_at = None;
         let mut previous_error = f64::INFINITY;
+        let mut first_q_error = f64::INFINITY;
         let mut increment_converged = false;
         let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified || self.refresh_due;
         let carried = !refresh;
@@ -443,9 +444,17 @@ impl<'a> Integrator<'a> {
             for i in 0..m {
                 next.lambda[i] -= bp * self.r[n + i];
             }
-            // with a current matrix the multipliers converge with the coordinates; with a reused one
-            // they are checked too
-            let multiplier_error = if fresh {
+            let q_error = self.opts.newton.error_norm(&self.r[..n], &next.q);
+            // on the first correction of a matrix formed at the predictor, Newton's contraction κ‖Δ₀‖
+            // from the last such step
+            let kappa_rate = match (iteration, refreshed_at, self.newton_kappa) {
+                (0, Some(0), Some((kappa, hk))) if (hk - h).abs() <= 1e-6 * h => Some(kappa * q_error),
+                _ => None,
+            };
+            // with a matrix formed in this step the multipliers converge with the coordinates; with a
+            // reused one they are checked too, and after a single correction (the matrix's constraint
+            // Hessians hold the predictor's multipliers)
+            let multiplier_error = if fresh && kappa_rate.is_none() {
                 0.0
             } else {
                 let magnitude = self
@@ -453,16 +462,18 @@ impl<'a> Integrator<'a> {
                     .max(next.lambda.iter().fold(0.0f64, |m, x| m.max(x.abs())));
                 self.opts.newton.multiplier_error_norm(&self.r[n..], magnitude, bp)
             };
-            let error = self.opts.newton.error_norm(&self.r[..n], &next.q).max(multiplier_error);
-            // contraction rate: observed; on the first correction of a matrix formed at the predictor,
-            // Newton's κ‖Δ₀‖ from the last such step; else the last rate seen
-            let rate = match (previous_error.is_infinite(), refreshed_at, self.newton_kappa) {
-                (false, ..) => error / previous_error,
-                (true, Some(0), Some((kappa, hk))) if (hk - h).abs() <= 1e-6 * h => kappa * error,
-                (true, ..) => self.last_rate,
+            let error = q_error.max(multiplier_error);
+            // contraction rate: observed, κ‖Δ₀‖, or the last one seen
+            let rate = match kappa_rate {
+                _ if !previous_error.is_infinite() => error / previous_error,
+                Some(rate) => rate,
+                None => self.last_rate,
             };
+            if iteration == 0 {
+                first_q_error = q_error;
+            }
             if iteration == 1 && refreshed_at == Some(0) && sys.contacts.is_empty() {
-                self.newton_kappa = Some((error / (previous_error * previous_error), h));
+                self.newton_kappa = Some((q_error / (first_q_error * first_q_error), h));
             }
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
             // iterates approach from one side, so a per-step error adds up over many steps
