@@ -70,10 +70,11 @@ def test_hand_built_seed_matches_the_example() -> None:
 
 def test_damping_ratios_of_beam_damping_and_of_a_damper() -> None:
     """Kelvin–Voigt damping β of every beam is proportional to the stiffness about the unloaded state, C = βK, so
-    each mode has ζ = βω/2 exactly; a mass on a spring–damper has ζ = c/(2√(km))."""
+    each mode has ζ = βω/2 exactly (to the eigen-solution's round-off, 1.3e-9 of the lowest mode's ζ, whose
+    eigenvalue is 1e-7 of the largest); a mass on a spring–damper has ζ = c/(2√(km))."""
     beta = 2e-4
     modal = seed_like(16, tip_body=False, damping_beta=beta).modal(3)
-    np.testing.assert_allclose(modal.damping_ratios, beta * modal.angular_frequencies / 2, rtol=1e-9)
+    np.testing.assert_allclose(modal.damping_ratios, beta * modal.angular_frequencies / 2, rtol=1e-8)
     mass, k, c = 2.0, 800.0, 4.0
     model = fm.Model(gravity=(0.0, 0.0))
     model.add_rigid_body("mass", mass, 0.0, (0.1, 0.0))

@@ -69,7 +69,7 @@ def test_outputs_are_written_while_the_run_goes_on(tmp_path) -> None:
         with h5py.File(path, "r", swmr=True, locking=False) as f:
             seen.append(f["t"].shape[0])
 
-    model = _seed_with_stress(64)
+    model = _seed_with_stress(256)  # a run of about a second, several hand-overs
     model.simulate(
         1.0, fm.SolverOptions(dt=1e-4, output_interval=1e-3, record_state=False), progress=look, results_file=path
     )
@@ -136,7 +136,7 @@ def test_a_file_being_written_is_read_up_to_its_last_chunk(tmp_path) -> None:
         with pytest.warns(fm.UnfinishedRunWarning, match="did not finish"):
             reads.append(fm.read_results(path)[1])
 
-    result = _seed_with_stress(64).simulate(
+    result = _seed_with_stress(256).simulate(
         1.0, fm.SolverOptions(dt=1e-4, output_interval=1e-3), progress=look, results_file=path
     )
     live = [r for r in reads if 0 < len(r.t) < len(result.t)]
