@@ -98,8 +98,8 @@ impl State {
 }
 
 /// The cost of forming and factorizing the iteration matrix, in Newton iterations (a residual and
-/// a solve each): 4.4 measured on the seed model at 8 and at 512 elements with the band LU, where
-/// the element tangents cost as much as the factorization.
+/// a solve each): 4.4 measured on the seed model at 8 and at 512 elements with the band LU (the
+/// rules are insensitive to it: 3 to 8 change the seed model's cost by less than the noise).
 const REFRESH_COST: f64 = 4.0;
 
 /// The longest run of steps that form their matrix at the predictor before carrying one is tried
