@@ -376,7 +376,6 @@ impl<'a> Integrator<'a> {
             stiffness: 1.0 / bp,
         };
         let modified = self.opts.newton.modified;
-        let mut fresh = false;
         // the iteration whose iterate the matrix (or its contact tangents) was formed at, and the one
         // the whole matrix was
         let mut formed_at = None;
@@ -423,7 +422,6 @@ impl<'a> Integrator<'a> {
                     return false;
                 }
                 self.factored_for = Some(h);
-                fresh = true;
                 formed_at = Some(iteration);
                 refreshed_at = Some(iteration);
                 self.formed_contacts = touching;
@@ -454,7 +452,7 @@ impl<'a> Integrator<'a> {
             // with a matrix formed in this step the multipliers converge with the coordinates; with a
             // reused one they are checked too, and after a single correction (the matrix's constraint
             // Hessians hold the predictor's multipliers)
-            let multiplier_error = if fresh && kappa_rate.is_none() {
+            let multiplier_error = if refreshed_at.is_some() && kappa_rate.is_none() {
                 0.0
             } else {
                 let magnitude = self
@@ -488,7 +486,7 @@ impl<'a> Integrator<'a> {
             if !previous_error.is_infinite() {
                 self.last_rate = rate.clamp(0.01, 1.0);
             }
-            if rate >= 1.0 && error > 1.0 && fresh && modified && !previous_error.is_infinite() {
+            if rate >= 1.0 && error > 1.0 && refreshed_at.is_some() && modified && !previous_error.is_infinite() {
                 // diverging with a matrix of this step: fail fast, unless contacts, whose piecewise force
                 // may first overshoot, want the matrix of this iterate; diverging from a matrix formed at
                 // the previous iterate fails too (iterating on would carry the iterates off to where the
