@@ -1,7 +1,8 @@
-//! Finite elements: the planar ANCF beam element and the cubic Hermite shape functions of its
-//! position field and its strain measures (a rigid body needs no element: see
-//! [`crate::system::RigidBody`]).
+//! Finite elements: the planar ANCF beam element, the spatial ANCF cable element, the cubic
+//! Hermite shape functions of their position field and their strain measures (a rigid body
+//! needs no element: see [`crate::system::RigidBody`]).
 
 pub mod ancf_beam_2d;
+pub mod ancf_cable_3d;
 pub mod hermite;
 pub mod strain_measure;
