@@ -218,25 +218,7 @@ impl AncfBeam2d {
 
     /// Consistent mass matrix M = ∫ ρA Sᵀ S dx (exact).
     pub fn mass_matrix(&self) -> Mat8 {
-        let l = self.length;
-        let m4 = nalgebra::Matrix4::new(
-            156.0,
-            22.0 * l,
-            54.0,
-            -13.0 * l,
-            22.0 * l,
-            4.0 * l * l,
-            13.0 * l,
-            -3.0 * l * l,
-            54.0,
-            13.0 * l,
-            156.0,
-            -22.0 * l,
-            -13.0 * l,
-            -3.0 * l * l,
-            -22.0 * l,
-            4.0 * l * l,
-        ) * (self.properties.mass_per_length * l / 420.0);
+        let m4 = HermiteShape::mass_block(self.length, self.properties.mass_per_length);
         let mut m = Mat8::zeros();
         for i in 0..4 {
             for j in 0..4 {
@@ -254,7 +236,7 @@ impl AncfBeam2d {
 
     /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l`.
     pub fn uniform_load(l: f64, w: Vec2) -> Vec8 {
-        let c = [0.5 * l, l * l / 12.0, 0.5 * l, -l * l / 12.0];
+        let c = HermiteShape::load_weights(l);
         let mut q = Vec8::zeros();
         scatter_gradient(&mut q, &c, w, 1.0);
         q

@@ -20,7 +20,7 @@
 
 use super::ancf_beam_2d::{BeamIntegration, BeamProperties};
 use super::hermite::HermiteShape;
-use super::strain_measure::{inverse_power, AxialStrain, CurvatureMeasure};
+use super::strain_measure::{axial_strain, axial_strain_hessian, inverse_power, AxialStrain, CurvatureMeasure};
 use crate::math::gauss_legendre_unit;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::ops::AddAssign;
@@ -101,31 +101,6 @@ fn b_matrix(sx: &[f64; 4], sxx: &[f64; 4]) -> Bmat {
         }
     }
     b
-}
-
-/// Axial strain and its gradient w.r.t. r′.
-#[inline]
-fn axial_strain(kind: AxialStrain, rx: Vec3) -> (f64, Vec3) {
-    match kind {
-        AxialStrain::Engineering => {
-            let g = rx.norm();
-            (g - 1.0, rx / g)
-        }
-        AxialStrain::Green => (0.5 * (rx.norm_squared() - 1.0), rx),
-    }
-}
-
-/// Hessian of the axial strain w.r.t. r′: (I − t tᵀ)/|r′| or I.
-#[inline]
-fn axial_strain_hessian(kind: AxialStrain, rx: Vec3) -> Matrix3<f64> {
-    match kind {
-        AxialStrain::Engineering => {
-            let g = rx.norm();
-            let t = rx / g;
-            (Matrix3::identity() - t * t.transpose()) / g
-        }
-        AxialStrain::Green => Matrix3::identity(),
-    }
 }
 
 /// b = c h with c = r′ × r″, h = |r′|⁻ⁿ, and J_b = [h ∂c/∂r′ + c ∇hᵀ, h ∂c/∂r″], where
@@ -217,14 +192,7 @@ impl AncfCable3d {
 
     /// Consistent mass matrix M = ∫ ρA Sᵀ S dx (exact): ρA l/420 × the 4×4 Hermite matrix ⊗ I₃.
     pub fn mass_matrix(&self) -> Mat12 {
-        let l = self.length;
-        #[rustfmt::skip]
-        let m4 = nalgebra::Matrix4::new(
-            156.0, 22.0 * l, 54.0, -13.0 * l,
-            22.0 * l, 4.0 * l * l, 13.0 * l, -3.0 * l * l,
-            54.0, 13.0 * l, 156.0, -22.0 * l,
-            -13.0 * l, -3.0 * l * l, -22.0 * l, 4.0 * l * l,
-        ) * (self.properties.mass_per_length * l / 420.0);
+        let m4 = HermiteShape::mass_block(self.length, self.properties.mass_per_length);
         let mut m = Mat12::zeros();
         for i in 0..4 {
             for j in 0..4 {
@@ -239,7 +207,7 @@ impl AncfCable3d {
     /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l`:
     /// [l/2, l²/12, l/2, −l²/12] ⊗ w.
     pub fn uniform_load(l: f64, w: Vec3) -> Vec12 {
-        let c = [0.5 * l, l * l / 12.0, 0.5 * l, -l * l / 12.0];
+        let c = HermiteShape::load_weights(l);
         let mut q = Vec12::zeros();
         for i in 0..4 {
             q.fixed_rows_mut::<3>(3 * i).copy_from(&(w * c[i]));

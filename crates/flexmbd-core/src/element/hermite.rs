@@ -1,10 +1,11 @@
-//! Cubic Hermite shape functions of a planar beam element of length l (ξ = x/l ∈ [0, 1]):
+//! Cubic Hermite shape functions of a beam or cable element of length l (ξ = x/l ∈ [0, 1]):
 //! S1 = 1 − 3ξ² + 2ξ³, S2 = l(ξ − 2ξ² + ξ³), S3 = 3ξ² − 2ξ³, S4 = l(−ξ² + ξ³), so that
 //! r(x) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B interpolates the nodal positions and slopes
 //! e = [r_A, r′_A, r_B, r′_B] (the position field of the ANCF cable element, Gerstmayr &
 //! Irschik 2008).
 
 use crate::math::{Vec2, Vec8};
+use nalgebra::Matrix4;
 
 /// Hermite shape functions of one element at ξ: values, d/dx and d²/dx² (scalars; each acts on
 /// one 2-vector of nodal coordinates).
@@ -42,6 +43,25 @@ impl HermiteShape {
                 (-2.0 + 6.0 * xi) / l,
             ],
         }
+    }
+
+    /// The consistent mass ∫ ρA S_i S_j dx of an element of length `l` [m] and mass per length
+    /// `mass_per_length` [kg/m] over the four shape functions (exact): the block that each
+    /// direction's coordinates share (the element's mass matrix is this ⊗ I).
+    pub fn mass_block(l: f64, mass_per_length: f64) -> Matrix4<f64> {
+        #[rustfmt::skip]
+        let m = Matrix4::new(
+            156.0, 22.0 * l, 54.0, -13.0 * l,
+            22.0 * l, 4.0 * l * l, 13.0 * l, -3.0 * l * l,
+            54.0, 13.0 * l, 156.0, -22.0 * l,
+            -13.0 * l, -3.0 * l * l, -22.0 * l, 4.0 * l * l,
+        );
+        m * (mass_per_length * l / 420.0)
+    }
+
+    /// ∫ S_i dx of an element of length `l` [m]: the weights of a uniform load's generalized force.
+    pub fn load_weights(l: f64) -> [f64; 4] {
+        [0.5 * l, l * l / 12.0, 0.5 * l, -l * l / 12.0]
     }
 
     /// Σ_i w_i e_i for scalar weights w and the four nodal 2-vectors of e.

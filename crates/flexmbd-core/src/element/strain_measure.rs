@@ -4,7 +4,7 @@
 //! of stress recovery (paper Eq. 16 and 17).
 
 use crate::math::{cross, perp, Vec2};
-use nalgebra::{Matrix2, SVector};
+use nalgebra::{Matrix2, SMatrix, SVector};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -55,9 +55,9 @@ pub struct CentreLineStrain {
     pub curvature: f64,
 }
 
-/// Axial strain and its gradient w.r.t. r′.
+/// Axial strain and its gradient w.r.t. r′ (in the plane or in space).
 #[inline]
-pub(super) fn axial_strain(kind: AxialStrain, rx: Vec2) -> (f64, Vec2) {
+pub(super) fn axial_strain<const D: usize>(kind: AxialStrain, rx: SVector<f64, D>) -> (f64, SVector<f64, D>) {
     match kind {
         AxialStrain::Engineering => {
             let g = rx.norm();
@@ -67,16 +67,16 @@ pub(super) fn axial_strain(kind: AxialStrain, rx: Vec2) -> (f64, Vec2) {
     }
 }
 
-/// Hessian of the axial strain w.r.t. r′.
+/// Hessian of the axial strain w.r.t. r′: (I − t tᵀ)/|r′| or I.
 #[inline]
-pub(super) fn axial_strain_hessian(kind: AxialStrain, rx: Vec2) -> Matrix2<f64> {
+pub(super) fn axial_strain_hessian<const D: usize>(kind: AxialStrain, rx: SVector<f64, D>) -> SMatrix<f64, D, D> {
     match kind {
         AxialStrain::Engineering => {
             let g = rx.norm();
             let t = rx / g;
-            (Matrix2::identity() - t * t.transpose()) / g
+            (SMatrix::<f64, D, D>::identity() - t * t.transpose()) / g
         }
-        AxialStrain::Green => Matrix2::identity(),
+        AxialStrain::Green => SMatrix::<f64, D, D>::identity(),
     }
 }
 
