@@ -6,3 +6,5 @@ pub mod ancf_beam_2d;
 pub mod ancf_cable_3d;
 pub mod hermite;
 pub mod strain_measure;
+#[cfg(test)]
+mod test_support;

@@ -1,37 +1,19 @@
 use super::*;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
+use crate::element::test_support::{arc, props, Splitmix};
 use crate::math::{Mat8, Vec8};
 use nalgebra::{Rotation3, Unit};
 
 const EPS: f64 = f64::EPSILON;
 
-/// Deterministic uniform numbers in [−1, 1) (splitmix64), so the tests are reproducible.
-struct Splitmix(u64);
+/// Random vectors and rotations for the spatial states.
 impl Splitmix {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
     fn vec3(&mut self) -> Vec3 {
         Vec3::new(self.next(), self.next(), self.next())
     }
     fn rotation(&mut self) -> Matrix3<f64> {
         let axis = Unit::new_normalize(self.vec3() + Vec3::new(0.1, 0.0, 0.0));
         Rotation3::from_axis_angle(&axis, 3.0 * self.next()).into_inner()
-    }
-}
-
-fn props() -> BeamProperties {
-    BeamProperties {
-        axial_stiffness: 2.07e11 * 785.4e-9,
-        bending_stiffness: 2.07e11 * 4.909e-14,
-        mass_per_length: 7957.7 * 785.4e-9,
-        damping_beta: 0.0,
-        prestrain: 0.0,
     }
 }
 
@@ -264,21 +246,6 @@ fn embed(e: &Vec8, rot: &Matrix3<f64>) -> Vec12 {
     out
 }
 
-/// Hermite data of a planar arc of radius `r` from the origin along +x, turning left.
-fn planar_arc(l: f64, r: f64) -> Vec8 {
-    let phi = l / r;
-    Vec8::from_column_slice(&[
-        0.0,
-        0.0,
-        1.0,
-        0.0,
-        r * phi.sin(),
-        r * (1.0 - phi.cos()),
-        phi.cos(),
-        phi.sin(),
-    ])
-}
-
 #[test]
 fn planar_states_match_the_planar_beam() {
     // the same terms computed in another order (3-vector cross products and norms against the
@@ -289,7 +256,7 @@ fn planar_states_match_the_planar_beam() {
     let (p, _) = gauss_legendre_unit(BeamIntegration::default().bending_points);
     for (strain, curv) in MEASURES {
         let straight_2d = Vec8::from_column_slice(&[0.0, 0.0, 1.0, 0.0, l, 0.0, 1.0, 0.0]);
-        for reference in [straight_2d, planar_arc(l, 0.1)] {
+        for reference in [straight_2d, arc(l, 0.1)] {
             let mut props = props();
             props.damping_beta = 2e-3;
             let planar = AncfBeam2d::new(l, props, strain, curv, BeamIntegration::default(), &reference);
@@ -305,7 +272,7 @@ fn planar_states_match_the_planar_beam() {
                 // a bent state about a left-turning arc, so that κ has the sign of κ₀
                 let theta = 3.0 * rng.next();
                 let (s, c) = theta.sin_cos();
-                let base = planar_arc(l, 0.06);
+                let base = arc(l, 0.06);
                 let mut e = Vec8::zeros();
                 for i in 0..4 {
                     let (x, y) = (base[2 * i], base[2 * i + 1]);
