@@ -3,10 +3,13 @@
 //! Gauss points), clamped and slightly bent. Prints medians in µs per element per call of
 //! (a) the elastic forces alone, (b) the whole residual M q̈ + f − Q_e + Φ_qᵀλ, (c) the element
 //! tangents c_K K alone, added into the matrix, and (d) the whole iteration matrix
-//! [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] of a dynamic step.
-//! Run with `cargo bench -p flexmbd-core --bench element_kernel`.
+//! [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] of a dynamic step, then (e) its band LU factorization
+//! and (f) one solve with the factors: what a Newton iteration and a new matrix cost per element.
+//! Run with `cargo bench -p flexmbd-core --bench element_kernel [-- ELEMENTS]` (512 by default;
+//! larger meshes show where the step's data leave the caches).
 
 use flexmbd_core::element::ancf_beam_2d::{BeamIntegration, ElementForces};
+use flexmbd_core::linalg::BorderedLu;
 use flexmbd_core::math::Vec8;
 use flexmbd_core::model::{BeamSpec, JointSpec, MarkerSpec, ModelSpec, PathPoint, SectionSpec};
 use flexmbd_core::system::{BeamElements, MatrixCoefficients, System};
@@ -14,18 +17,18 @@ use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Instant;
 
-const ELEMENTS: usize = 512;
 const LENGTH: f64 = 0.4;
+/// Calls of each part at 512 elements; fewer at more (at least 21).
 const REPEATS: usize = 2001;
 
-fn wire() -> ModelSpec {
+fn wire(elements: usize) -> ModelSpec {
     let d = 1e-3;
     ModelSpec {
         gravity: [0.0, -9.81],
         beams: vec![BeamSpec {
             name: "wire".into(),
             points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([LENGTH, 0.0])],
-            elements: ELEMENTS.into(),
+            elements: elements.into(),
             material: None,
             youngs_modulus: 2.1e11,
             density: 7850.0,
@@ -64,14 +67,15 @@ fn wire() -> ModelSpec {
     }
 }
 
-/// The median of timings in seconds, in µs per element.
-fn median(times: &mut [f64]) -> f64 {
+/// The median of timings in seconds, in µs per element of `elements`.
+fn median(times: &mut [f64], elements: usize) -> f64 {
     times.sort_by(f64::total_cmp);
-    times[times.len() / 2] * 1e6 / ELEMENTS as f64
+    times[times.len() / 2] * 1e6 / elements as f64
 }
 
 fn main() {
-    let batched = System::new(&wire()).expect("the wire builds");
+    let elements: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(512);
+    let batched = System::new(&wire(elements)).expect("the wire builds");
     let mut scalar = batched.clone();
     for beam in &mut scalar.beams {
         beam.elements = BeamElements::scalar(beam.elements.to_vec());
@@ -79,8 +83,8 @@ fn main() {
     // bent 1 cm at the tip and stretched 1e-4, moving and accelerating a little
     let mut q = batched.q0.clone();
     let beam = &batched.beams[0];
-    for node in 0..=ELEMENTS {
-        let (d, x) = (beam.first_dof + 4 * node, LENGTH * node as f64 / ELEMENTS as f64);
+    for node in 0..=elements {
+        let (d, x) = (beam.first_dof + 4 * node, LENGTH * node as f64 / elements as f64);
         let w = 0.01 * (x / LENGTH).powi(2);
         q[d] = x * (1.0 + 1e-4);
         q[d + 1] = w;
@@ -140,13 +144,17 @@ fn main() {
     let (mut r_s, mut r_b) = (vec![0.0; batched.dim()], vec![0.0; batched.dim()]);
     let (mut k_s, mut k_b) = (vec![0.0; nnz], vec![0.0; nnz]);
     let (mut m_s, mut m_b) = (vec![0.0; nnz], vec![0.0; nnz]);
-    let mut times = [(); 8].map(|_| Vec::with_capacity(REPEATS));
+    let layout = batched.band_layout.clone().expect("a beam's band");
+    let mut lu = BorderedLu::new(&batched.pattern, layout);
+    let mut rhs = vec![0.0; batched.dim()];
+    let repeats = (REPEATS * 512 / elements).max(21) | 1;
+    let mut times = [(); 10].map(|_| Vec::with_capacity(repeats));
     let time = |f: &mut dyn FnMut()| {
         let start = Instant::now();
         f();
         start.elapsed().as_secs_f64()
     };
-    for _ in 0..REPEATS {
+    for _ in 0..repeats {
         out_s.fill(0.0);
         out_b.fill(0.0);
         times[0].push(time(&mut || elastic_scalar(black_box(&mut out_s))));
@@ -159,13 +167,16 @@ fn main() {
         times[5].push(time(&mut || tangent_batched(black_box(&mut k_b))));
         times[6].push(time(&mut || matrix(black_box(&scalar), &mut m_s)));
         times[7].push(time(&mut || matrix(black_box(&batched), &mut m_b)));
+        times[8].push(time(&mut || lu.factorize(black_box(&m_b)).expect("regular")));
+        rhs.copy_from_slice(&r_b);
+        times[9].push(time(&mut || lu.solve_in_place(black_box(&mut rhs)).expect("regular")));
     }
     let diff = |x: &[f64], y: &[f64]| {
         let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         x.iter().zip(y).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs())) / scale
     };
-    let [es, eb, rs, rb, ks, kb, ms, mb] = times.each_mut().map(|t| median(t));
-    println!("{ELEMENTS} elements, 5 axial and 3 bending Gauss points, median of {REPEATS} calls, µs per element:");
+    let [es, eb, rs, rb, ks, kb, ms, mb, factorize, solve] = times.each_mut().map(|t| median(t, elements));
+    println!("{elements} elements, 5 axial and 3 bending Gauss points, median of {repeats} calls, µs per element:");
     println!(
         "elastic forces   element by element {es:.4}   batched {eb:.4}   ({:.2}×)",
         es / eb
@@ -182,6 +193,7 @@ fn main() {
         "iteration matrix element by element {ms:.4}   batched {mb:.4}   ({:.2}×)",
         ms / mb
     );
+    println!("band LU of the iteration matrix: factorization {factorize:.4}, one solve {solve:.4}");
     println!(
         "largest difference, relative to the largest component: elastic {:.1e}, residual {:.1e}, \
          tangents {:.1e}, iteration matrix {:.1e}",

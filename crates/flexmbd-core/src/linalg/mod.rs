@@ -169,15 +169,19 @@ impl Lu {
         matches!(self.factorization, Factorization::Dense(_))
     }
 
-    /// The sparse LU for the rest of the run in place of the band LU (no change for the others);
-    /// the next call factorizes.
+    /// The sparse LU for the rest of the run in place of a bordered band LU, whose factors pass
+    /// only a lenient accuracy probe (see [`BorderedLu`]); the next call factorizes. No change for
+    /// the others, nor for a band LU without a border: that is an LU with threshold partial
+    /// pivoting, as the sparse LU is.
     pub fn fall_back(&mut self) {
         if let Factorization::Banded {
             lu,
             fallback: fallback @ None,
         } = &mut self.factorization
         {
-            *fallback = Some(Box::new(SparseLu::new(lu.pattern())));
+            if lu.border() > 0 {
+                *fallback = Some(Box::new(SparseLu::new(lu.pattern())));
+            }
         }
     }
 
@@ -333,6 +337,21 @@ mod tests {
         lu.solve_in_place(&mut b).unwrap();
         for i in 0..=chain {
             assert!((b[i] - x[i]).abs() < 1e-12, "{i}: {} against {}", b[i], x[i]);
+        }
+    }
+
+    #[test]
+    fn a_failed_step_keeps_a_band_lu_without_border() {
+        // a band without a border pivots as the sparse LU does: a fine mesh that halves a few steps
+        // from rest keeps it; a bordered one, whose factors pass only the probe, hands over for good
+        let chain = SparsityPattern::new(DENSE_LIMIT + 1, (0..DENSE_LIMIT).map(|i| (i, i + 1)));
+        let bordered = bordered_chain(2);
+        for (pattern, border) in [(chain, false), (bordered, true)] {
+            let band = BandLayout::new(&pattern).unwrap();
+            assert_eq!(band.sizes().1 > 0, border);
+            let mut lu = Lu::new(&pattern, Some(&band), LinearSolver::Auto, false);
+            lu.fall_back();
+            assert_eq!(lu.fell_back(), border);
         }
     }
 

@@ -253,8 +253,8 @@ pub fn simulate_from(
                 cause: RejectionCause::Newton,
             });
             integrator.factored_for = None;
-            // the band LU's factors pass a lenient accuracy probe (see BorderedLu): after a failed
-            // step the sparse LU takes over, pivoting across the whole matrix
+            // a bordered band LU's factors pass a lenient accuracy probe (see BorderedLu): after a
+            // failed step the sparse LU takes over, pivoting across the whole matrix
             integrator.lu.fall_back();
             easy_steps = 0;
             h_nominal = 0.5 * h;
