@@ -10,10 +10,11 @@
 //! ε₀ and κ₀ are the values in the reference shape, so a pre-curved element is stress-free there.
 //! The axial and bending terms are integrated with separate Gauss rules.
 
+use super::gauss_points::GaussPoints;
 pub use super::hermite::HermiteShape;
 use super::strain_measure::{axial_strain, axial_strain_hessian, curvature, curvature_hessian};
 pub use super::strain_measure::{strain_measures, AxialStrain, CentreLineStrain, CurvatureMeasure, StressCurvature};
-use crate::math::{cross, gauss_legendre_unit, Mat8, Vec2, Vec8};
+use crate::math::{cross, Mat8, Vec2, Vec8};
 use nalgebra::{SMatrix, SVector};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -33,25 +34,6 @@ pub struct BeamProperties {
     /// length L₀ meshed along L has ε_p = L/L₀ − 1 in engineering strain); the elastic strain is
     /// ε − ε₀ + ε_p.
     pub prestrain: f64,
-}
-
-/// A Gauss point of the axial term: ε₀ − ε_p of the reference shape there, and of the start shape.
-#[derive(Clone, Debug)]
-struct AxialPoint {
-    weight: f64,
-    sx: [f64; 4],
-    reference: f64,
-    start: f64,
-}
-
-/// A Gauss point of the bending term: κ₀ of the reference shape there, and of the start shape.
-#[derive(Clone, Debug)]
-struct BendingPoint {
-    weight: f64,
-    sx: [f64; 4],
-    sxx: [f64; 4],
-    reference: f64,
-    start: f64,
 }
 
 /// Integration orders of the element's elastic forces.
@@ -100,8 +82,7 @@ pub struct AncfBeam2d {
     pub curvature: CurvatureMeasure,
     /// Reference (stress-free) nodal coordinates.
     pub reference: Vec8,
-    axial: Vec<AxialPoint>,
-    bending: Vec<BendingPoint>,
+    points: GaussPoints,
 }
 
 type Bmat = SMatrix<f64, 4, 8>;
@@ -136,84 +117,54 @@ impl AncfBeam2d {
         integration: BeamIntegration,
         reference: &Vec8,
     ) -> Self {
-        let mut el = AncfBeam2d {
+        let n = curvature.exponent();
+        let points = GaussPoints::new(
+            length,
+            integration,
+            |sx| axial_strain(strain, HermiteShape::combine(sx, reference)).0 - properties.prestrain,
+            |sx, sxx| {
+                self::curvature(
+                    n,
+                    HermiteShape::combine(sx, reference),
+                    HermiteShape::combine(sxx, reference),
+                )
+                .0
+            },
+        );
+        AncfBeam2d {
             length,
             properties,
             strain,
             curvature,
             reference: *reference,
-            axial: Vec::new(),
-            bending: Vec::new(),
-        };
-        let (p, w) = gauss_legendre_unit(integration.axial_points);
-        el.axial = p
-            .iter()
-            .zip(w)
-            .map(|(&xi, &w)| {
-                let sh = HermiteShape::at(xi, length);
-                let reference = axial_strain(strain, sh.slope(reference)).0 - properties.prestrain;
-                AxialPoint {
-                    weight: w * length,
-                    sx: sh.sx,
-                    reference,
-                    start: reference,
-                }
-            })
-            .collect();
-        let (p, w) = gauss_legendre_unit(integration.bending_points);
-        let n = curvature.exponent();
-        el.bending = p
-            .iter()
-            .zip(w)
-            .map(|(&xi, &w)| {
-                let sh = HermiteShape::at(xi, length);
-                let reference = self::curvature(n, sh.slope(reference), sh.second_derivative(reference)).0;
-                BendingPoint {
-                    weight: w * length,
-                    sx: sh.sx,
-                    sxx: sh.sxx,
-                    reference,
-                    start: reference,
-                }
-            })
-            .collect();
-        el
+            points,
+        }
     }
 
     /// The element placed in the start shape `start` (nodal coordinates), which may differ from
     /// its stress-free reference shape: a straight strip installed bent.
     pub fn starting_from(mut self, start: &Vec8) -> Self {
-        let n = self.curvature.exponent();
-        for ap in &mut self.axial {
-            ap.start = axial_strain(self.strain, HermiteShape::combine(&ap.sx, start)).0 - self.properties.prestrain;
-        }
-        for bp in &mut self.bending {
-            let (rx, rxx) = (
-                HermiteShape::combine(&bp.sx, start),
-                HermiteShape::combine(&bp.sxx, start),
-            );
-            bp.start = curvature(n, rx, rxx).0;
-        }
+        let (n, strain, prestrain) = (self.curvature.exponent(), self.strain, self.properties.prestrain);
+        self.points.start_at(
+            |sx| axial_strain(strain, HermiteShape::combine(sx, start)).0 - prestrain,
+            |sx, sxx| curvature(n, HermiteShape::combine(sx, start), HermiteShape::combine(sxx, start)).0,
+        );
         self
     }
 
     /// Whether the start shape differs from the stress-free shape (ε₀ or κ₀ at a Gauss point).
     pub fn is_formed(&self) -> bool {
-        self.axial.iter().any(|p| p.start != p.reference) || self.bending.iter().any(|p| p.start != p.reference)
+        self.points.is_formed()
     }
 
     /// The element whose stress-free state lies the share `s` ∈ [0, 1] of the way from its start
     /// shape to its reference shape, ε₀ and κ₀ blended at each Gauss point: the forming path that
     /// takes a static solve from the start shape, stress-free at s = 0, to the installed part.
     pub fn formed(&self, s: f64) -> Self {
-        let mut el = self.clone();
-        for ap in &mut el.axial {
-            ap.reference = ap.start + s * (ap.reference - ap.start);
+        AncfBeam2d {
+            points: self.points.formed(s),
+            ..self.clone()
         }
-        for bp in &mut el.bending {
-            bp.reference = bp.start + s * (bp.reference - bp.start);
-        }
-        el
     }
 
     /// Consistent mass matrix M = ∫ ρA Sᵀ S dx (exact).
@@ -247,12 +198,12 @@ impl AncfBeam2d {
         let p = &self.properties;
         let n = self.curvature.exponent();
         let mut u = 0.0;
-        for ap in &self.axial {
+        for ap in &self.points.axial {
             let rx = HermiteShape::combine(&ap.sx, e);
             let de = axial_strain(self.strain, rx).0 - ap.reference;
             u += 0.5 * ap.weight * p.axial_stiffness * de * de;
         }
-        for bp in &self.bending {
+        for bp in &self.points.bending {
             let rx = HermiteShape::combine(&bp.sx, e);
             let rxx = HermiteShape::combine(&bp.sxx, e);
             let dk = curvature(n, rx, rxx).0 - bp.reference;
@@ -273,7 +224,7 @@ impl AncfBeam2d {
             out.stiffness.fill(0.0);
             out.damping.fill(0.0);
         }
-        for ap in &self.axial {
+        for ap in &self.points.axial {
             let rx = HermiteShape::combine(&ap.sx, e);
             let (eps, g) = axial_strain(self.strain, rx);
             let wea = ap.weight * p.axial_stiffness;
@@ -301,7 +252,7 @@ impl AncfBeam2d {
             }
         }
         let n = self.curvature.exponent();
-        for bp in &self.bending {
+        for bp in &self.points.bending {
             let rx = HermiteShape::combine(&bp.sx, e);
             let rxx = HermiteShape::combine(&bp.sxx, e);
             let (kappa, g) = curvature(n, rx, rxx);

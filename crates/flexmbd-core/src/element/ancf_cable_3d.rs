@@ -19,9 +19,11 @@
 //! harness twisted by a wrist joint needs an element with torsional coordinates).
 
 use super::ancf_beam_2d::{BeamIntegration, BeamProperties};
+use super::gauss_points::GaussPoints;
 use super::hermite::HermiteShape;
-use super::strain_measure::{axial_strain, axial_strain_hessian, inverse_power, AxialStrain, CurvatureMeasure};
-use crate::math::gauss_legendre_unit;
+use super::strain_measure::{
+    axial_strain, axial_strain_hessian, inverse_power, AxialStrain, CurvatureMeasure, StressCurvature,
+};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::ops::AddAssign;
 
@@ -51,23 +53,6 @@ pub struct CableForces {
     pub damping: Mat12,
 }
 
-/// A Gauss point of the axial term: ε₀ − ε_p of the reference shape there.
-#[derive(Clone, Debug)]
-struct AxialPoint {
-    weight: f64,
-    sx: [f64; 4],
-    reference: f64,
-}
-
-/// A Gauss point of the bending term: k₀ = |b| of the reference shape there.
-#[derive(Clone, Debug)]
-struct BendingPoint {
-    weight: f64,
-    sx: [f64; 4],
-    sxx: [f64; 4],
-    reference: f64,
-}
-
 /// One spatial ANCF cable element with its reference state.
 #[derive(Clone, Debug)]
 pub struct AncfCable3d {
@@ -81,8 +66,7 @@ pub struct AncfCable3d {
     pub curvature: CurvatureMeasure,
     /// Reference (stress-free) nodal coordinates.
     pub reference: Vec12,
-    axial: Vec<AxialPoint>,
-    bending: Vec<BendingPoint>,
+    points: GaussPoints,
 }
 
 /// Σ_i w_i e_i for scalar weights w and the four nodal 3-vectors of e.
@@ -150,43 +134,50 @@ impl AncfCable3d {
         integration: BeamIntegration,
         reference: &Vec12,
     ) -> Self {
-        let (p, w) = gauss_legendre_unit(integration.axial_points);
-        let axial = p
-            .iter()
-            .zip(w)
-            .map(|(&xi, &w)| {
-                let sx = HermiteShape::at(xi, length).sx;
-                AxialPoint {
-                    weight: w * length,
-                    sx,
-                    reference: axial_strain(strain, combine(&sx, reference)).0 - properties.prestrain,
-                }
-            })
-            .collect();
         let n = curvature.exponent();
-        let (p, w) = gauss_legendre_unit(integration.bending_points);
-        let bending = p
-            .iter()
-            .zip(w)
-            .map(|(&xi, &w)| {
-                let sh = HermiteShape::at(xi, length);
-                let b = curvature_vector(n, combine(&sh.sx, reference), combine(&sh.sxx, reference)).0;
-                BendingPoint {
-                    weight: w * length,
-                    sx: sh.sx,
-                    sxx: sh.sxx,
-                    reference: b.norm(),
-                }
-            })
-            .collect();
+        let points = GaussPoints::new(
+            length,
+            integration,
+            |sx| axial_strain(strain, combine(sx, reference)).0 - properties.prestrain,
+            |sx, sxx| {
+                curvature_vector(n, combine(sx, reference), combine(sxx, reference))
+                    .0
+                    .norm()
+            },
+        );
         AncfCable3d {
             length,
             properties,
             strain,
             curvature,
             reference: *reference,
-            axial,
-            bending,
+            points,
+        }
+    }
+
+    /// The element placed in the start shape `start` (nodal coordinates), which may differ from
+    /// its stress-free reference shape: a straight cable installed bent.
+    pub fn starting_from(mut self, start: &Vec12) -> Self {
+        let (n, strain, prestrain) = (self.curvature.exponent(), self.strain, self.properties.prestrain);
+        self.points.start_at(
+            |sx| axial_strain(strain, combine(sx, start)).0 - prestrain,
+            |sx, sxx| curvature_vector(n, combine(sx, start), combine(sxx, start)).0.norm(),
+        );
+        self
+    }
+
+    /// Whether the start shape differs from the stress-free shape (ε₀ or k₀ at a Gauss point).
+    pub fn is_formed(&self) -> bool {
+        self.points.is_formed()
+    }
+
+    /// The element whose stress-free state lies the share `s` ∈ [0, 1] of the way from its start
+    /// shape to its reference shape, ε₀ and k₀ blended at each Gauss point (see
+    /// [`crate::element::ancf_beam_2d::AncfBeam2d::formed`]).
+    pub fn formed(&self, s: f64) -> Self {
+        AncfCable3d {
+            points: self.points.formed(s),
+            ..self.clone()
         }
     }
 
@@ -220,11 +211,11 @@ impl AncfCable3d {
         let p = &self.properties;
         let n = self.curvature.exponent();
         let mut u = 0.0;
-        for ap in &self.axial {
+        for ap in &self.points.axial {
             let de = axial_strain(self.strain, combine(&ap.sx, e)).0 - ap.reference;
             u += 0.5 * ap.weight * p.axial_stiffness * de * de;
         }
-        for bp in &self.bending {
+        for bp in &self.points.bending {
             let b = curvature_vector(n, combine(&bp.sx, e), combine(&bp.sxx, e)).0;
             let dk = if bp.reference == 0.0 {
                 b.norm_squared()
@@ -249,7 +240,7 @@ impl AncfCable3d {
             out.stiffness.fill(0.0);
             out.damping.fill(0.0);
         }
-        for ap in &self.axial {
+        for ap in &self.points.axial {
             let rx = combine(&ap.sx, e);
             let (eps, g) = axial_strain(self.strain, rx);
             let wea = ap.weight * p.axial_stiffness;
@@ -278,7 +269,7 @@ impl AncfCable3d {
             }
         }
         let n = self.curvature.exponent();
-        for bp in &self.bending {
+        for bp in &self.points.bending {
             let bm = b_matrix(&bp.sx, &bp.sxx);
             let z = bm * e;
             let (rx, rxx) = (z.fixed_rows::<3>(0).into_owned(), z.fixed_rows::<3>(3).into_owned());
@@ -315,6 +306,28 @@ impl AncfCable3d {
         let rx = combine(&sh.sx, e);
         let b = curvature_vector(self.curvature.exponent(), rx, combine(&sh.sxx, e)).0;
         (axial_strain(self.strain, rx).0, b)
+    }
+
+    /// Deformation of the section at ξ relative to its stress-free state: ε − ε₀ + ε_p with the
+    /// element's axial strain measure, and the bending vector (1 − k₀/|b|)·b, of length |b| − k₀
+    /// along b, with the stress-recovery curvature `kind` (b = (r′ × r″)/|r′|³, or |r″| along
+    /// r′ × r″). A fibre at ρ in the section (ρ ⟂ t = r′/|r′|) carries
+    /// σ = E(ε − ε₀ + ε_p) − E ((1 − k₀/|b|) b × t)·ρ; in the plane this is the planar beam's
+    /// σ = Eε − E(κ − κ₀)y.
+    pub fn section_deformation(&self, e: &Vec12, xi: f64, kind: StressCurvature) -> (f64, Vec3) {
+        let sh = HermiteShape::at(xi, self.length);
+        let measure = |e: &Vec12| {
+            let (rx, rxx) = (combine(&sh.sx, e), combine(&sh.sxx, e));
+            let b = match kind {
+                StressCurvature::Geometric => curvature_vector(3, rx, rxx).0,
+                StressCurvature::SmallStrain => rx.cross(&rxx).try_normalize(0.0).unwrap_or_default() * rxx.norm(),
+            };
+            (axial_strain(self.strain, rx).0, b)
+        };
+        let ((eps, b), (eps0, b0)) = (measure(e), measure(&self.reference));
+        let (k, k0) = (b.norm(), b0.norm());
+        let bending = if k0 == 0.0 || k == 0.0 { b } else { b * (1.0 - k0 / k) };
+        (eps - eps0 + self.properties.prestrain, bending)
     }
 }
 

@@ -4,6 +4,7 @@
 
 pub mod ancf_beam_2d;
 pub mod ancf_cable_3d;
+mod gauss_points;
 pub mod hermite;
 pub mod strain_measure;
 #[cfg(test)]

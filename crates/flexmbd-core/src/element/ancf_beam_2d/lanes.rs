@@ -161,12 +161,12 @@ impl ElementLanes {
     /// integration orders (or there are none).
     pub fn new(elements: &[AncfBeam2d]) -> Option<Self> {
         let first = elements.first()?;
-        let (na, nb) = (first.axial.len(), first.bending.len());
+        let (na, nb) = (first.points.axial.len(), first.points.bending.len());
         let uniform = elements.iter().all(|el| {
             el.strain == first.strain
                 && el.curvature == first.curvature
-                && el.axial.len() == na
-                && el.bending.len() == nb
+                && el.points.axial.len() == na
+                && el.points.bending.len() == nb
         });
         if !uniform || na == 0 || nb == 0 {
             return None;
@@ -179,17 +179,17 @@ impl ElementLanes {
         for g in 0..groups {
             for k in 0..na {
                 axial.push(AxialLanes {
-                    stiffness: block(g, &|el| el.axial[k].weight * el.properties.axial_stiffness),
-                    reference: block(g, &|el| el.axial[k].reference),
-                    sx: core::array::from_fn(|i| block(g, &|el| el.axial[k].sx[i])),
+                    stiffness: block(g, &|el| el.points.axial[k].weight * el.properties.axial_stiffness),
+                    reference: block(g, &|el| el.points.axial[k].reference),
+                    sx: core::array::from_fn(|i| block(g, &|el| el.points.axial[k].sx[i])),
                 });
             }
             for k in 0..nb {
                 bending.push(BendingLanes {
-                    stiffness: block(g, &|el| el.bending[k].weight * el.properties.bending_stiffness),
-                    reference: block(g, &|el| el.bending[k].reference),
-                    sx: core::array::from_fn(|i| block(g, &|el| el.bending[k].sx[i])),
-                    sxx: core::array::from_fn(|i| block(g, &|el| el.bending[k].sxx[i])),
+                    stiffness: block(g, &|el| el.points.bending[k].weight * el.properties.bending_stiffness),
+                    reference: block(g, &|el| el.points.bending[k].reference),
+                    sx: core::array::from_fn(|i| block(g, &|el| el.points.bending[k].sx[i])),
+                    sxx: core::array::from_fn(|i| block(g, &|el| el.points.bending[k].sxx[i])),
                 });
             }
         }

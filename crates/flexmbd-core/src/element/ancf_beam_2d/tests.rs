@@ -1,6 +1,6 @@
 use super::*;
 use crate::element::test_support::{arc, props, Splitmix};
-use crate::math::rotate;
+use crate::math::{gauss_legendre_unit, rotate};
 
 const EPS: f64 = f64::EPSILON;
 

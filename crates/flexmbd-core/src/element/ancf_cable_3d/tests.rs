@@ -1,7 +1,7 @@
 use super::*;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
 use crate::element::test_support::{arc, props, Splitmix};
-use crate::math::{Mat8, Vec8};
+use crate::math::{gauss_legendre_unit, Mat8, Vec8};
 use nalgebra::{Rotation3, Unit};
 
 const EPS: f64 = f64::EPSILON;
@@ -451,4 +451,83 @@ fn straight_state_of_a_curved_reference_is_the_cone_point() {
     assert!((out.force - axial_only).amax() == 0.0);
     // U = ½ ∫ EI k₀² dx + the axial part
     assert!(el.strain_energy(&e) > no_bending.strain_energy(&e));
+}
+
+#[test]
+fn section_deformation_in_a_plane_is_the_planar_beams() {
+    // the planar beam's (ε − ε₀ + ε_p, κ − κ₀) along the plane's normal, the same terms in another
+    // order: a few ε of the curvature
+    let l = 0.05;
+    let mut rng = Splitmix(5);
+    let mut props = props();
+    props.prestrain = 2e-4;
+    for kind in [StressCurvature::Geometric, StressCurvature::SmallStrain] {
+        for reference in [
+            Vec8::from_column_slice(&[0.0, 0.0, 1.0, 0.0, l, 0.0, 1.0, 0.0]),
+            arc(l, 0.1),
+        ] {
+            let integration = BeamIntegration::default();
+            let (strain, curv) = (AxialStrain::Engineering, CurvatureMeasure::Material);
+            let planar = AncfBeam2d::new(l, props, strain, curv, integration, &reference);
+            let spatial = AncfCable3d::new(
+                l,
+                props,
+                strain,
+                curv,
+                integration,
+                &embed(&reference, &Matrix3::identity()),
+            );
+            let mut e = arc(l, 0.06);
+            for i in 0..8 {
+                e[i] += if (i / 2) % 2 == 0 { 0.01 * l } else { 0.01 } * rng.next();
+            }
+            let rot = rng.rotation();
+            for xi in [0.0, 0.3, 1.0] {
+                let d2 = planar.section_deformation(&e, xi, kind);
+                assert!(d2.curvature > 0.0, "the bent state turns as its reference");
+                let (axial, bending) = spatial.section_deformation(&embed(&e, &rot), xi, kind);
+                let expected = rot * Vec3::new(0.0, 0.0, d2.curvature);
+                assert!(
+                    (axial - d2.axial).abs() <= 8.0 * EPS,
+                    "{kind:?} {xi}: {axial} against {}",
+                    d2.axial
+                );
+                assert!(
+                    (bending - expected).amax() <= 64.0 * EPS * d2.curvature.abs().max(1.0),
+                    "{kind:?} {xi}: {bending:?} against {expected:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_cable_started_bent_is_stress_free_there_on_its_forming_path() {
+    // a straight cable whose start shape is a helical arc: free of stress in that shape at s = 0,
+    // the straight cable itself at s = 1, its energy at a state falling monotonically with s
+    let l = 0.05;
+    for (strain, curv) in MEASURES {
+        let d = Vec3::new(1.0, 2.0, -0.5).normalize();
+        let straight = element(l, &straight(l, d), strain, curv);
+        let start = helix(l, 0.08, 0.02);
+        let started = straight.clone().starting_from(&start);
+        assert!(started.is_formed() && !straight.is_formed());
+        let scale = force_scale(&straight);
+        let zero = Vec12::zeros();
+        let at_start = forces(&started.formed(0.0), &start, &zero, false).force;
+        assert!(
+            at_start.amax() <= 1e-12 * scale,
+            "{strain:?} {curv:?}: {:e}",
+            at_start.amax()
+        );
+        let (a, b) = (
+            forces(&started.formed(1.0), &start, &zero, false).force,
+            forces(&straight, &start, &zero, false).force,
+        );
+        assert_eq!(a, b, "at s = 1 the stress-free state is the reference");
+        let energies: Vec<f64> = [1.0, 0.75, 0.5, 0.25, 0.0]
+            .map(|s| started.formed(s).strain_energy(&start))
+            .to_vec();
+        assert!(energies.windows(2).all(|w| w[1] < w[0]), "{energies:?}");
+    }
 }
