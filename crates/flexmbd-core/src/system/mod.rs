@@ -20,6 +20,7 @@ mod redundancy;
 pub mod section_forces;
 mod sensor;
 pub mod sliding;
+pub mod spatial_body;
 pub mod stress;
 
 use crate::linalg::{BandLayout, SparsityPattern};
