@@ -57,16 +57,27 @@ impl Default for BeamIntegration {
     }
 }
 
-/// Result of one element evaluation: generalized elastic (+ damping) force and, on request,
-/// its derivatives ∂Q/∂e (tangent stiffness) and ∂Q/∂ė (damping matrix).
-#[derive(Clone, Debug, Default)]
-pub struct ElementForces {
+/// Result of one evaluation of an element with N coordinates (8 planar, 12 spatial): generalized
+/// elastic (+ damping) force and, on request, its derivatives ∂Q/∂e (tangent stiffness) and ∂Q/∂ė
+/// (damping matrix).
+#[derive(Clone, Debug)]
+pub struct ElementForces<const N: usize = 8> {
     /// Generalized force Q = ∂U/∂e plus damping (N on positions, N·m on slopes).
-    pub force: Vec8,
-    /// Tangent stiffness ∂Q/∂e; filled only when the tangent is requested.
-    pub stiffness: Mat8,
-    /// Damping matrix ∂Q/∂ė; filled only when the tangent is requested.
-    pub damping: Mat8,
+    pub force: SVector<f64, N>,
+    /// Tangent stiffness ∂Q/∂e [N/m on positions]; filled only when the tangent is requested.
+    pub stiffness: SMatrix<f64, N, N>,
+    /// Damping matrix ∂Q/∂ė [N·s/m on positions]; filled only when the tangent is requested.
+    pub damping: SMatrix<f64, N, N>,
+}
+
+impl<const N: usize> Default for ElementForces<N> {
+    fn default() -> Self {
+        ElementForces {
+            force: SVector::zeros(),
+            stiffness: SMatrix::zeros(),
+            damping: SMatrix::zeros(),
+        }
+    }
 }
 
 /// One planar ANCF beam element with its reference state.
@@ -108,7 +119,7 @@ fn scatter_gradient(out: &mut Vec8, a: &[f64; 4], g: Vec2, w: f64) {
 }
 
 impl AncfBeam2d {
-    /// Element of length `length` whose reference (stress-free) coordinates are `reference`.
+    /// Element of length `length` [m] whose reference (stress-free) coordinates are `reference`.
     pub fn new(
         length: f64,
         properties: BeamProperties,
@@ -185,7 +196,7 @@ impl AncfBeam2d {
         Self::uniform_load(self.length, w)
     }
 
-    /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l`.
+    /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l` [m].
     pub fn uniform_load(l: f64, w: Vec2) -> Vec8 {
         let c = HermiteShape::load_weights(l);
         let mut q = Vec8::zeros();

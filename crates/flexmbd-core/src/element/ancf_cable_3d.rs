@@ -18,7 +18,7 @@
 //! The element has no torsional stiffness: a torque about the tangent cannot be carried (a
 //! harness twisted by a wrist joint needs an element with torsional coordinates).
 
-use super::ancf_beam_2d::{BeamIntegration, BeamProperties};
+use super::ancf_beam_2d::{BeamIntegration, BeamProperties, ElementForces};
 use super::gauss_points::GaussPoints;
 use super::hermite::HermiteShape;
 use super::strain_measure::{
@@ -41,17 +41,8 @@ type Bmat = SMatrix<f64, 6, 12>;
 /// J_b = ∂b/∂(r′, r″).
 type Jacobian = SMatrix<f64, 3, 6>;
 
-/// Result of one element evaluation: generalized elastic (+ damping) force and, on request,
-/// its derivatives ∂Q/∂e (tangent stiffness) and ∂Q/∂ė (damping matrix).
-#[derive(Clone, Debug, Default)]
-pub struct CableForces {
-    /// Generalized force Q = ∂U/∂e plus damping (N on positions, N·m on slopes).
-    pub force: Vec12,
-    /// Tangent stiffness ∂Q/∂e; filled only when the tangent is requested.
-    pub stiffness: Mat12,
-    /// Damping matrix ∂Q/∂ė; filled only when the tangent is requested.
-    pub damping: Mat12,
-}
+/// Result of one evaluation of a spatial cable element.
+pub type CableForces = ElementForces<12>;
 
 /// One spatial ANCF cable element with its reference state.
 #[derive(Clone, Debug)]
@@ -124,7 +115,7 @@ fn curvature_hessian(n: i32, rx: Vec3, rxx: Vec3, w: Vec3) -> Mat6 {
 }
 
 impl AncfCable3d {
-    /// Element of length `length` whose reference (stress-free) coordinates are `reference`:
+    /// Element of length `length` [m] whose reference (stress-free) coordinates are `reference`:
     /// ε₀ = ε(reference) − ε_p at each axial Gauss point, k₀ = |b(reference)| at each bending one.
     pub fn new(
         length: f64,
@@ -195,7 +186,7 @@ impl AncfCable3d {
         m
     }
 
-    /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l`:
+    /// The generalized force ∫ Sᵀ w dx of a uniform load w [N/m] on an element of length `l` [m]:
     /// [l/2, l²/12, l/2, −l²/12] ⊗ w.
     pub fn uniform_load(l: f64, w: Vec3) -> Vec12 {
         let c = HermiteShape::load_weights(l);
@@ -312,8 +303,10 @@ impl AncfCable3d {
     /// element's axial strain measure, and the bending vector (1 − k₀/|b|)·b, of length |b| − k₀
     /// along b, with the stress-recovery curvature `kind` (b = (r′ × r″)/|r′|³, or |r″| along
     /// r′ × r″). A fibre at ρ in the section (ρ ⟂ t = r′/|r′|) carries
-    /// σ = E(ε − ε₀ + ε_p) − E ((1 − k₀/|b|) b × t)·ρ; in the plane this is the planar beam's
-    /// σ = Eε − E(κ − κ₀)y.
+    /// σ = E(ε − ε₀ + ε_p) − E ((1 − k₀/|b|) b × t)·ρ [Pa], ρ [m], the bending vector in 1/m; in
+    /// the plane this is the planar beam's σ = Eε − E(κ − κ₀)y where κ has the sign of κ₀ (the
+    /// cable cannot tell a bend from its mirror image: its section turns freely). At b = 0 the
+    /// bending vector is 0 (the cone point of a curved reference).
     pub fn section_deformation(&self, e: &Vec12, xi: f64, kind: StressCurvature) -> (f64, Vec3) {
         let sh = HermiteShape::at(xi, self.length);
         let measure = |e: &Vec12| {

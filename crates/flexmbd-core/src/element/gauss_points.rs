@@ -15,7 +15,9 @@ pub(super) struct AxialPoint {
     pub weight: f64,
     /// dS/dx there.
     pub sx: [f64; 4],
+    /// ε₀ − ε_p of the stress-free shape.
     pub reference: f64,
+    /// ε − ε_p of the start shape.
     pub start: f64,
 }
 
@@ -28,7 +30,9 @@ pub(super) struct BendingPoint {
     /// dS/dx and d²S/dx² there.
     pub sx: [f64; 4],
     pub sxx: [f64; 4],
+    /// The curvature measure of the stress-free shape [1/m].
     pub reference: f64,
+    /// The curvature measure of the start shape [1/m].
     pub start: f64,
 }
 

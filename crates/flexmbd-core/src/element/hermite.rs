@@ -8,7 +8,7 @@ use crate::math::{Vec2, Vec8};
 use nalgebra::Matrix4;
 
 /// Hermite shape functions of one element at ξ: values, d/dx and d²/dx² (scalars; each acts on
-/// one 2-vector of nodal coordinates).
+/// one nodal vector of coordinates, in the plane or in space).
 #[derive(Clone, Copy, Debug)]
 pub struct HermiteShape {
     /// Shape functions S1…S4 at ξ.

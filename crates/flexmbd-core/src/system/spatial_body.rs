@@ -65,8 +65,8 @@ impl SpatialInertia {
         transform(p, false) * p_dot * 2.0
     }
 
-    /// Mass matrix of the rotation M(p) = 4Ḡ(p)ᵀJḠ(p) (rank 3: Ḡp = 0; the normalization row
-    /// completes it).
+    /// Mass matrix of the rotation M(p) = 4Ḡ(p)ᵀJḠ(p) [kg·m²] (rank 3: Ḡp = 0; the normalization
+    /// row completes it).
     pub fn mass_matrix(&self, p: &EulerParameters) -> Matrix4<f64> {
         let g = transform(p, true);
         g.transpose() * self.inertia * g * 4.0
@@ -78,7 +78,7 @@ impl SpatialInertia {
         0.5 * w.dot(&(self.inertia * w))
     }
 
-    /// Generalized inertia force M(p)p̈ + 8Ḡ(ṗ)ᵀJḠ(p)ṗ.
+    /// Generalized inertia force M(p)p̈ + 8Ḡ(ṗ)ᵀJḠ(p)ṗ [N·m] (ṗ in 1/s, p̈ in 1/s²).
     pub fn inertia_force(
         &self,
         p: &EulerParameters,

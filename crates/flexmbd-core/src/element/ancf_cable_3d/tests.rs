@@ -487,6 +487,7 @@ fn section_deformation_in_a_plane_is_the_planar_beams() {
                 assert!(d2.curvature > 0.0, "the bent state turns as its reference");
                 let (axial, bending) = spatial.section_deformation(&embed(&e, &rot), xi, kind);
                 let expected = rot * Vec3::new(0.0, 0.0, d2.curvature);
+                // |r′| of a rotated 3-vector against a 2-vector: a few ulps of a strain near 1e-2
                 assert!(
                     (axial - d2.axial).abs() <= 8.0 * EPS,
                     "{kind:?} {xi}: {axial} against {}",
@@ -524,7 +525,13 @@ fn a_cable_started_bent_is_stress_free_there_on_its_forming_path() {
             forces(&started.formed(1.0), &start, &zero, false).force,
             forces(&straight, &start, &zero, false).force,
         );
-        assert_eq!(a, b, "at s = 1 the stress-free state is the reference");
+        // at s = 1 the stress-free state is the reference: start + (reference − start) is the
+        // reference to an ulp of the measures
+        assert!(
+            (a - b).amax() <= 1e-12 * scale,
+            "{strain:?} {curv:?}: {:e}",
+            (a - b).amax()
+        );
         let energies: Vec<f64> = [1.0, 0.75, 0.5, 0.25, 0.0]
             .map(|s| started.formed(s).strain_energy(&start))
             .to_vec();

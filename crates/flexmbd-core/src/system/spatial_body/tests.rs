@@ -64,7 +64,8 @@ fn kinetic_energy_is_that_of_the_mass_matrix() {
 
 #[test]
 fn inertia_tangent_matches_central_differences() {
-    // f is cubic in (p, ṗ, p̈): central differences of step 1e-5 are exact to h², 1e-10 of f's scale
+    // f is quadratic in p and in ṗ, each alone: central differences have no truncation error, and
+    // their round-off, ε·|f|/h ≈ 2e-11 of f's scale, is far below the bound
     let body = body();
     let h = 1e-5;
     for k in 0..4 {
@@ -116,7 +117,16 @@ fn a_heavy_symmetric_top_in_steady_precession_satisfies_the_equations_of_motion(
         let off = r - p * p.dot(&r);
         let scale = SpatialInertia::torque_force(&p, &torque).amax();
         assert!(off.amax() < 1e-13 * scale, "t = {t}: {off:?} of {scale:e}");
-        // and the body turns as the angles say
-        assert!((SpatialInertia::body_angular_velocity(&p, &p_dot) - w).amax() < 1e-13 * w3);
+        // and ṗ is the rate of p(t): central differences of step 1e-6 s, exact to (ω h)² ≈ 1e-8
+        let at = |t: f64| {
+            let (phi, psi) = (omega * t, spin * t);
+            product(
+                &product(&about_axis(&ez, phi), &about_axis(&ex, theta)),
+                &about_axis(&ez, psi),
+            )
+        };
+        let h = 1e-6;
+        let rate = (at(t + h) - at(t - h)) / (2.0 * h);
+        assert!((rate - p_dot).amax() < 1e-8 * w3, "t = {t}: {rate:?} against {p_dot:?}");
     }
 }
