@@ -538,3 +538,129 @@ fn a_cable_started_bent_is_stress_free_there_on_its_forming_path() {
         assert!(energies.windows(2).all(|w| w[1] < w[0]), "{energies:?}");
     }
 }
+
+/// Exudyn 1.13.6's `ObjectANCFCable` (length 0.05 m, the steel wire of `props`, straight along x,
+/// default Gauss orders 9 and 5: 5 axial and 3 bending points) at three deformed states: its ODE2
+/// right-hand side −Q, printed by `benches/exudyn_cable_element.py`.
+const EXUDYN_CABLE: [([f64; 12], [f64; 12]); 3] = [
+    (
+        [
+            0.00012509546660466697,
+            0.0003972138009695755,
+            0.00027568569024519354,
+            0.9725207189990592,
+            -0.019983371508877457,
+            0.03735534453962619,
+            0.04950526530456558,
+            0.00032122841838276627,
+            0.00029706942875204625,
+            0.9967934952843721,
+            -0.01969675731806865,
+            -0.02215743878992267,
+        ],
+        [
+            -1901.0252767447162,
+            -2.3089406072126364,
+            -10.76085825823067,
+            18.366802299265423,
+            -0.32701690992775523,
+            0.8529328879918969,
+            1901.0252767447162,
+            2.3089406072126364,
+            10.76085825823067,
+            -14.218729211705137,
+            -0.0274912177642109,
+            -0.3200944205785831,
+        ],
+    ),
+    (
+        [
+            -0.0004902608246917508,
+            -0.00010984738823470685,
+            9.096517915906599e-06,
+            1.0106994704148984,
+            0.09910005668687855,
+            0.05853238384275061,
+            0.05024435845888233,
+            0.0009779202953637699,
+            -0.0005693826035288021,
+            0.9320424067715689,
+            0.022507920854606157,
+            -0.09121159840772333,
+        ],
+        [
+            3947.382790319085,
+            72.9124757187874,
+            57.42645719076881,
+            -21.217306238635377,
+            -2.3274261401143557,
+            -1.2496303597367577,
+            -3947.382790319085,
+            -72.9124757187874,
+            -57.42645719076881,
+            85.86545584290624,
+            1.7034592540930553,
+            -2.8044177556619334,
+        ],
+    ),
+    (
+        [
+            -0.0013929591636792115,
+            4.466646081411086e-05,
+            -0.0001013819240241327,
+            1.1251503319578557,
+            0.03876787634730313,
+            0.00423529397985416,
+            0.04999062030618052,
+            -0.0007574552339180076,
+            -0.0014646179233724825,
+            0.9077206431955932,
+            0.057609636264551754,
+            -0.08981798280390144,
+        ],
+        [
+            5052.084127718373,
+            -184.56249613704526,
+            51.65947845577777,
+            -136.41145872357515,
+            -1.937605488361752,
+            0.7716555204737259,
+            -5052.084127718373,
+            184.56249613704526,
+            -51.65947845577777,
+            152.86494928306516,
+            0.29426852536933246,
+            -6.207152665248674,
+        ],
+    ),
+];
+
+#[test]
+fn the_forces_are_exudyns_ancf_cable_at_deformed_states() {
+    // the same energy (engineering strain, material curvature, straight reference) integrated by
+    // the same Gauss rules in another order of operations: round-off of the force's largest term
+    let integration = BeamIntegration {
+        axial_points: 5,
+        bending_points: 3,
+    };
+    let l = 0.05;
+    let reference = straight(l, Vec3::x());
+    let el = AncfCable3d::new(
+        l,
+        props(),
+        AxialStrain::Engineering,
+        CurvatureMeasure::Material,
+        integration,
+        &reference,
+    );
+    let mut worst: f64 = 0.0;
+    for (state, rhs) in EXUDYN_CABLE {
+        let e = Vec12::from_column_slice(&state);
+        let q = forces(&el, &e, &Vec12::zeros(), false).force;
+        let expected = -Vec12::from_column_slice(&rhs);
+        let error = (q - expected).amax() / expected.amax();
+        assert!(error < 1e-12, "{error:e}: {q:?} against {expected:?}");
+        worst = worst.max(error);
+    }
+    println!("largest difference from Exudyn, relative to the largest force: {worst:e}");
+}
