@@ -24,10 +24,13 @@ const REPEATS: usize = 2001;
 fn wire(elements: usize) -> ModelSpec {
     let d = 1e-3;
     ModelSpec {
-        gravity: [0.0, -9.81],
+        gravity: [0.0, -9.81].into(),
         beams: vec![BeamSpec {
             name: "wire".into(),
-            points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([LENGTH, 0.0])],
+            points: vec![
+                PathPoint::Point([0.0, 0.0].into()),
+                PathPoint::Point([LENGTH, 0.0].into()),
+            ],
             elements: elements.into(),
             material: None,
             youngs_modulus: 2.1e11,
@@ -59,7 +62,7 @@ fn wire(elements: usize) -> ModelSpec {
                 arc_length: 0.0,
             },
             b: MarkerSpec::Ground {
-                position: [0.0, 0.0],
+                position: [0.0, 0.0].into(),
                 angle: 0.0,
             },
         }],

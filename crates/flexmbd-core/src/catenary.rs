@@ -323,7 +323,7 @@ impl<'a> Wire<'a> {
             name: self.name.clone(),
             points: mesh_x(&self.path_x, n, self.smallest)
                 .into_iter()
-                .map(|x| PathPoint::Point([x, self.y]))
+                .map(|x| PathPoint::Point([x, self.y].into()))
                 .collect(),
             elements: Elements::PerSegment(vec![1; (self.path_x.len() - 1) * n]),
             material: None,
@@ -363,7 +363,7 @@ impl<'a> Wire<'a> {
         let tension = LoadSpec::Force {
             name: format!("{}.tension", self.name),
             at: self.point(last),
-            force: [self.spec.tension, 0.0],
+            force: [self.spec.tension, 0.0].into(),
             follower: false,
             function: TimeFunction::default(),
         };
@@ -400,7 +400,7 @@ impl<'a> Wire<'a> {
         for _pass in 0..8 {
             let (joints, tension) = self.ends(n);
             let mut model = ModelSpec {
-                gravity,
+                gravity: gravity.into(),
                 beams: vec![self.beam(n, masses)],
                 joints,
                 loads: vec![tension],
@@ -417,7 +417,7 @@ impl<'a> Wire<'a> {
                 .extend(forces.iter().enumerate().map(|(k, &(i, f))| LoadSpec::Force {
                     name: format!("load.{k}"),
                     at: self.point(i),
-                    force: [0.0, f],
+                    force: [0.0, f].into(),
                     follower: false,
                     function: TimeFunction::default(),
                 }));
@@ -488,7 +488,7 @@ fn support_items(
     items.loads.push(LoadSpec::Force {
         name: format!("{base}.preload"),
         at: wire.point(i),
-        force: [0.0, preload],
+        force: [0.0, preload].into(),
         follower: false,
         function: TimeFunction::default(),
     });
@@ -496,7 +496,7 @@ fn support_items(
         items.springs.push(SpringSpec::Translational {
             name: base.to_string(),
             a: MarkerSpec::Ground {
-                position: [position[0], position[1] - 1.0],
+                position: [position[0], position[1] - 1.0].into(),
                 angle: 0.0,
             },
             b: wire.point(i),
@@ -667,7 +667,7 @@ impl<'a> Line<'a> {
         let contact_reactions = found.map_or_else(|| zeros(&self.contact_holds), |f| f.contact_reactions.clone());
         let messenger_reactions = found.map_or_else(|| zeros(&self.messenger_holds), |f| f.messenger_reactions.clone());
         let mut items = ModelSpec {
-            gravity,
+            gravity: gravity.into(),
             beams: vec![
                 contact.beam(n, &self.contact_masses),
                 messenger.beam(n, &self.messenger_masses),

@@ -14,6 +14,16 @@ pub fn expanded(spec: &ModelSpec, find: bool) -> Result<Option<(ModelSpec, Vec<C
     if spec.catenaries.is_empty() && spec.pantographs.is_empty() {
         return Ok(None);
     }
+    let gravity = match spec.gravity.planar() {
+        Some(g) if spec.dimension == 2 => g,
+        _ => {
+            return Err(crate::Error::model(
+                "model",
+                "dimension",
+                "catenaries and pantographs are planar: they need a planar model (dimension = 2)",
+            ))
+        }
+    };
     let mut model = ModelSpec {
         gravity: spec.gravity,
         ..ModelSpec::default()
@@ -22,7 +32,7 @@ pub fn expanded(spec: &ModelSpec, find: bool) -> Result<Option<(ModelSpec, Vec<C
     let mut parts = Vec::new();
     for c in &spec.catenaries {
         parts.push(if find {
-            let (items, design) = catenary::design(c, spec.gravity)?;
+            let (items, design) = catenary::design(c, gravity)?;
             designs.push(design);
             items
         } else {
@@ -38,7 +48,7 @@ pub fn expanded(spec: &ModelSpec, find: bool) -> Result<Option<(ModelSpec, Vec<C
         append(&mut model, part);
     }
     for p in &spec.pantographs {
-        let items = pantograph::expand(p, &model.beams, spec.gravity)?;
+        let items = pantograph::expand(p, &model.beams, gravity)?;
         append(&mut model, items);
     }
     Ok(Some((model, designs)))

@@ -1,6 +1,6 @@
 //! Scalar and small fixed-size types shared by the elements and constraints.
 
-use nalgebra::{SMatrix, SVector, Vector2};
+use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 
 /// Planar vector (x, y), SI units of whatever it holds.
 pub type Vec2 = Vector2<f64>;
@@ -8,6 +8,12 @@ pub type Vec2 = Vector2<f64>;
 pub type Vec8 = SVector<f64, 8>;
 /// Element matrix of a planar ANCF beam (mass, stiffness).
 pub type Mat8 = SMatrix<f64, 8, 8>;
+/// Spatial vector (x, y, z), SI units of whatever it holds.
+pub type Vec3 = Vector3<f64>;
+/// Nodal coordinates of one spatial ANCF cable element: [r_A, r′_A, r_B, r′_B].
+pub type Vec12 = SVector<f64, 12>;
+/// Element matrix of a spatial ANCF cable (mass, stiffness, damping).
+pub type Mat12 = SMatrix<f64, 12, 12>;
 
 /// Rotation of `v` by +90° about e_z: e_z × v = (−v_y, v_x).
 #[inline]

@@ -132,7 +132,7 @@ pub fn expand(spec: &PantographSpec, beams: &[BeamSpec], gravity: [f64; 2]) -> R
         .collect();
     let head_y = y_wire - surface + force / spec.contact_stiffness;
     let mut items = ModelSpec {
-        gravity,
+        gravity: gravity.into(),
         ..ModelSpec::default()
     };
     for (i, name) in names.iter().enumerate() {
@@ -187,7 +187,7 @@ pub fn expand(spec: &PantographSpec, beams: &[BeamSpec], gravity: [f64; 2]) -> R
     items.loads.push(LoadSpec::Force {
         name: format!("{item}.uplift"),
         at: centre(&names[n - 1]),
-        force: [0.0, carried],
+        force: [0.0, carried].into(),
         follower: false,
         function: TimeFunction::default(),
     });

@@ -15,7 +15,7 @@ fn elliptic_k(k: f64) -> f64 {
 
 fn pendulum(theta0: f64, arm: f64, mass: f64, inertia: f64) -> ModelSpec {
     ModelSpec {
-        gravity: [0.0, -9.81],
+        gravity: [0.0, -9.81].into(),
         rigid_bodies: vec![RigidBodySpec {
             name: "bob".into(),
             mass,
@@ -32,7 +32,7 @@ fn pendulum(theta0: f64, arm: f64, mass: f64, inertia: f64) -> ModelSpec {
                 angle: 0.0,
             },
             b: MarkerSpec::Ground {
-                position: [0.0, 0.0],
+                position: [0.0, 0.0].into(),
                 angle: 0.0,
             },
         }],

@@ -4,26 +4,38 @@
 use crate::errors;
 use flexmbd_core::geometry::BeamGeometry as Geometry;
 use flexmbd_core::model::BeamSpec;
+use flexmbd_core::system::spatial_beam::BeamLine;
 use pyo3::prelude::*;
 
-/// The geometry of a beam: segments, corners and the map from arc length to element.
+/// The geometry of a beam: segments, corners and the map from arc length to element, and in a
+/// spatial model the straight line it starts along.
 #[pyclass(name = "BeamGeometry", module = "flexmbd._core", frozen)]
 pub struct BeamGeometry {
     geometry: Geometry,
+    line: Option<BeamLine>,
 }
 
 #[pymethods]
 impl BeamGeometry {
     /// Meshes the path of `beam`, a beam's description in the core's terms (SI units), as the core
-    /// does; `ModelError` naming the beam and the parameter otherwise.
+    /// does in a model of `dimension` (2 or 3); `ModelError` naming the beam and the parameter
+    /// otherwise.
     #[new]
-    fn new(beam: &Bound<'_, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (beam, dimension=2))]
+    fn new(beam: &Bound<'_, PyAny>, dimension: u8) -> PyResult<Self> {
         let spec: BeamSpec =
             pythonize::depythonize(beam).map_err(|e| errors::model_error(format!("not a beam's description: {e}")))?;
+        if dimension == 3 {
+            let line = BeamLine::new(&spec).map_err(|e| errors::from_core(&e))?;
+            return Ok(BeamGeometry {
+                geometry: line.geometry.clone(),
+                line: Some(line),
+            });
+        }
         let geometry = Geometry::new(&spec.name, &spec.points, &spec.elements)
             .and_then(|g| g.stress_free_coordinates(&spec.reference_shape).map(|_| g))
             .map_err(|e| errors::from_core(&e))?;
-        Ok(BeamGeometry { geometry })
+        Ok(BeamGeometry { geometry, line: None })
     }
 
     /// Reference length [m].
@@ -57,12 +69,15 @@ impl BeamGeometry {
             .map_err(|e| errors::from_core(&e))
     }
 
-    /// Start position (x, y) [m] of the point at arc length s [m]; `ModelError` when it lies
-    /// outside the beam.
-    fn position(&self, arc_length: f64) -> PyResult<(f64, f64)> {
+    /// Start position (x, y) [m], in a spatial model (x, y, z), of the point at arc length s [m];
+    /// `ModelError` when it lies outside the beam.
+    fn position(&self, arc_length: f64) -> PyResult<Vec<f64>> {
         let (element, xi) = self.locate(&self.geometry.name, "arc_length", arc_length)?;
+        if let Some(line) = &self.line {
+            return Ok(line.position(arc_length).as_slice().to_vec());
+        }
         let (p, _) = self.geometry.pose(element, xi);
-        Ok((p.x, p.y))
+        Ok(vec![p.x, p.y])
     }
 
     /// Arc length [m] of the point ξ of element `element`.

@@ -45,11 +45,11 @@ pub fn energy_balance<'py>(
 /// Keys `t` (n,), `q`, `v`, `a` (k, ndof) and `lambda` (k, ncon) (the k kept states; zero rows
 /// unless the state was recorded), `state_recorded` (n,; whether each output kept its state),
 /// `state_interval` [s] (None: every output), `sensors` (n, columns; NaN where a sensor was not due), `sensor_recorded` (n,
-/// sensors; whether each was recorded), `reactions` (n, joints, 3), the energies and their
+/// sensors; whether each was recorded), `reactions` (n, joints, width: 3 planar, 6 spatial), the energies and their
 /// `balance` (n,), `constraint_violation` (n,), the step history `step_size` [s], `accepted_steps`
 /// and `rejected_steps` (n,; counts so far), and `stats` (with `rejections`: (t [s], h [s],
 /// "newton" | "error") of the first rejected steps).
-pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult<Bound<'py, PyDict>> {
+pub fn results_dict<'py>(py: Python<'py>, r: Results, (joints, width): (usize, usize)) -> PyResult<Bound<'py, PyDict>> {
     let n = r.len();
     let d = PyDict::new(py);
     let state_rows = r.state_recorded.iter().filter(|&&k| k).count();
@@ -67,7 +67,7 @@ pub fn results_dict<'py>(py: Python<'py>, r: Results, joints: usize) -> PyResult
         "sensor_recorded",
         r.sensor_recorded.into_pyarray(py).reshape([n, sensors])?,
     )?;
-    d.set_item("reactions", r.reactions.into_pyarray(py).reshape([n, joints, 3])?)?;
+    d.set_item("reactions", r.reactions.into_pyarray(py).reshape([n, joints, width])?)?;
     let e = &r.energies;
     let series = |f: fn(&flexmbd_core::system::Energies) -> f64| e.iter().map(f).collect::<Vec<_>>();
     d.set_item("kinetic", series(|x| x.kinetic).into_pyarray(py))?;

@@ -24,7 +24,7 @@ pub(crate) fn simulate<'py>(
     let mut callback_error: Option<PyErr> = None;
     let mut delivered = 0usize;
     let system = &compiled.system;
-    let joints = system.constraints.len();
+    let joints = (system.constraints.len(), system.reaction_width());
     let started = Instant::now();
     let (results, status) = py.detach(|| {
         let mut last = Instant::now();

@@ -93,6 +93,19 @@ impl CompiledSystem {
         PyArray1::from_slice(py, &self.system.q0)
     }
 
+    /// Space dimensions of the model: 2 (planar) or 3 (spatial).
+    #[getter]
+    fn dimension(&self) -> u8 {
+        self.system.dimension
+    }
+
+    /// The components of each joint's reaction and their SI units: (Fx, Fy, Mz) planar, (Fx, Fy,
+    /// Fz, Mx, My, Mz) spatial.
+    #[getter]
+    fn reaction_components(&self) -> Vec<(&'static str, &'static str)> {
+        self.system.reaction_components().to_vec()
+    }
+
     /// Names of the joints in the order of their reactions (corner welds `beam:cornerK` first).
     #[getter]
     fn joints(&self) -> Vec<String> {
@@ -329,10 +342,10 @@ impl CompiledSystem {
             self.system.reactions(q, lam, &mut out);
         }
         out.into_pyarray(py)
-            .reshape([n_states, self.system.constraints.len(), 3])
+            .reshape([n_states, self.system.constraints.len(), self.system.reaction_width()])
     }
 
-    /// Static equilibrium: dict with `coordinates`, `multipliers`, `reactions` (n_joints, 3),
+    /// Static equilibrium: dict with `coordinates`, `multipliers`, `reactions` (n_joints, 3 or 6),
     /// `load_increments`, `newton_iterations`, `contacts` (n_contacts, 4: gap [m], normal and
     /// friction force [N], arc length [m]), `sensors` (every sensor column at the equilibrium)
     /// and `warnings`.
@@ -350,7 +363,9 @@ impl CompiledSystem {
             let d = PyDict::new(py);
             d.set_item(
                 "reactions",
-                reactions.into_pyarray(py).reshape([self.system.constraints.len(), 3])?,
+                reactions
+                    .into_pyarray(py)
+                    .reshape([self.system.constraints.len(), self.system.reaction_width()])?,
             )?;
             d.set_item("load_increments", sol.load_increments)?;
             d.set_item("time", opts.time)?;

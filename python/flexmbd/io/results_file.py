@@ -13,8 +13,9 @@ Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>`` (NaN where the sensor was not recorded);
   ``sensor_recorded/<sensor>`` (1 where a sensor was recorded: one with an ``output_interval`` of its own is
   recorded at some outputs only; absent from files written before it); ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
-  Mz [N·m]; ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is
-  recomputed for files written before it was stored); ``constraint_violation``; and with the full state
+  Mz [N·m] (spatial: (n, 6) = Fx, Fy, Fz [N], Mx, My, Mz [N·m]);
+  ``energies/<kinetic|strain|gravity|spring|external_work|dissipated|balance>`` [J] (the balance is recomputed for
+  files written before it was stored); ``constraint_violation``; and with the full state
   ``state_recorded`` (1 where the output kept its state) and ``state/q``, ``state/v``, ``state/a`` (k, ndof) and
   ``state/lambda`` (k, ncon) for the k outputs that kept it (all of them in files written before
   ``state_recorded``). Every dataset has an attribute
@@ -166,7 +167,7 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     for name in recorded:
         data[name] = _dataset(f, name, ())
     for j in joints:
-        data[f"reactions/{j}"] = _dataset(f, f"reactions/{j}", (3,))
+        data[f"reactions/{j}"] = _dataset(f, f"reactions/{j}", (len(system.reaction_components),))
     stored = [e for e in ENERGIES if e != "balance" or "energies/balance" in f]  # older files lack the balance
     steps = [f"solver/{s}" for s in STEPS if f"solver/{s}" in f]  # older files lack the step history
     for name in (*(f"energies/{e}" for e in stored), "constraint_violation", *steps):
@@ -197,7 +198,9 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
         "sensor_recorded": np.column_stack([data[name] != 0 for name in recorded])
         if len(recorded) == len(sensors) and sensors
         else np.ones((n, len(sensors)), dtype=bool),
-        "reactions": np.stack([data[f"reactions/{j}"] for j in joints], axis=1) if joints else np.zeros((n, 0, 3)),
+        "reactions": np.stack([data[f"reactions/{j}"] for j in joints], axis=1)
+        if joints
+        else np.zeros((n, 0, len(system.reaction_components))),
         "constraint_violation": data["constraint_violation"],
         "stats": stats,
     }

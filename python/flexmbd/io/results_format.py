@@ -18,7 +18,7 @@ STEPS = ("step_size", "accepted_steps", "rejected_steps")
 """The step history, datasets ``solver/<name>``, one row per output."""
 UNITS = {
     "t": "s",
-    "reactions": "N, N, N·m",
+    "reactions": "N, N, N·m (planar), N, N, N, N·m, N·m, N·m (spatial)",
     "energies": "J",
     "sensor_recorded": "1 where the sensor was recorded, 0 where not (NaN in its columns)",
     "constraint_violation": "m (position rows), 1 (direction rows)",
@@ -32,8 +32,8 @@ UNITS = {
     "state_recorded": "1 where the output kept its state (a row of state/*), 0 where not",
 }
 """The ``unit`` attribute of every dataset, by name or by group (a sensor's is its column's unit); a dataset of
-several columns (reactions: F_x, F_y, M_z) lists one unit per column, a state the units of its kinds of
-coordinates."""
+several columns (reactions: F_x, F_y, M_z planar; F_x, F_y, F_z, M_x, M_y, M_z spatial) lists one unit per column,
+a state the units of its kinds of coordinates."""
 INTERRUPTED = "interrupted by the user (Ctrl-C)"
 UNFINISHED = "did not finish (killed or still running)"
 # HDF5's exceptions for a failed write (disk full, file-size limit, I/O error): OSError from writes, RuntimeError

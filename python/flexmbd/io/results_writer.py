@@ -41,6 +41,8 @@ class ResultsWriter:
         self._columns = [column for column, *_ in system.sensor_columns]
         self._sensors = sensor_names(system)
         self._units = {f"sensors/{column}": unit for column, unit in sensor_units(system).items()}
+        self._reaction = system.reaction_components
+        self._units |= {f"reactions/{joint}": ", ".join(u for _, u in self._reaction) for joint in self._joints}
         self._written = 0  # rows written to every dataset and flushed (states: outputs written)
         self._states_written = 0  # rows written to the state datasets (the states kept of those outputs)
         self._t_written = 0.0  # the time of the last of them [s]
@@ -74,7 +76,7 @@ class ResultsWriter:
             for sensor in self._sensors:
                 self._create(f"sensor_recorded/{sensor}", (), dtype="u1")
             for joint in self._joints:
-                self._create(f"reactions/{joint}", (3,))
+                self._create(f"reactions/{joint}", (len(self._reaction),))
             for name in ENERGIES:
                 self._create(f"energies/{name}", ())
             self._create("constraint_violation", ())

@@ -91,9 +91,11 @@ def default_gravity() -> tuple[float, float]:
 
 
 class Declarations:
-    """Declared items (SI units) as the core's model description; gravity [m/s²] (None: the core's default)."""
+    """Declared items (SI units) as the core's model description of ``dimension`` 2 (planar) or 3 (spatial); gravity
+    [m/s²] (None: the core's default)."""
 
-    def __init__(self, gravity: Any = None) -> None:
+    def __init__(self, gravity: Any = None, dimension: int = 2) -> None:
+        self.dimension = dimension
         self.gravity = plain(default_gravity() if gravity is None else gravity)
         self.items: dict[str, list[dict[str, Any]]] = {c: [] for c in COLLECTIONS}
         self.beams: dict[str, Beam] = {}
@@ -107,7 +109,8 @@ class Declarations:
 
     def to_spec(self) -> dict[str, Any]:
         """The model as plain data: the core's model description (SI units)."""
-        return {"gravity": self.gravity, **self.items}
+        dimension = {} if self.dimension == 2 else {"dimension": self.dimension}
+        return {**dimension, "gravity": self.gravity, **self.items}
 
     def _check(self, spec: dict[str, Any]) -> None:
         """Has the core check ``spec``; raises ``ModelError`` naming the item and its field."""
@@ -131,7 +134,7 @@ class Declarations:
         self.items[collection].append(item)
         self._system = None
         if collection == "beams":
-            self.beams[item["name"]] = beam_handle(item)
+            self.beams[item["name"]] = beam_handle(item, self.dimension)
         if collection == "catenaries":
             for beam in _core.expand_catenary(item)["beams"]:
                 self.beams[beam["name"]] = beam_handle(beam)

@@ -48,13 +48,17 @@ def in_core_terms(
         name = ref.rsplit("/", 1)[-1]
         if short_forms is not None and name in short_forms:
             value = short_forms[name](value, path)
-        return in_core_terms(value, definition(name), short_forms, path)
+        # a vector's numbers have the unit of the field that holds it
+        target = _with_unit(definition(name), schema.get("unit")) if name == "Vector" else definition(name)
+        return in_core_terms(value, target, short_forms, path)
     if value is None:
         return None
     for key in ("anyOf", "oneOf"):
         if key in schema:
             try:
-                return in_core_terms(value, _variant(value, schema[key]), short_forms, path)
+                return in_core_terms(
+                    value, _with_unit(_variant(value, schema[key]), schema.get("unit")), short_forms, path
+                )
             except FileValueError as e:
                 words = [w for v in schema[key] for w in _words(v)]
                 raise FileValueError(
@@ -127,4 +131,9 @@ def _variant(value: Any, variants: list[dict[str, Any]]) -> dict[str, Any]:
         for v, r in pairs:
             if r.get("const") == value or any(o.get("const") == value for o in r.get("oneOf", ())):
                 return v
-    return next((v for v, r in pairs if _is_number(r) or "items" in r), {})
+    return next((v for v, r in pairs if _is_number(r) or _is_array(r)), {})
+
+
+def _is_array(schema: dict[str, Any]) -> bool:
+    """Whether the schema is an array's, or a union of arrays' (a vector)."""
+    return "items" in schema or any("items" in v for v in schema.get("anyOf", ()))

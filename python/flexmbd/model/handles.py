@@ -8,7 +8,7 @@ from typing import Any
 from flexmbd import _core
 from flexmbd.model.sections import Material, Section
 
-Vector = tuple[float, float]
+Vector = tuple[float, ...]
 
 
 class Handle(str):
@@ -86,8 +86,8 @@ class Beam:
         return self.geometry.segments
 
     def position(self, arc_length: float) -> Vector:
-        """Start position [m] of the centre-line point at arc length s [m]."""
-        return self.geometry.position(float(arc_length))
+        """Start position [m] of the centre-line point at arc length s [m]: (x, y), in a spatial model (x, y, z)."""
+        return tuple(self.geometry.position(float(arc_length)))
 
 
 def name_of(item: str | Beam) -> str:
@@ -95,9 +95,11 @@ def name_of(item: str | Beam) -> str:
     return item.name if isinstance(item, Beam) else str(item)
 
 
-def beam_handle(item: dict[str, Any]) -> Beam:
-    """The handle of the beam the core's description ``item`` declares (SI units)."""
+def beam_handle(item: dict[str, Any], dimension: int = 2) -> Beam:
+    """The handle of the beam the core's description ``item`` declares in a model of ``dimension`` (SI units)."""
     material = Material(
         youngs_modulus=item["youngs_modulus"], density=item["density"], name=item.get("material") or "material"
     )
-    return Beam(item["name"], tuple(item["points"]), Section(**item["section"]), material, _core.BeamGeometry(item))
+    return Beam(
+        item["name"], tuple(item["points"]), Section(**item["section"]), material, _core.BeamGeometry(item, dimension)
+    )

@@ -33,8 +33,15 @@ from flexmbd.progress import ProgressBars
 
 
 class Model(Catenaries, Bodies, Connections, Sensors):
-    """A planar flexible multibody model (x–y plane); ``gravity`` [m/s²], None for the core's standard gravity
-    (0, −9.81).
+    """A flexible multibody model, planar (the x–y plane, ``dimension=2``) or spatial (``dimension=3``: points and
+    vectors (x, y, z), where (x, y) stands for (x, y, 0)); ``gravity`` [m/s²], None for the core's standard gravity
+    (0, −9.81) or (0, −9.81, 0).
+
+    A spatial model's beams are ANCF cables (bending about both axes of a round section, no torsional stiffness)
+    along straight lines, held by the ground (``add_clamp``, ``add_pin_to_ground``, a weld or a pin to a ground
+    point) or driven at their nodes' coordinates, loaded by gravity, point forces fixed in space and distributed
+    loads, and observed by position, velocity, acceleration and reaction sensors (reactions (Fx, Fy, Fz, Mx, My, Mz));
+    any other item is refused with a ``ModelError`` naming it.
 
     Examples
     --------
@@ -54,8 +61,8 @@ class Model(Catenaries, Bodies, Connections, Sensors):
     '11.551 MPa'
     """
 
-    def __init__(self, gravity: Sequence[float] | None = None) -> None:
-        super().__init__(gravity)
+    def __init__(self, gravity: Sequence[float] | None = None, *, dimension: int = 2) -> None:
+        super().__init__(gravity, dimension)
 
     def _repr_html_(self) -> str:
         return model_html(self)
@@ -73,7 +80,7 @@ class Model(Catenaries, Bodies, Connections, Sensors):
         if data.get("version") == 1:
             return replayed(cls(gravity=data["gravity"]), data["declarations"])
         description = dict(data["description"])
-        model = cls(gravity=description.pop("gravity"))
+        model = cls(gravity=description.pop("gravity"), dimension=description.pop("dimension", 2))
         for collection, items in description.items():
             for item in items:
                 model.add_described(collection, unnamed(item))

@@ -50,6 +50,12 @@ class _StateAccess:
         return self._model
 
     @property
+    def reaction_components(self) -> list[tuple[str, str]]:
+        """The components of each joint's reaction with their SI units: (Fx, Fy, Mz) in a planar model, (Fx, Fy, Fz,
+        Mx, My, Mz) in a spatial one."""
+        return self._system.reaction_components
+
+    @property
     def catenaries(self) -> list[dict[str, Any]]:
         """What each catenary's shape finding found (``Model.assemble().catenaries``): its droppers' lengths and
         forces, its supports' preloads, its evaluation section and the points it records there."""
@@ -166,7 +172,8 @@ class SimulationResult(_StateAccess, StressAccess):
     section-force table and ``stress_along`` is at ``state_t``;
     ``sensors`` maps column names to arrays, recorded at the times ``sensor_times[column]`` [s] (all outputs, ``t``
     itself, unless the sensor has an ``output_interval`` of its own); ``reactions`` maps joint names to (n_out, 3)
-    arrays (Fx, Fy [N], Mz [N·m] on the joint's first marker's body); ``energies``; ``constraint_violation`` max |Φ|;
+    arrays (Fx, Fy [N], Mz [N·m] on the joint's first marker's body; spatial: (n_out, 6), Fx, Fy, Fz [N], Mx, My,
+    Mz [N·m]); ``energies``; ``constraint_violation`` max |Φ|;
     ``steps`` (``StepHistory``: step size and accepted and rejected steps at each output); ``stats`` (steps,
     ``rejected_steps`` in all, of which ``newton_rejections`` by Newton and ``error_rejections`` by the error test,
     Newton iterations, iteration-matrix evaluations, smallest and largest step [s], ``rejections``: (t [s], h [s],

@@ -3,7 +3,8 @@ variable with its SI unit (``DataFrame.attrs["units"]`` maps column → unit; an
 
 Column names: a sensor column keeps its name (``tip_x``; NaN at the outputs where a sensor with an
 ``output_interval`` of its own was not recorded); the energies are ``energy_<kind>`` [J]; a joint's
-reaction is ``reaction_<joint>_Fx``, ``_Fy`` [N] and ``_Mz`` [N·m]; ``constraint_violation`` is max |Φ| (m for
+reaction is ``reaction_<joint>_Fx``, ``_Fy`` [N] and ``_Mz`` [N·m] (spatial: ``_Fx``, ``_Fy``, ``_Fz``, ``_Mx``,
+``_My``, ``_Mz``); ``constraint_violation`` is max |Φ| (m for
 position rows, 1 for direction rows); ``step_size`` [s], ``accepted_steps`` and ``rejected_steps`` are the step
 history. Units as in the results file (``flexmbd.io.results_format.UNITS``); "–" marks a ratio, "1" a count.
 pandas and xarray are imported when first used.
@@ -25,8 +26,6 @@ if TYPE_CHECKING:
     from flexmbd.post.results import SimulationResult
     from flexmbd.post.stress import SectionForceTable, SectionTable
 
-#: the components of a joint's reaction and their units (the results file's)
-REACTION_UNITS = dict(zip(("Fx", "Fy", "Mz"), UNITS["reactions"].split(", "), strict=True))
 #: the unit of a dimensionless ratio (as a strain sensor's column); "1" is that of a count
 RATIO = "–"
 #: the units of the section quantities
@@ -47,7 +46,7 @@ def result_columns(result: SimulationResult) -> dict[str, tuple[np.ndarray, str]
     for kind, values in vars(result.energies).items():
         columns[f"energy_{kind}"] = (values, "J")
     for joint, values in result.reactions.items():
-        for k, (component, unit) in enumerate(REACTION_UNITS.items()):
+        for k, (component, unit) in enumerate(result.reaction_components):
             columns[f"reaction_{joint}_{component}"] = (values[:, k], unit)
     columns["constraint_violation"] = (result.constraint_violation, UNITS["constraint_violation"])
     for name, values in zip(STEPS, vars(result.steps).values(), strict=True):

@@ -24,15 +24,10 @@ use super::hermite::HermiteShape;
 use super::strain_measure::{
     axial_strain, axial_strain_hessian, inverse_power, AxialStrain, CurvatureMeasure, StressCurvature,
 };
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector};
 use std::ops::AddAssign;
 
-/// Spatial vector (x, y, z), SI units of whatever it holds.
-pub type Vec3 = Vector3<f64>;
-/// Nodal coordinates of one spatial ANCF cable element: [r_A, r′_A, r_B, r′_B].
-pub type Vec12 = SVector<f64, 12>;
-/// Element matrix of a spatial ANCF cable (mass, stiffness, damping).
-pub type Mat12 = SMatrix<f64, 12, 12>;
+pub use crate::math::{Mat12, Vec12, Vec3};
 
 type Vec6 = SVector<f64, 6>;
 type Mat6 = SMatrix<f64, 6, 6>;

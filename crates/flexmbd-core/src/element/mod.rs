@@ -9,3 +9,49 @@ pub mod hermite;
 pub mod strain_measure;
 #[cfg(test)]
 mod test_support;
+
+use ancf_beam_2d::ElementForces;
+use nalgebra::{SMatrix, SVector};
+
+/// What the assembly asks of a beam element with `N` nodal coordinates (8 for the planar beam, 12
+/// for the spatial cable; an element with torsional coordinates would be a third), SI units.
+pub trait BeamElement<const N: usize> {
+    /// Consistent mass matrix M [kg on positions].
+    fn mass_matrix(&self) -> SMatrix<f64, N, N>;
+    /// Strain energy U(e) [J].
+    fn strain_energy(&self, e: &SVector<f64, N>) -> f64;
+    /// Elastic plus damping force at (e, ė), with the tangent and damping matrices on request.
+    fn evaluate(&self, e: &SVector<f64, N>, e_dot: &SVector<f64, N>, tangent: bool, out: &mut ElementForces<N>);
+    /// Whether it has Kelvin–Voigt damping (a damping matrix).
+    fn damped(&self) -> bool;
+}
+
+impl BeamElement<8> for ancf_beam_2d::AncfBeam2d {
+    fn mass_matrix(&self) -> SMatrix<f64, 8, 8> {
+        ancf_beam_2d::AncfBeam2d::mass_matrix(self)
+    }
+    fn strain_energy(&self, e: &SVector<f64, 8>) -> f64 {
+        ancf_beam_2d::AncfBeam2d::strain_energy(self, e)
+    }
+    fn evaluate(&self, e: &SVector<f64, 8>, e_dot: &SVector<f64, 8>, tangent: bool, out: &mut ElementForces<8>) {
+        ancf_beam_2d::AncfBeam2d::evaluate(self, e, e_dot, tangent, out)
+    }
+    fn damped(&self) -> bool {
+        self.properties.damping_beta != 0.0
+    }
+}
+
+impl BeamElement<12> for ancf_cable_3d::AncfCable3d {
+    fn mass_matrix(&self) -> SMatrix<f64, 12, 12> {
+        ancf_cable_3d::AncfCable3d::mass_matrix(self)
+    }
+    fn strain_energy(&self, e: &SVector<f64, 12>) -> f64 {
+        ancf_cable_3d::AncfCable3d::strain_energy(self, e)
+    }
+    fn evaluate(&self, e: &SVector<f64, 12>, e_dot: &SVector<f64, 12>, tangent: bool, out: &mut ElementForces<12>) {
+        ancf_cable_3d::AncfCable3d::evaluate(self, e, e_dot, tangent, out)
+    }
+    fn damped(&self) -> bool {
+        self.properties.damping_beta != 0.0
+    }
+}

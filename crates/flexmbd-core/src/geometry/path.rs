@@ -104,7 +104,7 @@ impl Path {
             .map(|(i, p)| {
                 let at = format!("{parameter}[{i}]");
                 match p {
-                    PathPoint::Point(p) => finite_point(item, &at, p).map(|p| (p, None)),
+                    PathPoint::Point(p) => crate::system::checks::planar_vector(item, &at, p).map(|p| (p, None)),
                     PathPoint::Arc(a) => arc(item, &at, a).map(|c| (c.at(0.0).0, Some(c))),
                     PathPoint::Smooth(s) => smooth(item, &at, s).map(|c| (c.at(0.0).0, Some(c))),
                 }

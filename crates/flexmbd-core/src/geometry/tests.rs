@@ -3,7 +3,7 @@ use crate::model::{Arc, Smooth};
 
 /// The polyline through `points`.
 fn polyline(points: &[[f64; 2]]) -> Vec<PathPoint> {
-    points.iter().map(|&p| PathPoint::Point(p)).collect()
+    points.iter().map(|&p| PathPoint::Point(p.into())).collect()
 }
 
 #[test]
@@ -47,7 +47,9 @@ fn elements_are_shared_by_length_with_ties_to_even() {
     .unwrap();
     assert_eq!((g.segments[0].elements, g.segments[1].elements), (3, 2));
     // 5 equal segments share 5 elements one each; 4 elements are too few
-    let zigzag: Vec<PathPoint> = (0..6).map(|i| PathPoint::Point([i as f64, (i % 2) as f64])).collect();
+    let zigzag: Vec<PathPoint> = (0..6)
+        .map(|i| PathPoint::Point([i as f64, (i % 2) as f64].into()))
+        .collect();
     assert!(BeamGeometry::new("z", &zigzag, &crate::model::Elements::Total(5)).is_ok());
     assert!(BeamGeometry::new("z", &zigzag, &crate::model::Elements::Total(4)).is_err());
 }
@@ -73,14 +75,14 @@ fn bad_polylines_are_refused_with_the_parameter() {
 /// The U of a flat cable: a lower run along +x, a half circle of radius r, an upper run back.
 fn u_loop(run: f64, r: f64) -> Vec<PathPoint> {
     vec![
-        PathPoint::Point([-run, 0.0]),
+        PathPoint::Point([-run, 0.0].into()),
         PathPoint::Arc(Arc {
             centre: [0.0, r],
             radius: r,
             start_angle: -std::f64::consts::FRAC_PI_2,
             end_angle: std::f64::consts::FRAC_PI_2,
         }),
-        PathPoint::Point([-run, 2.0 * r]),
+        PathPoint::Point([-run, 2.0 * r].into()),
     ]
 }
 

@@ -1,6 +1,7 @@
 //! External loads.
 
 use super::marker::MarkerSpec;
+use super::Vector;
 use crate::time_function::TimeFunction;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -18,7 +19,7 @@ pub enum LoadSpec {
         at: MarkerSpec,
         /// Force F₀ [N], scaled by `function`.
         #[schemars(extend("unit" = "N"))]
-        force: [f64; 2],
+        force: Vector,
         /// Whether F₀ is given in the marker's frame and turns with it.
         #[serde(default)]
         follower: bool,
@@ -68,7 +69,7 @@ pub enum LoadSpec {
         beam: String,
         /// Load w₀ per unit reference length [N/m], global frame, scaled by `function`.
         #[schemars(extend("unit" = "N/m"))]
-        load: [f64; 2],
+        load: Vector,
         /// Time scale factor f(t) [1].
         #[serde(default)]
         #[schemars(extend("unit" = "1"))]

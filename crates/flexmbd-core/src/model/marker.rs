@@ -1,5 +1,6 @@
 //! Markers (points with a direction that joints, loads and sensors attach to) and coordinates.
 
+use super::Vector;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -14,7 +15,7 @@ pub enum MarkerSpec {
         /// Position of the point [m].
         #[serde(rename = "ground")]
         #[schemars(extend("unit" = "m"))]
-        position: [f64; 2],
+        position: Vector,
         /// Reference direction [rad].
         #[serde(default)]
         #[schemars(extend("unit" = "rad"))]
@@ -58,7 +59,8 @@ pub enum BodyCoordinate {
     Theta,
 }
 
-/// Which coordinate of a beam node a driver prescribes: x, y, ∂x/∂s, ∂y/∂s.
+/// Which coordinate of a beam node a driver prescribes: x, y, ∂x/∂s, ∂y/∂s, and in a spatial
+/// model z, ∂z/∂s.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum NodeCoordinate {
@@ -70,6 +72,31 @@ pub enum NodeCoordinate {
     SlopeX,
     /// Slope ∂y/∂s (dimensionless).
     SlopeY,
+    /// Position z [m] (spatial models).
+    Z,
+    /// Slope ∂z/∂s (dimensionless; spatial models).
+    SlopeZ,
+}
+
+impl NodeCoordinate {
+    /// Its index among a node's coordinates in a model of `dimension` (x, y, x′, y′ in the plane;
+    /// x, y, z, x′, y′, z′ in space), None for z or ∂z/∂s in the plane.
+    pub fn index(self, dimension: super::Dimension) -> Option<usize> {
+        let spatial = dimension == 3;
+        match self {
+            NodeCoordinate::X => Some(0),
+            NodeCoordinate::Y => Some(1),
+            NodeCoordinate::Z => spatial.then_some(2),
+            NodeCoordinate::SlopeX => Some(if spatial { 3 } else { 2 }),
+            NodeCoordinate::SlopeY => Some(if spatial { 4 } else { 3 }),
+            NodeCoordinate::SlopeZ => spatial.then_some(5),
+        }
+    }
+
+    /// Whether it is a position (m), not a slope.
+    pub fn is_position(self) -> bool {
+        matches!(self, NodeCoordinate::X | NodeCoordinate::Y | NodeCoordinate::Z)
+    }
 }
 
 /// A generalized coordinate of the model.

@@ -19,6 +19,7 @@ mod point_contact;
 mod section;
 mod sensor;
 mod spring;
+mod vector;
 
 pub use beam::{BeamSpec, BeamVelocity, Elements, NamedShape, PointMass, ReferenceShape};
 pub use body::RigidBodySpec;
@@ -33,19 +34,25 @@ pub use point_contact::PointContactSpec;
 pub use section::{Fibre, OuterFibre, SectionSpec};
 pub use sensor::{SensorQuantity, SensorSpec, StressMethod};
 pub use spring::SpringSpec;
+pub use vector::{Dimension, Vector};
 
 use crate::time_function::TimeFunction;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// A complete planar model.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+/// A complete model, planar (the x–y plane) or spatial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ModelSpec {
+    /// Space dimensions: 2 (planar, the x–y plane) or 3 (spatial: points and vectors [x, y, z],
+    /// where [x, y] stands for [x, y, 0]).
+    #[serde(default = "planar")]
+    #[schemars(range(min = 2, max = 3), extend("unit" = "1"))]
+    pub dimension: Dimension,
     /// Gravitational acceleration [m/s²].
     #[serde(default = "default_gravity")]
     #[schemars(extend("unit" = "m/s²"))]
-    pub gravity: [f64; 2],
+    pub gravity: Vector,
     /// Overhead contact lines, each expanded into beams, springs, loads and joints named after it
     /// (its items come first in their collections), its droppers' lengths found by statics.
     #[serde(default)]
@@ -108,8 +115,32 @@ impl ModelSpec {
 }
 
 /// The standard gravity g = 9.81 m/s², downwards (−y).
-pub fn default_gravity() -> [f64; 2] {
-    [0.0, -9.81]
+pub fn default_gravity() -> Vector {
+    Vector::Planar([0.0, -9.81])
+}
+
+fn planar() -> Dimension {
+    2
+}
+
+/// An empty planar model without gravity.
+impl Default for ModelSpec {
+    fn default() -> Self {
+        ModelSpec {
+            dimension: planar(),
+            gravity: Vector::Planar([0.0; 2]),
+            catenaries: Vec::new(),
+            pantographs: Vec::new(),
+            beams: Vec::new(),
+            rigid_bodies: Vec::new(),
+            joints: Vec::new(),
+            loads: Vec::new(),
+            springs: Vec::new(),
+            contacts: Vec::new(),
+            point_contacts: Vec::new(),
+            sensors: Vec::new(),
+        }
+    }
 }
 
 /// The JSON Schema (draft 2020-12) of a model description: every item kind, field, default and

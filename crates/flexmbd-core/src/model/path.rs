@@ -1,6 +1,7 @@
 //! The centre line of a beam as it is drawn: points joined by straight lines, circular arcs and
 //! smooth curves through points.
 
+use super::Vector;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -12,11 +13,11 @@ use serde::{Deserialize, Serialize};
 #[serde(
     untagged,
     deny_unknown_fields,
-    expecting = "it must be a point [x, y], an arc {centre, radius, start_angle, end_angle} or a smooth curve {smooth = [[x, y], …]}"
+    expecting = "it must be a point [x, y] ([x, y, z] in a spatial model), an arc {centre, radius, start_angle, end_angle} or a smooth curve {smooth = [[x, y], …]}"
 )]
 pub enum PathPoint {
-    /// A point [x, y] [m] of the centre line.
-    Point(#[schemars(extend("unit" = "m"))] [f64; 2]),
+    /// A point [x, y] [m] of the centre line ([x, y, z] in a spatial model).
+    Point(#[schemars(extend("unit" = "m"))] Vector),
     /// A circular arc.
     Arc(Arc),
     /// A smooth curve through points.

@@ -2,6 +2,7 @@
 
 use super::marker::MarkerSpec;
 use super::section::Fibre;
+use super::Dimension;
 use crate::element::ancf_beam_2d::StressCurvature;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -146,9 +147,27 @@ impl SensorQuantity {
         }
     }
 
-    /// The columns this sensor produces: suffix of the sensor name ("" for the sensor name
-    /// itself) and SI unit.
-    pub fn columns(&self) -> &'static [(&'static str, &'static str)] {
+    /// The columns this sensor produces in a model of `dimension` (2 or 3): suffix of the sensor
+    /// name ("" for the sensor name itself) and SI unit.
+    pub fn columns(&self, dimension: Dimension) -> &'static [(&'static str, &'static str)] {
+        if dimension == 3 {
+            match self {
+                SensorQuantity::Position { .. } => return &[("x", "m"), ("y", "m"), ("z", "m")],
+                SensorQuantity::Velocity { .. } => return &[("vx", "m/s"), ("vy", "m/s"), ("vz", "m/s")],
+                SensorQuantity::Acceleration { .. } => return &[("ax", "m/s²"), ("ay", "m/s²"), ("az", "m/s²")],
+                SensorQuantity::Reaction { .. } => {
+                    return &[
+                        ("fx", "N"),
+                        ("fy", "N"),
+                        ("fz", "N"),
+                        ("mx", "N·m"),
+                        ("my", "N·m"),
+                        ("mz", "N·m"),
+                    ]
+                }
+                _ => {}
+            }
+        }
         match self {
             SensorQuantity::Position { .. } => &[("x", "m"), ("y", "m")],
             SensorQuantity::ChordDeflection { .. } => &[("", "m")],

@@ -1,8 +1,8 @@
 use super::*;
 use serde_json::Value;
 
-/// Every number of a model description outside the time functions (whose unit is the unit of
-/// the field that holds them) says its unit: the field, or an array of numbers under it.
+/// Every number of a model description outside the time functions and vectors (whose unit is
+/// the unit of the field that holds them) says its unit: the field, or an array of numbers under it.
 #[test]
 fn every_number_of_the_schema_has_a_unit() {
     fn numbers_without_unit(schema: &Value, path: &str, unit: bool, out: &mut Vec<String>) {
@@ -29,7 +29,9 @@ fn every_number_of_the_schema_has_a_unit() {
         }
     }
     let mut schema = model_schema();
-    schema["$defs"].as_object_mut().unwrap().remove("TimeFunction");
+    for held in ["TimeFunction", "Vector"] {
+        schema["$defs"].as_object_mut().unwrap().remove(held);
+    }
     let mut missing = Vec::new();
     numbers_without_unit(&schema, "", false, &mut missing);
     assert!(missing.is_empty(), "numbers without a unit: {missing:#?}");

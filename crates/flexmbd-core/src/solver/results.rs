@@ -85,7 +85,8 @@ pub struct Results {
     pub sensors: Vec<f64>,
     /// Whether each sensor was recorded, one per sensor per row.
     pub sensor_recorded: Vec<bool>,
-    /// Reaction (F_x, F_y, M_z) of each joint on its first marker's body, 3 per joint per row.
+    /// Reaction of each joint on its first marker's body, [`crate::system::System::reaction_width`] per joint per row:
+    /// (F_x, F_y, M_z) in a planar model, (F_x, F_y, F_z, M_x, M_y, M_z) in a spatial one.
     pub reactions: Vec<f64>,
     /// Energies at each output.
     pub energies: Vec<Energies>,

@@ -4,52 +4,57 @@
 //! matrix [c_M M + c_C C + c_K K, Φ_qᵀ; Φ_q, 0] and the constraint rows' values, Jacobian
 //! products, time derivatives and reactions.
 
-use super::constraint::{Constraint, ConstraintJacobian, ConstraintKind};
+use super::constraint::{Constraint, ConstraintJacobian, ConstraintKind, MAX_ROWS};
 use super::System;
-use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
+use crate::element::ancf_beam_2d::ElementForces;
+use crate::element::ancf_cable_3d::AncfCable3d;
+use crate::element::BeamElement;
 use crate::linalg::{BandLayout, SparsityPattern};
-use crate::math::{Mat8, Vec8};
-use nalgebra::Matrix4;
+use crate::math::Mat8;
+use nalgebra::{Matrix4, SMatrix, SVector};
 
-/// The element's eight values out of a system vector x.
+/// The element's N values out of a system vector x.
 #[inline]
-fn gather(x: &[f64], dofs: &[usize; 8]) -> Vec8 {
-    Vec8::from_fn(|i, _| x[dofs[i]])
+fn gather<const N: usize>(x: &[f64], dofs: &[usize; N]) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| x[dofs[i]])
 }
 
 /// y[dofs] += f.
 #[inline]
-fn scatter(f: &Vec8, dofs: &[usize; 8], y: &mut [f64]) {
-    for i in 0..8 {
+fn scatter<const N: usize>(f: &SVector<f64, N>, dofs: &[usize; N], y: &mut [f64]) {
+    for i in 0..N {
         y[dofs[i]] += f[i];
     }
 }
 
-/// An element's mass matrix M₄ ⊗ I₂: x and y do not couple and share one 4×4 block over
-/// (r_A, r′_A, r_B, r′_B), as in the consistent mass and in a lumped mass's m SᵀS. Its product
-/// takes half the dense 8×8 one's operations, each entry summed over the block's columns in the
-/// dense product's order (the skipped terms are zeros).
+/// An element's mass matrix M₄ ⊗ I_D over its N = 4D coordinates (D = 2 in the plane, 3 in
+/// space): the directions do not couple and share one 4×4 block over (r_A, r′_A, r_B, r′_B), as in
+/// the consistent mass and in a lumped mass's m SᵀS. Its product takes 1/D of the dense one's
+/// operations, each entry summed over the block's columns in the dense product's order (the
+/// skipped terms are zeros).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct ElementMass(Matrix4<f64>);
 
 impl ElementMass {
     /// The block of `m`, a matrix of this form.
-    fn new(m: &Mat8) -> Self {
-        let block = Matrix4::from_fn(|i, j| m[(2 * i, 2 * j)]);
-        debug_assert!((0..64).all(|k| {
-            let (r, c) = (k / 8, k % 8);
-            m[(r, c)] == if r % 2 == c % 2 { block[(r / 2, c / 2)] } else { 0.0 }
+    fn new<const N: usize>(m: &SMatrix<f64, N, N>) -> Self {
+        let d = N / 4;
+        let block = Matrix4::from_fn(|i, j| m[(d * i, d * j)]);
+        debug_assert!((0..N * N).all(|k| {
+            let (r, c) = (k / N, k % N);
+            m[(r, c)] == if r % d == c % d { block[(r / d, c / d)] } else { 0.0 }
         }));
         ElementMass(block)
     }
 
     /// M x.
-    pub(super) fn mul(&self, x: &Vec8) -> Vec8 {
-        Vec8::from_fn(|r, _| {
-            let (i, k) = (r / 2, r % 2);
+    pub(super) fn mul<const N: usize>(&self, x: &SVector<f64, N>) -> SVector<f64, N> {
+        let d = N / 4;
+        SVector::from_fn(|r, _| {
+            let (i, k) = (r / d, r % d);
             let mut y = self.0[(i, 0)] * x[k];
             for j in 1..4 {
-                y += self.0[(i, j)] * x[2 * j + k];
+                y += self.0[(i, j)] * x[d * j + k];
             }
             y
         })
@@ -129,6 +134,11 @@ impl System {
                 entries.extend(block_entries(dofs));
             }
         }
+        for beam in &p.spatial_beams {
+            for dofs in &beam.element_dofs {
+                entries.extend(block_entries(dofs));
+            }
+        }
         for body in &p.rigid_bodies {
             let dofs: Vec<usize> = (body.first_dof..body.first_dof + 3).collect();
             entries.extend(block_entries(&dofs));
@@ -204,6 +214,26 @@ impl System {
             .iter()
             .map(|masses| masses.iter().map(ElementMass::new).collect())
             .collect();
+        let spatial_element_map: Vec<Vec<[usize; 144]>> = p
+            .spatial_beams
+            .iter()
+            .map(|b| {
+                b.element_dofs
+                    .iter()
+                    .map(|d| block_map(&pattern, d).try_into().expect("12×12 block"))
+                    .collect()
+            })
+            .collect();
+        let mut spatial_element_mass = Vec::with_capacity(p.spatial_beams.len());
+        for (beam, maps) in p.spatial_beams.iter().zip(&spatial_element_map) {
+            let masses: Vec<_> = beam.elements.iter().map(AncfCable3d::mass_matrix).collect();
+            for (m, map) in masses.iter().zip(maps) {
+                for (k, &idx) in map.iter().enumerate() {
+                    mass_values[idx] += m[(k / 12, k % 12)];
+                }
+            }
+            spatial_element_mass.push(masses.iter().map(ElementMass::new).collect());
+        }
         for body in &p.rigid_bodies {
             let d = body.first_dof;
             mass_values[pattern.index(d, d)] += body.mass;
@@ -221,7 +251,7 @@ impl System {
         let mut gravity_force = vec![0.0; ndof];
         for beam in &p.beams {
             for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
-                let q = el.distributed_load(p.gravity * el.properties.mass_per_length);
+                let q = el.distributed_load(p.gravity.xy() * el.properties.mass_per_length);
                 for i in 0..8 {
                     gravity_force[dofs[i]] += q[i];
                 }
@@ -229,10 +259,16 @@ impl System {
         }
         for beam in &p.beams {
             for m in &beam.point_masses {
-                let q = m.generalized(p.gravity * m.mass);
+                let q = m.generalized(p.gravity.xy() * m.mass);
                 for (&d, f) in beam.element_dofs[m.element].iter().zip(q.iter()) {
                     gravity_force[d] += f;
                 }
+            }
+        }
+        for beam in &p.spatial_beams {
+            for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+                let q = AncfCable3d::uniform_load(el.length, p.gravity * el.properties.mass_per_length);
+                scatter(&q, dofs, &mut gravity_force);
             }
         }
         for body in &p.rigid_bodies {
@@ -242,7 +278,9 @@ impl System {
         System {
             ndof,
             ncon,
+            dimension: p.dimension,
             beams: p.beams,
+            spatial_beams: p.spatial_beams,
             rigid_bodies: p.rigid_bodies,
             constraints: p.constraints,
             loads: p.loads,
@@ -260,6 +298,8 @@ impl System {
             band_layout,
             mass_values,
             element_map,
+            spatial_element_mass,
+            spatial_element_map,
             constraint_maps,
             load_map,
             spring_map,
@@ -269,6 +309,11 @@ impl System {
     /// y += M x.
     pub fn mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
         for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
+            for (dofs, m) in beam.element_dofs.iter().zip(mass) {
+                scatter(&m.mul(&gather(x, dofs)), dofs, y);
+            }
+        }
+        for (beam, mass) in self.spatial_beams.iter().zip(&self.spatial_element_mass) {
             for (dofs, m) in beam.element_dofs.iter().zip(mass) {
                 scatter(&m.mul(&gather(x, dofs)), dofs, y);
             }
@@ -316,6 +361,9 @@ impl System {
         for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
             beam_forces(beam, mass, q, v, acc, rq);
         }
+        for (beam, mass) in self.spatial_beams.iter().zip(&self.spatial_element_mass) {
+            element_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq);
+        }
         if let Some(a) = acc {
             self.rigid_mass_mul_add(a, rq);
         }
@@ -333,7 +381,7 @@ impl System {
         }
         let touching = self.add_contact_forces(q, v, -1.0, rq);
         self.add_point_contact_forces(q, v, t, rq);
-        let mut phi = [0.0; 3];
+        let mut phi = [0.0; MAX_ROWS];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
             let m = c.kind.rows();
@@ -397,6 +445,9 @@ impl System {
             for (beam, maps) in self.beams.iter().zip(&self.element_map) {
                 beam_tangents(beam, maps, q, v, c, values);
             }
+            for (beam, maps) in self.spatial_beams.iter().zip(&self.spatial_element_map) {
+                element_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values);
+            }
             for (s, map) in self.springs.iter().zip(&self.spring_map) {
                 let sf = s.tangents(q, v);
                 let n = s.dofs.len();
@@ -419,7 +470,7 @@ impl System {
             }
             self.add_point_contact_tangents(q, v, t, c, values);
         }
-        let mut phi = [0.0; 3];
+        let mut phi = [0.0; MAX_ROWS];
         let mut jac = ConstraintJacobian::zeros();
         for (con, maps) in self.constraints.iter().zip(&self.constraint_maps) {
             let m = con.kind.rows();
@@ -475,17 +526,40 @@ impl System {
 /// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of `beam` to `rq`,
 /// by the batched kernel where the beam has its data, else element by element, in one thread.
 fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
-    if let Some(a) = acc {
-        for (dofs, m) in beam.element_dofs.iter().zip(mass) {
-            scatter(&m.mul(&gather(a, dofs)), dofs, rq);
+    match beam.elements.lanes() {
+        Some(lanes) => {
+            if let Some(a) = acc {
+                add_inertia_forces(&beam.element_dofs, mass, a, rq);
+            }
+            lanes.add_forces(&beam.element_dofs, q, v, rq);
         }
+        None => element_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq),
     }
-    if let Some(lanes) = beam.elements.lanes() {
-        lanes.add_forces(&beam.element_dofs, q, v, rq);
-        return;
+}
+
+/// rq += M_e q̈_e of every element.
+fn add_inertia_forces<const N: usize>(dofs: &[[usize; N]], mass: &[ElementMass], a: &[f64], rq: &mut [f64]) {
+    for (dofs, m) in dofs.iter().zip(mass) {
+        scatter(&m.mul(&gather(a, dofs)), dofs, rq);
     }
-    let mut ef = ElementForces::default();
-    for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
+}
+
+/// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element to `rq`, element by
+/// element.
+fn element_forces<E: BeamElement<N>, const N: usize>(
+    elements: &[E],
+    dofs: &[[usize; N]],
+    mass: &[ElementMass],
+    q: &[f64],
+    v: &[f64],
+    acc: Option<&[f64]>,
+    rq: &mut [f64],
+) {
+    if let Some(a) = acc {
+        add_inertia_forces(dofs, mass, a, rq);
+    }
+    let mut ef = ElementForces::<N>::default();
+    for (el, dofs) in elements.iter().zip(dofs) {
         el.evaluate(&gather(q, dofs), &gather(v, dofs), false, &mut ef);
         scatter(&ef.force, dofs, rq);
     }
@@ -502,31 +576,33 @@ fn beam_tangents(
     c: MatrixCoefficients,
     values: &mut [f64],
 ) {
-    if let Some(lanes) = beam.elements.lanes() {
-        lanes.add_tangents(&beam.element_dofs, maps, q, c.stiffness, c.damping, values);
-        return;
-    }
-    let mut ef = ElementForces::default();
-    for ((el, dofs), map) in beam.elements.iter().zip(&beam.element_dofs).zip(maps) {
-        el.evaluate(&gather(q, dofs), &gather(v, dofs), true, &mut ef);
-        add_element_tangent(el, &ef, map, c, values);
+    match beam.elements.lanes() {
+        Some(lanes) => lanes.add_tangents(&beam.element_dofs, maps, q, c.stiffness, c.damping, values),
+        None => element_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values),
     }
 }
 
-/// values += c_K K_e (+ c_D C_e for a damped element) at the element's value indices `map`.
-fn add_element_tangent(
-    el: &AncfBeam2d,
-    ef: &ElementForces,
-    map: &[usize; 64],
+/// Adds c_K K_e (+ c_D C_e for a damped element) of every element to the iteration matrix
+/// `values` at the value indices `maps` (its N × N block, row-major), element by element.
+fn element_tangents<E: BeamElement<N>, const N: usize, const NN: usize>(
+    elements: &[E],
+    dofs: &[[usize; N]],
+    maps: &[[usize; NN]],
+    q: &[f64],
+    v: &[f64],
     c: MatrixCoefficients,
     values: &mut [f64],
 ) {
-    let damped = el.properties.damping_beta != 0.0;
-    for (k, &idx) in map.iter().enumerate() {
-        let (r, col) = (k / 8, k % 8);
-        values[idx] += c.stiffness * ef.stiffness[(r, col)];
-        if damped {
-            values[idx] += c.damping * ef.damping[(r, col)];
+    let mut ef = ElementForces::<N>::default();
+    for ((el, dofs), map) in elements.iter().zip(dofs).zip(maps) {
+        el.evaluate(&gather(q, dofs), &gather(v, dofs), true, &mut ef);
+        let damped = el.damped();
+        for (k, &idx) in map.iter().enumerate() {
+            let (r, col) = (k / N, k % N);
+            values[idx] += c.stiffness * ef.stiffness[(r, col)];
+            if damped {
+                values[idx] += c.damping * ef.damping[(r, col)];
+            }
         }
     }
 }

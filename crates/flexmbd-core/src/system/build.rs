@@ -6,11 +6,12 @@
 mod forces;
 mod joints;
 mod sensors;
+mod spatial;
 #[cfg(test)]
 mod tests;
 
 use super::beam::{BeamElements, LumpedMass};
-use super::checks::{finite, names, non_negative, positive};
+use super::checks::{finite, names, non_negative, planar_vector, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
 use super::force::{Load, Spring};
@@ -27,7 +28,9 @@ use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
 pub(super) struct SystemParts {
+    pub dimension: crate::model::Dimension,
     pub beams: Vec<Beam>,
+    pub spatial_beams: Vec<super::SpatialBeam>,
     pub rigid_bodies: Vec<RigidBody>,
     pub constraints: Vec<Constraint>,
     pub loads: Vec<Load>,
@@ -35,7 +38,7 @@ pub(super) struct SystemParts {
     pub contacts: Vec<Contact>,
     pub point_contacts: Vec<PointContact>,
     pub sensors: Vec<Sensor>,
-    pub gravity: Vec2,
+    pub gravity: crate::math::Vec3,
     pub q0: Vec<f64>,
     pub v0: Vec<f64>,
 }
@@ -59,30 +62,7 @@ impl PartsBuilder<'_> {
     fn add_beam(&mut self, b: &crate::model::BeamSpec) -> Result<()> {
         let item = b.name.as_str();
         let geometry = BeamGeometry::new(item, &b.points, &b.elements)?;
-        let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
-        let rho = positive(item, "density", b.density)?;
-        let section = checked_section(item, &b.section)?;
-        let (a, i2) = (section.area, section.second_moment);
-        let beta = non_negative(item, "damping_beta", b.damping_beta)?;
-        for (field, n) in [
-            ("integration.axial_points", b.integration.axial_points),
-            ("integration.bending_points", b.integration.bending_points),
-        ] {
-            if !(1..=5).contains(&n) {
-                return Err(Error::model(
-                    item,
-                    field,
-                    format!("{n} is not allowed; use 1 to 5 Gauss points"),
-                ));
-            }
-        }
-        let props = BeamProperties {
-            axial_stiffness: e * a,
-            bending_stiffness: e * i2,
-            mass_per_length: rho * a,
-            damping_beta: beta,
-            prestrain: prestrain(b, geometry.length())?,
-        };
+        let (e, section, props) = beam_properties(b, geometry.length())?;
         let first_dof = self.q0.len();
         let nodes = geometry.start_nodes();
         self.q0.extend(start_coordinates(b, &nodes)?.iter().flatten());
@@ -195,10 +175,7 @@ impl PartsBuilder<'_> {
     fn resolve_marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
         match m {
             MarkerSpec::Ground { position, angle } => Ok(Marker::Ground {
-                position: Vec2::new(
-                    finite(item, &format!("{parameter}.position[0]"), position[0])?,
-                    finite(item, &format!("{parameter}.position[1]"), position[1])?,
-                ),
+                position: planar_vector(item, &format!("{parameter}.position"), position)?,
                 angle: finite(item, &format!("{parameter}.angle"), *angle)?,
             }),
             MarkerSpec::Body { body, local, angle } => {
@@ -252,23 +229,19 @@ impl PartsBuilder<'_> {
 /// the beams' corners and the joints in order of their rows, loads, springs and sensors. With
 /// `check_only` the beams' elements are left out (every check holds without them).
 pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemParts> {
-    let gravity = Vec2::new(
-        finite("model", "gravity[0]", spec.gravity[0])?,
-        finite("model", "gravity[1]", spec.gravity[1])?,
-    );
-    names("beams", spec.beams.iter().map(|b| b.name.as_str()))?;
-    names("rigid bodies", spec.rigid_bodies.iter().map(|b| b.name.as_str()))?;
-    names("joints", spec.joints.iter().map(|j| j.name()))?;
-    names("loads", spec.loads.iter().map(|l| l.name()))?;
-    names("springs", spec.springs.iter().map(|s| s.name()))?;
-    names(
-        "contacts",
-        spec.contacts
-            .iter()
-            .map(|c| c.name.as_str())
-            .chain(spec.point_contacts.iter().map(|c| c.name.as_str())),
-    )?;
-    names("sensors", spec.sensors.iter().map(|s| s.name.as_str()))?;
+    match spec.dimension {
+        2 => {}
+        3 => return spatial::build_parts(spec, check_only),
+        d => {
+            return Err(Error::model(
+                "model",
+                "dimension",
+                format!("{d} is not allowed; use 2 (planar) or 3 (spatial)"),
+            ))
+        }
+    }
+    let gravity = planar_vector("model", "gravity", &spec.gravity)?.push(0.0);
+    item_names(spec)?;
     let mut b = PartsBuilder {
         spec,
         beams: Vec::new(),
@@ -331,7 +304,9 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         .collect::<Result<Vec<_>>>()?;
     sensors::distinct_columns(&sensors)?;
     Ok(SystemParts {
+        dimension: 2,
         beams: b.beams,
+        spatial_beams: Vec::new(),
         rigid_bodies: b.rigid_bodies,
         constraints,
         loads,
@@ -343,6 +318,53 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         q0: b.q0,
         v0: b.v0,
     })
+}
+
+/// Checks that the names of each kind of item are distinct and allowed.
+fn item_names(spec: &ModelSpec) -> Result<()> {
+    names("beams", spec.beams.iter().map(|b| b.name.as_str()))?;
+    names("rigid bodies", spec.rigid_bodies.iter().map(|b| b.name.as_str()))?;
+    names("joints", spec.joints.iter().map(|j| j.name()))?;
+    names("loads", spec.loads.iter().map(|l| l.name()))?;
+    names("springs", spec.springs.iter().map(|s| s.name()))?;
+    names(
+        "contacts",
+        spec.contacts
+            .iter()
+            .map(|c| c.name.as_str())
+            .chain(spec.point_contacts.iter().map(|c| c.name.as_str())),
+    )?;
+    names("sensors", spec.sensors.iter().map(|s| s.name.as_str()))
+}
+
+/// Young's modulus E [Pa], the section and the element properties of beam `b` whose mesh is
+/// `length` [m] long, each value checked.
+fn beam_properties(b: &BeamSpec, length: f64) -> Result<(f64, SectionSpec, BeamProperties)> {
+    let item = b.name.as_str();
+    let e = positive(item, "youngs_modulus", b.youngs_modulus)?;
+    let rho = positive(item, "density", b.density)?;
+    let section = checked_section(item, &b.section)?;
+    let beta = non_negative(item, "damping_beta", b.damping_beta)?;
+    for (field, n) in [
+        ("integration.axial_points", b.integration.axial_points),
+        ("integration.bending_points", b.integration.bending_points),
+    ] {
+        if !(1..=5).contains(&n) {
+            return Err(Error::model(
+                item,
+                field,
+                format!("{n} is not allowed; use 1 to 5 Gauss points"),
+            ));
+        }
+    }
+    let props = BeamProperties {
+        axial_stiffness: e * section.area,
+        bending_stiffness: e * section.second_moment,
+        mass_per_length: rho * section.area,
+        damping_beta: beta,
+        prestrain: prestrain(b, length)?,
+    };
+    Ok((e, section, props))
 }
 
 /// `section` if its area and second moment are positive and its fibres lie on either side of the

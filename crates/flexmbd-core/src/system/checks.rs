@@ -2,6 +2,8 @@
 //! parameter, the value found and what is allowed.
 
 use crate::error::{Error, Result};
+use crate::math::{Vec2, Vec3};
+use crate::model::Vector;
 use std::collections::HashSet;
 
 /// `v` if it is finite.
@@ -71,4 +73,32 @@ pub(super) fn names<'a>(kind: &str, names: impl Iterator<Item = &'a str>) -> Res
         }
     }
     Ok(())
+}
+
+/// The planar vector `v` (finite components), refused with three components.
+pub(crate) fn planar_vector(item: &str, parameter: &str, v: &Vector) -> Result<Vec2> {
+    let Some([x, y]) = v.planar() else {
+        return Err(Error::model(
+            item,
+            parameter,
+            format!(
+                "{:?} has three components; a planar model (dimension = 2) takes [x, y]",
+                v.components()
+            ),
+        ));
+    };
+    Ok(Vec2::new(
+        finite(item, &format!("{parameter}[0]"), x)?,
+        finite(item, &format!("{parameter}[1]"), y)?,
+    ))
+}
+
+/// The spatial vector `v` (finite components; [x, y] is [x, y, 0]).
+pub(crate) fn spatial_vector(item: &str, parameter: &str, v: &Vector) -> Result<Vec3> {
+    let [x, y, z] = v.spatial();
+    Ok(Vec3::new(
+        finite(item, &format!("{parameter}[0]"), x)?,
+        finite(item, &format!("{parameter}[1]"), y)?,
+        finite(item, &format!("{parameter}[2]"), z)?,
+    ))
 }

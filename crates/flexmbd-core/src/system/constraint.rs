@@ -1,6 +1,7 @@
 //! Constraint rows Φ(q, t) = 0 built from joint declarations, with the Jacobian Φ_q, the
 //! Hessian term ∂(Φ_qᵀλ)/∂q needed by Newton's method, and the reaction on the first marker.
 
+use super::held_point::HeldPoint;
 use super::marker::{Marker, MarkerJacobian, MarkerKinematics};
 use super::sliding::SlidingJoint;
 use crate::math::{cross, perp, rotate, Vec2};
@@ -43,8 +44,10 @@ impl std::ops::Deref for LocalDofs {
         &self.ids[..self.len]
     }
 }
-/// Jacobian rows of one constraint (at most 3) over its local coordinates.
-pub type ConstraintJacobian = SMatrix<f64, 3, MAX_LOCAL>;
+/// Most rows of one constraint (a spatial clamp's five, a spatial weld's six).
+pub const MAX_ROWS: usize = 6;
+/// Jacobian rows of one constraint over its local coordinates.
+pub type ConstraintJacobian = SMatrix<f64, MAX_ROWS, MAX_LOCAL>;
 /// Σ λ_i ∇²Φ_i over the local coordinates.
 pub type ConstraintHessian = SMatrix<f64, MAX_LOCAL, MAX_LOCAL>;
 type Jac16 = SMatrix<f64, 2, MAX_LOCAL>;
@@ -87,6 +90,8 @@ pub enum ConstraintKind {
     },
     /// p_m − r(s) = 0 with s a coordinate of its own (and s − f(t) = 0 if prescribed).
     Sliding(SlidingJoint),
+    /// A spatial beam's point held by the ground (see [`HeldPoint`]).
+    Held(HeldPoint),
     /// q_i − f(t) = 0.
     Prescribed {
         /// Index i of the prescribed coordinate.
@@ -191,6 +196,7 @@ impl ConstraintKind {
             ConstraintKind::Fixed { .. } => 3,
             ConstraintKind::Prismatic { .. } => 2,
             ConstraintKind::Sliding(j) => j.rows(),
+            ConstraintKind::Held(h) => h.rows(),
             ConstraintKind::Prescribed { .. } => 1,
         }
     }
@@ -204,6 +210,7 @@ impl ConstraintKind {
         let (a, b, fixed) = match self {
             ConstraintKind::Revolute { a, b } => (a, b, false),
             ConstraintKind::Fixed { a, b, .. } => (a, b, true),
+            ConstraintKind::Held(_) => return Some(Vec::new()),
             _ => return None,
         };
         let na = a.dofs().len();
@@ -290,6 +297,7 @@ impl ConstraintKind {
                 jac.set_row(1, &row.transpose());
             }
             ConstraintKind::Sliding(j) => j.evaluate(q, t, phi, jac),
+            ConstraintKind::Held(h) => h.evaluate(q, phi, jac),
             ConstraintKind::Prescribed { dof, function } => {
                 phi[0] = q[*dof] - function.value(t);
                 jac[(0, 0)] = 1.0;
@@ -337,7 +345,7 @@ impl ConstraintKind {
                 h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[1]);
             }
             ConstraintKind::Sliding(j) => h = j.hessian(q, lambda),
-            ConstraintKind::Prescribed { .. } => {}
+            ConstraintKind::Held(_) | ConstraintKind::Prescribed { .. } => {}
         }
         h
     }
@@ -357,9 +365,19 @@ impl ConstraintKind {
         Some((row, -d1, -d2))
     }
 
-    /// Reaction of the joint on marker a's body in the global frame: (F_x, F_y, M_z) with the
-    /// moment about marker a's point; for a driver, the generalized force it applies (N or N·m).
-    pub fn reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 3] {
+    /// Reaction of the joint on marker a's body in the global frame: in a planar model
+    /// (F_x, F_y, M_z) with the moment about marker a's point, in a spatial one
+    /// (F_x, F_y, F_z, M_x, M_y, M_z); for a driver, the generalized force it applies (N or N·m)
+    /// first. Components past the model's ([`super::System::reaction_width`]) are zero.
+    pub fn reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 6] {
+        let planar = |[x, y, z]: [f64; 3]| [x, y, z, 0.0, 0.0, 0.0];
+        match self {
+            ConstraintKind::Held(h) => h.reaction(q, lambda),
+            _ => planar(self.planar_reaction(q, lambda)),
+        }
+    }
+
+    fn planar_reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 3] {
         match self {
             ConstraintKind::Revolute { .. } | ConstraintKind::Sliding(_) => [-lambda[0], -lambda[1], 0.0],
             ConstraintKind::Fixed { a, b, relative_angle } => {
@@ -386,6 +404,7 @@ impl ConstraintKind {
                 ]
             }
             ConstraintKind::Prescribed { .. } => [-lambda[0], 0.0, 0.0],
+            ConstraintKind::Held(_) => unreachable!("a held point's reaction is spatial"),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The constraint rows of the assembled system as vectors: their values Φ(q, t), the products
 //! Φ_q x, the time derivatives Φ_t, Φ_tt, the convective term (Φ_q q̇)_q q̇ of Φ̈, and the reactions.
 
-use super::constraint::ConstraintJacobian;
+use super::constraint::{ConstraintJacobian, MAX_ROWS};
 use super::System;
 
 impl System {
@@ -23,7 +23,7 @@ impl System {
             let m = c.kind.rows();
             let dofs = c.local_dofs(q);
             for i in 0..m {
-                let mut unit = [0.0; 3];
+                let mut unit = [0.0; MAX_ROWS];
                 unit[i] = 1.0;
                 let h = c.kind.hessian(q, &unit[..m]);
                 let mut s = 0.0;
@@ -39,7 +39,7 @@ impl System {
 
     /// Φ_q x for every constraint row.
     pub fn constraint_jacobian_mul(&self, q: &[f64], t: f64, x: &[f64], out: &mut [f64]) {
-        let mut phi = [0.0; 3];
+        let mut phi = [0.0; MAX_ROWS];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
             c.kind.evaluate(q, t, &mut phi, &mut jac);
@@ -56,7 +56,7 @@ impl System {
 
     /// Φ(q, t) for every constraint row.
     pub fn constraint_values(&self, q: &[f64], t: f64, out: &mut [f64]) {
-        let mut phi = [0.0; 3];
+        let mut phi = [0.0; MAX_ROWS];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
             let m = c.kind.rows();
@@ -65,10 +65,11 @@ impl System {
         }
     }
 
-    /// Reaction (F_x, F_y, M_z) of every constraint on its first marker's body.
+    /// Reaction of every constraint on its first marker's body: (F_x, F_y, M_z) in a planar model,
+    /// (F_x, F_y, F_z, M_x, M_y, M_z) in a spatial one.
     pub fn reactions(&self, q: &[f64], lambda: &[f64], out: &mut Vec<f64>) {
         for c in &self.constraints {
-            out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()]));
+            out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()])[..self.reaction_width()]);
         }
     }
 }

@@ -8,7 +8,8 @@ use super::contact::Contact;
 use super::force::SpringKind;
 use super::System;
 use crate::element::ancf_beam_2d::ElementForces;
-use crate::math::Vec8;
+use crate::element::BeamElement;
+use nalgebra::SVector;
 
 /// Energies at one instant [J]; work and dissipation accumulated since t = 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,8 +49,12 @@ impl System {
         let strain = self
             .beams
             .iter()
-            .flat_map(|b| b.elements.iter().zip(&b.element_dofs))
-            .map(|(el, dofs)| el.strain_energy(&Vec8::from_fn(|i, _| q[dofs[i]])))
+            .map(|b| strain_energy(&b.elements, &b.element_dofs, q))
+            .chain(
+                self.spatial_beams
+                    .iter()
+                    .map(|b| strain_energy(&b.elements, &b.element_dofs, q)),
+            )
             .sum();
         let gravity = -self.gravity_force.iter().zip(q).map(|(g, x)| g * x).sum::<f64>();
         let spring = self.springs.iter().map(|s| s.force(q, v).potential).sum::<f64>() + self.contact_energy(q, v).0;
@@ -69,10 +74,7 @@ impl System {
             || self.springs.iter().any(|s| match &s.kind {
                 SpringKind::Translational { damping, .. } | SpringKind::Rotational { damping, .. } => *damping != 0.0,
             })
-            || self
-                .beams
-                .iter()
-                .any(|b| b.elements.iter().any(|e| e.properties.damping_beta != 0.0))
+            || self.has_beam_damping()
             || self
                 .constraints
                 .iter()
@@ -124,28 +126,48 @@ impl System {
 
     /// Whether a beam has Kelvin–Voigt damping.
     fn has_beam_damping(&self) -> bool {
-        self.beams
-            .iter()
-            .any(|b| b.elements.iter().any(|e| e.properties.damping_beta != 0.0))
+        self.beams.iter().any(|b| b.elements.iter().any(BeamElement::damped))
+            || (self.spatial_beams.iter()).any(|b| b.elements.iter().any(BeamElement::damped))
     }
 
     /// The beams' Kelvin–Voigt damping forces f_d(q, q̇) = f(q, q̇) − f(q, 0) into `out` (ndof).
     fn beam_damping_forces(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
         out.fill(0.0);
-        let (mut with, mut without) = (ElementForces::default(), ElementForces::default());
         for beam in &self.beams {
-            for (el, dofs) in beam.elements.iter().zip(&beam.element_dofs) {
-                if el.properties.damping_beta == 0.0 {
-                    continue;
-                }
-                let e = Vec8::from_fn(|i, _| q[dofs[i]]);
-                let ed = Vec8::from_fn(|i, _| v[dofs[i]]);
-                el.evaluate(&e, &ed, false, &mut with);
-                el.evaluate(&e, &Vec8::zeros(), false, &mut without);
-                for (i, &d) in dofs.iter().enumerate() {
-                    out[d] += with.force[i] - without.force[i];
-                }
-            }
+            add_damping_forces(&beam.elements, &beam.element_dofs, q, v, out);
+        }
+        for beam in &self.spatial_beams {
+            add_damping_forces(&beam.elements, &beam.element_dofs, q, v, out);
+        }
+    }
+}
+
+/// Σ U_e(q) over the elements with the coordinates `dofs`.
+fn strain_energy<E: BeamElement<N>, const N: usize>(elements: &[E], dofs: &[[usize; N]], q: &[f64]) -> f64 {
+    (elements.iter().zip(dofs))
+        .map(|(el, dofs)| el.strain_energy(&SVector::from_fn(|i, _| q[dofs[i]])))
+        .sum()
+}
+
+/// Adds the damping forces f(q, q̇) − f(q, 0) of the damped elements to `out`.
+fn add_damping_forces<E: BeamElement<N>, const N: usize>(
+    elements: &[E],
+    dofs: &[[usize; N]],
+    q: &[f64],
+    v: &[f64],
+    out: &mut [f64],
+) {
+    let (mut with, mut without) = (ElementForces::<N>::default(), ElementForces::<N>::default());
+    for (el, dofs) in elements.iter().zip(dofs) {
+        if !el.damped() {
+            continue;
+        }
+        let e = SVector::from_fn(|i, _| q[dofs[i]]);
+        let ed = SVector::from_fn(|i, _| v[dofs[i]]);
+        el.evaluate(&e, &ed, false, &mut with);
+        el.evaluate(&e, &SVector::zeros(), false, &mut without);
+        for (i, &d) in dofs.iter().enumerate() {
+            out[d] += with.force[i] - without.force[i];
         }
     }
 }

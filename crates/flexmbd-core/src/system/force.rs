@@ -29,14 +29,14 @@ pub enum LoadKind {
     },
     /// Q = S(ξ(t))ᵀ f(t) F₀ on the element holding the moving point s(t).
     Moving(MovingForce),
-    /// A constant generalized force pattern scaled by f(t) (distributed beam loads).
+    /// A constant generalized force pattern scaled by f(t) (distributed beam loads; in a spatial
+    /// model also point forces, fixed in space).
     Pattern {
         /// Generalized force at f = 1 as (coordinate index, value) pairs (N on positions, N·m on slopes).
         entries: Vec<(usize, f64)>,
-        /// Index of the beam the load is spread along.
-        beam: usize,
-        /// Load per unit reference length at f = 1, global frame [N/m].
-        load: Vec2,
+        /// The planar beam the load is spread along (its index) and its load per unit reference
+        /// length at f = 1, global frame [N/m]; None in a spatial model.
+        spread: Option<(usize, Vec2)>,
         /// Time scale factor f(t).
         function: TimeFunction,
     },

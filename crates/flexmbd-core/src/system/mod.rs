@@ -14,18 +14,20 @@ pub mod contact;
 mod contacts;
 mod energy;
 pub mod force;
+pub mod held_point;
 pub mod marker;
 pub mod point_contact;
 mod redundancy;
 pub mod section_forces;
 mod sensor;
 pub mod sliding;
+pub mod spatial_beam;
 pub mod spatial_body;
 pub mod stress;
 
 use crate::linalg::{BandLayout, SparsityPattern};
-use crate::math::Vec2;
-use crate::model::ModelSpec;
+use crate::math::Vec3;
+use crate::model::{Dimension, ModelSpec};
 pub use assembly::MatrixCoefficients;
 pub use beam::{Beam, BeamElements};
 use constraint::{Constraint, ConstraintKind};
@@ -33,6 +35,7 @@ use contact::Contact;
 pub use energy::{Energies, WorkMeter};
 use force::{Load, Spring};
 pub use sensor::{Follow, MovingPoint, Sensor, SensorKind};
+pub use spatial_beam::SpatialBeam;
 
 /// A rigid body of the assembled system with coordinates [x, y, θ] at `first_dof`.
 #[derive(Clone, Debug)]
@@ -47,15 +50,19 @@ pub struct RigidBody {
     pub inertia: f64,
 }
 
-/// The assembled planar multibody system.
+/// The assembled multibody system, planar or spatial.
 #[derive(Clone, Debug)]
 pub struct System {
+    /// Space dimensions: 2 (planar) or 3 (spatial).
+    pub dimension: Dimension,
     /// Number of generalized coordinates.
     pub ndof: usize,
     /// Number of constraint rows (and Lagrange multipliers).
     pub ncon: usize,
-    /// Beams.
+    /// Beams of a planar model.
     pub beams: Vec<Beam>,
+    /// Beams of a spatial model.
+    pub spatial_beams: Vec<SpatialBeam>,
     /// Rigid bodies.
     pub rigid_bodies: Vec<RigidBody>,
     /// Joints and drivers, each with its constraint rows.
@@ -70,8 +77,8 @@ pub struct System {
     pub point_contacts: Vec<point_contact::PointContact>,
     /// Sensors, in the order of their columns.
     pub sensors: Vec<Sensor>,
-    /// Gravitational acceleration g [m/s²].
-    pub gravity: Vec2,
+    /// Gravitational acceleration g [m/s²] (z = 0 in a planar model).
+    pub gravity: Vec3,
     /// Initial coordinates q₀.
     pub q0: Vec<f64>,
     /// Initial velocities q̇₀.
@@ -87,6 +94,8 @@ pub struct System {
     pub band_layout: Option<BandLayout>,
     mass_values: Vec<f64>,
     element_map: Vec<Vec<[usize; 64]>>,
+    spatial_element_mass: Vec<Vec<assembly::ElementMass>>,
+    spatial_element_map: Vec<Vec<[usize; 144]>>,
     constraint_maps: Vec<Option<assembly::ConstraintMaps>>,
     load_map: Vec<Vec<usize>>,
     spring_map: Vec<Vec<usize>>,
@@ -137,6 +146,28 @@ impl System {
         stage
     }
 
+    /// The components of each joint's reaction with their SI units: (F_x, F_y, M_z) in a planar
+    /// model, (F_x, F_y, F_z, M_x, M_y, M_z) in a spatial one (see [`ConstraintKind::reaction`]).
+    pub fn reaction_components(&self) -> &'static [(&'static str, &'static str)] {
+        if self.dimension == 3 {
+            &[
+                ("Fx", "N"),
+                ("Fy", "N"),
+                ("Fz", "N"),
+                ("Mx", "N·m"),
+                ("My", "N·m"),
+                ("Mz", "N·m"),
+            ]
+        } else {
+            &[("Fx", "N"), ("Fy", "N"), ("Mz", "N·m")]
+        }
+    }
+
+    /// Number of components of each joint's reaction ([`Self::reaction_components`]).
+    pub fn reaction_width(&self) -> usize {
+        self.reaction_components().len()
+    }
+
     /// Dimension of the Newton system (coordinates + multipliers).
     pub fn dim(&self) -> usize {
         self.ndof + self.ncon
@@ -149,6 +180,13 @@ impl System {
             if local < 4 * b.geometry.nodes() {
                 let which = ["x", "y", "x′", "y′"][local % 4];
                 return format!("beam '{}', node {}, {which}", b.name, local / 4);
+            }
+        }
+        for b in &self.spatial_beams {
+            let local = dof.wrapping_sub(b.first_dof);
+            if local < 6 * b.geometry.nodes() {
+                let which = ["x", "y", "z", "x′", "y′", "z′"][local % 6];
+                return format!("beam '{}', node {}, {which}", b.name, local / 6);
             }
         }
         for r in &self.rigid_bodies {

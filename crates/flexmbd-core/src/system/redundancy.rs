@@ -2,7 +2,7 @@
 //! QR factorization with column pivoting of Φ_qᵀ, Φ_qᵀ P = Q [R₁₁ R₁₂; 0 ≈0]: the pivoted columns
 //! past the numerical rank are the dependent rows, and R₁₁⁻¹R₁₂ gives the rows each combines.
 
-use super::constraint::ConstraintJacobian;
+use super::constraint::{ConstraintJacobian, MAX_ROWS};
 use super::System;
 use crate::error::Error;
 use nalgebra::DMatrix;
@@ -28,7 +28,7 @@ impl System {
             }
         }
         let mut transposed = DMatrix::<f64>::zeros(held, m);
-        let (mut phi, mut jac) = ([0.0; 3], ConstraintJacobian::zeros());
+        let (mut phi, mut jac) = ([0.0; MAX_ROWS], ConstraintJacobian::zeros());
         let mut owner = vec![0; m];
         for (k, c) in self.constraints.iter().enumerate() {
             c.kind.evaluate(q, t, &mut phi, &mut jac);

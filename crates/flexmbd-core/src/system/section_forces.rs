@@ -21,7 +21,7 @@ use super::System;
 use crate::element::ancf_beam_2d::ElementForces;
 use crate::element::hermite::HermiteShape;
 use crate::math::{cross, gauss_legendre_unit, perp, Vec2, Vec8};
-use crate::system::constraint::{ConstraintJacobian, ConstraintKind};
+use crate::system::constraint::{ConstraintJacobian, ConstraintKind, MAX_ROWS};
 use crate::system::force::{LoadKind, SpringKind};
 
 /// The state the section forces are evaluated for (SI units); `lambda` are the multipliers.
@@ -154,7 +154,7 @@ impl System {
             out.extend(interior(a, dofs, |i| -f[i], 0));
             out.extend(interior(b, dofs, |i| -f[i], a.dofs().len()));
         }
-        let mut phi = [0.0; 3];
+        let mut phi = [0.0; MAX_ROWS];
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
             let (a, b) = match &c.kind {
@@ -173,7 +173,7 @@ impl System {
                     }
                     continue;
                 }
-                ConstraintKind::Prescribed { .. } => continue,
+                ConstraintKind::Prescribed { .. } | ConstraintKind::Held(_) => continue,
             };
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
                 continue;
@@ -209,8 +209,7 @@ impl System {
         let mut sum = Vec2::zeros();
         for load in &self.loads {
             if let LoadKind::Pattern {
-                beam: on,
-                load: w,
+                spread: Some((on, w)),
                 function,
                 ..
             } = &load.kind
@@ -232,7 +231,7 @@ impl System {
         let mut forces = ElementForces::default();
         el.evaluate(&q, &v, false, &mut forces);
         let rho_a = el.properties.mass_per_length;
-        let f = self.gravity * rho_a + self.distributed_load(beam, s.t);
+        let f = self.gravity.xy() * rho_a + self.distributed_load(beam, s.t);
         let mut nodal = self.element_mass[beam][element].mul(&a) + forces.force - el.distributed_load(f);
         let mut inside = self.interior_forces(beam, element, s);
         // a point mass belongs to the part of the element beyond it: its weight and inertia act
@@ -241,7 +240,7 @@ impl System {
             nodal -= m.mass_matrix() * a;
             inside.push(InteriorForce {
                 xi: m.xi,
-                force: m.generalized((self.gravity - m.acceleration(&a)) * m.mass),
+                force: m.generalized((self.gravity.xy() - m.acceleration(&a)) * m.mass),
             });
         }
         for m in &inside {

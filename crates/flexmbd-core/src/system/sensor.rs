@@ -4,6 +4,7 @@
 use super::constraint::ConstraintKind;
 use super::marker::Marker;
 use super::section_forces::State;
+use super::spatial_beam::SpatialMarker;
 use super::stress::{BalanceCache, BeamSection};
 use super::System;
 
@@ -12,6 +13,12 @@ use super::System;
 pub enum SensorKind {
     /// Position of a marker point [m].
     Position(Marker),
+    /// Position (x, y, z) [m] of a point of a spatial model.
+    SpatialPosition(SpatialMarker),
+    /// Velocity [m/s] of a point of a spatial model.
+    SpatialVelocity(SpatialMarker),
+    /// Acceleration [m/s²] of a point of a spatial model.
+    SpatialAcceleration(SpatialMarker),
     /// Position of a marker point [m] in the frame of a second marker.
     RelativePosition(Marker, Marker),
     /// Distance [m] of a beam point from the chord through the beam's first and last points
@@ -117,6 +124,9 @@ impl System {
                     let p = m.kinematics(q).position;
                     out.extend_from_slice(&[p.x, p.y]);
                 }
+                SensorKind::SpatialPosition(m) => out.extend_from_slice(m.position(q).as_slice()),
+                SensorKind::SpatialVelocity(m) => out.extend_from_slice(m.rate(v).as_slice()),
+                SensorKind::SpatialAcceleration(m) => out.extend_from_slice(m.rate(a).as_slice()),
                 SensorKind::RelativePosition(m, frame) => {
                     let (k, f) = (m.kinematics(q), frame.kinematics(q));
                     let (d, axis) = (k.position - f.position, f.direction.normalize());
@@ -170,7 +180,9 @@ impl System {
                 }
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];
-                    out.extend_from_slice(&c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()]));
+                    out.extend_from_slice(
+                        &c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()])[..self.reaction_width()],
+                    );
                 }
                 SensorKind::Contact { contact } => {
                     let r = &contacts.get_or_insert_with(|| self.contact_resultants(q, v))[*contact];

@@ -201,11 +201,12 @@ pub struct FrictionForce {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::system::constraint::MAX_ROWS;
 
     fn joint(position: Option<TimeFunction>) -> SlidingJoint {
         let geometry = BeamGeometry::new(
             "b",
-            &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]].map(crate::model::PathPoint::Point),
+            &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]].map(|p| crate::model::PathPoint::Point(p.into())),
             &crate::model::Elements::Total(4),
         )
         .unwrap();
@@ -257,7 +258,7 @@ mod tests {
             let v: Vec<f64> = (0..q.len()).map(|i| 0.2 * (i as f64).cos()).collect();
             let dofs = j.local_dofs(&q);
             let m = j.rows();
-            let (mut phi, mut jac) = ([0.0; 3], ConstraintJacobian::zeros());
+            let (mut phi, mut jac) = ([0.0; MAX_ROWS], ConstraintJacobian::zeros());
             j.evaluate(&q, 0.0, &mut phi, &mut jac);
             let hess = j.hessian(&q, &lambda[..m]);
             let friction = j.friction_force(&q, &v, &lambda);
@@ -266,7 +267,7 @@ mod tests {
                 let (mut qp, mut qm) = (q.clone(), q.clone());
                 qp[dof] += h;
                 qm[dof] -= h;
-                let (mut fp, mut fm) = ([0.0; 3], [0.0; 3]);
+                let (mut fp, mut fm) = ([0.0; MAX_ROWS], [0.0; MAX_ROWS]);
                 let (mut jp, mut jm) = (ConstraintJacobian::zeros(), ConstraintJacobian::zeros());
                 j.evaluate(&qp, 0.0, &mut fp, &mut jp);
                 j.evaluate(&qm, 0.0, &mut fm, &mut jm);

@@ -1,5 +1,6 @@
 use super::*;
 use crate::element::ancf_beam_2d::{BeamIntegration, StressCurvature};
+use crate::math::Vec2;
 use crate::model::*;
 use crate::solver::{solve_static, StaticOptions};
 use section_forces::Motion;
@@ -19,10 +20,13 @@ fn rectangle(area: f64, second_moment: f64) -> SectionSpec {
 /// Straight beam along +x from the origin, clamped at x = 0.
 pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment: f64, density: f64) -> ModelSpec {
     ModelSpec {
-        gravity: [0.0, 0.0],
+        gravity: [0.0, 0.0].into(),
         beams: vec![BeamSpec {
             name: "beam".into(),
-            points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([length, 0.0])],
+            points: vec![
+                PathPoint::Point([0.0, 0.0].into()),
+                PathPoint::Point([length, 0.0].into()),
+            ],
             elements: n.into(),
             material: None,
             youngs_modulus: e,
@@ -46,7 +50,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
                 arc_length: 0.0,
             },
             b: MarkerSpec::Ground {
-                position: [0.0, 0.0],
+                position: [0.0, 0.0].into(),
                 angle: 0.0,
             },
         }],
@@ -60,7 +64,7 @@ fn tip_loaded(n: usize, length: f64, e: f64, area: f64, second_moment: f64, forc
     spec.loads.push(LoadSpec::Force {
         name: "P".into(),
         at: tip(length),
-        force,
+        force: force.into(),
         follower: false,
         function: Default::default(),
     });
@@ -137,7 +141,7 @@ fn a_graded_mesh_of_unequal_elements_is_exact_for_a_tip_loaded_cantilever() {
     let force = 1e-4 * e * inertia / (length * length);
     let mut spec = tip_loaded(4, length, e, area, inertia, [0.0, -force]);
     spec.beams[0].points = [0.0, 0.05 * length, length]
-        .map(|x| PathPoint::Point([x, 0.0]))
+        .map(|x| PathPoint::Point([x, 0.0].into()))
         .to_vec();
     spec.beams[0].elements = Elements::PerSegment(vec![3, 1]);
     let (system, sol) = solve(&spec, 1);
@@ -162,7 +166,9 @@ fn graded_wire(
     );
     let mut spec = cantilever(4, length, 2.1e11, area, inertia, 7850.0);
     let beam = &mut spec.beams[0];
-    beam.points = [0.0, 0.1 * length, length].map(|x| PathPoint::Point([x, 0.0])).to_vec();
+    beam.points = [0.0, 0.1 * length, length]
+        .map(|x| PathPoint::Point([x, 0.0].into()))
+        .to_vec();
     beam.elements = Elements::PerSegment(vec![3, 10]);
     beam.damping_beta = 1e-3;
     beam.prestrain = 1e-4;
@@ -354,7 +360,7 @@ fn drooping_cantilever_is_in_tension_on_top() {
         std::f64::consts::PI * d.powi(4) / 64.0,
     );
     let mut spec = cantilever(8, length, e, area, inertia, 7850.0);
-    spec.gravity = [0.0, -9.81];
+    spec.gravity = [0.0, -9.81].into();
     let system = System::new(&spec).unwrap();
     let sol = solve_static(&system, &StaticOptions::default()).unwrap();
     for method in [StressMethod::Curvature, StressMethod::Equilibrium] {
@@ -399,7 +405,7 @@ fn static_stress(
 /// under gravity; its chain of nodes and the joints beside them form a band with no border.
 fn flexible_pendulum() -> ModelSpec {
     let mut spec = cantilever(32, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
-    spec.gravity = [0.0, -9.81];
+    spec.gravity = [0.0, -9.81].into();
     let JointSpec::Weld { a, b, .. } = spec.joints[0].clone() else {
         unreachable!("the cantilever's clamp")
     };
@@ -524,4 +530,5 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
 
 mod beam_contact;
 mod curved_beams;
+mod spatial;
 mod static_contact;

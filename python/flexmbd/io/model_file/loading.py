@@ -115,7 +115,7 @@ class LoadedModel:
         """The ``Model`` this file describes; the core's checks of each item raise ``ModelFileError`` at the field
         concerned."""
         tables = self.tables
-        model = Model(gravity=tables.gravity)
+        model = Model(gravity=tables.gravity, dimension=tables.dimension)
         sections = {}
         for name, table in tables.section.items():
             try:

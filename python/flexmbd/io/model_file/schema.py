@@ -87,8 +87,12 @@ def _file_form(node: Any) -> Any:
         return [_file_form(n) for n in node]
     if not isinstance(node, dict):
         return node
+    unit = node.get("unit")
+    if node.get("$ref") == "#/$defs/Vector" and isinstance(unit, str):  # a vector takes its field's unit
+        vector = core_schema()["$defs"]["Vector"]["anyOf"]
+        node = {**{k: v for k, v in node.items() if k != "$ref"}, "anyOf": [{**v, "unit": unit} for v in vector]}
     node = {k: _file_form(v) for k, v in node.items()}
-    unit, kind = node.get("unit"), node.get("type")
+    kind = node.get("type")
     if (
         isinstance(unit, str)
         and unit in BY_UNIT

@@ -196,8 +196,15 @@ class ModelFile(Table):
     title: str = ""
     description: str = ""
     assumptions: list[str] = Field(default_factory=list)
-    gravity: tuple[Acceleration, Acceleration] | None = Field(
-        default=None, description="Gravitational acceleration [m/s²]; left out: the core's standard gravity"
+    dimension: Literal[2, 3] = Field(
+        default=2, description="Space dimensions: 2 (planar, the x–y plane) or 3 (spatial: points [x, y, z])"
+    )
+    gravity: list[Acceleration] | None = Field(
+        default=None,
+        min_length=2,
+        max_length=3,
+        description="Gravitational acceleration [m/s²], [x, y] or (spatial) [x, y, z]; left out: the core's standard"
+        " gravity",
     )
     material: dict[ItemName, MaterialTable] = Field(default_factory=dict)
     section: dict[ItemName, SectionTable] = Field(default_factory=dict)

@@ -6,7 +6,7 @@ use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
 use crate::math::Vec2;
 use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, PointContactSpec, SpringSpec};
-use crate::system::checks::{finite, non_negative, positive};
+use crate::system::checks::{finite, non_negative, planar_vector, positive};
 use crate::system::contact::{Contact, Obstacle};
 use crate::system::force::{Load, LoadKind, MovingForce, PointForce, Spring, SpringKind};
 use crate::system::marker::Marker;
@@ -37,7 +37,7 @@ impl PartsBuilder<'_> {
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
                 let m = moving(self.resolve_marker(item, "at", marker)?)?;
-                let f = Vec2::new(finite(item, "force[0]", force[0])?, finite(item, "force[1]", force[1])?);
+                let f = planar_vector(item, "force", force)?;
                 let dofs = m.dofs().to_vec();
                 (
                     LoadKind::Force(PointForce {
@@ -97,7 +97,7 @@ impl PartsBuilder<'_> {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
                 let bi = self.beam_index(item, "beam", beam)?;
                 let b = &self.beams[bi];
-                let w = Vec2::new(finite(item, "load[0]", load[0])?, finite(item, "load[1]", load[1])?);
+                let w = planar_vector(item, "load", load)?;
                 let mut entries = Vec::new();
                 for (el, dofs) in b.element_dofs.iter().enumerate() {
                     let q = AncfBeam2d::uniform_load(b.geometry.element_length(el), w);
@@ -106,8 +106,7 @@ impl PartsBuilder<'_> {
                 (
                     LoadKind::Pattern {
                         entries,
-                        beam: bi,
-                        load: w,
+                        spread: Some((bi, w)),
                         function: function.clone(),
                     },
                     Vec::new(),

@@ -6,7 +6,7 @@ use super::PartsBuilder;
 use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::math::cross;
-use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec, NodeCoordinate};
+use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec};
 use crate::system::checks::{finite, non_negative, positive};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::marker::Marker;
@@ -74,11 +74,8 @@ impl PartsBuilder<'_> {
             CoordinateSpec::Body {
                 coordinate: BodyCoordinate::X | BodyCoordinate::Y,
                 ..
-            } | CoordinateSpec::BeamNode {
-                coordinate: NodeCoordinate::X | NodeCoordinate::Y,
-                ..
             }
-        );
+        ) || matches!(c, CoordinateSpec::BeamNode { coordinate, .. } if coordinate.is_position());
         let (tolerance, unit) = if positional {
             (self.position_tolerance, "m")
         } else {
@@ -130,14 +127,14 @@ impl PartsBuilder<'_> {
                         ),
                     ));
                 }
-                Ok(b.first_dof
-                    + 4 * nodes[*node]
-                    + match coordinate {
-                        NodeCoordinate::X => 0,
-                        NodeCoordinate::Y => 1,
-                        NodeCoordinate::SlopeX => 2,
-                        NodeCoordinate::SlopeY => 3,
-                    })
+                let k = coordinate.index(2).ok_or_else(|| {
+                    Error::model(
+                        item,
+                        "coordinate.coordinate",
+                        "z and slope_z are coordinates of a spatial model (dimension = 3); a planar node has x, y, slope_x, slope_y",
+                    )
+                })?;
+                Ok(b.first_dof + 4 * nodes[*node] + k)
             }
         }
     }
@@ -306,6 +303,7 @@ impl PartsBuilder<'_> {
             | ConstraintKind::Fixed { a, b, .. }
             | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
             ConstraintKind::Prescribed { dof, .. } => vec![*dof],
+            ConstraintKind::Held(h) => h.point.dofs().to_vec(),
             ConstraintKind::Sliding(sj) => {
                 let b = &self.beams[sj.beam];
                 let beam_dofs = b.first_dof..b.first_dof + 4 * b.geometry.nodes();

@@ -221,28 +221,33 @@ impl PartsBuilder<'_> {
                     })?,
             },
         };
-        let columns = s.quantity.columns();
-        Ok(Sensor {
-            name: s.name.clone(),
-            columns: columns
-                .iter()
-                .map(|(c, _)| {
-                    if c.is_empty() {
-                        s.name.clone()
-                    } else {
-                        format!("{}_{c}", s.name)
-                    }
-                })
-                .collect(),
-            units: columns.iter().map(|&(_, u)| u).collect(),
-            quantity: s.quantity.kind(),
-            kind,
-            output_interval: s
-                .output_interval
-                .map(|dt| positive(item, "output_interval", dt))
-                .transpose()?,
-        })
+        sensor(s, kind, 2)
     }
+}
+
+/// The sensor `s` of a model of `dimension` that evaluates `kind`, with its columns.
+pub(super) fn sensor(s: &SensorSpec, kind: SensorKind, dimension: crate::model::Dimension) -> Result<Sensor> {
+    let columns = s.quantity.columns(dimension);
+    Ok(Sensor {
+        name: s.name.clone(),
+        columns: columns
+            .iter()
+            .map(|(c, _)| {
+                if c.is_empty() {
+                    s.name.clone()
+                } else {
+                    format!("{}_{c}", s.name)
+                }
+            })
+            .collect(),
+        units: columns.iter().map(|&(_, u)| u).collect(),
+        quantity: s.quantity.kind(),
+        kind,
+        output_interval: s
+            .output_interval
+            .map(|dt| positive(&s.name, "output_interval", dt))
+            .transpose()?,
+    })
 }
 
 /// No two sensors give a column of the same name (sensor `tip` gives `tip_x`, so no other sensor

@@ -80,7 +80,7 @@ fn local_dofs(kind: &ConstraintKind) -> Vec<usize> {
         | ConstraintKind::Fixed { a, b, .. }
         | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
         ConstraintKind::Prescribed { dof, .. } => vec![*dof],
-        ConstraintKind::Sliding(_) => unreachable!("sliding joints are tested in their module"),
+        ConstraintKind::Sliding(_) | ConstraintKind::Held(_) => unreachable!("tested in their modules"),
     }
 }
 

@@ -9,7 +9,7 @@ use crate::system::{MatrixCoefficients, System};
 fn head_under_wire() -> ModelSpec {
     let beam = BeamSpec {
         name: "wire".into(),
-        points: vec![PathPoint::Point([0.0, 0.0]), PathPoint::Point([2.0, 0.0])],
+        points: vec![PathPoint::Point([0.0, 0.0].into()), PathPoint::Point([2.0, 0.0].into())],
         elements: Elements::Total(4),
         material: None,
         youngs_modulus: 1.2e11,
@@ -39,7 +39,7 @@ fn head_under_wire() -> ModelSpec {
         },
     };
     ModelSpec {
-        gravity: [0.0, -9.81],
+        gravity: [0.0, -9.81].into(),
         beams: vec![beam],
         rigid_bodies: vec![RigidBodySpec {
             name: "head".into(),

@@ -75,7 +75,7 @@ fn a_large_tip_load_gives_the_load_times_its_deformed_lever_arm() {
         let load = LoadSpec::Force {
             name: "P".into(),
             at: tip(),
-            force: [p.x, p.y],
+            force: [p.x, p.y].into(),
             follower: false,
             function: Default::default(),
         };
@@ -145,7 +145,7 @@ fn a_small_uniform_load_gives_the_parabola_with_two_elements() {
     let load = LoadSpec::Distributed {
         name: "w".into(),
         beam: "beam".into(),
-        load: [0.0, -w],
+        load: [0.0, -w].into(),
         function: Default::default(),
     };
     let Solved {
@@ -174,7 +174,7 @@ fn the_moment_at_the_clamp_is_the_clamps_reaction() {
     let load = LoadSpec::Force {
         name: "P".into(),
         at: tip(),
-        force: [0.0, -3.0 * E * inertia / (LENGTH * LENGTH)],
+        force: [0.0, -3.0 * E * inertia / (LENGTH * LENGTH)].into(),
         follower: false,
         function: Default::default(),
     };

@@ -21,7 +21,7 @@ fn strip(name: &str, points: &[[f64; 2]], elements: Elements) -> BeamSpec {
         .beams
         .remove(0);
     beam.name = name.into();
-    beam.points = points.iter().map(|&p| PathPoint::Point(p)).collect();
+    beam.points = points.iter().map(|&p| PathPoint::Point(p.into())).collect();
     beam.elements = elements;
     beam.section.fibre_top = HALF_DEPTH;
     beam.section.fibre_bottom = -HALF_DEPTH;
@@ -36,7 +36,7 @@ fn clamp(name: &str, beam: &str, s: f64, at: [f64; 2]) -> JointSpec {
             arc_length: s,
         },
         b: MarkerSpec::Ground {
-            position: at,
+            position: at.into(),
             angle: 0.0,
         },
     }
@@ -64,7 +64,7 @@ fn tip_load(beam: &str, s: f64) -> LoadSpec {
             beam: beam.into(),
             arc_length: s,
         },
-        force: [0.0, -LOAD],
+        force: [0.0, -LOAD].into(),
         follower: false,
         function: TimeFunction::Constant { value: 1.0 },
     }

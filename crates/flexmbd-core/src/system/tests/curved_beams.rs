@@ -15,7 +15,10 @@ fn clamp(name: &str, s: f64, at: [f64; 2], angle: f64) -> JointSpec {
             beam: "beam".into(),
             arc_length: s,
         },
-        b: MarkerSpec::Ground { position: at, angle },
+        b: MarkerSpec::Ground {
+            position: at.into(),
+            angle,
+        },
     }
 }
 
@@ -88,7 +91,7 @@ fn a_smooth_arc_cantilever_deflects_as_the_arc_not_as_its_polygon() {
                 beam: "beam".into(),
                 arc_length: tip,
             },
-            force: [force.x, force.y],
+            force: [force.x, force.y].into(),
             follower: false,
             function: Default::default(),
         });
@@ -112,7 +115,7 @@ fn a_smooth_arc_cantilever_deflects_as_the_arc_not_as_its_polygon() {
     )));
     let chords: Vec<PathPoint> = (0..=n)
         .map(|k| FRAC_PI_2 * k as f64 / n as f64)
-        .map(|phi| PathPoint::Point([r * phi.cos(), r * phi.sin()]))
+        .map(|phi| PathPoint::Point([r * phi.cos(), r * phi.sin()].into()))
         .collect();
     let polygon = displacement(tip_load(curved(chords, n, area, inertia, Default::default(), clamped)));
     let (e_smooth, e_polygon) = (
@@ -194,9 +197,9 @@ fn a_straight_strip_bent_into_a_u_between_parallel_clamps_is_the_flattened_loop_
     // installed as a half circle of diameter D between two straight runs of the same length
     let run = (length - PI * d / 2.0) / 2.0;
     let points = vec![
-        PathPoint::Point([0.0, 0.0]),
+        PathPoint::Point([0.0, 0.0].into()),
         arc([run, d / 2.0], d / 2.0, -FRAC_PI_2, FRAC_PI_2),
-        PathPoint::Point([0.0, d]),
+        PathPoint::Point([0.0, d].into()),
     ];
     let spec = curved(
         points,
@@ -241,9 +244,9 @@ fn a_straight_strip_installed_as_a_u_with_free_runs_is_formed_into_an_elastica()
     let elements = 250;
     let spec = curved(
         vec![
-            PathPoint::Point([lower, 0.0]),
+            PathPoint::Point([lower, 0.0].into()),
             arc([turn, d / 2.0], d / 2.0, -FRAC_PI_2, FRAC_PI_2),
-            PathPoint::Point([upper, d]),
+            PathPoint::Point([upper, d].into()),
         ],
         elements,
         area,

@@ -16,10 +16,13 @@ fn rope(n: usize) -> ModelSpec {
     let d = 2.0 * HALF_DEPTH;
     let (area, inertia) = (PI * d * d / 4.0, PI * d.powi(4) / 64.0);
     let mut spec = cantilever(n, 2.0, 1e7, area, inertia, 1000.0);
-    spec.gravity = [0.0, -9.81];
+    spec.gravity = [0.0, -9.81].into();
     spec.beams[0].section.fibre_top = HALF_DEPTH;
     spec.beams[0].section.fibre_bottom = -HALF_DEPTH;
-    spec.beams[0].points = vec![PathPoint::Point([-1.0, 0.0]), PathPoint::Point([1.0, 0.0])];
+    spec.beams[0].points = vec![
+        PathPoint::Point([-1.0, 0.0].into()),
+        PathPoint::Point([1.0, 0.0].into()),
+    ];
     spec.joints = [("left", 0.0, -1.0), ("right", 2.0, 1.0)]
         .into_iter()
         .map(|(name, s, x)| JointSpec::Weld {
@@ -29,7 +32,7 @@ fn rope(n: usize) -> ModelSpec {
                 arc_length: s,
             },
             b: MarkerSpec::Ground {
-                position: [x, 0.0],
+                position: [x, 0.0].into(),
                 angle: 0.0,
             },
         })
@@ -39,7 +42,7 @@ fn rope(n: usize) -> ModelSpec {
         beam: "beam".into(),
         obstacle: ObstacleSpec::Circle {
             at: MarkerSpec::Ground {
-                position: [0.0, -RADIUS - HALF_DEPTH],
+                position: [0.0, -RADIUS - HALF_DEPTH].into(),
                 angle: 0.0,
             },
             radius: RADIUS,
@@ -114,7 +117,7 @@ fn a_body_welded_twice_is_named_as_redundant() {
                 angle: 0.0,
             },
             b: MarkerSpec::Ground {
-                position: [0.0, 1.0],
+                position: [0.0, 1.0].into(),
                 angle: 0.0,
             },
         });

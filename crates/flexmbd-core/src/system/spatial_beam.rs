@@ -1,0 +1,211 @@
+//! A spatial beam of the assembled system ([`AncfCable3d`] elements) and the points of it that
+//! joints, loads and sensors attach to.
+
+use crate::element::ancf_cable_3d::AncfCable3d;
+use crate::element::hermite::HermiteShape;
+use crate::error::{Error, Result};
+use crate::geometry::BeamGeometry;
+use crate::math::{Vec12, Vec3};
+use crate::model::{BeamSpec, PathPoint, SectionSpec};
+use crate::system::checks::spatial_vector;
+
+/// A spatial beam. Node j has the coordinates first_dof + 6j … first_dof + 6j + 5: x, y, z [m],
+/// ∂x/∂s, ∂y/∂s, ∂z/∂s [1].
+#[derive(Clone, Debug)]
+pub struct SpatialBeam {
+    /// Name of the beam.
+    pub name: String,
+    /// The map from arc length to element (of the beam's straight line laid along x).
+    pub geometry: BeamGeometry,
+    /// Elements in order along the beam.
+    pub elements: Vec<AncfCable3d>,
+    /// The twelve coordinates of each element: its first node's, then its second's.
+    pub element_dofs: Vec<[usize; 12]>,
+    /// Index of the first coordinate of node 0.
+    pub first_dof: usize,
+    /// Young's modulus E [Pa].
+    pub youngs_modulus: f64,
+    /// The cross-section (area A [m²], second moment I [m⁴], outer fibres [m]).
+    pub section: SectionSpec,
+}
+
+/// The straight line a spatial beam starts along: from `start` along the unit `direction`, with
+/// the map from arc length to element of the same line laid along x.
+#[derive(Clone, Debug)]
+pub struct BeamLine {
+    /// First point p₀ [m].
+    pub start: Vec3,
+    /// Unit direction d.
+    pub direction: Vec3,
+    /// Length, mesh and the map from arc length to (element, ξ).
+    pub geometry: BeamGeometry,
+}
+
+impl BeamLine {
+    /// The line through the points of beam `b` (in order, each on the line from the first to the
+    /// last within 1e-9 of its length), meshed as `b.elements` says.
+    pub fn new(b: &BeamSpec) -> Result<Self> {
+        let item = b.name.as_str();
+        let mut points = Vec::with_capacity(b.points.len());
+        for (i, p) in b.points.iter().enumerate() {
+            let PathPoint::Point(v) = p else {
+                return Err(Error::model(
+                    item,
+                    format!("points[{i}]"),
+                    "a spatial beam runs along a straight line through points [x, y, z]; arcs and smooth curves are planar",
+                ));
+            };
+            points.push(spatial_vector(item, &format!("points[{i}]"), v)?);
+        }
+        let (Some(first), Some(last)) = (points.first(), points.last()) else {
+            return Err(Error::model(item, "points", "a beam needs at least two points"));
+        };
+        let length = (last - first).norm();
+        if points.len() < 2 || length == 0.0 {
+            return Err(Error::model(
+                item,
+                "points",
+                "a beam needs two distinct points, its first and its last",
+            ));
+        }
+        let d = (last - first) / length;
+        let mut along = 0.0;
+        for (i, p) in points.iter().enumerate() {
+            let s = (p - first).dot(&d);
+            if (p - first - d * s).norm() > 1e-9 * length || s < along - 1e-9 * length {
+                return Err(Error::model(
+                    item,
+                    format!("points[{i}]"),
+                    "a spatial beam runs straight from its first point to its last, through its other points in order",
+                ));
+            }
+            along = s;
+        }
+        // the arc-length map of the same straight line laid along x
+        let line = [
+            PathPoint::Point([0.0, 0.0].into()),
+            PathPoint::Point([length, 0.0].into()),
+        ];
+        Ok(BeamLine {
+            start: *first,
+            direction: d,
+            geometry: BeamGeometry::new(item, &line, &b.elements)?,
+        })
+    }
+
+    /// Start position p₀ + s d [m] of the point at arc length s [m].
+    pub fn position(&self, s: f64) -> Vec3 {
+        self.start + self.direction * s
+    }
+}
+
+impl SpatialBeam {
+    /// The element's twelve coordinates out of the system's coordinates q.
+    pub fn element_coordinates(&self, element: usize, q: &[f64]) -> Vec12 {
+        let dofs = &self.element_dofs[element];
+        Vec12::from_fn(|i, _| q[dofs[i]])
+    }
+
+    /// The point at the element and ξ `(element, xi)`, a ξ within 1e-12 of a node taken as the node.
+    pub fn point(&self, (element, xi): (usize, f64)) -> BeamPoint {
+        let xi = match xi {
+            x if x < 1e-12 => 0.0,
+            x if x > 1.0 - 1e-12 => 1.0,
+            x => x,
+        };
+        BeamPoint {
+            dofs: self.element_dofs[element],
+            xi,
+            shape: HermiteShape::at(xi, self.geometry.element_length(element)),
+        }
+    }
+}
+
+/// A point of a spatial beam: r = Σᵢ Sᵢ(ξ) eᵢ and r′ = Σᵢ Sᵢ′(ξ) eᵢ over the element's four nodal
+/// 3-vectors eᵢ. At a node (ξ = 0 or 1) it depends on that node's six coordinates only.
+#[derive(Clone, Debug)]
+pub struct BeamPoint {
+    /// Global indices of the element's twelve coordinates.
+    pub dofs: [usize; 12],
+    /// Local coordinate ξ ∈ [0, 1].
+    pub xi: f64,
+    /// Shape functions at ξ.
+    pub shape: HermiteShape,
+}
+
+impl BeamPoint {
+    /// The shape functions that act on the point's coordinates ([`Self::dofs`]): all four inside
+    /// the element, the node's two at a node.
+    fn active<'a>(&self, w: &'a [f64; 4]) -> &'a [f64] {
+        match self.xi {
+            0.0 => &w[..2],
+            1.0 => &w[2..],
+            _ => w,
+        }
+    }
+
+    /// Global indices of the coordinates the point depends on, three per nodal vector.
+    pub fn dofs(&self) -> &[usize] {
+        match self.xi {
+            0.0 => &self.dofs[..6],
+            1.0 => &self.dofs[6..],
+            _ => &self.dofs,
+        }
+    }
+
+    /// Weights of the nodal vectors in r (one per three of [`Self::dofs`]).
+    pub fn position_weights(&self) -> &[f64] {
+        self.active(&self.shape.s)
+    }
+
+    /// Weights of the nodal vectors in r′.
+    pub fn slope_weights(&self) -> &[f64] {
+        self.active(&self.shape.sx)
+    }
+
+    /// Σᵢ wᵢ xᵢ over the point's nodal vectors xᵢ of the system vector x.
+    fn combine(&self, w: &[f64], x: &[f64]) -> Vec3 {
+        let dofs = self.dofs();
+        w.iter().enumerate().fold(Vec3::zeros(), |acc, (i, wi)| {
+            acc + Vec3::new(x[dofs[3 * i]], x[dofs[3 * i + 1]], x[dofs[3 * i + 2]]) * *wi
+        })
+    }
+
+    /// Position r [m] for the coordinates q (or its velocity, acceleration for q̇, q̈).
+    pub fn position(&self, q: &[f64]) -> Vec3 {
+        self.combine(self.position_weights(), q)
+    }
+
+    /// Slope r′ [1] for the coordinates q.
+    pub fn slope(&self, q: &[f64]) -> Vec3 {
+        self.combine(self.slope_weights(), q)
+    }
+}
+
+/// A marker of a spatial model: a point of the ground or of a spatial beam.
+#[derive(Clone, Debug)]
+pub enum SpatialMarker {
+    /// A fixed point [m].
+    Ground(Vec3),
+    /// A point of a beam.
+    Beam(BeamPoint),
+}
+
+impl SpatialMarker {
+    /// Position [m] for the coordinates q; its velocity and acceleration for q̇ and q̈ (each is
+    /// linear in the coordinates).
+    pub fn position(&self, q: &[f64]) -> Vec3 {
+        match self {
+            SpatialMarker::Ground(p) => *p,
+            SpatialMarker::Beam(b) => b.position(q),
+        }
+    }
+
+    /// Velocity or acceleration [m/s, m/s²] for the rates `rate` (q̇ or q̈).
+    pub fn rate(&self, rate: &[f64]) -> Vec3 {
+        match self {
+            SpatialMarker::Ground(_) => Vec3::zeros(),
+            SpatialMarker::Beam(b) => b.position(rate),
+        }
+    }
+}
