@@ -57,9 +57,7 @@ def test_swinging_pendulum_reaction(dt: float, newton: str) -> None:
     default 1e-8 the centripetal force carries Newton's error, 2.8e-3 N (4e-5 of the peak) at h = 0.25 ms, above the
     method's own 3.6e-5 N; full Newton converges far below its tolerance."""
     theta0 = 2.0
-    settings = (
-        fm.NewtonSettings(relative_tolerance=1e-10) if newton == "default" else fm.NewtonSettings(modified=False)
-    )
+    settings = fm.NewtonSettings(relative_tolerance=1e-10) if newton == "default" else fm.NewtonSettings(modified=False)
     result = rigid_pendulum(theta0).simulate(2.0, fm.SolverOptions(dt=dt, newton=settings))
     exact = pendulum_reaction(result.body("bob")[:, 2], theta0)
     error = float(np.max(np.abs(result.reactions["pin"][:, :2] - exact)))
