@@ -1,0 +1,147 @@
+"""Spatial models (``Model(dimension=3)``, model files with ``dimension = 3``): a swinging wire against Exudyn's
+spatial ANCF cable with the same mesh, Gauss rule, ρ∞ and step; a planar model lifted into space; and the errors
+that name what a spatial model cannot hold."""
+
+from __future__ import annotations
+
+import math
+
+import flexmbd as fm
+import numpy as np
+import pytest
+from flexmbd.io.model_file import load_model_file
+
+# the tip of the wire of benches/exudyn_spatial_pendulum.py at t = 0.1 … 0.5 s (Exudyn 1.13.6, ObjectANCFCable),
+# printed by that script
+EXUDYN_TIP = [
+    (0.1, [0.997501230622582, -0.06596276517891266, 0.015599734124222258]),
+    (0.2, [0.957336005794461, -0.2842337129696311, 0.05036889191063127]),
+    (0.3, [0.7887215367897722, -0.6064801771250365, 0.10048374457709766]),
+    (0.4, [0.42161468635761734, -0.893704449714775, 0.1526155399119163]),
+    (0.5, [-0.10756067402811609, -0.980198042435717, 0.16604785948085285]),
+]
+
+
+def swinging_wire(dimension: int = 3, tip_force: tuple[float, ...] = (0.0, 0.0, 0.02)) -> fm.Model:
+    """The wire of ``benches/exudyn_spatial_pendulum.py``: 1 m of 2 mm steel, 8 elements, pinned at x = 0, released
+    under gravity with a constant force at its tip."""
+    model = fm.Model(dimension=dimension)
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
+    end = (1.0, 0.0, 0.0)[:dimension]
+    model.add_beam("wire", [(0.0,) * dimension, end], 8, fm.circular_section(0.002), steel, axial_points=5)
+    model.add_pin_to_ground("pivot", fm.BeamPoint("wire", 0.0))
+    model.add_force("push", fm.BeamPoint("wire", 1.0), tip_force)
+    model.add_sensor("tip", "position", fm.BeamPoint("wire", 1.0))
+    return model
+
+
+def run(model: fm.Model, t_end: float) -> fm.SimulationResult:
+    newton = fm.NewtonSettings(modified=False, relative_tolerance=1e-10, absolute_tolerance=1e-12)
+    return model.simulate(t_end, fm.SolverOptions(dt=1e-3, output_interval=0.1, newton=newton))
+
+
+def test_a_wire_swinging_in_space_moves_as_exudyns_ancf_cable():
+    result = run(swinging_wire(), 0.5)
+    tip = np.column_stack([result.sensors[f"tip_{c}"] for c in "xyz"])
+    times = [t for t, _ in EXUDYN_TIP]
+    rows = [int(np.argmin(abs(result.t - t))) for t in times]
+    assert np.allclose(result.t[rows], times)
+    expected = np.array([p for _, p in EXUDYN_TIP])
+    # the same equations and scheme, the motion's size 1 m: what is left is Newton's tolerance and round-off
+    assert np.max(np.abs(tip[rows] - expected)) < 1e-6
+    assert expected[-1, 2] > 0.15  # it left its plane
+
+
+def test_a_planar_model_in_space_gives_the_planar_results():
+    planar = run(swinging_wire(2, (0.0, -0.02)), 0.2)
+    spatial = run(swinging_wire(3, (0.0, -0.02, 0.0)), 0.2)
+    for c in "xy":
+        assert np.max(np.abs(spatial.sensors[f"tip_{c}"] - planar.sensors[f"tip_{c}"])) < 1e-12
+    assert np.all(spatial.sensors["tip_z"] == 0.0)
+    # the pin's reaction: the planar (Fx, Fy) are the spatial (Fx, Fy), with Fz = 0 and no moment
+    p, s = planar.reactions["pivot"], spatial.reactions["pivot"]
+    assert p.shape[1] == 3 and s.shape[1] == 6
+    assert np.max(np.abs(s[:, :2] - p[:, :2])) < 1e-9 * np.max(np.abs(p))
+    assert np.all(s[:, 2:] == 0.0)
+    assert [c for c in spatial.to_pandas().columns if c.startswith("reaction_pivot")] == [
+        f"reaction_pivot_{c}" for c in ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
+    ]
+
+
+def test_a_spatial_model_file_runs_as_the_api_model(tmp_path):
+    path = tmp_path / "wire.toml"
+    path.write_text(
+        """
+dimension = 3
+[material.steel]
+youngs_modulus = "210 GPa"
+density = 7850
+[section.round]
+shape = "circular"
+diameter = "2 mm"
+[beam.wire]
+points = [[0, 0, 0], ["1000 mm", 0, 0]]
+elements = 8
+material = "steel"
+section = "round"
+integration = { axial_points = 5 }
+[joint.pivot]
+type = "pin_to_ground"
+at = { beam = "wire", arc_length = 0 }
+[load.push]
+type = "force"
+at = { beam = "wire", arc_length = 1 }
+force = [0, 0, "20 mN"]
+[sensor.tip]
+type = "position"
+at = { beam = "wire", arc_length = 1 }
+[solver]
+t_end = 0.2
+dt = 1e-3
+output_interval = 0.1
+""",
+        encoding="utf-8",
+    )
+    try:
+        loaded = load_model_file(path)
+    except fm.ModelFileError as e:
+        pytest.fail(str(e))
+    from_file = loaded.build().simulate(0.2, fm.SolverOptions(dt=1e-3, output_interval=0.1))
+    from_api = swinging_wire().simulate(0.2, fm.SolverOptions(dt=1e-3, output_interval=0.1))
+    for c in "xyz":
+        assert np.array_equal(from_file.sensors[f"tip_{c}"], from_api.sensors[f"tip_{c}"])
+
+
+def test_a_point_with_three_components_in_a_planar_model_names_its_field():
+    with pytest.raises(fm.ModelError) as e:
+        fm.Model().add_beam("wire", [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0)], 4, fm.circular_section(0.001), 2e11)
+    assert (e.value.item, e.value.parameter) == ("wire", "points[0]")
+    assert "dimension = 2" in str(e.value)
+
+
+@pytest.mark.parametrize("dimension", [1, 4])
+def test_a_dimension_other_than_2_or_3_is_refused(dimension):
+    with pytest.raises(fm.ModelError, match="dimension"):
+        fm.Model(dimension=dimension)
+
+
+def test_an_item_a_spatial_model_cannot_hold_is_refused_by_name():
+    model = fm.Model(dimension=3)
+    with pytest.raises(fm.ModelError, match="spatial model") as e:
+        model.add_rigid_body("crank", 1.0, 0.01, (0.0, 0.0))
+    assert e.value.parameter == "rigid_bodies"
+    model = swinging_wire()
+    with pytest.raises(fm.ModelError, match="spatial model") as e:
+        model.add_strain_sensor("root", "wire", 0.0)
+    assert (e.value.item, e.value.parameter) == ("root", "quantity")
+
+
+def test_a_spatial_beam_runs_straight_through_its_points():
+    model = fm.Model(dimension=3)
+    with pytest.raises(fm.ModelError, match="straight") as e:
+        model.add_beam("bent", [(0, 0, 0), (1, 0, 0), (1, 1, 0)], 4, fm.circular_section(0.001), 2e11)
+    assert (e.value.item, e.value.parameter) == ("bent", "points[1]")
+    assert math.isclose(
+        model.add_beam("ok", [(0, 0, 0), (0.5, 0.5, 0.5), (1, 1, 1)], 4, fm.circular_section(0.001), 2e11).length,
+        math.sqrt(3),
+    )
