@@ -26,32 +26,31 @@ pub trait BeamElement<const N: usize> {
     fn damped(&self) -> bool;
 }
 
-impl BeamElement<8> for ancf_beam_2d::AncfBeam2d {
-    fn mass_matrix(&self) -> SMatrix<f64, 8, 8> {
-        ancf_beam_2d::AncfBeam2d::mass_matrix(self)
-    }
-    fn strain_energy(&self, e: &SVector<f64, 8>) -> f64 {
-        ancf_beam_2d::AncfBeam2d::strain_energy(self, e)
-    }
-    fn evaluate(&self, e: &SVector<f64, 8>, e_dot: &SVector<f64, 8>, tangent: bool, out: &mut ElementForces<8>) {
-        ancf_beam_2d::AncfBeam2d::evaluate(self, e, e_dot, tangent, out)
-    }
-    fn damped(&self) -> bool {
-        self.properties.damping_beta != 0.0
-    }
+/// [`BeamElement`] for an element type `$t` of `$n` coordinates by its own methods of those names.
+macro_rules! beam_element {
+    ($t:ty, $n:literal) => {
+        impl BeamElement<$n> for $t {
+            fn mass_matrix(&self) -> SMatrix<f64, $n, $n> {
+                <$t>::mass_matrix(self)
+            }
+            fn strain_energy(&self, e: &SVector<f64, $n>) -> f64 {
+                <$t>::strain_energy(self, e)
+            }
+            fn evaluate(
+                &self,
+                e: &SVector<f64, $n>,
+                e_dot: &SVector<f64, $n>,
+                tangent: bool,
+                out: &mut ElementForces<$n>,
+            ) {
+                <$t>::evaluate(self, e, e_dot, tangent, out)
+            }
+            fn damped(&self) -> bool {
+                self.properties.damping_beta != 0.0
+            }
+        }
+    };
 }
 
-impl BeamElement<12> for ancf_cable_3d::AncfCable3d {
-    fn mass_matrix(&self) -> SMatrix<f64, 12, 12> {
-        ancf_cable_3d::AncfCable3d::mass_matrix(self)
-    }
-    fn strain_energy(&self, e: &SVector<f64, 12>) -> f64 {
-        ancf_cable_3d::AncfCable3d::strain_energy(self, e)
-    }
-    fn evaluate(&self, e: &SVector<f64, 12>, e_dot: &SVector<f64, 12>, tangent: bool, out: &mut ElementForces<12>) {
-        ancf_cable_3d::AncfCable3d::evaluate(self, e, e_dot, tangent, out)
-    }
-    fn damped(&self) -> bool {
-        self.properties.damping_beta != 0.0
-    }
-}
+beam_element!(ancf_beam_2d::AncfBeam2d, 8);
+beam_element!(ancf_cable_3d::AncfCable3d, 12);
