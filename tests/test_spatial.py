@@ -9,7 +9,9 @@ import math
 import flexmbd as fm
 import numpy as np
 import pytest
+from flexmbd.cli import app
 from flexmbd.io.model_file import load_model_file
+from typer.testing import CliRunner
 
 # the tip of the wire of benches/exudyn_spatial_pendulum.py at t = 0.1 … 0.5 s (Exudyn 1.13.6, ObjectANCFCable),
 # printed by that script
@@ -68,10 +70,7 @@ def test_a_planar_model_in_space_gives_the_planar_results():
     ]
 
 
-def test_a_spatial_model_file_runs_as_the_api_model(tmp_path):
-    path = tmp_path / "wire.toml"
-    path.write_text(
-        """
+WIRE_FILE = """
 dimension = 3
 [material.steel]
 youngs_modulus = "210 GPa"
@@ -99,9 +98,12 @@ at = { beam = "wire", arc_length = 1 }
 t_end = 0.2
 dt = 1e-3
 output_interval = 0.1
-""",
-        encoding="utf-8",
-    )
+"""
+
+
+def test_a_spatial_model_file_runs_as_the_api_model(tmp_path):
+    path = tmp_path / "wire.toml"
+    path.write_text(WIRE_FILE, encoding="utf-8")
     try:
         loaded = load_model_file(path)
     except fm.ModelFileError as e:
@@ -145,3 +147,15 @@ def test_a_spatial_beam_runs_straight_through_its_points():
         model.add_beam("ok", [(0, 0, 0), (0.5, 0.5, 0.5), (1, 1, 1)], 4, fm.circular_section(0.001), 2e11).length,
         math.sqrt(3),
     )
+
+
+def test_flexmbd_run_on_a_spatial_model_saves_its_results_without_a_report(tmp_path):
+    path = tmp_path / "wire.toml"
+    path.write_text(WIRE_FILE, encoding="utf-8")
+    result = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.output
+    assert "spatial model's report" in result.output
+    model, run = fm.read_results(tmp_path / "out" / "results.h5")
+    assert model.dimension == 3
+    assert run.reactions["pivot"].shape == (3, 6)
+    assert run.sensors["tip_z"][-1] > 0.05

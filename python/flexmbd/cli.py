@@ -132,7 +132,8 @@ def run(
             f"with care: {where}",
             EXIT_SOLVER,
         )
-    typer.echo(f"completed: {where}")
+    skipped = f" ({outcome.report_skipped}: the sensors and reactions are in results.h5 and sensors.csv)"
+    typer.echo(f"completed: {where}" + (skipped if outcome.report_skipped else ""))
 
 
 @app.command()

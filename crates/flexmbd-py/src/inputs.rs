@@ -92,6 +92,11 @@ impl CompiledSystem {
     /// Index of beam `name`; `ModelError` naming the beams otherwise.
     pub fn beam_index(&self, name: &str) -> PyResult<usize> {
         self.system.beams.iter().position(|b| b.name == name).ok_or_else(|| {
+            if self.system.spatial_beams.iter().any(|b| b.name == name) {
+                return model_error(format!(
+                    "beam '{name}' is a spatial beam: its centre line, strains, section forces and stresses are planar quantities a spatial model does not give yet (its sensors and reactions it does)"
+                ));
+            }
             let known: Vec<&str> = self.system.beams.iter().map(|b| b.name.as_str()).collect();
             model_error(format!("no beam named '{name}'; beams are {known:?}"))
         })
