@@ -7,6 +7,7 @@ use super::section_forces::State;
 use super::spatial_beam::SpatialMarker;
 use super::stress::{BalanceCache, BeamSection};
 use super::System;
+use crate::element::strain_measure::StressCurvature;
 
 /// What a sensor of the assembled system evaluates.
 #[derive(Clone, Debug)]
@@ -19,6 +20,18 @@ pub enum SensorKind {
     SpatialVelocity(SpatialMarker),
     /// Acceleration [m/s²] of a point of a spatial model.
     SpatialAcceleration(SpatialMarker),
+    /// Section state of a spatial beam at a point (element, ξ) by the curvature method, and with
+    /// `fibre` = Some(ρ) only the largest stress at the distance ρ [m] from the centre line.
+    SpatialSection {
+        /// Index of the beam in [`System::spatial_beams`].
+        beam: usize,
+        /// The point (element, ξ).
+        point: (usize, f64),
+        /// The curvature of the curvature method.
+        curvature: StressCurvature,
+        /// The fibre's distance ρ [m] from the centre line (None: the strain sensor's columns).
+        fibre: Option<f64>,
+    },
     /// Position of a marker point [m] in the frame of a second marker.
     RelativePosition(Marker, Marker),
     /// Distance [m] of a beam point from the chord through the beam's first and last points
@@ -127,6 +140,24 @@ impl System {
                 SensorKind::SpatialPosition(m) => out.extend_from_slice(m.position(q).as_slice()),
                 SensorKind::SpatialVelocity(m) => out.extend_from_slice(m.rate(v).as_slice()),
                 SensorKind::SpatialAcceleration(m) => out.extend_from_slice(m.rate(a).as_slice()),
+                SensorKind::SpatialSection {
+                    beam,
+                    point,
+                    curvature,
+                    fibre,
+                } => {
+                    let b = &self.spatial_beams[*beam];
+                    let state = b.section_state(*point, q, *curvature);
+                    match fibre {
+                        Some(rho) => out.push(state.largest_stress(b.section.area, b.section.second_moment, *rho)),
+                        None => out.extend_from_slice(&[
+                            state.strain,
+                            state.curvature,
+                            state.axial_force,
+                            state.bending_moment,
+                        ]),
+                    }
+                }
                 SensorKind::RelativePosition(m, frame) => {
                     let (k, f) = (m.kinematics(q), frame.kinematics(q));
                     let (d, axis) = (k.position - f.position, f.direction.normalize());

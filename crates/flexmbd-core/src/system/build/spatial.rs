@@ -1,16 +1,18 @@
 //! Construction of a spatial model's parts (`dimension = 3`): beams of [`AncfCable3d`] elements
 //! along straight lines, their points held by the ground (pins, clamps) or their nodes' coordinates
 //! prescribed, point forces fixed in space and distributed loads, gravity, and position, velocity,
-//! acceleration and reaction sensors. An item a spatial model cannot hold is refused with its
+//! acceleration, reaction, strain and stress sensors. An item a spatial model cannot hold is refused with its
 //! field.
 
 use super::sensors::{distinct_columns, sensor};
 use super::{beam_properties, item_names, SystemParts};
 use crate::element::ancf_cable_3d::AncfCable3d;
+use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
 use crate::math::Vec12;
 use crate::model::{
-    BeamSpec, CoordinateSpec, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NamedShape, ReferenceShape, SensorQuantity,
+    BeamSpec, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NamedShape, ReferenceShape,
+    SensorQuantity, StressMethod,
 };
 use crate::system::checks::spatial_vector;
 use crate::system::constraint::{Constraint, ConstraintKind};
@@ -90,6 +92,19 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
                         .position(|c| &c.name == joint)
                         .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
                 },
+                SensorQuantity::Strain {
+                    beam,
+                    arc_length,
+                    method,
+                } => b.section_sensor(item, beam, *arc_length, *method, StressCurvature::Geometric, None)?,
+                SensorQuantity::Stress {
+                    beam,
+                    arc_length,
+                    follows: None,
+                    fibre,
+                    method,
+                    curvature,
+                } => b.section_sensor(item, beam, *arc_length, *method, *curvature, Some(*fibre))?,
                 q => {
                     return Err(planar_only(
                         item,
@@ -216,6 +231,52 @@ impl SpatialParts {
                 Ok(SpatialMarker::Beam(b.point(point)))
             }
         }
+    }
+
+    /// The strain sensor (`fibre` None) or the stress sensor at the `fibre` of `item` on beam
+    /// `beam` at arc length `s` [m]: by the curvature method (the equilibrium method is planar), at a
+    /// fibre ρ within the section, the largest stress around the circle of radius |ρ|.
+    fn section_sensor(
+        &self,
+        item: &str,
+        beam: &str,
+        s: f64,
+        method: StressMethod,
+        curvature: StressCurvature,
+        fibre: Option<Fibre>,
+    ) -> Result<SensorKind> {
+        if method != StressMethod::Curvature {
+            return Err(Error::model(
+                item,
+                "quantity.method",
+                "section forces from equilibrium are planar; a spatial beam's strain and stress come from its curvature: set method = \"curvature\"",
+            ));
+        }
+        let bi = self.beam_index(item, "quantity.beam", beam)?;
+        let b = &self.beams[bi];
+        let fibre = match fibre {
+            None => None,
+            Some(f) => {
+                let rho = f.distance(&b.section);
+                if !rho.is_finite() || rho.abs() > b.section.surface() * (1.0 + 1e-12) {
+                    return Err(Error::model(
+                        item,
+                        "quantity.fibre",
+                        format!(
+                            "{rho} m lies outside the section of beam '{beam}', whose surface is {} m from its centre line",
+                            b.section.surface()
+                        ),
+                    ));
+                }
+                Some(rho)
+            }
+        };
+        Ok(SensorKind::SpatialSection {
+            beam: bi,
+            point: b.geometry.locate_for(item, "quantity.arc_length", s)?,
+            curvature,
+            fibre,
+        })
     }
 
     /// The rows of joint `j`: a beam point held by the ground (a pin, or a clamp that also holds

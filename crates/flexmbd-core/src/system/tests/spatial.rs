@@ -156,3 +156,43 @@ fn a_cantilever_bent_out_of_its_plane_is_the_planar_one_turned() {
         "reaction moment {moment}, tip force's {m}"
     );
 }
+
+#[test]
+fn the_stress_of_a_cable_bent_out_of_its_plane_is_the_planar_stress() {
+    use crate::element::ancf_beam_2d::StressCurvature;
+    let force = 2.0;
+    let angle: f64 = 0.9;
+    let bent = |dimension: Dimension, f: Vector| {
+        let mut spec = cable(dimension, 16, [0.0; 3], [1.0, 0.0, 0.0]);
+        spec.gravity = [0.0, 0.0].into();
+        spec.joints.push(JointSpec::Clamp {
+            name: "root".into(),
+            at: at(0.0),
+        });
+        spec.loads.push(LoadSpec::Force {
+            name: "P".into(),
+            at: at(1.0),
+            force: f,
+            follower: false,
+            function: Default::default(),
+        });
+        solve(&spec, 20)
+    };
+    let (planar, sp) = bent(2, [0.0, -force].into());
+    let (spatial, ss) = bent(3, [0.0, -force * angle.cos(), -force * angle.sin()].into());
+    let (beam, cable) = (&planar.beams[0], &spatial.spatial_beams[0]);
+    let c = beam.section.fibre_top;
+    let mut worst: f64 = 0.0;
+    for s in [0.0, 0.3, 0.5, 0.95] {
+        let point = beam.locate(s).unwrap();
+        let d = beam.section_deformation(point, &sp.coordinates, StressCurvature::Geometric);
+        // the planar top fibre, in tension over the drooping cantilever: σ = E(ε − cκ), κ < 0
+        let top = beam.youngs_modulus * (d.axial - c * d.curvature);
+        assert!(d.curvature < 0.0);
+        let state = cable.section_state(cable.geometry.locate(s).unwrap(), &ss.coordinates, StressCurvature::Geometric);
+        let largest = state.largest_stress(cable.section.area, cable.section.second_moment, c);
+        worst = worst.max((largest - top).abs() / top.abs());
+        assert!((state.curvature + d.curvature).abs() < 1e-9 * d.curvature.abs());
+    }
+    assert!(worst < 1e-9, "largest stress around the section against the planar top fibre: {worst:e}");
+}
