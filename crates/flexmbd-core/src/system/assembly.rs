@@ -16,7 +16,11 @@ use nalgebra::{Matrix4, SMatrix, SVector};
 /// The element's N values out of a system vector x.
 #[inline]
 fn gather<const N: usize>(x: &[f64], dofs: &[usize; N]) -> SVector<f64, N> {
-    SVector::from_fn(|i, _| x[dofs[i]])
+    let mut e = SVector::zeros();
+    for i in 0..N {
+        e[i] = x[dofs[i]];
+    }
+    e
 }
 
 /// y[dofs] += f.
@@ -48,16 +52,19 @@ impl ElementMass {
     }
 
     /// M x.
+    #[inline]
     pub(super) fn mul<const N: usize>(&self, x: &SVector<f64, N>) -> SVector<f64, N> {
         let d = N / 4;
-        SVector::from_fn(|r, _| {
+        let mut y = SVector::zeros();
+        for r in 0..N {
             let (i, k) = (r / d, r % d);
-            let mut y = self.0[(i, 0)] * x[k];
+            let mut sum = self.0[(i, 0)] * x[k];
             for j in 1..4 {
-                y += self.0[(i, j)] * x[d * j + k];
+                sum += self.0[(i, j)] * x[d * j + k];
             }
-            y
-        })
+            y[r] = sum;
+        }
+        y
     }
 }
 
@@ -538,6 +545,7 @@ fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], a
 }
 
 /// rq += M_e q̈_e of every element.
+#[inline]
 fn add_inertia_forces<const N: usize>(dofs: &[[usize; N]], mass: &[ElementMass], a: &[f64], rq: &mut [f64]) {
     for (dofs, m) in dofs.iter().zip(mass) {
         scatter(&m.mul(&gather(a, dofs)), dofs, rq);

@@ -263,7 +263,8 @@ impl ConstraintKind {
 
     /// Φ (rows) and Φ_q (local columns) at (q, t).
     pub fn evaluate(&self, q: &[f64], t: f64, phi: &mut [f64], jac: &mut ConstraintJacobian) {
-        jac.fill(0.0);
+        // only the rows it has: a planar joint's three of the six
+        jac.view_mut((0, 0), (self.rows(), MAX_LOCAL)).fill(0.0);
         match self {
             ConstraintKind::Revolute { a, b } | ConstraintKind::Fixed { a, b, .. } => {
                 let p = Pair::new(a, b, q);

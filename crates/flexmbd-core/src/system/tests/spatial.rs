@@ -189,10 +189,17 @@ fn the_stress_of_a_cable_bent_out_of_its_plane_is_the_planar_stress() {
         // the planar top fibre, in tension over the drooping cantilever: σ = E(ε − cκ), κ < 0
         let top = beam.youngs_modulus * (d.axial - c * d.curvature);
         assert!(d.curvature < 0.0);
-        let state = cable.section_state(cable.geometry.locate(s).unwrap(), &ss.coordinates, StressCurvature::Geometric);
+        let state = cable.section_state(
+            cable.geometry.locate(s).unwrap(),
+            &ss.coordinates,
+            StressCurvature::Geometric,
+        );
         let largest = state.largest_stress(cable.section.area, cable.section.second_moment, c);
         worst = worst.max((largest - top).abs() / top.abs());
         assert!((state.curvature + d.curvature).abs() < 1e-9 * d.curvature.abs());
     }
-    assert!(worst < 1e-9, "largest stress around the section against the planar top fibre: {worst:e}");
+    assert!(
+        worst < 1e-9,
+        "largest stress around the section against the planar top fibre: {worst:e}"
+    );
 }
