@@ -36,16 +36,14 @@ TIP_FORCE = 0.02
 T_END, DT = 0.5, 1e-3
 
 
-def main() -> None:
-    warnings.simplefilter("ignore", DeprecationWarning)
-    container = exu.SystemContainer()
-    mbs = container.AddSystem()
-    element_length = LENGTH / ELEMENTS
+def add_wire(mbs: exu.MainSystem, elements: int) -> list[int]:
+    """Adds the wire of ``elements`` cables, its pin, gravity and tip force to ``mbs``; returns its nodes."""
+    element_length = LENGTH / elements
     nodes = [
         mbs.AddNode(NodePointSlope1(referenceCoordinates=[i * element_length, 0.0, 0.0, 1.0, 0.0, 0.0]))
-        for i in range(ELEMENTS + 1)
+        for i in range(elements + 1)
     ]
-    for i in range(ELEMENTS):
+    for i in range(elements):
         cable = mbs.AddObject(
             ObjectANCFCable(
                 nodeNumbers=[nodes[i], nodes[i + 1]],
@@ -64,6 +62,14 @@ def main() -> None:
         mbs.AddObject(ObjectConnectorCoordinate(markerNumbers=[ground_coordinate, node_coordinate]))
     tip = mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1]))
     mbs.AddLoad(LoadForceVector(markerNumber=tip, loadVector=[0.0, 0.0, TIP_FORCE]))
+    return nodes
+
+
+def main() -> None:
+    warnings.simplefilter("ignore", DeprecationWarning)
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    nodes = add_wire(mbs, ELEMENTS)
     sensor = mbs.AddSensor(
         SensorNode(nodeNumber=nodes[-1], outputVariableType=exu.OutputVariableType.Position, storeInternal=True)
     )

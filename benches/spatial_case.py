@@ -20,7 +20,6 @@ Usage: python benches/spatial_case.py [--sizes 8 512] [--pairs 5] [--newton-tol 
 from __future__ import annotations
 
 import argparse
-import math
 import time
 import warnings
 from statistics import median
@@ -29,22 +28,10 @@ from typing import NamedTuple
 import exudyn as exu
 import flexmbd as fm
 import numpy as np
-from exudyn.itemInterface import (
-    LoadForceVector,
-    LoadMassProportional,
-    MarkerBodyMass,
-    MarkerNodeCoordinate,
-    MarkerNodePosition,
-    NodePointGround,
-    NodePointSlope1,
-    ObjectANCFCable,
-    ObjectConnectorCoordinate,
-)
+from exudyn_spatial_pendulum import DENSITY, LENGTH, TIP_FORCE, E, add_wire
 
-LENGTH, DIAMETER = 1.0, 0.002
-E, DENSITY = 2.1e11, 7850.0
-AREA, SECOND_MOMENT = math.pi * 1e-6, math.pi * 1e-12 / 4
-GRAVITY, TIP_FORCE = (0.0, -9.81, 0.0), (0.0, 0.0, 0.02)
+DIAMETER = 0.002
+GRAVITY = (0.0, -9.81, 0.0)
 RHO_INF = 0.9
 COARSE_UP_TO = 32  # default runs: 0.5 s at dt = 1e-3 s up to this many elements, else 0.05 s at 1e-4 s
 DENSE_UP_TO = 32  # Exudyn's EXUdense is tried up to this many elements
@@ -68,7 +55,7 @@ def run_flexmbd(n: int, t_end: float, dt: float, tol: float, linear_solver: str)
     section = fm.circular_section(DIAMETER)
     model.add_beam("wire", [(0.0, 0.0, 0.0), (LENGTH, 0.0, 0.0)], n, section, steel, axial_points=5)
     model.add_pin_to_ground("pivot", fm.BeamPoint("wire", 0.0))
-    model.add_force("push", fm.BeamPoint("wire", LENGTH), TIP_FORCE)
+    model.add_force("push", fm.BeamPoint("wire", LENGTH), (0.0, 0.0, TIP_FORCE))
     model.add_sensor("tip", "position", fm.BeamPoint("wire", LENGTH))
     model.assemble()
     options = fm.SolverOptions(
@@ -91,29 +78,7 @@ def run_flexmbd(n: int, t_end: float, dt: float, tol: float, linear_solver: str)
 def run_exudyn(n: int, t_end: float, dt: float, tol: float, linear_solver: str) -> Run:
     """One run: the wall time of ``SolveDynamic``."""
     mbs = exu.SystemContainer().AddSystem()
-    le = LENGTH / n
-    nodes = [mbs.AddNode(NodePointSlope1(referenceCoordinates=[i * le, 0.0, 0.0, 1.0, 0.0, 0.0])) for i in range(n + 1)]
-    for i in range(n):
-        cable = mbs.AddObject(
-            ObjectANCFCable(
-                nodeNumbers=[nodes[i], nodes[i + 1]],
-                length=le,
-                massPerLength=DENSITY * AREA,
-                bendingStiffness=E * SECOND_MOMENT,
-                axialStiffness=E * AREA,
-            )
-        )
-        mbs.AddLoad(
-            LoadMassProportional(markerNumber=mbs.AddMarker(MarkerBodyMass(bodyNumber=cable)), loadVector=GRAVITY)
-        )
-    ground = mbs.AddNode(NodePointGround(referenceCoordinates=[0.0, 0.0, 0.0]))
-    ground_coordinate = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
-    for coordinate in range(3):
-        node_coordinate = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=coordinate))
-        mbs.AddObject(ObjectConnectorCoordinate(markerNumbers=[ground_coordinate, node_coordinate]))
-    mbs.AddLoad(
-        LoadForceVector(markerNumber=mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1])), loadVector=TIP_FORCE)
-    )
+    nodes = add_wire(mbs, n)
     mbs.Assemble()
     settings = exu.SimulationSettings()
     integration = settings.timeIntegration

@@ -111,31 +111,34 @@ fn a_model_turned_in_space_moves_turned() {
     );
 }
 
+/// The wire (16 elements) clamped at s = 0 and bent by the force `f` [N] at its free end, in a
+/// model of `dimension`, without gravity: the system and its static equilibrium.
+fn bent_cantilever(dimension: Dimension, f: Vector) -> (System, crate::solver::StaticSolution) {
+    let mut spec = cable(dimension, 16, [0.0; 3], [1.0, 0.0, 0.0]);
+    spec.gravity = [0.0, 0.0].into();
+    spec.joints.push(JointSpec::Clamp {
+        name: "root".into(),
+        at: at(0.0),
+    });
+    spec.loads.push(LoadSpec::Force {
+        name: "P".into(),
+        at: at(1.0),
+        force: f,
+        follower: false,
+        function: Default::default(),
+    });
+    solve(&spec, 20)
+}
+
 #[test]
 fn a_cantilever_bent_out_of_its_plane_is_the_planar_one_turned() {
     let force = 2.0;
-    let clamped = |dimension: Dimension, f: Vector| {
-        let mut spec = cable(dimension, 16, [0.0; 3], [1.0, 0.0, 0.0]);
-        spec.gravity = [0.0, 0.0].into();
-        spec.joints.push(JointSpec::Clamp {
-            name: "root".into(),
-            at: at(0.0),
-        });
-        spec.loads.push(LoadSpec::Force {
-            name: "P".into(),
-            at: at(1.0),
-            force: f,
-            follower: false,
-            function: Default::default(),
-        });
-        spec
-    };
-    let (planar, sp) = solve(&clamped(2, [0.0, -force].into()), 20);
+    let (planar, sp) = bent_cantilever(2, [0.0, -force].into());
     let tip = node_rows(&planar, &sp.coordinates)[16];
     assert!(tip[1] < -0.3, "a large deflection: {} m", tip[1]);
     let angle: f64 = 0.9;
     let (c, s) = (angle.cos(), angle.sin());
-    let (spatial, ss) = solve(&clamped(3, [0.0, -force * c, -force * s].into()), 20);
+    let (spatial, ss) = bent_cantilever(3, [0.0, -force * c, -force * s].into());
     let turned = node_rows(&spatial, &ss.coordinates)[16];
     let expected = [tip[0], tip[1] * c, tip[1] * s];
     let worst = (0..3).map(|k| (turned[k] - expected[k]).abs()).fold(0.0, f64::max);
@@ -162,24 +165,8 @@ fn the_stress_of_a_cable_bent_out_of_its_plane_is_the_planar_stress() {
     use crate::element::ancf_beam_2d::StressCurvature;
     let force = 2.0;
     let angle: f64 = 0.9;
-    let bent = |dimension: Dimension, f: Vector| {
-        let mut spec = cable(dimension, 16, [0.0; 3], [1.0, 0.0, 0.0]);
-        spec.gravity = [0.0, 0.0].into();
-        spec.joints.push(JointSpec::Clamp {
-            name: "root".into(),
-            at: at(0.0),
-        });
-        spec.loads.push(LoadSpec::Force {
-            name: "P".into(),
-            at: at(1.0),
-            force: f,
-            follower: false,
-            function: Default::default(),
-        });
-        solve(&spec, 20)
-    };
-    let (planar, sp) = bent(2, [0.0, -force].into());
-    let (spatial, ss) = bent(3, [0.0, -force * angle.cos(), -force * angle.sin()].into());
+    let (planar, sp) = bent_cantilever(2, [0.0, -force].into());
+    let (spatial, ss) = bent_cantilever(3, [0.0, -force * angle.cos(), -force * angle.sin()].into());
     let (beam, cable) = (&planar.beams[0], &spatial.spatial_beams[0]);
     let c = beam.section.fibre_top;
     let mut worst: f64 = 0.0;
