@@ -31,8 +31,6 @@ pub use crate::math::{Mat12, Vec12, Vec3};
 
 type Vec6 = SVector<f64, 6>;
 type Mat6 = SMatrix<f64, 6, 6>;
-/// ∂(r′, r″)/∂e at one point.
-type Bmat = SMatrix<f64, 6, 12>;
 /// J_b = ∂b/∂(r′, r″).
 type Jacobian = SMatrix<f64, 3, 6>;
 
@@ -61,16 +59,35 @@ fn combine(w: &[f64; 4], e: &Vec12) -> Vec3 {
     (0..4).fold(Vec3::zeros(), |acc, i| acc + e.fixed_rows::<3>(3 * i) * w[i])
 }
 
-/// B with (r′, r″) = B e.
-fn b_matrix(sx: &[f64; 4], sxx: &[f64; 4]) -> Bmat {
-    let mut b = Bmat::zeros();
+/// (r′, r″) = B e with B = [S′ ⊗ I₃; S″ ⊗ I₃] at one point, as a 6-vector.
+fn slopes(sx: &[f64; 4], sxx: &[f64; 4], e: &Vec12) -> Vec6 {
+    let mut z = Vec6::zeros();
+    z.fixed_rows_mut::<3>(0).copy_from(&combine(sx, e));
+    z.fixed_rows_mut::<3>(3).copy_from(&combine(sxx, e));
+    z
+}
+
+/// f += Bᵀ g for a 6-vector g over (r′, r″): f_i += S′_i g₁ + S″_i g₂ on each nodal vector i.
+fn add_bt_g(f: &mut Vec12, sx: &[f64; 4], sxx: &[f64; 4], g: &Vec6) {
+    let (g1, g2) = (g.fixed_rows::<3>(0), g.fixed_rows::<3>(3));
     for i in 0..4 {
-        for k in 0..3 {
-            b[(k, 3 * i + k)] = sx[i];
-            b[(3 + k, 3 * i + k)] = sxx[i];
+        let mut rows = f.fixed_rows_mut::<3>(3 * i);
+        rows += g1 * sx[i] + g2 * sxx[i];
+    }
+}
+
+/// M += Bᵀ H B for a 6×6 H over (r′, r″): the 3×3 block (i, j) gains
+/// S′_i S′_j H₁₁ + S′_i S″_j H₁₂ + S″_i S′_j H₂₁ + S″_i S″_j H₂₂.
+fn add_bt_h_b(m: &mut Mat12, sx: &[f64; 4], sxx: &[f64; 4], h: &Mat6) {
+    let (h11, h12) = (h.fixed_view::<3, 3>(0, 0), h.fixed_view::<3, 3>(0, 3));
+    let (h21, h22) = (h.fixed_view::<3, 3>(3, 0), h.fixed_view::<3, 3>(3, 3));
+    for i in 0..4 {
+        for j in 0..4 {
+            let block =
+                h11 * (sx[i] * sx[j]) + h12 * (sx[i] * sxx[j]) + h21 * (sxx[i] * sx[j]) + h22 * (sxx[i] * sxx[j]);
+            m.fixed_view_mut::<3, 3>(3 * i, 3 * j).add_assign(&block);
         }
     }
-    b
 }
 
 /// b = c h with c = r′ × r″, h = |r′|⁻ⁿ, and J_b = [h ∂c/∂r′ + c ∇hᵀ, h ∂c/∂r″], where
@@ -256,9 +273,7 @@ impl AncfCable3d {
         }
         let n = self.curvature.exponent();
         for bp in &self.points.bending {
-            let bm = b_matrix(&bp.sx, &bp.sxx);
-            let z = bm * e;
-            let (rx, rxx) = (z.fixed_rows::<3>(0).into_owned(), z.fixed_rows::<3>(3).into_owned());
+            let (rx, rxx) = (combine(&bp.sx, e), combine(&bp.sxx, e));
             let (b, jac) = curvature_vector(n, rx, rxx);
             let wei = bp.weight * p.bending_stiffness;
             let k = b.norm();
@@ -268,9 +283,9 @@ impl AncfCable3d {
             let factor = if k0 == 0.0 || cone { 1.0 } else { 1.0 - k0 / k };
             let mut moment = b * (wei * factor);
             if damped {
-                moment += jac * (bm * e_dot) * (beta * wei);
+                moment += jac * slopes(&bp.sx, &bp.sxx, e_dot) * (beta * wei);
             }
-            out.force += bm.transpose() * (jac.transpose() * moment);
+            add_bt_g(&mut out.force, &bp.sx, &bp.sxx, &(jac.transpose() * moment));
             if tangent {
                 let jtj = jac.transpose() * jac;
                 let mut h = jtj * (wei * factor) + curvature_hessian(n, rx, rxx, b * (wei * factor));
@@ -278,9 +293,9 @@ impl AncfCable3d {
                     let jb = jac.transpose() * b;
                     h += jb * jb.transpose() * (wei * k0 / (k * k * k));
                 }
-                out.stiffness += bm.transpose() * h * bm;
+                add_bt_h_b(&mut out.stiffness, &bp.sx, &bp.sxx, &h);
                 if damped {
-                    out.damping += bm.transpose() * (jtj * (beta * wei)) * bm;
+                    add_bt_h_b(&mut out.damping, &bp.sx, &bp.sxx, &(jtj * (beta * wei)));
                 }
             }
         }
