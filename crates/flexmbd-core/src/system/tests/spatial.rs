@@ -136,28 +136,31 @@ fn a_cantilever_bent_out_of_its_plane_is_the_planar_one_turned() {
     let (planar, sp) = bent_cantilever(2, [0.0, -force].into());
     let tip = node_rows(&planar, &sp.coordinates)[16];
     assert!(tip[1] < -0.3, "a large deflection: {} m", tip[1]);
-    let angle: f64 = 0.9;
-    let (c, s) = (angle.cos(), angle.sin());
-    let (spatial, ss) = bent_cantilever(3, [0.0, -force * c, -force * s].into());
-    let turned = node_rows(&spatial, &ss.coordinates)[16];
-    let expected = [tip[0], tip[1] * c, tip[1] * s];
-    let worst = (0..3).map(|k| (turned[k] - expected[k]).abs()).fold(0.0, f64::max);
-    assert!(
-        worst < 1e-12,
-        "tip {turned:?}, turned planar tip {expected:?}: {worst:e} m"
-    );
-    // the clamp's reaction on the cable balances the tip force and its moment about the root
-    let mut r = Vec::new();
-    spatial.reactions(&ss.coordinates, &ss.multipliers, &mut r);
-    let f = Vec3::new(0.0, -force * c, -force * s);
-    let arm = Vec3::new(turned[0], turned[1], turned[2]);
-    let (reaction, moment) = (Vec3::new(r[0], r[1], r[2]), Vec3::new(r[3], r[4], r[5]));
-    assert!((reaction + f).norm() < 1e-12 * force, "reaction force {reaction}");
-    let m = arm.cross(&f);
-    assert!(
-        (moment + m).norm() < 1e-12 * m.norm(),
-        "reaction moment {moment}, tip force's {m}"
-    );
+    // the load turned about the beam's axis, step by step round half a turn: the plane of bending
+    // turns with it
+    for angle in [0.0, 0.9, std::f64::consts::FRAC_PI_2, 2.5, std::f64::consts::PI] {
+        let (c, s) = (angle.cos(), angle.sin());
+        let (spatial, ss) = bent_cantilever(3, [0.0, -force * c, -force * s].into());
+        let turned = node_rows(&spatial, &ss.coordinates)[16];
+        let expected = [tip[0], tip[1] * c, tip[1] * s];
+        let worst = (0..3).map(|k| (turned[k] - expected[k]).abs()).fold(0.0, f64::max);
+        assert!(
+            worst < 1e-12,
+            "at {angle} rad: tip {turned:?}, turned planar tip {expected:?}: {worst:e} m"
+        );
+        // the clamp's reaction on the cable balances the tip force and its moment about the root
+        let mut r = Vec::new();
+        spatial.reactions(&ss.coordinates, &ss.multipliers, &mut r);
+        let f = Vec3::new(0.0, -force * c, -force * s);
+        let arm = Vec3::new(turned[0], turned[1], turned[2]);
+        let (reaction, moment) = (Vec3::new(r[0], r[1], r[2]), Vec3::new(r[3], r[4], r[5]));
+        assert!((reaction + f).norm() < 1e-12 * force, "reaction force {reaction}");
+        let m = arm.cross(&f);
+        assert!(
+            (moment + m).norm() < 1e-12 * m.norm(),
+            "at {angle} rad: reaction moment {moment}, tip force's {m}"
+        );
+    }
 }
 
 #[test]
