@@ -184,3 +184,24 @@ def test_the_stress_around_a_wire_swinging_in_a_plane_is_its_planar_outer_fibre_
         assert np.max(np.abs(spatial[column] - planar[column])) <= 1e-14 * scale
     for column in ("mid_curvature", "mid_bending_moment"):  # their size: the cable's bend has no sign
         assert np.max(np.abs(spatial[column] - np.abs(planar[column]))) <= 1e-9 * np.max(np.abs(planar[column]))
+
+
+def test_a_straight_cable_installed_along_a_helix_and_clamped_at_one_end_springs_back_straight():
+    model = fm.Model(dimension=3, gravity=(0.0, 0.0, 0.0))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
+    helix = [(0.05 * math.cos(a), 0.05 * math.sin(a), 0.02 * a) for a in np.linspace(0.0, math.pi, 33)]
+    beam = model.add_beam("coil", [fm.smooth(helix)], 16, fm.circular_section(0.002), steel, reference_shape="straight")
+    assert np.allclose(beam.position(0.0), helix[0]) and np.allclose(beam.position(beam.length), helix[-1])
+    model.add_clamp("root", fm.BeamPoint("coil", 0.0))
+    model.add_sensor("tip", "position", fm.BeamPoint("coil", beam.length))
+    model.add_strain_sensor("mid", "coil", beam.length / 2, method="curvature")
+    start = model.simulate(1e-7, fm.SolverOptions(dt=1e-7)).sensors
+    # the helix's r/(r² + c²), as 16 cubic elements interpolate it (0.3 %: (κh)² = 0.04 at a node)
+    assert start["mid_curvature"][0] == pytest.approx(0.05 / (0.05**2 + 0.02**2), rel=1e-2)
+    # the statics form it from the helix back to its stress-free shape: straight along the clamp's tangent
+    equilibrium = model.solve_static().sensors
+    tangent = model.assemble().q0[3:6]  # the first node's slope: the curve's unit tangent
+    expected = np.array(helix[0]) + beam.length * tangent
+    tip = np.array([equilibrium[f"tip_{c}"] for c in "xyz"])
+    assert np.linalg.norm(tip - expected) < 1e-6 * beam.length
+    assert abs(equilibrium["mid_curvature"]) < 1e-6 * start["mid_curvature"][0]

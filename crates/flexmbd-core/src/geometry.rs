@@ -14,7 +14,7 @@ mod path;
 #[cfg(test)]
 mod tests;
 
-pub use curve::Curve;
+pub use curve::{Curve, Spline};
 pub use path::{Path, SMOOTH_JOINT};
 
 use crate::element::hermite::HermiteShape;

@@ -4,15 +4,15 @@
 use crate::errors;
 use flexmbd_core::geometry::BeamGeometry as Geometry;
 use flexmbd_core::model::BeamSpec;
-use flexmbd_core::system::spatial_beam::BeamLine;
+use flexmbd_core::system::spatial_beam::BeamPath;
 use pyo3::prelude::*;
 
 /// The geometry of a beam: segments, corners and the map from arc length to element, and in a
-/// spatial model the straight line it starts along.
+/// spatial model the path it starts along.
 #[pyclass(name = "BeamGeometry", module = "flexmbd._core", frozen)]
 pub struct BeamGeometry {
     geometry: Geometry,
-    line: Option<BeamLine>,
+    path: Option<BeamPath>,
 }
 
 #[pymethods]
@@ -26,16 +26,16 @@ impl BeamGeometry {
         let spec: BeamSpec =
             pythonize::depythonize(beam).map_err(|e| errors::model_error(format!("not a beam's description: {e}")))?;
         if dimension == 3 {
-            let line = BeamLine::new(&spec).map_err(|e| errors::from_core(&e))?;
+            let path = BeamPath::new(&spec).map_err(|e| errors::from_core(&e))?;
             return Ok(BeamGeometry {
-                geometry: line.geometry.clone(),
-                line: Some(line),
+                geometry: path.geometry.clone(),
+                path: Some(path),
             });
         }
         let geometry = Geometry::new(&spec.name, &spec.points, &spec.elements)
             .and_then(|g| g.stress_free_coordinates(&spec.reference_shape).map(|_| g))
             .map_err(|e| errors::from_core(&e))?;
-        Ok(BeamGeometry { geometry, line: None })
+        Ok(BeamGeometry { geometry, path: None })
     }
 
     /// Reference length [m].
@@ -73,8 +73,8 @@ impl BeamGeometry {
     /// `ModelError` when it lies outside the beam.
     fn position(&self, arc_length: f64) -> PyResult<Vec<f64>> {
         let (element, xi) = self.locate(&self.geometry.name, "arc_length", arc_length)?;
-        if let Some(line) = &self.line {
-            return Ok(line.position(arc_length).as_slice().to_vec());
+        if let Some(path) = &self.path {
+            return Ok(path.at(arc_length).0.as_slice().to_vec());
         }
         let (p, _) = self.geometry.pose(element, xi);
         Ok(vec![p.x, p.y])

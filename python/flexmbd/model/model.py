@@ -38,10 +38,13 @@ class Model(Catenaries, Bodies, Connections, Sensors):
     (0, −9.81) or (0, −9.81, 0).
 
     A spatial model's beams are ANCF cables (bending about both axes of a round section, no torsional stiffness)
-    along straight lines, held by the ground (``add_clamp``, ``add_pin_to_ground``, a weld or a pin to a ground
-    point) or driven at their nodes' coordinates, loaded by gravity, point forces fixed in space and distributed
-    loads, and observed by position, velocity, acceleration and reaction sensors (reactions (Fx, Fy, Fz, Mx, My, Mz));
-    any other item is refused with a ``ModelError`` naming it.
+    along straight lines or one smooth curve each (``fm.smooth``; stress-free there, or
+    ``reference_shape="straight"``: a straight cable installed bent). The ground holds their points
+    (``add_clamp``, ``add_pin_to_ground``, a weld or a pin to a ground point), drivers move their nodes'
+    coordinates; gravity, point forces fixed in space and distributed loads act on them; position, velocity,
+    acceleration and reaction sensors (reactions (Fx, Fy, Fz, Mx, My, Mz)) observe them, and strain and stress
+    sensors by the curvature method (``method="curvature"``; a stress sensor gives the largest stress on the circle
+    through its fibre). Any other item is refused with a ``ModelError`` naming it.
 
     Examples
     --------

@@ -38,6 +38,7 @@ def arc(centre: Sequence[float], radius: float, start_angle: float, end_angle: f
 
 
 def smooth(points: Sequence[Sequence[float]]) -> dict[str, Any]:
-    """The smooth (C², not-a-knot cubic spline) curve through ``points`` [m] (at least two) in order, x and y cubic
-    in the chord length between them: a sagged wire or a cable's measured centre line."""
+    """The smooth (C², not-a-knot cubic spline) curve through ``points`` [m] (at least two) in order, x and y (and z
+    in a spatial model) cubic in the chord length between them: a sagged wire or a cable's measured centre line. A
+    spatial beam runs along one such curve or a straight line."""
     return {"smooth": plain(points)}

@@ -3,6 +3,7 @@
 
 use crate::math::{gauss_legendre_unit, Vec2};
 use crate::spline::{self, Ends};
+use nalgebra::SVector;
 
 /// |b − a| [m] without overflow in the squares.
 pub fn distance(a: Vec2, b: Vec2) -> f64 {
@@ -33,7 +34,7 @@ pub enum Curve {
         sweep: f64,
     },
     /// A cubic spline through points.
-    Spline(Spline),
+    Spline(Spline<2>),
 }
 
 impl Curve {
@@ -77,13 +78,14 @@ impl Curve {
     }
 }
 
-/// The not-a-knot cubic spline r(u) = (x(u), y(u)) through points pᵢ at the chord-length
-/// parameters uᵢ = Σ |pₖ₊₁ − pₖ|, with the arc length at each point by Gauss–Legendre quadrature.
+/// The not-a-knot cubic spline r(u) through points pᵢ of D dimensions (x(u), y(u) in the plane,
+/// and z(u) in space) at the chord-length parameters uᵢ = Σ |pₖ₊₁ − pₖ|, with the arc length at
+/// each point by Gauss–Legendre quadrature.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Spline {
+pub struct Spline<const D: usize> {
     knots: Vec<f64>,
-    coordinates: [Vec<f64>; 2],
-    moments: [Vec<f64>; 2],
+    coordinates: [Vec<f64>; D],
+    moments: [Vec<f64>; D],
     /// Arc length at each knot [m].
     arc: Vec<f64>,
 }
@@ -93,15 +95,15 @@ pub struct Spline {
 /// turn by less than a right angle.
 const QUADRATURE_PARTS: usize = 4;
 
-impl Spline {
+impl<const D: usize> Spline<D> {
     /// The spline through `points` (at least two, consecutive ones distinct) [m].
-    pub fn through(points: &[Vec2]) -> Spline {
+    pub fn through(points: &[SVector<f64, D>]) -> Spline<D> {
         let mut knots = vec![0.0];
         for w in points.windows(2) {
             knots.push(knots.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
         }
-        let coordinates = [0, 1].map(|k| points.iter().map(|p| p[k]).collect::<Vec<f64>>());
-        let moments = [0, 1].map(|k| spline::moments(&knots, &coordinates[k], Ends::NotAKnot));
+        let coordinates: [Vec<f64>; D] = std::array::from_fn(|k| points.iter().map(|p| p[k]).collect());
+        let moments = std::array::from_fn(|k| spline::moments(&knots, &coordinates[k], Ends::NotAKnot));
         let mut spline = Spline {
             knots,
             coordinates,
@@ -121,9 +123,8 @@ impl Spline {
     }
 
     /// r′(u).
-    fn derivative(&self, u: f64) -> Vec2 {
-        let [x, y] = [0, 1].map(|k| spline::evaluate(&self.knots, &self.coordinates[k], &self.moments[k], u).first);
-        Vec2::new(x, y)
+    fn derivative(&self, u: f64) -> SVector<f64, D> {
+        SVector::from_fn(|k, _| spline::evaluate(&self.knots, &self.coordinates[k], &self.moments[k], u).first)
     }
 
     /// ∫ |r′| du from knot i to u.
@@ -143,9 +144,10 @@ impl Spline {
             .sum()
     }
 
-    /// Point and unit tangent at arc length s [m]: u(s) by Newton's method on the arc length
-    /// within the knot interval that holds s, kept inside it.
-    fn at(&self, s: f64) -> (Vec2, Vec2) {
+    /// Point and unit tangent at arc length s [m] (clamped to the curve): u(s) by Newton's method
+    /// on the arc length within the knot interval that holds s, kept inside it.
+    pub fn at(&self, s: f64) -> (SVector<f64, D>, SVector<f64, D>) {
+        let s = s.clamp(0.0, self.length());
         let i = (self.arc.partition_point(|&a| a <= s).max(1) - 1).min(self.knots.len() - 2);
         let (u0, u1) = (self.knots[i], self.knots[i + 1]);
         let fraction = (s - self.arc[i]) / (self.arc[i + 1] - self.arc[i]);
@@ -157,7 +159,7 @@ impl Spline {
                 break;
             }
         }
-        let [x, y] = [0, 1].map(|k| spline::evaluate(&self.knots, &self.coordinates[k], &self.moments[k], u).value);
-        (Vec2::new(x, y), self.derivative(u).normalize())
+        let r = SVector::from_fn(|k, _| spline::evaluate(&self.knots, &self.coordinates[k], &self.moments[k], u).value);
+        (r, self.derivative(u).normalize())
     }
 }

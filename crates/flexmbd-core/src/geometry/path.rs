@@ -77,7 +77,7 @@ fn smooth(item: &str, at: &str, s: &Smooth) -> Result<Curve> {
         .smooth
         .iter()
         .enumerate()
-        .map(|(j, p)| finite_point(item, &format!("{at}.smooth[{j}]"), p))
+        .map(|(j, p)| crate::system::checks::planar_vector(item, &format!("{at}.smooth[{j}]"), p))
         .collect::<Result<Vec<_>>>()?;
     for (j, w) in points.windows(2).enumerate() {
         if (w[1] - w[0]).norm() == 0.0 {

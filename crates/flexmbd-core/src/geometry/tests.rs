@@ -1,5 +1,5 @@
 use super::*;
-use crate::model::{Arc, Smooth};
+use crate::model::{Arc, Smooth, Vector};
 
 /// The polyline through `points`.
 fn polyline(points: &[[f64; 2]]) -> Vec<PathPoint> {
@@ -193,7 +193,9 @@ fn a_smooth_curve_through_points_of_a_parabola_converges_to_it_at_fourth_order()
             let points: Vec<[f64; 2]> = (0..=n).map(|i| i as f64 / n as f64).map(|x| [x, x * x / 2.0]).collect();
             let g = BeamGeometry::new(
                 "p",
-                &[PathPoint::Smooth(Smooth { smooth: points })],
+                &[PathPoint::Smooth(Smooth {
+                    smooth: points.into_iter().map(Vector::from).collect(),
+                })],
                 &crate::model::Elements::Total(2 * n),
             )
             .unwrap();
@@ -232,13 +234,13 @@ fn bad_arcs_and_curves_are_refused_with_the_field() {
         (arc(1.0, 7.0), "points[0].end_angle"),
         (
             vec![PathPoint::Smooth(Smooth {
-                smooth: vec![[0.0, 0.0]],
+                smooth: vec![[0.0, 0.0].into()],
             })],
             "points[0].smooth",
         ),
         (
             vec![PathPoint::Smooth(Smooth {
-                smooth: vec![[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]],
+                smooth: vec![[0.0, 0.0].into(), [1.0, 0.0].into(), [1.0, 0.0].into()],
             })],
             "points[0].smooth[2]",
         ),

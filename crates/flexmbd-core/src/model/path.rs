@@ -50,7 +50,7 @@ pub struct Arc {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Smooth {
-    /// The points the curve passes through [m].
+    /// The points the curve passes through [m] ([x, y, z] in a spatial model).
     #[schemars(extend("unit" = "m"))]
-    pub smooth: Vec<[f64; 2]>,
+    pub smooth: Vec<Vector>,
 }

@@ -134,6 +134,7 @@ impl System {
     /// installed bent), so that a static solve forms it (see [`System::formed`]).
     pub fn is_formed(&self) -> bool {
         self.beams.iter().any(|b| b.elements.iter().any(|e| e.is_formed()))
+            || (self.spatial_beams.iter()).any(|b| b.elements.iter().any(|e| e.is_formed()))
     }
 
     /// The system whose beams are stress-free the share `s` of the way from their start shape to
@@ -142,6 +143,9 @@ impl System {
         let mut stage = self.clone();
         for beam in &mut stage.beams {
             beam.elements = beam.elements.formed(s);
+        }
+        for beam in &mut stage.spatial_beams {
+            beam.elements = beam.elements.iter().map(|e| e.formed(s)).collect();
         }
         stage
     }

@@ -5,7 +5,7 @@ use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::hermite::HermiteShape;
 use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
-use crate::geometry::BeamGeometry;
+use crate::geometry::{BeamGeometry, Spline};
 use crate::math::{Vec12, Vec3};
 use crate::model::{BeamSpec, PathPoint, SectionSpec};
 use crate::system::checks::spatial_vector;
@@ -30,74 +30,135 @@ pub struct SpatialBeam {
     pub section: SectionSpec,
 }
 
-/// The straight line a spatial beam starts along: from `start` along the unit `direction`, with
-/// the map from arc length to element of the same line laid along x.
+/// The path a spatial beam starts along, with the map from arc length to element of a line of
+/// the same length laid along x.
 #[derive(Clone, Debug)]
-pub struct BeamLine {
-    /// First point p₀ [m].
-    pub start: Vec3,
-    /// Unit direction d.
-    pub direction: Vec3,
+pub struct BeamPath {
+    curve: PathCurve,
     /// Length, mesh and the map from arc length to (element, ξ).
     pub geometry: BeamGeometry,
 }
 
-impl BeamLine {
-    /// The line through the points of beam `b` (in order, each on the line from the first to the
-    /// last within 1e-9 of its length), meshed as `b.elements` says.
+/// The curve of a spatial beam's path.
+#[derive(Clone, Debug)]
+enum PathCurve {
+    /// From `start` [m] along the unit `direction`.
+    Line { start: Vec3, direction: Vec3 },
+    /// The not-a-knot cubic spline through points.
+    Spline(Spline<3>),
+}
+
+impl BeamPath {
+    /// The path of beam `b`: the straight line through its points (in order, each on the line from
+    /// the first to the last within 1e-9 of its length), or one smooth curve through points
+    /// (`{smooth = [...]}`, consecutive points distinct), meshed as `b.elements` says.
     pub fn new(b: &BeamSpec) -> Result<Self> {
         let item = b.name.as_str();
-        let mut points = Vec::with_capacity(b.points.len());
-        for (i, p) in b.points.iter().enumerate() {
-            let PathPoint::Point(v) = p else {
-                return Err(Error::model(
-                    item,
-                    format!("points[{i}]"),
-                    "a spatial beam runs along a straight line through points [x, y, z]; arcs and smooth curves are planar",
-                ));
-            };
-            points.push(spatial_vector(item, &format!("points[{i}]"), v)?);
-        }
-        let (Some(first), Some(last)) = (points.first(), points.last()) else {
-            return Err(Error::model(item, "points", "a beam needs at least two points"));
-        };
-        let length = (last - first).norm();
-        if points.len() < 2 || length == 0.0 {
-            return Err(Error::model(
-                item,
-                "points",
-                "a beam needs two distinct points, its first and its last",
-            ));
-        }
-        let d = (last - first) / length;
-        let mut along = 0.0;
-        for (i, p) in points.iter().enumerate() {
-            let s = (p - first).dot(&d);
-            if (p - first - d * s).norm() > 1e-9 * length || s < along - 1e-9 * length {
-                return Err(Error::model(
-                    item,
-                    format!("points[{i}]"),
-                    "a spatial beam runs straight from its first point to its last, through its other points in order",
-                ));
+        let (curve, length) = match &b.points[..] {
+            [PathPoint::Smooth(smooth)] => {
+                let spline = spline(item, &smooth.smooth)?;
+                let length = spline.length();
+                (PathCurve::Spline(spline), length)
             }
-            along = s;
-        }
-        // the arc-length map of the same straight line laid along x
-        let line = [
+            points => line(item, points)?,
+        };
+        let laid = [
             PathPoint::Point([0.0, 0.0].into()),
             PathPoint::Point([length, 0.0].into()),
         ];
-        Ok(BeamLine {
-            start: *first,
-            direction: d,
-            geometry: BeamGeometry::new(item, &line, &b.elements)?,
+        Ok(BeamPath {
+            curve,
+            geometry: BeamGeometry::new(item, &laid, &b.elements)?,
         })
     }
 
-    /// Start position p₀ + s d [m] of the point at arc length s [m].
-    pub fn position(&self, s: f64) -> Vec3 {
-        self.start + self.direction * s
+    /// Start position [m] and unit tangent of the point at arc length s [m].
+    pub fn at(&self, s: f64) -> (Vec3, Vec3) {
+        match &self.curve {
+            PathCurve::Line { start, direction } => (start + direction * s, *direction),
+            PathCurve::Spline(spline) => spline.at(s),
+        }
     }
+}
+
+/// The points of `item`'s path, each [x, y, z] (or [x, y]); arcs are planar, and a curve is the
+/// path's only item.
+fn points(item: &str, points: &[PathPoint]) -> Result<Vec<Vec3>> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match p {
+            PathPoint::Point(v) => spatial_vector(item, &format!("points[{i}]"), v),
+            _ => Err(Error::model(
+                item,
+                format!("points[{i}]"),
+                "a spatial beam runs along a straight line through points [x, y, z] or along one smooth curve {smooth = [[x, y, z], …]}; arcs are planar",
+            )),
+        })
+        .collect()
+}
+
+/// The straight line through `item`'s points, and its length [m].
+fn line(item: &str, path: &[PathPoint]) -> Result<(PathCurve, f64)> {
+    let points = points(item, path)?;
+    let (Some(first), Some(last)) = (points.first(), points.last()) else {
+        return Err(Error::model(item, "points", "a beam needs at least two points"));
+    };
+    let length = (last - first).norm();
+    if points.len() < 2 || length == 0.0 {
+        return Err(Error::model(
+            item,
+            "points",
+            "a beam needs two distinct points, its first and its last",
+        ));
+    }
+    let d = (last - first) / length;
+    let mut along = 0.0;
+    for (i, p) in points.iter().enumerate() {
+        let s = (p - first).dot(&d);
+        if (p - first - d * s).norm() > 1e-9 * length || s < along - 1e-9 * length {
+            return Err(Error::model(
+                item,
+                format!("points[{i}]"),
+                "a spatial beam runs straight from its first point to its last, through its other points in order (or along one smooth curve)",
+            ));
+        }
+        along = s;
+    }
+    Ok((
+        PathCurve::Line {
+            start: *first,
+            direction: d,
+        },
+        length,
+    ))
+}
+
+/// The spline through `item`'s curve points.
+fn spline(item: &str, smooth: &[crate::model::Vector]) -> Result<Spline<3>> {
+    let points = smooth
+        .iter()
+        .enumerate()
+        .map(|(j, v)| spatial_vector(item, &format!("points[0].smooth[{j}]"), v))
+        .collect::<Result<Vec<_>>>()?;
+    if points.len() < 2 {
+        return Err(Error::model(
+            item,
+            "points[0].smooth",
+            "a smooth curve needs at least two points",
+        ));
+    }
+    if let Some(j) = points.windows(2).position(|w| (w[1] - w[0]).norm() == 0.0) {
+        return Err(Error::model(
+            item,
+            format!("points[0].smooth[{}]", j + 1),
+            format!(
+                "smooth[{j}] and smooth[{}] coincide; a curve's points must be distinct",
+                j + 1
+            ),
+        ));
+    }
+    Ok(Spline::through(&points))
 }
 
 /// The section state of a spatial beam at a point by the curvature method: strain ε − ε₀ + ε_p

@@ -1,5 +1,5 @@
 //! Construction of a spatial model's parts (`dimension = 3`): beams of [`AncfCable3d`] elements
-//! along straight lines, their points held by the ground (pins, clamps) or their nodes' coordinates
+//! along straight lines or smooth curves (stress-free there or straight), their points held by the ground (pins, clamps) or their nodes' coordinates
 //! prescribed, point forces fixed in space and distributed loads, gravity, and position, velocity,
 //! acceleration, reaction, strain and stress sensors. An item a spatial model cannot hold is refused with its
 //! field.
@@ -18,7 +18,7 @@ use crate::system::checks::spatial_vector;
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind};
 use crate::system::held_point::HeldPoint;
-use crate::system::spatial_beam::{BeamLine, SpatialBeam, SpatialMarker};
+use crate::system::spatial_beam::{BeamPath, SpatialBeam, SpatialMarker};
 use crate::system::SensorKind;
 
 /// The error for an item or field a spatial model cannot hold.
@@ -146,24 +146,15 @@ impl SpatialParts {
     /// Adds beam `b`: its nodes along its line, at rest, and its elements (none with `check_only`).
     fn add_beam(&mut self, b: &BeamSpec, check_only: bool) -> Result<()> {
         let item = b.name.as_str();
-        let BeamLine {
-            start,
-            direction: d,
-            geometry,
-        } = BeamLine::new(b)?;
+        let path = BeamPath::new(b)?;
+        let geometry = path.geometry.clone();
         let length = geometry.length();
         let (e, section, props) = beam_properties(b, length)?;
         let unsupported = [
             ("velocity", b.velocity.is_some()),
             ("node_coordinates", b.node_coordinates.is_some()),
             ("point_masses", !b.point_masses.is_empty()),
-            (
-                "reference_shape",
-                !matches!(
-                    b.reference_shape,
-                    ReferenceShape::Named(NamedShape::Start | NamedShape::Straight)
-                ),
-            ),
+            ("reference_shape", matches!(b.reference_shape, ReferenceShape::Path(_))),
         ];
         if let Some((field, _)) = unsupported.iter().find(|(_, given)| *given) {
             return Err(planar_only(item, field, &format!("`{field}` of a beam is an input")));
@@ -172,16 +163,21 @@ impl SpatialParts {
         let n = geometry.elements();
         let l = length / n as f64;
         for j in 0..=n {
-            self.q0.extend((start + d * (l * j as f64)).iter().chain(d.iter()));
+            let (r, t) = path.at(l * j as f64);
+            self.q0.extend(r.iter().chain(t.iter()));
         }
+        // a straight stress-free shape: each element's own straight line of its length
+        let straight = Vec12::from_column_slice(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, l, 0.0, 0.0, 1.0, 0.0, 0.0]);
+        let is_straight = matches!(b.reference_shape, ReferenceShape::Named(NamedShape::Straight));
         self.v0.resize(self.q0.len(), 0.0);
         let element_dofs: Vec<[usize; 12]> = (0..n)
             .map(|el| core::array::from_fn(|k| first_dof + 6 * el + k))
             .collect();
         let elements = (0..if check_only { 0 } else { n })
             .map(|el| {
-                let reference = Vec12::from_fn(|k, _| self.q0[element_dofs[el][k]]);
-                AncfCable3d::new(l, props, b.axial_strain, b.curvature, b.integration, &reference)
+                let start = Vec12::from_fn(|k, _| self.q0[element_dofs[el][k]]);
+                let reference = if is_straight { straight } else { start };
+                AncfCable3d::new(l, props, b.axial_strain, b.curvature, b.integration, &reference).starting_from(&start)
             })
             .collect();
         self.beams.push(SpatialBeam {

@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::math::Vec3;
+use crate::model::{NamedShape, ReferenceShape, Smooth};
 use crate::solver::{simulate, DynamicOptions};
 use nalgebra::Rotation3;
 
@@ -191,5 +192,71 @@ fn the_stress_of_a_cable_bent_out_of_its_plane_is_the_planar_stress() {
     assert!(
         worst < 1e-9,
         "largest stress around the section against the planar top fibre: {worst:e}"
+    );
+}
+
+#[test]
+fn a_straight_cable_bent_into_a_u_in_a_turned_plane_is_the_planar_u_turned() {
+    // a straight wire (1 m) installed along a U of smooth points and clamped at both ends: the
+    // static solve forms it from its start shape to its equilibrium
+    let turn = Rotation3::from_scaled_axis(Vec3::new(0.4, 1.2, -0.5));
+    let u: Vec<Vec3> = (0..=8)
+        .map(|k| {
+            let a = std::f64::consts::PI * f64::from(k) / 8.0;
+            Vec3::new(0.1 + 0.12 * a.sin(), 0.16 * (1.0 - a.cos()), 0.0)
+        })
+        .collect();
+    let u_shape = |dimension: Dimension, place: &dyn Fn(Vec3) -> Vec3| {
+        let mut spec = cable(dimension, 24, [0.0; 3], [1.0, 0.0, 0.0]);
+        spec.gravity = [0.0, 0.0].into();
+        let smooth = u
+            .iter()
+            .map(|&p| {
+                let p = place(p);
+                if dimension == 3 {
+                    Vector::Spatial(p.into())
+                } else {
+                    Vector::Planar([p.x, p.y])
+                }
+            })
+            .collect();
+        spec.beams[0].points = vec![PathPoint::Smooth(Smooth { smooth })];
+        spec.beams[0].reference_shape = ReferenceShape::Named(NamedShape::Straight);
+        let free = System::new(&spec).unwrap();
+        let length = match dimension {
+            3 => free.spatial_beams[0].geometry.length(),
+            _ => free.beams[0].length(),
+        };
+        for (name, s) in [("a", 0.0), ("b", length)] {
+            spec.joints.push(JointSpec::Clamp {
+                name: name.into(),
+                at: at(s),
+            });
+        }
+        solve(&spec, 1)
+    };
+    let (planar, sp) = u_shape(2, &|p| p);
+    let (spatial, ss) = u_shape(3, &|p| turn * p);
+    assert!(spatial.is_formed());
+    let rows = (
+        node_rows(&planar, &sp.coordinates),
+        node_rows(&spatial, &ss.coordinates),
+    );
+    let start = node_rows(&spatial, &spatial.q0);
+    let mut worst: f64 = 0.0;
+    let mut moved: f64 = 0.0;
+    for ((a, b), s0) in rows.0.iter().zip(&rows.1).zip(&start) {
+        let (r, d) = (Vec3::new(a[0], a[1], a[2]), Vec3::new(a[3], a[4], a[5]));
+        let (rt, dt) = (Vec3::new(b[0], b[1], b[2]), Vec3::new(b[3], b[4], b[5]));
+        worst = worst.max((turn * r - rt).norm()).max((turn * d - dt).norm());
+        moved = moved.max((rt - Vec3::new(s0[0], s0[1], s0[2])).norm());
+    }
+    assert!(
+        moved > 5e-5,
+        "the equilibrium differs from the start shape by {moved:e} m"
+    );
+    assert!(
+        worst < 1e-12,
+        "the spatial U differs from the planar U turned by {worst:e}"
     );
 }
