@@ -15,6 +15,7 @@ mod path;
 mod tests;
 
 pub use curve::{Curve, Spline};
+pub(crate) use path::spline_through;
 pub use path::{Path, SMOOTH_JOINT};
 
 use crate::element::hermite::HermiteShape;

@@ -5,6 +5,7 @@ use super::curve::{distance, Curve, Spline};
 use crate::error::{Error, Result};
 use crate::math::{cross, Vec2};
 use crate::model::{Arc, PathPoint, Smooth};
+use nalgebra::SVector;
 
 /// Tangents closer than this [rad] at a joint run on smoothly; farther apart they make a corner.
 pub const SMOOTH_JOINT: f64 = 1e-6;
@@ -64,8 +65,19 @@ fn arc(item: &str, at: &str, a: &Arc) -> Result<Curve> {
     })
 }
 
-/// The spline's curve, its points checked.
+/// The smooth curve `s` at `at` of `item`'s path, its numbers checked.
 fn smooth(item: &str, at: &str, s: &Smooth) -> Result<Curve> {
+    spline_through(item, at, s, crate::system::checks::planar_vector).map(Curve::Spline)
+}
+
+/// The spline through the points of the smooth curve `s` at `at` of `item`'s path (at least two,
+/// consecutive ones distinct), each read by `vector` (two or three components).
+pub(crate) fn spline_through<const D: usize>(
+    item: &str,
+    at: &str,
+    s: &Smooth,
+    vector: fn(&str, &str, &crate::model::Vector) -> Result<SVector<f64, D>>,
+) -> Result<Spline<D>> {
     if s.smooth.len() < 2 {
         return Err(Error::model(
             item,
@@ -73,11 +85,8 @@ fn smooth(item: &str, at: &str, s: &Smooth) -> Result<Curve> {
             format!("a smooth curve needs at least two points, got {}", s.smooth.len()),
         ));
     }
-    let points = s
-        .smooth
-        .iter()
-        .enumerate()
-        .map(|(j, p)| crate::system::checks::planar_vector(item, &format!("{at}.smooth[{j}]"), p))
+    let points = (s.smooth.iter().enumerate())
+        .map(|(j, p)| vector(item, &format!("{at}.smooth[{j}]"), p))
         .collect::<Result<Vec<_>>>()?;
     for (j, w) in points.windows(2).enumerate() {
         if (w[1] - w[0]).norm() == 0.0 {
@@ -91,7 +100,7 @@ fn smooth(item: &str, at: &str, s: &Smooth) -> Result<Curve> {
             ));
         }
     }
-    Ok(Curve::Spline(Spline::through(&points)))
+    Ok(Spline::through(&points))
 }
 
 impl Path {

@@ -5,7 +5,7 @@ use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::hermite::HermiteShape;
 use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
-use crate::geometry::{BeamGeometry, Spline};
+use crate::geometry::{spline_through, BeamGeometry, Spline};
 use crate::math::{Vec12, Vec3};
 use crate::model::{BeamSpec, PathPoint, SectionSpec};
 use crate::system::checks::spatial_vector;
@@ -56,7 +56,7 @@ impl BeamPath {
         let item = b.name.as_str();
         let (curve, length) = match &b.points[..] {
             [PathPoint::Smooth(smooth)] => {
-                let spline = spline(item, &smooth.smooth)?;
+                let spline = spline_through(item, "points[0]", smooth, spatial_vector)?;
                 let length = spline.length();
                 (PathCurve::Spline(spline), length)
             }
@@ -132,33 +132,6 @@ fn line(item: &str, path: &[PathPoint]) -> Result<(PathCurve, f64)> {
         },
         length,
     ))
-}
-
-/// The spline through `item`'s curve points.
-fn spline(item: &str, smooth: &[crate::model::Vector]) -> Result<Spline<3>> {
-    let points = smooth
-        .iter()
-        .enumerate()
-        .map(|(j, v)| spatial_vector(item, &format!("points[0].smooth[{j}]"), v))
-        .collect::<Result<Vec<_>>>()?;
-    if points.len() < 2 {
-        return Err(Error::model(
-            item,
-            "points[0].smooth",
-            "a smooth curve needs at least two points",
-        ));
-    }
-    if let Some(j) = points.windows(2).position(|w| (w[1] - w[0]).norm() == 0.0) {
-        return Err(Error::model(
-            item,
-            format!("points[0].smooth[{}]", j + 1),
-            format!(
-                "smooth[{j}] and smooth[{}] coincide; a curve's points must be distinct",
-                j + 1
-            ),
-        ));
-    }
-    Ok(Spline::through(&points))
 }
 
 /// The section state of a spatial beam at a point by the curvature method: strain ε − ε₀ + ε_p
