@@ -205,3 +205,22 @@ def test_a_straight_cable_installed_along_a_helix_and_clamped_at_one_end_springs
     tip = np.array([equilibrium[f"tip_{c}"] for c in "xyz"])
     assert np.linalg.norm(tip - expected) < 1e-6 * beam.length
     assert abs(equilibrium["mid_curvature"]) < 1e-6 * start["mid_curvature"][0]
+
+
+def test_a_wire_spinning_in_a_turned_plane_moves_as_the_planar_wire_turned():
+    # pinned at its first point, no gravity, started as a rigid spin: the centrifugal stretch and the bending waves
+    # of the start-up are the planar ones, turned
+    turn = np.array([[0.36, 0.48, -0.8], [-0.8, 0.6, 0.0], [0.48, 0.64, 0.6]])  # a rotation (orthonormal, det 1)
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
+    tips = {}
+    for dimension, place, spin in ((2, lambda p: p[:2], 3.0), (3, lambda p: turn @ p, turn @ [0.0, 0.0, 3.0])):
+        model = fm.Model(dimension=dimension, gravity=(0.0,) * dimension)
+        ends = [place(np.array(p)) for p in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0))]
+        model.add_beam("wire", ends, 8, fm.circular_section(0.002), steel, angular_velocity=spin)
+        model.add_pin_to_ground("pivot", fm.BeamPoint("wire", 0.0))
+        model.add_sensor("tip", "position", fm.BeamPoint("wire", 1.0))
+        result = run(model, 0.5)
+        tips[dimension] = np.column_stack([result.sensors[f"tip_{c}"] for c in "xyz"[:dimension]])
+    planar = np.column_stack([tips[2], np.zeros(len(tips[2]))])
+    assert np.max(np.abs(planar[-1, :2] - (math.cos(1.5), math.sin(1.5)))) < 2e-3  # it turned ωt = 1.5 rad
+    assert np.max(np.abs(tips[3] - planar @ turn.T)) < 1e-8

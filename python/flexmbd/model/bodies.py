@@ -17,23 +17,28 @@ from flexmbd.model.sections import Material, Section
 
 def beam_velocity(
     velocity: Sequence[float],
-    angular_velocity: float,
+    angular_velocity: float | Sequence[float],
     about: Sequence[float] | None,
     node_velocities: ArrayLike | None,
 ) -> dict[str, Any] | None:
     """The core's description of a beam's initial velocity (None: at rest): the rigid motion with ``velocity`` [m/s]
     of the point ``about`` [m] (default: the beam's first point) and ``angular_velocity`` [rad/s], or
     ``node_velocities``; ``ValueError`` when both are given."""
+    at_rest = not np.any(velocity) and not np.any(angular_velocity)
     if node_velocities is not None:
-        if tuple(velocity) != (0.0, 0.0) or angular_velocity != 0.0 or about is not None:
+        if not at_rest or about is not None:
             raise ValueError(
                 "give node_velocities or velocity/angular_velocity/about for the initial velocity, not both"
             )
         return {"kind": "nodes", "values": plain(np.asarray(node_velocities))}
-    rigid = {"kind": "rigid_body", "translation": plain(velocity), "angular": plain(angular_velocity)}
-    if about is None and rigid["translation"] == [0.0, 0.0] and rigid["angular"] == 0.0:
+    if about is None and at_rest:
         return None
-    return rigid | {"about": plain(about)}
+    return {
+        "kind": "rigid_body",
+        "translation": plain(velocity),
+        "angular": plain(angular_velocity),
+        "about": plain(about),
+    }
 
 
 class Bodies(Declarations):
@@ -53,7 +58,7 @@ class Bodies(Declarations):
         axial_points: int = 3,
         bending_points: int = 3,
         velocity: Sequence[float] = (0.0, 0.0),
-        angular_velocity: float = 0.0,
+        angular_velocity: float | Sequence[float] = 0.0,
         about: Sequence[float] | None = None,
         node_velocities: ArrayLike | None = None,
         prestrain: float = 0.0,
@@ -81,9 +86,11 @@ class Bodies(Declarations):
 
         Initial velocity (default: at rest): the rigid motion with ``velocity`` (vx, vy) [m/s] of the point
         ``about`` [m] (default: the beam's first point) and ``angular_velocity`` ω [rad/s],
-        ṙ = v + ω ẑ × (r − about); or ``node_velocities``, one row (ẋ, ẏ, ẋ′, ẏ′) [m/s, m/s, 1/s, 1/s] per node of
-        the mesh (a corner's node once for each segment it ends or starts). The start-up projects the velocities onto
-        the joints and drivers (and warns when it had to change them much): give the motion of the mechanism at t = 0.
+        ṙ = v + ω ẑ × (r − about) (in a spatial model v = (vx, vy, vz) and ω about z or (ωx, ωy, ωz):
+        ṙ = v + ω × (r − about)); or ``node_velocities`` (planar), one row (ẋ, ẏ, ẋ′, ẏ′) [m/s, m/s, 1/s, 1/s] per
+        node of the mesh (a corner's node once for each segment it ends or starts). The start-up projects the
+        velocities onto the joints and drivers (and warns when it had to change them much): give the motion of the
+        mechanism at t = 0.
 
         Pre-tension: ``prestrain`` ε_p [–] is the axial strain the mesh's shape already has (a tensioned wire or
         belt: N = EA ε_p before it moves), or give the ``natural_length`` L₀ [m] of the beam whose mesh is L long:

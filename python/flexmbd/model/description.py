@@ -14,6 +14,9 @@ from flexmbd import _core
 from flexmbd.units import BY_UNIT, to_si
 
 FieldPath = tuple[str | int, ...]
+FIELD_UNITS = ("Vector", "AngularVelocity")
+"""The core's types whose numbers have the unit of the field that holds them (a point, a force, an angular
+velocity)."""
 ShortForm = Callable[[Any, FieldPath], Any]
 """Expands the file's short form of a value (at ``path`` in the item) into the core's form."""
 
@@ -48,8 +51,7 @@ def in_core_terms(
         name = ref.rsplit("/", 1)[-1]
         if short_forms is not None and name in short_forms:
             value = short_forms[name](value, path)
-        # a vector's numbers have the unit of the field that holds it
-        target = _with_unit(definition(name), schema.get("unit")) if name == "Vector" else definition(name)
+        target = _with_unit(definition(name), schema.get("unit")) if name in FIELD_UNITS else definition(name)
         return in_core_terms(value, target, short_forms, path)
     if value is None:
         return None

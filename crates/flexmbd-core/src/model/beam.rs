@@ -2,6 +2,7 @@
 
 use super::path::PathPoint;
 use super::section::SectionSpec;
+use super::{AngularVelocity, Vector};
 use crate::element::ancf_beam_2d::{AxialStrain, BeamIntegration, CurvatureMeasure};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -162,20 +163,20 @@ pub enum NamedShape {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum BeamVelocity {
-    /// The velocity field of a rigid motion: ṙ = v + ω ẑ × (r − c) at every centre-line point r
-    /// of the reference shape, and ṙ′ = ω ẑ × r′ for its slopes.
+    /// The velocity field of a rigid motion: ṙ = v + ω × (r − c) at every centre-line point r
+    /// of the start shape, and ṙ′ = ω × r′ for its slopes (in the plane ω = ω ẑ).
     RigidBody {
         /// Velocity v of the point c [m/s].
         #[schemars(extend("unit" = "m/s"))]
-        translation: [f64; 2],
-        /// Angular velocity ω [rad/s], counter-clockwise positive.
+        translation: Vector,
+        /// Angular velocity ω [rad/s]: about z, counter-clockwise positive, or [ωx, ωy, ωz] in space.
         #[serde(default)]
         #[schemars(extend("unit" = "rad/s"))]
-        angular: f64,
+        angular: AngularVelocity,
         /// The point c [m] that moves with v (None: the beam's first point).
         #[serde(default)]
         #[schemars(extend("unit" = "m"))]
-        about: Option<[f64; 2]>,
+        about: Option<Vector>,
     },
     /// [ẋ, ẏ, ẋ′, ẏ′] of every node [m/s, m/s, 1/s, 1/s], in the order of the mesh (a corner's
     /// node once for each segment it ends or starts).

@@ -34,7 +34,7 @@ pub use point_contact::PointContactSpec;
 pub use section::{Fibre, OuterFibre, SectionSpec};
 pub use sensor::{SensorQuantity, SensorSpec, StressMethod};
 pub use spring::SpringSpec;
-pub use vector::{Dimension, Vector};
+pub use vector::{AngularVelocity, Dimension, Vector};
 
 use crate::time_function::TimeFunction;
 use schemars::JsonSchema;

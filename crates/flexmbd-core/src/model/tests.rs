@@ -29,7 +29,7 @@ fn every_number_of_the_schema_has_a_unit() {
         }
     }
     let mut schema = model_schema();
-    for held in ["TimeFunction", "Vector"] {
+    for held in ["TimeFunction", "Vector", "AngularVelocity"] {
         schema["$defs"].as_object_mut().unwrap().remove(held);
     }
     let mut missing = Vec::new();

@@ -69,3 +69,50 @@ impl<'de> Deserialize<'de> for Vector {
         }
     }
 }
+
+/// An angular velocity [rad/s]: a number, ω about +z (counter-clockwise in the x–y plane), or in a
+/// spatial model a vector [ωx, ωy, ωz].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum AngularVelocity {
+    /// ω about +z.
+    AboutZ(f64),
+    /// [ωx, ωy, ωz] (spatial models only).
+    Spatial([f64; 3]),
+}
+
+impl Default for AngularVelocity {
+    fn default() -> Self {
+        AngularVelocity::AboutZ(0.0)
+    }
+}
+
+impl AngularVelocity {
+    /// [ωx, ωy, ωz]: (0, 0, ω) for a number.
+    pub fn spatial(&self) -> [f64; 3] {
+        match *self {
+            AngularVelocity::AboutZ(w) => [0.0, 0.0, w],
+            AngularVelocity::Spatial(w) => w,
+        }
+    }
+}
+
+/// A number or a list of three numbers (an error at the field that holds it otherwise).
+impl<'de> Deserialize<'de> for AngularVelocity {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Given {
+            Number(f64),
+            Components(Vec<f64>),
+        }
+        let expected = "an angular velocity ω about z or, in a spatial model, [ωx, ωy, ωz]";
+        match Given::deserialize(deserializer).map_err(|_| de::Error::custom(format!("it must be {expected}")))? {
+            Given::Number(w) => Ok(AngularVelocity::AboutZ(w)),
+            Given::Components(c) => match c[..] {
+                [x, y, z] => Ok(AngularVelocity::Spatial([x, y, z])),
+                _ => Err(de::Error::invalid_length(c.len(), &expected)),
+            },
+        }
+    }
+}

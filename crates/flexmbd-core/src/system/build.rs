@@ -23,7 +23,7 @@ use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
-use crate::model::{BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
+use crate::model::{AngularVelocity, BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
@@ -454,17 +454,19 @@ fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>>
             angular,
             about,
         }) => {
-            let about = about.unwrap_or([nodes[0][0], nodes[0][1]]);
-            for (field, x) in [
-                ("velocity.translation[0]", translation[0]),
-                ("velocity.translation[1]", translation[1]),
-                ("velocity.angular", *angular),
-                ("velocity.about[0]", about[0]),
-                ("velocity.about[1]", about[1]),
-            ] {
-                finite(item, field, x)?;
-            }
-            let w = *angular;
+            let translation = planar_vector(item, "velocity.translation", translation)?;
+            let about = match about {
+                Some(c) => planar_vector(item, "velocity.about", c)?,
+                None => Vec2::new(nodes[0][0], nodes[0][1]),
+            };
+            let AngularVelocity::AboutZ(w) = *angular else {
+                return Err(Error::model(
+                    item,
+                    "velocity.angular",
+                    "a vector [ωx, ωy, ωz] is a spatial model's; a planar model takes ω about z",
+                ));
+            };
+            let w = finite(item, "velocity.angular", w)?;
             Ok(nodes
                 .iter()
                 .map(|[x, y, dx, dy]| {

@@ -19,7 +19,7 @@ from typing import Any
 from flexmbd.io.model_file.items import BEAM_FORMS, BEAM_POINT_SENSORS, BEAM_VELOCITY, ITEMS
 from flexmbd.io.model_file.settings import ModelFile
 from flexmbd.model.connections import MOTOR_RATES
-from flexmbd.model.description import core_schema
+from flexmbd.model.description import FIELD_UNITS, core_schema
 from flexmbd.model.model import Model
 from flexmbd.units import BY_UNIT
 
@@ -88,9 +88,11 @@ def _file_form(node: Any) -> Any:
     if not isinstance(node, dict):
         return node
     unit = node.get("unit")
-    if node.get("$ref") == "#/$defs/Vector" and isinstance(unit, str):  # a vector takes its field's unit
-        vector = core_schema()["$defs"]["Vector"]["anyOf"]
-        node = {**{k: v for k, v in node.items() if k != "$ref"}, "anyOf": [{**v, "unit": unit} for v in vector]}
+    if isinstance(unit, str) and "anyOf" in node:  # an optional vector: its unit is the field's
+        node = {**node, "anyOf": [{**v, "unit": unit} if _holds_unit(v) else v for v in node["anyOf"]]}
+    if _holds_unit(node) and isinstance(unit, str):  # a vector takes its field's unit
+        forms = core_schema()["$defs"][node["$ref"].rsplit("/", 1)[-1]]["anyOf"]
+        node = {**{k: v for k, v in node.items() if k != "$ref"}, "anyOf": [{**v, "unit": unit} for v in forms]}
     node = {k: _file_form(v) for k, v in node.items()}
     kind = node.get("type")
     if (
@@ -110,6 +112,11 @@ def _file_form(node: Any) -> Any:
             _file_form({**row, "unit": unit}) if "items" in row else [_file_form({**row, "unit": u}) for u in unit]
         )
     return node
+
+
+def _holds_unit(node: Any) -> bool:
+    """Whether ``node`` refers to a type whose numbers take the unit of its field (``FIELD_UNITS``)."""
+    return isinstance(node, dict) and str(node.get("$ref", "")).rsplit("/", 1)[-1] in FIELD_UNITS
 
 
 def _unnamed(table: Schema) -> Schema:

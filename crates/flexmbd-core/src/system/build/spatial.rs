@@ -9,10 +9,10 @@ use super::{beam_properties, item_names, SystemParts};
 use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
-use crate::math::Vec12;
+use crate::math::{Vec12, Vec3};
 use crate::model::{
-    BeamSpec, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NamedShape, ReferenceShape,
-    SensorQuantity, StressMethod,
+    BeamSpec, BeamVelocity, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NamedShape,
+    ReferenceShape, SensorQuantity, StressMethod, Vector,
 };
 use crate::system::checks::spatial_vector;
 use crate::system::constraint::{Constraint, ConstraintKind};
@@ -142,6 +142,37 @@ struct SpatialParts {
     v0: Vec<f64>,
 }
 
+/// The initial velocities of the nodes `q0` (six coordinates each) of beam `b`: zero at rest, or
+/// ṙ = v + ω × (r − c) and ṙ′ = ω × r′ for a rigid motion (c the first node's point unless given).
+fn rigid_motion(b: &BeamSpec, q0: &[f64]) -> Result<Vec<f64>> {
+    let item = b.name.as_str();
+    let Some(BeamVelocity::RigidBody {
+        translation,
+        angular,
+        about,
+    }) = &b.velocity
+    else {
+        return Ok(vec![0.0; q0.len()]);
+    };
+    let v = spatial_vector(item, "velocity.translation", translation)?;
+    let w = spatial_vector(item, "velocity.angular", &Vector::Spatial(angular.spatial()))?;
+    let c = match about {
+        Some(c) => spatial_vector(item, "velocity.about", c)?,
+        None => Vec3::new(q0[0], q0[1], q0[2]),
+    };
+    Ok(q0
+        .chunks(6)
+        .flat_map(|node| {
+            let (r, t) = (
+                Vec3::new(node[0], node[1], node[2]),
+                Vec3::new(node[3], node[4], node[5]),
+            );
+            let (dr, dt) = (v + w.cross(&(r - c)), w.cross(&t));
+            [dr.x, dr.y, dr.z, dt.x, dt.y, dt.z]
+        })
+        .collect())
+}
+
 impl SpatialParts {
     /// Adds beam `b`: its nodes along its line, at rest, and its elements (none with `check_only`).
     fn add_beam(&mut self, b: &BeamSpec, check_only: bool) -> Result<()> {
@@ -151,7 +182,7 @@ impl SpatialParts {
         let length = geometry.length();
         let (e, section, props) = beam_properties(b, length)?;
         let unsupported = [
-            ("velocity", b.velocity.is_some()),
+            ("velocity", matches!(b.velocity, Some(BeamVelocity::Nodes { .. }))),
             ("node_coordinates", b.node_coordinates.is_some()),
             ("point_masses", !b.point_masses.is_empty()),
             ("reference_shape", matches!(b.reference_shape, ReferenceShape::Path(_))),
@@ -169,7 +200,7 @@ impl SpatialParts {
         // a straight stress-free shape: each element's own straight line of its length
         let straight = Vec12::from_column_slice(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, l, 0.0, 0.0, 1.0, 0.0, 0.0]);
         let is_straight = matches!(b.reference_shape, ReferenceShape::Named(NamedShape::Straight));
-        self.v0.resize(self.q0.len(), 0.0);
+        self.v0.extend(rigid_motion(b, &self.q0[first_dof..])?);
         let element_dofs: Vec<[usize; 12]> = (0..n)
             .map(|el| core::array::from_fn(|k| first_dof + 6 * el + k))
             .collect();
