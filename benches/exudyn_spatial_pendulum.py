@@ -34,6 +34,7 @@ E, DENSITY = 2.1e11, 7850.0
 AREA, SECOND_MOMENT = math.pi * 1e-6, math.pi * 1e-12 / 4
 TIP_FORCE = 0.02
 T_END, DT = 0.5, 1e-3
+RHO_INF = 0.9
 
 
 def add_wire(mbs: exu.MainSystem, elements: int) -> list[int]:
@@ -65,6 +66,30 @@ def add_wire(mbs: exu.MainSystem, elements: int) -> list[int]:
     return nodes
 
 
+def simulation_settings(t_end: float, dt: float, tol: float, *, modified: bool) -> exu.SimulationSettings:
+    """Generalized-α (index 3, rho_inf = 0.9, initial accelerations computed) at the fixed step ``dt`` [s] to
+    ``t_end`` [s], full or modified Newton with Exudyn's increment test (as in benches/exudyn_seed.py): |Δq| ≤ ``tol``
+    of the first increment or ``tol``·L [m]; no solution file."""
+    settings = exu.SimulationSettings()
+    integration = settings.timeIntegration
+    integration.endTime = t_end
+    integration.numberOfSteps = round(t_end / dt)
+    integration.adaptiveStep = False
+    integration.automaticStepSize = False
+    integration.verboseMode = 0
+    integration.generalizedAlpha.useNewmark = False
+    integration.generalizedAlpha.spectralRadius = RHO_INF
+    integration.generalizedAlpha.useIndex2Constraints = False
+    integration.generalizedAlpha.computeInitialAccelerations = True
+    integration.newton.useModifiedNewton = modified
+    integration.newton.residualMode = 1
+    integration.newton.adaptInitialResidual = True
+    integration.newton.relativeTolerance = tol
+    integration.newton.absoluteTolerance = tol * LENGTH
+    settings.solution.file.write = False
+    return settings
+
+
 def main() -> None:
     warnings.simplefilter("ignore", DeprecationWarning)
     container = exu.SystemContainer()
@@ -74,24 +99,7 @@ def main() -> None:
         SensorNode(nodeNumber=nodes[-1], outputVariableType=exu.OutputVariableType.Position, storeInternal=True)
     )
     mbs.Assemble()
-    settings = exu.SimulationSettings()
-    integration = settings.timeIntegration
-    integration.endTime = T_END
-    integration.numberOfSteps = round(T_END / DT)
-    integration.adaptiveStep = False
-    integration.automaticStepSize = False
-    integration.verboseMode = 0
-    integration.generalizedAlpha.useNewmark = False
-    integration.generalizedAlpha.spectralRadius = 0.9
-    integration.generalizedAlpha.useIndex2Constraints = False
-    integration.generalizedAlpha.computeInitialAccelerations = True
-    integration.newton.useModifiedNewton = False
-    # Exudyn's increment test (as in benches/exudyn_seed.py): |Δq| ≤ 1e-10 of the first increment or 1e-10 m
-    integration.newton.residualMode = 1
-    integration.newton.adaptInitialResidual = True
-    integration.newton.relativeTolerance = 1e-10
-    integration.newton.absoluteTolerance = 1e-10 * LENGTH
-    settings.solution.file.write = False
+    settings = simulation_settings(T_END, DT, 1e-10, modified=False)
     settings.solution.sensors.writePeriod = 0.1
     mbs.SolveDynamic(settings)
     for row in mbs.GetSensorStoredData(sensor)[1:]:

@@ -28,11 +28,10 @@ from typing import NamedTuple
 import exudyn as exu
 import flexmbd as fm
 import numpy as np
-from exudyn_spatial_pendulum import DENSITY, LENGTH, TIP_FORCE, E, add_wire
+from exudyn_spatial_pendulum import DENSITY, LENGTH, RHO_INF, TIP_FORCE, E, add_wire, simulation_settings
 
 DIAMETER = 0.002
 GRAVITY = (0.0, -9.81, 0.0)
-RHO_INF = 0.9
 COARSE_UP_TO = 32  # default runs: 0.5 s at dt = 1e-3 s up to this many elements, else 0.05 s at 1e-4 s
 DENSE_UP_TO = 32  # Exudyn's EXUdense is tried up to this many elements
 
@@ -80,25 +79,9 @@ def run_exudyn(n: int, t_end: float, dt: float, tol: float, linear_solver: str) 
     mbs = exu.SystemContainer().AddSystem()
     nodes = add_wire(mbs, n)
     mbs.Assemble()
-    settings = exu.SimulationSettings()
-    integration = settings.timeIntegration
-    integration.endTime = t_end
-    integration.numberOfSteps = round(t_end / dt)
-    integration.adaptiveStep = False
-    integration.automaticStepSize = False
-    integration.verboseMode = 0
-    integration.generalizedAlpha.useNewmark = False
-    integration.generalizedAlpha.spectralRadius = RHO_INF
-    integration.generalizedAlpha.useIndex2Constraints = False
-    integration.generalizedAlpha.computeInitialAccelerations = True
-    integration.newton.useModifiedNewton = True
-    integration.newton.residualMode = 1
-    integration.newton.adaptInitialResidual = True
-    integration.newton.relativeTolerance = tol
-    integration.newton.absoluteTolerance = tol * LENGTH
+    settings = simulation_settings(t_end, dt, tol, modified=True)
     settings.linearSolver.solverType = getattr(exu.LinearSolverType, linear_solver)
     settings.parallel.numberOfThreads = 1
-    settings.solution.file.write = False
     start = time.perf_counter()
     success = mbs.SolveDynamic(settings, storeSolver=True)
     wall = time.perf_counter() - start
