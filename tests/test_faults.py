@@ -91,7 +91,11 @@ def test_sigkill_during_a_run_leaves_a_readable_results_file(tmp_path: Path):
         with h5py.File(results, "r", swmr=True) as f:
             in_mesh_study = f.attrs["status"] == "completed"
         if in_mesh_study:  # the main run had ended: the file being written was the newest of the mesh study
-            results = max((out / "mesh_study").glob("*.h5"), key=lambda path: path.stat().st_mtime_ns)
+            studied = list((out / "mesh_study").glob("*.h5"))
+            if not studied:
+                tally("kills: SIGKILL during flexmbd run", "after the main run, before the mesh study's first file")
+                continue
+            results = max(studied, key=lambda path: path.stat().st_mtime_ns)
         with pytest.warns(fm.UnfinishedRunWarning, match=r"did not finish \(killed or still running\)"):
             model, result = fm.read_results(results)
         assert result.status == "running"
