@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 
 __all__ = [
     "DENSE_LIMIT",
+    "FIELD_UNIT_TYPES",
     "STATE_BUDGET",
     "BeamGeometry",
     "DutyCycle",
@@ -34,6 +35,7 @@ __all__ = [
 
 __version__: str
 DENSE_LIMIT: int
+FIELD_UNIT_TYPES: list[str]
 STATE_BUDGET: float  # bytes the states of a run may take unless state_interval is given
 
 _Floats = NDArray[np.float64]

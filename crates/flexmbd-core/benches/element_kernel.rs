@@ -63,7 +63,7 @@ fn wire(elements: usize) -> ModelSpec {
             },
             b: MarkerSpec::Ground {
                 position: [0.0, 0.0].into(),
-                angle: 0.0,
+                angle: Default::default(),
             },
         }],
         ..ModelSpec::default()

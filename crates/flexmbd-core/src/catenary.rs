@@ -497,7 +497,7 @@ fn support_items(
             name: base.to_string(),
             a: MarkerSpec::Ground {
                 position: [position[0], position[1] - 1.0].into(),
-                angle: 0.0,
+                angle: Default::default(),
             },
             b: wire.point(i),
             stiffness: support.stiffness,

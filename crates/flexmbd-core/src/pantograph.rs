@@ -12,8 +12,8 @@ use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::Vec8;
 use crate::model::{
-    BeamSpec, BodyCoordinate, CoordinateSpec, JointSpec, LoadSpec, MarkerSpec, ModelSpec, PantographSpec,
-    PointContactSpec, RigidBodySpec, SensorQuantity, SensorSpec, SpringSpec,
+    BeamSpec, BodyCoordinate, BodyVelocity, CoordinateSpec, Inertia, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
+    PantographSpec, PointContactSpec, RigidBodySpec, Rotation, SensorQuantity, SensorSpec, SpringSpec, Vector,
 };
 use crate::system::checks::{finite, non_negative, positive};
 use crate::time_function::TimeFunction;
@@ -116,15 +116,15 @@ pub fn expand(spec: &PantographSpec, beams: &[BeamSpec], gravity: [f64; 2]) -> R
     let body = |name: &str, y: f64, mass: f64| RigidBodySpec {
         name: name.to_string(),
         mass,
-        inertia: mass * 1e-2,
-        position: [x0, y],
-        angle: 0.0,
-        velocity: [spec.speed, 0.0, 0.0],
+        inertia: Inertia::AboutZ(mass * 1e-2),
+        position: [x0, y].into(),
+        angle: Rotation::AboutZ(0.0),
+        velocity: BodyVelocity::Planar([spec.speed, 0.0, 0.0]),
     };
     let centre = |name: &str| MarkerSpec::Body {
         body: name.to_string(),
-        local: [0.0, 0.0],
-        angle: 0.0,
+        local: Vector::origin(),
+        angle: Rotation::AboutZ(0.0),
     };
     let names: Vec<String> = (1..=n)
         .map(|i| format!("{item}.mass.{i}"))

@@ -19,21 +19,21 @@ fn pendulum(theta0: f64, arm: f64, mass: f64, inertia: f64) -> ModelSpec {
         rigid_bodies: vec![RigidBodySpec {
             name: "bob".into(),
             mass,
-            inertia,
-            position: [arm * theta0.sin(), -arm * theta0.cos()],
-            angle: theta0,
-            velocity: [0.0; 3],
+            inertia: inertia.into(),
+            position: ([arm * theta0.sin(), -arm * theta0.cos()]).into(),
+            angle: theta0.into(),
+            velocity: [0.0; 3].into(),
         }],
         joints: vec![JointSpec::Revolute {
             name: "pivot".into(),
             a: MarkerSpec::Body {
                 body: "bob".into(),
-                local: [0.0, arm],
-                angle: 0.0,
+                local: [0.0, arm].into(),
+                angle: 0.0.into(),
             },
             b: MarkerSpec::Ground {
                 position: [0.0, 0.0].into(),
-                angle: 0.0,
+                angle: 0.0.into(),
             },
         }],
         ..ModelSpec::default()

@@ -68,7 +68,7 @@ fn model_spec(model: &Bound<'_, PyAny>) -> PyResult<ModelSpec> {
 /// What a marker may be.
 const MARKER_FORMS: &str = "a marker is {ground = [x, y], angle = θ}, {body = NAME, local = [x, y], \
      angle = θ} or {beam = NAME, arc_length = s}, with numbers in m and rad (angle and local may be \
-     left out)";
+     left out; in a spatial model points [x, y, z] and angles θ about z or rotation vectors [φx, φy, φz])";
 
 /// A Python value as a message shows it (its repr).
 fn shown_value(value: Option<&Bound<'_, PyAny>>) -> String {
@@ -119,7 +119,7 @@ fn quoted_leaf(node: &Bound<'_, PyAny>, reason: &str) -> Option<Vec<String>> {
 
 /// The path below `node` of the first table written as a marker (with a key of one) that is not one:
 /// not exactly one of `ground`, `body` and `beam`, a key the marker does not take, no arc length,
-/// or a value that is not a number (or a pair of numbers) where the marker takes one.
+/// or a value that is not a number (or a point, or a rotation vector) where the marker takes one.
 fn not_a_marker(node: &Bound<'_, PyAny>, _reason: &str) -> Option<Vec<String>> {
     const FORMS: [(&str, &[&str]); 3] = [
         ("ground", &["ground", "angle"]),
@@ -129,9 +129,9 @@ fn not_a_marker(node: &Bound<'_, PyAny>, _reason: &str) -> Option<Vec<String>> {
     fn number(v: &Bound<'_, PyAny>) -> bool {
         !v.is_instance_of::<PyBool>() && v.extract::<f64>().is_ok()
     }
-    fn pair(v: &Bound<'_, PyAny>) -> bool {
+    fn numbers(v: &Bound<'_, PyAny>, lengths: &[usize]) -> bool {
         v.extract::<Vec<Bound<'_, PyAny>>>()
-            .is_ok_and(|p| p.len() == 2 && p.iter().all(number))
+            .is_ok_and(|p| lengths.contains(&p.len()) && p.iter().all(number))
     }
     let wrong = move |v: &Bound<'_, PyAny>| {
         let Ok(d) = v.cast::<PyDict>() else { return false };
@@ -140,8 +140,9 @@ fn not_a_marker(node: &Bound<'_, PyAny>, _reason: &str) -> Option<Vec<String>> {
         let places: Vec<_> = FORMS.iter().filter(|(place, _)| has(place)).collect();
         let marker_like = FORMS.iter().any(|(_, fields)| fields.iter().any(|k| has(k)));
         let typed = d.iter().all(|(k, v)| match k.to_string().as_str() {
-            "ground" | "local" => pair(&v),
-            "angle" | "arc_length" | "s" => number(&v),
+            "ground" | "local" => numbers(&v, &[2, 3]),
+            "angle" => number(&v) || numbers(&v, &[3]),
+            "arc_length" | "s" => number(&v),
             _ => true,
         });
         match places.as_slice() {

@@ -71,6 +71,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(options::check_options, m)?)?;
     fatigue::register(m)?;
     m.add("DENSE_LIMIT", flexmbd_core::linalg::DENSE_LIMIT)?;
+    m.add("FIELD_UNIT_TYPES", flexmbd_core::model::FIELD_UNIT_TYPES)?;
     m.add("STATE_BUDGET", flexmbd_core::solver::options::STATE_BUDGET)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -133,11 +133,15 @@ impl CompiledSystem {
             .collect()
     }
 
-    /// First coordinate (x) of each rigid body, by name; (x, y, θ) follow.
+    /// First coordinate (x) of each rigid body, by name; (x, y, θ) follow in a planar model,
+    /// (x, y, z, p₀, p₁, p₂, p₃) (Euler parameters) in a spatial one.
     #[getter]
     fn rigid_bodies<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         for r in &self.system.rigid_bodies {
+            d.set_item(&r.name, r.first_dof)?;
+        }
+        for r in &self.system.spatial_bodies {
             d.set_item(&r.name, r.first_dof)?;
         }
         Ok(d)

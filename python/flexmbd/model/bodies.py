@@ -134,15 +134,24 @@ class Bodies(Declarations):
         self,
         name: str,
         mass: float,
-        inertia: float,
+        inertia: float | Sequence[float],
         position: Sequence[float],
         *,
-        angle: float = 0.0,
+        angle: float | Sequence[float] = 0.0,
         velocity: Sequence[float] = (0.0, 0.0, 0.0),
     ) -> RigidBody:
-        """Adds a rigid body of mass m [kg] and inertia J [kg·m²] about its centre of mass at ``position`` [m],
-        orientation ``angle`` [rad], initial velocity (vx, vy, ω) [m/s, m/s, rad/s]. J may be 0 for a body that
-        cannot turn (on a prismatic joint, or welded)."""
+        """Adds a rigid body of mass m [kg] with its centre of mass at ``position`` [m], its inertia about the centre
+        of mass in the body frame [kg·m²], the body frame turned by ``angle`` [rad] and the initial velocity of its
+        centre of mass and its angular velocity.
+
+        In a planar model: ``inertia`` is J about z, ``angle`` θ, ``velocity`` (vx, vy, ω) [m/s, m/s, rad/s]. J may be
+        0 for a body that cannot turn (on a prismatic joint, or welded).
+
+        In a spatial model: ``position`` (x, y, z); ``inertia`` the principal moments (Jxx, Jyy, Jzz) or the tensor's
+        entries (Jxx, Jyy, Jzz, Jxy, Jyz, Jzx) with J_xy = −∫xy dm, positive definite; ``angle`` a rotation vector
+        (φx, φy, φz), a turn by |φ| about φ/|φ| (a number θ is a turn about z); ``velocity``
+        (vx, vy, vz, ωx, ωy, ωz) [m/s, rad/s], ω in the global frame ((vx, vy, ω) is the planar motion). The
+        orientation is held by Euler parameters, which have no singular orientation."""
         self._add(
             "rigid_bodies",
             {

@@ -14,9 +14,9 @@ from flexmbd import _core
 from flexmbd.units import BY_UNIT, to_si
 
 FieldPath = tuple[str | int, ...]
-FIELD_UNITS = ("Vector", "AngularVelocity")
-"""The core's types whose numbers have the unit of the field that holds them (a point, a force, an angular
-velocity)."""
+FIELD_UNITS = tuple(_core.FIELD_UNIT_TYPES)
+"""The core's types whose numbers have the unit of the field that holds them (a point, a force, an angle, an
+inertia, an angular velocity)."""
 ShortForm = Callable[[Any, FieldPath], Any]
 """Expands the file's short form of a value (at ``path`` in the item) into the core's form."""
 
@@ -115,7 +115,7 @@ def _with_unit(schema: dict[str, Any], unit: str | list[str] | None) -> dict[str
 def _variant(value: Any, variants: list[dict[str, Any]]) -> dict[str, Any]:
     """The variant of a union that ``value`` is written as: for a table, the one whose tags (properties with a
     ``const``) it has or, untagged, whose required fields it has; for a string, the one naming it; else the one
-    that takes a number (a quantity string is a number)."""
+    that takes a number (a quantity string is a number), or a list of as many entries as the value has."""
     candidates = [v for v in variants if v.get("type") != "null"]
     if len(candidates) == 1:
         return candidates[0]
@@ -133,6 +133,12 @@ def _variant(value: Any, variants: list[dict[str, Any]]) -> dict[str, Any]:
         for v, r in pairs:
             if r.get("const") == value or any(o.get("const") == value for o in r.get("oneOf", ())):
                 return v
+    if isinstance(value, list):
+        sized = [
+            v for v, r in pairs if _is_array(r) and r.get("minItems", 0) <= len(value) <= r.get("maxItems", len(value))
+        ]
+        if sized and len(sized) < len(pairs):
+            return sized[0]
     return next((v for v, r in pairs if _is_number(r) or _is_array(r)), {})
 
 

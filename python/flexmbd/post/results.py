@@ -79,7 +79,7 @@ class _StateAccess:
         first = self._system.rigid_bodies.get(body)
         if first is None:
             raise ModelError(f"no rigid body named {body!r}; rigid bodies are {sorted(self._system.rigid_bodies)}")
-        return q[..., first : first + 3]
+        return q[..., first : first + (7 if self._system.dimension == 3 else 3)]
 
 
 @dataclass(frozen=True)
@@ -146,7 +146,8 @@ class StaticResult(_StateAccess, StressAccess):
         return self._beam_nodes(self.coordinates, beam)
 
     def body(self, name: str) -> np.ndarray:
-        """(x, y, θ) of a rigid body [m, m, rad]."""
+        """(x, y, θ) of a rigid body [m, m, rad]; in a spatial model (x, y, z, p₀, p₁, p₂, p₃), its centre of mass
+        [m] and the Euler parameters of its orientation [1]."""
         return self._body(self.coordinates, name)
 
 
@@ -256,7 +257,8 @@ class SimulationResult(_StateAccess, StressAccess):
         write_sensors_csv(self, path)
 
     def body(self, name: str) -> np.ndarray:
-        """(x, y, θ) of a rigid body at the times ``state_t`` (n_states, 3)."""
+        """(x, y, θ) of a rigid body at the times ``state_t`` (n_states, 3); in a spatial model its centre of mass
+        and Euler parameters (x, y, z, p₀, p₁, p₂, p₃) (n_states, 7)."""
         return self._body(self._states(), name)
 
     def sensor_on_outputs(self, column: str) -> np.ndarray:

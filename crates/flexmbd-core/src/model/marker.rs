@@ -1,12 +1,13 @@
 //! Markers (points with a direction that joints, loads and sensors attach to) and coordinates.
 
-use super::Vector;
+use super::{Rotation, Vector};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A point (with an orientation) that joints, loads and sensors attach to, told by the key that
 /// names where it lies: `{ground = [x, y]}`, `{body = NAME, local = [x, y]}` or
-/// `{beam = NAME, arc_length = s}`.
+/// `{beam = NAME, arc_length = s}`. Its frame is the ground's or the body's turned by `angle` (about
+/// z, or by a rotation vector in a spatial model); a spatial revolute joint turns about its z axis.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(untagged, deny_unknown_fields)]
 pub enum MarkerSpec {
@@ -19,7 +20,7 @@ pub enum MarkerSpec {
         /// Reference direction [rad].
         #[serde(default)]
         #[schemars(extend("unit" = "rad"))]
-        angle: f64,
+        angle: Rotation,
     },
     /// A point of a rigid body given in body coordinates [m]; `angle` [rad] is the
     /// marker's direction relative to the body.
@@ -27,13 +28,13 @@ pub enum MarkerSpec {
         /// Name of the rigid body.
         body: String,
         /// Point in body coordinates, relative to the centre of mass [m].
-        #[serde(default)]
+        #[serde(default = "Vector::origin")]
         #[schemars(extend("unit" = "m"))]
-        local: [f64; 2],
+        local: Vector,
         /// Direction relative to the body [rad].
         #[serde(default)]
         #[schemars(extend("unit" = "rad"))]
-        angle: f64,
+        angle: Rotation,
     },
     /// The centre-line point of a beam at reference arc length s [m] from its first node; its
     /// direction is the beam's tangent r′.

@@ -29,8 +29,8 @@ fn every_number_of_the_schema_has_a_unit() {
         }
     }
     let mut schema = model_schema();
-    for held in ["TimeFunction", "Vector", "AngularVelocity"] {
-        schema["$defs"].as_object_mut().unwrap().remove(held);
+    for held in FIELD_UNIT_TYPES.iter().chain(&["TimeFunction"]) {
+        schema["$defs"].as_object_mut().unwrap().remove(*held);
     }
     let mut missing = Vec::new();
     numbers_without_unit(&schema, "", false, &mut missing);

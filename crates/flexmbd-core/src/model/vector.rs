@@ -18,6 +18,11 @@ pub enum Vector {
 }
 
 impl Vector {
+    /// [0, 0].
+    pub fn origin() -> Self {
+        Vector::Planar([0.0; 2])
+    }
+
     /// Its components as given.
     pub fn components(&self) -> &[f64] {
         match self {
@@ -97,22 +102,95 @@ impl AngularVelocity {
     }
 }
 
-/// A number or a list of three numbers (an error at the field that holds it otherwise).
-impl<'de> Deserialize<'de> for AngularVelocity {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+/// A value given as a number or as a list of numbers.
+pub(super) enum Given {
+    /// A number.
+    Number(f64),
+    /// A list of numbers.
+    Components(Vec<f64>),
+}
+
+impl Given {
+    /// The number or the list of numbers `deserializer` holds, else the error that it must be `expected`.
+    pub(super) fn read<'de, D: Deserializer<'de>>(deserializer: D, expected: &str) -> Result<Self, D::Error> {
         #[derive(Deserialize)]
         #[serde(untagged)]
-        enum Given {
+        enum Raw {
             Number(f64),
             Components(Vec<f64>),
         }
+        match Raw::deserialize(deserializer).map_err(|_| de::Error::custom(format!("it must be {expected}")))? {
+            Raw::Number(x) => Ok(Given::Number(x)),
+            Raw::Components(c) => Ok(Given::Components(c)),
+        }
+    }
+}
+
+/// A number or a list of three numbers (an error at the field that holds it otherwise).
+impl<'de> Deserialize<'de> for AngularVelocity {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         let expected = "an angular velocity ω about z or, in a spatial model, [ωx, ωy, ωz]";
-        match Given::deserialize(deserializer).map_err(|_| de::Error::custom(format!("it must be {expected}")))? {
+        match Given::read(deserializer, expected)? {
             Given::Number(w) => Ok(AngularVelocity::AboutZ(w)),
             Given::Components(c) => match c[..] {
                 [x, y, z] => Ok(AngularVelocity::Spatial([x, y, z])),
                 _ => Err(de::Error::invalid_length(c.len(), &expected)),
             },
         }
+    }
+}
+
+/// An orientation [rad]: a number, the angle θ about +z (counter-clockwise in the x–y plane), or
+/// in a spatial model the rotation vector φ = θn, a rotation by |φ| about the unit axis φ/|φ|.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum Rotation {
+    /// θ about +z.
+    AboutZ(f64),
+    /// The rotation vector [φx, φy, φz] (spatial models only).
+    Spatial([f64; 3]),
+}
+
+impl Default for Rotation {
+    fn default() -> Self {
+        Rotation::AboutZ(0.0)
+    }
+}
+
+impl Rotation {
+    /// The rotation vector [φx, φy, φz]: (0, 0, θ) for a number.
+    pub fn spatial(&self) -> [f64; 3] {
+        match *self {
+            Rotation::AboutZ(theta) => [0.0, 0.0, theta],
+            Rotation::Spatial(phi) => phi,
+        }
+    }
+
+    /// θ about z, None for a rotation vector.
+    pub fn planar(&self) -> Option<f64> {
+        match *self {
+            Rotation::AboutZ(theta) => Some(theta),
+            Rotation::Spatial(_) => None,
+        }
+    }
+}
+
+/// A number or a list of three numbers (an error at the field that holds it otherwise).
+impl<'de> Deserialize<'de> for Rotation {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let expected = "an angle θ about z or, in a spatial model, a rotation vector [φx, φy, φz]";
+        match Given::read(deserializer, expected)? {
+            Given::Number(theta) => Ok(Rotation::AboutZ(theta)),
+            Given::Components(c) => match c[..] {
+                [x, y, z] => Ok(Rotation::Spatial([x, y, z])),
+                _ => Err(de::Error::invalid_length(c.len(), &expected)),
+            },
+        }
+    }
+}
+
+impl From<f64> for Rotation {
+    fn from(theta: f64) -> Self {
+        Rotation::AboutZ(theta)
     }
 }

@@ -150,6 +150,10 @@ impl System {
             let dofs: Vec<usize> = (body.first_dof..body.first_dof + 3).collect();
             entries.extend(block_entries(&dofs));
         }
+        for body in &p.spatial_bodies {
+            let dofs: Vec<usize> = (body.first_dof..body.first_dof + 7).collect();
+            entries.extend(block_entries(&dofs));
+        }
         for c in &p.constraints {
             for i in 0..c.kind.rows() {
                 for &d in &c.dofs {
@@ -247,6 +251,12 @@ impl System {
             mass_values[pattern.index(d + 1, d + 1)] += body.mass;
             mass_values[pattern.index(d + 2, d + 2)] += body.inertia;
         }
+        for body in &p.spatial_bodies {
+            for k in 0..3 {
+                let d = body.first_dof + k;
+                mass_values[pattern.index(d, d)] += body.mass;
+            }
+        }
         let constraint_maps = p
             .constraints
             .iter()
@@ -282,6 +292,11 @@ impl System {
             gravity_force[body.first_dof] += body.mass * p.gravity.x;
             gravity_force[body.first_dof + 1] += body.mass * p.gravity.y;
         }
+        for body in &p.spatial_bodies {
+            for k in 0..3 {
+                gravity_force[body.first_dof + k] += body.mass * p.gravity[k];
+            }
+        }
         System {
             ndof,
             ncon,
@@ -289,6 +304,7 @@ impl System {
             beams: p.beams,
             spatial_beams: p.spatial_beams,
             rigid_bodies: p.rigid_bodies,
+            spatial_bodies: p.spatial_bodies,
             constraints: p.constraints,
             loads: p.loads,
             springs: p.springs,
@@ -313,7 +329,8 @@ impl System {
         }
     }
 
-    /// y += M x.
+    /// y += M x for the constant mass matrix: every part but the rotation of spatial bodies,
+    /// whose M(p) depends on the orientation (see [`Self::add_body_inertia_forces`]).
     pub fn mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
         for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
             for (dofs, m) in beam.element_dofs.iter().zip(mass) {
@@ -328,13 +345,50 @@ impl System {
         self.rigid_mass_mul_add(x, y);
     }
 
-    /// y += M x for the rigid bodies' coordinates.
+    /// y += M x for the rigid bodies' coordinates (a spatial body's translation).
     fn rigid_mass_mul_add(&self, x: &[f64], y: &mut [f64]) {
         for body in &self.rigid_bodies {
             let d = body.first_dof;
             y[d] += body.mass * x[d];
             y[d + 1] += body.mass * x[d + 1];
             y[d + 2] += body.inertia * x[d + 2];
+        }
+        for body in &self.spatial_bodies {
+            for d in body.first_dof..body.first_dof + 3 {
+                y[d] += body.mass * x[d];
+            }
+        }
+    }
+
+    /// Adds the inertia force of the spatial bodies' rotation, M(p)p̈ + 8Ḡ(ṗ)ᵀJḠ(p)ṗ (p̈ = 0
+    /// without `acc`: the velocity term alone, as the consistent initial accelerations need), to
+    /// `rq` ([`super::spatial_body::SpatialInertia::inertia_force`]).
+    fn add_body_inertia_forces(&self, q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
+        for body in &self.spatial_bodies {
+            let (p, dp) = (body.parameters(q), body.parameters(v));
+            let ddp = acc.map_or_else(nalgebra::Vector4::zeros, |a| body.parameters(a));
+            let f = body.inertia.inertia_force(&p, &dp, &ddp);
+            for (k, fk) in f.iter().enumerate() {
+                rq[body.first_dof + 3 + k] += fk;
+            }
+        }
+    }
+
+    /// Adds c_M M(p) + c_C ∂f/∂ṗ + c_K ∂f/∂p of the spatial bodies' rotational inertia force f to
+    /// the iteration matrix, f's dependence on p through p̈ left out (the matrix does not know q̈;
+    /// beside c_M M(p) it is a term of order h²|p̈|, so Newton converges as fast).
+    fn add_body_inertia_tangents(&self, q: &[f64], v: &[f64], c: MatrixCoefficients, values: &mut [f64]) {
+        for body in &self.spatial_bodies {
+            let (p, dp) = (body.parameters(q), body.parameters(v));
+            let m = body.inertia.mass_matrix(&p);
+            let (by_p, by_dp) = body.inertia.inertia_tangent(&p, &dp, &nalgebra::Vector4::zeros());
+            let d = body.first_dof + 3;
+            for r in 0..4 {
+                for k in 0..4 {
+                    values[self.pattern.index(d + r, d + k)] +=
+                        c.mass * m[(r, k)] + c.damping * by_dp[(r, k)] + c.stiffness * by_p[(r, k)];
+                }
+            }
         }
     }
 
@@ -374,6 +428,7 @@ impl System {
         if let Some(a) = acc {
             self.rigid_mass_mul_add(a, rq);
         }
+        self.add_body_inertia_forces(q, v, acc, rq);
         for s in &self.springs {
             let sf = s.force(q, v);
             for (i, &d) in s.dofs.iter().enumerate() {
@@ -447,6 +502,7 @@ impl System {
         } else {
             values.fill(0.0);
         }
+        self.add_body_inertia_tangents(q, v, c, values);
         let tangent = c.stiffness != 0.0 || c.damping != 0.0;
         if tangent {
             for (beam, maps) in self.beams.iter().zip(&self.element_map) {

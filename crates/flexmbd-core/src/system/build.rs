@@ -11,7 +11,7 @@ mod spatial;
 mod tests;
 
 use super::beam::{BeamElements, LumpedMass};
-use super::checks::{finite, names, non_negative, planar_vector, positive};
+use super::checks::{finite, names, non_negative, planar_angle, planar_vector, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
 use super::force::{Load, Spring};
@@ -23,7 +23,9 @@ use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
-use crate::model::{AngularVelocity, BeamSpec, BeamVelocity, MarkerSpec, ModelSpec, SectionSpec};
+use crate::model::{
+    AngularVelocity, BeamSpec, BeamVelocity, BodyVelocity, Inertia, MarkerSpec, ModelSpec, SectionSpec,
+};
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
 /// first, then rigid bodies, and constraint rows corner welds first, then joints.
@@ -32,6 +34,7 @@ pub(super) struct SystemParts {
     pub beams: Vec<Beam>,
     pub spatial_beams: Vec<super::SpatialBeam>,
     pub rigid_bodies: Vec<RigidBody>,
+    pub spatial_bodies: Vec<super::spatial_body::SpatialBody>,
     pub constraints: Vec<Constraint>,
     pub loads: Vec<Load>,
     pub springs: Vec<Spring>,
@@ -126,17 +129,29 @@ impl PartsBuilder<'_> {
         let mass = positive(item, "mass", r.mass)?;
         // a body that cannot turn (on a prismatic joint, welded) needs no inertia; one that can and
         // has none makes the start-up's matrix singular, which is reported there
-        let inertia = non_negative(item, "inertia", r.inertia)?;
-        for (k, v) in r.position.iter().enumerate() {
-            finite(item, &format!("position[{k}]"), *v)?;
-        }
-        finite(item, "angle", r.angle)?;
-        for (k, v) in r.velocity.iter().enumerate() {
+        let Inertia::AboutZ(inertia) = r.inertia else {
+            return Err(Error::model(
+                item,
+                "inertia",
+                "a planar model (dimension = 2) takes the inertia J about z, one number",
+            ));
+        };
+        let inertia = non_negative(item, "inertia", inertia)?;
+        let position = planar_vector(item, "position", &r.position)?;
+        let angle = planar_angle(item, "angle", &r.angle)?;
+        let BodyVelocity::Planar(velocity) = r.velocity else {
+            return Err(Error::model(
+                item,
+                "velocity",
+                "a planar model (dimension = 2) takes the velocity [vx, vy, ω]",
+            ));
+        };
+        for (k, v) in velocity.iter().enumerate() {
             finite(item, &format!("velocity[{k}]"), *v)?;
         }
         let first_dof = self.q0.len();
-        self.q0.extend_from_slice(&[r.position[0], r.position[1], r.angle]);
-        self.v0.extend_from_slice(&r.velocity);
+        self.q0.extend_from_slice(&[position.x, position.y, angle]);
+        self.v0.extend_from_slice(&velocity);
         self.rigid_bodies.push(RigidBody {
             name: r.name.clone(),
             first_dof,
@@ -176,17 +191,14 @@ impl PartsBuilder<'_> {
         match m {
             MarkerSpec::Ground { position, angle } => Ok(Marker::Ground {
                 position: planar_vector(item, &format!("{parameter}.position"), position)?,
-                angle: finite(item, &format!("{parameter}.angle"), *angle)?,
+                angle: planar_angle(item, &format!("{parameter}.angle"), angle)?,
             }),
             MarkerSpec::Body { body, local, angle } => {
                 let b = &self.rigid_bodies[self.body_index(item, &format!("{parameter}.body"), body)?];
                 Ok(Marker::Rigid {
                     dofs: [b.first_dof, b.first_dof + 1, b.first_dof + 2],
-                    local: Vec2::new(
-                        finite(item, &format!("{parameter}.local[0]"), local[0])?,
-                        finite(item, &format!("{parameter}.local[1]"), local[1])?,
-                    ),
-                    angle: finite(item, &format!("{parameter}.angle"), *angle)?,
+                    local: planar_vector(item, &format!("{parameter}.local"), local)?,
+                    angle: planar_angle(item, &format!("{parameter}.angle"), angle)?,
                 })
             }
             MarkerSpec::Beam { beam, arc_length } => {
@@ -308,6 +320,7 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         beams: b.beams,
         spatial_beams: Vec::new(),
         rigid_bodies: b.rigid_bodies,
+        spatial_bodies: Vec::new(),
         constraints,
         loads,
         springs,

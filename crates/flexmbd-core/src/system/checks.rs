@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec3};
-use crate::model::Vector;
+use crate::model::{Rotation, Vector};
 use std::collections::HashSet;
 
 /// `v` if it is finite.
@@ -101,4 +101,24 @@ pub(crate) fn spatial_vector(item: &str, parameter: &str, v: &Vector) -> Result<
         finite(item, &format!("{parameter}[1]"), y)?,
         finite(item, &format!("{parameter}[2]"), z)?,
     ))
+}
+
+/// The planar angle θ [rad] of `r`, refused as a rotation vector.
+pub(crate) fn planar_angle(item: &str, parameter: &str, r: &Rotation) -> Result<f64> {
+    let Some(theta) = r.planar() else {
+        return Err(Error::model(
+            item,
+            parameter,
+            format!(
+                "{:?} is a rotation vector; a planar model (dimension = 2) takes an angle θ about z",
+                r.spatial()
+            ),
+        ));
+    };
+    finite(item, parameter, theta)
+}
+
+/// The rotation vector φ [rad] of `r` (finite components; θ is (0, 0, θ)).
+pub(crate) fn rotation_vector(item: &str, parameter: &str, r: &Rotation) -> Result<Vec3> {
+    spatial_vector(item, parameter, &Vector::Spatial(r.spatial()))
 }

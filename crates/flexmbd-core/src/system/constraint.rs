@@ -1,15 +1,16 @@
 //! Constraint rows Φ(q, t) = 0 built from joint declarations, with the Jacobian Φ_q, the
 //! Hessian term ∂(Φ_qᵀλ)/∂q needed by Newton's method, and the reaction on the first marker.
 
-use super::held_point::HeldPoint;
 use super::marker::{Marker, MarkerJacobian, MarkerKinematics};
 use super::sliding::SlidingJoint;
+use super::spatial_joint::SpatialJoint;
 use crate::math::{cross, perp, rotate, Vec2};
 use crate::time_function::TimeFunction;
 use nalgebra::{Matrix2, SMatrix, SVector};
 
-/// Most coordinates one constraint couples at a time (two beam markers).
-pub const MAX_LOCAL: usize = 16;
+/// Most coordinates one constraint couples at a time (two planar beam markers, or a spatial
+/// beam's point and a body).
+pub const MAX_LOCAL: usize = 20;
 
 /// The global indices of a constraint's local coordinates at one state (at most [`MAX_LOCAL`]).
 #[derive(Clone, Copy, Debug)]
@@ -90,8 +91,13 @@ pub enum ConstraintKind {
     },
     /// p_m − r(s) = 0 with s a coordinate of its own (and s − f(t) = 0 if prescribed).
     Sliding(SlidingJoint),
-    /// A spatial beam's point held by the ground (see [`HeldPoint`]).
-    Held(HeldPoint),
+    /// A joint of a spatial model (see [`SpatialJoint`]).
+    Spatial(Box<SpatialJoint>),
+    /// ½(pᵀp − 1) = 0 of a spatial body's Euler parameters p at `first`…`first + 3`.
+    UnitParameters {
+        /// Index of p₀.
+        first: usize,
+    },
     /// q_i − f(t) = 0.
     Prescribed {
         /// Index i of the prescribed coordinate.
@@ -196,8 +202,8 @@ impl ConstraintKind {
             ConstraintKind::Fixed { .. } => 3,
             ConstraintKind::Prismatic { .. } => 2,
             ConstraintKind::Sliding(j) => j.rows(),
-            ConstraintKind::Held(h) => h.rows(),
-            ConstraintKind::Prescribed { .. } => 1,
+            ConstraintKind::Spatial(j) => j.rows(),
+            ConstraintKind::Prescribed { .. } | ConstraintKind::UnitParameters { .. } => 1,
         }
     }
 
@@ -210,7 +216,8 @@ impl ConstraintKind {
         let (a, b, fixed) = match self {
             ConstraintKind::Revolute { a, b } => (a, b, false),
             ConstraintKind::Fixed { a, b, .. } => (a, b, true),
-            ConstraintKind::Held(_) => return Some(Vec::new()),
+            ConstraintKind::Spatial(j) => return Some(j.hessian_entries()),
+            ConstraintKind::UnitParameters { .. } => return Some((0..4).map(|i| (i, i)).collect()),
             _ => return None,
         };
         let na = a.dofs().len();
@@ -298,7 +305,14 @@ impl ConstraintKind {
                 jac.set_row(1, &row.transpose());
             }
             ConstraintKind::Sliding(j) => j.evaluate(q, t, phi, jac),
-            ConstraintKind::Held(h) => h.evaluate(q, phi, jac),
+            ConstraintKind::Spatial(j) => j.evaluate(q, phi, jac),
+            ConstraintKind::UnitParameters { first } => {
+                let p = &q[*first..first + 4];
+                phi[0] = 0.5 * (p.iter().map(|x| x * x).sum::<f64>() - 1.0);
+                for (i, x) in p.iter().enumerate() {
+                    jac[(0, i)] = *x;
+                }
+            }
             ConstraintKind::Prescribed { dof, function } => {
                 phi[0] = q[*dof] - function.value(t);
                 jac[(0, 0)] = 1.0;
@@ -346,7 +360,13 @@ impl ConstraintKind {
                 h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[1]);
             }
             ConstraintKind::Sliding(j) => h = j.hessian(q, lambda),
-            ConstraintKind::Held(_) | ConstraintKind::Prescribed { .. } => {}
+            ConstraintKind::Spatial(j) => h = j.hessian(q, lambda),
+            ConstraintKind::UnitParameters { .. } => {
+                for i in 0..4 {
+                    h[(i, i)] = lambda[0];
+                }
+            }
+            ConstraintKind::Prescribed { .. } => {}
         }
         h
     }
@@ -373,7 +393,8 @@ impl ConstraintKind {
     pub fn reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 6] {
         let planar = |[x, y, z]: [f64; 3]| [x, y, z, 0.0, 0.0, 0.0];
         match self {
-            ConstraintKind::Held(h) => h.reaction(q, lambda),
+            ConstraintKind::Spatial(j) => j.reaction(q, lambda),
+            ConstraintKind::UnitParameters { .. } => [0.0; 6],
             _ => planar(self.planar_reaction(q, lambda)),
         }
     }
@@ -405,7 +426,9 @@ impl ConstraintKind {
                 ]
             }
             ConstraintKind::Prescribed { .. } => [-lambda[0], 0.0, 0.0],
-            ConstraintKind::Held(_) => unreachable!("a held point's reaction is spatial"),
+            ConstraintKind::Spatial(_) | ConstraintKind::UnitParameters { .. } => {
+                unreachable!("a spatial constraint's reaction is spatial")
+            }
         }
     }
 }

@@ -45,7 +45,10 @@ impl System {
     pub(crate) fn energies_with(&self, q: &[f64], v: &[f64], mv: &mut [f64]) -> Energies {
         mv.fill(0.0);
         self.mass_mul_add(v, mv);
-        let kinetic = 0.5 * v.iter().zip(mv.iter()).map(|(a, b)| a * b).sum::<f64>();
+        let rotation: f64 = (self.spatial_bodies.iter())
+            .map(|b| b.inertia.kinetic_energy(&b.parameters(q), &b.parameters(v)))
+            .sum();
+        let kinetic = 0.5 * v.iter().zip(mv.iter()).map(|(a, b)| a * b).sum::<f64>() + rotation;
         let strain = self
             .beams
             .iter()

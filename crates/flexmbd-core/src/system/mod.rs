@@ -14,7 +14,6 @@ pub mod contact;
 mod contacts;
 mod energy;
 pub mod force;
-pub mod held_point;
 pub mod marker;
 pub mod point_contact;
 mod redundancy;
@@ -23,6 +22,8 @@ mod sensor;
 pub mod sliding;
 pub mod spatial_beam;
 pub mod spatial_body;
+pub mod spatial_joint;
+pub mod spatial_marker;
 pub mod stress;
 
 use crate::linalg::{BandLayout, SparsityPattern};
@@ -63,8 +64,10 @@ pub struct System {
     pub beams: Vec<Beam>,
     /// Beams of a spatial model.
     pub spatial_beams: Vec<SpatialBeam>,
-    /// Rigid bodies.
+    /// Rigid bodies of a planar model.
     pub rigid_bodies: Vec<RigidBody>,
+    /// Rigid bodies of a spatial model.
+    pub spatial_bodies: Vec<spatial_body::SpatialBody>,
     /// Joints and drivers, each with its constraint rows.
     pub constraints: Vec<Constraint>,
     /// External loads.
@@ -197,6 +200,16 @@ impl System {
             let local = dof.wrapping_sub(r.first_dof);
             if local < 3 {
                 return format!("rigid body '{}', {}", r.name, ["x", "y", "θ"][local]);
+            }
+        }
+        for r in &self.spatial_bodies {
+            let local = dof.wrapping_sub(r.first_dof);
+            if local < 7 {
+                return format!(
+                    "rigid body '{}', {}",
+                    r.name,
+                    ["x", "y", "z", "p₀", "p₁", "p₂", "p₃"][local]
+                );
             }
         }
         for c in &self.constraints {

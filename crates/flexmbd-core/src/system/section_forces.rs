@@ -173,7 +173,9 @@ impl System {
                     }
                     continue;
                 }
-                ConstraintKind::Prescribed { .. } | ConstraintKind::Held(_) => continue,
+                ConstraintKind::Prescribed { .. }
+                | ConstraintKind::Spatial(_)
+                | ConstraintKind::UnitParameters { .. } => continue,
             };
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
                 continue;

@@ -4,7 +4,7 @@
 use super::constraint::ConstraintKind;
 use super::marker::Marker;
 use super::section_forces::State;
-use super::spatial_beam::SpatialMarker;
+use super::spatial_marker::SpatialMarker;
 use super::stress::{BalanceCache, BeamSection};
 use super::System;
 use crate::element::strain_measure::StressCurvature;
@@ -138,8 +138,8 @@ impl System {
                     out.extend_from_slice(&[p.x, p.y]);
                 }
                 SensorKind::SpatialPosition(m) => out.extend_from_slice(m.position(q).as_slice()),
-                SensorKind::SpatialVelocity(m) => out.extend_from_slice(m.rate(v).as_slice()),
-                SensorKind::SpatialAcceleration(m) => out.extend_from_slice(m.rate(a).as_slice()),
+                SensorKind::SpatialVelocity(m) => out.extend_from_slice(m.velocity(q, v).as_slice()),
+                SensorKind::SpatialAcceleration(m) => out.extend_from_slice(m.acceleration(q, v, a).as_slice()),
                 SensorKind::SpatialSection {
                     beam,
                     point,

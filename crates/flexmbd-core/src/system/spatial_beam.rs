@@ -254,31 +254,3 @@ impl BeamPoint {
         self.combine(self.slope_weights(), q)
     }
 }
-
-/// A marker of a spatial model: a point of the ground or of a spatial beam.
-#[derive(Clone, Debug)]
-pub enum SpatialMarker {
-    /// A fixed point [m].
-    Ground(Vec3),
-    /// A point of a beam.
-    Beam(BeamPoint),
-}
-
-impl SpatialMarker {
-    /// Position [m] for the coordinates q; its velocity and acceleration for q̇ and q̈ (each is
-    /// linear in the coordinates).
-    pub fn position(&self, q: &[f64]) -> Vec3 {
-        match self {
-            SpatialMarker::Ground(p) => *p,
-            SpatialMarker::Beam(b) => b.position(q),
-        }
-    }
-
-    /// Velocity or acceleration [m/s, m/s²] for the rates `rate` (q̇ or q̈).
-    pub fn rate(&self, rate: &[f64]) -> Vec3 {
-        match self {
-            SpatialMarker::Ground(_) => Vec3::zeros(),
-            SpatialMarker::Beam(b) => b.position(rate),
-        }
-    }
-}

@@ -8,6 +8,8 @@
 
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3, Vector4};
 
+use crate::math::Vec3;
+
 /// Euler parameters (p₀, p₁, p₂, p₃).
 pub type EulerParameters = Vector4<f64>;
 /// ∂ω/∂ṗ / 2: the 3×4 matrices G and Ḡ.
@@ -24,6 +26,66 @@ pub fn rotation(p: &EulerParameters) -> Matrix3<f64> {
 pub fn about_axis(axis: &Vector3<f64>, angle: f64) -> EulerParameters {
     let (s, c) = (0.5 * angle).sin_cos();
     Vector4::new(c, s * axis.x, s * axis.y, s * axis.z)
+}
+
+/// The quadratic forms Q_k(ū), symmetric, with (A(p)ū)_k = pᵀQ_k p for every p ∈ R⁴ (A(p)ū is
+/// quadratic in p): from A = (p₀² − p̄·p̄)I + 2p̄p̄ᵀ + 2p₀[p̄]×, Q_k = diag(ū_k, −ū_k, −ū_k, −ū_k)
+/// plus (e_k ūᵀ + ū e_kᵀ) on p̄ plus (p̄ × ū)_k's coefficients split over the p₀ row and column.
+/// So ∂(A(p)ū)_k/∂p = 2pᵀQ_k and ∂²(w·A(p)ū)/∂p² = 2Σ_k w_k Q_k.
+pub fn quadratic_forms(u: &Vec3) -> [Matrix4<f64>; 3] {
+    core::array::from_fn(|k| {
+        let mut q = Matrix4::from_diagonal(&Vector4::new(u[k], -u[k], -u[k], -u[k]));
+        for j in 0..3 {
+            q[(1 + k, 1 + j)] += u[j];
+            q[(1 + j, 1 + k)] += u[j];
+            if j != k {
+                // (p̄ × ū)_k = Σ ε_kjl p̄_j ū_l, l the third index
+                let l = 3 - k - j;
+                let sign = if j == (k + 1) % 3 { 1.0 } else { -1.0 };
+                q[(0, 1 + j)] += sign * u[l];
+                q[(1 + j, 0)] += sign * u[l];
+            }
+        }
+        q
+    })
+}
+
+/// The Euler parameters (or their rates) of the body whose coordinates start at `first_dof`, out of
+/// a system vector x: x[first_dof + 3 …].
+pub fn parameters_at(x: &[f64], first_dof: usize) -> EulerParameters {
+    EulerParameters::from_column_slice(&x[first_dof + 3..first_dof + 7])
+}
+
+/// A rigid body of a spatial model with coordinates [x, y, z, p₀, p₁, p₂, p₃] at `first_dof`:
+/// its centre of mass [m] and the Euler parameters of its orientation.
+#[derive(Clone, Debug)]
+pub struct SpatialBody {
+    /// Name of the body.
+    pub name: String,
+    /// Index of its x coordinate; y, z and p₀ … p₃ follow.
+    pub first_dof: usize,
+    /// Mass m [kg].
+    pub mass: f64,
+    /// Inertia about the centre of mass in the body frame.
+    pub inertia: SpatialInertia,
+}
+
+impl SpatialBody {
+    /// The Euler parameters (or their rates) out of a system vector.
+    pub fn parameters(&self, x: &[f64]) -> EulerParameters {
+        parameters_at(x, self.first_dof)
+    }
+
+    /// The centre of mass [m] (or its velocity, acceleration) out of a system vector.
+    pub fn centre(&self, x: &[f64]) -> Vec3 {
+        Vec3::from_column_slice(&x[self.first_dof..self.first_dof + 3])
+    }
+
+    /// Kinetic energy ½m|ẋ|² + ½ω̄ᵀJω̄ [J].
+    pub fn kinetic_energy(&self, q: &[f64], v: &[f64]) -> f64 {
+        0.5 * self.mass * self.centre(v).norm_squared()
+            + self.inertia.kinetic_energy(&self.parameters(q), &self.parameters(v))
+    }
 }
 
 /// [−p̄, p₀I ∓ [p̄]×]: Ḡ (body frame, −) or G (global frame, +).
@@ -63,6 +125,12 @@ impl SpatialInertia {
     /// Angular velocity in the global frame ω = 2G(p)ṗ [rad/s].
     pub fn angular_velocity(p: &EulerParameters, p_dot: &EulerParameters) -> Vector3<f64> {
         transform(p, false) * p_dot * 2.0
+    }
+
+    /// The rates ṗ = ½G(p)ᵀω of a turning at the angular velocity ω [rad/s] in the global frame
+    /// (G(p)G(p)ᵀ = I and G(p)p = 0 for a unit p, so that 2G(p)ṗ = ω and pᵀṗ = 0) [1/s].
+    pub fn parameter_rates(p: &EulerParameters, w: &Vector3<f64>) -> EulerParameters {
+        transform(p, false).transpose() * w * 0.5
     }
 
     /// Mass matrix of the rotation M(p) = 4Ḡ(p)ᵀJḠ(p) [kg·m²] (rank 3: Ḡp = 0; the normalization

@@ -51,7 +51,7 @@ pub(crate) fn cantilever(n: usize, length: f64, e: f64, area: f64, second_moment
             },
             b: MarkerSpec::Ground {
                 position: [0.0, 0.0].into(),
-                angle: 0.0,
+                angle: 0.0.into(),
             },
         }],
         ..ModelSpec::default()
@@ -417,18 +417,18 @@ fn flexible_pendulum() -> ModelSpec {
     spec.rigid_bodies.push(RigidBodySpec {
         name: "tip".into(),
         mass: 0.1,
-        inertia: 1e-5,
-        position: [1.0, 0.0],
-        angle: 0.0,
-        velocity: [0.0; 3],
+        inertia: 1e-5.into(),
+        position: [1.0, 0.0].into(),
+        angle: 0.0.into(),
+        velocity: [0.0; 3].into(),
     });
     spec.joints.push(JointSpec::Weld {
         name: "weld".into(),
         a: tip(1.0),
         b: MarkerSpec::Body {
             body: "tip".into(),
-            local: [0.0, 0.0],
-            angle: 0.0,
+            local: [0.0, 0.0].into(),
+            angle: 0.0.into(),
         },
     });
     spec
@@ -475,8 +475,8 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
         obstacle: ObstacleSpec::Circle {
             at: MarkerSpec::Body {
                 body: "tip".into(),
-                local: [0.0, -0.1],
-                angle: 0.0,
+                local: [0.0, -0.1].into(),
+                angle: 0.0.into(),
             },
             radius: 0.05,
         },
@@ -531,4 +531,5 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
 mod beam_contact;
 mod curved_beams;
 mod spatial;
+mod spatial_bodies;
 mod static_contact;

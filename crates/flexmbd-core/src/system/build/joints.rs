@@ -303,7 +303,9 @@ impl PartsBuilder<'_> {
             | ConstraintKind::Fixed { a, b, .. }
             | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
             ConstraintKind::Prescribed { dof, .. } => vec![*dof],
-            ConstraintKind::Held(h) => h.point.dofs().to_vec(),
+            ConstraintKind::Spatial(_) | ConstraintKind::UnitParameters { .. } => {
+                unreachable!("a planar model has no spatial joints")
+            }
             ConstraintKind::Sliding(sj) => {
                 let b = &self.beams[sj.beam];
                 let beam_dofs = b.first_dof..b.first_dof + 4 * b.geometry.nodes();

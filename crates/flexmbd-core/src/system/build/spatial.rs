@@ -1,8 +1,9 @@
 //! Construction of a spatial model's parts (`dimension = 3`): beams of [`AncfCable3d`] elements
-//! along straight lines or smooth curves (stress-free there or straight), their points held by the ground (pins, clamps) or their nodes' coordinates
-//! prescribed, point forces fixed in space and distributed loads, gravity, and position, velocity,
-//! acceleration, reaction, strain and stress sensors. An item a spatial model cannot hold is refused with its
-//! field.
+//! along straight lines or smooth curves (stress-free there or straight), rigid bodies (Euler
+//! parameters), joints between them and the ground (pins, revolute joints, welds, clamps), drivers
+//! of beam nodes' and bodies' coordinates, point forces fixed in space and distributed loads on
+//! beams, gravity, and position, velocity, acceleration, reaction, strain and stress sensors. An
+//! item a spatial model cannot hold is refused with its field.
 
 use super::sensors::{distinct_columns, sensor};
 use super::{beam_properties, item_names, SystemParts};
@@ -11,15 +12,18 @@ use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
 use crate::math::{Vec12, Vec3};
 use crate::model::{
-    BeamSpec, BeamVelocity, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec, NamedShape,
-    ReferenceShape, SensorQuantity, StressMethod, Vector,
+    BeamSpec, BeamVelocity, BodyCoordinate, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
+    NamedShape, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
 };
-use crate::system::checks::spatial_vector;
+use crate::system::checks::{finite, positive, rotation_vector, spatial_vector};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind};
-use crate::system::held_point::HeldPoint;
-use crate::system::spatial_beam::{BeamPath, SpatialBeam, SpatialMarker};
+use crate::system::spatial_beam::{BeamPath, SpatialBeam};
+use crate::system::spatial_body::{about_axis, EulerParameters, SpatialBody, SpatialInertia};
+use crate::system::spatial_joint::{normals, SpatialJoint};
+use crate::system::spatial_marker::SpatialMarker;
 use crate::system::SensorKind;
+use nalgebra::{Matrix3, Rotation3};
 
 /// The error for an item or field a spatial model cannot hold.
 fn planar_only(item: &str, parameter: &str, what: &str) -> Error {
@@ -36,7 +40,6 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
     let gravity = spatial_vector("model", "gravity", &spec.gravity)?;
     item_names(spec)?;
     for (collection, given) in [
-        ("rigid_bodies", spec.rigid_bodies.len()),
         ("springs", spec.springs.len()),
         ("contacts", spec.contacts.len()),
         ("point_contacts", spec.point_contacts.len()),
@@ -54,15 +57,24 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
     for beam in &spec.beams {
         b.add_beam(beam, check_only)?;
     }
+    for body in &spec.rigid_bodies {
+        b.add_body(body)?;
+    }
     let mut constraints = Vec::new();
     let mut row = 0;
+    for body in &b.bodies {
+        constraints.push(Constraint {
+            name: format!("{}:normalization", body.name),
+            kind: ConstraintKind::UnitParameters {
+                first: body.first_dof + 3,
+            },
+            row,
+            dofs: (body.first_dof + 3..body.first_dof + 7).collect(),
+        });
+        row += 1;
+    }
     for j in &spec.joints {
-        let kind = b.joint(j)?;
-        let dofs = match &kind {
-            ConstraintKind::Held(h) => h.point.dofs().to_vec(),
-            ConstraintKind::Prescribed { dof, .. } => vec![*dof],
-            _ => unreachable!("a spatial joint holds a point or drives a coordinate"),
-        };
+        let (kind, dofs) = b.joint(j)?;
         let rows = kind.rows();
         constraints.push(Constraint {
             name: j.name().to_string(),
@@ -122,6 +134,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
         beams: Vec::new(),
         spatial_beams: b.beams,
         rigid_bodies: Vec::new(),
+        spatial_bodies: b.bodies,
         constraints,
         loads,
         springs: Vec::new(),
@@ -134,12 +147,29 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
     })
 }
 
-/// The spatial beams built so far with their initial coordinates and velocities.
+/// The spatial beams and bodies built so far with their initial coordinates and velocities.
 #[derive(Default)]
 struct SpatialParts {
     beams: Vec<SpatialBeam>,
+    bodies: Vec<SpatialBody>,
     q0: Vec<f64>,
     v0: Vec<f64>,
+}
+
+/// What a joint holds of its two markers.
+#[derive(Clone, Copy, PartialEq)]
+enum Hold {
+    /// The points (a spherical joint).
+    Point,
+    /// The points and the axis (marker a's z, or the other's where a is a beam's point).
+    Hinge,
+    /// The points and the relative orientation (a beam's tangent direction).
+    Weld,
+}
+
+/// The frame of the rotation vector `phi` [rad] (its axes the columns).
+fn frame(phi: Vec3) -> Matrix3<f64> {
+    Rotation3::new(phi).into_inner()
 }
 
 /// The initial velocities of the nodes `q0` (six coordinates each) of beam `b`: zero at rest, or
@@ -223,6 +253,52 @@ impl SpatialParts {
         Ok(())
     }
 
+    /// Adds rigid body `r`: its centre of mass and the Euler parameters of its orientation, and
+    /// their rates (ẋ = v, ṗ = ½G(p)ᵀω).
+    fn add_body(&mut self, r: &RigidBodySpec) -> Result<()> {
+        let item = r.name.as_str();
+        let mass = positive(item, "mass", r.mass)?;
+        let Some(j) = r.inertia.tensor() else {
+            return Err(Error::model(
+                item,
+                "inertia",
+                "a spatial body's inertia is [Jxx, Jyy, Jzz] or [Jxx, Jyy, Jzz, Jxy, Jyz, Jzx] [kg·m²]; one number is J about z alone",
+            ));
+        };
+        for (k, v) in j.iter().enumerate() {
+            finite(item, &format!("inertia[{k}]"), *v)?;
+        }
+        let inertia = Matrix3::new(j[0], j[3], j[5], j[3], j[1], j[4], j[5], j[4], j[2]);
+        if inertia.cholesky().is_none() {
+            return Err(Error::model(
+                item,
+                "inertia",
+                format!("{j:?} is not allowed; the inertia tensor must be positive definite (a body that turns about every axis)"),
+            ));
+        }
+        let x = spatial_vector(item, "position", &r.position)?;
+        let phi = rotation_vector(item, "angle", &r.angle)?;
+        let p = if phi.norm() > 0.0 {
+            about_axis(&phi.normalize(), phi.norm())
+        } else {
+            EulerParameters::new(1.0, 0.0, 0.0, 0.0)
+        };
+        let (v, w) = r.velocity.spatial();
+        let v = spatial_vector(item, "velocity[0:3]", &Vector::Spatial(v))?;
+        let w = spatial_vector(item, "velocity[3:6]", &Vector::Spatial(w))?;
+        let first_dof = self.q0.len();
+        self.q0.extend(x.iter().chain(p.iter()));
+        self.v0
+            .extend(v.iter().chain(SpatialInertia::parameter_rates(&p, &w).iter()));
+        self.bodies.push(SpatialBody {
+            name: r.name.clone(),
+            first_dof,
+            mass,
+            inertia: SpatialInertia { inertia },
+        });
+        Ok(())
+    }
+
     /// Index of the beam named `name`, for the error of `item`'s `parameter`.
     fn beam_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
         self.beams.iter().position(|b| b.name == name).ok_or_else(|| {
@@ -234,21 +310,25 @@ impl SpatialParts {
     /// The marker `m` of `item`'s `parameter`.
     fn marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<SpatialMarker> {
         match m {
-            MarkerSpec::Ground { position, angle } => {
-                if *angle != 0.0 {
-                    return Err(planar_only(
+            MarkerSpec::Ground { position, angle } => Ok(SpatialMarker::Ground {
+                position: spatial_vector(item, &format!("{parameter}.position"), position)?,
+                frame: frame(rotation_vector(item, &format!("{parameter}.angle"), angle)?),
+            }),
+            MarkerSpec::Body { body, local, angle } => {
+                let b = self.bodies.iter().find(|b| &b.name == body).ok_or_else(|| {
+                    let known: Vec<&str> = self.bodies.iter().map(|b| b.name.as_str()).collect();
+                    Error::model(
                         item,
-                        &format!("{parameter}.angle"),
-                        "a marker's angle is an input",
-                    ));
-                }
-                Ok(SpatialMarker::Ground(spatial_vector(
-                    item,
-                    &format!("{parameter}.position"),
-                    position,
-                )?))
+                        format!("{parameter}.body"),
+                        format!("no rigid body named '{body}'; rigid bodies are {known:?}"),
+                    )
+                })?;
+                Ok(SpatialMarker::Body {
+                    first_dof: b.first_dof,
+                    local: spatial_vector(item, &format!("{parameter}.local"), local)?,
+                    frame: frame(rotation_vector(item, &format!("{parameter}.angle"), angle)?),
+                })
             }
-            MarkerSpec::Body { .. } => Err(planar_only(item, parameter, "a rigid body's marker is a marker")),
             MarkerSpec::Beam { beam, arc_length } => {
                 let bi = self.beam_index(item, &format!("{parameter}.beam"), beam)?;
                 let b = &self.beams[bi];
@@ -306,59 +386,147 @@ impl SpatialParts {
         })
     }
 
-    /// The rows of joint `j`: a beam point held by the ground (a pin, or a clamp that also holds
-    /// its tangent's direction), or a node's coordinate driven.
-    fn joint(&self, j: &JointSpec) -> Result<ConstraintKind> {
+    /// The rows of joint `j` and its coordinates: two markers' points held together (a pin to the
+    /// ground, a revolute joint, a weld, a clamp: see [`SpatialJoint`]), or a coordinate driven.
+    fn joint(&self, j: &JointSpec) -> Result<(ConstraintKind, Vec<usize>)> {
         let item = j.name();
-        let (held, ground, clamp) = match j {
+        let (hold, a, b) = match j {
             JointSpec::Clamp { at, .. } | JointSpec::PinToGround { at, .. } => {
-                (("at", at), None, matches!(j, JointSpec::Clamp { .. }))
+                let m = self.marker(item, "at", at)?;
+                let ground = SpatialMarker::Ground {
+                    position: m.position(&self.q0),
+                    frame: self.global_frame(&m),
+                };
+                let hold = if matches!(j, JointSpec::Clamp { .. }) {
+                    Hold::Weld
+                } else {
+                    Hold::Point
+                };
+                (hold, ("at", m), ("at", ground))
             }
             JointSpec::Revolute { a, b, .. } | JointSpec::Weld { a, b, .. } => {
-                let clamp = matches!(j, JointSpec::Weld { .. });
-                match (a, b) {
-                    (MarkerSpec::Ground { .. }, _) => (("b", b), Some(("a", a)), clamp),
-                    (_, MarkerSpec::Ground { .. }) => (("a", a), Some(("b", b)), clamp),
-                    _ => {
-                        return Err(planar_only(
-                            item,
-                            "b",
-                            "a joint between two parts (neither on the ground) is a joint",
-                        ))
-                    }
-                }
+                let hold = if matches!(j, JointSpec::Weld { .. }) {
+                    Hold::Weld
+                } else {
+                    Hold::Hinge
+                };
+                (
+                    hold,
+                    ("a", self.marker(item, "a", a)?),
+                    ("b", self.marker(item, "b", b)?),
+                )
             }
             JointSpec::Prescribed {
                 coordinate, function, ..
-            } => return self.driver(item, coordinate, function),
+            } => {
+                let kind = self.driver(item, coordinate, function)?;
+                let ConstraintKind::Prescribed { dof, .. } = &kind else {
+                    unreachable!("a driver prescribes a coordinate")
+                };
+                let dofs = vec![*dof];
+                return Ok((kind, dofs));
+            }
             JointSpec::Prismatic { .. } | JointSpec::Sliding { .. } => {
                 return Err(planar_only(item, "type", "this joint type is a joint"))
             }
         };
-        let SpatialMarker::Beam(point) = self.marker(item, held.0, held.1)? else {
+        let dofs = [&a.1, &b.1].iter().flat_map(|m| m.dofs()).collect();
+        let joint = self.spatial_joint(item, hold, a, b)?;
+        Ok((ConstraintKind::Spatial(Box::new(joint)), dofs))
+    }
+
+    /// The axes of marker `m`'s frame in the global frame at the start (a beam point's: any frame).
+    fn global_frame(&self, m: &SpatialMarker) -> Matrix3<f64> {
+        Matrix3::from_fn(|r, c| {
+            m.axis(c)
+                .map_or(if r == c { 1.0 } else { 0.0 }, |t| t.value(&self.q0)[r])
+        })
+    }
+
+    /// The rows that hold `hold` of markers a and b (each with the field that names it).
+    fn spatial_joint(
+        &self,
+        item: &str,
+        hold: Hold,
+        (field_a, a): (&str, SpatialMarker),
+        (field_b, b): (&str, SpatialMarker),
+    ) -> Result<SpatialJoint> {
+        let q0 = &self.q0;
+        if a.dofs().is_empty() && b.dofs().is_empty() {
             return Err(Error::model(
                 item,
-                held.0,
-                "the marker is on the ground already; a joint needs at least one moving body",
+                field_b,
+                "both markers are on the ground; a joint needs at least one moving body",
             ));
-        };
-        let at = point.position(&self.q0);
-        if let Some((field, m)) = ground {
-            let p = match self.marker(item, field, m)? {
-                SpatialMarker::Ground(p) => p,
-                SpatialMarker::Beam(_) => unreachable!("matched as a ground marker"),
-            };
-            let gap = (p - at).norm();
-            if gap > 1e-9 * at.amax().max(p.amax()).max(1.0) {
+        }
+        let (pa, pb) = (a.position(q0), b.position(q0));
+        let gap = (pa - pb).norm();
+        if gap > 1e-9 * pa.amax().max(pb.amax()).max(1.0) {
+            return Err(Error::model(
+                item,
+                field_b,
+                format!("the joint's points are {gap:.3e} m apart in the initial configuration ({field_a} at {pa:?}, {field_b} at {pb:?}); they must coincide"),
+            ));
+        }
+        let fixed = |m: &SpatialMarker, d: &Vec3| m.fixed_direction(q0, d).expect("a marker with a frame");
+        let directions = match (hold, a.slope(), b.slope()) {
+            (Hold::Point, ..) => Vec::new(),
+            (_, Some(_), Some(_)) => {
                 return Err(Error::model(
                     item,
-                    field,
-                    format!("the joint's points are {gap:.3e} m apart in the initial configuration (the beam's at {at:?}, the ground's at {p:?}); they must coincide"),
-                ));
+                    field_b,
+                    "both markers are beam points, which have no frame; hold a beam to the ground or to a rigid body",
+                ))
             }
-        }
-        let direction = clamp.then(|| point.slope(&self.q0));
-        Ok(ConstraintKind::Held(HeldPoint::new(point, at, direction)))
+            (Hold::Hinge, sa, sb) => {
+                if sa.is_none() && sb.is_none() {
+                    let x = a.axis(0).expect("a frame").value(q0);
+                    let y = a.axis(1).expect("a frame").value(q0);
+                    let z = a.axis(2).expect("a frame");
+                    vec![[z.clone(), fixed(&b, &x)], [z, fixed(&b, &y)]]
+                } else {
+                    // a beam's slope stays normal to the other marker's z axis
+                    let (slope, axis) = match (&sa, &sb) {
+                        (Some(s), _) => (s, b.axis(2).expect("a frame")),
+                        (_, Some(s)) => (s, a.axis(2).expect("a frame")),
+                        _ => unreachable!(),
+                    };
+                    let (t, z) = (slope.value(q0), axis.value(q0));
+                    if t.dot(&z).abs() > 1e-9 * t.norm() {
+                        return Err(Error::model(
+                            item,
+                            if sa.is_some() { field_b } else { field_a },
+                            format!("the beam's tangent {t:?} at the joint is not normal to the revolute axis {z:?} (the z axis of the other marker's frame); turn that marker (angle) so its z axis is normal to the beam"),
+                        ));
+                    }
+                    if sa.is_some() {
+                        vec![[slope.clone(), axis]]
+                    } else {
+                        vec![[axis, slope.clone()]]
+                    }
+                }
+            }
+            (Hold::Weld, None, None) => {
+                let axes: Vec<_> = (0..3).map(|k| a.axis(k).expect("a frame")).collect();
+                let global: Vec<Vec3> = axes.iter().map(|t| t.value(q0)).collect();
+                (0..3)
+                    .map(|k| [axes[k].clone(), fixed(&b, &global[(k + 1) % 3])])
+                    .collect()
+            }
+            (Hold::Weld, Some(slope), None) => normals(&slope.value(q0))
+                .iter()
+                .map(|e| [slope.clone(), fixed(&b, e)])
+                .collect(),
+            (Hold::Weld, None, Some(slope)) => normals(&slope.value(q0))
+                .iter()
+                .map(|e| [fixed(&a, e), slope.clone()])
+                .collect(),
+        };
+        Ok(SpatialJoint {
+            points: Some([a.point(), b.point()]),
+            directions,
+            columns: [a.dofs().len(), b.dofs().len()],
+        })
     }
 
     /// The driver q_i(t) = f(t) of `item` on a beam node's coordinate, which must start there.
@@ -369,12 +537,29 @@ impl SpatialParts {
         function: &crate::time_function::TimeFunction,
     ) -> Result<ConstraintKind> {
         function.validate().map_err(|m| Error::model(item, "function", m))?;
-        let CoordinateSpec::BeamNode { beam, node, coordinate } = coordinate else {
-            return Err(planar_only(
-                item,
-                "coordinate",
-                "a rigid body's coordinate is a coordinate",
-            ));
+        let (beam, node, coordinate) = match coordinate {
+            CoordinateSpec::BeamNode { beam, node, coordinate } => (beam, node, coordinate),
+            CoordinateSpec::Body { body, coordinate } => {
+                let Some(b) = self.bodies.iter().find(|b| &b.name == body) else {
+                    return Err(Error::model(
+                        item,
+                        "coordinate.body",
+                        format!("no rigid body named '{body}'"),
+                    ));
+                };
+                let k = match coordinate {
+                    BodyCoordinate::X => 0,
+                    BodyCoordinate::Y => 1,
+                    BodyCoordinate::Theta => {
+                        return Err(planar_only(
+                            item,
+                            "coordinate.coordinate",
+                            "a spatial body's orientation as a driven coordinate is an input",
+                        ))
+                    }
+                };
+                return self.prescribed(item, b.first_dof + k, function);
+            }
         };
         let b = &self.beams[self.beam_index(item, "coordinate.beam", beam)?];
         let nodes = b.geometry.nodes();
@@ -386,6 +571,16 @@ impl SpatialParts {
             ));
         }
         let dof = b.first_dof + 6 * node + coordinate.index(3).expect("every coordinate is spatial");
+        self.prescribed(item, dof, function)
+    }
+
+    /// The driver q_dof(t) = f(t) of `item`, which must start at q_dof.
+    fn prescribed(
+        &self,
+        item: &str,
+        dof: usize,
+        function: &crate::time_function::TimeFunction,
+    ) -> Result<ConstraintKind> {
         let (q, f0) = (self.q0[dof], function.value(0.0));
         if (q - f0).abs() > 1e-9 * q.abs().max(1.0) {
             return Err(Error::model(
@@ -415,12 +610,18 @@ impl SpatialParts {
                 if *follower {
                     return Err(planar_only(item, "follower", "a follower force is a load"));
                 }
-                let SpatialMarker::Beam(point) = self.marker(item, "at", at)? else {
-                    return Err(Error::model(
-                        item,
-                        "at",
-                        "a load on the ground has no effect; attach it to a beam",
-                    ));
+                let point = match self.marker(item, "at", at)? {
+                    SpatialMarker::Beam(point) => point,
+                    SpatialMarker::Body { .. } => {
+                        return Err(planar_only(item, "at", "a force on a rigid body is a load"));
+                    }
+                    SpatialMarker::Ground { .. } => {
+                        return Err(Error::model(
+                            item,
+                            "at",
+                            "a load on the ground has no effect; attach it to a beam",
+                        ))
+                    }
                 };
                 let f = spatial_vector(item, "force", force)?;
                 let entries = point

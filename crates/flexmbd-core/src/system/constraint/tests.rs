@@ -80,7 +80,9 @@ fn local_dofs(kind: &ConstraintKind) -> Vec<usize> {
         | ConstraintKind::Fixed { a, b, .. }
         | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
         ConstraintKind::Prescribed { dof, .. } => vec![*dof],
-        ConstraintKind::Sliding(_) | ConstraintKind::Held(_) => unreachable!("tested in their modules"),
+        ConstraintKind::Sliding(_) | ConstraintKind::Spatial(_) | ConstraintKind::UnitParameters { .. } => {
+            unreachable!("tested in their modules")
+        }
     }
 }
 

@@ -44,18 +44,18 @@ fn head_under_wire() -> ModelSpec {
         rigid_bodies: vec![RigidBodySpec {
             name: "head".into(),
             mass: 1.0,
-            inertia: 1e-3,
-            position: [0.85, -0.004],
-            angle: 0.1,
-            velocity: [0.0; 3],
+            inertia: 1e-3.into(),
+            position: [0.85, -0.004].into(),
+            angle: 0.1.into(),
+            velocity: [0.0; 3].into(),
         }],
         joints: vec![pin("left", 0.0), pin("right", 2.0)],
         point_contacts: vec![PointContactSpec {
             name: "shoe".into(),
             at: MarkerSpec::Body {
                 body: "head".into(),
-                local: [0.0, 0.0],
-                angle: 0.0,
+                local: [0.0, 0.0].into(),
+                angle: 0.0.into(),
             },
             beam: "wire".into(),
             position: TimeFunction::Linear {
@@ -139,7 +139,7 @@ fn the_point_contacts_forces_balance_and_vanish_apart() {
         .sum();
     assert!((f[1] + on_wire).abs() < 1e-9 * f[1].abs(), "{f:?}");
     assert!((f[1] - touch.force).abs() < 1e-12 * touch.force);
-    spec.rigid_bodies[0].position[1] = -0.02;
+    spec.rigid_bodies[0].position = [0.85, -0.02].into();
     let apart = System::new(&spec).unwrap();
     let zeros = vec![0.0; apart.ndof];
     let touch = apart.point_contacts[0].touch(&apart.q0, &zeros, 0.05).unwrap();

@@ -37,7 +37,7 @@ fn clamp(name: &str, beam: &str, s: f64, at: [f64; 2]) -> JointSpec {
         },
         b: MarkerSpec::Ground {
             position: at.into(),
-            angle: 0.0,
+            angle: 0.0.into(),
         },
     }
 }

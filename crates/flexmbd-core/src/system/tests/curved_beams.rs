@@ -17,7 +17,7 @@ fn clamp(name: &str, s: f64, at: [f64; 2], angle: f64) -> JointSpec {
         },
         b: MarkerSpec::Ground {
             position: at.into(),
-            angle,
+            angle: angle.into(),
         },
     }
 }

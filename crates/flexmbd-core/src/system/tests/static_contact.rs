@@ -33,7 +33,7 @@ fn rope(n: usize) -> ModelSpec {
             },
             b: MarkerSpec::Ground {
                 position: [x, 0.0].into(),
-                angle: 0.0,
+                angle: 0.0.into(),
             },
         })
         .collect();
@@ -43,7 +43,7 @@ fn rope(n: usize) -> ModelSpec {
         obstacle: ObstacleSpec::Circle {
             at: MarkerSpec::Ground {
                 position: [0.0, -RADIUS - HALF_DEPTH].into(),
-                angle: 0.0,
+                angle: 0.0.into(),
             },
             radius: RADIUS,
         },
@@ -103,22 +103,22 @@ fn a_body_welded_twice_is_named_as_redundant() {
     spec.rigid_bodies.push(RigidBodySpec {
         name: "block".into(),
         mass: 1.0,
-        inertia: 1e-3,
-        position: [0.0, 1.0],
-        angle: 0.0,
-        velocity: [0.0; 3],
+        inertia: 1e-3.into(),
+        position: [0.0, 1.0].into(),
+        angle: 0.0.into(),
+        velocity: [0.0; 3].into(),
     });
     for name in ["once", "twice"] {
         spec.joints.push(JointSpec::Weld {
             name: name.into(),
             a: MarkerSpec::Body {
                 body: "block".into(),
-                local: [0.0, 0.0],
-                angle: 0.0,
+                local: [0.0, 0.0].into(),
+                angle: 0.0.into(),
             },
             b: MarkerSpec::Ground {
                 position: [0.0, 1.0].into(),
-                angle: 0.0,
+                angle: 0.0.into(),
             },
         });
     }

@@ -1,0 +1,130 @@
+"""Rigid bodies in spatial models: a heavy symmetric top declared in a model file (quantities with units, the
+six-component velocity) and through the API moves as the analytic steady precession, and what a body may not be is
+refused at its field."""
+
+from __future__ import annotations
+
+import math
+
+import flexmbd as fm
+import numpy as np
+import pytest
+from flexmbd.io.model_file import load_model_file
+
+# the top: inertia (A, A, C) about its fixed point, its centre of mass L up its axis, tilted THETA, spin W3 along
+# its axis; steady precession at Ω with mgL = Ω(C·W3 − AΩ cos θ) (Goldstein §5.7)
+A, C, MASS, L, THETA, W3, G = 2.5e-3, 4e-3, 0.5, 0.05, 0.6, 80.0, 9.81
+AC, CW = A * math.cos(THETA), C * W3
+OMEGA = (CW - math.sqrt(CW * CW - 4 * AC * MASS * G * L)) / (2 * AC)
+AXIS = np.array([0.0, -math.sin(THETA), math.cos(THETA)])
+SPIN = np.array([0.0, 0.0, OMEGA]) + AXIS * (W3 - OMEGA * math.cos(THETA))
+CENTRE_VELOCITY = np.cross(SPIN, AXIS * L)
+TRANSVERSE = A - MASS * L * L
+
+
+def analytic_centre(t: np.ndarray) -> np.ndarray:
+    """The centre of mass of the precessing top at the times t (n, 3) [m]."""
+    c, s = np.cos(OMEGA * t), np.sin(OMEGA * t)
+    return L * np.column_stack([-s * AXIS[1], c * AXIS[1], np.full_like(t, AXIS[2])])
+
+
+TOP_FILE = f"""
+dimension = 3
+gravity = [0, 0, "-9.81 m/s²"]
+[rigid_body.top]
+mass = "500 g"
+inertia = [{TRANSVERSE}, {TRANSVERSE}, "4e-3 kg·m²"]
+position = [0, "{AXIS[1] * L * 1000} mm", "{AXIS[2] * L * 1000} mm"]
+angle = ["{THETA} rad", 0, 0]
+velocity = [{CENTRE_VELOCITY[0]}, {CENTRE_VELOCITY[1]}, {CENTRE_VELOCITY[2]}, "{SPIN[0]} rad/s", {SPIN[1]}, {SPIN[2]}]
+[joint.tip]
+type = "pin_to_ground"
+at = {{ body = "top", local = [0, 0, "-50 mm"] }}
+[sensor.centre]
+type = "position"
+at = {{ body = "top" }}
+[sensor.tip]
+type = "reaction"
+joint = "tip"
+[solver]
+t_end = 0.2
+"""
+
+
+def top_by_api() -> fm.Model:
+    model = fm.Model(gravity=(0.0, 0.0, -G), dimension=3)
+    model.add_rigid_body(
+        "top",
+        MASS,
+        (TRANSVERSE, TRANSVERSE, C),
+        tuple(AXIS * L),
+        angle=(THETA, 0.0, 0.0),
+        velocity=(*CENTRE_VELOCITY, *SPIN),
+    )
+    model.add_pin_to_ground("tip", fm.BodyPoint("top", (0.0, 0.0, -L)))
+    model.add_sensor("centre", "position", fm.BodyPoint("top"))
+    model.add_reaction_sensor("tip", "tip")
+    return model
+
+
+def test_a_heavy_top_from_a_model_file_precesses_as_the_analytic_top(tmp_path):
+    path = tmp_path / "top.toml"
+    path.write_text(TOP_FILE, encoding="utf-8")
+    options = fm.SolverOptions(dt=2.5e-4, output_interval=0.01)
+    from_file = load_model_file(path).build().simulate(0.2, options)
+    by_api = top_by_api().simulate(0.2, options)
+    centre = np.column_stack([from_file.sensors[f"centre_{c}"] for c in "xyz"])
+    # one model in two spellings: the same run
+    assert np.array_equal(centre, np.column_stack([by_api.sensors[f"centre_{c}"] for c in "xyz"]))
+    # the step's error (second order, 1e-7 m at this step) of a precession that moved the centre 4.3 mm
+    assert np.max(np.abs(centre - analytic_centre(from_file.t))) < 3e-7
+    # the pin carries the weight and turns the centre of mass round its circle: F = m(a − g), a = −Ω²r⊥, once the
+    # multipliers' start-up oscillation of index-3 generalized-α (6.5e-3 N at 0.01 s, gone by 0.03 s) has passed;
+    # then the step's error, 1.5e-5 N (2e-4 N at four times the step: second order)
+    later = from_file.t >= 0.05
+    force = np.column_stack([from_file.sensors[f"tip_f{c}"] for c in "xyz"])[later]
+    expected = MASS * np.column_stack([-(OMEGA**2) * centre[later, :2], np.full(later.sum(), G)])
+    assert np.max(np.abs(force - expected)) < 1e-5 * MASS * G
+    assert from_file.body("top").shape == (len(from_file.t), 7)
+
+
+def test_a_planar_model_refuses_the_spatial_forms_of_a_body():
+    model = fm.Model()
+    cases = [
+        (dict(inertia=(1.0, 1.0, 1.0)), "inertia", "J about z"),
+        (dict(angle=(0.0, 0.0, 1.0)), "angle", "rotation vector"),
+        (dict(velocity=(0.0,) * 6), "velocity", "[vx, vy, ω]"),
+        (dict(position=(0.0, 0.0, 0.0)), "position", "three components"),
+    ]
+    for i, (given, parameter, words) in enumerate(cases):
+        args = dict(inertia=0.01, position=(0.0, 0.0)) | given
+        with pytest.raises(fm.ModelError, match=words) as e:
+            model.add_rigid_body(f"b{i}", 1.0, **args)
+        assert (e.value.item, e.value.parameter) == (f"b{i}", parameter)
+
+
+def test_a_spatial_body_needs_an_inertia_about_every_axis():
+    model = fm.Model(dimension=3)
+    with pytest.raises(fm.ModelError, match="one number is J about z") as e:
+        model.add_rigid_body("disc", 1.0, 0.01, (0.0, 0.0, 0.0))
+    assert (e.value.item, e.value.parameter) == ("disc", "inertia")
+    with pytest.raises(fm.ModelError, match="positive definite") as e:
+        model.add_rigid_body("disc", 1.0, (1e-3, 1e-3, 0.0), (0.0, 0.0, 0.0))
+    assert e.value.parameter == "inertia"
+    with pytest.raises(fm.ModelError, match="vx, vy, vz") as e:
+        model.add_rigid_body("disc", 1.0, (1e-3, 1e-3, 1e-3), (0.0, 0.0, 0.0), velocity=(0.0,) * 5)
+    assert e.value.parameter == "velocity"
+
+
+def test_a_spatial_joint_of_two_beam_points_or_a_force_on_a_body_is_refused():
+    model = fm.Model(dimension=3)
+    wire = fm.circular_section(0.001)
+    model.add_beam("a", [(0, 0, 0), (1, 0, 0)], 2, wire, 2e11)
+    model.add_beam("b", [(1, 0, 0), (2, 0, 0)], 2, wire, 2e11)
+    with pytest.raises(fm.ModelError, match="no frame") as e:
+        model.add_weld("join", fm.BeamPoint("a", 1.0), fm.BeamPoint("b", 0.0))
+    assert e.value.item == "join"
+    model.add_rigid_body("box", 1.0, (1e-3, 1e-3, 1e-3), (3.0, 0.0, 0.0))
+    with pytest.raises(fm.ModelError, match="a force on a rigid body") as e:
+        model.add_force("push", fm.BodyPoint("box"), (0.0, 0.0, 1.0))
+    assert (e.value.item, e.value.parameter) == ("push", "at")
