@@ -128,3 +128,39 @@ def test_a_spatial_joint_of_two_beam_points_or_a_force_on_a_body_is_refused():
     with pytest.raises(fm.ModelError, match="a force on a rigid body") as e:
         model.add_force("push", fm.BodyPoint("box"), (0.0, 0.0, 1.0))
     assert (e.value.item, e.value.parameter) == ("push", "at")
+
+
+def motor_arm(dimension: int) -> fm.Model:
+    """An arm (1 kg, 0.5 m to its centre, J = 0.02 kg·m² about it) on a motor at the origin turning it about z at
+    θ(t) = 4t + 1.5t² from the horizontal, under gravity −y, started at the drive's speed."""
+    model = fm.Model(dimension=dimension)
+    drive = fm.Integral(fm.Linear(slope=3.0, offset=4.0))
+    if dimension == 3:
+        model.add_rigid_body("arm", 1.0, (0.01, 0.01, 0.02), (0.5, 0.0, 0.0), velocity=(0.0, 2.0, 0.0, 0.0, 0.0, 4.0))
+    else:
+        model.add_rigid_body("arm", 1.0, 0.02, (0.5, 0.0), velocity=(0.0, 2.0, 4.0))
+    model.add_revolute("motor", fm.Ground((0.0,) * dimension), fm.BodyPoint("arm", (-0.5, 0.0)), angle=drive)
+    return model
+
+
+def test_a_motor_turns_an_arm_against_gravity_with_the_torque_of_its_motion():
+    runs = {d: motor_arm(d).simulate(0.5, fm.SolverOptions(dt=1e-3, output_interval=0.05)) for d in (2, 3)}
+    planar, spatial = runs[2], runs[3]
+    t = planar.t
+    theta = 4 * t + 1.5 * t**2
+    # the arm's centre follows the drive's angle
+    centre = spatial.body("arm")[:, :3]
+    expected = 0.5 * np.column_stack([np.cos(theta), np.sin(theta), np.zeros_like(t)])
+    assert np.max(np.abs(centre - expected)) < 1e-9
+    # the torque on the arm is J_O α + m g l cos θ (J_O = 0.02 + 1·0.5² about the pivot); the ground takes its
+    # opposite, M_z of the reaction, after the multipliers' start-up oscillation; the planar and the spatial
+    # motor agree to generalized-α's O(h²) difference of θ and the Euler parameters
+    torque = 0.27 * 3.0 + 9.81 * 0.5 * np.cos(theta)
+    later = t >= 0.1
+    for moment in (planar.reactions["motor"][:, 2], spatial.reactions["motor"][:, 5]):
+        assert np.max(np.abs(moment[later] + torque[later])) < 1e-4 * 9.81 * 0.5
+    # the drive's work enters the energy balance: it stays within 4e-6 of the 5.3 J the motor put in
+    for run in (planar, spatial):
+        drift = np.max(np.abs(run.energies.balance - run.energies.balance[0]))
+        assert drift < 1e-5 * run.energies.external_work[-1]
+    assert np.max(np.abs(spatial.reactions["motor"][:, [3, 4]])) < 1e-9

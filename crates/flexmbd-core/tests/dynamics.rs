@@ -35,6 +35,7 @@ fn pendulum(theta0: f64, arm: f64, mass: f64, inertia: f64) -> ModelSpec {
                 position: [0.0, 0.0].into(),
                 angle: 0.0.into(),
             },
+            angle: None,
         }],
         ..ModelSpec::default()
     }

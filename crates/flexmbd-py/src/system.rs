@@ -327,28 +327,6 @@ impl CompiledSystem {
         })
     }
 
-    /// Reactions (F_x, F_y, M_z) [N, N, N·m] of every joint on its first marker's body at each row
-    /// of `states` and `multipliers`: (n_states, n_joints, 3).
-    fn reactions<'py>(
-        &self,
-        py: Python<'py>,
-        states: PyReadonlyArray2<'py, f64>,
-        multipliers: PyReadonlyArray2<'py, f64>,
-    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let q = rows(&states, self.system.ndof, "coordinates")?;
-        let lam = rows(&multipliers, self.system.ncon, "multipliers")?;
-        let n_states = q.len() / self.system.ndof.max(1);
-        let mut out = Vec::new();
-        for (q, lam) in q
-            .chunks_exact(self.system.ndof)
-            .zip(lam.chunks_exact(self.system.ncon.max(1)))
-        {
-            self.system.reactions(q, lam, &mut out);
-        }
-        out.into_pyarray(py)
-            .reshape([n_states, self.system.constraints.len(), self.system.reaction_width()])
-    }
-
     /// Static equilibrium: dict with `coordinates`, `multipliers`, `reactions` (n_joints, 3 or 6),
     /// `load_increments`, `newton_iterations`, `contacts` (n_contacts, 4: gap [m], normal and
     /// friction force [N], arc length [m]), `sensors` (every sensor column at the equilibrium)
@@ -363,7 +341,7 @@ impl CompiledSystem {
             };
             let mut reactions = Vec::new();
             self.system
-                .reactions(&sol.coordinates, &sol.multipliers, &mut reactions);
+                .reactions(&sol.coordinates, opts.time, &sol.multipliers, &mut reactions);
             let d = PyDict::new(py);
             d.set_item(
                 "reactions",

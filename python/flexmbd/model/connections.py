@@ -28,9 +28,16 @@ class Connections(Declarations):
         self._add("joints", spec)
         return Joint(name)
 
-    def add_revolute(self, name: str, a: Marker, b: Marker) -> Joint:
-        """Pin joint: the points of markers a and b coincide (they must coincide initially)."""
-        return self._joint("revolute", name, a=a, b=b)
+    def add_revolute(
+        self, name: str, a: Marker, b: Marker, *, angle: TimeFunction | UserFunction | float | None = None
+    ) -> Joint:
+        """Pin joint: the points of markers a and b coincide (they must coincide initially); in a spatial model it
+        turns about marker a's z axis (a beam's tangent stays normal to it). With ``angle`` f(t) [rad], f(0) = 0, it
+        is driven (a motor): b turns from a by f(t) since the start, counter-clockwise about the axis (between rigid
+        bodies or a body and the ground); its reaction's moment about the axis is the motor's torque. Starting at a
+        speed ḟ(0) ≠ 0 needs the bodies' initial velocities of that motion."""
+        extra = {} if angle is None else {"angle": encode_function(angle)}
+        return self._joint("revolute", name, a=a, b=b, **extra)
 
     def add_weld(self, name: str, a: Marker, b: Marker) -> Joint:
         """Weld: points coincide and the relative orientation keeps its initial value (for a beam marker the slope

@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum JointSpec {
-    /// Pin: the two marker points coincide.
+    /// Pin: the two marker points coincide (in a spatial model it turns about marker a's z axis);
+    /// with `angle`, a driven joint (a motor): b turns from a by f(t) [rad] from the start,
+    /// counter-clockwise about the axis.
     Revolute {
         /// Unique name of the joint.
         name: String,
@@ -17,6 +19,10 @@ pub enum JointSpec {
         a: MarkerSpec,
         /// Second marker.
         b: MarkerSpec,
+        /// The angle f(t) b turns from a since the start [rad], f(0) = 0 (None: free).
+        #[serde(default)]
+        #[schemars(extend("unit" = "rad"))]
+        angle: Option<TimeFunction>,
     },
     /// Weld (a clamp when one side is ground): points coincide and the relative orientation
     /// keeps its initial value; for a beam marker the slope direction is held, its stretch is free.

@@ -316,7 +316,7 @@ impl<'a> Integrator<'a> {
             return Err(fail("consistent initial conditions", &q));
         }
         let (mut phi_t, mut phi_tt) = (vec![0.0; m], vec![0.0; m]);
-        s.constraint_time_derivatives(t0, &mut phi_t, &mut phi_tt);
+        s.constraint_time_derivatives(&q, &v, t0, &mut phi_t, &mut phi_tt);
         let mut jv = vec![0.0; m];
         s.constraint_jacobian_mul(&q, t0, &v, &mut jv);
         rhs.fill(0.0);
@@ -330,8 +330,10 @@ impl<'a> Integrator<'a> {
             v[i] += rhs[i];
         }
         self.start_up = StartUpCorrection::new(&rhs[..n], &v);
+        // Φ_tt + 2Φ_tq q̇ at the projected velocities
+        s.constraint_time_derivatives(&q, &v, t0, &mut phi_t, &mut phi_tt);
         let mut conv = vec![0.0; m];
-        s.constraint_convective_term(&q, &v, &mut conv);
+        s.constraint_convective_term(&q, &v, t0, &mut conv);
         s.residual(&q, &v, None, &lambda0, t0, 1.0, &mut rhs);
         for x in rhs[..n].iter_mut() {
             *x = -*x;

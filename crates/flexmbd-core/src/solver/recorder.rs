@@ -105,7 +105,7 @@ impl<'a> Recorder<'a> {
         }
         sys.record_sensors(&state, &self.due, &mut r.sensors);
         r.sensor_recorded.extend_from_slice(&self.due);
-        sys.reactions(q, lambda, &mut r.reactions);
+        sys.reactions(q, t, lambda, &mut r.reactions);
         r.energies.push(energies);
         let phi = &mut self.constraint_values;
         sys.constraint_values(q, t, phi);

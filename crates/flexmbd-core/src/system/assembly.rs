@@ -541,7 +541,7 @@ impl System {
             let n = dofs.len();
             let l = &lambda[con.row..con.row + m];
             con.kind.evaluate(q, t, &mut phi, &mut jac);
-            let hessian = (c.stiffness != 0.0).then(|| con.kind.hessian(q, l));
+            let hessian = (c.stiffness != 0.0).then(|| con.kind.hessian(q, t, l));
             let row = |i: usize| self.ndof + con.row + i;
             if let Some(maps) = maps {
                 for i in 0..m {

@@ -4,6 +4,7 @@
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec3};
 use crate::model::{Rotation, Vector};
+use crate::time_function::TimeFunction;
 use std::collections::HashSet;
 
 /// `v` if it is finite.
@@ -121,4 +122,21 @@ pub(crate) fn planar_angle(item: &str, parameter: &str, r: &Rotation) -> Result<
 /// The rotation vector φ [rad] of `r` (finite components; θ is (0, 0, θ)).
 pub(crate) fn rotation_vector(item: &str, parameter: &str, r: &Rotation) -> Result<Vec3> {
     spatial_vector(item, parameter, &Vector::Spatial(r.spatial()))
+}
+
+/// The drive angle f(t) [rad] of `item`'s revolute joint (its `angle`): a valid function with
+/// f(0) = 0, the angle turned since the start.
+pub(crate) fn turned_angle(item: &str, f: &TimeFunction) -> Result<TimeFunction> {
+    f.validate().map_err(|m| Error::model(item, "angle", m))?;
+    let f0 = f.value(0.0);
+    if f0.abs() > 1e-12 {
+        return Err(Error::model(
+            item,
+            "angle",
+            format!(
+                "the drive's angle at t = 0 is {f0} rad; it is the angle turned since the start, so it must start at 0"
+            ),
+        ));
+    }
+    Ok(f.clone())
 }

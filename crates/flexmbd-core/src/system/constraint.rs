@@ -60,12 +60,14 @@ const CROSS_HESSIAN: Matrix2<f64> = Matrix2::new(0.0, 1.0, -1.0, 0.0);
 /// The equations of one joint or driver; d is a marker's direction, p its point, R a rotation.
 #[derive(Clone, Debug)]
 pub enum ConstraintKind {
-    /// p_a − p_b = 0.
+    /// p_a − p_b = 0 (and φ_b − φ_a − Δ₀ − f(t) = 0 if driven).
     Revolute {
         /// First marker; the reaction is reported on its body.
         a: Marker,
         /// Second marker.
         b: Marker,
+        /// The drive: b's angle from a's turned by f(t) from its start value Δ₀ [rad].
+        drive: Option<AngleDrive>,
     },
     /// p_a − p_b = 0 and d_a × R(β) d_b = 0.
     Fixed {
@@ -105,6 +107,15 @@ pub enum ConstraintKind {
         /// Its value f(t) (m or rad, or – for slopes).
         function: TimeFunction,
     },
+}
+
+/// A revolute joint's drive: the angle of marker b from marker a is Δ₀ + f(t), f(0) = 0.
+#[derive(Clone, Debug)]
+pub struct AngleDrive {
+    /// The angle f(t) turned since the start [rad].
+    pub function: TimeFunction,
+    /// The angle Δ₀ of b from a at the start [rad].
+    pub offset: f64,
 }
 
 /// A joint or driver of the assembled system with its rows and coordinates.
@@ -198,7 +209,7 @@ impl ConstraintKind {
     /// Number of constraint rows (1 to 3).
     pub fn rows(&self) -> usize {
         match self {
-            ConstraintKind::Revolute { .. } => 2,
+            ConstraintKind::Revolute { drive, .. } => 2 + usize::from(drive.is_some()),
             ConstraintKind::Fixed { .. } => 3,
             ConstraintKind::Prismatic { .. } => 2,
             ConstraintKind::Sliding(j) => j.rows(),
@@ -214,7 +225,8 @@ impl ConstraintKind {
     /// and directions are linear) in a narrow band.
     pub fn hessian_entries(&self) -> Option<Vec<(usize, usize)>> {
         let (a, b, fixed) = match self {
-            ConstraintKind::Revolute { a, b } => (a, b, false),
+            ConstraintKind::Revolute { drive: Some(_), .. } => return None,
+            ConstraintKind::Revolute { a, b, .. } => (a, b, false),
             ConstraintKind::Fixed { a, b, .. } => (a, b, true),
             ConstraintKind::Spatial(j) => return Some(j.hessian_entries()),
             ConstraintKind::UnitParameters { .. } => return Some((0..4).map(|i| (i, i)).collect()),
@@ -234,6 +246,17 @@ impl ConstraintKind {
             }
         }
         Some(out)
+    }
+
+    /// Whether a row depends on time explicitly (a driver, a driven joint, a prescribed sliding).
+    pub fn is_driven(&self) -> bool {
+        match self {
+            ConstraintKind::Prescribed { .. } => true,
+            ConstraintKind::Revolute { drive, .. } => drive.is_some(),
+            ConstraintKind::Sliding(j) => j.position.is_some(),
+            ConstraintKind::Spatial(j) => j.drive.is_some(),
+            _ => false,
+        }
     }
 
     /// Whether the constraint dissipates energy (a sliding joint with friction).
@@ -273,13 +296,23 @@ impl ConstraintKind {
         // only the rows it has: a planar joint's three of the six
         jac.view_mut((0, 0), (self.rows(), MAX_LOCAL)).fill(0.0);
         match self {
-            ConstraintKind::Revolute { a, b } | ConstraintKind::Fixed { a, b, .. } => {
+            ConstraintKind::Revolute { a, b, .. } | ConstraintKind::Fixed { a, b, .. } => {
                 let p = Pair::new(a, b, q);
                 let d = p.ka.position - p.kb.position;
                 phi[0] = d.x;
                 phi[1] = d.y;
                 let j = p.jpa() - p.jpb();
                 jac.fixed_rows_mut::<2>(0).copy_from(&j);
+                if let ConstraintKind::Revolute { drive: Some(drive), .. } = self {
+                    let (ka, kb) = (a.angle(q), b.angle(q));
+                    phi[2] = kb.angle - ka.angle - drive.offset - drive.function.value(t);
+                    for i in 0..p.na {
+                        jac[(2, i)] = -ka.gradient[i];
+                    }
+                    for i in 0..p.nb {
+                        jac[(2, p.na + i)] = kb.gradient[i];
+                    }
+                }
                 if let ConstraintKind::Fixed { relative_angle, .. } = self {
                     let (v, row) = Self::orientation(&p, *relative_angle);
                     phi[2] = v;
@@ -305,7 +338,7 @@ impl ConstraintKind {
                 jac.set_row(1, &row.transpose());
             }
             ConstraintKind::Sliding(j) => j.evaluate(q, t, phi, jac),
-            ConstraintKind::Spatial(j) => j.evaluate(q, phi, jac),
+            ConstraintKind::Spatial(j) => j.evaluate(q, t, phi, jac),
             ConstraintKind::UnitParameters { first } => {
                 let p = &q[*first..first + 4];
                 phi[0] = 0.5 * (p.iter().map(|x| x * x).sum::<f64>() - 1.0);
@@ -320,15 +353,19 @@ impl ConstraintKind {
         }
     }
 
-    /// Σ_i λ_i ∂²Φ_i/∂q² over the local coordinates.
-    pub fn hessian(&self, q: &[f64], lambda: &[f64]) -> ConstraintHessian {
+    /// Σ_i λ_i ∂²Φ_i/∂q² over the local coordinates at (q, t).
+    pub fn hessian(&self, q: &[f64], t: f64, lambda: &[f64]) -> ConstraintHessian {
         let mut h = ConstraintHessian::zeros();
         match self {
-            ConstraintKind::Revolute { a, b } | ConstraintKind::Fixed { a, b, .. } => {
+            ConstraintKind::Revolute { a, b, .. } | ConstraintKind::Fixed { a, b, .. } => {
                 let (na, nb) = (a.dofs().len(), b.dofs().len());
                 let mu = Vec2::new(lambda[0], lambda[1]);
                 add_block(&mut h, &a.position_hessian(q, mu), na, 0, 1.0);
                 add_block(&mut h, &b.position_hessian(q, mu), nb, na, -1.0);
+                if let ConstraintKind::Revolute { drive: Some(_), .. } = self {
+                    add_block(&mut h, &a.angle_hessian(q, lambda[2]), na, 0, -1.0);
+                    add_block(&mut h, &b.angle_hessian(q, lambda[2]), nb, na, 1.0);
+                }
                 if let ConstraintKind::Fixed { relative_angle, .. } = self {
                     let p = Pair::new(a, b, q);
                     h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[2]);
@@ -360,7 +397,7 @@ impl ConstraintKind {
                 h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[1]);
             }
             ConstraintKind::Sliding(j) => h = j.hessian(q, lambda),
-            ConstraintKind::Spatial(j) => h = j.hessian(q, lambda),
+            ConstraintKind::Spatial(j) => h = j.hessian(q, t, lambda),
             ConstraintKind::UnitParameters { .. } => {
                 for i in 0..4 {
                     h[(i, i)] = lambda[0];
@@ -371,15 +408,17 @@ impl ConstraintKind {
         h
     }
 
-    /// The one row that depends on time explicitly, if any: (its index within the constraint,
-    /// Φ_t, Φ_tt).
-    pub fn time_derivatives(&self, t: f64) -> Option<(usize, f64, f64)> {
+    /// The one row that depends on time explicitly, if any, at (q, q̇, t): (its index within the
+    /// constraint, Φ_t, Φ_tt + 2Φ_tq q̇), the terms of Φ̇ and Φ̈ besides Φ_q q̇ and Φ_q q̈ + (Φ_q q̇)_q q̇.
+    pub fn time_derivatives(&self, q: &[f64], v: &[f64], t: f64) -> Option<(usize, f64, f64)> {
         let (row, function) = match self {
             ConstraintKind::Prescribed { function, .. } => (0, function),
+            ConstraintKind::Revolute { drive: Some(d), .. } => (2, &d.function),
             ConstraintKind::Sliding(SlidingJoint {
                 position: Some(function),
                 ..
             }) => (2, function),
+            ConstraintKind::Spatial(j) => return j.time_derivatives(q, v, t),
             _ => return None,
         };
         let (_, d1, d2) = function.evaluate(t);
@@ -390,10 +429,10 @@ impl ConstraintKind {
     /// (F_x, F_y, M_z) with the moment about marker a's point, in a spatial one
     /// (F_x, F_y, F_z, M_x, M_y, M_z); for a driver, the generalized force it applies (N or N·m)
     /// first. Components past the model's ([`super::System::reaction_width`]) are zero.
-    pub fn reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 6] {
+    pub fn reaction(&self, q: &[f64], t: f64, lambda: &[f64]) -> [f64; 6] {
         let planar = |[x, y, z]: [f64; 3]| [x, y, z, 0.0, 0.0, 0.0];
         match self {
-            ConstraintKind::Spatial(j) => j.reaction(q, lambda),
+            ConstraintKind::Spatial(j) => j.reaction(q, t, lambda),
             ConstraintKind::UnitParameters { .. } => [0.0; 6],
             _ => planar(self.planar_reaction(q, lambda)),
         }
@@ -401,7 +440,10 @@ impl ConstraintKind {
 
     fn planar_reaction(&self, q: &[f64], lambda: &[f64]) -> [f64; 3] {
         match self {
-            ConstraintKind::Revolute { .. } | ConstraintKind::Sliding(_) => [-lambda[0], -lambda[1], 0.0],
+            ConstraintKind::Revolute { drive, .. } => {
+                [-lambda[0], -lambda[1], drive.as_ref().map_or(0.0, |_| lambda[2])]
+            }
+            ConstraintKind::Sliding(_) => [-lambda[0], -lambda[1], 0.0],
             ConstraintKind::Fixed { a, b, relative_angle } => {
                 let p = Pair::new(a, b, q);
                 let w = rotation(*relative_angle) * p.kb.direction;

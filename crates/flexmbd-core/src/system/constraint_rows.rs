@@ -5,27 +5,27 @@ use super::constraint::{ConstraintJacobian, MAX_ROWS};
 use super::System;
 
 impl System {
-    /// Φ_t and Φ_tt of every constraint row.
-    pub fn constraint_time_derivatives(&self, t: f64, phi_t: &mut [f64], phi_tt: &mut [f64]) {
+    /// Φ_t and Φ_tt + 2Φ_tq q̇ of every constraint row at (q, q̇, t).
+    pub fn constraint_time_derivatives(&self, q: &[f64], v: &[f64], t: f64, phi_t: &mut [f64], phi_tt: &mut [f64]) {
         phi_t.fill(0.0);
         phi_tt.fill(0.0);
         for c in &self.constraints {
-            if let Some((row, d1, d2)) = c.kind.time_derivatives(t) {
+            if let Some((row, d1, d2)) = c.kind.time_derivatives(q, v, t) {
                 phi_t[c.row + row] = d1;
                 phi_tt[c.row + row] = d2;
             }
         }
     }
 
-    /// (Φ_q q̇)_q q̇ for every constraint row (the velocity-squared term of Φ̈).
-    pub fn constraint_convective_term(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+    /// (Φ_q q̇)_q q̇ for every constraint row at time t (the velocity-squared term of Φ̈).
+    pub fn constraint_convective_term(&self, q: &[f64], v: &[f64], t: f64, out: &mut [f64]) {
         for c in &self.constraints {
             let m = c.kind.rows();
             let dofs = c.local_dofs(q);
             for i in 0..m {
                 let mut unit = [0.0; MAX_ROWS];
                 unit[i] = 1.0;
-                let h = c.kind.hessian(q, &unit[..m]);
+                let h = c.kind.hessian(q, t, &unit[..m]);
                 let mut s = 0.0;
                 for (r, &dr) in dofs.iter().enumerate() {
                     for (k, &dk) in dofs.iter().enumerate() {
@@ -65,11 +65,12 @@ impl System {
         }
     }
 
-    /// Reaction of every constraint on its first marker's body: (F_x, F_y, M_z) in a planar model,
+    /// Reaction of every constraint on its first marker's body at time t: (F_x, F_y, M_z) in a planar model,
     /// (F_x, F_y, F_z, M_x, M_y, M_z) in a spatial one.
-    pub fn reactions(&self, q: &[f64], lambda: &[f64], out: &mut Vec<f64>) {
+    pub fn reactions(&self, q: &[f64], t: f64, lambda: &[f64], out: &mut Vec<f64>) {
         for c in &self.constraints {
-            out.extend_from_slice(&c.kind.reaction(q, &lambda[c.row..c.row + c.kind.rows()])[..self.reaction_width()]);
+            let lambda = &lambda[c.row..c.row + c.kind.rows()];
+            out.extend_from_slice(&c.kind.reaction(q, t, lambda)[..self.reaction_width()]);
         }
     }
 }

@@ -81,7 +81,7 @@ impl System {
             || self
                 .constraints
                 .iter()
-                .any(|c| c.kind.time_derivatives(0.0).is_some() || c.kind.dissipates())
+                .any(|c| c.kind.is_driven() || c.kind.dissipates())
             || self.contacts.iter().any(Contact::dissipates)
             || !self.point_contacts.is_empty()
     }
@@ -108,7 +108,7 @@ impl System {
         }
         for c in &self.constraints {
             let l = &lambda[c.row..c.row + c.kind.rows()];
-            if let Some((row, phi_t, _)) = c.kind.time_derivatives(t) {
+            if let Some((row, phi_t, _)) = c.kind.time_derivatives(q, v, t) {
                 p_ext += l[row] * phi_t;
             }
             if let ConstraintKind::Sliding(j) = &c.kind {

@@ -158,7 +158,7 @@ impl System {
         let mut jac = ConstraintJacobian::zeros();
         for c in &self.constraints {
             let (a, b) = match &c.kind {
-                ConstraintKind::Revolute { a, b }
+                ConstraintKind::Revolute { a, b, .. }
                 | ConstraintKind::Fixed { a, b, .. }
                 | ConstraintKind::Prismatic { a, b, .. } => (a, b),
                 ConstraintKind::Sliding(j) => {

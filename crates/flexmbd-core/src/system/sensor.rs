@@ -212,7 +212,7 @@ impl System {
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];
                     out.extend_from_slice(
-                        &c.kind.reaction(q, &s.lambda[c.row..c.row + c.kind.rows()])[..self.reaction_width()],
+                        &c.kind.reaction(q, s.t, &s.lambda[c.row..c.row + c.kind.rows()])[..self.reaction_width()],
                     );
                 }
                 SensorKind::Contact { contact } => {

@@ -413,6 +413,7 @@ fn flexible_pendulum() -> ModelSpec {
         name: "pivot".into(),
         a,
         b,
+        angle: None,
     };
     spec.rigid_bodies.push(RigidBodySpec {
         name: "tip".into(),

@@ -7,8 +7,8 @@ use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::math::cross;
 use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec};
-use crate::system::checks::{finite, non_negative, positive};
-use crate::system::constraint::{Constraint, ConstraintKind};
+use crate::system::checks::{finite, non_negative, positive, turned_angle};
+use crate::system::constraint::{AngleDrive, Constraint, ConstraintKind};
 use crate::system::marker::Marker;
 use crate::system::sliding::SlidingJoint;
 use crate::time_function::TimeFunction;
@@ -227,10 +227,17 @@ impl PartsBuilder<'_> {
             Ok((ma, mb))
         };
         let kind = match j {
-            JointSpec::Revolute { a, b, .. } => {
+            JointSpec::Revolute { a, b, angle, .. } => {
                 let (a, b) = pair(a, b)?;
                 self.check_coincident(item, &a, &b)?;
-                ConstraintKind::Revolute { a, b }
+                let drive = match angle {
+                    Some(function) => Some(AngleDrive {
+                        function: turned_angle(item, function)?,
+                        offset: b.angle(&self.q0).angle - a.angle(&self.q0).angle,
+                    }),
+                    None => None,
+                };
+                ConstraintKind::Revolute { a, b, drive }
             }
             JointSpec::Weld { a, b, .. } => {
                 let (a, b) = pair(a, b)?;
@@ -252,7 +259,7 @@ impl PartsBuilder<'_> {
                     let relative_angle = self.relative_angle(&a, &b);
                     ConstraintKind::Fixed { a, b, relative_angle }
                 } else {
-                    ConstraintKind::Revolute { a, b }
+                    ConstraintKind::Revolute { a, b, drive: None }
                 }
             }
             JointSpec::Prismatic { a, b, axis_angle, .. } => {
@@ -299,7 +306,7 @@ impl PartsBuilder<'_> {
             }
         };
         let dofs = match &kind {
-            ConstraintKind::Revolute { a, b }
+            ConstraintKind::Revolute { a, b, .. }
             | ConstraintKind::Fixed { a, b, .. }
             | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
             ConstraintKind::Prescribed { dof, .. } => vec![*dof],

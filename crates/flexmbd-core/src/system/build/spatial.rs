@@ -15,14 +15,15 @@ use crate::model::{
     BeamSpec, BeamVelocity, BodyCoordinate, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
     NamedShape, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
 };
-use crate::system::checks::{finite, positive, rotation_vector, spatial_vector};
+use crate::system::checks::{finite, positive, rotation_vector, spatial_vector, turned_angle};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
 use crate::system::spatial_body::{about_axis, EulerParameters, SpatialBody, SpatialInertia};
-use crate::system::spatial_joint::{normals, SpatialJoint};
+use crate::system::spatial_joint::{normals, Drive, SpatialJoint};
 use crate::system::spatial_marker::SpatialMarker;
 use crate::system::SensorKind;
+use crate::time_function::TimeFunction;
 use nalgebra::{Matrix3, Rotation3};
 
 /// The error for an item or field a spatial model cannot hold.
@@ -390,6 +391,7 @@ impl SpatialParts {
     /// ground, a revolute joint, a weld, a clamp: see [`SpatialJoint`]), or a coordinate driven.
     fn joint(&self, j: &JointSpec) -> Result<(ConstraintKind, Vec<usize>)> {
         let item = j.name();
+        let mut angle = None;
         let (hold, a, b) = match j {
             JointSpec::Clamp { at, .. } | JointSpec::PinToGround { at, .. } => {
                 let m = self.marker(item, "at", at)?;
@@ -410,6 +412,9 @@ impl SpatialParts {
                 } else {
                     Hold::Hinge
                 };
+                if let JointSpec::Revolute { angle: Some(f), .. } = j {
+                    angle = Some(turned_angle(item, f)?);
+                }
                 (
                     hold,
                     ("a", self.marker(item, "a", a)?),
@@ -431,7 +436,7 @@ impl SpatialParts {
             }
         };
         let dofs = [&a.1, &b.1].iter().flat_map(|m| m.dofs()).collect();
-        let joint = self.spatial_joint(item, hold, a, b)?;
+        let joint = self.spatial_joint(item, hold, a, b, angle)?;
         Ok((ConstraintKind::Spatial(Box::new(joint)), dofs))
     }
 
@@ -443,13 +448,15 @@ impl SpatialParts {
         })
     }
 
-    /// The rows that hold `hold` of markers a and b (each with the field that names it).
+    /// The rows that hold `hold` of markers a and b (each with the field that names it), and in a
+    /// hinge between two frames the drive of b's angle from a by `angle` f(t).
     fn spatial_joint(
         &self,
         item: &str,
         hold: Hold,
         (field_a, a): (&str, SpatialMarker),
         (field_b, b): (&str, SpatialMarker),
+        angle: Option<TimeFunction>,
     ) -> Result<SpatialJoint> {
         let q0 = &self.q0;
         if a.dofs().is_empty() && b.dofs().is_empty() {
@@ -469,6 +476,7 @@ impl SpatialParts {
             ));
         }
         let fixed = |m: &SpatialMarker, d: &Vec3| m.fixed_direction(q0, d).expect("a marker with a frame");
+        let mut drive = None;
         let directions = match (hold, a.slope(), b.slope()) {
             (Hold::Point, ..) => Vec::new(),
             (_, Some(_), Some(_)) => {
@@ -480,10 +488,21 @@ impl SpatialParts {
             }
             (Hold::Hinge, sa, sb) => {
                 if sa.is_none() && sb.is_none() {
-                    let x = a.axis(0).expect("a frame").value(q0);
-                    let y = a.axis(1).expect("a frame").value(q0);
+                    let (xa, ya) = (a.axis(0).expect("a frame"), a.axis(1).expect("a frame"));
+                    let (x, y) = (xa.value(q0), ya.value(q0));
                     let z = a.axis(2).expect("a frame");
+                    drive = angle.map(|function| Drive {
+                        function,
+                        x: [xa, fixed(&b, &x)],
+                        y: [ya, fixed(&b, &x)],
+                    });
                     vec![[z.clone(), fixed(&b, &x)], [z, fixed(&b, &y)]]
+                } else if angle.is_some() {
+                    return Err(Error::model(
+                        item,
+                        "angle",
+                        "a driven revolute joint turns one frame from another; a beam's point has none: drive a joint between rigid bodies or a body and the ground",
+                    ));
                 } else {
                     // a beam's slope stays normal to the other marker's z axis
                     let (slope, axis) = match (&sa, &sb) {
@@ -525,6 +544,7 @@ impl SpatialParts {
         Ok(SpatialJoint {
             points: Some([a.point(), b.point()]),
             directions,
+            drive,
             columns: [a.dofs().len(), b.dofs().len()],
         })
     }

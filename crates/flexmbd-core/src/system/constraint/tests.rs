@@ -28,6 +28,18 @@ fn cases() -> Vec<ConstraintKind> {
         ConstraintKind::Revolute {
             a: beam_marker(0, 1.0),
             b: rigid_marker(8),
+            drive: None,
+        },
+        ConstraintKind::Revolute {
+            a: rigid_marker(8),
+            b: beam_marker(0, 0.3),
+            drive: Some(super::AngleDrive {
+                function: TimeFunction::Linear {
+                    slope: 2.0,
+                    offset: 0.0,
+                },
+                offset: 0.3,
+            }),
         },
         ConstraintKind::Fixed {
             a: beam_marker(0, 0.6),
@@ -76,7 +88,7 @@ fn cases() -> Vec<ConstraintKind> {
 
 fn local_dofs(kind: &ConstraintKind) -> Vec<usize> {
     match kind {
-        ConstraintKind::Revolute { a, b }
+        ConstraintKind::Revolute { a, b, .. }
         | ConstraintKind::Fixed { a, b, .. }
         | ConstraintKind::Prismatic { a, b, .. } => a.dofs().iter().chain(b.dofs()).copied().collect(),
         ConstraintKind::Prescribed { dof, .. } => vec![*dof],
@@ -96,7 +108,7 @@ fn jacobian_and_hessian_match_central_differences() {
         let m = kind.rows();
         let (mut phi, mut jac) = (vec![0.0; 3], ConstraintJacobian::zeros());
         kind.evaluate(&q, 0.3, &mut phi, &mut jac);
-        let hess = kind.hessian(&q, &lambda[..m]);
+        let hess = kind.hessian(&q, 0.3, &lambda[..m]);
         // the Hessian vanishes outside the entries the pattern holds for it
         if let Some(entries) = kind.hessian_entries() {
             for (r, c) in (0..dofs.len()).flat_map(|r| (0..dofs.len()).map(move |c| (r, c))) {
@@ -134,8 +146,8 @@ fn jacobian_and_hessian_match_central_differences() {
 
 #[test]
 fn driver_time_derivatives_match_the_function() {
-    let kind = &cases()[6];
-    let (_, phi_t, phi_tt) = kind.time_derivatives(0.2).unwrap();
+    let kind = &cases()[7];
+    let (_, phi_t, phi_tt) = kind.time_derivatives(&[], &[], 0.2).unwrap();
     let w = 2.0 * std::f64::consts::PI * 1.5;
     assert!((phi_t + 0.2 * w * (w * 0.2).cos()).abs() < 1e-12);
     assert!((phi_tt - 0.2 * w * w * (w * 0.2).sin()).abs() < 1e-12);
@@ -154,6 +166,7 @@ fn reactions_are_the_generalized_constraint_forces() {
                 a: Marker::Rigid { .. },
                 ..
             } | ConstraintKind::Prismatic { .. }
+                | ConstraintKind::Revolute { drive: Some(_), .. }
         )
     }) {
         let m = kind.rows();
@@ -162,9 +175,11 @@ fn reactions_are_the_generalized_constraint_forces() {
         let generalized: Vec<f64> = (0..3)
             .map(|c| -(0..m).map(|i| jac[(i, c)] * lambda[i]).sum::<f64>())
             .collect();
-        let r = kind.reaction(&q, &lambda[..m]);
+        let r = kind.reaction(&q, 0.0, &lambda[..m]);
         let a = match &kind {
-            ConstraintKind::Fixed { a, .. } | ConstraintKind::Prismatic { a, .. } => a,
+            ConstraintKind::Fixed { a, .. }
+            | ConstraintKind::Prismatic { a, .. }
+            | ConstraintKind::Revolute { a, .. } => a,
             _ => unreachable!(),
         };
         let arm = a.kinematics(&q).position - Vec2::new(q[8], q[9]);

@@ -182,7 +182,7 @@ fn the_moment_at_the_clamp_is_the_clamps_reaction() {
     let zeros = vec![0.0; q.len()];
     let at_clamp = system.section_forces(0, &[(0, 0.0)], &at_rest(&q, &zeros, &lambda))[0];
     let mut reactions = Vec::new();
-    system.reactions(&q, &lambda, &mut reactions);
+    system.reactions(&q, 0.0, &lambda, &mut reactions);
     // the clamp acts on the beam with (Fx, Fy, Mz); the part beyond the root section balances it
     let (fy, mz) = (reactions[1], reactions[2]);
     assert!(

@@ -4,6 +4,7 @@ use crate::system::constraint::MAX_ROWS;
 use crate::system::spatial_beam::BeamPoint;
 use crate::system::spatial_body::{about_axis, rotation, EulerParameters};
 use crate::system::spatial_marker::SpatialMarker;
+use crate::time_function::TimeFunction;
 use nalgebra::{DMatrix, Rotation3};
 
 /// Coordinates: a beam element's twelve (0–11), then two bodies' seven each (12–18, 19–25), the
@@ -38,13 +39,25 @@ fn beam(xi: f64) -> SpatialMarker {
     })
 }
 
+/// The time of the evaluations [s].
+const T: f64 = 0.3;
+
 /// The joint of markers a and b holding the points and the given direction pairs (indices: 0–2 a
-/// frame axis, 3 the beam's slope), its local columns the markers'.
-fn joint(a: &SpatialMarker, b: &SpatialMarker, pairs: &[(usize, usize)]) -> (SpatialJoint, Vec<usize>) {
+/// frame axis, 3 the beam's slope), driven if `driven` (f = 2t, both markers with a frame), its
+/// local columns the markers'.
+fn joint(a: &SpatialMarker, b: &SpatialMarker, pairs: &[(usize, usize)], driven: bool) -> (SpatialJoint, Vec<usize>) {
     let term = |m: &SpatialMarker, k: usize| if k == 3 { m.slope().unwrap() } else { m.axis(k).unwrap() };
     let joint = SpatialJoint {
         points: Some([a.point(), b.point()]),
         directions: pairs.iter().map(|&(i, j)| [term(a, i), term(b, j)]).collect(),
+        drive: driven.then(|| Drive {
+            function: TimeFunction::Linear {
+                slope: 2.0,
+                offset: 0.0,
+            },
+            x: [term(a, 0), term(b, 0)],
+            y: [term(a, 1), term(b, 0)],
+        }),
         columns: [a.dofs().len(), b.dofs().len()],
     };
     (joint, a.dofs().into_iter().chain(b.dofs()).collect())
@@ -57,18 +70,18 @@ fn values(j: &SpatialJoint, q: &[f64], dofs: &[usize], x: &[f64]) -> Vec<f64> {
         q[*d] = *v;
     }
     let (mut phi, mut jac) = ([0.0; MAX_ROWS], ConstraintJacobian::zeros());
-    j.evaluate(&q, &mut phi, &mut jac);
+    j.evaluate(&q, T, &mut phi, &mut jac);
     phi[..j.rows()].to_vec()
 }
 
 fn jacobian(j: &SpatialJoint, q: &[f64]) -> ConstraintJacobian {
     let (mut phi, mut jac) = ([0.0; MAX_ROWS], ConstraintJacobian::zeros());
-    j.evaluate(q, &mut phi, &mut jac);
+    j.evaluate(q, T, &mut phi, &mut jac);
     jac
 }
 
-/// Markers a and b and the direction pairs of [`joint`].
-type Case = (SpatialMarker, SpatialMarker, Vec<(usize, usize)>);
+/// Markers a and b, the direction pairs and whether it is driven, of [`joint`].
+type Case = (SpatialMarker, SpatialMarker, Vec<(usize, usize)>, bool);
 
 #[test]
 fn jacobian_and_hessian_match_central_differences() {
@@ -78,34 +91,45 @@ fn jacobian_and_hessian_match_central_differences() {
             body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3)),
             body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7)),
             vec![(2, 0), (2, 1)],
+            false,
+        ),
+        // that revolute joint driven
+        (
+            body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3)),
+            body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7)),
+            vec![(2, 0), (2, 1)],
+            true,
         ),
         (
             body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::zeros()),
             body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(0.1, 0.2, 0.3)),
             vec![(0, 1), (1, 2), (2, 0)],
+            false,
         ),
         // a beam's point inside an element welded to a body, and hinged to one at a node
         (
             beam(0.37),
             body(12, Vec3::new(0.0, 0.3, -0.1), Vec3::zeros()),
             vec![(3, 0), (3, 1)],
+            false,
         ),
         (
             body(19, Vec3::new(0.2, 0.0, 0.1), Vec3::new(0.5, -0.2, 0.0)),
             beam(1.0),
             vec![(2, 3)],
+            false,
         ),
     ];
-    for (case, (a, b, pairs)) in cases.iter().enumerate() {
+    for (case, (a, b, pairs, driven)) in cases.iter().enumerate() {
         let q = state(0.1 * case as f64);
-        let (j, dofs) = joint(a, b, pairs);
+        let (j, dofs) = joint(a, b, pairs, *driven);
         let n = dofs.len();
         let x: Vec<f64> = dofs.iter().map(|&d| q[d]).collect();
         let m = j.rows();
         let h = 1e-6;
         let jac = jacobian(&j, &q);
         let lambda: Vec<f64> = (0..m).map(|i| 1.0 + 0.3 * i as f64).collect();
-        let hess = j.hessian(&q, &lambda);
+        let hess = j.hessian(&q, T, &lambda);
         let mut fd_hess = DMatrix::zeros(n, n);
         for c in 0..n {
             let (mut up, mut down) = (x.clone(), x.clone());
@@ -183,4 +207,52 @@ fn a_body_point_turns_with_its_body() {
     // central differences: (ωh)² of the rates, and the second difference's round-off 1e-16/h²
     assert!((m.velocity(&mid, &v) - fd_v).amax() < 1e-8);
     assert!((m.acceleration(&mid, &v, &a) - fd_a).amax() < 1e-5);
+}
+
+#[test]
+fn a_drives_time_derivatives_are_those_of_its_row_along_a_motion() {
+    // g(t) = Φ(q(t), t) along q(t) = q + vτ + ½aτ² (τ = t − T): ġ = Φ_q v + Φ_t and
+    // g̈ = Φ_q a + vᵀ∇²Φ v + Φ_tt + 2Φ_tq v, against central differences in t
+    let a = body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3));
+    let b = body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7));
+    let (j, dofs) = joint(&a, &b, &[(2, 0), (2, 1)], true);
+    let q = state(0.2);
+    let v: Vec<f64> = (0..q.len()).map(|i| 0.5 * (1.3 * i as f64).cos()).collect();
+    let acc: Vec<f64> = (0..q.len()).map(|i| 0.7 * (0.4 * i as f64).sin()).collect();
+    let row = j.rows() - 1;
+    let g = |t: f64| {
+        let tau = t - T;
+        let x: Vec<f64> = (0..q.len())
+            .map(|i| q[i] + v[i] * tau + 0.5 * acc[i] * tau * tau)
+            .collect();
+        let (mut phi, mut jac) = ([0.0; MAX_ROWS], ConstraintJacobian::zeros());
+        j.evaluate(&x, t, &mut phi, &mut jac);
+        phi[row]
+    };
+    let h = 1e-4;
+    let (g1, g2) = (
+        (g(T + h) - g(T - h)) / (2.0 * h),
+        (g(T + h) - 2.0 * g(T) + g(T - h)) / (h * h),
+    );
+    let jac = jacobian(&j, &q);
+    let along = |x: &[f64]| dofs.iter().enumerate().map(|(c, &d)| jac[(row, c)] * x[d]).sum::<f64>();
+    let mut unit = [0.0; MAX_ROWS];
+    unit[row] = 1.0;
+    let hess = j.hessian(&q, T, &unit[..j.rows()]);
+    let vhv: f64 = (0..dofs.len())
+        .flat_map(|r| (0..dofs.len()).map(move |c| (r, c)))
+        .map(|(r, c)| v[dofs[r]] * hess[(r, c)] * v[dofs[c]])
+        .sum();
+    let (_, phi_t, phi_tt) = j.time_derivatives(&q, &v, T).unwrap();
+    // central differences of step h: (h²)-exact to 1e-7
+    assert!(
+        (g1 - along(&v) - phi_t).abs() < 1e-7,
+        "{g1} against {}",
+        along(&v) + phi_t
+    );
+    assert!(
+        (g2 - along(&acc) - vhv - phi_tt).abs() < 1e-5,
+        "{g2} against {}",
+        along(&acc) + vhv + phi_tt
+    );
 }

@@ -151,7 +151,7 @@ fn a_cantilever_bent_out_of_its_plane_is_the_planar_one_turned() {
         );
         // the clamp's reaction on the cable balances the tip force and its moment about the root
         let mut r = Vec::new();
-        spatial.reactions(&ss.coordinates, &ss.multipliers, &mut r);
+        spatial.reactions(&ss.coordinates, 0.0, &ss.multipliers, &mut r);
         let f = Vec3::new(0.0, -force * c, -force * s);
         let arm = Vec3::new(turned[0], turned[1], turned[2]);
         let (reaction, moment) = (Vec3::new(r[0], r[1], r[2]), Vec3::new(r[3], r[4], r[5]));

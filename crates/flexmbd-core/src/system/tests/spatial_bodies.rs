@@ -154,6 +154,7 @@ fn flexible_pendulum(dimension: Dimension, turn: Rotation3<f64>) -> ModelSpec {
                 position: lift([0.0; 3]),
                 angle,
             },
+            angle: None,
         },
         JointSpec::Weld {
             name: "root".into(),
@@ -289,4 +290,128 @@ fn a_flexible_pendulum_with_a_body_turned_in_space_moves_turned() {
     // the difference follows the tolerance (4e-7 m at 1e-8, 1.6e-10 m at 1e-12)
     assert!(nodes < 1e-9 && centre < 1e-11, "nodes {nodes:e} m, centre {centre:e} m");
     assert!(reaction < 1e-6, "reactions differ by {reaction:e}");
+}
+
+/// (ω₀ [rad/s], α [rad/s²]) of the rotor's drive.
+const SPIN: (f64, f64) = (4.0, 3.0);
+
+/// A rotor (principal moments 0.02, 0.03, 0.05 kg·m², its centre on the axis) on a revolute joint
+/// from the ground, driven at f(t) = ω₀t + ½αt² about the joint's axis, its body z axis: in the
+/// plane about z, in space about the axis of the rotation vector `turn` applied to z. The output
+/// times, orientations (θ, or the body's rotation matrix) and the joint's moment about the axis.
+fn driven_rotor(dimension: Dimension, turn: Vec3) -> (Vec<f64>, Vec<Vec<f64>>, Vec<f64>) {
+    let (w0, alpha) = SPIN;
+    let spatial = dimension == 3;
+    let axis = Rotation3::new(turn) * Vec3::z();
+    let w = axis * w0;
+    let angle = if spatial {
+        Rotation::Spatial(turn.into())
+    } else {
+        Rotation::AboutZ(0.0)
+    };
+    let spec = ModelSpec {
+        dimension,
+        gravity: if spatial { [0.0; 3].into() } else { [0.0; 2].into() },
+        rigid_bodies: vec![RigidBodySpec {
+            name: "rotor".into(),
+            mass: 2.0,
+            inertia: if spatial {
+                Inertia::Principal([0.02, 0.03, 0.05])
+            } else {
+                Inertia::AboutZ(0.05)
+            },
+            position: if spatial { [0.0; 3].into() } else { [0.0; 2].into() },
+            angle,
+            velocity: if spatial {
+                BodyVelocity::Spatial([0.0, 0.0, 0.0, w.x, w.y, w.z])
+            } else {
+                BodyVelocity::Planar([0.0, 0.0, w0])
+            },
+        }],
+        joints: vec![JointSpec::Revolute {
+            name: "motor".into(),
+            a: MarkerSpec::Ground {
+                position: if spatial { [0.0; 3].into() } else { [0.0; 2].into() },
+                angle,
+            },
+            b: MarkerSpec::Body {
+                body: "rotor".into(),
+                local: Vector::origin(),
+                angle: Rotation::default(),
+            },
+            angle: Some(crate::time_function::TimeFunction::Integral {
+                rate: Box::new(crate::time_function::TimeFunction::Linear {
+                    slope: alpha,
+                    offset: w0,
+                }),
+                initial: 0.0,
+            }),
+        }],
+        ..ModelSpec::default()
+    };
+    let system = System::new(&spec).unwrap();
+    let mut options = DynamicOptions::new(0.5, 1e-3);
+    options.output_interval = Some(0.05);
+    options.newton.relative_tolerance = 1e-12;
+    options.newton.absolute_tolerance = 1e-12;
+    let (res, status) = simulate(&system, &options, &mut |_, _| true);
+    status.unwrap();
+    let n = system.ndof;
+    let orientations = (res.coordinates.chunks(n))
+        .map(|q| {
+            if spatial {
+                let p = crate::system::spatial_body::parameters_at(q, 0);
+                crate::system::spatial_body::rotation(&p).as_slice().to_vec()
+            } else {
+                vec![q[2]]
+            }
+        })
+        .collect();
+    let width = system.reaction_width();
+    let joint = system.constraints.len() - 1;
+    let moments = (res.reactions.chunks(width * system.constraints.len()))
+        .map(|r| {
+            let r = &r[joint * width..(joint + 1) * width];
+            if spatial {
+                Vec3::new(r[3], r[4], r[5]).dot(&axis)
+            } else {
+                r[2]
+            }
+        })
+        .collect();
+    (res.times, orientations, moments)
+}
+
+#[test]
+fn a_driven_revolute_joint_turns_its_body_by_its_angle_with_the_torque_j_alpha() {
+    let (w0, alpha) = SPIN;
+    let turn = Vec3::new(0.4, -0.3, 0.2);
+    let f = |t: f64| w0 * t + 0.5 * alpha * t * t;
+    let (times, planar, planar_moment) = driven_rotor(2, Vec3::zeros());
+    let (_, spatial, spatial_moment) = driven_rotor(3, turn);
+    let start = Rotation3::new(turn);
+    let axis = start * Vec3::z();
+    for (k, &t) in times.iter().enumerate() {
+        // the drive's row holds the angle to Newton's tolerance
+        assert!((planar[k][0] - f(t)).abs() < 1e-10, "t = {t}: θ = {}", planar[k][0]);
+        let expected = Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), f(t)) * start;
+        let got = nalgebra::Matrix3::from_column_slice(&spatial[k]);
+        assert!((got - expected.matrix()).amax() < 1e-9, "t = {t}");
+        // the rotor turns about a principal axis through its centre: the ground takes −Jα about the
+        // axis, after the multipliers' start-up oscillation (3.8e-4 N·m at 0.05 s in space)
+        if t >= 0.15 {
+            assert!(
+                (planar_moment[k] + 0.05 * alpha).abs() < 1e-7,
+                "t = {t}: {}",
+                planar_moment[k]
+            );
+            // generalized-α's O(h²) error of the Euler parameters: 1.7e-6 N·m at 0.5 s, 4.5e-7 at
+            // half the step
+            assert!(
+                (spatial_moment[k] + 0.05 * alpha).abs() < 2.5e-6,
+                "t = {t}: {}",
+                spatial_moment[k]
+            );
+        }
+    }
 }

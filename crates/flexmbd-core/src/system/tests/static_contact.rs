@@ -62,7 +62,7 @@ fn statics_do_not_pass_the_rope_through_the_circle() {
         let (system, sol) = solve(&rope(n), steps);
         let b = &system.beams[0];
         let mut reactions = Vec::new();
-        system.reactions(&sol.coordinates, &sol.multipliers, &mut reactions);
+        system.reactions(&sol.coordinates, 0.0, &sol.multipliers, &mut reactions);
         (sol.coordinates[b.first_dof + 4 * (n / 2) + 1], -reactions[0])
     };
     let (y, tension) = mid(1);
