@@ -29,7 +29,7 @@ pub struct RigidBodySpec {
     #[schemars(extend("unit" = "rad"))]
     pub angle: Rotation,
     /// Initial velocity of the centre of mass and angular velocity: [vx, vy, ω] (ω about z), or in
-    /// a spatial model [vx, vy, vz, ωx, ωy, ωz] [m/s, rad/s].
+    /// a spatial model [vx, vy, vz, ωx, ωy, ωz], in m/s and rad/s.
     #[serde(default)]
     pub velocity: BodyVelocity,
 }
@@ -78,8 +78,8 @@ impl<'de> Deserialize<'de> for Inertia {
     }
 }
 
-/// A body's initial velocity: [vx, vy, ω] [m/s, m/s, rad/s] with ω about z (in a spatial model
-/// vz = 0), or [vx, vy, vz, ωx, ωy, ωz] [m/s, rad/s] in a spatial model.
+/// A body's initial velocity in m/s and rad/s: [vx, vy, ω] with ω about z (in a spatial model
+/// vz = 0), or [vx, vy, vz, ωx, ωy, ωz] in a spatial model.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
 #[serde(untagged)]
 pub enum BodyVelocity {
