@@ -11,7 +11,7 @@ mod spatial;
 mod tests;
 
 use super::beam::{BeamElements, LumpedMass};
-use super::checks::{finite, names, non_negative, planar_angle, planar_vector, positive};
+use super::checks::{finite, named, names, non_negative, planar_angle, planar_vector, positive};
 use super::constraint::Constraint;
 use super::contact::Contact;
 use super::force::{Load, Spring};
@@ -163,22 +163,19 @@ impl PartsBuilder<'_> {
 
     /// Index of the beam named `name`, for the error of `item`'s `parameter`.
     fn beam_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
-        self.beams.iter().position(|b| b.name == name).ok_or_else(|| {
-            let known: Vec<&str> = self.beams.iter().map(|b| b.name.as_str()).collect();
-            Error::model(item, parameter, format!("no beam named '{name}'; beams are {known:?}"))
-        })
+        named(
+            ("beam", "beams"),
+            self.beams.iter().map(|b| b.name.as_str()),
+            item,
+            parameter,
+            name,
+        )
     }
 
     /// Index of the rigid body named `name`, for the error of `item`'s `parameter`.
     fn body_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
-        self.rigid_bodies.iter().position(|b| b.name == name).ok_or_else(|| {
-            let known: Vec<&str> = self.rigid_bodies.iter().map(|b| b.name.as_str()).collect();
-            Error::model(
-                item,
-                parameter,
-                format!("no rigid body named '{name}'; rigid bodies are {known:?}"),
-            )
-        })
+        let names = self.rigid_bodies.iter().map(|b| b.name.as_str());
+        named(("rigid body", "rigid bodies"), names, item, parameter, name)
     }
 
     /// The point (element, ξ) at reference arc length `s` of beam `beam`.

@@ -140,3 +140,22 @@ pub(crate) fn turned_angle(item: &str, f: &TimeFunction) -> Result<TimeFunction>
     }
     Ok(f.clone())
 }
+
+/// The index of the item of `kind` (singular, plural: "beam", "beams") named `name` among `names`,
+/// or the error of `item`'s `parameter` that lists the names there are.
+pub(crate) fn named<'a>(
+    (kind, kinds): (&str, &str),
+    mut names: impl Iterator<Item = &'a str> + Clone,
+    item: &str,
+    parameter: &str,
+    name: &str,
+) -> Result<usize> {
+    names.clone().position(|n| n == name).ok_or_else(|| {
+        let known: Vec<&str> = names.by_ref().collect();
+        Error::model(
+            item,
+            parameter,
+            format!("no {kind} named '{name}'; {kinds} are {known:?}"),
+        )
+    })
+}

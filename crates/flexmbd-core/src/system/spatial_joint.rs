@@ -57,13 +57,12 @@ impl SpatialJoint {
     }
 
     /// The rows after the points at time t, each d_a·d_b or the drive's weighted pair.
-    fn dot_rows(&self, t: f64) -> Vec<DotRow<'_>> {
-        let mut rows: Vec<DotRow> = self.directions.iter().map(|pair| [(1.0, pair), (0.0, pair)]).collect();
-        if let Some(d) = &self.drive {
+    fn dot_rows(&self, t: f64) -> impl Iterator<Item = DotRow<'_>> {
+        let plain = self.directions.iter().map(|pair| [(1.0, pair), (0.0, pair)]);
+        plain.chain(self.drive.iter().map(move |d| {
             let (s, c) = d.function.value(t).sin_cos();
-            rows.push([(c, &d.y), (-s, &d.x)]);
-        }
-        rows
+            [(c, &d.y), (-s, &d.x)]
+        }))
     }
 
     fn offsets(&self) -> [usize; 2] {
@@ -82,7 +81,7 @@ impl SpatialJoint {
             row = 3;
         }
         let mut pair = ConstraintJacobian::zeros();
-        for (i, terms) in self.dot_rows(t).iter().enumerate() {
+        for (i, terms) in self.dot_rows(t).enumerate() {
             phi[row + i] = 0.0;
             for &(w, [a, b]) in terms.iter().filter(|(w, _)| *w != 0.0) {
                 let (da, db) = (a.value(q), b.value(q));
@@ -113,7 +112,7 @@ impl SpatialJoint {
             row = 3;
         }
         let mut pair = ConstraintJacobian::zeros();
-        for (i, terms) in self.dot_rows(t).iter().enumerate() {
+        for (i, terms) in self.dot_rows(t).enumerate() {
             for &(w, [a, b]) in terms.iter().filter(|(w, _)| *w != 0.0) {
                 let l = w * lambda[row + i];
                 let (da, db) = (a.value(q), b.value(q));
@@ -170,8 +169,8 @@ impl SpatialJoint {
             row = 3;
         }
         let mut moment = Vec3::zeros();
-        for (i, terms) in self.dot_rows(t).iter().enumerate() {
-            for &(w, [a, b]) in terms {
+        for (i, terms) in self.dot_rows(t).enumerate() {
+            for (w, [a, b]) in terms {
                 moment -= a.value(q).cross(&b.value(q)) * (w * lambda[row + i]);
             }
         }

@@ -15,7 +15,7 @@ use crate::model::{
     BeamSpec, BeamVelocity, BodyCoordinate, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
     NamedShape, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
 };
-use crate::system::checks::{finite, positive, rotation_vector, spatial_vector, turned_angle};
+use crate::system::checks::{finite, named, positive, rotation_vector, spatial_vector, turned_angle};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
@@ -302,10 +302,19 @@ impl SpatialParts {
 
     /// Index of the beam named `name`, for the error of `item`'s `parameter`.
     fn beam_index(&self, item: &str, parameter: &str, name: &str) -> Result<usize> {
-        self.beams.iter().position(|b| b.name == name).ok_or_else(|| {
-            let known: Vec<&str> = self.beams.iter().map(|b| b.name.as_str()).collect();
-            Error::model(item, parameter, format!("no beam named '{name}'; beams are {known:?}"))
-        })
+        named(
+            ("beam", "beams"),
+            self.beams.iter().map(|b| b.name.as_str()),
+            item,
+            parameter,
+            name,
+        )
+    }
+
+    /// The rigid body named `name`, for the error of `item`'s `parameter`.
+    fn body(&self, item: &str, parameter: &str, name: &str) -> Result<&SpatialBody> {
+        let names = self.bodies.iter().map(|b| b.name.as_str());
+        Ok(&self.bodies[named(("rigid body", "rigid bodies"), names, item, parameter, name)?])
     }
 
     /// The marker `m` of `item`'s `parameter`.
@@ -316,14 +325,7 @@ impl SpatialParts {
                 frame: frame(rotation_vector(item, &format!("{parameter}.angle"), angle)?),
             }),
             MarkerSpec::Body { body, local, angle } => {
-                let b = self.bodies.iter().find(|b| &b.name == body).ok_or_else(|| {
-                    let known: Vec<&str> = self.bodies.iter().map(|b| b.name.as_str()).collect();
-                    Error::model(
-                        item,
-                        format!("{parameter}.body"),
-                        format!("no rigid body named '{body}'; rigid bodies are {known:?}"),
-                    )
-                })?;
+                let b = self.body(item, &format!("{parameter}.body"), body)?;
                 Ok(SpatialMarker::Body {
                     first_dof: b.first_dof,
                     local: spatial_vector(item, &format!("{parameter}.local"), local)?,
@@ -560,13 +562,7 @@ impl SpatialParts {
         let (beam, node, coordinate) = match coordinate {
             CoordinateSpec::BeamNode { beam, node, coordinate } => (beam, node, coordinate),
             CoordinateSpec::Body { body, coordinate } => {
-                let Some(b) = self.bodies.iter().find(|b| &b.name == body) else {
-                    return Err(Error::model(
-                        item,
-                        "coordinate.body",
-                        format!("no rigid body named '{body}'"),
-                    ));
-                };
+                let b = self.body(item, "coordinate.body", body)?;
                 let k = match coordinate {
                     BodyCoordinate::X => 0,
                     BodyCoordinate::Y => 1,
