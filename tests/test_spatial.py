@@ -136,9 +136,6 @@ def test_an_item_a_spatial_model_cannot_hold_is_refused_by_name():
     with pytest.raises(fm.ModelError, match="spatial model") as e:
         model.add_chord_deflection_sensor("sag", "wire", 0.5)
     assert (e.value.item, e.value.parameter) == ("sag", "quantity")
-    with pytest.raises(fm.ModelError, match="curvature") as e:
-        model.add_stress_sensor("root", "wire", 0.0)  # from equilibrium, the default, is planar
-    assert (e.value.item, e.value.parameter) == ("root", "quantity.method")
 
 
 def test_a_spatial_beam_runs_straight_through_its_points():
@@ -164,20 +161,25 @@ def test_flexmbd_run_on_a_spatial_model_saves_its_results_without_a_report(tmp_p
     assert run.sensors["tip_z"][-1] > 0.05
 
 
-def test_the_stress_around_a_wire_swinging_in_a_plane_is_its_planar_outer_fibre_stress():
+def test_a_wire_swinging_in_a_plane_has_the_planar_fibre_stresses():
     runs = {}
     for dimension, force in ((2, (0.0, -0.02)), (3, (0.0, -0.02, 0.0))):
         model = swinging_wire(dimension, force)
-        model.add_stress_sensor("top", "wire", 0.25, "top", method="curvature")
-        model.add_stress_sensor("bottom", "wire", 0.25, "bottom", method="curvature")
+        for method in ("equilibrium", "curvature"):
+            for fibre in ("top", "bottom", "largest"):
+                model.add_stress_sensor(f"{fibre}_{method}", "wire", 0.25, fibre, method=method)
         model.add_strain_sensor("mid", "wire", 0.25, method="curvature")
         runs[dimension] = run(model, 0.2)
     planar, spatial = runs[2].sensors, runs[3].sensors
-    # the largest stress around the section is the planar outer fibre's in tension
-    largest = np.maximum(planar["top"], planar["bottom"])
-    assert np.max(np.abs(largest)) > 1e5
-    assert np.max(np.abs(spatial["top"] - largest)) < 1e-9 * np.max(np.abs(largest))
-    assert np.array_equal(spatial["top"], spatial["bottom"])  # the same circle
+    # the section frame of a beam in the x–y plane is the planar one: y along e_z × t
+    for method in ("equilibrium", "curvature"):
+        top, bottom = planar[f"top_{method}"], planar[f"bottom_{method}"]
+        size = np.max(np.abs(top))
+        assert size > 1e5
+        assert np.array_equal(planar[f"largest_{method}"], np.maximum(top, bottom))
+        for fibre in ("top", "bottom", "largest"):
+            column = f"{fibre}_{method}"
+            assert np.max(np.abs(spatial[column] - planar[column])) < 1e-9 * size, column
     # the strain, |r′| − 1 of O(1e-7), to the round-off of |r′| (1e-16), and N = EA ε with it
     ea = 2.1e11 * math.pi * 1e-6
     for column, scale in (("mid_strain", 1.0), ("mid_axial_force", ea)):

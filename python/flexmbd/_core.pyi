@@ -82,7 +82,7 @@ class System:
         beam: str,
         element: _Ints,
         xi: _Floats,
-        fibres: _Floats,
+        fibres: list[Any],
         motion: _Motion,
         method: str,
         curvature: str,

@@ -3,6 +3,8 @@
 
 use crate::errors::{model_error, options_error};
 use crate::system::CompiledSystem;
+use flexmbd_core::geometry::BeamGeometry;
+use flexmbd_core::model::SectionSpec;
 use flexmbd_core::system::section_forces::Motion;
 use flexmbd_core::system::Beam;
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
@@ -89,17 +91,24 @@ impl CompiledSystem {
         Ok(rows)
     }
 
-    /// Index of beam `name`; `ModelError` naming the beams otherwise.
+    /// Index of planar beam `name`; `ModelError` naming the beams otherwise.
     pub fn beam_index(&self, name: &str) -> PyResult<usize> {
         self.system.beams.iter().position(|b| b.name == name).ok_or_else(|| {
             if self.system.spatial_beams.iter().any(|b| b.name == name) {
                 return model_error(format!(
-                    "beam '{name}' is a spatial beam: its centre line, strains, section forces and stresses are planar quantities a spatial model does not give yet (its sensors and reactions it does)"
+                    "beam '{name}' is a spatial beam, whose nodes hold six coordinates: this planar quantity is not given for it"
                 ));
             }
-            let known: Vec<&str> = self.system.beams.iter().map(|b| b.name.as_str()).collect();
-            model_error(format!("no beam named '{name}'; beams are {known:?}"))
+            self.no_beam(name)
         })
+    }
+
+    fn no_beam(&self, name: &str) -> PyErr {
+        let planar = self.system.beams.iter().map(|b| b.name.as_str());
+        let known: Vec<&str> = planar
+            .chain(self.system.spatial_beams.iter().map(|b| b.name.as_str()))
+            .collect();
+        model_error(format!("no beam named '{name}'; beams are {known:?}"))
     }
 
     /// Beam `name`; `ModelError` naming the beams otherwise.
@@ -107,22 +116,39 @@ impl CompiledSystem {
         Ok(&self.system.beams[self.beam_index(name)?])
     }
 
-    /// The points (element, ξ) of a beam, checked against its elements.
+    /// Beam `name` of either dimension: its index among the model's beams, its mesh and its
+    /// section; `ModelError` naming the beams otherwise.
+    pub fn any_beam(&self, name: &str) -> PyResult<(usize, &BeamGeometry, &SectionSpec)> {
+        let planar = self
+            .system
+            .beams
+            .iter()
+            .map(|b| (b.name.as_str(), &b.geometry, &b.section));
+        let spatial = self
+            .system
+            .spatial_beams
+            .iter()
+            .map(|b| (b.name.as_str(), &b.geometry, &b.section));
+        let found = planar.enumerate().chain(spatial.enumerate()).find(|(_, b)| b.0 == name);
+        found.map(|(i, (_, g, s))| (i, g, s)).ok_or_else(|| self.no_beam(name))
+    }
+
+    /// The points (element, ξ) of beam `name` (mesh `geometry`), checked against its elements.
     pub fn points(
-        beam: &Beam,
+        name: &str,
+        geometry: &BeamGeometry,
         element: &PyReadonlyArray1<'_, i64>,
         xi: &PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Vec<(usize, f64)>> {
         let (element, xi) = (element.as_array(), xi.as_array());
-        let n_el = beam.elements.len() as i64;
+        let n_el = geometry.elements() as i64;
         if element.len() != xi.len()
             || element.iter().any(|&e| !(0..n_el).contains(&e))
             || xi.iter().any(|x| !(0.0..=1.0).contains(x))
         {
             return Err(options_error(format!(
-                "points must pair element numbers 0 … {} of beam '{}' with ξ in [0, 1]",
+                "points must pair element numbers 0 … {} of beam '{name}' with ξ in [0, 1]",
                 n_el - 1,
-                beam.name
             )));
         }
         Ok(element.iter().zip(xi.iter()).map(|(&e, &x)| (e as usize, x)).collect())

@@ -7,6 +7,7 @@ use crate::errors::{self, options_error};
 use crate::inputs::{choice, options, rows, MotionArrays};
 use crate::{guarded, run};
 use flexmbd_core::element::ancf_beam_2d::StressCurvature;
+use flexmbd_core::model::Fibre;
 use flexmbd_core::solver::{self, DynamicOptions, StaticOptions};
 use flexmbd_core::system::section_forces::State;
 use flexmbd_core::system::stress::StressMethod;
@@ -179,9 +180,9 @@ impl CompiledSystem {
                 "points_per_element must be at least 2 (both element ends)",
             ));
         }
-        let b = self.beam(beam)?;
-        let points = b.geometry.grid(per_element);
-        let arcs: Vec<f64> = points.iter().map(|&(e, x)| b.geometry.arc_length(e, x)).collect();
+        let (_, geometry, _) = self.any_beam(beam)?;
+        let points = geometry.grid(per_element);
+        let arcs: Vec<f64> = points.iter().map(|&(e, x)| geometry.arc_length(e, x)).collect();
         Ok((
             points.iter().map(|p| p.0 as i64).collect::<Vec<_>>().into_pyarray(py),
             points.iter().map(|p| p.1).collect::<Vec<_>>().into_pyarray(py),
@@ -197,11 +198,11 @@ impl CompiledSystem {
         beam: &str,
         arc_lengths: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Points<'py>> {
-        let b = self.beam(beam)?;
+        let (_, geometry, _) = self.any_beam(beam)?;
         let points = arc_lengths
             .as_array()
             .iter()
-            .map(|&s| b.geometry.locate_for(beam, "arc_length", s))
+            .map(|&s| geometry.locate_for(beam, "arc_length", s))
             .collect::<Result<Vec<_>, Error>>()
             .map_err(|e| errors::from_core(&e))?;
         Ok((
@@ -218,17 +219,17 @@ impl CompiledSystem {
         element: PyReadonlyArray1<'py, i64>,
         xi: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let b = self.beam(beam)?;
-        let points = Self::points(b, &element, &xi)?;
+        let (_, geometry, _) = self.any_beam(beam)?;
+        let points = Self::points(beam, geometry, &element, &xi)?;
         Ok(points
             .iter()
-            .map(|&(e, x)| b.geometry.arc_length(e, x))
+            .map(|&(e, x)| geometry.arc_length(e, x))
             .collect::<Vec<_>>()
             .into_pyarray(py))
     }
 
     /// Centre-line positions r(ξ) [m] of a beam at the points (element, ξ) for every row of
-    /// `states`: (n_states, n_points, 2).
+    /// `states`: (n_states, n_points, 2), in a spatial model (n_states, n_points, 3).
     fn centre_line<'py>(
         &self,
         py: Python<'py>,
@@ -237,24 +238,30 @@ impl CompiledSystem {
         xi: PyReadonlyArray1<'py, f64>,
         states: PyReadonlyArray2<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let b = self.beam(beam)?;
-        let points = Self::points(b, &element, &xi)?;
+        let (bi, geometry, _) = self.any_beam(beam)?;
+        let points = Self::points(beam, geometry, &element, &xi)?;
         let q = rows(&states, self.system.ndof, "coordinates")?;
         let n_states = q.len() / self.system.ndof.max(1);
-        let mut out = Vec::with_capacity(n_states * points.len() * 2);
+        let width = usize::from(self.system.dimension);
+        let mut out = Vec::with_capacity(n_states * points.len() * width);
         for q in q.chunks_exact(self.system.ndof) {
             for &p in &points {
-                let r = b.position(p, q);
-                out.extend_from_slice(&[r.x, r.y]);
+                match width {
+                    3 => out.extend_from_slice(self.system.spatial_beams[bi].point(p).position(q).as_slice()),
+                    _ => out.extend_from_slice(self.system.beams[bi].position(p, q).as_slice()),
+                }
             }
         }
-        out.into_pyarray(py).reshape([n_states, points.len(), 2])
+        out.into_pyarray(py).reshape([n_states, points.len(), width])
     }
 
-    /// Section quantities and fibre stresses of a beam at the points (element, ξ) and fibres
-    /// y [m] for every state of `motion` (q, q̇, q̈, λ, t); `method` is "equilibrium" or
-    /// "curvature" (N = EAε, M = EIκ), `curvature` "geometric" ((r′ × r″)/|r′|³) or "small_strain" (Eq. 17).
-    /// Arrays (n_states, n_points) and (n_states, n_points, n_fibres).
+    /// Section quantities and fibre stresses of a beam at the points (element, ξ) and `fibres`
+    /// (each y [m], "top", "bottom", "largest", or on a spatial beam [y, z] [m] or {"angle": φ
+    /// [rad]}) for every state of `motion` (q, q̇, q̈, λ, t); `method` is "equilibrium" or
+    /// "curvature" (N = EAε, M = EIκ), `curvature` "geometric" ((r′ × r″)/|r′|³) or "small_strain"
+    /// (Eq. 17). Arrays (n_states, n_points) and (n_states, n_points, n_fibres), "curvature_y" and
+    /// "bending_moment_y" of a spatial beam, and "fibres": each fibre's y [m] (planar) or (y, z)
+    /// (spatial), NaN for the largest.
     #[allow(clippy::too_many_arguments)]
     fn section<'py>(
         &self,
@@ -262,7 +269,7 @@ impl CompiledSystem {
         beam: &str,
         element: PyReadonlyArray1<'py, i64>,
         xi: PyReadonlyArray1<'py, f64>,
-        fibres: PyReadonlyArray1<'py, f64>,
+        fibres: Vec<Bound<'py, PyAny>>,
         motion: MotionArrays<'py>,
         method: &str,
         curvature: &str,
@@ -270,9 +277,19 @@ impl CompiledSystem {
         guarded("section", || {
             let method: StressMethod = choice("method", method)?;
             let curvature: StressCurvature = choice("curvature", curvature)?;
-            let bi = self.beam_index(beam)?;
-            let points = Self::points(&self.system.beams[bi], &element, &xi)?;
-            let fibres = fibres.as_array().to_vec();
+            let (bi, geometry, _) = self.any_beam(beam)?;
+            let points = Self::points(beam, geometry, &element, &xi)?;
+            let fibres = fibres
+                .iter()
+                .enumerate()
+                .map(|(i, f)| {
+                    let fibre: Fibre =
+                        pythonize::depythonize(f).map_err(|e| options_error(format!("fibres[{i}]: {e}")))?;
+                    self.system
+                        .fibre_point(bi, &format!("fibres[{i}]"), fibre)
+                        .map_err(|e| errors::from_core(&e))
+                })
+                .collect::<PyResult<Vec<_>>>()?;
             let rows = self.motion_rows(&motion)?;
             let motion = rows.motion();
             let t = py.detach(|| {
@@ -281,19 +298,37 @@ impl CompiledSystem {
             });
             let (s, p, f) = (t.states, t.points, t.fibres);
             let d = PyDict::new(py);
-            d.set_item("strain", t.strain.into_pyarray(py).reshape([s, p])?)?;
-            d.set_item("curvature", t.curvature.into_pyarray(py).reshape([s, p])?)?;
-            d.set_item("axial_force", t.axial_force.into_pyarray(py).reshape([s, p])?)?;
-            d.set_item("bending_moment", t.bending_moment.into_pyarray(py).reshape([s, p])?)?;
+            let spatial = self.system.dimension == 3;
+            let mut per_point = vec![
+                ("strain", t.strain),
+                ("curvature", t.curvature),
+                ("axial_force", t.axial_force),
+                ("bending_moment", t.bending_moment),
+            ];
+            if spatial {
+                per_point.extend([("curvature_y", t.curvature_y), ("bending_moment_y", t.bending_moment_y)]);
+            }
+            for (key, values) in per_point {
+                d.set_item(key, values.into_pyarray(py).reshape([s, p])?)?;
+            }
             d.set_item("stress", t.stress.into_pyarray(py).reshape([s, p, f])?)?;
             d.set_item("bending_stress", t.bending_stress.into_pyarray(py).reshape([s, p, f])?)?;
+            let at = |k: usize| fibres.iter().map(move |x| x.map_or(f64::NAN, |p| p[k]));
+            if spatial {
+                let yz: Vec<f64> = fibres.iter().flat_map(|x| x.unwrap_or([f64::NAN; 2])).collect();
+                d.set_item("fibres", yz.into_pyarray(py).reshape([f, 2])?)?;
+            } else {
+                d.set_item("fibres", at(0).collect::<Vec<_>>().into_pyarray(py))?;
+            }
             Ok(d)
         })
     }
 
-    /// Section forces from equilibrium (axial force N [N], shear force Q [N], bending moment M
-    /// [N·m]) of a beam at the points (element, ξ) for every state of `motion` (q, q̇, q̈, λ, t):
-    /// arrays (n_states, n_points) under "axial_force", "shear_force", "bending_moment".
+    /// Section forces from equilibrium of a beam at the points (element, ξ) for every state of
+    /// `motion` (q, q̇, q̈, λ, t): arrays (n_states, n_points) under "axial_force" N [N],
+    /// "shear_force" Q_y [N] and "bending_moment" M_z [N·m], and of a spatial beam also
+    /// "shear_force_z" Q_z [N], "bending_moment_y" M_y and "torque" M_t [N·m], in the section's
+    /// frame (t, y, z).
     fn section_forces<'py>(
         &self,
         py: Python<'py>,
@@ -303,24 +338,37 @@ impl CompiledSystem {
         motion: MotionArrays<'py>,
     ) -> PyResult<Bound<'py, PyDict>> {
         guarded("section_forces", || {
-            let bi = self.beam_index(beam)?;
-            let points = Self::points(&self.system.beams[bi], &element, &xi)?;
+            let (bi, geometry, _) = self.any_beam(beam)?;
+            let points = Self::points(beam, geometry, &element, &xi)?;
             let rows = self.motion_rows(&motion)?;
             let motion = rows.motion();
             let (ndof, ncon, n) = (self.system.ndof, self.system.ncon, motion.t.len());
-            let mut out = [Vec::new(), Vec::new(), Vec::new()];
+            let spatial = self.system.dimension == 3;
+            let mut out: [Vec<f64>; 6] = Default::default();
             py.detach(|| {
                 for k in 0..n {
-                    for f in self.system.section_forces(bi, &points, &motion.state(k, ndof, ncon)) {
-                        out[0].push(f.axial);
-                        out[1].push(f.shear);
-                        out[2].push(f.moment);
+                    let state = motion.state(k, ndof, ncon);
+                    for f in self.system.section_forces(bi, &points, &state) {
+                        for (column, value) in out
+                            .iter_mut()
+                            .zip([f.axial, f.shear, f.moment, f.shear_z, f.moment_y, f.torque])
+                        {
+                            column.push(value);
+                        }
                     }
                 }
             });
             let d = PyDict::new(py);
             let p = points.len();
-            for (key, values) in ["axial_force", "shear_force", "bending_moment"].into_iter().zip(out) {
+            let keys = [
+                "axial_force",
+                "shear_force",
+                "bending_moment",
+                "shear_force_z",
+                "bending_moment_y",
+                "torque",
+            ];
+            for (key, values) in keys.into_iter().zip(out).take(if spatial { 6 } else { 3 }) {
                 d.set_item(key, values.into_pyarray(py).reshape([n, p])?)?;
             }
             Ok(d)

@@ -34,6 +34,7 @@ from flexmbd.post.fatigue_inputs import _CORRECTIONS, _STRENGTHS, _vector
 from flexmbd.post.fatigue_inputs import MeanStress as MeanStress  # the public names of this module
 from flexmbd.post.fatigue_inputs import parse_mean_stress as parse_mean_stress
 from flexmbd.post.fatigue_inputs import parse_sn_curve as parse_sn_curve
+from flexmbd.post.stress import AROUND, OUTER_FIBRES, Fibre, fibre_name
 from flexmbd.units import shown
 
 if TYPE_CHECKING:
@@ -157,14 +158,14 @@ def damage_equivalent_range(cycles: Cycles, m: float, n_eq: float) -> float:
 
 
 class HotSpot(NamedTuple):
-    """A point and outer fibre of a beam with its damage per repeat of the assessed history."""
+    """A point and fibre of a beam with its damage per repeat of the assessed history."""
 
     damage: float
     arc_length: float
     """Reference arc length s [m]."""
     element: int
     fibre: str
-    """"top" or "bottom"."""
+    """"top" or "bottom"; on a spatial beam its angle around the section, e.g. "φ = 45°" (``fibre_name``)."""
 
     @property
     def life_repeats(self) -> float:
@@ -174,8 +175,9 @@ class HotSpot(NamedTuple):
 
 @dataclass(frozen=True)
 class BeamFatigue:
-    """Damage at every evaluation point of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibre_y`` (2) [m],
-    ``damage`` (n_points, 2) per repeat of the history, and ``hot_spots``: the points sorted by damage, worst first,
+    """Damage at every evaluation point and fibre of a beam: ``arc_length`` (n_points) [m], ``element``, ``fibres``
+    (their y [m], (n_fibres,), on a spatial beam (y, z) [m], (n_fibres, 2)), ``damage`` (n_points, n_fibres) per
+    repeat of the history, and ``hot_spots``: the points and fibres sorted by damage, worst first,
     as (damage, arc length, element, fibre) tuples; ``warnings`` about implausible curve or strength values;
     ``method``: the stress recovery used (``flexmbd.post.stress``); ``window``: the times [s] of the first and last
     output assessed, whose difference is ``history_duration`` [s], the duration of one repeat; ``sn_curve`` (its
@@ -184,7 +186,7 @@ class BeamFatigue:
     beam: str
     arc_length: np.ndarray
     element: np.ndarray
-    fibre_y: np.ndarray
+    fibres: np.ndarray
     damage: np.ndarray
     history_duration: float
     window: tuple[float, float]
@@ -281,9 +283,12 @@ def assess_beam(
     t_start: float | None = None,
     t_end: float | None = None,
     cycle: float | None = None,
+    fibres: tuple[Fibre, ...] | None = None,
 ) -> BeamFatigue:
-    """Damage per repeat of the simulated history at ``points_per_element`` points of every element and both outer
-    fibres (needs the full state), from the stress of ``method`` (``flexmbd.post.stress``: from equilibrium, or the
+    """Damage per repeat of the simulated history at ``points_per_element`` points of every element and each of
+    ``fibres`` (default: both outer fibres; on a spatial beam the fibres every 15° around its surface, ``AROUND``:
+    the hot spot is sought over the length and the circumference), each fibre's stress history counted on its own
+    (needs the full state), from the stress of ``method`` (``flexmbd.post.stress``: from equilibrium, or the
     curvature stress of paper Eq. 16–18). Only the outputs from ``t_start`` to ``t_end`` [s] count (default: the
     whole run; see ``output_window``): a start-up transient is left out by a ``t_start`` after it, and one repeat
     is then the window. ``residue="repeat"`` treats the window as one repeat of a duty cycle. A point that cannot
@@ -292,12 +297,14 @@ def assess_beam(
     those cycles (``life_cycles``)."""
     if cycle is not None and not (math.isfinite(cycle) and cycle > 0):
         raise FatigueInputError(f"cycle = {shown(cycle)} s is not allowed; it must be a duration > 0 s")
+    if fibres is None:
+        fibres = AROUND if result.model.dimension == 3 else OUTER_FIBRES
+    names = [fibre_name(f) for f in fibres]
     window = output_window(result.state_t, t_start, t_end)
-    table = result.stress_along(beam, points_per_element, ("top", "bottom"), method=method)
-    stress = table.stress[window]  # (n_t, n_points, 2)
+    table = result.stress_along(beam, points_per_element, fibres, method=method)
+    stress = table.stress[window]  # (n_t, n_points, n_fibres)
     points = table.points
-    fibres = ("top", "bottom")
-    histories = np.ascontiguousarray(stress.reshape(len(stress), -1))  # column 2p + f: point p, fibre f
+    histories = np.ascontiguousarray(stress.reshape(len(stress), -1))  # column n_f·p + f: point p, fibre f
     ms = mean_stress or MeanStress()
     try:
         damage = _core.history_damage(
@@ -305,14 +312,14 @@ def assess_beam(
         ).reshape(stress.shape[1:])
     except FatigueInputError as e:
         j, reason = str(e).removeprefix("history ").split(": ", 1)
-        p, f = divmod(int(j), 2)
-        where = f"{beam} at s = {points.arc_length[p]:.6g} m, {fibres[f]} fibre"
+        p, f = divmod(int(j), len(fibres))
+        where = f"{beam} at s = {points.arc_length[p]:.6g} m, {names[f]} fibre"
         raise FatigueInputError(f"{where}: {reason}") from None
     order = np.argsort(damage, axis=None)[::-1]
-    hot = [
-        HotSpot(float(damage.flat[k]), float(points.arc_length[k // 2]), int(points.element[k // 2]), fibres[k % 2])
-        for k in order[:10]
-    ]
+    hot = []
+    for k in order[:10]:
+        p, f = divmod(int(k), len(fibres))
+        hot.append(HotSpot(float(damage.flat[k]), float(points.arc_length[p]), int(points.element[p]), names[f]))
     first, last = float(result.state_t[window][0]), float(result.state_t[window][-1])
     modulus = result.model.beams[beam].material.youngs_modulus
     warnings = plausibility_warnings(curve, mean_stress or MeanStress(), modulus)

@@ -1,9 +1,14 @@
 """Strain and stress anywhere in a beam from a finished solution.
 
-Sign convention: t = r′/|r′| is the unit tangent, the fibre coordinate y is measured along the left normal
-n = e_z × t, κ > 0 when the centre line turns left; fibre stress σ = N/A − yM/I [Pa], relative to the reference
-(stress-free) shape. A horizontal cantilever drooping under gravity has M < 0 and tension on its top, y = +c.
-Fibres are given in m or as ``"top"`` / ``"bottom"``, the section's outer fibres.
+Sign convention: t = r′/|r′| is the unit tangent and a fibre is the point (y, z) of the section's frame (t, y, z):
+in a plane y runs along the left normal e_z × t and z = e_z, κ > 0 when the centre line turns left; on a spatial
+beam (y, z) is the frame the section had at the start (y along e_z × t₀) turned with its tangent by the smallest
+rotation (docs/stress.md). Fibre stress σ = N/A − M_z y/I + M_y z/I [Pa] (in a plane σ = N/A − yM/I), relative to
+the reference (stress-free) shape. A horizontal cantilever drooping under gravity has M < 0 and tension on its
+top, y = +c. A fibre is y [m], ``"top"`` / ``"bottom"`` (the section's outer fibres on its y axis), ``"largest"``
+(wherever the stress on the section's surface is largest: the larger of top and bottom, around a spatial beam's
+round section N/A + |M|c/I), or on a spatial beam (y, z) [m] or ``{"angle": φ}``, the surface point at φ [rad]
+from the y axis towards z.
 
 ``method="equilibrium"`` (the default) takes N and M from the balance of the forces on the element up to the
 section, continuous across element boundaries (docs/stress.md); ``method="curvature"`` takes them from the
@@ -15,6 +20,7 @@ strain only). The difference of the two methods is the mesh-error indicator (``s
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple, get_args
 
@@ -28,10 +34,9 @@ if TYPE_CHECKING:
     import pandas as pd
     import xarray as xr
 
-    from flexmbd.model.handles import Beam
     from flexmbd.model.model import Model
 
-Fibre = float | Literal["top", "bottom"]
+Fibre = float | Literal["top", "bottom", "largest"] | tuple[float, float] | Mapping[str, float]
 Curvature = Literal["geometric", "small_strain"]
 #: Where the section forces N, M of a stress come from; the core's ``StressMethod``.
 Method = Literal["equilibrium", "curvature"]
@@ -39,12 +44,16 @@ METHODS: tuple[Method, ...] = get_args(Method)
 Motion = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 OUTER_FIBRES: tuple[Fibre, ...] = ("top", "bottom")
+#: Fibres every 15° around a spatial beam's round surface, where its fatigue and largest |σ| are sought: the
+#: stress around it is a sinusoid in the angle, so the worst fibre is missed by at most 7.5°, its amplitude by at
+#: most 1 − cos 7.5° = 0.86 %.
+AROUND: tuple[Fibre, ...] = tuple({"angle": 2.0 * math.pi * k / 24} for k in range(24))
 BARLOW_POINTS = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
 
 
 class MaxStress(NamedTuple):
     """The largest stress of a run: σ [Pa] (signed), at ``time`` [s], in ``beam`` at ``element``, arc length s [m]
-    and the outer fibre ``fibre`` ("top" or "bottom") at y = ``fibre_y`` [m]."""
+    and the fibre ``fibre`` (``fibre_name``: "top" or "bottom", on a spatial beam its angle) at y = ``fibre_y`` [m]."""
 
     stress: float
     time: float
@@ -75,9 +84,11 @@ class BeamPoints:
 
 @dataclass(frozen=True)
 class SectionTable:
-    """Section quantities at ``points`` for each state (at times ``t`` [s]): ``strain`` ε, ``curvature`` κ [1/m],
-    ``axial_force`` N [N], ``bending_moment`` M [N·m] as (n_states, n_points); ``stress`` and ``bending_stress``
-    [Pa] as (n_states, n_points, n_fibres) for the fibres ``fibres`` [m]."""
+    """Section quantities at ``points`` for each state (at times ``t`` [s]): ``strain`` ε, ``curvature`` κ_z [1/m],
+    ``axial_force`` N [N], ``bending_moment`` M_z [N·m] as (n_states, n_points) (in a plane κ and M); ``stress`` and
+    ``bending_stress`` [Pa] as (n_states, n_points, n_fibres) for the fibres ``fibres``: y [m] (n_fibres,), on a
+    spatial beam (y, z) [m] (n_fibres, 2), NaN for ``"largest"``; a spatial beam's ``curvature_y`` κ_y [1/m] and
+    ``bending_moment_y`` M_y [N·m] (None for a planar one)."""
 
     points: BeamPoints
     t: np.ndarray
@@ -88,6 +99,8 @@ class SectionTable:
     bending_moment: np.ndarray
     stress: np.ndarray
     bending_stress: np.ndarray
+    curvature_y: np.ndarray | None = None
+    bending_moment_y: np.ndarray | None = None
 
     def to_xarray(self) -> xr.Dataset:
         """The table as an xarray Dataset over (t, point, fibre), units in each variable's attrs (see
@@ -99,43 +112,51 @@ class SectionTable:
         return tables.frame_of(self.to_xarray())
 
 
-def fibre_position(beam: Beam, fibre: Fibre) -> float:
-    """y [m] of a fibre given by value or as the section's ``"top"`` / ``"bottom"``."""
-    if fibre == "top":
-        return beam.section.fibre_top
-    if fibre == "bottom":
-        return beam.section.fibre_bottom
-    return float(fibre)
+def fibre_name(fibre: Fibre) -> str:
+    """A fibre as it is named in tables and reports: ``"top"``, ``"bottom"``, ``"largest"``, ``"y = 0.002 m"``,
+    ``"(y, z) = (0.001, 0.002) m"`` or ``"φ = 45°"``."""
+    if isinstance(fibre, str):
+        return fibre
+    if isinstance(fibre, Mapping):
+        return f"φ = {math.degrees(float(fibre['angle'])):.6g}°"
+    if isinstance(fibre, tuple | list):
+        return f"(y, z) = ({float(fibre[0]):.6g}, {float(fibre[1]):.6g}) m"
+    return f"y = {float(fibre):.6g} m"
 
 
 def evaluate(
     system: _core.System,
     beam: str,
     points: BeamPoints,
-    fibres: list[float],
+    fibres: tuple[Fibre, ...],
     motion: Motion,
     *,
     method: Method = "equilibrium",
     curvature: Curvature = "geometric",
 ) -> SectionTable:
     """Section quantities and stresses of a beam at ``points`` for every state of ``motion`` (q, q̇, q̈ with shape
-    (n_states, ndof), λ (n_states, ncon), t (n_states,)), in one call of the compiled system."""
-    fibre_array = np.asarray(fibres, dtype=float)
-    raw = system.section(beam, points.element, points.xi, fibre_array, motion, method, curvature)
-    return SectionTable(points=points, t=np.array(motion[4]), fibres=fibre_array, **raw)
+    (n_states, ndof), λ (n_states, ncon), t (n_states,)), in one call of the compiled system; the core checks
+    each fibre against the beam's section."""
+    raw = system.section(beam, points.element, points.xi, list(fibres), motion, method, curvature)
+    return SectionTable(points=points, t=np.array(motion[4]), **raw)
 
 
 @dataclass(frozen=True)
 class SectionForceTable:
-    """Section forces from equilibrium at ``points`` for each state (at times ``t`` [s]), (n_states, n_points):
-    ``axial_force`` N [N], ``shear_force`` Q [N] along the left normal, ``bending_moment`` M [N·m] about e_z
-    (M = EIκ in the elastic range)."""
+    """Section forces from equilibrium at ``points`` for each state (at times ``t`` [s]), (n_states, n_points), in
+    the section's frame (t, y, z): ``axial_force`` N [N], ``shear_force`` Q_y [N] (in a plane along the left
+    normal), ``bending_moment`` M_z [N·m] (in a plane about e_z; M = EIκ in the elastic range), and of a spatial beam
+    ``shear_force_z`` Q_z [N], ``bending_moment_y`` M_y [N·m] and ``torque`` M_t [N·m] (a cable carries none: it is
+    the balance's discretization error), None for a planar one."""
 
     points: BeamPoints
     t: np.ndarray
     axial_force: np.ndarray
     shear_force: np.ndarray
     bending_moment: np.ndarray
+    shear_force_z: np.ndarray | None = None
+    bending_moment_y: np.ndarray | None = None
+    torque: np.ndarray | None = None
 
     def to_xarray(self) -> xr.Dataset:
         """The table as an xarray Dataset over (t, point), units in each variable's attrs."""
@@ -156,9 +177,6 @@ class StressAccess:
     def _times(self) -> np.ndarray:
         raise NotImplementedError
 
-    def _fibres(self, beam: str, fibres: tuple[Fibre, ...]) -> list[float]:
-        return [fibre_position(self._model.beams[beam], f) for f in fibres]
-
     def _motion(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(q, q̇, q̈, λ) of every state, one row each."""
         raise NotImplementedError
@@ -171,14 +189,13 @@ class StressAccess:
         """Section forces from equilibrium at arc lengths s [m] of a beam for every output: the axial force N [N],
         shear force Q [N] and bending moment M [N·m] that the part beyond the section exerts on the part before it,
         from the balance of the forces on the element up to the section (inertia, gravity, distributed loads and
-        the nodal forces; docs/stress.md). Continuous across element boundaries where no joint or load acts."""
+        the nodal forces; docs/stress.md). Continuous across element boundaries where no joint or load acts. On a
+        spatial beam in the section's frame, with Q_z, M_y and the torque (``SectionForceTable``)."""
         s = np.atleast_1d(np.asarray(arc_lengths, dtype=float))
         points = BeamPoints(*self._system.locate(beam, s), s)
         motion = self._states_and_times()
         raw = self._system.section_forces(beam, points.element, points.xi, motion)
-        return SectionForceTable(
-            points, np.array(motion[4]), raw["axial_force"], raw["shear_force"], raw["bending_moment"]
-        )
+        return SectionForceTable(points, np.array(motion[4]), **raw)
 
     def section(
         self,
@@ -197,9 +214,8 @@ class StressAccess:
     def _evaluate(
         self, beam: str, points: BeamPoints, fibres: tuple[Fibre, ...], method: Method, curvature: Curvature
     ) -> SectionTable:
-        fibre_y = self._fibres(beam, fibres)
         return evaluate(
-            self._system, beam, points, fibre_y, self._states_and_times(), method=method, curvature=curvature
+            self._system, beam, points, fibres, self._states_and_times(), method=method, curvature=curvature
         )
 
     def section_at(
@@ -242,7 +258,7 @@ class StressAccess:
         """Everything along a beam, ``points_per_element`` points per element (element ends included, so nodes
         appear twice), at every output (paper Fig. 9, 10: index the time axis). Computed once per set of arguments
         (a solution does not change); its arrays are read-only."""
-        key = (beam, points_per_element, tuple(fibres), method, curvature)
+        key = (beam, points_per_element, tuple(map(fibre_name, fibres)), method, curvature)
         tables: dict[tuple[object, ...], SectionTable] = self.__dict__.setdefault("_stress_tables", {})
         if key not in tables:
             points = BeamPoints(*self._system.grid(beam, points_per_element))
@@ -312,12 +328,13 @@ class StressAccess:
         return per_element
 
     def max_stress(self, points_per_element: int = 5, *, method: Method = "equilibrium") -> MaxStress | None:
-        """The largest |σ| over all beams, outer fibres, points and outputs, with where and when it occurs (None for
-        a model without beams)."""
+        """The largest |σ| over all beams, points, outputs and the outer fibres (on a spatial beam the fibres every
+        15° around its surface, ``AROUND``), with where and when it occurs (None for a model without beams)."""
         best: MaxStress | None = None
         times = self._times()
+        fibres = AROUND if self._system.dimension == 3 else OUTER_FIBRES
         for name in self._model.beams:
-            table = self.stress_along(name, points_per_element, ("top", "bottom"), method=method)
+            table = self.stress_along(name, points_per_element, fibres, method=method)
             k = int(np.argmax(np.abs(table.stress)))
             it, ip, jf = np.unravel_index(k, table.stress.shape)
             value = float(table.stress[it, ip, jf])
@@ -328,7 +345,7 @@ class StressAccess:
                     name,
                     int(table.points.element[ip]),
                     float(table.points.arc_length[ip]),
-                    ("top", "bottom")[jf],
-                    float(table.fibres[jf]),
+                    fibre_name(fibres[jf]),
+                    float(table.fibres.reshape(len(fibres), -1)[jf, 0]),
                 )
         return best

@@ -35,6 +35,10 @@ SECTION_UNITS = {
     "axial_force": "N",
     "shear_force": "N",
     "bending_moment": "N·m",
+    "curvature_y": "1/m",
+    "shear_force_z": "N",
+    "bending_moment_y": "N·m",
+    "torque": "N·m",
     "stress": "Pa",
     "bending_stress": "Pa",
 }
@@ -91,22 +95,33 @@ def section_dataset(table: SectionTable) -> xr.Dataset:
     ``element`` and ``xi`` and the fibres' ``fibre_y`` [m] as coordinates."""
     import xarray as xr
 
-    names = ("strain", "curvature", "axial_force", "bending_moment", "stress", "bending_stress")
+    names = ("strain", "curvature", "curvature_y", "axial_force", "bending_moment", "bending_moment_y", "stress")
     variables = {}
-    for name in names:
+    for name in (*names, "bending_stress"):
         values = getattr(table, name)
-        dims = ("t", "point", "fibre")[: values.ndim]
-        variables[name] = (dims, values, {"units": SECTION_UNITS[name]})
-    return xr.Dataset(variables, coords={**_points(table), "fibre_y": ("fibre", table.fibres, {"units": "m"})})
+        if values is not None:
+            dims = ("t", "point", "fibre")[: values.ndim]
+            variables[name] = (dims, values, {"units": SECTION_UNITS[name]})
+    return xr.Dataset(variables, coords={**_points(table), **_fibres(table.fibres)})
+
+
+def _fibres(fibres: np.ndarray) -> dict[str, tuple[str, np.ndarray, dict[str, str]]]:
+    """The fibres' ``fibre_y`` (and on a spatial beam ``fibre_z``) [m] as coordinates."""
+    columns = fibres.reshape(len(fibres), -1)
+    names = ("fibre_y", "fibre_z")[: columns.shape[1]]
+    return {name: ("fibre", columns[:, k], {"units": "m"}) for k, name in enumerate(names)}
 
 
 def section_force_dataset(table: SectionForceTable) -> xr.Dataset:
-    """Section forces N, Q [N] and M [N·m] over (t, point), the points as in ``section_dataset``."""
+    """Section forces N, Q [N] and M [N·m] (of a spatial beam also Q_z, M_y and the torque) over (t, point), the
+    points as in ``section_dataset``."""
     import xarray as xr
 
+    names = ("axial_force", "shear_force", "bending_moment", "shear_force_z", "bending_moment_y", "torque")
     variables = {
         name: (("t", "point"), getattr(table, name), {"units": SECTION_UNITS[name]})
-        for name in ("axial_force", "shear_force", "bending_moment")
+        for name in names
+        if getattr(table, name) is not None
     }
     return xr.Dataset(variables, coords=_points(table))
 
@@ -150,7 +165,7 @@ def hot_spot_frame(fatigue: BeamFatigue) -> pd.DataFrame:
 
 def fatigue_dataset(fatigue: BeamFatigue) -> xr.Dataset:
     """Damage per repeat over (point, fibre), with the points' ``arc_length`` [m] and ``element`` and the fibres'
-    ``fibre_y`` [m] as coordinates; the window [s] and the history's duration [s] in ``attrs``."""
+    ``fibre_y`` (and ``fibre_z``) [m] as coordinates; the window [s] and the history's duration [s] in ``attrs``."""
     import xarray as xr
 
     return xr.Dataset(
@@ -158,7 +173,7 @@ def fatigue_dataset(fatigue: BeamFatigue) -> xr.Dataset:
         coords={
             "arc_length": ("point", fatigue.arc_length, {"units": "m"}),
             "element": ("point", fatigue.element, {"units": "1"}),
-            "fibre_y": ("fibre", fatigue.fibre_y, {"units": "m"}),
+            **_fibres(fatigue.fibres),
         },
         attrs={
             "beam": fatigue.beam,

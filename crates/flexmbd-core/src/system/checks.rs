@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec3};
-use crate::model::{Rotation, Vector};
+use crate::model::{Fibre, Rotation, SectionSpec, Vector};
 use crate::time_function::TimeFunction;
 use std::collections::HashSet;
 
@@ -18,6 +18,47 @@ pub(crate) fn finite(item: &str, parameter: &str, v: f64) -> Result<f64> {
             format!("{v} is not allowed; it must be a finite number"),
         ))
     }
+}
+
+/// The point (y, z) [m] of `fibre` in the section of beam `beam`, checked to lie within it: a
+/// planar beam's fibre on its first axis (z = 0) between its bottom and top fibres, a spatial
+/// beam's y and z each within the section's extent (round sections: its radius); None for the
+/// largest stress around the section.
+pub(crate) fn fibre(
+    (item, parameter): (&str, &str),
+    (beam, section): (&str, &SectionSpec),
+    spatial: bool,
+    fibre: Fibre,
+) -> Result<Option<[f64; 2]>> {
+    let Some([y, z]) = section.fibre_point(fibre) else {
+        return Ok(None);
+    };
+    let (y, z) = (finite(item, parameter, y)?, finite(item, parameter, z)?);
+    if !spatial && (z != 0.0 || matches!(fibre, Fibre::Around { .. })) {
+        return Err(Error::model(
+            item,
+            parameter,
+            format!("beam '{beam}' is planar: its fibres are y [m] along the left normal, \"top\", \"bottom\" or \"largest\" ([y, z] and angles are a spatial beam's)"),
+        ));
+    }
+    let slack = 1e-12 * section.surface();
+    let within = |v: f64| v <= section.fibre_top + slack && v >= section.fibre_bottom - slack;
+    if within(y) && within(z) {
+        return Ok(Some([y, z]));
+    }
+    let (shown, allowed) = if spatial {
+        (format!("({y}, {z})"), "y and z each")
+    } else {
+        (y.to_string(), "y")
+    };
+    Err(Error::model(
+        item,
+        parameter,
+        format!(
+            "{shown} m lies outside the section of beam '{beam}'; allowed are {allowed} from {} m (bottom) to {} m (top)",
+            section.fibre_bottom, section.fibre_top
+        ),
+    ))
 }
 
 /// `v` if it is finite and > 0.

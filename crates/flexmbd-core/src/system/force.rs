@@ -4,7 +4,7 @@ use super::constraint::MAX_LOCAL;
 use super::marker::{Marker, MarkerHessian, MarkerKinematics};
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
-use crate::math::{perp, rotate, Vec2, Vec8};
+use crate::math::{perp, rotate, Vec2, Vec3, Vec8};
 use crate::time_function::TimeFunction;
 use nalgebra::{SMatrix, SVector};
 
@@ -34,11 +34,30 @@ pub enum LoadKind {
     Pattern {
         /// Generalized force at f = 1 as (coordinate index, value) pairs (N on positions, N·m on slopes).
         entries: Vec<(usize, f64)>,
-        /// The planar beam the load is spread along (its index) and its load per unit reference
-        /// length at f = 1, global frame [N/m]; None in a spatial model.
-        spread: Option<(usize, Vec2)>,
+        /// Where on a beam it acts, for the section forces from equilibrium.
+        place: LoadPlace,
         /// Time scale factor f(t).
         function: TimeFunction,
+    },
+}
+
+/// Where on a beam a pattern load acts; beams are the model's planar or its spatial ones.
+#[derive(Clone, Copy, Debug)]
+pub enum LoadPlace {
+    /// Spread along beam `beam` at `load` per unit reference length at f = 1, global frame [N/m]
+    /// (z = 0 in a plane).
+    Along {
+        /// Index of the beam.
+        beam: usize,
+        /// Load per unit reference length [N/m].
+        load: Vec3,
+    },
+    /// At the point (element, ξ) of beam `beam` (its pattern the point's generalized force).
+    At {
+        /// Index of the beam.
+        beam: usize,
+        /// Element and local coordinate ξ.
+        point: (usize, f64),
     },
 }
 

@@ -24,6 +24,7 @@ pub mod spatial_beam;
 pub mod spatial_body;
 pub mod spatial_joint;
 pub mod spatial_marker;
+pub mod spatial_section;
 pub mod stress;
 
 use crate::linalg::{BandLayout, SparsityPattern};

@@ -12,7 +12,10 @@
 //!   M(ξ) = ∫₀^ξ (r − r_ξ) × (ρA r̈ − f) ds − M_A − (r_A − r_ξ) × F_A − Σ_{ξ_m < ξ} (M_m + (r_m − r_ξ) × F_m),
 //!
 //! with f = ρA g + the distributed loads [N/m], (F_m, M_m) the wrench of a marker inside the element
-//! at ξ_m, and N = F·t, Q = F·n (t the unit tangent, n = e_z × t). At a node both neighbouring
+//! at ξ_m. The balance is written in three components for planar and spatial beams alike (a planar
+//! beam's vectors have z = 0); its components in the section's frame (t, y, z) are the section
+//! forces: N = F·t, Q_y = F·y, Q_z = F·z, the torque M·t and M_y = M·y, M_z = M·z (t the unit
+//! tangent; in a plane y = e_z × t, the left normal, and z = e_z). At a node both neighbouring
 //! elements give the same values (the nodal balance), unless a joint or load acts there; a marker at
 //! the section itself belongs to the part beyond it, so a loaded free end reports the load.
 
@@ -20,9 +23,9 @@ use super::marker::Marker;
 use super::System;
 use crate::element::ancf_beam_2d::ElementForces;
 use crate::element::hermite::HermiteShape;
-use crate::math::{cross, gauss_legendre_unit, perp, Vec2, Vec8};
+use crate::math::{gauss_legendre_unit, Vec3, Vec8};
 use crate::system::constraint::{ConstraintJacobian, ConstraintKind, MAX_ROWS};
-use crate::system::force::{LoadKind, SpringKind};
+use crate::system::force::{LoadKind, LoadPlace, SpringKind};
 
 /// The state the section forces are evaluated for (SI units); `lambda` are the multipliers.
 #[derive(Clone, Copy, Debug)]
@@ -79,21 +82,52 @@ impl<'a> Motion<'a> {
     }
 }
 
-/// Axial force N [N], shear force Q [N] and bending moment M [N·m] at a section.
+/// The section forces [N] and moments [N·m] at a section, in its frame (t, y, z); a planar beam's
+/// have Q_z = M_t = M_y = 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SectionForces {
     /// N = F·t.
     pub axial: f64,
-    /// Q = F·n, n = e_z × t.
+    /// Q_y = F·y (in a plane y = e_z × t, the left normal).
     pub shear: f64,
-    /// M about e_z.
+    /// Q_z = F·z.
+    pub shear_z: f64,
+    /// Torque M_t = M·t (a cable carries none: it is the balance's error).
+    pub torque: f64,
+    /// M_y = M·y.
+    pub moment_y: f64,
+    /// M_z = M·z (in a plane about e_z).
     pub moment: f64,
 }
 
+impl SectionForces {
+    /// The components of the force F and moment M in the frame (t, y, z).
+    pub fn in_frame(force: Vec3, moment: Vec3, [t, y, z]: [Vec3; 3]) -> Self {
+        SectionForces {
+            axial: force.dot(&t),
+            shear: force.dot(&y),
+            shear_z: force.dot(&z),
+            torque: moment.dot(&t),
+            moment_y: moment.dot(&y),
+            moment: moment.dot(&z),
+        }
+    }
+}
+
+/// Generalized forces (or coordinates) of an element as its four nodal vectors r_A, r′_A, r_B,
+/// r′_B, each with three components (z = 0 in a plane).
+pub(super) type Nodal = [Vec3; 4];
+
+/// The nodal vectors of an element's 8 (planar) or 12 (spatial) generalized values.
+pub(super) fn nodal(x: &[f64]) -> Nodal {
+    let d = x.len() / 4;
+    core::array::from_fn(|i| Vec3::from_fn(|k, _| if k < d { x[d * i + k] } else { 0.0 }))
+}
+
 /// The generalized force of a marker inside an element, on the element's coordinates.
-struct InteriorForce {
-    xi: f64,
-    force: Vec8,
+pub(super) struct InteriorForce {
+    pub(super) xi: f64,
+    pub(super) force: Nodal,
 }
 
 /// ξ of `marker` if it lies inside element `dofs` (not at its nodes).
@@ -109,7 +143,7 @@ fn inside(marker: &Marker, dofs: &[usize; 8]) -> Option<f64> {
 fn interior(marker: &Marker, dofs: &[usize; 8], local: impl Fn(usize) -> f64, offset: usize) -> Option<InteriorForce> {
     inside(marker, dofs).map(|xi| InteriorForce {
         xi,
-        force: Vec8::from_fn(|i, _| local(offset + i)),
+        force: nodal(Vec8::from_fn(|i, _| local(offset + i)).as_slice()),
     })
 }
 
@@ -127,7 +161,10 @@ impl System {
                     // inside this element now (at a node, the nodal balance takes it)
                     if let Some((on, xi, force)) = m.element_force(s.t, 1.0) {
                         if m.beam == beam && on == element && xi > 0.0 && xi < 1.0 {
-                            out.push(InteriorForce { xi, force });
+                            out.push(InteriorForce {
+                                xi,
+                                force: nodal(force.as_slice()),
+                            });
                         }
                     }
                     continue;
@@ -139,7 +176,7 @@ impl System {
                 load.kind.add_force(s.q, s.t, 1.0, &mut global);
                 out.push(InteriorForce {
                     xi,
-                    force: Vec8::from_fn(|i, _| global[dofs[i]]),
+                    force: nodal(&dofs.map(|d| global[d])),
                 });
             }
         }
@@ -168,7 +205,7 @@ impl System {
                         let l = &s.lambda[c.row..];
                         out.push(InteriorForce {
                             xi: p.xi,
-                            force: Vec8::from_fn(|i, _| p.shape.s[i / 2] * l[i % 2]),
+                            force: core::array::from_fn(|i| Vec3::new(p.shape.s[i] * l[0], p.shape.s[i] * l[1], 0.0)),
                         });
                     }
                     continue;
@@ -192,7 +229,9 @@ impl System {
                     let f = c.direction * touch.force;
                     out.push(InteriorForce {
                         xi: touch.xi,
-                        force: Vec8::from_fn(|i, _| touch.shape.s[i / 2] * f[i % 2]),
+                        force: core::array::from_fn(|i| {
+                            Vec3::new(touch.shape.s[i] * f[0], touch.shape.s[i] * f[1], 0.0)
+                        }),
                     });
                 }
             }
@@ -200,18 +239,21 @@ impl System {
         out.extend(
             self.contact_points(beam, element, s.q, s.v)
                 .into_iter()
-                .map(|(xi, force)| InteriorForce { xi, force }),
+                .map(|(xi, force)| InteriorForce {
+                    xi,
+                    force: nodal(force.as_slice()),
+                }),
         );
         out
     }
 
-    /// The distributed loads on beam `beam` at time t, per unit reference length [N/m] (gravity
-    /// apart).
-    fn distributed_load(&self, beam: usize, t: f64) -> Vec2 {
-        let mut sum = Vec2::zeros();
+    /// The distributed loads on beam `beam` (planar or spatial as the model) at time t, per unit
+    /// reference length [N/m] (gravity apart).
+    pub(super) fn distributed_load(&self, beam: usize, t: f64) -> Vec3 {
+        let mut sum = Vec3::zeros();
         for load in &self.loads {
             if let LoadKind::Pattern {
-                spread: Some((on, w)),
+                place: LoadPlace::Along { beam: on, load: w },
                 function,
                 ..
             } = &load.kind
@@ -224,8 +266,25 @@ impl System {
         sum
     }
 
-    /// The balance of element `element` of beam `beam`: its state and the forces on it.
+    /// The balance of element `element` of beam `beam` (planar or spatial as the model): its state
+    /// and the forces on it.
     pub(super) fn element_balance(&self, beam: usize, element: usize, s: &State) -> ElementBalance {
+        match self.dimension {
+            3 => self.spatial_element_balance(beam, element, s),
+            _ => self.planar_element_balance(beam, element, s),
+        }
+    }
+
+    /// The section forces at the point (element, ξ) of beam `beam` from the balance of its element.
+    pub(super) fn section_at(&self, balance: &ElementBalance, beam: usize, point: (usize, f64)) -> SectionForces {
+        match self.dimension {
+            3 => self.spatial_section(balance, beam, point),
+            _ => balance.planar_section(point.1),
+        }
+    }
+
+    /// The balance of element `element` of planar beam `beam`.
+    fn planar_element_balance(&self, beam: usize, element: usize, s: &State) -> ElementBalance {
         let b = &self.beams[beam];
         let el = &b.elements[element];
         let at = |x: &[f64]| b.element_coordinates(element, x);
@@ -233,23 +292,84 @@ impl System {
         let mut forces = ElementForces::default();
         el.evaluate(&q, &v, false, &mut forces);
         let rho_a = el.properties.mass_per_length;
-        let f = self.gravity.xy() * rho_a + self.distributed_load(beam, s.t);
-        let mut nodal = self.element_mass[beam][element].mul(&a) + forces.force - el.distributed_load(f);
+        let f = self.gravity.xy() * rho_a + self.distributed_load(beam, s.t).xy();
+        let mut nodal_forces = self.element_mass[beam][element].mul(&a) + forces.force - el.distributed_load(f);
         let mut inside = self.interior_forces(beam, element, s);
         // a point mass belongs to the part of the element beyond it: its weight and inertia act
         // there as a force m (g − r̈), and its part of the element's mass matrix is taken out
         for m in b.point_masses.iter().filter(|m| m.element == element) {
-            nodal -= m.mass_matrix() * a;
+            nodal_forces -= m.mass_matrix() * a;
             inside.push(InteriorForce {
                 xi: m.xi,
-                force: m.generalized((self.gravity.xy() - m.acceleration(&a)) * m.mass),
+                force: nodal(
+                    m.generalized((self.gravity.xy() - m.acceleration(&a)) * m.mass)
+                        .as_slice(),
+                ),
             });
         }
+        ElementBalance::new(
+            el.length,
+            [nodal(q.as_slice()), nodal(a.as_slice()), nodal(nodal_forces.as_slice())],
+            inside,
+            (rho_a, Vec3::new(f.x, f.y, 0.0)),
+        )
+    }
+
+    /// Section forces at the points (element, ξ) of beam `beam` (planar or spatial as the model)
+    /// for one state.
+    pub fn section_forces(&self, beam: usize, points: &[(usize, f64)], s: &State) -> Vec<SectionForces> {
+        let mut cache: Option<(usize, ElementBalance)> = None;
+        points
+            .iter()
+            .map(|&(element, xi)| {
+                if cache.as_ref().is_none_or(|(e, _)| *e != element) {
+                    cache = Some((element, self.element_balance(beam, element, s)));
+                }
+                let (_, balance) = cache.as_ref().expect("filled above");
+                self.section_at(balance, beam, (element, xi))
+            })
+            .collect()
+    }
+}
+
+/// One element's state and the forces on it, for the sections inside it.
+pub(super) struct ElementBalance {
+    length: f64,
+    q: Nodal,
+    a: Nodal,
+    /// Forces at the nodes from outside the element: P = M q̈ + f − Q, less the forces inside.
+    nodal: Nodal,
+    inside: Vec<InteriorForce>,
+    rho_a: f64,
+    /// Distributed force per unit reference length ρA g + loads [N/m].
+    f: Vec3,
+}
+
+/// The force [N] and moment about `about` [N·m] of a generalized force g on an element's
+/// coordinates q: F = g_A + g_B, M = Σ (r − p) × g_r + r′ × g_r′ over both nodes.
+fn wrench(g: &Nodal, q: &Nodal, about: Vec3) -> (Vec3, Vec3) {
+    let moment = (q[0] - about).cross(&g[0]) + q[1].cross(&g[1]) + (q[2] - about).cross(&g[2]) + q[3].cross(&g[3]);
+    (g[0] + g[2], moment)
+}
+
+/// Σ_i w_i x_i over the nodal vectors x.
+fn combine(w: &[f64; 4], x: &Nodal) -> Vec3 {
+    x.iter().zip(w).fold(Vec3::zeros(), |acc, (x, w)| acc + x * *w)
+}
+
+impl ElementBalance {
+    /// The balance of an element of length l [m] from its coordinates, accelerations and the
+    /// generalized forces on it from outside P = M q̈ + f − Q ([q, q̈, P]), the forces of the markers
+    /// inside it (taken out of P here), its mass per length ρA [kg/m] and distributed force f [N/m].
+    pub(super) fn new(length: f64, [q, a, p]: [Nodal; 3], inside: Vec<InteriorForce>, (rho_a, f): (f64, Vec3)) -> Self {
+        let mut nodal = p;
         for m in &inside {
-            nodal -= m.force;
+            for (n, g) in nodal.iter_mut().zip(&m.force) {
+                *n -= g;
+            }
         }
         ElementBalance {
-            length: el.length,
+            length,
             q,
             a,
             nodal,
@@ -259,64 +379,24 @@ impl System {
         }
     }
 
-    /// Section forces at the points (element, ξ) of beam `beam` for one state.
-    pub fn section_forces(&self, beam: usize, points: &[(usize, f64)], s: &State) -> Vec<SectionForces> {
-        let mut cache: Option<(usize, ElementBalance)> = None;
-        points
-            .iter()
-            .map(|&(element, xi)| {
-                if cache.as_ref().is_none_or(|(e, _)| *e != element) {
-                    cache = Some((element, self.element_balance(beam, element, s)));
-                }
-                let (_, e) = cache.as_ref().expect("filled above");
-                e.section(xi)
-            })
-            .collect()
-    }
-}
-
-/// One element's state and the forces on it, for the sections inside it.
-pub(super) struct ElementBalance {
-    length: f64,
-    q: Vec8,
-    a: Vec8,
-    /// Forces at the nodes from outside the element: P = M q̈ + f − Q.
-    nodal: Vec8,
-    inside: Vec<InteriorForce>,
-    rho_a: f64,
-    /// Distributed force per unit reference length ρA g + loads [N/m].
-    f: Vec2,
-}
-
-/// The force [N] and moment about `about` [N·m] of a generalized force on an element's coordinates.
-fn wrench(g: &Vec8, q: &Vec8, about: Vec2) -> (Vec2, f64) {
-    let (ra, rb) = (Vec2::new(q[0], q[1]), Vec2::new(q[4], q[5]));
-    let (fa, fb) = (Vec2::new(g[0], g[1]), Vec2::new(g[4], g[5]));
-    let moment = cross(ra - about, fa)
-        + cross(Vec2::new(q[2], q[3]), Vec2::new(g[2], g[3]))
-        + cross(rb - about, fb)
-        + cross(Vec2::new(q[6], q[7]), Vec2::new(g[6], g[7]));
-    (fa + fb, moment)
-}
-
-impl ElementBalance {
-    /// The section forces at ξ.
-    pub(super) fn section(&self, xi: f64) -> SectionForces {
+    /// The force F [N] and moment M [N·m] the part beyond ξ exerts on the part before it, and the
+    /// unit tangent t there.
+    pub(super) fn resultant(&self, xi: f64) -> (Vec3, Vec3, Vec3) {
         let (here, length) = (HermiteShape::at(xi, self.length), self.length);
-        let r = here.position(&self.q);
-        let tangent = here.slope(&self.q).normalize();
+        let r = combine(&here.s, &self.q);
+        let tangent = combine(&here.sx, &self.q).normalize();
         // the forces at node A only: the nodal vector with node B's part removed
-        let at_a = Vec8::from_fn(|i, _| if i < 4 { self.nodal[i] } else { 0.0 });
+        let at_a = [self.nodal[0], self.nodal[1], Vec3::zeros(), Vec3::zeros()];
         let (mut force, mut moment) = wrench(&at_a, &self.q, r);
         force = -force;
         moment = -moment;
         let (points, weights) = gauss_legendre_unit(5);
         for (&p, &w) in points.iter().zip(weights) {
             let shape = HermiteShape::at(p * xi, length);
-            let load = shape.position(&self.a) * self.rho_a - self.f;
+            let load = combine(&shape.s, &self.a) * self.rho_a - self.f;
             let ds = w * xi * length;
             force += load * ds;
-            moment += cross(shape.position(&self.q) - r, load) * ds;
+            moment += (combine(&shape.s, &self.q) - r).cross(&load) * ds;
         }
         // a marker at the section (within round-off of the arc length) belongs to the part beyond
         for m in self.inside.iter().filter(|m| m.xi < xi - 1e-9) {
@@ -324,11 +404,14 @@ impl ElementBalance {
             force -= f;
             moment -= mz;
         }
-        SectionForces {
-            axial: force.dot(&tangent),
-            shear: force.dot(&perp(tangent)),
-            moment,
-        }
+        (force, moment, tangent)
+    }
+
+    /// The section forces at ξ of a planar beam, in the frame (t, e_z × t, e_z).
+    pub(super) fn planar_section(&self, xi: f64) -> SectionForces {
+        let (force, moment, t) = self.resultant(xi);
+        let z = Vec3::z();
+        SectionForces::in_frame(force, moment, [t, z.cross(&t), z])
     }
 }
 

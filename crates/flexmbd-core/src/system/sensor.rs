@@ -5,9 +5,8 @@ use super::constraint::ConstraintKind;
 use super::marker::Marker;
 use super::section_forces::State;
 use super::spatial_marker::SpatialMarker;
-use super::stress::{BalanceCache, BeamSection};
+use super::stress::{fibre_stress, BalanceCache, BeamSection};
 use super::System;
-use crate::element::strain_measure::StressCurvature;
 
 /// What a sensor of the assembled system evaluates.
 #[derive(Clone, Debug)]
@@ -20,18 +19,6 @@ pub enum SensorKind {
     SpatialVelocity(SpatialMarker),
     /// Acceleration [m/s²] of a point of a spatial model.
     SpatialAcceleration(SpatialMarker),
-    /// Section state of a spatial beam at a point (element, ξ) by the curvature method, and with
-    /// `fibre` = Some(ρ) only the largest stress at the distance ρ [m] from the centre line.
-    SpatialSection {
-        /// Index of the beam in [`System::spatial_beams`].
-        beam: usize,
-        /// The point (element, ξ).
-        point: (usize, f64),
-        /// The curvature of the curvature method.
-        curvature: StressCurvature,
-        /// The fibre's distance ρ [m] from the centre line (None: the strain sensor's columns).
-        fibre: Option<f64>,
-    },
     /// Position of a marker point [m] in the frame of a second marker.
     RelativePosition(Marker, Marker),
     /// Distance [m] of a beam point from the chord through the beam's first and last points
@@ -46,7 +33,8 @@ pub enum SensorKind {
     Velocity(Marker),
     /// Acceleration of a marker point [m/s²].
     Acceleration(Marker),
-    /// Section state of a beam: ε − ε₀, κ − κ₀, axial force and bending moment.
+    /// Section state of a beam: ε − ε₀, κ − κ₀, axial force and bending moment (of a spatial
+    /// beam: ε, |κ|, N and |M|).
     BeamStrain(BeamSection),
     /// Reaction (F_x, F_y, M_z) of a joint on its first marker's body.
     Reaction {
@@ -68,12 +56,12 @@ pub enum SensorKind {
         /// Index of the joint in [`System::constraints`].
         constraint: usize,
     },
-    /// Fibre stress σ = N/A − yM/I [Pa] of a beam.
+    /// Fibre stress σ = N/A − M_z y/I + M_y z/I [Pa] of a beam.
     BeamStress {
         /// Where and how (where it follows a point, its place is found at each output).
         section: BeamSection,
-        /// Fibre distance y from the centre line along the left normal [m].
-        fibre: f64,
+        /// The fibre (y, z) [m] in the section's frame (None: the largest stress around it).
+        fibre: Option<[f64; 2]>,
         /// The point it follows, if any.
         follows: Option<Follow>,
     },
@@ -140,24 +128,6 @@ impl System {
                 SensorKind::SpatialPosition(m) => out.extend_from_slice(m.position(q).as_slice()),
                 SensorKind::SpatialVelocity(m) => out.extend_from_slice(m.velocity(q, v).as_slice()),
                 SensorKind::SpatialAcceleration(m) => out.extend_from_slice(m.acceleration(q, v, a).as_slice()),
-                SensorKind::SpatialSection {
-                    beam,
-                    point,
-                    curvature,
-                    fibre,
-                } => {
-                    let b = &self.spatial_beams[*beam];
-                    let state = b.section_state(*point, q, *curvature);
-                    match fibre {
-                        Some(rho) => out.push(state.largest_stress(b.section.area, b.section.second_moment, *rho)),
-                        None => out.extend_from_slice(&[
-                            state.strain,
-                            state.curvature,
-                            state.axial_force,
-                            state.bending_moment,
-                        ]),
-                    }
-                }
                 SensorKind::RelativePosition(m, frame) => {
                     let (k, f) = (m.kinematics(q), frame.kinematics(q));
                     let (d, axis) = (k.position - f.position, f.direction.normalize());
@@ -177,9 +147,13 @@ impl System {
                     out.extend_from_slice(&[p.x, p.y]);
                 }
                 SensorKind::BeamStrain(section) => {
-                    let d = self.beams[section.beam].section_deformation(section.point, q, section.curvature);
-                    let (n, m) = self.section_moments(section, s, &mut cache);
-                    out.extend_from_slice(&[d.axial, d.curvature, n, m]);
+                    let v = self.section_values(section, s, &mut cache);
+                    let [(ky, kz), (my, mz)] = [v.curvature, v.bending_moment].map(|[y, z]| (y, z));
+                    out.extend_from_slice(&if self.dimension == 3 {
+                        [v.strain, ky.hypot(kz), v.axial_force, my.hypot(mz)]
+                    } else {
+                        [v.strain, kz, v.axial_force, mz]
+                    });
                 }
                 SensorKind::BeamStress {
                     section,
@@ -206,8 +180,9 @@ impl System {
                             }
                         }
                     }
-                    let (n, m) = self.section_moments(&section, s, &mut cache);
-                    out.push(self.beams[section.beam].fibre_stress(n, m, *fibre));
+                    let v = self.section_values(&section, s, &mut cache);
+                    let (spec, spatial) = self.beam_section(section.beam);
+                    out.push(fibre_stress(spec, spatial, v.axial_force, v.bending_moment, *fibre));
                 }
                 SensorKind::Reaction { constraint } => {
                     let c = &self.constraints[*constraint];

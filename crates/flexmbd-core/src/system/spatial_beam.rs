@@ -134,43 +134,13 @@ fn line(item: &str, path: &[PathPoint]) -> Result<(PathCurve, f64)> {
     ))
 }
 
-/// The section state of a spatial beam at a point by the curvature method: strain ε − ε₀ + ε_p
-/// [1], curvature |κ| [1/m] (the length of the bending vector, see
-/// [`AncfCable3d::section_deformation`]), axial force N = EAε [N] and bending moment |M| = EI|κ|
-/// [N·m].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SectionState {
-    /// Axial strain ε − ε₀ + ε_p [1].
-    pub strain: f64,
-    /// Curvature |κ| [1/m].
-    pub curvature: f64,
-    /// Axial force N [N].
-    pub axial_force: f64,
-    /// Bending moment |M| [N·m].
-    pub bending_moment: f64,
-}
-
-impl SectionState {
-    /// The largest fibre stress on the circle of radius ρ [m] about the centre line:
-    /// σ = N/A + |M| ρ/I [Pa] (on the side the bend stretches), for area A and second moment I.
-    pub fn largest_stress(&self, area: f64, second_moment: f64, radius: f64) -> f64 {
-        self.axial_force / area + self.bending_moment * radius.abs() / second_moment
-    }
-}
-
 impl SpatialBeam {
-    /// The section state at the point (element, ξ) for the coordinates q by the curvature method
-    /// with the curvature `kind`.
-    pub fn section_state(&self, (element, xi): (usize, f64), q: &[f64], kind: StressCurvature) -> SectionState {
-        let e = self.element_coordinates(element, q);
-        let (strain, bending) = self.elements[element].section_deformation(&e, xi, kind);
-        let curvature = bending.norm();
-        SectionState {
-            strain,
-            curvature,
-            axial_force: self.youngs_modulus * self.section.area * strain,
-            bending_moment: self.youngs_modulus * self.section.second_moment * curvature,
-        }
+    /// (ε − ε₀ + ε_p, the bending vector (1 − k₀/|b|) b [1/m], the unit tangent t) at the point
+    /// (element, ξ) for the coordinates q (see [`AncfCable3d::section_deformation`]).
+    pub fn section_deformation(&self, point: (usize, f64), q: &[f64], kind: StressCurvature) -> (f64, Vec3, Vec3) {
+        let e = self.element_coordinates(point.0, q);
+        let (strain, bending) = self.elements[point.0].section_deformation(&e, point.1, kind);
+        (strain, bending, self.point(point).slope(q).normalize())
     }
 
     /// The element's twelve coordinates out of the system's coordinates q.

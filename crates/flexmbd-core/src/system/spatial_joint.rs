@@ -8,6 +8,7 @@
 //! = 0: b turned from a by f(t) about z_a. Each vector is a [`Term`] of its marker's coordinates.
 
 use super::constraint::{ConstraintHessian, ConstraintJacobian};
+use super::spatial_beam::BeamPoint;
 use super::spatial_marker::Term;
 use crate::math::Vec3;
 use crate::time_function::TimeFunction;
@@ -63,6 +64,15 @@ impl SpatialJoint {
             let (s, c) = d.function.value(t).sin_cos();
             [(c, &d.y), (-s, &d.x)]
         }))
+    }
+
+    /// The beam point among the joint's terms, if one of its markers is one (at most one is).
+    pub fn beam_point(&self) -> Option<&BeamPoint> {
+        let pairs = self.points.iter().chain(&self.directions);
+        pairs.flatten().find_map(|t| match t {
+            Term::Beam { point, .. } => Some(point),
+            _ => None,
+        })
     }
 
     fn offsets(&self) -> [usize; 2] {

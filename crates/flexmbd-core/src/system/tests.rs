@@ -382,12 +382,24 @@ fn drooping_cantilever_is_in_tension_on_top() {
     }
 }
 
-/// The section table of a static solution (at rest, t = 0).
+/// The section table of a static solution (at rest, t = 0) at planar fibres y [m].
 fn static_stress(
     system: &System,
     sol: &crate::solver::StaticSolution,
     points: &[(usize, f64)],
     fibres: &[f64],
+    method: StressMethod,
+) -> StressTable {
+    let fibres: Vec<_> = fibres.iter().map(|&y| Some([y, 0.0])).collect();
+    static_table(system, sol, points, &fibres, method)
+}
+
+/// The section table of a static solution of beam 0 at the fibres (y, z) [m] (None: the largest).
+fn static_table(
+    system: &System,
+    sol: &crate::solver::StaticSolution,
+    points: &[(usize, f64)],
+    fibres: &[Option<[f64; 2]>],
     method: StressMethod,
 ) -> StressTable {
     let zeros = vec![0.0; system.ndof];
@@ -533,4 +545,5 @@ mod beam_contact;
 mod curved_beams;
 mod spatial;
 mod spatial_bodies;
+mod spatial_stress;
 mod static_contact;

@@ -4,11 +4,11 @@
 use super::PartsBuilder;
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
-use crate::math::Vec2;
+use crate::math::{Vec2, Vec3};
 use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, PointContactSpec, SpringSpec};
 use crate::system::checks::{finite, non_negative, planar_vector, positive};
 use crate::system::contact::{Contact, Obstacle};
-use crate::system::force::{Load, LoadKind, MovingForce, PointForce, Spring, SpringKind};
+use crate::system::force::{Load, LoadKind, LoadPlace, MovingForce, PointForce, Spring, SpringKind};
 use crate::system::marker::Marker;
 use crate::system::point_contact::PointContact;
 
@@ -106,7 +106,10 @@ impl PartsBuilder<'_> {
                 (
                     LoadKind::Pattern {
                         entries,
-                        spread: Some((bi, w)),
+                        place: LoadPlace::Along {
+                            beam: bi,
+                            load: Vec3::new(w.x, w.y, 0.0),
+                        },
                         function: function.clone(),
                     },
                     Vec::new(),

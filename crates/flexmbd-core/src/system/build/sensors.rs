@@ -3,8 +3,8 @@
 use super::PartsBuilder;
 use crate::element::ancf_beam_2d::StressCurvature;
 use crate::error::{Error, Result};
-use crate::model::{Fibre, MarkerSpec, SensorQuantity, SensorSpec, StressMethod};
-use crate::system::checks::{finite, positive};
+use crate::model::{MarkerSpec, SensorQuantity, SensorSpec, StressMethod};
+use crate::system::checks::{self, finite, positive};
 use crate::system::constraint::Constraint;
 use crate::system::constraint::ConstraintKind;
 use crate::system::contact::Contact;
@@ -63,24 +63,6 @@ impl PartsBuilder<'_> {
                 self.beams[bi].name
             ),
         ))
-    }
-
-    /// The distance y [m] of `fibre` in the section of beam `bi`, checked to lie within it.
-    fn fibre(&self, item: &str, bi: usize, fibre: Fibre) -> Result<f64> {
-        let (beam, section) = (&self.beams[bi].name, self.beams[bi].section);
-        let y = finite(item, "quantity.fibre", fibre.distance(&section))?;
-        let slack = 1e-12 * section.surface();
-        if y > section.fibre_top + slack || y < section.fibre_bottom - slack {
-            return Err(Error::model(
-                item,
-                "quantity.fibre",
-                format!(
-                    "{y} m lies outside the section of beam '{beam}'; allowed are y from {} m (bottom) to {} m (top)",
-                    section.fibre_bottom, section.fibre_top
-                ),
-            ));
-        }
-        Ok(y)
     }
 
     /// The sensor that `s` declares, with its column names and units; a reaction names one of `constraints`.
@@ -174,7 +156,8 @@ impl PartsBuilder<'_> {
                         (section, Some(follow))
                     }
                 };
-                let fibre = self.fibre(item, section.beam, *fibre)?;
+                let b = &self.beams[section.beam];
+                let fibre = checks::fibre((item, "quantity.fibre"), (&b.name, &b.section), false, *fibre)?;
                 SensorKind::BeamStress {
                     section,
                     fibre,

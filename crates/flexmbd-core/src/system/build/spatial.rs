@@ -15,13 +15,14 @@ use crate::model::{
     BeamSpec, BeamVelocity, BodyCoordinate, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
     NamedShape, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
 };
-use crate::system::checks::{finite, named, positive, rotation_vector, spatial_vector, turned_angle};
+use crate::system::checks::{self, finite, named, positive, rotation_vector, spatial_vector, turned_angle};
 use crate::system::constraint::{Constraint, ConstraintKind};
-use crate::system::force::{Load, LoadKind};
+use crate::system::force::{Load, LoadKind, LoadPlace};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
 use crate::system::spatial_body::{about_axis, EulerParameters, SpatialBody, SpatialInertia};
 use crate::system::spatial_joint::{normals, Drive, SpatialJoint};
 use crate::system::spatial_marker::SpatialMarker;
+use crate::system::stress::BeamSection;
 use crate::system::SensorKind;
 use crate::time_function::TimeFunction;
 use nalgebra::{Matrix3, Rotation3};
@@ -333,19 +334,24 @@ impl SpatialParts {
                 })
             }
             MarkerSpec::Beam { beam, arc_length } => {
-                let bi = self.beam_index(item, &format!("{parameter}.beam"), beam)?;
-                let b = &self.beams[bi];
-                let point = b
-                    .geometry
-                    .locate_for(item, &format!("{parameter}.arc_length"), *arc_length)?;
-                Ok(SpatialMarker::Beam(b.point(point)))
+                let (bi, point) = self.beam_location(item, parameter, beam, *arc_length)?;
+                Ok(SpatialMarker::Beam(self.beams[bi].point(point)))
             }
         }
     }
 
+    /// (beam, (element, ξ)) of the point at arc length s [m] of beam `beam`, a marker of `item`'s
+    /// `parameter`.
+    fn beam_location(&self, item: &str, parameter: &str, beam: &str, s: f64) -> Result<(usize, (usize, f64))> {
+        let bi = self.beam_index(item, &format!("{parameter}.beam"), beam)?;
+        let point = self.beams[bi]
+            .geometry
+            .locate_for(item, &format!("{parameter}.arc_length"), s)?;
+        Ok((bi, point))
+    }
+
     /// The strain sensor (`fibre` None) or the stress sensor at the `fibre` of `item` on beam
-    /// `beam` at arc length `s` [m]: by the curvature method (the equilibrium method is planar), at a
-    /// fibre ρ within the section, the largest stress around the circle of radius |ρ|.
+    /// `beam` at arc length `s` [m].
     fn section_sensor(
         &self,
         item: &str,
@@ -355,37 +361,21 @@ impl SpatialParts {
         curvature: StressCurvature,
         fibre: Option<Fibre>,
     ) -> Result<SensorKind> {
-        if method != StressMethod::Curvature {
-            return Err(Error::model(
-                item,
-                "quantity.method",
-                "section forces from equilibrium are planar; a spatial beam's strain and stress come from its curvature: set method = \"curvature\"",
-            ));
-        }
-        let bi = self.beam_index(item, "quantity.beam", beam)?;
-        let b = &self.beams[bi];
-        let fibre = match fibre {
-            None => None,
-            Some(f) => {
-                let rho = f.distance(&b.section);
-                if !rho.is_finite() || rho.abs() > b.section.surface() * (1.0 + 1e-12) {
-                    return Err(Error::model(
-                        item,
-                        "quantity.fibre",
-                        format!(
-                            "{rho} m lies outside the section of beam '{beam}', whose surface is {} m from its centre line",
-                            b.section.surface()
-                        ),
-                    ));
-                }
-                Some(rho)
-            }
-        };
-        Ok(SensorKind::SpatialSection {
+        let (bi, point) = self.beam_location(item, "quantity", beam, s)?;
+        let section = BeamSection {
             beam: bi,
-            point: b.geometry.locate_for(item, "quantity.arc_length", s)?,
+            point,
+            method,
             curvature,
-            fibre,
+        };
+        let b = &self.beams[bi];
+        Ok(match fibre {
+            None => SensorKind::BeamStrain(section),
+            Some(f) => SensorKind::BeamStress {
+                section,
+                fibre: checks::fibre((item, "quantity.fibre"), (&b.name, &b.section), true, f)?,
+                follows: None,
+            },
         })
     }
 
@@ -615,7 +605,7 @@ impl SpatialParts {
     /// beam, Σ ∫ Sᵀ w₀ dx, each scaled by f(t).
     fn load(&self, l: &LoadSpec) -> Result<Load> {
         let item = l.name();
-        let (entries, function) = match l {
+        let (entries, place, function) = match l {
             LoadSpec::Force {
                 at,
                 force,
@@ -626,19 +616,14 @@ impl SpatialParts {
                 if *follower {
                     return Err(planar_only(item, "follower", "a follower force is a load"));
                 }
-                let point = match self.marker(item, "at", at)? {
-                    SpatialMarker::Beam(point) => point,
-                    SpatialMarker::Body { .. } => {
-                        return Err(planar_only(item, "at", "a force on a rigid body is a load"));
-                    }
-                    SpatialMarker::Ground { .. } => {
-                        return Err(Error::model(
-                            item,
-                            "at",
-                            "a load on the ground has no effect; attach it to a beam",
-                        ))
-                    }
+                let MarkerSpec::Beam { beam, arc_length } = at else {
+                    return Err(match at {
+                        MarkerSpec::Body { .. } => planar_only(item, "at", "a force on a rigid body is a load"),
+                        _ => Error::model(item, "at", "a load on the ground has no effect; attach it to a beam"),
+                    });
                 };
+                let (bi, at) = self.beam_location(item, "at", beam, *arc_length)?;
+                let point = self.beams[bi].point(at);
                 let f = spatial_vector(item, "force", force)?;
                 let entries = point
                     .position_weights()
@@ -647,19 +632,20 @@ impl SpatialParts {
                     .flat_map(|(i, w)| (0..3).map(move |k| (3 * i + k, w * f[k])))
                     .map(|(local, v)| (point.dofs()[local], v))
                     .collect();
-                (entries, function)
+                (entries, LoadPlace::At { beam: bi, point: at }, function)
             }
             LoadSpec::Distributed {
                 beam, load, function, ..
             } => {
-                let b = &self.beams[self.beam_index(item, "beam", beam)?];
+                let bi = self.beam_index(item, "beam", beam)?;
+                let b = &self.beams[bi];
                 let w = spatial_vector(item, "load", load)?;
                 let mut entries = Vec::new();
                 for (el, dofs) in b.element_dofs.iter().enumerate() {
                     let q = AncfCable3d::uniform_load(b.geometry.element_length(el), w);
                     entries.extend(dofs.iter().zip(q.iter()).map(|(&d, &v)| (d, v)));
                 }
-                (entries, function)
+                (entries, LoadPlace::Along { beam: bi, load: w }, function)
             }
             LoadSpec::Moment { .. } | LoadSpec::MovingForce { .. } => {
                 return Err(planar_only(item, "type", "this load type is a load"))
@@ -670,7 +656,7 @@ impl SpatialParts {
             name: item.to_string(),
             kind: LoadKind::Pattern {
                 entries,
-                spread: None,
+                place,
                 function: function.clone(),
             },
             dofs: Vec::new(),

@@ -66,15 +66,23 @@ fn a_stress_fibre_is_the_sections_outer_fibre_by_name_and_must_lie_within_the_se
             "type": "stress", "beam": "beam", "arc_length": 0.0, "fibre": fibre, "method": "curvature"}}]))
     };
     let half = 0.005;
-    for (fibre, y) in [(json!("top"), half), (json!("bottom"), -half), (json!(0.002), 0.002)] {
+    for (fibre, y) in [
+        (json!("top"), Some([half, 0.0])),
+        (json!("bottom"), Some([-half, 0.0])),
+        (json!(0.002), Some([0.002, 0.0])),
+        (json!("largest"), None),
+    ] {
         let system = System::new(&stress(fibre.clone())).unwrap();
         let crate::system::SensorKind::BeamStress { fibre: found, .. } = system.sensors[0].kind else {
             panic!("a stress sensor")
         };
-        assert!((found - y).abs() < 1e-15, "{fibre}: {found} against {y}");
+        assert_eq!(found, y, "{fibre}");
     }
-    let (_, parameter, message) = refusal(&stress(json!(0.006)));
-    assert_eq!(parameter, "quantity.fibre", "{message}");
+    // outside the section, and a spatial beam's fibres on a planar one
+    for fibre in [json!(0.006), json!([0.001, 0.001]), json!({"angle": 1.0})] {
+        let (_, parameter, message) = refusal(&stress(fibre));
+        assert_eq!(parameter, "quantity.fibre", "{message}");
+    }
     assert!(serde_json::from_value::<SensorSpec>(json!({"name": "s", "quantity": {
         "type": "stress", "beam": "beam", "arc_length": 0.0, "fibre": "middle"}}))
     .is_err());

@@ -166,33 +166,36 @@ fn a_cantilever_bent_out_of_its_plane_is_the_planar_one_turned() {
 
 #[test]
 fn the_stress_of_a_cable_bent_out_of_its_plane_is_the_planar_stress() {
-    use crate::element::ancf_beam_2d::StressCurvature;
+    use crate::system::stress::StressMethod;
     let force = 2.0;
     let angle: f64 = 0.9;
     let (planar, sp) = bent_cantilever(2, [0.0, -force].into());
     let (spatial, ss) = bent_cantilever(3, [0.0, -force * angle.cos(), -force * angle.sin()].into());
-    let (beam, cable) = (&planar.beams[0], &spatial.spatial_beams[0]);
-    let c = beam.section.fibre_top;
-    let mut worst: f64 = 0.0;
-    for s in [0.0, 0.3, 0.5, 0.95] {
-        let point = beam.locate(s).unwrap();
-        let d = beam.section_deformation(point, &sp.coordinates, StressCurvature::Geometric);
-        // the planar top fibre, in tension over the drooping cantilever: σ = E(ε − cκ), κ < 0
-        let top = beam.youngs_modulus * (d.axial - c * d.curvature);
-        assert!(d.curvature < 0.0);
-        let state = cable.section_state(
-            cable.geometry.locate(s).unwrap(),
-            &ss.coordinates,
-            StressCurvature::Geometric,
+    let c = planar.beams[0].section.fibre_top;
+    let points: Vec<_> = [0.0, 0.3, 0.5, 0.95]
+        .iter()
+        .map(|&s| planar.beams[0].locate(s).unwrap())
+        .collect();
+    // the planar top fibre, in tension over the drooping cantilever, is the fibre at the angle of
+    // the load's plane from the section's y axis (e_y at the start), and the largest around it
+    let around = [Some([c * angle.cos(), c * angle.sin()]), None];
+    for method in [StressMethod::Curvature, StressMethod::Equilibrium] {
+        let top = super::static_table(&planar, &sp, &points, &[Some([c, 0.0])], method);
+        let turned = super::static_table(&spatial, &ss, &points, &around, method);
+        let mut worst: f64 = 0.0;
+        for (k, &expected) in top.stress.iter().enumerate() {
+            assert!(expected > 0.0);
+            for sigma in &turned.stress[2 * k..2 * k + 2] {
+                worst = worst.max((sigma - expected).abs() / expected);
+            }
+            let (my, mz) = (turned.bending_moment_y[k], turned.bending_moment[k]);
+            assert!((my.hypot(mz) - top.bending_moment[k].abs()).abs() < 1e-9 * top.bending_moment[k].abs());
+        }
+        assert!(
+            worst < 1e-9,
+            "{method:?}: stress at the load plane's fibre and the largest against the planar top fibre: {worst:e}"
         );
-        let largest = state.largest_stress(cable.section.area, cable.section.second_moment, c);
-        worst = worst.max((largest - top).abs() / top.abs());
-        assert!((state.curvature + d.curvature).abs() < 1e-9 * d.curvature.abs());
     }
-    assert!(
-        worst < 1e-9,
-        "largest stress around the section against the planar top fibre: {worst:e}"
-    );
 }
 
 #[test]
