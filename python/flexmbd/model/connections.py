@@ -90,15 +90,18 @@ class Connections(Declarations):
     ) -> Contact:
         """Unilateral contact of a beam's surface with an obstacle, anywhere along the beam: a rigid
         ``Circle(at, radius)`` or ``Line(at, angle)`` on the ground or a rigid body, or a ``BeamSurface(beam)``,
-        another beam's surface or this beam's own. The surface lies ``offset`` [m] from the centre line (None: the
-        section's outer fibre). Where it penetrates the obstacle by δ [m], the obstacle presses with the line load
-        p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c [N·s/m²] per metre of beam, with
-        Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the surface. Choose k so that the
-        penetration kδ = p is small for the expected line load p (the contact force over the contact length).
-        ``add_contact_sensor`` records the gap, the forces and the contact point."""
+        another beam's surface or this beam's own (in a spatial model a circle is a cylinder and a line a plane, on
+        the ground or a body; the friction acts at the centre line against its slip). The surface lies ``offset`` [m]
+        from the centre line (None: the section's outer fibre). Where it penetrates the obstacle by δ [m], the
+        obstacle presses with the line load p = max(0, kδ + cδ̇) [N/m], ``stiffness`` k [N/m²] and ``damping`` c
+        [N·s/m²] per metre of beam, with Coulomb ``friction`` (a coefficient μ or a :class:`Friction`) along the
+        surface. Choose k so that the penetration kδ = p is small for the expected line load p (the contact force
+        over the contact length). ``add_contact_sensor`` records the gap, the forces and the contact point."""
         shape: dict[str, Any]
         if isinstance(obstacle, Circle):
             shape = {"shape": "circle", "at": encode_marker(obstacle.at), "radius": plain(obstacle.radius)}
+            if obstacle.length is not None:
+                shape["length"] = plain(obstacle.length)
         elif isinstance(obstacle, Line):
             shape = {"shape": "line", "at": encode_marker(obstacle.at), "angle": plain(obstacle.angle)}
         elif isinstance(obstacle, BeamSurface):

@@ -43,17 +43,19 @@ def friction_spec(friction: Friction | float | None) -> Any:
 @dataclass(frozen=True)
 class Circle:
     """A rigid circle of radius [m] about the point of ``at`` (on the ground or a rigid body): a roller, a pulley,
-    a pin; radius 0 is a point."""
+    a pin; radius 0 is a point. In a spatial model the solid cylinder of that section about the marker's z axis (a
+    guide, a drum, a bar), ``length`` [m] long centred on the marker's point (None: unbounded)."""
 
     at: Marker
     radius: float
+    length: float | None = None
 
 
 @dataclass(frozen=True)
 class Line:
     """A rigid straight line through the point of ``at`` (on the ground or a rigid body) at ``angle`` [rad] from
     the marker's direction: a flat, a stop, a wall. The solid lies on the line's right; the beam is kept on its
-    left."""
+    left. In a spatial model the plane through that line and the marker's z axis (a floor, a wall)."""
 
     at: Marker
     angle: float = 0.0

@@ -38,16 +38,24 @@ pub struct ContactSpec {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObstacleSpec {
-    /// A circle (a roller, a pulley, a pin; radius 0 for a point) about the marker's point.
+    /// A circle (a roller, a pulley, a pin; radius 0 for a point) about the marker's point; in a
+    /// spatial model the solid cylinder of that section about the marker's z axis (a guide, a
+    /// drum, a bar), of `length` along it centred on the marker's point.
     Circle {
         /// The centre.
         at: MarkerSpec,
         /// Radius R [m].
         #[schemars(extend("unit" = "m"))]
         radius: f64,
+        /// Length L [m] of a spatial model's cylinder, > 0 (None: unbounded); a planar circle has
+        /// none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        #[schemars(extend("unit" = "m"))]
+        length: Option<f64>,
     },
     /// A straight line (a flat, a stop, a wall) through the marker's point at `angle` [rad] from the
-    /// marker's direction; the solid lies on its right, the beam is kept on its left.
+    /// marker's direction; the solid lies on its right, the beam is kept on its left. In a spatial
+    /// model the plane through that line and the marker's z axis (a floor, a wall).
     Line {
         /// A point of the line and the reference direction.
         at: MarkerSpec,

@@ -202,7 +202,7 @@ impl<'a> Integrator<'a> {
             ),
             values: vec![0.0; system.pattern.nnz()],
             coupling: Vec::new(),
-            base_values: if system.contacts.is_empty() {
+            base_values: if !system.has_contacts() {
                 Vec::new()
             } else {
                 vec![0.0; system.pattern.nnz()]
@@ -472,7 +472,7 @@ impl<'a> Integrator<'a> {
             if iteration == 0 {
                 first_q_error = q_error;
             }
-            if iteration == 1 && refreshed_at == Some(0) && sys.contacts.is_empty() {
+            if iteration == 1 && refreshed_at == Some(0) && !sys.has_contacts() {
                 self.newton_kappa = Some((q_error / (first_q_error * first_q_error), h));
             }
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
@@ -493,7 +493,7 @@ impl<'a> Integrator<'a> {
                 // may first overshoot, want the matrix of this iterate; diverging from a matrix formed at
                 // the previous iterate fails too (iterating on would carry the iterates off to where the
                 // residual is NaN)
-                if sys.contacts.is_empty() || formed_at == Some(iteration - 1) {
+                if !sys.has_contacts() || formed_at == Some(iteration - 1) {
                     self.failure = NewtonFailure::Diverged { error, rate };
                     return false;
                 }
@@ -504,7 +504,7 @@ impl<'a> Integrator<'a> {
             // contacts, whose forces change fast within a step, one formed earlier in the step too
             let reused = match formed_at {
                 None => true,
-                Some(k) => k < iteration && !sys.contacts.is_empty(),
+                Some(k) => k < iteration && sys.has_contacts(),
             };
             // also when the iterations it still needs at its rate cost more than a new matrix (one formed
             // in this step that converges slowly is kept: the step fails and is halved)

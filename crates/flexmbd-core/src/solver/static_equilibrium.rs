@@ -76,7 +76,7 @@ fn newton(
         if lu.factorize_coupled(&values, &coupling).is_err() || lu.solve_in_place(&mut r).is_err() {
             return Err(Failure::Singular(residual_norm));
         }
-        if !system.contacts.is_empty() {
+        if system.has_contacts() {
             let next: Vec<f64> = q.iter().zip(&r).map(|(q, dq)| q - dq).collect();
             if let (alpha, Some(contact)) = system.contact_step_length(q, &next) {
                 if alpha < 1.0 {

@@ -309,6 +309,7 @@ impl System {
             loads: p.loads,
             springs: p.springs,
             contacts: p.contacts,
+            spatial_contacts: p.spatial_contacts,
             point_contacts: p.point_contacts,
             sensors: p.sensors,
             gravity: p.gravity,

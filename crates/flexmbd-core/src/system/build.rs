@@ -24,7 +24,8 @@ use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
 use crate::model::{
-    AngularVelocity, BeamSpec, BeamVelocity, BodyVelocity, Inertia, MarkerSpec, ModelSpec, SectionSpec,
+    AngularVelocity, BeamSpec, BeamVelocity, BodyVelocity, ContactSpec, Friction, Inertia, MarkerSpec, ModelSpec,
+    SectionSpec,
 };
 
 /// The parts of a system built from a model, before assembly; coordinates are numbered beams
@@ -39,6 +40,7 @@ pub(super) struct SystemParts {
     pub loads: Vec<Load>,
     pub springs: Vec<Spring>,
     pub contacts: Vec<Contact>,
+    pub spatial_contacts: Vec<crate::system::spatial_contact::SpatialContact>,
     pub point_contacts: Vec<PointContact>,
     pub sensors: Vec<Sensor>,
     pub gravity: crate::math::Vec3,
@@ -322,6 +324,7 @@ pub(super) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemPa
         loads,
         springs,
         contacts,
+        spatial_contacts: Vec::new(),
         point_contacts,
         sensors,
         gravity,
@@ -379,6 +382,25 @@ fn beam_properties(b: &BeamSpec, length: f64) -> Result<(f64, SectionSpec, BeamP
 
 /// `section` if its area and second moment are positive and its fibres lie on either side of the
 /// centre line.
+/// The law of contact `c` checked, (k [N/m²], c [N·s/m²], friction, offset h [m]), the offset
+/// the section's `surface` [m] where none is given.
+fn contact_law(c: &ContactSpec, surface: f64) -> Result<(f64, f64, Option<Friction>, f64)> {
+    let item = c.name.as_str();
+    if let Some(f) = &c.friction {
+        non_negative(item, "friction.coefficient", f.coefficient)?;
+        positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
+    }
+    Ok((
+        positive(item, "stiffness", c.stiffness)?,
+        non_negative(item, "damping", c.damping)?,
+        c.friction,
+        match c.offset {
+            Some(offset) => non_negative(item, "offset", offset)?,
+            None => surface,
+        },
+    ))
+}
+
 fn checked_section(item: &str, section: &SectionSpec) -> Result<SectionSpec> {
     positive(item, "section.area", section.area)?;
     positive(item, "section.second_moment", section.second_moment)?;

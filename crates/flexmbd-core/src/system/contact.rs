@@ -21,7 +21,7 @@
 //! method then converges linearly where friction acts).
 
 pub mod beam_surface;
-mod penetration;
+pub(super) mod penetration;
 mod point;
 
 pub use penetration::BoundingBox;

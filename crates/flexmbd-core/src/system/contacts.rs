@@ -174,9 +174,17 @@ impl System {
         Some(std::hash::Hasher::finish(&hash))
     }
 
+    /// Whether the model has contacts with obstacles or beams (planar or spatial).
+    pub fn has_contacts(&self) -> bool {
+        !self.contacts.is_empty() || !self.spatial_contacts.is_empty()
+    }
+
     /// Which elements the contacts touch at (q, q̇), as a fingerprint (None without contacts), the
     /// same as the residual's: Newton's method forms a new iteration matrix when it changes.
     pub fn touching_contacts(&self, q: &[f64], v: &[f64]) -> Option<u64> {
+        if self.dimension == 3 {
+            return self.add_cable_contact_forces(q, v, 0.0, &mut vec![0.0; self.ndof]);
+        }
         self.for_each_touching(q, v, |_, _| {})
     }
 
@@ -193,6 +201,9 @@ impl System {
 
     /// Adds s·Q of every contact to `out` (global vector); returns [`Self::touching_contacts`].
     pub(super) fn add_contact_forces(&self, q: &[f64], v: &[f64], s: f64, out: &mut [f64]) -> Option<u64> {
+        if self.dimension == 3 {
+            return self.add_cable_contact_forces(q, v, s, out);
+        }
         self.for_each_touching(q, v, |k, action| {
             let dofs = self.action_dofs(&self.contacts[k], &action);
             for (i, &d) in dofs.iter().enumerate() {
@@ -218,6 +229,9 @@ impl System {
         coupling: &mut Vec<(usize, usize, f64)>,
     ) {
         coupling.clear();
+        if self.dimension == 3 {
+            return self.add_cable_contact_tangents(q, v, stiffness, damping, values);
+        }
         if self.contacts.is_empty() || (stiffness == 0.0 && damping == 0.0) {
             return;
         }
@@ -254,6 +268,9 @@ impl System {
 
     /// The contacts' elastic energy ∫½kδ² ds and dissipated power [J, W].
     pub(super) fn contact_energy(&self, q: &[f64], v: &[f64]) -> (f64, f64) {
+        if self.dimension == 3 {
+            return self.cable_contact_energy(q, v);
+        }
         let (mut energy, mut power) = (0.0, 0.0);
         if !self.contacts.is_empty() {
             self.for_each_action(&self.contact_boxes(q), q, v, false, |_, action| {
@@ -271,6 +288,9 @@ impl System {
     /// Every contact's resultant at (q, q̇), for the sensors; each gap by branch and bound over the
     /// blocks and their elements, nearest box first.
     pub fn contact_resultants(&self, q: &[f64], v: &[f64]) -> Vec<ContactResultant> {
+        if self.dimension == 3 {
+            return self.cable_contact_resultants(q, v);
+        }
         let boxes = self.contact_boxes(q);
         let mut out = vec![ContactResultant::default(); self.contacts.len()];
         let mut moments = vec![0.0; self.contacts.len()];

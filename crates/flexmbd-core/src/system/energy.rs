@@ -6,6 +6,7 @@
 use super::constraint::ConstraintKind;
 use super::contact::Contact;
 use super::force::SpringKind;
+use super::spatial_contact::SpatialContact;
 use super::System;
 use crate::element::ancf_beam_2d::ElementForces;
 use crate::element::BeamElement;
@@ -83,6 +84,7 @@ impl System {
                 .iter()
                 .any(|c| c.kind.is_driven() || c.kind.dissipates())
             || self.contacts.iter().any(Contact::dissipates)
+            || self.spatial_contacts.iter().any(SpatialContact::dissipates)
             || !self.point_contacts.is_empty()
     }
 
@@ -92,7 +94,8 @@ impl System {
         let mut p_ext = 0.0;
         let mut p_diss: f64 = self.springs.iter().map(|s| s.force(q, v).dissipation_power).sum();
         // contacts without damping or friction dissipate nothing: no narrow phase for them here
-        if self.contacts.iter().any(Contact::dissipates) {
+        if self.contacts.iter().any(Contact::dissipates) || self.spatial_contacts.iter().any(SpatialContact::dissipates)
+        {
             p_diss += self.contact_energy(q, v).1;
         }
         // a point contact's force pair on the coordinates (its point moves along the beam by s(t))

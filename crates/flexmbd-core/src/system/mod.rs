@@ -22,6 +22,7 @@ mod sensor;
 pub mod sliding;
 pub mod spatial_beam;
 pub mod spatial_body;
+pub mod spatial_contact;
 pub mod spatial_joint;
 pub mod spatial_marker;
 pub mod spatial_section;
@@ -77,6 +78,8 @@ pub struct System {
     pub springs: Vec<Spring>,
     /// Beam–obstacle contacts.
     pub contacts: Vec<Contact>,
+    /// Spatial beam–obstacle contacts.
+    pub spatial_contacts: Vec<spatial_contact::SpatialContact>,
     /// Points pressing beams where they run along them.
     pub point_contacts: Vec<point_contact::PointContact>,
     /// Sensors, in the order of their columns.

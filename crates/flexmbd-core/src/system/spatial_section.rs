@@ -71,7 +71,7 @@ impl System {
         )
     }
 
-    /// The generalized forces of the loads and joints whose points lie inside element `element`
+    /// The generalized forces of the loads, joints and contacts acting inside element `element`
     /// of spatial beam `beam` (not at its nodes).
     fn spatial_interior_forces(&self, beam: usize, element: usize, s: &State) -> Vec<InteriorForce> {
         let dofs = &self.spatial_beams[beam].element_dofs[element];
@@ -123,6 +123,14 @@ impl System {
             }
             out.push(InteriorForce { xi, force: nodal(&g) });
         }
+        out.extend(
+            self.cable_contact_points(beam, element, s)
+                .into_iter()
+                .map(|(xi, force)| InteriorForce {
+                    xi,
+                    force: nodal(force.as_slice()),
+                }),
+        );
         out
     }
 }

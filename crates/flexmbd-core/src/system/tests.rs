@@ -492,6 +492,7 @@ fn a_newton_system_with_a_body_coupled_with_every_element_is_solved_as_by_the_sp
                 angle: 0.0.into(),
             },
             radius: 0.05,
+            length: None,
         },
         stiffness: 1e7,
         damping: 0.0,

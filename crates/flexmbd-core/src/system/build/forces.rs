@@ -1,7 +1,7 @@
 //! Loads (point forces, moments, moving forces, distributed beam loads) and spring–dampers of a model as the
 //! system's generalized forces, with the coordinates their state-dependent parts couple.
 
-use super::PartsBuilder;
+use super::{contact_law, PartsBuilder};
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec3};
@@ -200,7 +200,14 @@ impl PartsBuilder<'_> {
             Ok(m)
         };
         let obstacle = match &c.obstacle {
-            ObstacleSpec::Circle { at: marker, radius } => Obstacle::Circle {
+            ObstacleSpec::Circle { length: Some(_), .. } => {
+                return Err(Error::model(
+                    item,
+                    "obstacle.length",
+                    "a planar circle has no length (a spatial model's cylinder has)",
+                ))
+            }
+            ObstacleSpec::Circle { at: marker, radius, .. } => Obstacle::Circle {
                 marker: rigid(self.resolve_marker(item, "obstacle.at", marker)?)?,
                 radius: non_negative(item, "obstacle.radius", *radius)?,
             },
@@ -219,21 +226,15 @@ impl PartsBuilder<'_> {
                 }
             }
         };
-        if let Some(f) = &c.friction {
-            non_negative(item, "friction.coefficient", f.coefficient)?;
-            positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
-        }
+        let (stiffness, damping, friction, offset) = contact_law(c, self.beams[beam].section.surface())?;
         Ok(Contact {
             name: c.name.clone(),
             beam,
             obstacle,
-            stiffness: positive(item, "stiffness", c.stiffness)?,
-            damping: non_negative(item, "damping", c.damping)?,
-            friction: c.friction,
-            offset: match c.offset {
-                Some(offset) => non_negative(item, "offset", offset)?,
-                None => self.beams[beam].section.surface(),
-            },
+            stiffness,
+            damping,
+            friction,
+            offset,
         })
     }
 }

@@ -6,20 +6,23 @@
 //! item a spatial model cannot hold is refused with its field.
 
 use super::sensors::{distinct_columns, sensor};
-use super::{beam_properties, item_names, SystemParts};
+use super::{beam_properties, contact_law, item_names, SystemParts};
 use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
 use crate::math::{Vec12, Vec3};
 use crate::model::{
-    BeamSpec, BeamVelocity, BodyCoordinate, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec, ModelSpec,
-    NamedShape, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
+    BeamSpec, BeamVelocity, BodyCoordinate, ContactSpec, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec,
+    ModelSpec, NamedShape, ObstacleSpec, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
 };
-use crate::system::checks::{self, finite, named, positive, rotation_vector, spatial_vector, turned_angle};
+use crate::system::checks::{
+    self, finite, named, non_negative, positive, rotation_vector, spatial_vector, turned_angle,
+};
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind, LoadPlace};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
 use crate::system::spatial_body::{about_axis, EulerParameters, SpatialBody, SpatialInertia};
+use crate::system::spatial_contact::{SpatialContact, SpatialObstacle};
 use crate::system::spatial_joint::{normals, Drive, SpatialJoint};
 use crate::system::spatial_marker::SpatialMarker;
 use crate::system::stress::BeamSection;
@@ -43,7 +46,6 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
     item_names(spec)?;
     for (collection, given) in [
         ("springs", spec.springs.len()),
-        ("contacts", spec.contacts.len()),
         ("point_contacts", spec.point_contacts.len()),
     ] {
         if given > 0 {
@@ -87,6 +89,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
         row += rows;
     }
     let loads = spec.loads.iter().map(|l| b.load(l)).collect::<Result<Vec<_>>>()?;
+    let contacts = spec.contacts.iter().map(|c| b.contact(c)).collect::<Result<Vec<_>>>()?;
     let sensors = spec
         .sensors
         .iter()
@@ -105,6 +108,16 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
                         .iter()
                         .position(|c| &c.name == joint)
                         .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
+                },
+                SensorQuantity::Contact { contact } => SensorKind::Contact {
+                    contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
+                        let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
+                        Error::model(
+                            item,
+                            "quantity.contact",
+                            format!("no contact named '{contact}'; contacts are {known:?}"),
+                        )
+                    })?,
                 },
                 SensorQuantity::Strain {
                     beam,
@@ -141,6 +154,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
         loads,
         springs: Vec::new(),
         contacts: Vec::new(),
+        spatial_contacts: contacts,
         point_contacts: Vec::new(),
         sensors,
         gravity,
@@ -598,6 +612,74 @@ impl SpatialParts {
         Ok(ConstraintKind::Prescribed {
             dof,
             function: function.clone(),
+        })
+    }
+
+    /// The contact `c` of a beam's surface with a solid cylinder (a circle's section about the
+    /// marker's z axis, of `length` or unbounded) or a plane (through a line and the marker's z
+    /// axis), on the ground or on a rigid body.
+    fn contact(&self, c: &ContactSpec) -> Result<SpatialContact> {
+        let item = c.name.as_str();
+        let beam = self.beam_index(item, "beam", &c.beam)?;
+        // the obstacle's point and frame: global, or in its body's frame about the body's centre
+        let mut carrier = None;
+        let mut place = |at: &MarkerSpec| -> Result<(Vec3, Matrix3<f64>)> {
+            match self.marker(item, "obstacle.at", at)? {
+                m @ SpatialMarker::Ground { .. } => Ok((m.position(&self.q0), self.global_frame(&m))),
+                SpatialMarker::Body {
+                    first_dof,
+                    local,
+                    frame,
+                } => {
+                    carrier = Some(first_dof);
+                    Ok((local, frame))
+                }
+                SpatialMarker::Beam(_) => Err(Error::model(
+                    item,
+                    "obstacle.at",
+                    "an obstacle is on the ground or on a rigid body, not on a beam",
+                )),
+            }
+        };
+        let obstacle = match &c.obstacle {
+            ObstacleSpec::Circle { at, radius, length } => {
+                let (centre, frame) = place(at)?;
+                SpatialObstacle::Cylinder {
+                    centre,
+                    axis: frame.column(2).into(),
+                    radius: non_negative(item, "obstacle.radius", *radius)?,
+                    half_length: match length {
+                        Some(l) => positive(item, "obstacle.length", *l)? / 2.0,
+                        None => f64::INFINITY,
+                    },
+                }
+            }
+            ObstacleSpec::Line { at, angle } => {
+                let (point, frame) = place(at)?;
+                let (s, c) = finite(item, "obstacle.angle", *angle)?.sin_cos();
+                SpatialObstacle::Plane {
+                    point,
+                    normal: frame * Vec3::new(-s, c, 0.0),
+                }
+            }
+            ObstacleSpec::Beam { .. } => {
+                return Err(planar_only(
+                    item,
+                    "obstacle.shape",
+                    "contact between beams is a contact",
+                ))
+            }
+        };
+        let (stiffness, damping, friction, offset) = contact_law(c, self.beams[beam].section.surface())?;
+        Ok(SpatialContact {
+            name: c.name.clone(),
+            beam,
+            obstacle,
+            carrier,
+            stiffness,
+            damping,
+            friction,
+            offset,
         })
     }
 

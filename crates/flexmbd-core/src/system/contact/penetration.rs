@@ -62,7 +62,11 @@ impl BoundingBox {
 
 /// The root of g in [a, b] where g(a) = ga and g(b) = gb differ in sign, to round-off in ξ, by the
 /// Illinois variant of regula falsi (superlinear, never leaving the bracket).
-pub(super) fn bracketed_root(g: impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb): (f64, f64)) -> f64 {
+pub(in crate::system) fn bracketed_root(
+    g: impl Fn(f64) -> f64,
+    (mut a, mut ga): (f64, f64),
+    (mut b, mut gb): (f64, f64),
+) -> f64 {
     let mut side = 0;
     for _ in 0..100 {
         if (b - a).abs() <= 1e-15 {
@@ -114,7 +118,7 @@ fn breaks(at: &impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
 }
 
 /// The intervals of ξ ∈ [0, 1] where δ(ξ) > 0, δ and dδ/dξ given by `at` (continuous in ξ).
-pub(super) fn penetrated_intervals(at: impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
+pub(in crate::system) fn penetrated_intervals(at: impl Fn(f64) -> (f64, f64)) -> Vec<(f64, f64)> {
     let breaks = breaks(&at);
     // δ changes sign at most once between breaks: one root where it does
     let root = |a: (f64, f64), b: (f64, f64)| bracketed_root(|x| at(x).0, a, b);

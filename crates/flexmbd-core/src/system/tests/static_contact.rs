@@ -46,6 +46,7 @@ fn rope(n: usize) -> ModelSpec {
                 angle: 0.0.into(),
             },
             radius: RADIUS,
+            length: None,
         },
         stiffness: STIFFNESS,
         damping: 0.0,
