@@ -128,11 +128,11 @@ def test_a_dimension_other_than_2_or_3_is_refused(dimension):
 
 
 def test_an_item_a_spatial_model_cannot_hold_is_refused_by_name():
-    model = fm.Model(dimension=3)
     model = swinging_wire()
+    model.add_rigid_body("box", 1.0, (1e-3, 1e-3, 1e-3), (1.0, 0.0, 0.0))
     with pytest.raises(fm.ModelError, match="spatial model") as e:
-        model.add_spring("pull", fm.BeamPoint("wire", 1.0), fm.Ground((1.0, 1.0, 0.0)), 10.0)
-    assert e.value.parameter == "springs"
+        model.add_torsion_spring("twist", fm.BodyPoint("box"), fm.Ground((1.0, 0.0, 0.0)), 10.0)
+    assert (e.value.item, e.value.parameter) == ("twist", "type")
     with pytest.raises(fm.ModelError, match="spatial model") as e:
         model.add_chord_deflection_sensor("sag", "wire", 0.5)
     assert (e.value.item, e.value.parameter) == ("sag", "quantity")

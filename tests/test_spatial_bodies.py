@@ -116,7 +116,7 @@ def test_a_spatial_body_needs_an_inertia_about_every_axis():
     assert e.value.parameter == "velocity"
 
 
-def test_a_spatial_joint_of_two_beam_points_or_a_force_on_a_body_is_refused():
+def test_a_spatial_joint_of_two_beam_points_a_follower_force_or_a_moment_on_a_beam_is_refused():
     model = fm.Model(dimension=3)
     wire = fm.circular_section(0.001)
     model.add_beam("a", [(0, 0, 0), (1, 0, 0)], 2, wire, 2e11)
@@ -125,9 +125,12 @@ def test_a_spatial_joint_of_two_beam_points_or_a_force_on_a_body_is_refused():
         model.add_weld("join", fm.BeamPoint("a", 1.0), fm.BeamPoint("b", 0.0))
     assert e.value.item == "join"
     model.add_rigid_body("box", 1.0, (1e-3, 1e-3, 1e-3), (3.0, 0.0, 0.0))
-    with pytest.raises(fm.ModelError, match="a force on a rigid body") as e:
-        model.add_force("push", fm.BodyPoint("box"), (0.0, 0.0, 1.0))
-    assert (e.value.item, e.value.parameter) == ("push", "at")
+    with pytest.raises(fm.ModelError, match="follower") as e:
+        model.add_force("push", fm.BodyPoint("box"), (0.0, 0.0, 1.0), follower=True)
+    assert (e.value.item, e.value.parameter) == ("push", "follower")
+    with pytest.raises(fm.ModelError, match="moment on a beam point") as e:
+        model.add_moment("twist", fm.BeamPoint("a", 0.5), (0.0, 0.0, 1.0))
+    assert (e.value.item, e.value.parameter) == ("twist", "at")
 
 
 def motor_arm(dimension: int) -> fm.Model:
@@ -164,3 +167,117 @@ def test_a_motor_turns_an_arm_against_gravity_with_the_torque_of_its_motion():
         drift = np.max(np.abs(run.energies.balance - run.energies.balance[0]))
         assert drift < 1e-5 * run.energies.external_work[-1]
     assert np.max(np.abs(spatial.reactions["motor"][:, [3, 4]])) < 1e-9
+
+
+def test_a_free_body_pushed_along_an_arm_and_turned_by_a_torque_moves_and_turns_as_newton_and_euler_say():
+    # a body (2 kg, principal moments 0.01, 0.02, 0.04 kg·m²) turned in space, no gravity: a force of 3 N along its
+    # third axis at a point 0.1 m out on that axis (no moment about the centre while it turns about that axis) and a
+    # torque of 0.05 N·m about it: x = ½(F/m)t² along the force, a turn of ½(n/J₃)t² about the third axis
+    from scipy.spatial.transform import Rotation
+
+    turn = Rotation.from_rotvec([0.3, -0.5, 0.9])
+    axes = turn.as_matrix()
+    model = fm.Model(dimension=3, gravity=(0.0, 0.0, 0.0))
+    model.add_rigid_body("box", 2.0, (0.01, 0.02, 0.04), (0.1, 0.2, 0.3), angle=tuple(turn.as_rotvec()))
+    model.add_force("push", fm.BodyPoint("box", (0.0, 0.0, 0.1)), tuple(3.0 * axes[:, 2]))
+    model.add_moment("twist", fm.BodyPoint("box"), tuple(0.05 * axes[:, 2]))
+    result = model.simulate(0.5, fm.SolverOptions(dt=1e-3, output_interval=0.05))
+    state = result.body("box")
+    t = result.t
+    expected = np.array([0.1, 0.2, 0.3]) + np.outer(0.5 * 1.5 * t**2, axes[:, 2])
+    assert np.max(np.abs(state[:, :3] - expected)) < 1e-9
+    p = state[:, 3:]
+    angle = 0.5 * (0.05 / 0.04) * t**2
+    for k in range(len(t)):
+        found = Rotation.from_quat([*p[k, 1:], p[k, 0]])
+        wanted = Rotation.from_rotvec(axes[:, 2] * angle[k]) * turn
+        assert (found.inv() * wanted).magnitude() < 1e-8, t[k]  # measured 1.1e-9: Newton's tolerance
+    assert angle[-1] > 0.15
+
+
+def test_a_body_on_a_spring_in_a_turned_direction_bobs_at_its_frequency_about_its_sag():
+    # 1 kg on a spring (k = 400 N/m, 0.5 m long at rest) hung from the ground along d = (1, 1, 1)/√3 downwards,
+    # gravity along −d, released from the spring's rest length: the sag mg/k and ω = √(k/m) = 20 rad/s
+    d = np.ones(3) / math.sqrt(3.0)
+    model = fm.Model(dimension=3, gravity=tuple(-9.81 * d))
+    model.add_rigid_body("bob", 1.0, (1e-3, 2e-3, 3e-3), tuple(-0.5 * d))
+    model.add_spring("hang", fm.Ground((0.0, 0.0, 0.0)), fm.BodyPoint("bob"), 400.0)
+    result = model.simulate(0.5, fm.SolverOptions(dt=1e-4, output_interval=0.01, rho_inf=1.0))
+    x = result.body("bob")[:, :3]
+    sag = 9.81 / 400.0
+    along = -(x @ d) - 0.5
+    assert np.max(np.abs(along - sag * (1.0 - np.cos(20.0 * result.t)))) < 1e-4 * sag
+    assert np.max(np.abs(x - np.outer(x @ d, d))) < 1e-12  # it stays on the line
+
+
+BOB_FILE = """
+dimension = 3
+gravity = [0, "-9.81 m/s²", 0]
+[material.steel]
+youngs_modulus = "210 GPa"
+density = 7850
+[section.round]
+shape = "circular"
+diameter = "2 mm"
+[rigid_body.bob]
+mass = "1 kg"
+inertia = [1e-3, 2e-3, 3e-3]
+position = [0, "-500 mm", 0]
+[beam.wire]
+points = [[0, "-500 mm", 0], ["300 mm", "-500 mm", 0]]
+elements = 4
+material = "steel"
+section = "round"
+[spring.hang]
+type = "translational"
+a = { ground = [0, 0, 0] }
+b = { body = "bob" }
+stiffness = "400 N/m"
+[joint.weld]
+type = "weld"
+a = { beam = "wire", arc_length = 0 }
+b = { body = "bob" }
+[load.twist]
+type = "moment"
+at = { body = "bob" }
+moment = [0, "20 mN·m", 0]
+[load.push]
+type = "force"
+at = { body = "bob", local = ["10 mm", 0, 0] }
+force = [0, 0, "0.1 N"]
+[contact.floor]
+beam = "wire"
+stiffness = "1 MN/m²"
+[contact.floor.obstacle]
+shape = "circle"
+at = { body = "bob", local = ["250 mm", "-30 mm", 0] }
+radius = "25 mm"
+length = "40 mm"
+[sensor.bob]
+type = "position"
+at = { body = "bob" }
+[solver]
+t_end = 0.2
+dt = 1e-3
+"""
+
+
+def test_a_spatial_model_file_with_a_spring_a_body_wrench_and_a_drum_on_the_body_runs_as_the_api_model(tmp_path):
+    path = tmp_path / "bob.toml"
+    path.write_text(BOB_FILE, encoding="utf-8")
+    from_file = load_model_file(path).build().simulate(0.2, fm.SolverOptions(dt=1e-3))
+    model = fm.Model(dimension=3, gravity=(0.0, -9.81, 0.0))
+    steel = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
+    model.add_rigid_body("bob", 1.0, (1e-3, 2e-3, 3e-3), (0.0, -0.5, 0.0))
+    model.add_beam("wire", [(0.0, -0.5, 0.0), (0.3, -0.5, 0.0)], 4, fm.circular_section(0.002), steel)
+    model.add_spring("hang", fm.Ground((0.0, 0.0, 0.0)), fm.BodyPoint("bob"), 400.0)
+    model.add_weld("weld", fm.BeamPoint("wire", 0.0), fm.BodyPoint("bob"))
+    model.add_moment("twist", fm.BodyPoint("bob"), (0.0, 0.02, 0.0))
+    model.add_force("push", fm.BodyPoint("bob", (0.01, 0.0, 0.0)), (0.0, 0.0, 0.1))
+    drum = fm.Circle(fm.BodyPoint("bob", (0.25, -0.03, 0.0)), 0.025, length=0.04)
+    model.add_contact("floor", "wire", drum, stiffness=1e6)
+    model.add_sensor("bob", "position", fm.BodyPoint("bob"))
+    from_api = model.simulate(0.2, fm.SolverOptions(dt=1e-3))
+    for c in "xyz":
+        assert np.array_equal(from_file.sensors[f"bob_{c}"], from_api.sensors[f"bob_{c}"])
+    assert from_api.sensors["bob_z"][-1] > 1e-3  # the push and the twist moved it out of its plane

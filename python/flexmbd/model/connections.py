@@ -262,7 +262,8 @@ class Connections(Declarations):
         function: TimeFunction | UserFunction | None = None,
     ) -> Load:
         """Point force F(t) = f(t)·force [N], in the global frame or, with ``follower``, in the marker's frame
-        (for a beam: x along the tangent, y along the left normal)."""
+        (for a beam: x along the tangent, y along the left normal). In a spatial model (Fx, Fy, Fz), fixed in space,
+        on a beam point or a rigid body's point."""
         self._add(
             "loads",
             {
@@ -277,9 +278,15 @@ class Connections(Declarations):
         return Load(name)
 
     def add_moment(
-        self, name: str, at: Marker, moment: float, *, function: TimeFunction | UserFunction | None = None
+        self,
+        name: str,
+        at: Marker,
+        moment: float | Sequence[float],
+        *,
+        function: TimeFunction | UserFunction | None = None,
     ) -> Load:
-        """Point moment M(t) = f(t)·moment [N·m] about e_z."""
+        """Point moment M(t) = f(t)·moment [N·m] about e_z; in a spatial model (Mx, My, Mz) on a rigid body, fixed in
+        space (a number is about z)."""
         self._add(
             "loads",
             {

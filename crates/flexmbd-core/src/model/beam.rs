@@ -2,7 +2,7 @@
 
 use super::path::PathPoint;
 use super::section::SectionSpec;
-use super::{AngularVelocity, Vector};
+use super::{AxialVector, Vector};
 use crate::element::ancf_beam_2d::{AxialStrain, BeamIntegration, CurvatureMeasure};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -172,7 +172,7 @@ pub enum BeamVelocity {
         /// Angular velocity ω [rad/s]: about z, counter-clockwise positive, or [ωx, ωy, ωz] in space.
         #[serde(default)]
         #[schemars(extend("unit" = "rad/s"))]
-        angular: AngularVelocity,
+        angular: AxialVector,
         /// The point c [m] that moves with v (None: the beam's first point).
         #[serde(default)]
         #[schemars(extend("unit" = "m"))]

@@ -1,7 +1,7 @@
 //! External loads.
 
 use super::marker::MarkerSpec;
-use super::Vector;
+use super::{AxialVector, Vector};
 use crate::time_function::TimeFunction;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -34,9 +34,10 @@ pub enum LoadSpec {
         name: String,
         /// Point of application.
         at: MarkerSpec,
-        /// Moment M₀ about e_z [N·m], scaled by `function`.
+        /// Moment M₀ [N·m], scaled by `function`: about e_z, or in a spatial model [Mx, My, Mz]
+        /// (global frame, on a rigid body).
         #[schemars(extend("unit" = "N·m"))]
-        moment: f64,
+        moment: AxialVector,
         /// Time scale factor f(t) [1].
         #[serde(default)]
         #[schemars(extend("unit" = "1"))]

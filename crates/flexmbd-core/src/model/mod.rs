@@ -34,7 +34,7 @@ pub use point_contact::PointContactSpec;
 pub use section::{Fibre, OuterFibre, SectionSpec};
 pub use sensor::{SensorQuantity, SensorSpec, StressMethod};
 pub use spring::SpringSpec;
-pub use vector::{AngularVelocity, Dimension, Rotation, Vector};
+pub use vector::{AxialVector, Dimension, Rotation, Vector};
 
 use crate::time_function::TimeFunction;
 use schemars::JsonSchema;
@@ -145,7 +145,7 @@ impl Default for ModelSpec {
 
 /// The types whose numbers have the unit of the field that holds them (a point, a force, an
 /// angle, an inertia, an angular velocity), which their schemas leave out.
-pub const FIELD_UNIT_TYPES: [&str; 4] = ["Vector", "AngularVelocity", "Rotation", "Inertia"];
+pub const FIELD_UNIT_TYPES: [&str; 4] = ["Vector", "AxialVector", "Rotation", "Inertia"];
 
 /// The JSON Schema (draft 2020-12) of a model description: every item kind, field, default and
 /// doc, and each number's SI unit under `"unit"`.

@@ -75,29 +75,29 @@ impl<'de> Deserialize<'de> for Vector {
     }
 }
 
-/// An angular velocity [rad/s]: a number, ω about +z (counter-clockwise in the x–y plane), or in a
-/// spatial model a vector [ωx, ωy, ωz].
+/// An axial vector (an angular velocity [rad/s], a moment [N·m], in the unit of its field): a
+/// number, about +z (counter-clockwise in the x–y plane), or in a spatial model a vector [x, y, z].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
 #[serde(untagged)]
-pub enum AngularVelocity {
-    /// ω about +z.
+pub enum AxialVector {
+    /// About +z.
     AboutZ(f64),
-    /// [ωx, ωy, ωz] (spatial models only).
+    /// [x, y, z] (spatial models only).
     Spatial([f64; 3]),
 }
 
-impl Default for AngularVelocity {
+impl Default for AxialVector {
     fn default() -> Self {
-        AngularVelocity::AboutZ(0.0)
+        AxialVector::AboutZ(0.0)
     }
 }
 
-impl AngularVelocity {
-    /// [ωx, ωy, ωz]: (0, 0, ω) for a number.
+impl AxialVector {
+    /// [x, y, z]: (0, 0, a) for a number a.
     pub fn spatial(&self) -> [f64; 3] {
         match *self {
-            AngularVelocity::AboutZ(w) => [0.0, 0.0, w],
-            AngularVelocity::Spatial(w) => w,
+            AxialVector::AboutZ(w) => [0.0, 0.0, w],
+            AxialVector::Spatial(w) => w,
         }
     }
 }
@@ -127,13 +127,13 @@ impl Given {
 }
 
 /// A number or a list of three numbers (an error at the field that holds it otherwise).
-impl<'de> Deserialize<'de> for AngularVelocity {
+impl<'de> Deserialize<'de> for AxialVector {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let expected = "an angular velocity ω about z or, in a spatial model, [ωx, ωy, ωz]";
+        let expected = "a number about z or, in a spatial model, [x, y, z]";
         match Given::read(deserializer, expected)? {
-            Given::Number(w) => Ok(AngularVelocity::AboutZ(w)),
+            Given::Number(w) => Ok(AxialVector::AboutZ(w)),
             Given::Components(c) => match c[..] {
-                [x, y, z] => Ok(AngularVelocity::Spatial([x, y, z])),
+                [x, y, z] => Ok(AxialVector::Spatial([x, y, z])),
                 _ => Err(de::Error::invalid_length(c.len(), &expected)),
             },
         }

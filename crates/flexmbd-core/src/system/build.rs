@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 use crate::geometry::BeamGeometry;
 use crate::math::{Vec2, Vec8};
 use crate::model::{
-    AngularVelocity, BeamSpec, BeamVelocity, BodyVelocity, ContactSpec, Friction, Inertia, MarkerSpec, ModelSpec,
+    AxialVector, BeamSpec, BeamVelocity, BodyVelocity, ContactSpec, Friction, Inertia, MarkerSpec, ModelSpec,
     SectionSpec,
 };
 
@@ -491,7 +491,7 @@ fn initial_velocities(b: &BeamSpec, nodes: &[[f64; 4]]) -> Result<Vec<[f64; 4]>>
                 Some(c) => planar_vector(item, "velocity.about", c)?,
                 None => Vec2::new(nodes[0][0], nodes[0][1]),
             };
-            let AngularVelocity::AboutZ(w) = *angular else {
+            let AxialVector::AboutZ(w) = *angular else {
                 return Err(Error::model(
                     item,
                     "velocity.angular",

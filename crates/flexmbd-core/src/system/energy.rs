@@ -76,7 +76,9 @@ impl System {
     pub fn has_work_terms(&self) -> bool {
         !self.loads.is_empty()
             || self.springs.iter().any(|s| match &s.kind {
-                SpringKind::Translational { damping, .. } | SpringKind::Rotational { damping, .. } => *damping != 0.0,
+                SpringKind::Translational { damping, .. }
+                | SpringKind::Rotational { damping, .. }
+                | SpringKind::Spatial { damping, .. } => *damping != 0.0,
             })
             || self.has_beam_damping()
             || self

@@ -5,8 +5,12 @@ use super::marker::{Marker, MarkerHessian, MarkerKinematics};
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
 use crate::math::{perp, rotate, Vec2, Vec3, Vec8};
+use crate::system::constraint::ConstraintJacobian;
+use crate::system::spatial_body::parameters_at;
+use crate::system::spatial_marker::Term;
 use crate::time_function::TimeFunction;
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{Matrix4, SMatrix, SVector};
+use std::ops::AddAssign;
 
 /// A vector over the local coordinates of a load or spring (at most [`MAX_LOCAL`]).
 pub type LocalVector = SVector<f64, MAX_LOCAL>;
@@ -29,6 +33,22 @@ pub enum LoadKind {
     },
     /// Q = S(ξ(t))ᵀ f(t) F₀ on the element holding the moving point s(t).
     Moving(MovingForce),
+    /// A force F₀ at a point of a spatial rigid body and a torque n₀ on it, both fixed in space and
+    /// scaled by f(t): Q_x = F, Q_p = (∂(A(p)ū)/∂p)ᵀ F + 2G(p)ᵀn = 2Σ_k F_k Q_k p + 2N(n) p, with
+    /// the point's quadratic forms Q_k (`spatial_body::quadratic_forms`) and G(p)ᵀn = N(n)p,
+    /// N(n) = [[0, −nᵀ], [n, [n]×]]. Its tangent is 2Σ_k F_k Q_k + 2N(n) on p.
+    SpatialBody {
+        /// The body's first coordinate (x, then p).
+        first_dof: usize,
+        /// The quadratic forms of the point ū in the body frame.
+        forms: Box<[Matrix4<f64>; 3]>,
+        /// Force F₀ [N], global frame.
+        force: Vec3,
+        /// Torque n₀ [N·m], global frame.
+        torque: Vec3,
+        /// Time scale factor f(t).
+        function: TimeFunction,
+    },
     /// A constant generalized force pattern scaled by f(t) (distributed beam loads; in a spatial
     /// model also point forces, fixed in space).
     Pattern {
@@ -161,7 +181,40 @@ impl LoadKind {
                     out[d] += f * v;
                 }
             }
+            LoadKind::SpatialBody { first_dof, .. } => {
+                let (f, on_p) = self.body_wrench(t, s);
+                let p = parameters_at(q, *first_dof);
+                let g = on_p * p;
+                for k in 0..3 {
+                    out[first_dof + k] += f[k];
+                }
+                for k in 0..4 {
+                    out[first_dof + 3 + k] += g[k];
+                }
+            }
         }
+    }
+
+    /// (s·F, the matrix ∂(s·Q_p)/∂p = 2Σ_k F_k Q_k + 2N(n), Q_p = it·p) of a spatial body's load.
+    fn body_wrench(&self, t: f64, s: f64) -> (Vec3, Matrix4<f64>) {
+        let LoadKind::SpatialBody {
+            forms,
+            force,
+            torque,
+            function,
+            ..
+        } = self
+        else {
+            unreachable!("a spatial body's load")
+        };
+        let scale = s * function.value(t);
+        let (f, n) = (force * scale, torque * scale);
+        let mut m = (forms[0] * f.x + forms[1] * f.y + forms[2] * f.z) * 2.0;
+        // 2N(n): G(p)ᵀn = N(n)p
+        m.fixed_view_mut::<1, 3>(0, 1).add_assign(&(-n.transpose() * 2.0));
+        m.fixed_view_mut::<3, 1>(1, 0).add_assign(&(n * 2.0));
+        m.fixed_view_mut::<3, 3>(1, 1).add_assign(&(n.cross_matrix() * 2.0));
+        (f, m)
     }
 
     /// ∂(s·Q)/∂q over the local coordinates (zero for patterns).
@@ -181,6 +234,11 @@ impl LoadKind {
                 function,
             } => marker.angle_hessian(q, moment * s * function.value(t)),
             LoadKind::Moving(_) | LoadKind::Pattern { .. } => MarkerHessian::zeros(),
+            LoadKind::SpatialBody { .. } => {
+                let mut h = MarkerHessian::zeros();
+                h.fixed_view_mut::<4, 4>(3, 3).copy_from(&self.body_wrench(t, s).1);
+                h
+            }
         }
     }
 
@@ -190,6 +248,7 @@ impl LoadKind {
             LoadKind::Force(p) => p.follower || matches!(p.marker, Marker::Rigid { .. }),
             LoadKind::Moment { marker, .. } => matches!(marker, Marker::Beam { .. }),
             LoadKind::Moving(_) | LoadKind::Pattern { .. } => false,
+            LoadKind::SpatialBody { .. } => true,
         }
     }
 }
@@ -204,6 +263,22 @@ pub enum SpringKind {
         a: Marker,
         /// Second end.
         b: Marker,
+        /// Stiffness k [N/m].
+        stiffness: f64,
+        /// Damping c [N·s/m].
+        damping: f64,
+        /// Rest length L₀ [m].
+        rest_length: f64,
+        /// Whether it only pulls.
+        tension_only: bool,
+    },
+    /// Axial between two points of a spatial model (ground, body or beam points): the same law
+    /// along the line from a's point to b's in space.
+    Spatial {
+        /// a's point and b's, as terms of their markers' coordinates (a's local columns first).
+        ends: Box<[Term; 2]>,
+        /// Number of a's local columns.
+        split: usize,
         /// Stiffness k [N/m].
         stiffness: f64,
         /// Damping c [N·s/m].
@@ -269,13 +344,36 @@ fn add_marker_block(m: &mut LocalMatrix, block: &MarkerHessian, n: usize, offset
     }
 }
 
-/// A translational spring at (q, q̇): the Jacobian J = ∂(p_b − p_a)/∂q, the unit vector u along
-/// p_b − p_a, its length L, the rate J q̇ and the law's parts, f = k (L − L₀) + c L̇.
-struct Axial {
-    j: SMatrix<f64, 2, MAX_LOCAL>,
-    u: Vec2,
+impl SpringKind {
+    /// (k, c, L₀, tension only) of an axial spring (planar or spatial); zeros for a torsion spring.
+    fn axial_law(&self) -> (f64, f64, f64, bool) {
+        match self {
+            SpringKind::Translational {
+                stiffness,
+                damping,
+                rest_length,
+                tension_only,
+                ..
+            }
+            | SpringKind::Spatial {
+                stiffness,
+                damping,
+                rest_length,
+                tension_only,
+                ..
+            } => (*stiffness, *damping, *rest_length, *tension_only),
+            SpringKind::Rotational { .. } => (0.0, 0.0, 0.0, false),
+        }
+    }
+}
+
+/// A translational spring at (q, q̇) in D dimensions: the Jacobian J = ∂(p_b − p_a)/∂q, the unit
+/// vector u along p_b − p_a, its length L, the rate J q̇ and the law's parts, f = k (L − L₀) + c L̇.
+struct Axial<const D: usize> {
+    j: SMatrix<f64, D, MAX_LOCAL>,
+    u: SVector<f64, D>,
     length: f64,
-    gap_rate: Vec2,
+    gap_rate: SVector<f64, D>,
     stretch: f64,
     rate: f64,
     force: f64,
@@ -284,36 +382,21 @@ struct Axial {
     slack: bool,
 }
 
-/// A rotational spring at (q, q̇): the gradient g = ∂(φ_b − φ_a)/∂q, the twist, its rate and the
-/// moment.
-struct Torsion {
-    g: LocalVector,
-    twist: f64,
-    rate: f64,
-    moment: f64,
-}
-
-impl Spring {
-    /// The translational spring with `law` (k, c, L₀, tension only) at (q, q̇); None for
-    /// coincident points (no defined direction, no force).
-    fn axial(&self, a: &Marker, b: &Marker, law: (f64, f64, f64, bool), q: &[f64], v: &[f64]) -> Option<Axial> {
-        let (stiffness, damping, rest_length, tension_only) = law;
-        let (ka, kb) = (a.kinematics(q), b.kinematics(q));
-        let na = a.dofs().len();
-        let mut j = SMatrix::<f64, 2, MAX_LOCAL>::zeros();
-        for c in 0..na {
-            j.set_column(c, &(-ka.position_jacobian.column(c)));
-        }
-        for c in 0..b.dofs().len() {
-            j.set_column(na + c, &kb.position_jacobian.column(c));
-        }
-        let gap = kb.position - ka.position;
+impl<const D: usize> Axial<D> {
+    /// The spring with `law` (k, c, L₀, tension only) of the gap p_b − p_a with Jacobian j at the
+    /// local velocities; None for coincident points (no defined direction, no force).
+    fn new(
+        gap: SVector<f64, D>,
+        j: SMatrix<f64, D, MAX_LOCAL>,
+        velocity: &LocalVector,
+        (stiffness, damping, rest_length, tension_only): (f64, f64, f64, bool),
+    ) -> Option<Self> {
         let length = gap.norm();
         if length <= f64::EPSILON * (1.0 + rest_length) {
             return None;
         }
         let u = gap / length;
-        let gap_rate = j * local_velocity(&self.dofs, v);
+        let gap_rate = j * velocity;
         let stretch = length - rest_length;
         let rate = u.dot(&gap_rate);
         let force = stiffness * stretch + damping * rate;
@@ -327,6 +410,80 @@ impl Spring {
             force,
             slack: tension_only && (stretch <= 0.0 || force <= 0.0),
         })
+    }
+
+    /// Its internal force Jᵀu f, potential ½k(L − L₀)² and the damper's power (k, c), for
+    /// [`Spring::force`].
+    fn apply(&self, stiffness: f64, damping: f64, out: &mut SpringForce) {
+        if !self.slack {
+            out.force = self.j.transpose() * (self.u * self.force);
+            out.potential = 0.5 * stiffness * self.stretch * self.stretch;
+            out.dissipation_power = damping * self.rate * self.rate;
+        } else if self.stretch > 0.0 {
+            // slack while stretched: the energy it holds, released as the damping's work
+            out.potential = 0.5 * stiffness * self.stretch * self.stretch;
+            out.dissipation_power = -stiffness * self.stretch * self.rate;
+        }
+    }
+
+    /// Jᵀ(u ∂f/∂gap + (I − uuᵀ) f/L)J, the ends' curvature apart, and Jᵀ c uuᵀ J (k, c).
+    fn tangents(&self, stiffness: f64, damping: f64) -> SpringTangents {
+        let (u, f) = (self.u, self.force);
+        let proj = (SMatrix::<f64, D, D>::identity() - u * u.transpose()) / self.length;
+        let df_dgap = u * stiffness + proj * self.gap_rate * damping;
+        let dg = u * df_dgap.transpose() + proj * f;
+        SpringTangents {
+            stiffness: self.j.transpose() * dg * self.j,
+            damping: self.j.transpose() * (u * u.transpose() * damping) * self.j,
+        }
+    }
+}
+
+/// A rotational spring at (q, q̇): the gradient g = ∂(φ_b − φ_a)/∂q, the twist, its rate and the
+/// moment.
+struct Torsion {
+    g: LocalVector,
+    twist: f64,
+    rate: f64,
+    moment: f64,
+}
+
+impl Spring {
+    /// The translational spring between planar markers with `law` (k, c, L₀, tension only) at
+    /// (q, q̇).
+    fn axial(&self, a: &Marker, b: &Marker, law: (f64, f64, f64, bool), q: &[f64], v: &[f64]) -> Option<Axial<2>> {
+        let (ka, kb) = (a.kinematics(q), b.kinematics(q));
+        let na = a.dofs().len();
+        let mut j = SMatrix::<f64, 2, MAX_LOCAL>::zeros();
+        for c in 0..na {
+            j.set_column(c, &(-ka.position_jacobian.column(c)));
+        }
+        for c in 0..b.dofs().len() {
+            j.set_column(na + c, &kb.position_jacobian.column(c));
+        }
+        Axial::new(kb.position - ka.position, j, &local_velocity(&self.dofs, v), law)
+    }
+
+    /// The translational spring between the spatial points `ends` (a's `split` local columns
+    /// first) with `law` at (q, q̇).
+    fn spatial_axial(
+        &self,
+        ends: &[Term; 2],
+        split: usize,
+        law: (f64, f64, f64, bool),
+        q: &[f64],
+        v: &[f64],
+    ) -> Option<Axial<3>> {
+        let mut jac = ConstraintJacobian::zeros();
+        ends[0].add_jacobian(q, &mut jac, 0, 0, -1.0);
+        ends[1].add_jacobian(q, &mut jac, 0, split, 1.0);
+        let j = jac.fixed_rows::<3>(0).into_owned();
+        Axial::new(
+            ends[1].value(q) - ends[0].value(q),
+            j,
+            &local_velocity(&self.dofs, v),
+            law,
+        )
     }
 
     /// The rotational spring with `law` (k, c, φ₀) at (q, q̇).
@@ -360,27 +517,16 @@ impl Spring {
             dissipation_power: 0.0,
         };
         match &self.kind {
-            SpringKind::Translational {
-                a,
-                b,
-                stiffness,
-                damping,
-                rest_length,
-                tension_only,
-            } => {
-                let law = (*stiffness, *damping, *rest_length, *tension_only);
-                match self.axial(a, b, law, q, v) {
-                    Some(s) if !s.slack => {
-                        out.force = s.j.transpose() * (s.u * s.force);
-                        out.potential = 0.5 * stiffness * s.stretch * s.stretch;
-                        out.dissipation_power = damping * s.rate * s.rate;
-                    }
-                    // slack while stretched: the energy it holds, released as the damping's work
-                    Some(s) if s.stretch > 0.0 => {
-                        out.potential = 0.5 * stiffness * s.stretch * s.stretch;
-                        out.dissipation_power = -stiffness * s.stretch * s.rate;
-                    }
-                    _ => {}
+            SpringKind::Translational { a, b, .. } => {
+                let law = self.kind.axial_law();
+                if let Some(s) = self.axial(a, b, law, q, v) {
+                    s.apply(law.0, law.1, &mut out);
+                }
+            }
+            SpringKind::Spatial { ends, split, .. } => {
+                let law = self.kind.axial_law();
+                if let Some(s) = self.spatial_axial(ends, *split, law, q, v) {
+                    s.apply(law.0, law.1, &mut out);
                 }
             }
             SpringKind::Rotational {
@@ -406,27 +552,26 @@ impl Spring {
             damping: LocalMatrix::zeros(),
         };
         match &self.kind {
-            SpringKind::Translational {
-                a,
-                b,
-                stiffness,
-                damping,
-                rest_length,
-                tension_only,
-            } => {
-                let law = (*stiffness, *damping, *rest_length, *tension_only);
+            SpringKind::Translational { a, b, .. } => {
+                let law = self.kind.axial_law();
                 let Some(s) = self.axial(a, b, law, q, v).filter(|s| !s.slack) else {
                     return out;
                 };
                 let (na, nb) = (a.dofs().len(), b.dofs().len());
-                let (u, f) = (s.u, s.force);
-                let proj = (nalgebra::Matrix2::identity() - u * u.transpose()) / s.length;
-                let df_dgap = u * *stiffness + proj * s.gap_rate * *damping;
-                let dg = u * df_dgap.transpose() + proj * f;
-                out.stiffness = s.j.transpose() * dg * s.j;
-                add_marker_block(&mut out.stiffness, &a.position_hessian(q, u * f), na, 0, -1.0);
-                add_marker_block(&mut out.stiffness, &b.position_hessian(q, u * f), nb, na, 1.0);
-                out.damping = s.j.transpose() * (u * u.transpose() * *damping) * s.j;
+                out = s.tangents(law.0, law.1);
+                let w = s.u * s.force;
+                add_marker_block(&mut out.stiffness, &a.position_hessian(q, w), na, 0, -1.0);
+                add_marker_block(&mut out.stiffness, &b.position_hessian(q, w), nb, na, 1.0);
+            }
+            SpringKind::Spatial { ends, split, .. } => {
+                let law = self.kind.axial_law();
+                let Some(s) = self.spatial_axial(ends, *split, law, q, v).filter(|s| !s.slack) else {
+                    return out;
+                };
+                out = s.tangents(law.0, law.1);
+                let w = s.u * s.force;
+                ends[0].add_hessian(&w, &mut out.stiffness, 0, -1.0);
+                ends[1].add_hessian(&w, &mut out.stiffness, *split, 1.0);
             }
             SpringKind::Rotational {
                 a,

@@ -169,7 +169,7 @@ impl System {
                     }
                     continue;
                 }
-                LoadKind::Pattern { .. } => continue,
+                LoadKind::Pattern { .. } | LoadKind::SpatialBody { .. } => continue,
             };
             if let Some(xi) = inside(marker, dofs) {
                 let mut global = vec![0.0; self.ndof];
@@ -183,6 +183,7 @@ impl System {
         for spring in &self.springs {
             let (a, b) = match &spring.kind {
                 SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => (a, b),
+                SpringKind::Spatial { .. } => continue,
             };
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
                 continue;

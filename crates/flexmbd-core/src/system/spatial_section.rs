@@ -10,8 +10,9 @@
 //! does not have). It is undefined where the tangent has turned right round (t₀·t = −1).
 
 use super::constraint::{ConstraintJacobian, ConstraintKind, MAX_ROWS};
-use super::force::{LoadKind, LoadPlace};
+use super::force::{LoadKind, LoadPlace, SpringKind};
 use super::section_forces::{nodal, ElementBalance, InteriorForce, SectionForces, State};
+use super::spatial_marker::Term;
 use super::System;
 use crate::element::ancf_cable_3d::{AncfCable3d, CableForces};
 use crate::math::Vec3;
@@ -71,7 +72,7 @@ impl System {
         )
     }
 
-    /// The generalized forces of the loads, joints and contacts acting inside element `element`
+    /// The generalized forces of the loads, joints, springs and contacts acting inside element `element`
     /// of spatial beam `beam` (not at its nodes).
     fn spatial_interior_forces(&self, beam: usize, element: usize, s: &State) -> Vec<InteriorForce> {
         let dofs = &self.spatial_beams[beam].element_dofs[element];
@@ -122,6 +123,25 @@ impl System {
                 }
             }
             out.push(InteriorForce { xi, force: nodal(&g) });
+        }
+        for spring in &self.springs {
+            let SpringKind::Spatial { ends, .. } = &spring.kind else {
+                continue;
+            };
+            let at = ends.iter().find_map(|t| match t {
+                Term::Beam { point, .. } if point.dofs == *dofs && inside(point.xi) => Some(point.xi),
+                _ => None,
+            });
+            if let Some(xi) = at {
+                let f = spring.force(s.q, s.v).force;
+                let mut g = [0.0; 12];
+                for (col, &d) in spring.dofs.iter().enumerate() {
+                    if let Some(i) = local(d) {
+                        g[i] -= f[col];
+                    }
+                }
+                out.push(InteriorForce { xi, force: nodal(&g) });
+            }
         }
         out.extend(
             self.cable_contact_points(beam, element, s)

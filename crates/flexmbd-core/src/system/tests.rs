@@ -312,7 +312,7 @@ fn tip_moment_gives_surface_stress_e_c_over_r_with_the_sign_convention() {
     spec.loads.push(LoadSpec::Moment {
         name: "M".into(),
         at: tip(length),
-        moment,
+        moment: crate::model::AxialVector::AboutZ(moment),
         function: Default::default(),
     });
     let (system, sol) = solve(&spec, 2);

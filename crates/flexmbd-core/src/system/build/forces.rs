@@ -5,7 +5,7 @@ use super::{contact_law, PartsBuilder};
 use crate::element::ancf_beam_2d::AncfBeam2d;
 use crate::error::{Error, Result};
 use crate::math::{Vec2, Vec3};
-use crate::model::{ContactSpec, LoadSpec, ObstacleSpec, PointContactSpec, SpringSpec};
+use crate::model::{AxialVector, ContactSpec, LoadSpec, ObstacleSpec, PointContactSpec, SpringSpec};
 use crate::system::checks::{finite, non_negative, planar_vector, positive};
 use crate::system::contact::{Contact, Obstacle};
 use crate::system::force::{Load, LoadKind, LoadPlace, MovingForce, PointForce, Spring, SpringKind};
@@ -56,12 +56,19 @@ impl PartsBuilder<'_> {
                 ..
             } => {
                 function.validate().map_err(|m| Error::model(item, "function", m))?;
+                let AxialVector::AboutZ(moment) = *moment else {
+                    return Err(Error::model(
+                        item,
+                        "moment",
+                        "a planar model's moment is a number M [N·m] about z; [Mx, My, Mz] is a spatial model's",
+                    ));
+                };
                 let m = moving(self.resolve_marker(item, "at", marker)?)?;
                 let dofs = m.dofs().to_vec();
                 (
                     LoadKind::Moment {
                         marker: m,
-                        moment: finite(item, "moment", *moment)?,
+                        moment: finite(item, "moment", moment)?,
                         function: function.clone(),
                     },
                     dofs,
@@ -177,6 +184,7 @@ impl PartsBuilder<'_> {
             SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => {
                 a.dofs().iter().chain(b.dofs()).copied().collect()
             }
+            SpringKind::Spatial { .. } => unreachable!("the planar model's springs are planar"),
         };
         Ok(Spring {
             name: item.to_string(),

@@ -13,15 +13,17 @@ use crate::error::{Error, Result};
 use crate::math::{Vec12, Vec3};
 use crate::model::{
     BeamSpec, BeamVelocity, BodyCoordinate, ContactSpec, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec,
-    ModelSpec, NamedShape, ObstacleSpec, ReferenceShape, RigidBodySpec, SensorQuantity, StressMethod, Vector,
+    ModelSpec, NamedShape, ObstacleSpec, ReferenceShape, RigidBodySpec, SensorQuantity, SpringSpec, StressMethod,
+    Vector,
 };
 use crate::system::checks::{
     self, finite, named, non_negative, positive, rotation_vector, spatial_vector, turned_angle,
 };
+use crate::system::constraint::MAX_LOCAL;
 use crate::system::constraint::{Constraint, ConstraintKind};
-use crate::system::force::{Load, LoadKind, LoadPlace};
+use crate::system::force::{Load, LoadKind, LoadPlace, Spring, SpringKind};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
-use crate::system::spatial_body::{about_axis, EulerParameters, SpatialBody, SpatialInertia};
+use crate::system::spatial_body::{about_axis, quadratic_forms, EulerParameters, SpatialBody, SpatialInertia};
 use crate::system::spatial_contact::{SpatialContact, SpatialObstacle};
 use crate::system::spatial_joint::{normals, Drive, SpatialJoint};
 use crate::system::spatial_marker::SpatialMarker;
@@ -44,10 +46,7 @@ fn planar_only(item: &str, parameter: &str, what: &str) -> Error {
 pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Result<SystemParts> {
     let gravity = spatial_vector("model", "gravity", &spec.gravity)?;
     item_names(spec)?;
-    for (collection, given) in [
-        ("springs", spec.springs.len()),
-        ("point_contacts", spec.point_contacts.len()),
-    ] {
+    for (collection, given) in [("point_contacts", spec.point_contacts.len())] {
         if given > 0 {
             return Err(planar_only("model", collection, &format!("{collection} are items")));
         }
@@ -90,6 +89,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
     }
     let loads = spec.loads.iter().map(|l| b.load(l)).collect::<Result<Vec<_>>>()?;
     let contacts = spec.contacts.iter().map(|c| b.contact(c)).collect::<Result<Vec<_>>>()?;
+    let springs = spec.springs.iter().map(|s| b.spring(s)).collect::<Result<Vec<_>>>()?;
     let sensors = spec
         .sensors
         .iter()
@@ -152,7 +152,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
         spatial_bodies: b.bodies,
         constraints,
         loads,
-        springs: Vec::new(),
+        springs,
         contacts: Vec::new(),
         spatial_contacts: contacts,
         point_contacts: Vec::new(),
@@ -615,6 +615,48 @@ impl SpatialParts {
         })
     }
 
+    /// The spring–damper `s` between two markers' points, along the line between them.
+    fn spring(&self, s: &SpringSpec) -> Result<Spring> {
+        let item = s.name();
+        let SpringSpec::Translational {
+            a,
+            b,
+            stiffness,
+            damping,
+            rest_length,
+            tension_only,
+            ..
+        } = s
+        else {
+            return Err(planar_only(item, "type", "a torsion spring is a spring"));
+        };
+        let (a, b) = (self.marker(item, "a", a)?, self.marker(item, "b", b)?);
+        let rest_length = match rest_length {
+            Some(l) => non_negative(item, "rest_length", *l)?,
+            None => (b.position(&self.q0) - a.position(&self.q0)).norm(),
+        };
+        let dofs: Vec<usize> = a.dofs().into_iter().chain(b.dofs()).collect();
+        if dofs.len() > MAX_LOCAL {
+            return Err(Error::model(
+                item,
+                "b",
+                "a spring between two beam points inside elements couples too many coordinates; attach one end at a node",
+            ));
+        }
+        Ok(Spring {
+            name: item.to_string(),
+            kind: SpringKind::Spatial {
+                ends: Box::new([a.point(), b.point()]),
+                split: a.dofs().len(),
+                stiffness: non_negative(item, "stiffness", *stiffness)?,
+                damping: non_negative(item, "damping", *damping)?,
+                rest_length,
+                tension_only: *tension_only,
+            },
+            dofs,
+        })
+    }
+
     /// The contact `c` of a beam's surface with a solid cylinder (a circle's section about the
     /// marker's z axis, of `length` or unbounded) or a plane (through a line and the marker's z
     /// axis), on the ground or on a rigid body.
@@ -683,6 +725,30 @@ impl SpatialParts {
         })
     }
 
+    /// The load of `item` on the rigid body `body`: a force F [N] at its point ū [m] and a torque
+    /// n [N·m] ((ū, F, n), global frame), scaled by `function`.
+    fn body_load(
+        &self,
+        item: &str,
+        body: &str,
+        (local, force, torque): (Vec3, Vec3, Vec3),
+        function: &TimeFunction,
+    ) -> Result<Load> {
+        function.validate().map_err(|m| Error::model(item, "function", m))?;
+        let first_dof = self.body(item, "at.body", body)?.first_dof;
+        Ok(Load {
+            name: item.to_string(),
+            kind: LoadKind::SpatialBody {
+                first_dof,
+                forms: Box::new(quadratic_forms(&local)),
+                force,
+                torque,
+                function: function.clone(),
+            },
+            dofs: (first_dof..first_dof + 7).collect(),
+        })
+    }
+
     /// The load `l`: a force fixed in space at a beam point, Sᵀ F₀, or a distributed load along a
     /// beam, Σ ∫ Sᵀ w₀ dx, each scaled by f(t).
     fn load(&self, l: &LoadSpec) -> Result<Load> {
@@ -699,10 +765,16 @@ impl SpatialParts {
                     return Err(planar_only(item, "follower", "a follower force is a load"));
                 }
                 let MarkerSpec::Beam { beam, arc_length } = at else {
-                    return Err(match at {
-                        MarkerSpec::Body { .. } => planar_only(item, "at", "a force on a rigid body is a load"),
-                        _ => Error::model(item, "at", "a load on the ground has no effect; attach it to a beam"),
-                    });
+                    if let MarkerSpec::Body { body, local, .. } = at {
+                        let f = spatial_vector(item, "force", force)?;
+                        let local = spatial_vector(item, "at.local", local)?;
+                        return self.body_load(item, body, (local, f, Vec3::zeros()), function);
+                    }
+                    return Err(Error::model(
+                        item,
+                        "at",
+                        "a load on the ground has no effect; attach it to a beam or a body",
+                    ));
                 };
                 let (bi, at) = self.beam_location(item, "at", beam, *arc_length)?;
                 let point = self.beams[bi].point(at);
@@ -729,9 +801,21 @@ impl SpatialParts {
                 }
                 (entries, LoadPlace::Along { beam: bi, load: w }, function)
             }
-            LoadSpec::Moment { .. } | LoadSpec::MovingForce { .. } => {
-                return Err(planar_only(item, "type", "this load type is a load"))
+            LoadSpec::Moment {
+                at, moment, function, ..
+            } => {
+                let MarkerSpec::Body { body, .. } = at else {
+                    return Err(planar_only(
+                        item,
+                        "at",
+                        "a moment on a beam point (the cable holds none about its tangent) is a load",
+                    ));
+                };
+                let n = Vec3::from(moment.spatial());
+                checks::finite(item, "moment", n.norm())?;
+                return self.body_load(item, body, (Vec3::zeros(), Vec3::zeros(), n), function);
             }
+            LoadSpec::MovingForce { .. } => return Err(planar_only(item, "type", "a moving force is a load")),
         };
         function.validate().map_err(|m| Error::model(item, "function", m))?;
         Ok(Load {

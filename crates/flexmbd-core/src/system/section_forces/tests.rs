@@ -120,7 +120,7 @@ fn a_tip_moment_gives_a_constant_moment() {
     let load = LoadSpec::Moment {
         name: "M".into(),
         at: tip(),
-        moment: m,
+        moment: crate::model::AxialVector::AboutZ(m),
         function: Default::default(),
     };
     let Solved {

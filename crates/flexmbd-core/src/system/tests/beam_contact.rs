@@ -175,7 +175,7 @@ fn collision_energy_drift(dt: f64) -> (f64, f64) {
     let mut falling = strip("upper", &[[0.1, low], [0.4, low + 0.3 * 0.05f64.tan()]], 8.into());
     falling.velocity = Some(BeamVelocity::RigidBody {
         translation: [0.0, -1.0].into(),
-        angular: AngularVelocity::AboutZ(0.0),
+        angular: AxialVector::AboutZ(0.0),
         about: None,
     });
     spec.beams = vec![falling, strip("lower", &[[0.0, 0.0], [0.5, 0.0]], 10.into())];
