@@ -116,7 +116,10 @@ impl CompiledSystem {
     /// Names of the contacts in the order of their resultants.
     #[getter]
     fn contacts(&self) -> Vec<String> {
-        self.system.contacts.iter().map(|c| c.name.clone()).collect()
+        let planar = self.system.contacts.iter().map(|c| c.name.clone());
+        planar
+            .chain(self.system.spatial_contacts.iter().map(|c| c.name.clone()))
+            .collect()
     }
 
     /// Every sensor column: (column name, sensor name, quantity type, SI unit).
@@ -407,10 +410,8 @@ impl CompiledSystem {
                 .iter()
                 .flat_map(|r| [r.gap, r.normal, r.friction, r.arc_length])
                 .collect();
-            d.set_item(
-                "contacts",
-                contacts.into_pyarray(py).reshape([self.system.contacts.len(), 4])?,
-            )?;
+            let n = contacts.len() / 4;
+            d.set_item("contacts", contacts.into_pyarray(py).reshape([n, 4])?)?;
             let mut sensors = Vec::with_capacity(self.system.sensor_width());
             let state = State {
                 q: &sol.coordinates,
