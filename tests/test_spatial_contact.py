@@ -166,3 +166,12 @@ def test_a_spatial_contact_refuses_a_beam_surface_and_a_planar_circle_a_length()
     with pytest.raises(fm.ModelError, match="length") as e:
         planar.add_contact("drum", "cable", fm.Circle(fm.Ground((0.5, -0.1)), 0.02, length=0.1), stiffness=1e5)
     assert e.value.parameter == "obstacle.length"
+
+
+def test_a_static_solve_of_a_spatial_model_with_a_contact_returns_its_resultants():
+    # the cable lying on the floor at rest: the floor carries its weight
+    model = dragged_cable(0.7, 0.3, 0.0)
+    rest = model.solve_static()
+    weight = 7850.0 * math.pi * RADIUS**2 * 0.5 * 9.81
+    assert rest.contacts["floor"].shape == (4,)
+    assert rest.contacts["floor"][1] == pytest.approx(weight, rel=1e-6)
