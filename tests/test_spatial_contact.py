@@ -169,9 +169,15 @@ def test_a_spatial_contact_refuses_a_beam_surface_and_a_planar_circle_a_length()
 
 
 def test_a_static_solve_of_a_spatial_model_with_a_contact_returns_its_resultants():
-    # the cable lying on the floor at rest: the floor carries its weight
-    model = dragged_cable(0.7, 0.3, 0.0)
+    # 0.5 m of the wire pinned at both ends just inside a floor (its surface 1 µm below it), under its weight: the
+    # floor's force and the pins' balance the weight
+    model = fm.Model(dimension=3)
+    model.add_beam("wire", [(0.0, RADIUS - 1e-6, 0.0), (0.5, RADIUS - 1e-6, 0.0)], 10, SECTION, STEEL)
+    model.add_contact("floor", "wire", fm.Line(fm.Ground((0.0, 0.0, 0.0))), stiffness=1e6)
+    model.add_pin_to_ground("back", fm.BeamPoint("wire", 0.0))
+    model.add_pin_to_ground("front", fm.BeamPoint("wire", 0.5))
     rest = model.solve_static()
     weight = 7850.0 * math.pi * RADIUS**2 * 0.5 * 9.81
     assert rest.contacts["floor"].shape == (4,)
-    assert rest.contacts["floor"][1] == pytest.approx(weight, rel=1e-6)
+    pins = rest.reactions["back"][1] + rest.reactions["front"][1]
+    assert rest.contacts["floor"][1] + pins == pytest.approx(weight, rel=1e-6)
