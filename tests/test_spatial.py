@@ -131,8 +131,8 @@ def test_an_item_a_spatial_model_cannot_hold_is_refused_by_name():
     model = swinging_wire()
     model.add_rigid_body("box", 1.0, (1e-3, 1e-3, 1e-3), (1.0, 0.0, 0.0))
     with pytest.raises(fm.ModelError, match="spatial model") as e:
-        model.add_torsion_spring("twist", fm.BodyPoint("box"), fm.Ground((1.0, 0.0, 0.0)), 10.0)
-    assert (e.value.item, e.value.parameter) == ("twist", "type")
+        model.add_moving_force("axle", "wire", fm.Linear(slope=1.0), (0.0, -1.0))
+    assert (e.value.item, e.value.parameter) == ("axle", "type")
     with pytest.raises(fm.ModelError, match="spatial model") as e:
         model.add_chord_deflection_sensor("sag", "wire", 0.5)
     assert (e.value.item, e.value.parameter) == ("sag", "quantity")

@@ -116,7 +116,9 @@ def test_a_spatial_body_needs_an_inertia_about_every_axis():
     assert e.value.parameter == "velocity"
 
 
-def test_a_spatial_joint_of_two_beam_points_a_follower_force_or_a_moment_on_a_beam_is_refused():
+def test_what_needs_a_frame_at_a_spatial_beam_point_is_refused_there():
+    # two beam points welded, a follower force or a moment on a beam point, a prismatic joint or a torsion
+    # spring at one: the cable's point has no frame (and holds no torque)
     model = fm.Model(dimension=3)
     wire = fm.circular_section(0.001)
     model.add_beam("a", [(0, 0, 0), (1, 0, 0)], 2, wire, 2e11)
@@ -125,9 +127,15 @@ def test_a_spatial_joint_of_two_beam_points_a_follower_force_or_a_moment_on_a_be
         model.add_weld("join", fm.BeamPoint("a", 1.0), fm.BeamPoint("b", 0.0))
     assert e.value.item == "join"
     model.add_rigid_body("box", 1.0, (1e-3, 1e-3, 1e-3), (3.0, 0.0, 0.0))
-    with pytest.raises(fm.ModelError, match="follower") as e:
-        model.add_force("push", fm.BodyPoint("box"), (0.0, 0.0, 1.0), follower=True)
+    with pytest.raises(fm.ModelError, match="follower force on a beam point") as e:
+        model.add_force("push", fm.BeamPoint("a", 0.5), (0.0, 0.0, 1.0), follower=True)
     assert (e.value.item, e.value.parameter) == ("push", "follower")
+    with pytest.raises(fm.ModelError, match="not beam points") as e:
+        model.add_prismatic("rail", fm.BodyPoint("box"), fm.BeamPoint("b", 1.0))
+    assert (e.value.item, e.value.parameter) == ("rail", "b")
+    with pytest.raises(fm.ModelError, match="has none") as e:
+        model.add_torsion_spring("coil", fm.BeamPoint("a", 0.0), fm.BodyPoint("box"), 1.0)
+    assert (e.value.item, e.value.parameter) == ("coil", "a")
     with pytest.raises(fm.ModelError, match="moment on a beam point") as e:
         model.add_moment("twist", fm.BeamPoint("a", 0.5), (0.0, 0.0, 1.0))
     assert (e.value.item, e.value.parameter) == ("twist", "at")

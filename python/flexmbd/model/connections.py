@@ -262,8 +262,8 @@ class Connections(Declarations):
         function: TimeFunction | UserFunction | None = None,
     ) -> Load:
         """Point force F(t) = f(t)·force [N], in the global frame or, with ``follower``, in the marker's frame
-        (for a beam: x along the tangent, y along the left normal). In a spatial model (Fx, Fy, Fz), fixed in space,
-        on a beam point or a rigid body's point."""
+        (for a beam: x along the tangent, y along the left normal). In a spatial model (Fx, Fy, Fz) on a beam point
+        (fixed in space) or a rigid body's point (fixed in space, or turning with the body's marker frame)."""
         self._add(
             "loads",
             {
@@ -283,10 +283,11 @@ class Connections(Declarations):
         at: Marker,
         moment: float | Sequence[float],
         *,
+        follower: bool = False,
         function: TimeFunction | UserFunction | None = None,
     ) -> Load:
-        """Point moment M(t) = f(t)·moment [N·m] about e_z; in a spatial model (Mx, My, Mz) on a rigid body, fixed in
-        space (a number is about z)."""
+        """Point moment M(t) = f(t)·moment [N·m] about e_z; in a spatial model (Mx, My, Mz) on a rigid body (a number
+        is about z), in the global frame or, with ``follower``, in the marker's frame, turning with the body."""
         self._add(
             "loads",
             {
@@ -294,6 +295,7 @@ class Connections(Declarations):
                 "name": name,
                 "at": encode_marker(at),
                 "moment": plain(moment),
+                "follower": plain(follower),
                 "function": encode_function(function),
             },
         )
@@ -361,7 +363,9 @@ class Connections(Declarations):
         rest_angle: float | None = None,
     ) -> Spring:
         """Rotational spring–damper M = k(φ_b − φ_a − φ₀) + c(φ̇_b − φ̇_a): k [N·m/rad], c [N·m·s/rad], rest angle
-        φ₀ [rad] (initial relative angle if None)."""
+        φ₀ [rad] (initial relative angle if None). In a spatial model between two frames (rigid bodies or the
+        ground), about a's z axis: φ is the angle b has turned from a about it, the twist taken within ±π of φ₀ (use
+        it with a revolute joint, whose axis it is)."""
         return self._spring("torsion", name, a, b, stiffness, damping, rest_angle=rest_angle)
 
     def _spring(

@@ -35,9 +35,13 @@ pub enum LoadSpec {
         /// Point of application.
         at: MarkerSpec,
         /// Moment M₀ [N·m], scaled by `function`: about e_z, or in a spatial model [Mx, My, Mz]
-        /// (global frame, on a rigid body).
+        /// (on a rigid body; global frame, or the marker's with `follower`).
         #[schemars(extend("unit" = "N·m"))]
         moment: AxialVector,
+        /// Whether M₀ is given in the marker's frame and turns with it (the same in a plane,
+        /// where the moment is about e_z either way).
+        #[serde(default)]
+        follower: bool,
         /// Time scale factor f(t) [1].
         #[serde(default)]
         #[schemars(extend("unit" = "1"))]

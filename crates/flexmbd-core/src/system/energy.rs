@@ -78,7 +78,8 @@ impl System {
             || self.springs.iter().any(|s| match &s.kind {
                 SpringKind::Translational { damping, .. }
                 | SpringKind::Rotational { damping, .. }
-                | SpringKind::Spatial { damping, .. } => *damping != 0.0,
+                | SpringKind::Spatial { damping, .. }
+                | SpringKind::SpatialTorsion { damping, .. } => *damping != 0.0,
             })
             || self.has_beam_damping()
             || self

@@ -6,10 +6,11 @@ use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
 use crate::math::{perp, rotate, Vec2, Vec3, Vec8};
 use crate::system::constraint::ConstraintJacobian;
-use crate::system::spatial_body::parameters_at;
-use crate::system::spatial_marker::Term;
+use crate::system::spatial_body::{parameters_at, quadratic_forms};
+use crate::system::spatial_marker::{Product, Term};
 use crate::time_function::TimeFunction;
-use nalgebra::{Matrix4, SMatrix, SVector};
+use nalgebra::{Matrix3x4, Matrix4, SMatrix, SVector, Vector4};
+use std::f64::consts::PI;
 use std::ops::AddAssign;
 
 /// A vector over the local coordinates of a load or spring (at most [`MAX_LOCAL`]).
@@ -33,19 +34,23 @@ pub enum LoadKind {
     },
     /// Q = S(ξ(t))ᵀ f(t) F₀ on the element holding the moving point s(t).
     Moving(MovingForce),
-    /// A force F₀ at a point of a spatial rigid body and a torque n₀ on it, both fixed in space and
-    /// scaled by f(t): Q_x = F, Q_p = (∂(A(p)ū)/∂p)ᵀ F + 2G(p)ᵀn = 2Σ_k F_k Q_k p + 2N(n) p, with
+    /// A force F₀ at a point of a spatial rigid body and a torque n₀ on it, both scaled by f(t).
+    /// Fixed in space: Q_x = F, Q_p = (∂(A(p)ū)/∂p)ᵀ F + 2G(p)ᵀn = 2Σ_k F_k Q_k p + 2N(n) p, with
     /// the point's quadratic forms Q_k (`spatial_body::quadratic_forms`) and G(p)ᵀn = N(n)p,
-    /// N(n) = [[0, −nᵀ], [n, [n]×]]. Its tangent is 2Σ_k F_k Q_k + 2N(n) on p.
+    /// N(n) = [[0, −nᵀ], [n, [n]×]]; its tangent is 2Σ_k F_k Q_k + 2N(n) on p. Following the
+    /// body (F̄, n̄ in its frame): Q_x = A(p)F̄ = (pᵀQ_k(F̄)p)_k and Q_p = 2Ḡ(p)ᵀ(ū × F̄ + n̄) =
+    /// 2N̄ p, N̄(n) = [[0, −nᵀ], [n, −[n]×]]; its tangent 2Q_k(F̄)p on (x, p), 2N̄ on p.
     SpatialBody {
         /// The body's first coordinate (x, then p).
         first_dof: usize,
         /// The quadratic forms of the point ū in the body frame.
         forms: Box<[Matrix4<f64>; 3]>,
-        /// Force F₀ [N], global frame.
+        /// Force F₀ [N], global frame, or F̄ in the body frame if it follows.
         force: Vec3,
-        /// Torque n₀ [N·m], global frame.
+        /// Torque n₀ [N·m], global frame, or ū × F̄ + n̄ in the body frame if it follows.
         torque: Vec3,
+        /// Whether the force and torque turn with the body.
+        follower: bool,
         /// Time scale factor f(t).
         function: TimeFunction,
     },
@@ -182,8 +187,8 @@ impl LoadKind {
                 }
             }
             LoadKind::SpatialBody { first_dof, .. } => {
-                let (f, on_p) = self.body_wrench(t, s);
                 let p = parameters_at(q, *first_dof);
+                let (f, on_p, _) = self.body_wrench(&p, t, s);
                 let g = on_p * p;
                 for k in 0..3 {
                     out[first_dof + k] += f[k];
@@ -195,12 +200,14 @@ impl LoadKind {
         }
     }
 
-    /// (s·F, the matrix ∂(s·Q_p)/∂p = 2Σ_k F_k Q_k + 2N(n), Q_p = it·p) of a spatial body's load.
-    fn body_wrench(&self, t: f64, s: f64) -> (Vec3, Matrix4<f64>) {
+    /// A spatial body's load at its parameters p: (s·Q_x, the matrix ∂(s·Q_p)/∂p with
+    /// Q_p = it·p, ∂(s·Q_x)/∂p).
+    fn body_wrench(&self, p: &Vector4<f64>, t: f64, s: f64) -> (Vec3, Matrix4<f64>, Matrix3x4<f64>) {
         let LoadKind::SpatialBody {
             forms,
             force,
             torque,
+            follower,
             function,
             ..
         } = self
@@ -209,12 +216,21 @@ impl LoadKind {
         };
         let scale = s * function.value(t);
         let (f, n) = (force * scale, torque * scale);
-        let mut m = (forms[0] * f.x + forms[1] * f.y + forms[2] * f.z) * 2.0;
-        // 2N(n): G(p)ᵀn = N(n)p
+        let mut m = Matrix4::zeros();
         m.fixed_view_mut::<1, 3>(0, 1).add_assign(&(-n.transpose() * 2.0));
         m.fixed_view_mut::<3, 1>(1, 0).add_assign(&(n * 2.0));
-        m.fixed_view_mut::<3, 3>(1, 1).add_assign(&(n.cross_matrix() * 2.0));
-        (f, m)
+        if *follower {
+            // A(p)F̄ = (pᵀQ_k(F̄)p)_k; 2N̄(n̄)
+            let turned = quadratic_forms(&f);
+            m.fixed_view_mut::<3, 3>(1, 1).add_assign(&(-n.cross_matrix() * 2.0));
+            let rows = Matrix3x4::from_fn(|k, j| 2.0 * (turned[k] * p)[j]);
+            (Vec3::from_fn(|k, _| p.dot(&(turned[k] * p))), m, rows)
+        } else {
+            // 2Σ_k F_k Q_k + 2N(n): G(p)ᵀn = N(n)p
+            m += (forms[0] * f.x + forms[1] * f.y + forms[2] * f.z) * 2.0;
+            m.fixed_view_mut::<3, 3>(1, 1).add_assign(&(n.cross_matrix() * 2.0));
+            (f, m, Matrix3x4::zeros())
+        }
     }
 
     /// ∂(s·Q)/∂q over the local coordinates (zero for patterns).
@@ -234,9 +250,11 @@ impl LoadKind {
                 function,
             } => marker.angle_hessian(q, moment * s * function.value(t)),
             LoadKind::Moving(_) | LoadKind::Pattern { .. } => MarkerHessian::zeros(),
-            LoadKind::SpatialBody { .. } => {
+            LoadKind::SpatialBody { first_dof, .. } => {
+                let (_, on_p, on_x) = self.body_wrench(&parameters_at(q, *first_dof), t, s);
                 let mut h = MarkerHessian::zeros();
-                h.fixed_view_mut::<4, 4>(3, 3).copy_from(&self.body_wrench(t, s).1);
+                h.fixed_view_mut::<4, 4>(3, 3).copy_from(&on_p);
+                h.fixed_view_mut::<3, 4>(0, 3).copy_from(&on_x);
                 h
             }
         }
@@ -287,6 +305,22 @@ pub enum SpringKind {
         rest_length: f64,
         /// Whether it only pulls.
         tension_only: bool,
+    },
+    /// Torsional between two frames of a spatial model (bodies or the ground): moment
+    /// k Δ + c φ̇ about a's z axis, φ = atan2(y_a·x_b, x_a·x_b) the angle b has turned from a
+    /// about it (x_b the vector of b that was x_a at the start) and Δ = φ − φ₀ within ±π.
+    SpatialTorsion {
+        /// (x_a, x_b) and (y_a, x_b), as terms of their markers' coordinates (a's local columns
+        /// first).
+        pairs: Box<[[Term; 2]; 2]>,
+        /// Number of a's local columns.
+        split: usize,
+        /// Stiffness k [N·m/rad].
+        stiffness: f64,
+        /// Damping c [N·m·s/rad].
+        damping: f64,
+        /// Rest angle φ₀ [rad].
+        rest_angle: f64,
     },
     /// Torsional: moment k (φ_b − φ_a − φ₀) + c (φ̇_b − φ̇_a).
     Rotational {
@@ -362,7 +396,7 @@ impl SpringKind {
                 tension_only,
                 ..
             } => (*stiffness, *damping, *rest_length, *tension_only),
-            SpringKind::Rotational { .. } => (0.0, 0.0, 0.0, false),
+            SpringKind::Rotational { .. } | SpringKind::SpatialTorsion { .. } => (0.0, 0.0, 0.0, false),
         }
     }
 }
@@ -448,6 +482,52 @@ struct Torsion {
     moment: f64,
 }
 
+impl Torsion {
+    /// Its force g M, potential ½kΔ² and the damper's power c φ̇² (k, c).
+    fn apply(&self, stiffness: f64, damping: f64, out: &mut SpringForce) {
+        out.force = self.g * self.moment;
+        out.potential = 0.5 * stiffness * self.twist * self.twist;
+        out.dissipation_power = damping * self.rate * self.rate;
+    }
+}
+
+/// The angle φ = atan2(Y, X), X = x_a·x_b, Y = y_a·x_b, of a spatial torsion spring's `pairs`
+/// at q, with its gradient g = (X∇Y − Y∇X)/r² and, if `hessian`, ∇²φ = (X∇²Y − Y∇²X +
+/// ∇Y∇Xᵀ − ∇X∇Yᵀ)/r² − 2g(X∇X + Y∇Y)ᵀ/r² (r² = X² + Y²).
+fn turned_angle(
+    pairs: &[[Term; 2]; 2],
+    split: usize,
+    columns: usize,
+    q: &[f64],
+    hessian: bool,
+) -> (f64, LocalVector, LocalMatrix) {
+    let sides = [split, columns - split];
+    let products = pairs.each_ref().map(|[a, b]| Product {
+        u: a,
+        v: b,
+        at: [0, split],
+        columns: sides,
+    });
+    let mut grad = ConstraintJacobian::zeros();
+    let mut h = [LocalMatrix::zeros(), LocalMatrix::zeros()];
+    for (k, p) in products.iter().enumerate() {
+        p.add_gradient(q, 1.0, &mut grad, k);
+        if hessian {
+            p.add_hessian(q, 1.0, &mut h[k]);
+        }
+    }
+    let (x, y) = (products[0].value(q), products[1].value(q));
+    let (dx, dy) = (grad.row(0).transpose(), grad.row(1).transpose());
+    let r2 = x * x + y * y;
+    let g = (dy * x - dx * y) / r2;
+    let mut hess = LocalMatrix::zeros();
+    if hessian {
+        hess = (h[1] * x - h[0] * y + dy * dx.transpose() - dx * dy.transpose()) / r2
+            - g * (dx * x + dy * y).transpose() * (2.0 / r2);
+    }
+    (y.atan2(x), g, hess)
+}
+
 impl Spring {
     /// The translational spring between planar markers with `law` (k, c, L₀, tension only) at
     /// (q, q̇).
@@ -508,6 +588,30 @@ impl Spring {
         }
     }
 
+    /// The spatial torsion spring at (q, q̇), and ∇²φ if `hessian`.
+    fn spatial_torsion(&self, q: &[f64], v: &[f64], hessian: bool) -> (Torsion, LocalMatrix) {
+        let SpringKind::SpatialTorsion {
+            pairs,
+            split,
+            stiffness,
+            damping,
+            rest_angle,
+        } = &self.kind
+        else {
+            unreachable!("a spatial torsion spring")
+        };
+        let (angle, g, hess) = turned_angle(pairs, *split, self.dofs.len(), q, hessian);
+        let twist = (angle - rest_angle + PI).rem_euclid(2.0 * PI) - PI;
+        let rate = g.dot(&local_velocity(&self.dofs, v));
+        let torsion = Torsion {
+            g,
+            twist,
+            rate,
+            moment: stiffness * twist + damping * rate,
+        };
+        (torsion, hess)
+    }
+
     /// Internal (restoring) force f = ∂V/∂q + damping over the local coordinates, with V and the
     /// damper's power (no derivatives: the residual and the energy balance need none).
     pub fn force(&self, q: &[f64], v: &[f64]) -> SpringForce {
@@ -537,9 +641,11 @@ impl Spring {
                 rest_angle,
             } => {
                 let s = self.torsion(a, b, (*stiffness, *damping, *rest_angle), q, v);
-                out.force = s.g * s.moment;
-                out.potential = 0.5 * stiffness * s.twist * s.twist;
-                out.dissipation_power = damping * s.rate * s.rate;
+                s.apply(*stiffness, *damping, &mut out);
+            }
+            SpringKind::SpatialTorsion { stiffness, damping, .. } => {
+                let (s, _) = self.spatial_torsion(q, v, false);
+                s.apply(*stiffness, *damping, &mut out);
             }
         }
         out
@@ -585,6 +691,11 @@ impl Spring {
                 out.stiffness = s.g * s.g.transpose() * *stiffness;
                 add_marker_block(&mut out.stiffness, &a.angle_hessian(q, s.moment), na, 0, -1.0);
                 add_marker_block(&mut out.stiffness, &b.angle_hessian(q, s.moment), nb, na, 1.0);
+                out.damping = s.g * s.g.transpose() * *damping;
+            }
+            SpringKind::SpatialTorsion { stiffness, damping, .. } => {
+                let (s, hess) = self.spatial_torsion(q, v, true);
+                out.stiffness = s.g * s.g.transpose() * *stiffness + hess * s.moment;
                 out.damping = s.g * s.g.transpose() * *damping;
             }
         }

@@ -183,7 +183,7 @@ impl System {
         for spring in &self.springs {
             let (a, b) = match &spring.kind {
                 SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => (a, b),
-                SpringKind::Spatial { .. } => continue,
+                SpringKind::Spatial { .. } | SpringKind::SpatialTorsion { .. } => continue,
             };
             if inside(a, dofs).is_none() && inside(b, dofs).is_none() {
                 continue;

@@ -1,15 +1,18 @@
 //! A joint of a spatial model between markers a and b (either may be the ground): points that
-//! coincide, r_a − r_b = 0 (three rows), and directions kept perpendicular, d_a·d_b = 0 (one row
-//! each). A spherical joint is the points; a revolute joint adds z_a·x_b = z_a·y_b = 0 (b's
-//! vectors equal a's axes at the start), a weld x_a·y_b = y_a·z_b = z_a·x_b = 0; a beam's point
-//! has no frame, so at a beam its slope r′ stands for the direction: r′·e₁ = r′·e₂ = 0 (e ⊥ the
-//! start tangent) holds its tangent in a weld or clamp (the cable has no twist to hold), r′·z = 0
-//! keeps it normal to a hinge's axis. A driven revolute joint adds cos f (y_a·x_b) − sin f (x_a·x_b)
-//! = 0: b turned from a by f(t) about z_a. Each vector is a [`Term`] of its marker's coordinates.
+//! coincide, r_a − r_b = 0 (three rows), or a point that slides along an axis fixed in a,
+//! e_i·(r_b − r_a) = c_i for the two normals e_i of the axis (a prismatic joint), and directions
+//! kept perpendicular, d_a·d_b = 0 (one row each). A spherical joint is the points; a revolute
+//! joint adds z_a·x_b = z_a·y_b = 0 (b's vectors equal a's axes at the start), a weld and a
+//! prismatic joint x_a·y_b = y_a·z_b = z_a·x_b = 0; a beam's point has no frame, so at a beam its
+//! slope r′ stands for the direction: r′·e₁ = r′·e₂ = 0 (e ⊥ the start tangent) holds its tangent
+//! in a weld or clamp (the cable has no twist to hold), r′·z = 0 keeps it normal to a hinge's
+//! axis. A driven revolute joint adds cos f (y_a·x_b) − sin f (x_a·x_b) = 0: b turned from a by
+//! f(t) about z_a. Each vector is a [`Term`] of its marker's coordinates; every row after the
+//! points is a weighted sum of products u·v of two terms, of either side.
 
 use super::constraint::{ConstraintHessian, ConstraintJacobian};
 use super::spatial_beam::BeamPoint;
-use super::spatial_marker::Term;
+use super::spatial_marker::{Product, Term};
 use crate::math::Vec3;
 use crate::time_function::TimeFunction;
 
@@ -26,8 +29,18 @@ pub struct Drive {
     pub y: [Term; 2],
 }
 
-/// A row Σ w_k d_a,k·d_b,k of up to two weighted pairs of terms.
-type DotRow<'a> = [(f64, &'a [Term; 2]); 2];
+/// A row Σ_k w_k u_k·v_k − c of up to two weighted products and a constant c.
+type DotRow<'a> = ([(f64, Product<'a>); 2], f64);
+
+/// A prismatic joint's slide: b's point r_b moves along an axis fixed in a at r_a,
+/// e_i·(r_b − r_a) = c_i for the axis' two normals e_i (terms of a) and their start values c_i.
+#[derive(Clone, Debug)]
+pub struct Slide {
+    /// r_a and r_b.
+    pub points: [Term; 2],
+    /// (e_i, c_i [m]) of the two rows.
+    pub normals: [(Term, f64); 2],
+}
 
 /// Unit vectors e₁, e₂ normal to the direction `d` (any length > 0) and to each other.
 pub fn normals(d: &Vec3) -> [Vec3; 2] {
@@ -43,6 +56,8 @@ pub fn normals(d: &Vec3) -> [Vec3; 2] {
 pub struct SpatialJoint {
     /// r_a and r_b of the coinciding points, if the joint holds them.
     pub points: Option<[Term; 2]>,
+    /// The slide of a prismatic joint (in place of the points).
+    pub slide: Option<Slide>,
     /// (d_a, d_b) of each row d_a·d_b = 0.
     pub directions: Vec<[Term; 2]>,
     /// The drive of a driven revolute joint (its last row).
@@ -54,16 +69,47 @@ pub struct SpatialJoint {
 impl SpatialJoint {
     /// Number of rows.
     pub fn rows(&self) -> usize {
-        3 * usize::from(self.points.is_some()) + self.directions.len() + usize::from(self.drive.is_some())
+        3 * usize::from(self.points.is_some())
+            + 2 * usize::from(self.slide.is_some())
+            + self.directions.len()
+            + usize::from(self.drive.is_some())
     }
 
-    /// The rows after the points at time t, each d_a·d_b or the drive's weighted pair.
-    fn dot_rows(&self, t: f64) -> impl Iterator<Item = DotRow<'_>> {
-        let plain = self.directions.iter().map(|pair| [(1.0, pair), (0.0, pair)]);
-        plain.chain(self.drive.iter().map(move |d| {
+    /// u·v with u of side `sides[0]` (0 for a, 1 for b) and v of side `sides[1]`.
+    fn product<'a>(&self, u: &'a Term, v: &'a Term, sides: [usize; 2]) -> Product<'a> {
+        let at = sides.map(|k| if k == 0 { 0 } else { self.columns[0] });
+        Product {
+            u,
+            v,
+            at,
+            columns: sides.map(|k| self.columns[k]),
+        }
+    }
+
+    /// The rows after the points at time t: the slide's e_i·r_b − e_i·r_a − c_i, each d_a·d_b,
+    /// and the drive's weighted pair.
+    fn dot_rows<'a>(&'a self, t: f64) -> impl Iterator<Item = DotRow<'a>> {
+        let across = |[a, b]: &'a [Term; 2]| self.product(a, b, [0, 1]);
+        let slides = self.slide.iter().flat_map(move |s| {
+            s.normals.iter().map(move |(e, c)| {
+                (
+                    [
+                        (1.0, self.product(e, &s.points[1], [0, 1])),
+                        (-1.0, self.product(e, &s.points[0], [0, 0])),
+                    ],
+                    *c,
+                )
+            })
+        });
+        let plain = self
+            .directions
+            .iter()
+            .map(move |pair| ([(1.0, across(pair)), (0.0, across(pair))], 0.0));
+        let drive = self.drive.iter().map(move |d| {
             let (s, c) = d.function.value(t).sin_cos();
-            [(c, &d.y), (-s, &d.x)]
-        }))
+            ([(c, across(&d.y)), (-s, across(&d.x))], 0.0)
+        });
+        slides.chain(plain).chain(drive)
     }
 
     /// The beam point among the joint's terms, if one of its markers is one (at most one is).
@@ -75,92 +121,62 @@ impl SpatialJoint {
         })
     }
 
-    fn offsets(&self) -> [usize; 2] {
-        [0, self.columns[0]]
+    /// The rows before the dot rows: the points' three.
+    fn point_rows(&self) -> usize {
+        3 * usize::from(self.points.is_some())
     }
 
     /// Φ and Φ_q (local columns) at (q, t).
     pub fn evaluate(&self, q: &[f64], t: f64, phi: &mut [f64], jac: &mut ConstraintJacobian) {
-        let [oa, ob] = self.offsets();
-        let mut row = 0;
         if let Some([a, b]) = &self.points {
             let gap = a.value(q) - b.value(q);
             phi[..3].copy_from_slice(gap.as_slice());
-            a.add_jacobian(q, jac, 0, oa, 1.0);
-            b.add_jacobian(q, jac, 0, ob, -1.0);
-            row = 3;
+            a.add_jacobian(q, jac, 0, 0, 1.0);
+            b.add_jacobian(q, jac, 0, self.columns[0], -1.0);
         }
-        let mut pair = ConstraintJacobian::zeros();
-        for (i, terms) in self.dot_rows(t).enumerate() {
-            phi[row + i] = 0.0;
-            for &(w, [a, b]) in terms.iter().filter(|(w, _)| *w != 0.0) {
-                let (da, db) = (a.value(q), b.value(q));
-                phi[row + i] += w * da.dot(&db);
-                // ∂(d_a·d_b)/∂q = d_bᵀJ_a + d_aᵀJ_b, from the terms' rows 0–2
-                pair.fill(0.0);
-                a.add_jacobian(q, &mut pair, 0, oa, 1.0);
-                b.add_jacobian(q, &mut pair, 3, ob, 1.0);
-                for c in 0..jac.ncols() {
-                    jac[(row + i, c)] += w
-                        * (0..3)
-                            .map(|k| db[k] * pair[(k, c)] + da[k] * pair[(3 + k, c)])
-                            .sum::<f64>();
-                }
+        let first = self.point_rows();
+        for (i, (products, constant)) in self.dot_rows(t).enumerate() {
+            let row = first + i;
+            phi[row] = -constant;
+            for (w, p) in products.iter().filter(|(w, _)| *w != 0.0) {
+                phi[row] += w * p.value(q);
+                p.add_gradient(q, *w, jac, row);
             }
         }
     }
 
     /// Σ_i λ_i ∂²Φ_i/∂q² over the local columns at (q, t).
     pub fn hessian(&self, q: &[f64], t: f64, lambda: &[f64]) -> ConstraintHessian {
-        let [oa, ob] = self.offsets();
         let mut h = ConstraintHessian::zeros();
-        let mut row = 0;
         if let Some([a, b]) = &self.points {
             let mu = Vec3::new(lambda[0], lambda[1], lambda[2]);
-            a.add_hessian(&mu, &mut h, oa, 1.0);
-            b.add_hessian(&mu, &mut h, ob, -1.0);
-            row = 3;
+            a.add_hessian(&mu, &mut h, 0, 1.0);
+            b.add_hessian(&mu, &mut h, self.columns[0], -1.0);
         }
-        let mut pair = ConstraintJacobian::zeros();
-        for (i, terms) in self.dot_rows(t).enumerate() {
-            for &(w, [a, b]) in terms.iter().filter(|(w, _)| *w != 0.0) {
-                let l = w * lambda[row + i];
-                let (da, db) = (a.value(q), b.value(q));
-                a.add_hessian(&db, &mut h, oa, l);
-                b.add_hessian(&da, &mut h, ob, l);
-                if a.moves() && b.moves() {
-                    // J_aᵀJ_b + J_bᵀJ_a
-                    pair.fill(0.0);
-                    a.add_jacobian(q, &mut pair, 0, oa, 1.0);
-                    b.add_jacobian(q, &mut pair, 3, ob, 1.0);
-                    let (ja, jb) = (pair.fixed_rows::<3>(0), pair.fixed_rows::<3>(3));
-                    let m = ja.transpose() * jb * l;
-                    h += m + m.transpose();
-                }
+        let first = self.point_rows();
+        for (i, (products, _)) in self.dot_rows(t).enumerate() {
+            for (w, p) in products.iter().filter(|(w, _)| *w != 0.0) {
+                p.add_hessian(q, w * lambda[first + i], &mut h);
             }
         }
         h
     }
 
-    /// The local pairs its Hessian can fill: a body's p with itself, and a direction row's two
-    /// moving terms with each other.
+    /// The local pairs its Hessian can fill: a body's p with itself, and a product's two moving
+    /// terms with each other.
     pub fn hessian_entries(&self) -> Vec<(usize, usize)> {
-        let [oa, ob] = self.offsets();
         let mut out = Vec::new();
-        let square = |r: std::ops::Range<usize>| r.clone().flat_map(move |i| r.clone().map(move |j| (i, j)));
-        let drive = self.drive.iter().flat_map(|d| [&d.x, &d.y]);
-        let rows: Vec<&[Term; 2]> = self.points.iter().chain(&self.directions).chain(drive).collect();
-        for [a, b] in &rows {
-            out.extend(square(a.curved_columns(oa)));
-            out.extend(square(b.curved_columns(ob)));
+        if let Some([a, b]) = &self.points {
+            // r_a − r_b: each side's own curvature, no products
+            for (term, at) in [(a, 0), (b, self.columns[0])] {
+                let r = term.curved_columns(at);
+                out.extend(r.clone().flat_map(|i| r.clone().map(move |j| (i, j))));
+            }
         }
-        for [a, b] in &rows[usize::from(self.points.is_some())..] {
-            if a.moves() && b.moves() {
-                for i in oa..oa + self.columns[0] {
-                    for j in ob..ob + self.columns[1] {
-                        out.extend([(i, j), (j, i)]);
-                    }
-                }
+        // any time: the drive's weights only scale its products
+        for (products, _) in self.dot_rows(0.0) {
+            for (_, p) in &products {
+                p.hessian_entries(&mut out);
             }
         }
         out.sort_unstable();
@@ -168,22 +184,29 @@ impl SpatialJoint {
         out
     }
 
-    /// The force F = −λ₀…₂ [N] marker b's side applies to marker a's at its point, and the moment
-    /// M = −Σ λ_i w d_a × d_b [N·m] of the direction rows and the drive (a virtual rotation δπ of
-    /// a's side changes d_a·d_b by δπ·(d_a × d_b)): [F, M] at time t.
+    /// The force F [N] marker b's side applies to marker a's at its point, −λ₀…₂ of the points or
+    /// Σ λ_i e_i of a slide, and the moment M = −Σ λ_i w u × v [N·m] of the rows after the points
+    /// (a virtual rotation δπ of a's side about its point turns its vectors, changing u·v by
+    /// δπ·(u × v)): [F, M] at time t.
     pub fn reaction(&self, q: &[f64], t: f64, lambda: &[f64]) -> [f64; 6] {
-        let mut out = [0.0; 6];
-        let mut row = 0;
+        let mut force = Vec3::zeros();
         if self.points.is_some() {
-            out[..3].copy_from_slice(&[-lambda[0], -lambda[1], -lambda[2]]);
-            row = 3;
+            force = -Vec3::new(lambda[0], lambda[1], lambda[2]);
         }
-        let mut moment = Vec3::zeros();
-        for (i, terms) in self.dot_rows(t).enumerate() {
-            for (w, [a, b]) in terms {
-                moment -= a.value(q).cross(&b.value(q)) * (w * lambda[row + i]);
+        let first = self.point_rows();
+        if let Some(s) = &self.slide {
+            for (i, (e, _)) in s.normals.iter().enumerate() {
+                force += e.value(q) * lambda[first + i];
             }
         }
+        let mut moment = Vec3::zeros();
+        for (i, (products, _)) in self.dot_rows(t).enumerate() {
+            for (w, p) in &products {
+                moment -= p.u.value(q).cross(&p.v.value(q)) * (w * lambda[first + i]);
+            }
+        }
+        let mut out = [0.0; 6];
+        out[..3].copy_from_slice(force.as_slice());
         out[3..].copy_from_slice(moment.as_slice());
         out
     }

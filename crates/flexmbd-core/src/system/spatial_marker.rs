@@ -1,9 +1,10 @@
 //! Markers of a spatial model — a point of the ground, of a rigid body or of a beam, the first two
 //! with a frame — and the vectors of them that joints hold, as functions of the coordinates: a
 //! fixed vector, a body's point x + A(p)ū or body-fixed direction A(p)ū (quadratic in p, see
-//! [`quadratic_forms`]), a beam's point r or slope r′ (linear).
+//! [`quadratic_forms`]), a beam's point r or slope r′ (linear). Products of two such vectors
+//! ([`Product`]) make the rows of joints and the angle of torsion springs.
 
-use super::constraint::{ConstraintHessian, ConstraintJacobian};
+use super::constraint::{ConstraintHessian, ConstraintJacobian, MAX_LOCAL};
 use super::spatial_beam::BeamPoint;
 use super::spatial_body::{parameters_at, quadratic_forms, rotation};
 use crate::math::Vec3;
@@ -252,6 +253,69 @@ impl Term {
                 Vec3::from_fn(|k, _| 2.0 * dp.dot(&(forms[k] * dp)))
             }
             _ => Vec3::zeros(),
+        }
+    }
+}
+
+/// The product u·v of two terms, each on its side's local columns (from `at`, `columns` many):
+/// the rows of a joint after its points, and a torsion spring's angle.
+#[derive(Clone, Copy)]
+pub struct Product<'a> {
+    /// u.
+    pub u: &'a Term,
+    /// v.
+    pub v: &'a Term,
+    /// The first local column of u's side and of v's.
+    pub at: [usize; 2],
+    /// The numbers of columns of u's side and of v's.
+    pub columns: [usize; 2],
+}
+
+impl Product<'_> {
+    /// u·v at q.
+    pub fn value(&self, q: &[f64]) -> f64 {
+        self.u.value(q).dot(&self.v.value(q))
+    }
+
+    /// Adds w ∂(u·v)/∂q = w (vᵀJ_u + uᵀJ_v) to row `row` of `jac`.
+    pub fn add_gradient(&self, q: &[f64], w: f64, jac: &mut ConstraintJacobian, row: usize) {
+        let mut pair = ConstraintJacobian::zeros();
+        self.u.add_jacobian(q, &mut pair, 0, self.at[0], 1.0);
+        self.v.add_jacobian(q, &mut pair, 3, self.at[1], 1.0);
+        let (u, v) = (self.u.value(q), self.v.value(q));
+        for c in 0..MAX_LOCAL {
+            jac[(row, c)] += w
+                * (0..3)
+                    .map(|k| v[k] * pair[(k, c)] + u[k] * pair[(3 + k, c)])
+                    .sum::<f64>();
+        }
+    }
+
+    /// Adds w ∂²(u·v)/∂q² = w (Σ v_k ∇²u_k + Σ u_k ∇²v_k + J_uᵀJ_v + J_vᵀJ_u) to `h`.
+    pub fn add_hessian(&self, q: &[f64], w: f64, h: &mut ConstraintHessian) {
+        let (u, v) = (self.u.value(q), self.v.value(q));
+        self.u.add_hessian(&v, h, self.at[0], w);
+        self.v.add_hessian(&u, h, self.at[1], w);
+        if self.u.moves() && self.v.moves() {
+            let mut pair = ConstraintJacobian::zeros();
+            self.u.add_jacobian(q, &mut pair, 0, self.at[0], 1.0);
+            self.v.add_jacobian(q, &mut pair, 3, self.at[1], 1.0);
+            let m = pair.fixed_rows::<3>(0).transpose() * pair.fixed_rows::<3>(3) * w;
+            *h += m + m.transpose();
+        }
+    }
+
+    /// The local pairs its Hessian can fill.
+    pub fn hessian_entries(&self, out: &mut Vec<(usize, usize)>) {
+        let square = |r: std::ops::Range<usize>| r.clone().flat_map(move |i| r.clone().map(move |j| (i, j)));
+        out.extend(square(self.u.curved_columns(self.at[0])));
+        out.extend(square(self.v.curved_columns(self.at[1])));
+        if self.u.moves() && self.v.moves() {
+            for i in self.at[0]..self.at[0] + self.columns[0] {
+                for j in self.at[1]..self.at[1] + self.columns[1] {
+                    out.extend([(i, j), (j, i)]);
+                }
+            }
         }
     }
 }

@@ -313,6 +313,7 @@ fn tip_moment_gives_surface_stress_e_c_over_r_with_the_sign_convention() {
         name: "M".into(),
         at: tip(length),
         moment: crate::model::AxialVector::AboutZ(moment),
+        follower: false,
         function: Default::default(),
     });
     let (system, sol) = solve(&spec, 2);

@@ -184,7 +184,9 @@ impl PartsBuilder<'_> {
             SpringKind::Translational { a, b, .. } | SpringKind::Rotational { a, b, .. } => {
                 a.dofs().iter().chain(b.dofs()).copied().collect()
             }
-            SpringKind::Spatial { .. } => unreachable!("the planar model's springs are planar"),
+            SpringKind::Spatial { .. } | SpringKind::SpatialTorsion { .. } => {
+                unreachable!("the planar model's springs are planar")
+            }
         };
         Ok(Spring {
             name: item.to_string(),

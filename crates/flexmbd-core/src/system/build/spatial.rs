@@ -25,7 +25,7 @@ use crate::system::force::{Load, LoadKind, LoadPlace, Spring, SpringKind};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
 use crate::system::spatial_body::{about_axis, quadratic_forms, EulerParameters, SpatialBody, SpatialInertia};
 use crate::system::spatial_contact::{SpatialContact, SpatialObstacle};
-use crate::system::spatial_joint::{normals, Drive, SpatialJoint};
+use crate::system::spatial_joint::{normals, Drive, Slide, SpatialJoint};
 use crate::system::spatial_marker::SpatialMarker;
 use crate::system::stress::BeamSection;
 use crate::system::SensorKind;
@@ -181,6 +181,9 @@ enum Hold {
     Hinge,
     /// The points and the relative orientation (a beam's tangent direction).
     Weld,
+    /// b's point on the axis at `axis_angle` [rad] from a's x towards y through a's point (off it
+    /// as at the start), and the relative orientation: a prismatic joint of two frames.
+    Slide(f64),
 }
 
 /// The frame of the rotation vector `phi` [rad] (its axes the columns).
@@ -437,9 +440,18 @@ impl SpatialParts {
                 let dofs = vec![*dof];
                 return Ok((kind, dofs));
             }
-            JointSpec::Prismatic { .. } | JointSpec::Sliding { .. } => {
-                return Err(planar_only(item, "type", "this joint type is a joint"))
+            JointSpec::Prismatic { a, b, axis_angle, .. } => {
+                let (a, b) = (("a", self.marker(item, "a", a)?), ("b", self.marker(item, "b", b)?));
+                if let Some((field, _)) = [&a, &b].into_iter().find(|(_, m)| m.slope().is_some()) {
+                    return Err(Error::model(
+                        item,
+                        *field,
+                        "a prismatic joint connects rigid bodies or the ground, not beam points",
+                    ));
+                }
+                (Hold::Slide(finite(item, "axis_angle", *axis_angle)?), a, b)
             }
+            JointSpec::Sliding { .. } => return Err(planar_only(item, "type", "this joint type is a joint")),
         };
         let dofs = [&a.1, &b.1].iter().flat_map(|m| m.dofs()).collect();
         let joint = self.spatial_joint(item, hold, a, b, angle)?;
@@ -474,7 +486,7 @@ impl SpatialParts {
         }
         let (pa, pb) = (a.position(q0), b.position(q0));
         let gap = (pa - pb).norm();
-        if gap > 1e-9 * pa.amax().max(pb.amax()).max(1.0) {
+        if !matches!(hold, Hold::Slide(_)) && gap > 1e-9 * pa.amax().max(pb.amax()).max(1.0) {
             return Err(Error::model(
                 item,
                 field_b,
@@ -531,13 +543,14 @@ impl SpatialParts {
                     }
                 }
             }
-            (Hold::Weld, None, None) => {
+            (Hold::Weld | Hold::Slide(_), None, None) => {
                 let axes: Vec<_> = (0..3).map(|k| a.axis(k).expect("a frame")).collect();
                 let global: Vec<Vec3> = axes.iter().map(|t| t.value(q0)).collect();
                 (0..3)
                     .map(|k| [axes[k].clone(), fixed(&b, &global[(k + 1) % 3])])
                     .collect()
             }
+            (Hold::Slide(_), ..) => unreachable!("a prismatic joint's markers have frames"),
             (Hold::Weld, Some(slope), None) => normals(&slope.value(q0))
                 .iter()
                 .map(|e| [slope.clone(), fixed(&b, e)])
@@ -547,8 +560,19 @@ impl SpatialParts {
                 .map(|e| [fixed(&a, e), slope.clone()])
                 .collect(),
         };
+        let ends = [a.point(), b.point()];
+        let (points, slide) = match hold {
+            Hold::Slide(angle) => {
+                let (s, c) = angle.sin_cos();
+                let axis = a.axis(0).expect("a frame").value(q0) * c + a.axis(1).expect("a frame").value(q0) * s;
+                let normals = normals(&axis).map(|e| (fixed(&a, &e), e.dot(&(pb - pa))));
+                (None, Some(Slide { points: ends, normals }))
+            }
+            _ => (Some(ends), None),
+        };
         Ok(SpatialJoint {
-            points: Some([a.point(), b.point()]),
+            points,
+            slide,
             directions,
             drive,
             columns: [a.dofs().len(), b.dofs().len()],
@@ -628,7 +652,7 @@ impl SpatialParts {
             ..
         } = s
         else {
-            return Err(planar_only(item, "type", "a torsion spring is a spring"));
+            return self.torsion_spring(s);
         };
         let (a, b) = (self.marker(item, "a", a)?, self.marker(item, "b", b)?);
         let rest_length = match rest_length {
@@ -654,6 +678,59 @@ impl SpatialParts {
                 tension_only: *tension_only,
             },
             dofs,
+        })
+    }
+
+    /// The torsion spring–damper `s` between two frames, about marker a's z axis (b's vectors
+    /// those of a at the start).
+    fn torsion_spring(&self, s: &SpringSpec) -> Result<Spring> {
+        let SpringSpec::Torsion {
+            name: item,
+            a,
+            b,
+            stiffness,
+            damping,
+            rest_angle,
+        } = s
+        else {
+            unreachable!("the translational spring is built by `spring`")
+        };
+        let (a, b) = (self.marker(item, "a", a)?, self.marker(item, "b", b)?);
+        for (field, m) in [("a", &a), ("b", &b)] {
+            if m.slope().is_some() {
+                return Err(Error::model(
+                    item,
+                    field,
+                    "a torsion spring turns one frame against another; a beam's point has none (the cable holds no torque): connect rigid bodies or a body and the ground",
+                ));
+            }
+        }
+        if a.dofs().is_empty() && b.dofs().is_empty() {
+            return Err(Error::model(
+                item,
+                "b",
+                "both markers are on the ground; a spring needs at least one moving body",
+            ));
+        }
+        let axes = |m: &SpatialMarker, k: usize| m.axis(k).expect("a frame").value(&self.q0);
+        let xb = b.fixed_direction(&self.q0, &axes(&a, 0)).expect("a frame");
+        let pairs = [
+            [a.axis(0).expect("a frame"), xb.clone()],
+            [a.axis(1).expect("a frame"), xb],
+        ];
+        // φ₀ is b's frame's angle from a's about z_a, as in the plane; φ counts from the start
+        let start = axes(&a, 1).dot(&axes(&b, 0)).atan2(axes(&a, 0).dot(&axes(&b, 0)));
+        let rest_angle = rest_angle.map_or(Ok(0.0), |r| finite(item, "rest_angle", r).map(|r| r - start))?;
+        Ok(Spring {
+            name: item.to_string(),
+            kind: SpringKind::SpatialTorsion {
+                pairs: Box::new(pairs),
+                split: a.dofs().len(),
+                stiffness: non_negative(item, "stiffness", *stiffness)?,
+                damping: non_negative(item, "damping", *damping)?,
+                rest_angle,
+            },
+            dofs: a.dofs().into_iter().chain(b.dofs()).collect(),
         })
     }
 
@@ -725,17 +802,32 @@ impl SpatialParts {
         })
     }
 
-    /// The load of `item` on the rigid body `body`: a force F [N] at its point ū [m] and a torque
-    /// n [N·m] ((ū, F, n), global frame), scaled by `function`.
+    /// The load of `item` at the body marker `at`: a force F [N] at its point and a torque n
+    /// [N·m], global or (`follower`) in the marker's frame, scaled by `function`.
     fn body_load(
         &self,
         item: &str,
-        body: &str,
-        (local, force, torque): (Vec3, Vec3, Vec3),
+        at: &MarkerSpec,
+        (force, torque): (Vec3, Vec3),
+        follower: bool,
         function: &TimeFunction,
     ) -> Result<Load> {
         function.validate().map_err(|m| Error::model(item, "function", m))?;
-        let first_dof = self.body(item, "at.body", body)?.first_dof;
+        let SpatialMarker::Body {
+            first_dof,
+            local,
+            frame,
+        } = self.marker(item, "at", at)?
+        else {
+            unreachable!("a body's marker")
+        };
+        let (force, torque) = if follower {
+            // in the body frame; the torque about its centre
+            let f = frame * force;
+            (f, local.cross(&f) + frame * torque)
+        } else {
+            (force, torque)
+        };
         Ok(Load {
             name: item.to_string(),
             kind: LoadKind::SpatialBody {
@@ -743,6 +835,7 @@ impl SpatialParts {
                 forms: Box::new(quadratic_forms(&local)),
                 force,
                 torque,
+                follower,
                 function: function.clone(),
             },
             dofs: (first_dof..first_dof + 7).collect(),
@@ -761,14 +854,10 @@ impl SpatialParts {
                 function,
                 ..
             } => {
-                if *follower {
-                    return Err(planar_only(item, "follower", "a follower force is a load"));
-                }
                 let MarkerSpec::Beam { beam, arc_length } = at else {
-                    if let MarkerSpec::Body { body, local, .. } = at {
+                    if let MarkerSpec::Body { .. } = at {
                         let f = spatial_vector(item, "force", force)?;
-                        let local = spatial_vector(item, "at.local", local)?;
-                        return self.body_load(item, body, (local, f, Vec3::zeros()), function);
+                        return self.body_load(item, at, (f, Vec3::zeros()), *follower, function);
                     }
                     return Err(Error::model(
                         item,
@@ -776,6 +865,13 @@ impl SpatialParts {
                         "a load on the ground has no effect; attach it to a beam or a body",
                     ));
                 };
+                if *follower {
+                    return Err(planar_only(
+                        item,
+                        "follower",
+                        "a follower force on a beam point (the cable has no frame to turn it with) is a load",
+                    ));
+                }
                 let (bi, at) = self.beam_location(item, "at", beam, *arc_length)?;
                 let point = self.beams[bi].point(at);
                 let f = spatial_vector(item, "force", force)?;
@@ -802,18 +898,22 @@ impl SpatialParts {
                 (entries, LoadPlace::Along { beam: bi, load: w }, function)
             }
             LoadSpec::Moment {
-                at, moment, function, ..
+                at,
+                moment,
+                follower,
+                function,
+                ..
             } => {
-                let MarkerSpec::Body { body, .. } = at else {
+                if !matches!(at, MarkerSpec::Body { .. }) {
                     return Err(planar_only(
                         item,
                         "at",
                         "a moment on a beam point (the cable holds none about its tangent) is a load",
                     ));
-                };
+                }
                 let n = Vec3::from(moment.spatial());
                 checks::finite(item, "moment", n.norm())?;
-                return self.body_load(item, body, (Vec3::zeros(), Vec3::zeros(), n), function);
+                return self.body_load(item, at, (Vec3::zeros(), n), *follower, function);
             }
             LoadSpec::MovingForce { .. } => return Err(planar_only(item, "type", "a moving force is a load")),
         };

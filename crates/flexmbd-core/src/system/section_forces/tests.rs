@@ -121,6 +121,7 @@ fn a_tip_moment_gives_a_constant_moment() {
         name: "M".into(),
         at: tip(),
         moment: crate::model::AxialVector::AboutZ(m),
+        follower: false,
         function: Default::default(),
     };
     let Solved {

@@ -42,13 +42,40 @@ fn beam(xi: f64) -> SpatialMarker {
 /// The time of the evaluations [s].
 const T: f64 = 0.3;
 
-/// The joint of markers a and b holding the points and the given direction pairs (indices: 0–2 a
-/// frame axis, 3 the beam's slope), driven if `driven` (f = 2t, both markers with a frame), its
-/// local columns the markers'.
-fn joint(a: &SpatialMarker, b: &SpatialMarker, pairs: &[(usize, usize)], driven: bool) -> (SpatialJoint, Vec<usize>) {
+/// How a joint holds its markers' points.
+#[derive(Clone, Copy)]
+enum Points {
+    /// They coincide.
+    Held,
+    /// b's slides along a's x axis, off it by (0.1, −0.2) m along a's y and z.
+    Sliding,
+}
+
+/// The joint of markers a and b holding the points as `points` says and the given direction
+/// pairs (indices: 0–2 a frame axis, 3 the beam's slope), driven if `driven` (f = 2t, both markers
+/// with a frame), its local columns the markers'.
+fn joint(
+    a: &SpatialMarker,
+    b: &SpatialMarker,
+    points: Points,
+    pairs: &[(usize, usize)],
+    driven: bool,
+) -> (SpatialJoint, Vec<usize>) {
     let term = |m: &SpatialMarker, k: usize| if k == 3 { m.slope().unwrap() } else { m.axis(k).unwrap() };
+    let ends = [a.point(), b.point()];
+    let (points, slide) = match points {
+        Points::Held => (Some(ends), None),
+        Points::Sliding => (
+            None,
+            Some(Slide {
+                points: ends,
+                normals: [(term(a, 1), 0.1), (term(a, 2), -0.2)],
+            }),
+        ),
+    };
     let joint = SpatialJoint {
-        points: Some([a.point(), b.point()]),
+        points,
+        slide,
         directions: pairs.iter().map(|&(i, j)| [term(a, i), term(b, j)]).collect(),
         drive: driven.then(|| Drive {
             function: TimeFunction::Linear {
@@ -80,49 +107,64 @@ fn jacobian(j: &SpatialJoint, q: &[f64]) -> ConstraintJacobian {
     jac
 }
 
-/// Markers a and b, the direction pairs and whether it is driven, of [`joint`].
-type Case = (SpatialMarker, SpatialMarker, Vec<(usize, usize)>, bool);
+/// Markers a and b, how the points are held, the direction pairs and whether it is driven, of
+/// [`joint`].
+type Case = (SpatialMarker, SpatialMarker, Points, Vec<(usize, usize)>, bool);
 
-#[test]
-fn jacobian_and_hessian_match_central_differences() {
-    let cases: Vec<Case> = vec![
+/// The joints of both tests below.
+fn cases() -> Vec<Case> {
+    let (a, b) = (
+        body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3)),
+        body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7)),
+    );
+    let weld = vec![(0, 1), (1, 2), (2, 0)];
+    vec![
         // a revolute joint and a weld between two bodies, off their centres, turned frames
-        (
-            body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3)),
-            body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7)),
-            vec![(2, 0), (2, 1)],
-            false,
-        ),
+        (a.clone(), b.clone(), Points::Held, vec![(2, 0), (2, 1)], false),
         // that revolute joint driven
-        (
-            body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3)),
-            body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7)),
-            vec![(2, 0), (2, 1)],
-            true,
-        ),
+        (a.clone(), b.clone(), Points::Held, vec![(2, 0), (2, 1)], true),
         (
             body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::zeros()),
             body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(0.1, 0.2, 0.3)),
-            vec![(0, 1), (1, 2), (2, 0)],
+            Points::Held,
+            weld.clone(),
+            false,
+        ),
+        // a prismatic joint between the two bodies and from the ground to one
+        (a.clone(), b.clone(), Points::Sliding, weld.clone(), false),
+        (
+            SpatialMarker::Ground {
+                position: Vec3::new(0.3, -0.1, 0.2),
+                frame: Rotation3::new(Vec3::new(0.3, -0.6, 0.2)).into_inner(),
+            },
+            b,
+            Points::Sliding,
+            weld,
             false,
         ),
         // a beam's point inside an element welded to a body, and hinged to one at a node
         (
             beam(0.37),
             body(12, Vec3::new(0.0, 0.3, -0.1), Vec3::zeros()),
+            Points::Held,
             vec![(3, 0), (3, 1)],
             false,
         ),
         (
             body(19, Vec3::new(0.2, 0.0, 0.1), Vec3::new(0.5, -0.2, 0.0)),
             beam(1.0),
+            Points::Held,
             vec![(2, 3)],
             false,
         ),
-    ];
-    for (case, (a, b, pairs, driven)) in cases.iter().enumerate() {
+    ]
+}
+
+#[test]
+fn jacobian_and_hessian_match_central_differences() {
+    for (case, (a, b, points, pairs, driven)) in cases().iter().enumerate() {
         let q = state(0.1 * case as f64);
-        let (j, dofs) = joint(a, b, pairs, *driven);
+        let (j, dofs) = joint(a, b, *points, pairs, *driven);
         let n = dofs.len();
         let x: Vec<f64> = dofs.iter().map(|&d| q[d]).collect();
         let m = j.rows();
@@ -215,7 +257,7 @@ fn a_drives_time_derivatives_are_those_of_its_row_along_a_motion() {
     // g̈ = Φ_q a + vᵀ∇²Φ v + Φ_tt + 2Φ_tq v, against central differences in t
     let a = body(12, Vec3::new(0.1, -0.2, 0.05), Vec3::new(0.2, 0.1, -0.3));
     let b = body(19, Vec3::new(-0.05, 0.1, 0.2), Vec3::new(-0.4, 0.0, 0.7));
-    let (j, dofs) = joint(&a, &b, &[(2, 0), (2, 1)], true);
+    let (j, dofs) = joint(&a, &b, Points::Held, &[(2, 0), (2, 1)], true);
     let q = state(0.2);
     let v: Vec<f64> = (0..q.len()).map(|i| 0.5 * (1.3 * i as f64).cos()).collect();
     let acc: Vec<f64> = (0..q.len()).map(|i| 0.7 * (0.4 * i as f64).sin()).collect();
@@ -255,4 +297,43 @@ fn a_drives_time_derivatives_are_those_of_its_row_along_a_motion() {
         "{g2} against {}",
         along(&acc) + vhv + phi_tt
     );
+}
+
+#[test]
+fn a_joints_reaction_is_the_wrench_of_its_multipliers_on_marker_a() {
+    // a virtual motion of a's body, δx and a turn δπ about its centre, moves a's point by
+    // δx + δπ × (r_a − x): the constraint force's work −λ·δΦ is F·δr_a + M·δπ
+    let (dx, turn) = (Vec3::new(0.3, -0.5, 0.2), Vec3::new(-0.4, 0.7, 0.6));
+    for (case, (a, b, points, pairs, driven)) in cases().iter().enumerate() {
+        let SpatialMarker::Body { first_dof, .. } = *a else {
+            continue;
+        };
+        let q = state(0.1 * case as f64);
+        let (j, _) = joint(a, b, *points, pairs, *driven);
+        let lambda: Vec<f64> = (0..j.rows()).map(|i| 0.7 - 0.4 * i as f64).collect();
+        let moved = |e: f64| {
+            let mut x = q.clone();
+            for k in 0..3 {
+                x[first_dof + k] += e * dx[k];
+            }
+            let r = about_axis(&turn.normalize(), e * turn.norm());
+            let p = EulerParameters::from_column_slice(&q[first_dof + 3..first_dof + 7]);
+            let (rv, pv) = (r.fixed_rows::<3>(1), p.fixed_rows::<3>(1));
+            x[first_dof + 3] = r[0] * p[0] - rv.dot(&pv);
+            x[first_dof + 4..first_dof + 7].copy_from_slice((pv * r[0] + rv * p[0] + rv.cross(&pv)).as_slice());
+            x
+        };
+        let h = 1e-6;
+        let (up, down) = (values(&j, &moved(h), &[], &[]), values(&j, &moved(-h), &[], &[]));
+        let work: f64 = (0..j.rows()).map(|i| -lambda[i] * (up[i] - down[i]) / (2.0 * h)).sum();
+        let wrench = j.reaction(&q, T, &lambda);
+        let (force, moment) = (
+            Vec3::from_column_slice(&wrench[..3]),
+            Vec3::from_column_slice(&wrench[3..]),
+        );
+        let lever = a.position(&q) - Vec3::from_column_slice(&q[first_dof..first_dof + 3]);
+        let expected = force.dot(&(dx + turn.cross(&lever))) + moment.dot(&turn);
+        // central differences of terms of size 1: (h²)-exact to 1e-9
+        assert!((work - expected).abs() < 1e-8, "case {case}: {work} against {expected}");
+    }
 }
