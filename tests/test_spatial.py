@@ -149,12 +149,12 @@ def test_a_spatial_beam_runs_straight_through_its_points():
     )
 
 
-def test_flexmbd_run_on_a_spatial_model_saves_its_results_without_a_report(tmp_path):
+def test_flexmbd_run_on_a_spatial_model_saves_its_results_and_its_report(tmp_path):
     path = tmp_path / "wire.toml"
     path.write_text(WIRE_FILE, encoding="utf-8")
     result = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
     assert result.exit_code == 0, result.output
-    assert "spatial model's report" in result.output
+    assert f"report {tmp_path / 'out' / 'report.html'}" in result.output
     model, run = fm.read_results(tmp_path / "out" / "results.h5")
     assert model.dimension == 3
     assert run.reactions["pivot"].shape == (3, 6)

@@ -132,8 +132,7 @@ def run(
             f"with care: {where}",
             EXIT_SOLVER,
         )
-    skipped = f" ({outcome.report_skipped}: the sensors and reactions are in results.h5 and sensors.csv)"
-    typer.echo(f"completed: {where}" + (skipped if outcome.report_skipped else ""))
+    typer.echo(f"completed: {where}")
 
 
 @app.command()

@@ -142,7 +142,7 @@ class RunOutcome:
     """How a run ended: ``status`` of the main simulation (completed, failed, interrupted), its ``message``, the
     mesh-study runs that failed (``failed_variants``: label → message), the files that could not be written
     (``write_errors``: file → what happened and what it keeps), the files complete as they are (``saved``), and the
-    report or why it was not built (``report_error``: it failed; ``report_skipped``: the model has none yet)."""
+    report or why it was not built."""
 
     directory: Path
     status: str
@@ -152,7 +152,6 @@ class RunOutcome:
     saved: list[str] = field(default_factory=list)
     report: Path | None = None
     report_error: str = ""
-    report_skipped: str = ""
 
     @property
     def ok(self) -> bool:
@@ -296,9 +295,7 @@ def run_model_file(
         for name in ("model.toml", "run.json", "results.h5", "sensors.csv")
         if (out / name).is_file()
     ]
-    if report and tables.report.enabled and tables.dimension == 3:
-        outcome.report_skipped = "a spatial model's report (its figures and 3D viewer) is not drawn yet"
-    elif report and tables.report.enabled and outcome.status != "interrupted" and not outcome.write_errors:
+    if report and tables.report.enabled and outcome.status != "interrupted" and not outcome.write_errors:
         from flexmbd.report.report import write_report
 
         try:

@@ -34,7 +34,7 @@ from flexmbd.post.fatigue_inputs import _CORRECTIONS, _STRENGTHS, _vector
 from flexmbd.post.fatigue_inputs import MeanStress as MeanStress  # the public names of this module
 from flexmbd.post.fatigue_inputs import parse_mean_stress as parse_mean_stress
 from flexmbd.post.fatigue_inputs import parse_sn_curve as parse_sn_curve
-from flexmbd.post.stress import AROUND, OUTER_FIBRES, Fibre, fibre_name
+from flexmbd.post.stress import Fibre, fibre_name, surface_fibres
 from flexmbd.units import shown
 
 if TYPE_CHECKING:
@@ -298,7 +298,7 @@ def assess_beam(
     if cycle is not None and not (math.isfinite(cycle) and cycle > 0):
         raise FatigueInputError(f"cycle = {shown(cycle)} s is not allowed; it must be a duration > 0 s")
     if fibres is None:
-        fibres = AROUND if result.model.dimension == 3 else OUTER_FIBRES
+        fibres = surface_fibres(result.model.dimension)
     names = [fibre_name(f) for f in fibres]
     window = output_window(result.state_t, t_start, t_end)
     table = result.stress_along(beam, points_per_element, fibres, method=method)

@@ -48,6 +48,14 @@ OUTER_FIBRES: tuple[Fibre, ...] = ("top", "bottom")
 #: stress around it is a sinusoid in the angle, so the worst fibre is missed by at most 7.5°, its amplitude by at
 #: most 1 − cos 7.5° = 0.86 %.
 AROUND: tuple[Fibre, ...] = tuple({"angle": 2.0 * math.pi * k / 24} for k in range(24))
+
+
+def surface_fibres(dimension: int) -> tuple[Fibre, ...]:
+    """The fibres where a beam's largest |σ| and its fatigue are sought: the outer fibres of a planar section,
+    ``AROUND`` a spatial beam's round one."""
+    return AROUND if dimension == 3 else OUTER_FIBRES
+
+
 BARLOW_POINTS = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
 
 
@@ -122,6 +130,14 @@ def fibre_name(fibre: Fibre) -> str:
     if isinstance(fibre, tuple | list):
         return f"(y, z) = ({float(fibre[0]):.6g}, {float(fibre[1]):.6g}) m"
     return f"y = {float(fibre):.6g} m"
+
+
+def largest_stress_angle(table: SectionTable) -> np.ndarray:
+    """The angle φ [rad] from the section's y axis towards z of the largest stress around a spatial beam's round
+    section, (n_states, n_points): σ(φ) = N/A + (r/I)(M_y sin φ − M_z cos φ) is largest at φ = atan2(M_y, −M_z)."""
+    if table.bending_moment_y is None:
+        raise ValueError("a planar beam's stress has no angle around the section: its fibres are y [m]")
+    return np.asarray(np.arctan2(table.bending_moment_y, -table.bending_moment))
 
 
 def evaluate(
@@ -319,9 +335,11 @@ class StressAccess:
     def stress_mesh_error(self, beam: str, points_per_element: int = 5) -> np.ndarray:
         """The mesh-error indicator of each element of a beam, (n_elements,) [Pa]: the largest difference between the
         stress from equilibrium and the curvature stress, over the element's ``points_per_element`` points, both
-        outer fibres and every output. The two agree as the mesh converges (docs/stress.md)."""
-        equilibrium = self.stress_along(beam, points_per_element, OUTER_FIBRES, method="equilibrium")
-        curvature = self.stress_along(beam, points_per_element, OUTER_FIBRES, method="curvature")
+        outer fibres (around a spatial beam's section, ``AROUND``) and every output. The two agree as the mesh
+        converges (docs/stress.md)."""
+        fibres = surface_fibres(self._system.dimension)
+        equilibrium = self.stress_along(beam, points_per_element, fibres, method="equilibrium")
+        curvature = self.stress_along(beam, points_per_element, fibres, method="curvature")
         difference = np.abs(equilibrium.stress - curvature.stress).max(axis=(0, 2))
         per_element = np.zeros(self._model.beams[beam].elements)
         np.maximum.at(per_element, equilibrium.points.element, difference)
@@ -332,7 +350,7 @@ class StressAccess:
         15° around its surface, ``AROUND``), with where and when it occurs (None for a model without beams)."""
         best: MaxStress | None = None
         times = self._times()
-        fibres = AROUND if self._system.dimension == 3 else OUTER_FIBRES
+        fibres = surface_fibres(self._system.dimension)
         for name in self._model.beams:
             table = self.stress_along(name, points_per_element, fibres, method=method)
             k = int(np.argmax(np.abs(table.stress)))

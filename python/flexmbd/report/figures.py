@@ -1,6 +1,9 @@
 """Figures of a simulation as PNG files (and one GIF), drawn off-screen with matplotlib's Agg renderer: the paper's
 Fig. 5 (a sensor for several meshes), Fig. 6 (deformed shapes), Fig. 8 (stress histories), Fig. 9 and 10 (stress
 along the beams), the energy balance, the constraint drift, an animation of the motion and the fatigue pictures.
+A spatial model's shapes are drawn in projections onto coordinate planes (``VIEWS``, ``view_plane``) and its
+stresses are the largest and smallest around the section where a planar model's are top and bottom
+(``flexmbd.post.extremes``).
 
 Every figure function takes results and an output path and returns the path. Axes are in SI units (s, m, J), except
 stresses, shown in MPa. Figures that need beam shapes or stresses need the full state (``record_state=True``).
@@ -21,7 +24,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from PIL import Image
 
-from flexmbd.post.stress import OUTER_FIBRES
+from flexmbd.post.extremes import LABEL, NAMES, WHERE, extreme_fibres
 
 if TYPE_CHECKING:
     from flexmbd.model.model import Model
@@ -54,8 +57,8 @@ def largest_node_displacement(result: SimulationResult) -> np.ndarray:
     """Per output (n_out,): the largest distance |r(t) − r(0)| [m] of any beam node from its initial position."""
     largest = np.zeros(len(result.state_t))
     for beam in result.model.beams:
-        xy = result.beam_nodes(beam)[..., :2]
-        largest = np.maximum(largest, np.linalg.norm(xy - xy[0], axis=-1).max(axis=-1))
+        nodes = result.centre_line(beam, 2)[1]  # the element ends: the nodes, in a plane or in space
+        largest = np.maximum(largest, np.linalg.norm(nodes - nodes[0], axis=-1).max(axis=-1))
     return largest
 
 
@@ -102,6 +105,17 @@ def sensor_history(runs: Mapping[str, SimulationResult], column: str, path: str 
 
 #: the smallest extent of a drawing in one direction, as a fraction of the other, drawn with equal axes
 FLAT_MOTION = 0.1
+AXES = "xyz"
+#: the projections of a spatial model's shapes, as the coordinates drawn across and up: onto the x–y, x–z and
+#: z–y planes (front, top and side views when y is up)
+VIEWS = ((0, 1), (0, 2), (2, 1))
+
+
+def view_plane(points: np.ndarray) -> tuple[int, int]:
+    """The two coordinates, in order, in which points (n, 2 or 3) [m] span the most: the plane a single projection
+    of a spatial motion shows ((0, 1), x–y, in a plane)."""
+    i, j = sorted(int(k) for k in np.argsort(np.ptp(points, axis=0), kind="stable")[-2:])
+    return i, j
 
 
 def drawn_to_scale(points: np.ndarray) -> bool:
@@ -115,28 +129,32 @@ def deformed_shapes(
     result: SimulationResult, path: str | Path, *, shapes: int = 10, points_per_element: int = 8
 ) -> Path:
     """Fig. 6: the beam centre lines (cubic element shape between the nodes) and the rigid bodies' centres of mass
-    [m] at ``shapes`` evenly spaced outputs, coloured by time. Drawn to scale (equal axes) unless the motion spans
-    less than ``FLAT_MOTION`` of the drawing's width in one direction: then that axis is stretched, and the title
-    says so (a 20 mm deflection of a 0.5 m beam would otherwise be a flat line)."""
-    t = result.state_t
+    [m] at ``shapes`` evenly spaced outputs, coloured by time; a spatial model's in its three ``VIEWS``, one panel
+    each. Drawn to scale (equal axes) unless the motion spans less than ``FLAT_MOTION`` of the drawing's width in
+    one direction: then that axis is stretched, and the title says so (a 20 mm deflection of a 0.5 m beam would
+    otherwise be a flat line)."""
+    t, dimension = result.state_t, result.model.dimension
     indices = evenly_spaced_outputs(result, shapes)
     norm, cmap = Normalize(t[0], t[-1]), colormaps["viridis"]
-    fig, (ax,) = _figure(size=(7.0, 4.8))
-    drawn = []
-    for beam in result.model.beams:
-        _, xy = result.centre_line(beam, points_per_element)
-        for i in indices:
-            ax.plot(xy[i, :, 0], xy[i, :, 1], color=cmap(norm(t[i])), lw=1.2)
-        drawn.append(xy[indices].reshape(-1, 2))
-    for body in result.model.rigid_bodies:
-        centre = result.body(body)[indices]
-        ax.scatter(centre[:, 0], centre[:, 1], c=t[indices], cmap=cmap, norm=norm, marker="s", edgecolors="k", zorder=3)
-        drawn.append(centre[:, :2])
-    to_scale = drawn_to_scale(np.concatenate(drawn)) if drawn else True
-    title = "deformed shapes" if to_scale else "deformed shapes (axes not to scale)"
-    ax.set(xlabel="x [m]", ylabel="y [m]", title=title, aspect="equal" if to_scale else "auto")
-    ax.grid(alpha=0.3)
-    fig.colorbar(ScalarMappable(norm, cmap), ax=ax, label="t [s]")
+    lines = [result.centre_line(beam, points_per_element)[1][indices] for beam in result.model.beams]
+    centres = [result.body(body)[indices, :dimension] for body in result.model.rigid_bodies]
+    views = VIEWS if dimension == 3 else ((0, 1),)
+    fig, axes = _figure(len(views), size=(7.0, 4.8) if dimension == 2 else (7.0, 11.0))
+    for ax, (i, j) in zip(axes, views, strict=True):
+        for line in lines:
+            for shape, time in zip(line, t[indices], strict=True):
+                ax.plot(shape[:, i], shape[:, j], color=cmap(norm(time)), lw=1.2)
+        for centre in centres:
+            ax.scatter(
+                centre[:, i], centre[:, j], c=t[indices], cmap=cmap, norm=norm, marker="s", edgecolors="k", zorder=3
+            )
+        drawn = [points.reshape(-1, dimension)[:, [i, j]] for points in (*lines, *centres)]
+        to_scale = drawn_to_scale(np.concatenate(drawn)) if drawn else True
+        title = f"{AXES[i]}–{AXES[j]} projection" if dimension == 3 else "deformed shapes"
+        title += "" if to_scale else " (axes not to scale)"
+        ax.set(xlabel=f"{AXES[i]} [m]", ylabel=f"{AXES[j]} [m]", title=title, aspect="equal" if to_scale else "auto")
+        ax.grid(alpha=0.3)
+    fig.colorbar(ScalarMappable(norm, cmap), ax=axes, label="t [s]")
     return _save(fig, path)
 
 
@@ -195,17 +213,18 @@ def stress_distribution(
     method: Method = "equilibrium",
     title: str = "stress along the beams",
 ) -> Path:
-    """Fig. 9: top (solid) and bottom (dashed) fibre stress σ [MPa] by ``method`` against arc length s [m], one
-    panel per beam, at the outputs nearest to ``times`` [s], with the other method's stress in thin dotted lines
-    (their difference is the mesh error)."""
+    """Fig. 9: top (solid) and bottom (dashed) fibre stress σ [MPa] by ``method`` (around a spatial beam's section
+    the largest and the smallest, ``extreme_fibres``) against arc length s [m], one panel per beam, at the outputs
+    nearest to ``times`` [s], with the other method's stress in thin dotted lines (their difference is the mesh
+    error)."""
     indices = output_indices(result, times)
     other: Method = "curvature" if method == "equilibrium" else "equilibrium"
     beams = list(result.model.beams)
     fig, axes = _figure(len(beams), size=(7.0, 1.0 + 3.2 * len(beams)))
     colours = colormaps["viridis"](np.linspace(0.0, 0.9, len(indices)))
     for ax, beam in zip(axes, beams, strict=True):
-        table = result.stress_along(beam, points_per_element, ("top", "bottom"), method=method)
-        compared = result.stress_along(beam, points_per_element, ("top", "bottom"), method=other)
+        table = extreme_fibres(result, beam, points_per_element, method)
+        compared = extreme_fibres(result, beam, points_per_element, other)
         s = table.points.arc_length
         for i, colour in zip(indices, colours, strict=True):
             ax.plot(s, table.stress[i, :, 0] * MPA, color=colour, lw=1.2, label=f"t = {result.state_t[i]:.3f} s")
@@ -213,7 +232,9 @@ def stress_distribution(
             ax.plot(s, compared.stress[i] * MPA, color=colour, lw=0.7, ls=":")
         ax.set(xlabel=f"arc length s of {beam} [m]", ylabel="σ [MPa]")
         ax.grid(alpha=0.3)
-    axes[0].set_title(f"{title}\n(solid: top, dashed: bottom fibre, from {method}; dotted: from {other})")
+    (first, second), where = NAMES[result.model.dimension], WHERE[result.model.dimension]
+    wrap = "\n" if result.model.dimension == 3 else " "  # the spatial names are longer
+    axes[0].set_title(f"{title}\n(solid: {first}, dashed: {second} {where},{wrap}from {method}; dotted: from {other})")
     axes[0].legend(fontsize="small", ncols=2)
     return _save(fig, path)
 
@@ -238,7 +259,7 @@ def stress_mesh_error(result: SimulationResult, path: str | Path, *, points_per_
     fig, axes = _figure(len(beams), size=(7.0, 1.0 + 3.2 * len(beams)))
     for ax, beam in zip(axes, beams, strict=True):
         error = result.stress_mesh_error(beam, points_per_element)
-        table = result.stress_along(beam, 2)
+        table = extreme_fibres(result, beam, 2)
         peak = float(np.abs(table.stress).max()) or 1.0
         start, end = table.points.arc_length[0::2], table.points.arc_length[1::2]
         ax.bar(start, 100.0 * error / peak, width=end - start, align="edge", edgecolor="k", lw=0.5)
@@ -325,34 +346,36 @@ def motion_animation(
     method: Method = "equilibrium",
 ) -> Path:
     """A GIF of the motion at up to ``frames`` evenly spaced outputs, played at about real time (1 to 50 frames per
-    second): each beam is its centre line coloured by the signed top-fibre stress σ_top [MPa] (diverging colour
-    map, red tension, blue compression; one fixed scale ±max|σ_top| over the whole run), each rigid body a square
-    at its centre of mass [m]."""
-    model, t = result.model, result.state_t
+    second): each beam is its centre line coloured by the signed top-fibre stress σ_top [MPa] (around a spatial
+    beam's section the largest, ``extreme_fibres``; diverging colour map, red tension, blue compression; one fixed
+    scale ±max|σ| over the whole run), each rigid body a square at its centre of mass [m]; a spatial model
+    projected on the coordinate plane in which it spans the most (``view_plane``)."""
+    model, t, dimension = result.model, result.state_t, result.model.dimension
     indices = evenly_spaced_outputs(result, frames)
-    shapes = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
-    stress = {
-        # the table of both outer fibres, which the other figures use too (it is computed once)
-        beam: result.stress_along(beam, points_per_element, OUTER_FIBRES, method=method).stress[..., 0]
-        for beam in shapes
-    }
-    stress = {beam: values * MPA for beam, values in stress.items()}
-    bodies = {body: result.body(body)[:, :2] for body in model.rigid_bodies}
+    positions = {beam: result.centre_line(beam, points_per_element)[1] for beam in model.beams}
+    # the table of the extreme fibres, which the other figures use too (it is computed once)
+    extremes = {beam: extreme_fibres(result, beam, points_per_element, method) for beam in positions}
+    stress = {beam: table.stress[..., 0] * MPA for beam, table in extremes.items()}
+    centres = {body: result.body(body)[:, :dimension] for body in model.rigid_bodies}
     scale = max((float(np.abs(s[indices]).max()) for s in stress.values()), default=0.0) or 1.0
     norm, cmap = Normalize(-scale, scale), colormaps["RdBu_r"]
+    drawn = [p[indices].reshape(-1, dimension) for p in (*positions.values(), *centres.values())]
+    i, j = view_plane(np.concatenate(drawn))
+    shapes = {beam: p[..., [i, j]] for beam, p in positions.items()}
+    bodies = {body: p[..., [i, j]] for body, p in centres.items()}
     every = np.concatenate([xy[indices].reshape(-1, 2) for xy in (*shapes.values(), *bodies.values())])
     low, high = every.min(axis=0), every.max(axis=0)
     pad = 0.05 * max(high - low) + 1e-9
     fig, (ax,) = _figure(size=(6.4, 4.4))
     ax.set(xlim=(low[0] - pad, high[0] + pad), ylim=(low[1] - pad, high[1] + pad), aspect="equal")
-    ax.set(xlabel="x [m]", ylabel="y [m]")
+    ax.set(xlabel=f"{AXES[i]} [m]", ylabel=f"{AXES[j]} [m]")
     ax.grid(alpha=0.3)
     # a dark rim under each beam keeps beams at low stress (near white in the colour map) visible: one wider line,
     # not a path effect, which matplotlib draws segment by segment (minutes for a line of a thousand elements)
     rims = {beam: ax.plot([], [], color="0.35", lw=4.0, solid_capstyle="round")[0] for beam in shapes}
     lines = {beam: ax.add_collection(LineCollection([], cmap=cmap, norm=norm, lw=2.5)) for beam in shapes}
     markers = {body: ax.plot([], [], "ks", ms=7)[0] for body in bodies}
-    fig.colorbar(ScalarMappable(norm, cmap), ax=ax, label="top-fibre stress σ_top [MPa]")
+    fig.colorbar(ScalarMappable(norm, cmap), ax=ax, label=f"{LABEL[dimension]} [MPa]")
     ax.set_title(f"t = {t[indices[-1]]:.3f} s")  # the layout leaves room for the title it is drawn with
     moving = [*rims.values(), *lines.values(), *markers.values(), ax.title]
     for artist in moving:
@@ -391,10 +414,15 @@ spot does not matter for the life."""
 
 
 def fatigue_damage_along(fatigue: BeamFatigue, path: str | Path) -> Path:
-    """Palmgren–Miner damage per repeat of the history [–] against arc length s [m], top and bottom fibre."""
+    """Palmgren–Miner damage per repeat of the history [–] against arc length s [m], top and bottom fibre; of a
+    spatial beam the worst of its fibres around the section at every point."""
     fig, (ax,) = _figure()
-    for k, fibre in enumerate(("top", "bottom")):
-        ax.plot(fatigue.arc_length, fatigue.damage[:, k], lw=1.2, marker=".", label=f"{fibre} fibre")
+    if fatigue.fibres.ndim == 1:  # y of a planar beam's fibres
+        curves = {f"{fibre} fibre": fatigue.damage[:, k] for k, fibre in enumerate(("top", "bottom"))}
+    else:
+        curves = {"worst fibre around the section": fatigue.damage.max(axis=1)}
+    for label, damage in curves.items():
+        ax.plot(fatigue.arc_length, damage, lw=1.2, marker=".", label=label)
     if (fatigue.damage > 0).any():
         ax.set_yscale("log")
         top = float(fatigue.damage.max())

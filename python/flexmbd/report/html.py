@@ -13,6 +13,7 @@ from typing import Any
 from flexmbd import _core
 from flexmbd.io.results_format import UNFINISHED
 from flexmbd.model.model import Model
+from flexmbd.post.stress import fibre_name
 from flexmbd.report import figures
 from flexmbd.report.summary import REFINE_SHARE, marker_text
 
@@ -99,7 +100,7 @@ def _where(item: dict[str, Any]) -> str:
     fibre = item.get("fibre")
     if fibre is None:
         return where
-    return where + (f", fibre {fibre}" if isinstance(fibre, str) else f", fibre y = {fibre:.6g} m")
+    return f"{where}, fibre {fibre_name(fibre)}"
 
 
 def _value(item: dict[str, Any]) -> str:
@@ -108,7 +109,7 @@ def _value(item: dict[str, Any]) -> str:
     if "force" in item:
         return f"{_text(item['force'])} N{scaled}"
     if "moment" in item:
-        return f"{item['moment']:.6g} N·m{scaled}"
+        return f"{_text(item['moment'])} N·m{scaled}"
     if "load" in item:
         return f"{_text(item['load'])} N/m{scaled}"
     if "obstacle" in item:

@@ -26,6 +26,7 @@ import numpy as np
 from flexmbd.examples import SEED_TITLE
 from flexmbd.io.paraview import write_vtk_series
 from flexmbd.io.results_file import read_results
+from flexmbd.post.extremes import NAMES, WHERE
 from flexmbd.post.fatigue import (
     Residue,
     assess_beam,
@@ -36,6 +37,7 @@ from flexmbd.post.fatigue import (
 )
 from flexmbd.post.passage import pantographs, passage
 from flexmbd.post.results import SimulationResult
+from flexmbd.post.stress import surface_fibres
 from flexmbd.report import figures
 from flexmbd.report import passage as passage_report
 from flexmbd.report.html import (
@@ -97,18 +99,20 @@ def _fatigue(
     )
     p, f = np.unravel_index(int(np.argmax(assessment.damage)), assessment.damage.shape)
     window = output_window(result.state_t, t_start, t_end)
-    history = result.stress_along(beam, ppe, ("top", "bottom"), method=method).stress[window, p, f]
+    fibres = surface_fibres(result.model.dimension)  # those assess_beam searched
+    history = result.stress_along(beam, ppe, fibres, method=method).stress[window, p, f]
     cycles = count_cycles(history, residue=RESIDUE)
     _, s, _, fibre = assessment.worst
     where = f"{beam}, s = {s:.4g} m, {fibre} fibre"
+    around = " (the worst of the fibres every 15° around the section)" if result.model.dimension == 3 else ""
     summary = {"beam": beam, **assessment.to_dict(), "hot_spot_cycles": float(cycles.count.sum())}
     out = run_dir / "figures"
     pictures = [
         Picture(
             figures.fatigue_damage_along(assessment, out / "fatigue_damage.png"),
             "Fatigue damage along the beam",
-            f"Palmgren–Miner damage per repeat of the simulated history at every evaluation point, stress from "
-            f"{method}; {curve.description}.",
+            f"Palmgren–Miner damage per repeat of the simulated history at every evaluation point{around}, stress "
+            f"from {method}; {curve.description}.",
         ),
         Picture(
             figures.rainflow_histogram(cycles, out / "rainflow_histogram.png", title=f"rainflow histogram, {where}"),
@@ -162,23 +166,28 @@ def _figures(
         return f" (paper {figure})" if run.get("title") == SEED_TITLE else f" of {model}"
 
     ppe, method = settings["points_per_element"], settings["stress_method"]
+    spatial = result.model.dimension == 3
     pictures = []
     columns = deflection_columns(result.model, run)
     if columns:
         runs = study_results or {run.get("title") or "run": result}
         what = "for the meshes of the mesh study" if study_results else "of the main run"
+        # in a plane the last (y, across a beam along x); in space the component that changes the most
+        column = max(columns, key=lambda c: largest_change(result, [c])["change"]) if spatial else columns[-1]
         pictures.append(
             Picture(
-                figures.sensor_history(runs, columns[-1], out / "sensor_history.png"),
-                f"{columns[-1]} against time{paper('Fig. 5')}",
-                f"Sensor column {columns[-1]} {what}.",
+                figures.sensor_history(runs, column, out / "sensor_history.png"),
+                f"{column} against time{paper('Fig. 5')}",
+                f"Sensor column {column} {what}" + (", the component of the largest change." if spatial else "."),
             )
         )
+    views = " projected on the x–y, x–z and z–y planes" if spatial else ""
     pictures.append(
         Picture(
             figures.deformed_shapes(result, out / "deformed_shapes.png"),
             f"Deformed shapes{paper('Fig. 6')}",
-            "Beam centre lines (cubic element shape) and rigid-body centres of mass at ten evenly spaced times.",
+            "Beam centre lines (cubic element shape) and rigid-body centres of mass at ten evenly spaced times"
+            f"{views}.",
         )
     )
     if figures.stress_sensor_columns(result.model):
@@ -186,7 +195,8 @@ def _figures(
             Picture(
                 figures.stress_sensor_history(result, out / "stress_sensors.png"),
                 f"Stress at the stress sensors{paper('Fig. 8')}",
-                "Fibre stress σ = N/A − yM/I recorded by every stress sensor (N and M by the sensor's method).",
+                f"Fibre stress σ = {'N/A − M_z y/I + M_y z/I' if spatial else 'N/A − yM/I'} recorded by every "
+                "stress sensor (N and M by the sensor's method).",
             )
         )
     if figures.contact_sensor_names(result.model):
@@ -194,14 +204,22 @@ def _figures(
             Picture(
                 figures.contact_forces(result, out / "contact_forces.png"),
                 f"Contact forces of {model}",
-                "Normal and friction force on the beam recorded by every contact sensor (the friction along "
-                "e_z × n, n the normal from the obstacle to the beam), and the arc length of the contact point "
-                "while it touches.",
+                "Normal and friction force on the beam recorded by every contact sensor ("
+                + (
+                    "the friction force's size"
+                    if spatial
+                    else "the friction along e_z × n, n the normal from the obstacle to the beam"
+                )
+                + "), and the arc length of the contact point while it touches.",
             )
         )
     if result.model.beams:  # rigid bodies only: no stress to show
         times = settings["times"] or np.linspace(result.state_t[0], result.state_t[-1], DISTRIBUTION_TIMES)
-        both = f"Stress from {method} (solid: top, dashed: bottom fibre) and by the other method (dotted)"
+        first, second = NAMES[result.model.dimension]
+        both = (
+            f"Stress from {method} (solid: {first}, dashed: {second} {WHERE[result.model.dimension]}) and by the "
+            "other method (dotted)"
+        )
         pictures += [
             Picture(
                 figures.stress_distribution(

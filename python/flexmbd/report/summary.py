@@ -83,14 +83,14 @@ def read_run(run_dir: Path) -> dict[str, Any]:
 
 def deflection_columns(model: Model, run: dict[str, Any]) -> list[str]:
     """The sensor columns whose change from t = 0 is the tip deflection: the mesh study's sensor, else the x and y
-    columns of the first position sensor relative to a base (``relative_to``), else of the first position sensor
-    (none if there is neither)."""
+    columns (in space x, y and z) of the first position sensor relative to a base (``relative_to``), else of the
+    first position sensor (none if there is neither)."""
     if run.get("mesh_study"):
         return [run["mesh_study"]["sensor"]]
     positions = [s for s in model.items["sensors"] if s["quantity"]["type"] == "position"]
     relative = [s for s in positions if s["quantity"].get("relative_to") is not None]
     chosen = relative or positions
-    return [f"{chosen[0]['name']}_x", f"{chosen[0]['name']}_y"] if chosen else []
+    return [f"{chosen[0]['name']}_{axis}" for axis in "xyz"[: model.dimension]] if chosen else []
 
 
 def deflection_basis(model: Model, columns: Sequence[str]) -> str:
@@ -111,12 +111,16 @@ def deflection_basis(model: Model, columns: Sequence[str]) -> str:
 
 def marker_text(marker: dict[str, Any]) -> str:
     """A marker of the core's description in words: "cable at s = 0.5 m", "carriage at local (0, 0) m",
-    "ground at (0, 0) m"."""
+    "ground at (0, 0) m" (three coordinates in space)."""
     if "beam" in marker:
         return f"{marker['beam']} at s = {marker['arc_length']:.6g} m"
     if "body" in marker:
-        return f"{marker['body']} at local ({marker['local'][0]:.6g}, {marker['local'][1]:.6g}) m"
-    return f"ground at ({marker['ground'][0]:.6g}, {marker['ground'][1]:.6g}) m"
+        return f"{marker['body']} at local ({_coordinates(marker['local'])}) m"
+    return f"ground at ({_coordinates(marker['ground'])}) m"
+
+
+def _coordinates(point: Sequence[float]) -> str:
+    return ", ".join(f"{value:.6g}" for value in point)
 
 
 def largest_change(result: SimulationResult, columns: Sequence[str]) -> dict[str, float]:
