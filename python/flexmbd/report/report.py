@@ -55,6 +55,8 @@ from flexmbd.report.html import (
 from flexmbd.report.summary import deflection_columns, key_numbers, largest_change, read_run
 from flexmbd.report.viewer import STYLE as VIEWER_STYLE
 from flexmbd.report.viewer import viewer_data, viewer_figure
+from flexmbd.report.viewer3d import STYLE as VIEWER3D_STYLE
+from flexmbd.report.viewer3d import viewer3d_data, viewer3d_figure
 
 #: the ParaView series holds at most this many outputs unless ``paraview_stride`` is given: a 4 s run at every
 #: 1e-3 s step would otherwise write 4001 files (32 MB) and take most of the report's time
@@ -272,6 +274,16 @@ def _motion(run_dir: Path, result: SimulationResult, settings: dict[str, Any]) -
     figures.motion_animation(
         result, run_dir / "figures" / "motion.gif", frames=frames, points_per_element=ppe, method=method
     )
+    if result.model.dimension == 3:
+        return viewer3d_figure(
+            viewer3d_data(result, frames=frames, points_per_element=ppe, method=method),
+            heading="Motion",
+            caption="The beams as tubes coloured by their largest stress around the section (red tension, blue "
+            "compression, one fixed scale for the run), rigid bodies as boxes, at evenly spaced outputs, with the x "
+            "(red), y (green) and z (blue) axes at the origin and a grid under the model: drag to turn the view, "
+            "the wheel zooms, a right drag pans; Play runs the frames at about real time, the slider picks one, "
+            "and the pointer over a beam reads the stress and its angle round the section at the nearest point.",
+        )
     return viewer_figure(
         viewer_data(result, frames=frames, points_per_element=ppe, method=method),
         heading="Motion",
@@ -321,5 +333,6 @@ def write_report(run_dir: str | Path, result: SimulationResult | None = None) ->
         sections.append(f"<details><summary>model.toml</summary><pre>{escape(toml.read_text())}</pre></details>\n")
     title = escape(run.get("title") or f"flexmbd run {run_dir.name}")
     path = run_dir / "report.html"
-    path.write_text(PAGE.format(title=title, style=STYLE + VIEWER_STYLE, body="".join(sections)), encoding="utf-8")
+    style = STYLE + VIEWER_STYLE + (VIEWER3D_STYLE if model.dimension == 3 else "")
+    path.write_text(PAGE.format(title=title, style=style, body="".join(sections)), encoding="utf-8")
     return path

@@ -18,6 +18,7 @@ import numpy as np
 from matplotlib import colormaps
 from matplotlib.colors import to_hex
 
+from flexmbd.post.extremes import LABEL
 from flexmbd.post.stress import OUTER_FIBRES
 from flexmbd.report import figures
 
@@ -34,12 +35,12 @@ TIME_DIGITS = 9  # the frame times, few: kept finer than the outputs are apart
 PALETTE = [to_hex(c) for c in colormaps["RdBu_r"](np.linspace(0.0, 1.0, 11))]  # the GIF's colour map, sampled
 
 
-def _rounded(values: np.ndarray, extent: float, digits: int = DIGITS) -> list[Any]:
+def rounded(values: np.ndarray, extent: float, digits: int = DIGITS) -> list[Any]:
     """Values as nested lists rounded to ``digits`` significant digits of ``extent`` (integers if that leaves no
     decimals), so the JSON holds no more digits than that resolution."""
     decimals = digits - math.ceil(math.log10(extent)) if extent > 0 else digits
-    rounded = np.round(values, decimals)
-    out: list[Any] = (rounded.astype(np.int64) if decimals <= 0 else rounded).tolist()
+    kept = np.round(values, decimals)
+    out: list[Any] = (kept.astype(np.int64) if decimals <= 0 else kept).tolist()
     return out
 
 
@@ -66,24 +67,24 @@ def viewer_data(
     size = float(max(high - low)) + 2 * pad
     scale = max((float(np.abs(sigma).max()) for _, _, sigma in beams.values()), default=0.0) or 1.0
     return {
-        "t": _rounded(times, float(np.abs(times).max()), TIME_DIGITS),
+        "t": rounded(times, float(np.abs(times).max()), TIME_DIGITS),
         "fps": round(figures.frame_rate(times), 3),
         "scale": float(f"{scale:.{DIGITS}g}"),
         "to_scale": figures.drawn_to_scale(every),
-        "bounds": _rounded(np.array([low[0] - pad, high[0] + pad, low[1] - pad, high[1] + pad]), size),
+        "bounds": rounded(np.array([low[0] - pad, high[0] + pad, low[1] - pad, high[1] + pad]), size),
         "palette": PALETTE,
         "beams": [
             {
                 "name": beam,
-                "s": _rounded(s, float(s.max())),
-                "x": _rounded(xy[..., 0], size),
-                "y": _rounded(xy[..., 1], size),
-                "sigma": _rounded(sigma, scale),
+                "s": rounded(s, float(s.max())),
+                "x": rounded(xy[..., 0], size),
+                "y": rounded(xy[..., 1], size),
+                "sigma": rounded(sigma, scale),
             }
             for beam, (s, xy, sigma) in beams.items()
         ],
         "bodies": [
-            {"name": body, "x": _rounded(xy[:, 0], size), "y": _rounded(xy[:, 1], size)} for body, xy in bodies.items()
+            {"name": body, "x": rounded(xy[:, 0], size), "y": rounded(xy[:, 1], size)} for body, xy in bodies.items()
         ],
     }
 
@@ -99,16 +100,45 @@ STYLE = """
 #viewer-readout { max-width: 640px; min-height: 1.3em; margin: .3rem 0; font-size: .9rem; }
 """
 
+# The start of both viewers' scripts (``inline_script``): the page's ``data``; ``rgb(sigma)``, the colour [r, g, b]
+# (0–255) of a stress [Pa] on the fixed scale ±data.scale, interpolated between the palette's samples; and
+# ``playback(show)``, which makes Play / Pause run the frames at data.fps, looping, and the slider pick one, by
+# calling ``show(k)``: that draws frame k and sets the slider to k.
+SHARED_SCRIPT = """
+  const data = JSON.parse(document.getElementById('viewer-data').textContent);
+  function rgb(sigma) {
+    const u = Math.min(Math.max((sigma / data.scale + 1) / 2, 0), 1) * (data.palette.length - 1);
+    const i = Math.min(Math.floor(u), data.palette.length - 2), f = u - i;
+    return [0, 1, 2].map(k => parseInt(data.palette[i].slice(1 + 2 * k, 3 + 2 * k), 16) * (1 - f)
+                              + parseInt(data.palette[i + 1].slice(1 + 2 * k, 3 + 2 * k), 16) * f);
+  }
+  function playback(show) {
+    const slider = document.getElementById('viewer-slider'), play = document.getElementById('viewer-play');
+    const last = data.t.length - 1, frame = () => Number(slider.value);
+    let timer = null;
+    function toggle() {
+      if (timer) {
+        clearInterval(timer);
+        timer = null;
+      } else {
+        if (frame() === last) show(0);
+        timer = setInterval(() => show(frame() === last ? 0 : frame() + 1), 1000 / data.fps);
+      }
+      play.textContent = timer ? 'Pause' : 'Play';
+    }
+    slider.addEventListener('input', () => show(frame()));
+    play.addEventListener('click', toggle);
+  }
+"""
+
 # Draws frame k of the data in SVG user units (a 640 × 420 box, the plot inside the margins): grid and axes once,
 # then per frame each beam's rim (one path) and its segments coloured by the mean σ_top of their ends, and the
 # bodies as squares; the hover readout is the nearest beam point within 12 units of the pointer.
 SCRIPT = """
-(function () {
-  const data = JSON.parse(document.getElementById('viewer-data').textContent);
   const svg = document.getElementById('viewer-plot'), slider = document.getElementById('viewer-slider');
-  const play = document.getElementById('viewer-play'), time = document.getElementById('viewer-time');
+  const time = document.getElementById('viewer-time');
   const readout = document.getElementById('viewer-readout'), NS = 'http://www.w3.org/2000/svg';
-  const W = 640, H = 420, L = 64, R = 12, T = 12, B = 44, last = data.t.length - 1;
+  const W = 640, H = 420, L = 64, R = 12, T = 12, B = 44;
   const [x0, x1, y0, y1] = data.bounds, shown = (v, digits) => String(Number(v.toPrecision(digits)));
   let sx = (W - L - R) / (x1 - x0), sy = (H - T - B) / (y1 - y0);
   if (data.to_scale) { sx = sy = Math.min(sx, sy); }
@@ -147,14 +177,8 @@ SCRIPT = """
   });
   const bodies = data.bodies.map(body => ({body, square: add('rect', {width: 10, height: 10, fill: '#000'})}));
   const marker = add('circle', {r: 5, fill: 'none', stroke: '#000', 'stroke-width': 1.5, visibility: 'hidden'});
-  function colour(sigma) {
-    const u = Math.min(Math.max((sigma / data.scale + 1) / 2, 0), 1) * (data.palette.length - 1);
-    const i = Math.min(Math.floor(u), data.palette.length - 2), f = u - i;
-    const rgb = k => parseInt(data.palette[i].slice(1 + 2 * k, 3 + 2 * k), 16) * (1 - f)
-                     + parseInt(data.palette[i + 1].slice(1 + 2 * k, 3 + 2 * k), 16) * f;
-    return `rgb(${Math.round(rgb(0))}, ${Math.round(rgb(1))}, ${Math.round(rgb(2))})`;
-  }
-  let frame = 0, pointer = null, timer = null;
+  const colour = sigma => `rgb(${rgb(sigma).map(Math.round).join(', ')})`;
+  let frame = 0, pointer = null;
   function hover() {
     let best = null;
     if (pointer) {
@@ -192,30 +216,25 @@ SCRIPT = """
     }
     hover();
   }
-  function toggle() {
-    if (timer) {
-      clearInterval(timer);
-      timer = null;
-    } else {
-      if (frame === last) show(0);
-      timer = setInterval(() => show(frame === last ? 0 : frame + 1), 1000 / data.fps);
-    }
-    play.textContent = timer ? 'Pause' : 'Play';
-  }
-  slider.addEventListener('input', () => show(Number(slider.value)));
-  play.addEventListener('click', toggle);
+  playback(show);
   svg.addEventListener('mousemove', event => {
     pointer = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM().inverse());
     hover();
   });
   svg.addEventListener('mouseleave', () => { pointer = null; hover(); });
   show(0);
-})();
 """
 
 
 def viewer_figure(data: dict[str, Any], *, heading: str, caption: str) -> str:
     """The viewer as a figure of the page: controls, drawing, colour bar, readout, data and script."""
+    drawing = f'<svg id="viewer-plot" viewBox="0 0 640 420" role="img" aria-label="{escape(heading)}"></svg>\n'
+    return figure_html(data, drawing, LABEL[2], heading=heading, caption=caption, scripts=inline_script(SCRIPT))
+
+
+def figure_html(data: dict[str, Any], drawing: str, label: str, *, heading: str, caption: str, scripts: str) -> str:
+    """A viewer's figure: the controls, its ``drawing``, the colour bar of ``label`` (the stress in words with its
+    symbol) on ±``data["scale"]`` in MPa, the readout, the caption, the data as JSON and the ``scripts``."""
     mpa = data["scale"] * figures.MPA
     ticks = "".join(f"<span>{float(f'{v:.3g}'):g}</span>" for v in np.linspace(-mpa, mpa, 5) + 0.0)  # + 0.0: no −0
     payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
@@ -224,15 +243,20 @@ def viewer_figure(data: dict[str, Any], *, heading: str, caption: str) -> str:
         f'<button type="button" id="viewer-play">Play</button>'
         f'<input type="range" id="viewer-slider" min="0" max="{len(data["t"]) - 1}" value="0" aria-label="frame">'
         f'<span id="viewer-time"></span></div>\n'
-        f'<svg id="viewer-plot" viewBox="0 0 640 420" role="img" aria-label="{escape(heading)}"></svg>\n'
+        f"{drawing}"
         f'<div class="viewer-bar" style="background: linear-gradient(to right, {", ".join(PALETTE)})"></div>'
         f'<div class="viewer-ticks">{ticks}</div>'
-        f'<div class="viewer-ticks"><span>compression</span><span>top-fibre stress σ_top [MPa]</span>'
+        f'<div class="viewer-ticks"><span>compression</span><span>{escape(label)} [MPa]</span>'
         f"<span>tension</span></div>\n"
         f'<p id="viewer-readout"></p>\n'
         "<noscript><p>The viewer needs JavaScript; figures/motion.gif beside this page shows the motion.</p>"
         "</noscript>\n"
         f"<figcaption><b>{escape(heading)}.</b> {escape(caption)}</figcaption></figure>\n"
         f'<script type="application/json" id="viewer-data">{payload}</script>\n'
-        f"<script>{SCRIPT}</script>\n"
+        f"{scripts}"
     )
+
+
+def inline_script(body: str) -> str:
+    """A viewer's script element: its ``body`` after ``SHARED_SCRIPT``, in a function of its own."""
+    return f"<script>\n(function () {{{SHARED_SCRIPT}{body}}})();\n</script>\n"
