@@ -7,9 +7,13 @@ taken from flexmbd's own output.
 
 from __future__ import annotations
 
+import json
 import math
 import os
+import shutil
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import flexmbd as fm
 import numpy as np
@@ -39,6 +43,55 @@ def keep_for_gallery(result: fm.SimulationResult, name: str) -> None:
         kept = Path(os.environ["FLEXMBD_GALLERY"])
         kept.mkdir(parents=True, exist_ok=True)
         example_figures(result, kept, name)
+
+
+CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
+
+
+def report_of_run(directory: Path, result: fm.SimulationResult, title: str, **report: Any) -> Path:
+    """The report of a completed run written to ``directory`` (its results file there): a ``run.json`` as the job
+    runner writes it, with the ``report`` settings given (the others their defaults), then ``write_report``."""
+    from flexmbd.report.report import write_report
+
+    run = {"format": "flexmbd-run", "version": 1, "title": title, "status": "completed", "message": ""}
+    run |= {"wall_time": 1.0, "t_end": float(result.t[-1]), "report": report}
+    (directory / "run.json").write_text(json.dumps(run))
+    return write_report(directory)
+
+
+def viewer_in_chromium(request: pytest.FixtureRequest, *arguments: str) -> Iterator[Any]:
+    """Headless Chromium (with the extra command-line ``arguments``) with the page of the test module's ``run``
+    fixture loaded and its motion viewer in sight, the browser's console log kept; Chromium is checked for before
+    the run is made, and the test skipped without it."""
+    missing = [program for program in (CHROMIUM, CHROMEDRIVER) if shutil.which(program) is None]
+    if missing:
+        pytest.skip(f"{' and '.join(missing)} missing (install the Debian packages chromium and chromium-driver)")
+    page, _ = request.getfixturevalue("run")
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for argument in ("--headless=new", "--no-sandbox", "--window-size=1200,900", *arguments):
+        options.add_argument(argument)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    try:
+        driver.get(page.resolve().as_uri())
+        driver.execute_script("document.getElementById('motion-viewer').scrollIntoView({block: 'start'})")
+        yield driver
+    finally:
+        driver.quit()
+
+
+def readout_at(driver: Any, x: float, y: float) -> str:
+    """The viewer's hover readout with the pointer at the page's (x, y) [CSS px]."""
+    from selenium.webdriver.common.actions.action_builder import ActionBuilder
+
+    actions = ActionBuilder(driver)
+    actions.pointer_action.move_to_location(round(x), round(y))
+    actions.perform()
+    return str(driver.find_element("id", "viewer-readout").text)
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -5,10 +5,8 @@ toggles with Pause."""
 
 from __future__ import annotations
 
-import json
 import math
 import re
-import shutil
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -16,16 +14,15 @@ from pathlib import Path
 import flexmbd as fm
 import numpy as np
 import pytest
+from conftest import readout_at, report_of_run, viewer_in_chromium
 from flexmbd.examples import seed_model
 from flexmbd.report import figures
-from flexmbd.report.report import write_report
 from flexmbd.report.viewer import DIGITS
 
 ELEMENTS = 4
 POINTS_PER_ELEMENT = 5
 FRAMES = 12
 OPTIONS = fm.SolverOptions(dt=1e-3, output_interval=5e-3, state_interval=1e-2, record_state=True)
-CHROMIUM, DRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 
 
 @pytest.fixture(scope="module")
@@ -33,34 +30,14 @@ def run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, fm.SimulationRe
     """A 0.3 s run of the seed model with its report (FRAMES frames): the page and the results."""
     d = tmp_path_factory.mktemp("viewer")
     result = seed_model(ELEMENTS).simulate(0.3, OPTIONS, results_file=d / "results.h5")
-    report = {"times": None, "points_per_element": POINTS_PER_ELEMENT, "frames": FRAMES, "modes": 0}
-    run = {"format": "flexmbd-run", "version": 1, "title": "seed", "status": "completed", "message": ""}
-    (d / "run.json").write_text(json.dumps(run | {"wall_time": 1.0, "t_end": 0.3, "report": report}))
-    return write_report(d), result
+    page = report_of_run(d, result, "seed", points_per_element=POINTS_PER_ELEMENT, frames=FRAMES, modes=0)
+    return page, result
 
 
 @pytest.fixture(scope="module")
 def browser(request: pytest.FixtureRequest) -> Iterator:
-    """Headless Chromium (as tests/test_report.py starts it) with the report loaded and the viewer in sight; checked
-    for before the run is made."""
-    missing = [program for program in (CHROMIUM, DRIVER) if shutil.which(program) is None]
-    if missing:
-        pytest.skip(f"{' and '.join(missing)} missing (install the Debian packages chromium and chromium-driver)")
-    page, _ = request.getfixturevalue("run")
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1200,900"):
-        options.add_argument(argument)
-    driver = webdriver.Chrome(service=Service(DRIVER), options=options)
-    try:
-        driver.get(page.resolve().as_uri())
-        driver.execute_script("document.getElementById('motion-viewer').scrollIntoView({block: 'start'})")
-        yield driver
-    finally:
-        driver.quit()
+    """Headless Chromium with the report loaded and the viewer in sight (``conftest.viewer_in_chromium``)."""
+    yield from viewer_in_chromium(request, "--disable-gpu")
 
 
 def show_frame(driver, k: int) -> tuple[str, str]:
@@ -104,8 +81,6 @@ def test_hovering_over_a_point_reads_its_stress_at_the_frame(browser, run: tuple
     """The pointer on a point inside an element (not at a node, where two points coincide) reads that point's arc
     length and top-fibre stress of the frame's output, to the digits shown: half a unit of the 4th significant digit,
     and half a step of the page's data, which holds the stresses to ``DIGITS`` digits of max|σ_top|."""
-    from selenium.webdriver.common.action_chains import ActionBuilder
-
     _, result = run
     show_frame(browser, k)
     x, y = browser.execute_script(
@@ -118,10 +93,7 @@ def test_hovering_over_a_point_reads_its_stress_at_the_frame(browser, run: tuple
         """,
         point,
     )
-    actions = ActionBuilder(browser)
-    actions.pointer_action.move_to_location(round(x), round(y))
-    actions.perform()
-    readout = browser.find_element("id", "viewer-readout").text
+    readout = readout_at(browser, x, y)
     match = re.fullmatch(r"FB: s = (\S+) m, σ_top = (\S+) MPa", readout)
     assert match, readout
     table = result.stress_along("FB", POINTS_PER_ELEMENT, ("top",))

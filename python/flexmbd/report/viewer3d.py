@@ -231,7 +231,7 @@ SCRIPT = """
     render();
   });
   canvas.addEventListener('pointerleave', () => { over = false; render(); });
-  canvas.scene = {scene, camera, controls, tubes, boxes, show, frame: () => frame};
+  canvas.scene = {scene, camera, controls, tubes, boxes, sides: SIDES};
   playback(show);
   show(0);
 """
