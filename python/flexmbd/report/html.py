@@ -174,12 +174,14 @@ def numbers_section(numbers: dict[str, Any]) -> str:
     s = numbers["max_stress"]
     rows = []
     if s:
+        # a spatial beam's fibre is named by its angle round the section, a planar one's by its y
+        spatial = s["fibre"].startswith("φ")
+        fibre = s["fibre"] + (" round the section" if spatial else f" fibre (y = {s['fibre_y']:.6g} m)")
         rows.append(
             (
                 f"maximum |σ| (from {s['method']})",
                 f"{s['abs_stress'] * 1e-6:.6g} MPa ({s['stress']:.6g} Pa)",
-                f"t = {s['time']:.6g} s, {s['beam']} element {s['element']}, s = {s['arc_length']:.6g} m, "
-                f"{s['fibre']} fibre (y = {s['fibre_y']:.6g} m)",
+                f"t = {s['time']:.6g} s, {s['beam']} element {s['element']}, s = {s['arc_length']:.6g} m, {fibre}",
             )
         )
     for beam, e in (numbers.get("stress_mesh_error") or {}).items():

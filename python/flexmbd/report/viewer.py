@@ -4,7 +4,9 @@ on hover, the beam, arc length s [m] and top-fibre stress σ_top [MPa] at the ne
 
 The data are SI (m, s, Pa); only the page shows MPa. Each beam is coloured by its signed σ_top on the fixed
 diverging scale ±max|σ_top| of the whole run (red tension, blue compression), as in the GIF of
-``figures.motion_animation`` (written beside the page, not embedded in it).
+``figures.motion_animation`` (written beside the page, not embedded in it). A spatial model's viewer,
+``flexmbd.report.viewer3d``, shares the palette, the playback and the figure around the drawing (``SHARED_SCRIPT``,
+``figure_html``).
 """
 
 from __future__ import annotations
