@@ -199,3 +199,14 @@ def test_hovering_over_the_tube_reads_the_largest_stress_and_its_angle(browser, 
     assert abs(float(match[2]) - expected) <= 0.5 * 10.0 ** (math.floor(math.log10(abs(expected))) - 3) * 1.001
     angle = math.degrees(math.atan2(table.bending_moment_y[i, j], -table.bending_moment[i, j])) % 360
     assert min(abs(float(match[3]) - angle), 360 - abs(float(match[3]) - angle)) <= 0.51
+
+
+def test_without_webgl_the_viewer_says_so(request: pytest.FixtureRequest) -> None:
+    """A browser that gives the page no WebGL gets a line pointing to the GIF, not a blank canvas."""
+    opened = viewer_in_chromium(request, "--disable-3d-apis")
+    driver = next(opened)
+    try:
+        readout = driver.find_element("id", "viewer-readout").text
+        assert readout == "This browser gives the page no WebGL; figures/motion.gif beside it shows the motion."
+    finally:
+        opened.close()

@@ -115,7 +115,13 @@ SCRIPT = """
   const canvas = document.getElementById('viewer3d'), slider = document.getElementById('viewer-slider');
   const time = document.getElementById('viewer-time'), readout = document.getElementById('viewer-readout');
   const shown = (v, digits) => String(Number(v.toPrecision(digits))), SIDES = 10;
-  const renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
+  } catch (error) {
+    readout.textContent = 'This browser gives the page no WebGL; figures/motion.gif beside it shows the motion.';
+    return;
+  }
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(canvas.clientWidth, canvas.clientHeight, false);
   const scene = new THREE.Scene();
