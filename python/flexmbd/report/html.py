@@ -13,6 +13,7 @@ from typing import Any
 from flexmbd import _core
 from flexmbd.io.results_format import UNFINISHED
 from flexmbd.model.model import Model
+from flexmbd.post.stress import fibre_name
 from flexmbd.report import figures
 from flexmbd.report.summary import REFINE_SHARE, marker_text
 
@@ -99,7 +100,7 @@ def _where(item: dict[str, Any]) -> str:
     fibre = item.get("fibre")
     if fibre is None:
         return where
-    return where + (f", fibre {fibre}" if isinstance(fibre, str) else f", fibre y = {fibre:.6g} m")
+    return f"{where}, fibre {fibre_name(fibre)}"
 
 
 def _value(item: dict[str, Any]) -> str:
@@ -108,7 +109,7 @@ def _value(item: dict[str, Any]) -> str:
     if "force" in item:
         return f"{_text(item['force'])} N{scaled}"
     if "moment" in item:
-        return f"{item['moment']:.6g} N·m{scaled}"
+        return f"{_text(item['moment'])} N·m{scaled}"
     if "load" in item:
         return f"{_text(item['load'])} N/m{scaled}"
     if "obstacle" in item:
@@ -173,12 +174,14 @@ def numbers_section(numbers: dict[str, Any]) -> str:
     s = numbers["max_stress"]
     rows = []
     if s:
+        # a spatial beam's fibre is named by its angle round the section, a planar one's by its y
+        spatial = s["fibre"].startswith("φ")
+        fibre = s["fibre"] + (" round the section" if spatial else f" fibre (y = {s['fibre_y']:.6g} m)")
         rows.append(
             (
                 f"maximum |σ| (from {s['method']})",
                 f"{s['abs_stress'] * 1e-6:.6g} MPa ({s['stress']:.6g} Pa)",
-                f"t = {s['time']:.6g} s, {s['beam']} element {s['element']}, s = {s['arc_length']:.6g} m, "
-                f"{s['fibre']} fibre (y = {s['fibre_y']:.6g} m)",
+                f"t = {s['time']:.6g} s, {s['beam']} element {s['element']}, s = {s['arc_length']:.6g} m, {fibre}",
             )
         )
     for beam, e in (numbers.get("stress_mesh_error") or {}).items():
