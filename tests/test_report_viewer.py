@@ -115,9 +115,10 @@ def test_play_runs_the_frames_and_pause_stops_them(browser) -> None:
     deadline = time.monotonic() + 2.0
     while slider.get_attribute("value") == "0" and time.monotonic() < deadline:
         time.sleep(0.02)
+    # it moved (a slow click may yet catch it back at frame 0: the 12 frames loop every 0.3 s)
+    assert slider.get_attribute("value") != "0"
     play.click()
     assert play.text == "Play"
     stopped = slider.get_attribute("value")
-    assert stopped != "0"
     time.sleep(0.2)  # more than four frames at the viewer's rate (40 per s here)
     assert slider.get_attribute("value") == stopped
