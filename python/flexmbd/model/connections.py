@@ -72,7 +72,7 @@ class Connections(Declarations):
         point nearest the marker (the marker must start on the beam); a time function (or a number) prescribes
         s(t) [m], a guide or a moving support. The reaction is normal to the beam, unless ``friction`` (a
         coefficient μ or a :class:`Friction`) acts along it while s is free. ``add_sliding_sensor`` records s, ṡ
-        and the forces."""
+        and the forces. In a spatial model the beam is a cable and the point is held in three components."""
         extra: dict[str, Any] = {"beam": name_of(beam), "friction": friction_spec(friction)}
         extra["position"] = None if position is None else encode_function(position)
         return self._joint("sliding", name, at=at, **extra)

@@ -106,8 +106,9 @@ class Sensors(Declarations):
 
     def add_sliding_sensor(self, name: str, joint: str, *, output_interval: float | None = None) -> Sensor:
         """Records a sliding joint's arc length s [m] and its rate ṡ [m/s], and the forces on its marker along the
-        beam's left normal and along its tangent [N] (friction, or the force driving a prescribed s) as
-        ``name_arc_length``, ``name_velocity``, ``name_normal_force``, ``name_tangential_force``."""
+        beam's left normal (in a spatial model the size of the force normal to the cable) and along its tangent [N]
+        (friction, or the force driving a prescribed s) as ``name_arc_length``, ``name_velocity``,
+        ``name_normal_force``, ``name_tangential_force``."""
         return self._add_sensor(name, {"type": "sliding", "joint": str(joint)}, output_interval)
 
     def add_contact_sensor(self, name: str, contact: str, *, output_interval: float | None = None) -> Sensor:

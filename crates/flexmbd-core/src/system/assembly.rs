@@ -165,7 +165,7 @@ impl System {
                 // the marker and s with each element in turn
                 ConstraintKind::Sliding(j) => {
                     for element in &j.element_dofs {
-                        let mut dofs = j.marker.dofs().to_vec();
+                        let mut dofs = j.held.dofs().to_vec();
                         dofs.push(j.coordinate);
                         dofs.extend_from_slice(element);
                         entries.extend(block_entries(&dofs));
@@ -579,8 +579,9 @@ impl System {
                         values[at(s, dk)] += c.stiffness * f.coordinates[k];
                     }
                     values[at(s, s)] += c.damping * f.velocity;
-                    values[at(s, row(0))] += f.multipliers.x;
-                    values[at(s, row(1))] += f.multipliers.y;
+                    for i in 0..joint.dimension() {
+                        values[at(s, row(i))] += f.multipliers[i];
+                    }
                 }
             }
         }

@@ -7,6 +7,7 @@ use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
 use crate::math::{Mat8, Vec2, Vec8};
 use crate::model::SectionSpec;
+use nalgebra::SVector;
 
 /// A beam of the assembled system. Node j of the beam (see [`BeamGeometry`]) has the coordinates
 /// first_dof + 4j … first_dof + 4j + 3: x, y [m], ∂x/∂s, ∂y/∂s [–].
@@ -140,25 +141,15 @@ impl Beam {
             .collect()
     }
 
-    /// The centre-line point (element, ξ) nearest to `p` [m] for the coordinates q: the nearest of
-    /// five points per element, refined by Newton's method on |r(ξ) − p|² within its element.
+    /// The centre-line point (element, ξ) nearest to `p` [m] for the coordinates q
+    /// ([`nearest_point`]).
     pub fn nearest_point(&self, p: Vec2, q: &[f64]) -> (usize, f64) {
-        let distance = |point: (usize, f64)| (self.position(point, q) - p).norm();
-        let mut best = (0, 0.0);
-        for element in 0..self.geometry.elements() {
-            for k in 0..5 {
-                let point = (element, f64::from(k) / 4.0);
-                if distance(point) < distance(best) {
-                    best = point;
-                }
-            }
-        }
-        let (element, xi) = best;
-        let (e, l) = (
-            self.element_coordinates(element, q),
-            self.geometry.element_length(element),
-        );
-        (element, refine_nearest(p, &e, l, xi))
+        let element = |k: usize| (self.element_coordinates(k, q), self.geometry.element_length(k));
+        nearest_point(p, self.geometry.elements(), |k, xi| {
+            let (e, l) = element(k);
+            let shape = HermiteShape::at(xi, l);
+            ([shape.position(&e), shape.slope(&e), shape.second_derivative(&e)], l)
+        })
     }
 
     /// Centre-line position r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m] at the point
@@ -166,6 +157,31 @@ impl Beam {
     pub fn position(&self, (element, xi): (usize, f64), q: &[f64]) -> Vec2 {
         HermiteShape::at(xi, self.geometry.element_length(element)).position(&self.element_coordinates(element, q))
     }
+}
+
+/// The curve of an element in D dimensions: (r, r′, r″) at ξ and the element's length l [m].
+type ElementCurve<const D: usize> = ([SVector<f64, D>; 3], f64);
+
+/// The point (element, ξ) of a beam of `elements` elements nearest to p [m]: the nearest of five
+/// points per element, refined by Newton's method on d/dξ |r(ξ) − p|² = 0 within its element;
+/// `curve(element, ξ)` gives its [`ElementCurve`] there.
+pub fn nearest_point<const D: usize>(
+    p: SVector<f64, D>,
+    elements: usize,
+    curve: impl Fn(usize, f64) -> ElementCurve<D>,
+) -> (usize, f64) {
+    let distance = |(element, xi): (usize, f64)| (curve(element, xi).0[0] - p).norm();
+    let mut best = (0, 0.0);
+    for element in 0..elements {
+        for k in 0..5 {
+            let point = (element, f64::from(k) / 4.0);
+            if distance(point) < distance(best) {
+                best = point;
+            }
+        }
+    }
+    let (element, xi) = best;
+    (element, refine_nearest(p, |xi| curve(element, xi), xi))
 }
 
 /// ξ ∈ [0, 1] of the point of an element (coordinates e, length l) nearest to p [m]: the nearest of
@@ -176,14 +192,18 @@ pub fn nearest_on_element(p: Vec2, e: &Vec8, l: f64) -> f64 {
         .map(|k| f64::from(k) / 4.0)
         .min_by(|a, b| distance(*a).total_cmp(&distance(*b)))
         .expect("five samples");
-    refine_nearest(p, e, l, start)
+    let curve = |xi: f64| {
+        let shape = HermiteShape::at(xi, l);
+        ([shape.position(e), shape.slope(e), shape.second_derivative(e)], l)
+    };
+    refine_nearest(p, curve, start)
 }
 
-/// Newton's method on d/dξ |r(ξ) − p|² = 0 from ξ, within [0, 1].
-fn refine_nearest(p: Vec2, e: &Vec8, l: f64, mut xi: f64) -> f64 {
+/// Newton's method on d/dξ |r(ξ) − p|² = 0 from ξ, within [0, 1], on the element's `curve`.
+fn refine_nearest<const D: usize>(p: SVector<f64, D>, curve: impl Fn(f64) -> ElementCurve<D>, mut xi: f64) -> f64 {
     for _ in 0..20 {
-        let shape = HermiteShape::at(xi, l);
-        let (d, rx, rxx) = (shape.position(e) - p, shape.slope(e), shape.second_derivative(e));
+        let ([r, rx, rxx], l) = curve(xi);
+        let d = r - p;
         let curvature = rx.norm_squared() + d.dot(&rxx);
         let step = d.dot(&rx) / curvature.max(0.5 * rx.norm_squared()) / l;
         let next = (xi - step).clamp(0.0, 1.0);

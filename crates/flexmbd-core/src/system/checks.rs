@@ -200,3 +200,10 @@ pub(crate) fn named<'a>(
         )
     })
 }
+
+/// A sliding joint's friction of `item`: μ ≥ 0 and v_ε > 0.
+pub fn friction(item: &str, f: &crate::model::Friction) -> Result<()> {
+    non_negative(item, "friction.coefficient", f.coefficient)?;
+    positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
+    Ok(())
+}

@@ -414,10 +414,12 @@ impl ConstraintKind {
         let (row, function) = match self {
             ConstraintKind::Prescribed { function, .. } => (0, function),
             ConstraintKind::Revolute { drive: Some(d), .. } => (2, &d.function),
-            ConstraintKind::Sliding(SlidingJoint {
-                position: Some(function),
-                ..
-            }) => (2, function),
+            ConstraintKind::Sliding(
+                j @ SlidingJoint {
+                    position: Some(function),
+                    ..
+                },
+            ) => (j.dimension(), function),
             ConstraintKind::Spatial(j) => return j.time_derivatives(q, v, t),
             _ => return None,
         };
@@ -433,6 +435,8 @@ impl ConstraintKind {
         let planar = |[x, y, z]: [f64; 3]| [x, y, z, 0.0, 0.0, 0.0];
         match self {
             ConstraintKind::Spatial(j) => j.reaction(q, t, lambda),
+            // the force −λ on the marker at its point
+            ConstraintKind::Sliding(j) if j.dimension() == 3 => [-lambda[0], -lambda[1], -lambda[2], 0.0, 0.0, 0.0],
             ConstraintKind::UnitParameters { .. } => [0.0; 6],
             _ => planar(self.planar_reaction(q, lambda)),
         }

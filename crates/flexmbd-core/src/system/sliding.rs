@@ -1,5 +1,6 @@
 //! The sliding joint: a point of the ground or of a rigid body held on a beam's centre line at a
-//! free reference arc length s, which is a coordinate of its own (without mass):
+//! free reference arc length s, which is a coordinate of its own (without mass), in a plane or in
+//! space (D = 2 or 3 rows of the point; the vectors below are 3-vectors, z = 0 in a plane):
 //!
 //!   Φ = p_m − r(s) = 0,   r(s) = S(ξ(s)) e on the element that holds s,
 //!
@@ -11,13 +12,15 @@
 //! Coulomb friction, regularized: the force on the marker along the unit tangent t is
 //! F_t = −μ |N| w/√(w² + v_ε²), with N the normal force and w = ṡ |r_s| the sliding speed, so the
 //! friction is fully developed once |w| ≫ v_ε and viscous (μ|N|/v_ε per m/s) below it. In the s
-//! equation this is f_s = μ |r_s × λ| ρ(w), ρ(w) = w/√(w² + v_ε²) (|r_s × λ| = |N| |r_s|).
+//! equation this is f_s = μ |r_s × λ| ρ(w), ρ(w) = w/√(w² + v_ε²) (|r_s × λ| = |N| |r_s|), with
+//! ∂|a|/∂r_s = λ × â and ∂|a|/∂λ = â × r_s for a = r_s × λ, â = a/|a| (in a plane (0, 0, ±1)).
 
 use super::constraint::{ConstraintHessian, ConstraintJacobian, LocalDofs};
 use super::marker::Marker;
+use super::spatial_marker::Term;
 use crate::element::hermite::HermiteShape;
 use crate::geometry::BeamGeometry;
-use crate::math::{cross, perp, Vec2, Vec8};
+use crate::math::{Vec2, Vec3};
 use crate::model::Friction;
 use crate::time_function::TimeFunction;
 
@@ -30,17 +33,84 @@ impl Friction {
     }
 }
 
+/// The point a sliding joint holds: of the ground or of a rigid body, in a plane or in space.
+#[derive(Clone, Debug)]
+pub enum HeldPoint {
+    /// A planar marker.
+    Planar(Marker),
+    /// A spatial marker's point, a term of its coordinates `dofs`.
+    Spatial {
+        /// x + A(p)ū or a fixed point.
+        point: Box<Term>,
+        /// Its marker's coordinates.
+        dofs: Vec<usize>,
+    },
+}
+
+impl HeldPoint {
+    /// Global indices of its coordinates.
+    pub fn dofs(&self) -> &[usize] {
+        match self {
+            HeldPoint::Planar(m) => m.dofs(),
+            HeldPoint::Spatial { dofs, .. } => dofs,
+        }
+    }
+
+    /// Its position [m] (z = 0 in a plane).
+    pub fn position(&self, q: &[f64]) -> Vec3 {
+        match self {
+            HeldPoint::Planar(m) => lift(m.kinematics(q).position),
+            HeldPoint::Spatial { point, .. } => point.value(q),
+        }
+    }
+
+    /// Its Jacobian into the first D rows of `jac`, from column 0.
+    fn add_jacobian(&self, q: &[f64], jac: &mut ConstraintJacobian) {
+        match self {
+            HeldPoint::Planar(m) => {
+                let k = m.kinematics(q);
+                for c in 0..m.dofs().len() {
+                    jac[(0, c)] += k.position_jacobian[(0, c)];
+                    jac[(1, c)] += k.position_jacobian[(1, c)];
+                }
+            }
+            HeldPoint::Spatial { point, .. } => point.add_jacobian(q, jac, 0, 0, 1.0),
+        }
+    }
+
+    /// ∇²(μ·p) into `h`, from column 0.
+    fn add_hessian(&self, q: &[f64], mu: &Vec3, h: &mut ConstraintHessian) {
+        match self {
+            HeldPoint::Planar(m) => {
+                let mh = m.position_hessian(q, mu.xy());
+                let n = m.dofs().len();
+                for r in 0..n {
+                    for c in 0..n {
+                        h[(r, c)] += mh[(r, c)];
+                    }
+                }
+            }
+            HeldPoint::Spatial { point, .. } => point.add_hessian(mu, h, 0, 1.0),
+        }
+    }
+}
+
+/// A planar vector in space (z = 0).
+fn lift(v: Vec2) -> Vec3 {
+    Vec3::new(v.x, v.y, 0.0)
+}
+
 /// A sliding joint of the assembled system.
 #[derive(Clone, Debug)]
 pub struct SlidingJoint {
     /// The point held on the beam (ground or rigid body).
-    pub marker: Marker,
-    /// Index of the beam.
+    pub held: HeldPoint,
+    /// Index of the beam (among the planar or the spatial beams).
     pub beam: usize,
     /// The beam's geometry, to find the element and ξ of s.
     pub geometry: BeamGeometry,
-    /// The eight coordinates of each element of the beam.
-    pub element_dofs: Vec<[usize; 8]>,
+    /// The 4D coordinates of each element of the beam.
+    pub element_dofs: Vec<Vec<usize>>,
     /// Index of the coordinate s [m].
     pub coordinate: usize,
     /// Prescribed s(t) [m], if any.
@@ -58,43 +128,56 @@ pub struct SlidingPoint {
     pub xi: f64,
     /// Shape functions at ξ.
     pub shape: HermiteShape,
-    /// The element's coordinates.
-    pub e: Vec8,
+    /// The element's four nodal vectors (z = 0 in a plane).
+    pub e: [Vec3; 4],
 }
 
 impl SlidingPoint {
+    /// Σ_i w_i e_i.
+    fn combine(&self, w: &[f64; 4]) -> Vec3 {
+        self.e[0] * w[0] + self.e[1] * w[1] + self.e[2] * w[2] + self.e[3] * w[3]
+    }
     /// r(s) [m].
-    pub fn position(&self) -> Vec2 {
-        self.shape.position(&self.e)
+    pub fn position(&self) -> Vec3 {
+        self.combine(&self.shape.s)
     }
     /// r_s = ∂r/∂s (the slope, dimensionless).
-    pub fn slope(&self) -> Vec2 {
-        self.shape.slope(&self.e)
+    pub fn slope(&self) -> Vec3 {
+        self.combine(&self.shape.sx)
+    }
+    /// r_ss [1/m].
+    pub fn second_derivative(&self) -> Vec3 {
+        self.combine(&self.shape.sxx)
     }
 }
 
 impl SlidingJoint {
-    /// Rows: the point (2) and the prescribed s (1).
+    /// Rows of the point held: D = 2 or 3.
+    pub fn dimension(&self) -> usize {
+        self.element_dofs[0].len() / 4
+    }
+
+    /// Rows: the point (D) and the prescribed s (1).
     pub fn rows(&self) -> usize {
-        2 + usize::from(self.position.is_some())
+        self.dimension() + usize::from(self.position.is_some())
     }
 
     /// The point of the beam at the current s.
     pub fn point(&self, q: &[f64]) -> SlidingPoint {
         let (element, xi) = self.geometry.locate_extended(q[self.coordinate]);
-        let dofs = &self.element_dofs[element];
+        let (dofs, d) = (&self.element_dofs[element], self.dimension());
         SlidingPoint {
             element,
             xi,
             shape: HermiteShape::at(xi, self.geometry.element_length(element)),
-            e: Vec8::from_fn(|i, _| q[dofs[i]]),
+            e: core::array::from_fn(|k| Vec3::from_fn(|i, _| if i < d { q[dofs[d * k + i]] } else { 0.0 })),
         }
     }
 
-    /// Local coordinates at q: the marker's, s, then the current element's eight.
+    /// Local coordinates at q: the marker's, s, then the current element's 4D.
     pub fn local_dofs(&self, q: &[f64]) -> LocalDofs {
         let (element, _) = self.geometry.locate_extended(q[self.coordinate]);
-        let mut d = LocalDofs::from_slice(self.marker.dofs());
+        let mut d = LocalDofs::from_slice(self.held.dofs());
         d.push(self.coordinate);
         for &k in &self.element_dofs[element] {
             d.push(k);
@@ -104,55 +187,58 @@ impl SlidingJoint {
 
     /// Φ and Φ_q over [`Self::local_dofs`].
     pub fn evaluate(&self, q: &[f64], t: f64, phi: &mut [f64], jac: &mut ConstraintJacobian) {
-        let k = self.marker.kinematics(q);
         let p = self.point(q);
-        let nm = self.marker.dofs().len();
-        let gap = k.position - p.position();
-        phi[0] = gap.x;
-        phi[1] = gap.y;
+        let (nm, d) = (self.held.dofs().len(), self.dimension());
+        let gap = self.held.position(q) - p.position();
+        phi[..d].copy_from_slice(&gap.as_slice()[..d]);
+        self.held.add_jacobian(q, jac);
         let rs = p.slope();
-        for c in 0..nm {
-            jac[(0, c)] = k.position_jacobian[(0, c)];
-            jac[(1, c)] = k.position_jacobian[(1, c)];
+        for k in 0..d {
+            jac[(k, nm)] = -rs[k];
         }
-        jac[(0, nm)] = -rs.x;
-        jac[(1, nm)] = -rs.y;
-        for c in 0..8 {
-            jac[(c % 2, nm + 1 + c)] = -p.shape.s[c / 2];
+        for c in 0..4 * d {
+            jac[(c % d, nm + 1 + c)] = -p.shape.s[c / d];
         }
         if let Some(f) = &self.position {
-            phi[2] = q[self.coordinate] - f.value(t);
-            jac[(2, nm)] = 1.0;
+            phi[d] = q[self.coordinate] - f.value(t);
+            jac[(d, nm)] = 1.0;
         }
+    }
+
+    /// The multipliers of the point's rows as a vector (z = 0 in a plane).
+    fn point_multipliers(&self, lambda: &[f64]) -> Vec3 {
+        Vec3::from_fn(|i, _| if i < self.dimension() { lambda[i] } else { 0.0 })
     }
 
     /// Σ λ_i ∇²Φ_i over [`Self::local_dofs`].
     pub fn hessian(&self, q: &[f64], lambda: &[f64]) -> ConstraintHessian {
         let mut h = ConstraintHessian::zeros();
-        let mu = Vec2::new(lambda[0], lambda[1]);
-        let nm = self.marker.dofs().len();
-        let mh = self.marker.position_hessian(q, mu);
-        for r in 0..nm {
-            for c in 0..nm {
-                h[(r, c)] = mh[(r, c)];
-            }
-        }
+        let mu = self.point_multipliers(lambda);
+        let (nm, d) = (self.held.dofs().len(), self.dimension());
+        self.held.add_hessian(q, &mu, &mut h);
         let p = self.point(q);
-        h[(nm, nm)] = -mu.dot(&p.shape.second_derivative(&p.e));
-        for c in 0..8 {
-            let v = -mu[c % 2] * p.shape.sx[c / 2];
+        h[(nm, nm)] = -mu.dot(&p.second_derivative());
+        for c in 0..4 * d {
+            let v = -mu[c % d] * p.shape.sx[c / d];
             h[(nm, nm + 1 + c)] = v;
             h[(nm + 1 + c, nm)] = v;
         }
         h
     }
 
-    /// Normal force N (along the beam's left normal) and tangential force F_t (along its tangent)
-    /// on the marker [N]: the friction force, or the force that drives a prescribed s.
+    /// The force −λ [N] the beam applies to the marker, its normal part N (in a plane along the
+    /// beam's left normal, signed; in space its size) and its tangential part F_t (along the
+    /// tangent): the friction force, or the force that drives a prescribed s.
     pub fn forces_on_marker(&self, q: &[f64], lambda: &[f64]) -> (f64, f64) {
         let t = self.point(q).slope().normalize();
-        let f = -Vec2::new(lambda[0], lambda[1]);
-        (f.dot(&perp(t)), f.dot(&t))
+        let f = -self.point_multipliers(lambda);
+        let tangential = f.dot(&t);
+        let normal = if self.dimension() == 2 {
+            f.dot(&Vec3::z().cross(&t))
+        } else {
+            (f - t * tangential).norm()
+        };
+        (normal, tangential)
     }
 
     /// The friction term f_s of the s equation with its derivatives: ∂f_s/∂(local coordinates)
@@ -162,40 +248,52 @@ impl SlidingJoint {
         let friction = self.friction.as_ref().filter(|_| self.position.is_none())?;
         let mu = friction.coefficient;
         let p = self.point(q);
-        let (rs, rss) = (p.slope(), p.shape.second_derivative(&p.e));
-        let l = Vec2::new(lambda[0], lambda[1]);
-        let a = cross(rs, l);
+        let (rs, rss) = (p.slope(), p.second_derivative());
+        let l = self.point_multipliers(lambda);
+        let a = rs.cross(&l);
+        let size = a.norm();
+        // â: in a plane (0, 0, ±1), the sign of the planar cross product
+        let unit = if self.dimension() == 2 {
+            Vec3::new(0.0, 0.0, a.z.signum())
+        } else if size > 0.0 {
+            a / size
+        } else {
+            Vec3::zeros()
+        };
         let norm = rs.norm();
         let sdot = v[self.coordinate];
         let (rho, drho) = friction.regularized(sdot * norm);
-        let value = mu * a.abs() * rho;
+        let value = mu * size * rho;
         // ∂f_s/∂r_s, then through r_s = S_x e (∂/∂e) and ∂r_s/∂s = r_ss
-        let d_rs = (Vec2::new(l.y, -l.x) * (a.signum() * rho) + rs * (a.abs() * drho * sdot / norm)) * mu;
-        let nm = self.marker.dofs().len();
-        let mut coordinates = [0.0; 16];
+        let d_rs = (l.cross(&unit) * rho + rs * (size * drho * sdot / norm)) * mu;
+        let (nm, d) = (self.held.dofs().len(), self.dimension());
+        let mut coordinates = [0.0; MAX_COLUMNS];
         coordinates[nm] = d_rs.dot(&rss);
-        for c in 0..8 {
-            coordinates[nm + 1 + c] = d_rs[c % 2] * p.shape.sx[c / 2];
+        for c in 0..4 * d {
+            coordinates[nm + 1 + c] = d_rs[c % d] * p.shape.sx[c / d];
         }
         Some(FrictionForce {
             value,
             coordinates,
-            velocity: mu * a.abs() * drho * norm,
-            multipliers: perp(rs) * (mu * a.signum() * rho),
+            velocity: mu * size * drho * norm,
+            multipliers: unit.cross(&rs) * (mu * rho),
         })
     }
 }
+
+/// The most local coordinates of a sliding joint: a spatial body's 7, s and an element's 12.
+const MAX_COLUMNS: usize = 20;
 
 /// The friction term f_s of a sliding joint's s equation and its derivatives.
 pub struct FrictionForce {
     /// f_s [N].
     pub value: f64,
     /// ∂f_s/∂q over the joint's local coordinates.
-    pub coordinates: [f64; 16],
+    pub coordinates: [f64; MAX_COLUMNS],
     /// ∂f_s/∂ṡ [N·s/m].
     pub velocity: f64,
-    /// ∂f_s/∂(λ₀, λ₁).
-    pub multipliers: Vec2,
+    /// ∂f_s/∂λ of the point's rows (z = 0 in a plane).
+    pub multipliers: Vec3,
 }
 
 #[cfg(test)]
@@ -203,30 +301,57 @@ mod tests {
     use super::*;
     use crate::system::constraint::MAX_ROWS;
 
-    fn joint(position: Option<TimeFunction>) -> SlidingJoint {
+    /// A sliding joint on a beam of four elements: in a plane an L-shaped one holding a body's
+    /// point, in space a straight one (deformed by [`state`]) holding a turned body's point.
+    fn joint(position: Option<TimeFunction>, spatial: bool) -> SlidingJoint {
+        let corner = if spatial { [1.6, 0.0] } else { [1.0, 0.0] };
+        let points = if spatial {
+            vec![[0.0, 0.0], corner]
+        } else {
+            vec![[0.0, 0.0], corner, [1.0, 0.6]]
+        };
         let geometry = BeamGeometry::new(
             "b",
-            &[[0.0, 0.0], [1.0, 0.0], [1.0, 0.6]].map(|p| crate::model::PathPoint::Point(p.into())),
+            &points
+                .iter()
+                .map(|&p| crate::model::PathPoint::Point(p.into()))
+                .collect::<Vec<_>>(),
             &crate::model::Elements::Total(4),
         )
         .unwrap();
-        let nodes = geometry.start_nodes().len();
+        let (nodes, per_node) = (geometry.nodes(), if spatial { 6 } else { 4 });
         let element_dofs = (0..geometry.elements())
             .map(|el| {
                 let [a, b] = geometry.element_nodes(el);
-                core::array::from_fn(|k| 4 * if k < 4 { a } else { b } + k % 4)
+                (0..2 * per_node)
+                    .map(|k| per_node * if k < per_node { a } else { b } + k % per_node)
+                    .collect()
             })
             .collect();
-        SlidingJoint {
-            marker: Marker::Rigid {
-                dofs: [4 * nodes, 4 * nodes + 1, 4 * nodes + 2],
+        let first = per_node * nodes;
+        let held = if spatial {
+            let body = crate::system::spatial_marker::SpatialMarker::Body {
+                first_dof: first,
+                local: Vec3::new(0.05, -0.02, 0.1),
+                frame: nalgebra::Matrix3::identity(),
+            };
+            HeldPoint::Spatial {
+                point: Box::new(body.point()),
+                dofs: body.dofs(),
+            }
+        } else {
+            HeldPoint::Planar(Marker::Rigid {
+                dofs: [first, first + 1, first + 2],
                 local: Vec2::new(0.05, -0.02),
                 angle: 0.0,
-            },
+            })
+        };
+        SlidingJoint {
+            coordinate: first + held.dofs().len(),
+            held,
             beam: 0,
             geometry,
             element_dofs,
-            coordinate: 4 * nodes + 3,
             position,
             friction: Some(Friction {
                 coefficient: 0.3,
@@ -235,25 +360,46 @@ mod tests {
         }
     }
 
-    /// A deformed L-shaped beam, a body and s in the element `s`.
+    /// The beam's coordinates deformed from its start, a body's (a spatial body's turned) and s.
     fn state(j: &SlidingJoint, s: f64) -> Vec<f64> {
-        let mut q: Vec<f64> = j.geometry.start_nodes().iter().flatten().copied().collect();
+        let per_node = 2 * j.dimension();
+        let mut q: Vec<f64> = j
+            .geometry
+            .start_nodes()
+            .iter()
+            .flat_map(|n| {
+                if per_node == 4 {
+                    n.to_vec()
+                } else {
+                    vec![n[0], n[1], 0.0, n[2], n[3], 0.0]
+                }
+            })
+            .collect();
         for (i, x) in q.iter_mut().enumerate() {
             *x += 0.03 * (1.7 * i as f64).sin();
         }
-        q.extend_from_slice(&[0.4, 0.1, 0.3, s]);
+        if per_node == 4 {
+            q.extend_from_slice(&[0.4, 0.1, 0.3]);
+        } else {
+            let p = nalgebra::Vector4::new(0.8, 0.3, -0.4, 0.2).normalize();
+            q.extend_from_slice(&[0.4, 0.1, -0.2, p[0], p[1], p[2], p[3]]);
+        }
+        q.push(s);
         q
     }
 
     #[test]
     fn jacobian_hessian_and_friction_derivatives_match_central_differences() {
-        let lambda = [0.8, -1.3, 0.4];
-        for (position, s) in [
-            (None, 0.37),
-            (Some(TimeFunction::Constant { value: 0.1 }), 1.2),
-            (None, -0.05),
+        let lambda = [0.8, -1.3, 0.4, 0.6];
+        for (position, s, spatial) in [
+            (None, 0.37, false),
+            (Some(TimeFunction::Constant { value: 0.1 }), 1.2, false),
+            (None, -0.05, false),
+            (None, 0.53, true),
+            (Some(TimeFunction::Constant { value: 0.1 }), 1.1, true),
+            (None, 1.65, true),
         ] {
-            let j = joint(position);
+            let j = joint(position, spatial);
             let q = state(&j, s);
             let v: Vec<f64> = (0..q.len()).map(|i| 0.2 * (i as f64).cos()).collect();
             let dofs = j.local_dofs(&q);
@@ -274,7 +420,9 @@ mod tests {
                 for i in 0..m {
                     assert!(
                         ((fp[i] - fm[i]) / (2.0 * h) - jac[(i, c)]).abs() < 1e-8,
-                        "row {i} col {c}"
+                        "row {i} col {c} spatial {spatial} s {s}: {} vs {}",
+                        (fp[i] - fm[i]) / (2.0 * h),
+                        jac[(i, c)]
                     );
                 }
                 for k in 0..dofs.len() {
@@ -304,7 +452,7 @@ mod tests {
                     - j.friction_force(&q, &vm, &lambda).unwrap().value)
                     / (2.0 * h);
                 assert!((d - f.velocity).abs() < 1e-6);
-                for i in 0..2 {
+                for i in 0..j.dimension() {
                     let (mut lp, mut lm) = (lambda, lambda);
                     lp[i] += h;
                     lm[i] -= h;
@@ -320,10 +468,10 @@ mod tests {
     #[test]
     fn friction_opposes_sliding_and_is_coulomb_when_fully_developed() {
         // the s equation −r_s·λ + f_s = 0 leaves the tangential force F_t = −f_s/|r_s| on the marker
-        let j = joint(None);
+        let j = joint(None, false);
         let q = state(&j, 0.37);
-        let rs = j.point(&q).slope();
-        let n = perp(rs.normalize());
+        let rs = j.point(&q).slope().xy();
+        let n = crate::math::perp(rs.normalize());
         let mut v = vec![0.0; q.len()];
         v[j.coordinate] = 100.0; // ≫ v_ε
                                  // a normal force of 50 N on the marker and the tangential force the s equation allows

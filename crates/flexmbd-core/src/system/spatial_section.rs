@@ -124,6 +124,20 @@ impl System {
             }
             out.push(InteriorForce { xi, force: nodal(&g) });
         }
+        for c in &self.constraints {
+            // +λ at r(s) while s is inside this element (at a node, the nodal balance takes it)
+            let ConstraintKind::Sliding(j) = &c.kind else {
+                continue;
+            };
+            let p = j.point(s.q);
+            if j.beam == beam && p.element == element && inside(p.xi) {
+                let l = Vec3::from_column_slice(&s.lambda[c.row..c.row + 3]);
+                out.push(InteriorForce {
+                    xi: p.xi,
+                    force: core::array::from_fn(|i| l * p.shape.s[i]),
+                });
+            }
+        }
         for spring in &self.springs {
             let SpringKind::Spatial { ends, .. } = &spring.kind else {
                 continue;

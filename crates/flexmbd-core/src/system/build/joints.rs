@@ -7,10 +7,10 @@ use crate::element::hermite::HermiteShape;
 use crate::error::{Error, Result};
 use crate::math::cross;
 use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec};
-use crate::system::checks::{finite, non_negative, positive, turned_angle};
+use crate::system::checks::{self, finite, turned_angle};
 use crate::system::constraint::{AngleDrive, Constraint, ConstraintKind};
 use crate::system::marker::Marker;
-use crate::system::sliding::SlidingJoint;
+use crate::system::sliding::{HeldPoint, SlidingJoint};
 use crate::time_function::TimeFunction;
 
 impl PartsBuilder<'_> {
@@ -185,8 +185,7 @@ impl PartsBuilder<'_> {
             ));
         }
         if let Some(f) = &friction {
-            non_negative(item, "friction.coefficient", f.coefficient)?;
-            positive(item, "friction.regularization_velocity", f.regularization_velocity)?;
+            checks::friction(item, f)?;
         }
         let sdot0 = match position {
             Some(f) => f.evaluate(0.0).1,
@@ -199,10 +198,10 @@ impl PartsBuilder<'_> {
             }
         };
         let joint = SlidingJoint {
-            marker: m,
+            held: HeldPoint::Planar(m),
             beam: bi,
             geometry: b.geometry.clone(),
-            element_dofs: b.element_dofs.clone(),
+            element_dofs: b.element_dofs.iter().map(|d| d.to_vec()).collect(),
             coordinate: self.q0.len(),
             position: position.cloned(),
             friction,
@@ -316,7 +315,7 @@ impl PartsBuilder<'_> {
             ConstraintKind::Sliding(sj) => {
                 let b = &self.beams[sj.beam];
                 let beam_dofs = b.first_dof..b.first_dof + 4 * b.geometry.nodes();
-                sj.marker
+                sj.held
                     .dofs()
                     .iter()
                     .copied()

@@ -186,23 +186,7 @@ impl PartsBuilder<'_> {
                     ));
                 }
             }
-            SensorQuantity::Sliding { joint } => SensorKind::Sliding {
-                constraint: constraints
-                    .iter()
-                    .position(|c| &c.name == joint && c.kind.moves())
-                    .ok_or_else(|| {
-                        let known: Vec<&str> = constraints
-                            .iter()
-                            .filter(|c| c.kind.moves())
-                            .map(|c| c.name.as_str())
-                            .collect();
-                        Error::model(
-                            item,
-                            "quantity.joint",
-                            format!("no sliding joint named '{joint}'; sliding joints are {known:?}"),
-                        )
-                    })?,
-            },
+            SensorQuantity::Sliding { joint } => sliding_sensor(item, joint, constraints)?,
         };
         sensor(s, kind, 2)
     }
@@ -249,4 +233,24 @@ pub(super) fn distinct_columns(sensors: &[Sensor]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The sensor of `item` on the sliding joint `joint` among `constraints`.
+pub(super) fn sliding_sensor(item: &str, joint: &str, constraints: &[Constraint]) -> Result<SensorKind> {
+    let constraint = constraints
+        .iter()
+        .position(|c| c.name == joint && c.kind.moves())
+        .ok_or_else(|| {
+            let known: Vec<&str> = constraints
+                .iter()
+                .filter(|c| c.kind.moves())
+                .map(|c| c.name.as_str())
+                .collect();
+            Error::model(
+                item,
+                "quantity.joint",
+                format!("no sliding joint named '{joint}'; sliding joints are {known:?}"),
+            )
+        })?;
+    Ok(SensorKind::Sliding { constraint })
 }

@@ -5,23 +5,25 @@
 //! beams, gravity, and position, velocity, acceleration, reaction, strain and stress sensors. An
 //! item a spatial model cannot hold is refused with its field.
 
-use super::sensors::{distinct_columns, sensor};
+use super::sensors::{distinct_columns, sensor, sliding_sensor};
 use super::{beam_properties, contact_law, item_names, SystemParts};
 use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::strain_measure::StressCurvature;
 use crate::error::{Error, Result};
 use crate::math::{Vec12, Vec3};
 use crate::model::{
-    BeamSpec, BeamVelocity, BodyCoordinate, ContactSpec, CoordinateSpec, Fibre, JointSpec, LoadSpec, MarkerSpec,
-    ModelSpec, NamedShape, ObstacleSpec, ReferenceShape, RigidBodySpec, SensorQuantity, SpringSpec, StressMethod,
-    Vector,
+    BeamSpec, BeamVelocity, BodyCoordinate, ContactSpec, CoordinateSpec, Fibre, Friction, JointSpec, LoadSpec,
+    MarkerSpec, ModelSpec, NamedShape, ObstacleSpec, ReferenceShape, RigidBodySpec, SensorQuantity, SpringSpec,
+    StressMethod, Vector,
 };
+use crate::system::beam::nearest_point;
 use crate::system::checks::{
     self, finite, named, non_negative, positive, rotation_vector, spatial_vector, turned_angle,
 };
 use crate::system::constraint::MAX_LOCAL;
 use crate::system::constraint::{Constraint, ConstraintKind};
 use crate::system::force::{Load, LoadKind, LoadPlace, Spring, SpringKind};
+use crate::system::sliding::{HeldPoint, SlidingJoint};
 use crate::system::spatial_beam::{BeamPath, SpatialBeam};
 use crate::system::spatial_body::{about_axis, quadratic_forms, EulerParameters, SpatialBody, SpatialInertia};
 use crate::system::spatial_contact::{SpatialContact, SpatialObstacle};
@@ -109,6 +111,7 @@ pub(in crate::system) fn build_parts(spec: &ModelSpec, check_only: bool) -> Resu
                         .position(|c| &c.name == joint)
                         .ok_or_else(|| Error::model(item, "quantity.joint", format!("no joint named '{joint}'")))?,
                 },
+                SensorQuantity::Sliding { joint } => sliding_sensor(item, joint, &constraints)?,
                 SensorQuantity::Contact { contact } => SensorKind::Contact {
                     contact: contacts.iter().position(|c| &c.name == contact).ok_or_else(|| {
                         let known: Vec<&str> = contacts.iter().map(|c| c.name.as_str()).collect();
@@ -398,7 +401,7 @@ impl SpatialParts {
 
     /// The rows of joint `j` and its coordinates: two markers' points held together (a pin to the
     /// ground, a revolute joint, a weld, a clamp: see [`SpatialJoint`]), or a coordinate driven.
-    fn joint(&self, j: &JointSpec) -> Result<(ConstraintKind, Vec<usize>)> {
+    fn joint(&mut self, j: &JointSpec) -> Result<(ConstraintKind, Vec<usize>)> {
         let item = j.name();
         let mut angle = None;
         let (hold, a, b) = match j {
@@ -451,11 +454,98 @@ impl SpatialParts {
                 }
                 (Hold::Slide(finite(item, "axis_angle", *axis_angle)?), a, b)
             }
-            JointSpec::Sliding { .. } => return Err(planar_only(item, "type", "this joint type is a joint")),
+            JointSpec::Sliding {
+                at,
+                beam,
+                position,
+                friction,
+                ..
+            } => return self.sliding_joint(item, at, beam, position.as_ref(), *friction),
         };
         let dofs = [&a.1, &b.1].iter().flat_map(|m| m.dofs()).collect();
         let joint = self.spatial_joint(item, hold, a, b, angle)?;
         Ok((ConstraintKind::Spatial(Box::new(joint)), dofs))
+    }
+
+    /// The sliding joint of `item` holding the point of `at` (the ground or a body) on `beam`: its
+    /// coordinate s added with s₀ (the prescribed s(0), or the beam's point nearest the marker)
+    /// and the initial ṡ of the marker's motion along the beam (or the prescribed ṡ(0)), as in the
+    /// plane; its coordinates the marker's, s and the beam's.
+    fn sliding_joint(
+        &mut self,
+        item: &str,
+        at: &MarkerSpec,
+        beam: &str,
+        position: Option<&TimeFunction>,
+        friction: Option<Friction>,
+    ) -> Result<(ConstraintKind, Vec<usize>)> {
+        let m = self.marker(item, "at", at)?;
+        if m.slope().is_some() {
+            return Err(Error::model(
+                item,
+                "at",
+                "a sliding joint holds a point of the ground or of a rigid body on a beam, not a beam point",
+            ));
+        }
+        let bi = self.beam_index(item, "beam", beam)?;
+        let b = &self.beams[bi];
+        let p0 = m.position(&self.q0);
+        let point = match position {
+            Some(f) => {
+                f.validate().map_err(|msg| Error::model(item, "position", msg))?;
+                b.geometry.locate_for(item, "position", f.value(0.0))?
+            }
+            None => nearest_point(p0, b.geometry.elements(), |k, xi| {
+                let point = b.point((k, xi));
+                let e = b.element_coordinates(k, &self.q0);
+                let second = (0..4).fold(Vec3::zeros(), |acc, i| {
+                    acc + e.fixed_rows::<3>(3 * i) * point.shape.sxx[i]
+                });
+                (
+                    [point.position(&self.q0), point.slope(&self.q0), second],
+                    b.geometry.element_length(k),
+                )
+            }),
+        };
+        let s0 = b.geometry.arc_length(point.0, point.1);
+        let on = b.point(point);
+        let r0 = on.position(&self.q0);
+        let gap = (p0 - r0).norm();
+        if gap > 1e-9 * p0.amax().max(r0.amax()).max(1.0) {
+            return Err(Error::model(
+                item,
+                "at",
+                format!("the marker at {p0:?} is {gap:.3e} m from beam '{beam}' (its point at s = {s0:.6} m is {r0:?}); it must start on the beam's centre line"),
+            ));
+        }
+        if let Some(f) = &friction {
+            checks::friction(item, f)?;
+        }
+        let sdot0 = match position {
+            Some(f) => f.evaluate(0.0).1,
+            None => {
+                let rs = on.slope(&self.q0);
+                (m.velocity(&self.q0, &self.v0) - on.position(&self.v0)).dot(&rs) / rs.norm_squared()
+            }
+        };
+        let coordinate = self.q0.len();
+        let beam_dofs = b.first_dof..b.first_dof + 6 * b.geometry.nodes();
+        let dofs = m.dofs().into_iter().chain([coordinate]).chain(beam_dofs).collect();
+        let joint = SlidingJoint {
+            held: HeldPoint::Spatial {
+                point: Box::new(m.point()),
+                dofs: m.dofs(),
+            },
+            beam: bi,
+            geometry: b.geometry.clone(),
+            element_dofs: b.element_dofs.iter().map(|d| d.to_vec()).collect(),
+            coordinate,
+            position: position.cloned(),
+            friction,
+        };
+        self.q0.push(s0);
+        self.v0.push(sdot0);
+        Ok((ConstraintKind::Sliding(joint), dofs))
     }
 
     /// The axes of marker `m`'s frame in the global frame at the start (a beam point's: any frame).
