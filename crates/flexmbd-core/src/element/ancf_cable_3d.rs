@@ -334,5 +334,7 @@ impl AncfCable3d {
     }
 }
 
+pub mod lanes;
+
 #[cfg(test)]
 mod tests;

@@ -10,7 +10,7 @@ use crate::math::gauss_legendre_unit;
 /// A Gauss point of the axial term: ε₀ − ε_p of the stress-free shape there, and of the start
 /// shape.
 #[derive(Clone, Debug)]
-pub(super) struct AxialPoint {
+pub struct AxialPoint {
     /// Gauss weight times the element length [m].
     pub weight: f64,
     /// dS/dx there.
@@ -24,7 +24,7 @@ pub(super) struct AxialPoint {
 /// A Gauss point of the bending term: the curvature measure of the stress-free shape there, and
 /// of the start shape.
 #[derive(Clone, Debug)]
-pub(super) struct BendingPoint {
+pub struct BendingPoint {
     /// Gauss weight times the element length [m].
     pub weight: f64,
     /// dS/dx and d²S/dx² there.
@@ -38,7 +38,7 @@ pub(super) struct BendingPoint {
 
 /// The axial and bending Gauss points of one element.
 #[derive(Clone, Debug)]
-pub(super) struct GaussPoints {
+pub struct GaussPoints {
     pub axial: Vec<AxialPoint>,
     pub bending: Vec<BendingPoint>,
 }

@@ -6,6 +6,7 @@ pub mod ancf_beam_2d;
 pub mod ancf_cable_3d;
 mod gauss_points;
 pub mod hermite;
+pub mod lanes;
 pub mod strain_measure;
 #[cfg(test)]
 mod test_support;

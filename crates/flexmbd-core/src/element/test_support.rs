@@ -1,7 +1,7 @@
 //! What the elements' tests share: a reproducible random sequence, a steel wire's section and a
 //! planar arc's nodal data.
 
-use super::ancf_beam_2d::BeamProperties;
+use super::ancf_beam_2d::{BeamIntegration, BeamProperties};
 use crate::math::Vec8;
 
 /// Deterministic uniform numbers in [−1, 1) (splitmix64), so the tests are reproducible.
@@ -42,4 +42,28 @@ pub(super) fn arc(l: f64, r: f64) -> Vec8 {
         phi.cos(),
         phi.sin(),
     ])
+}
+
+/// The Gauss points of the batched kernels' tests: 5 axial, 3 bending.
+pub(super) const GRADED_POINTS: BeamIntegration = BeamIntegration {
+    axial_points: 5,
+    bending_points: 3,
+};
+
+/// The steel wire's section with damping β and a random pre-strain of up to 1e-3.
+pub(super) fn graded_properties(rng: &mut Splitmix, beta: f64) -> BeamProperties {
+    BeamProperties {
+        damping_beta: beta,
+        prestrain: 1e-3 * rng.next(),
+        ..props()
+    }
+}
+
+/// Random velocities of elements of the lengths `lengths` [m] with nodal vectors of `d`
+/// components, one element after the other: up to l per second on positions, 1 on slopes.
+pub(super) fn graded_velocities(rng: &mut Splitmix, lengths: impl Iterator<Item = f64>, d: usize) -> Vec<f64> {
+    lengths
+        .flat_map(|l| (0..4 * d).map(move |i| if i % (2 * d) < d { l } else { 1.0 }))
+        .map(|scale| scale * rng.next())
+        .collect()
 }

@@ -5,9 +5,10 @@
 //! products, time derivatives and reactions.
 
 use super::constraint::{Constraint, ConstraintJacobian, ConstraintKind, MAX_ROWS};
-use super::System;
+use super::{BeamElements, System};
 use crate::element::ancf_beam_2d::ElementForces;
 use crate::element::ancf_cable_3d::AncfCable3d;
+use crate::element::lanes::LaneKernel;
 use crate::element::BeamElement;
 use crate::linalg::{BandLayout, SparsityPattern};
 use crate::math::Mat8;
@@ -421,10 +422,10 @@ impl System {
         // beams and rigid bodies have coordinates of their own, so adding beam by beam, inertia
         // before elastic force, sums every coordinate in the order of M q̈ first, then f
         for (beam, mass) in self.beams.iter().zip(&self.element_mass) {
-            beam_forces(beam, mass, q, v, acc, rq);
+            beam_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq);
         }
         for (beam, mass) in self.spatial_beams.iter().zip(&self.spatial_element_mass) {
-            element_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq);
+            beam_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq);
         }
         if let Some(a) = acc {
             self.rigid_mass_mul_add(a, rq);
@@ -507,10 +508,10 @@ impl System {
         let tangent = c.stiffness != 0.0 || c.damping != 0.0;
         if tangent {
             for (beam, maps) in self.beams.iter().zip(&self.element_map) {
-                beam_tangents(beam, maps, q, v, c, values);
+                beam_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values);
             }
             for (beam, maps) in self.spatial_beams.iter().zip(&self.spatial_element_map) {
-                element_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values);
+                beam_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values);
             }
             for (s, map) in self.springs.iter().zip(&self.spring_map) {
                 let sf = s.tangents(q, v);
@@ -587,17 +588,25 @@ impl System {
     }
 }
 
-/// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of `beam` to `rq`,
+/// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element of a beam to `rq`,
 /// by the batched kernel where the beam has its data, else element by element, in one thread.
-fn beam_forces(beam: &super::Beam, mass: &[ElementMass], q: &[f64], v: &[f64], acc: Option<&[f64]>, rq: &mut [f64]) {
-    match beam.elements.lanes() {
+fn beam_forces<E: BeamElement<N> + LaneKernel<N>, const N: usize>(
+    elements: &BeamElements<E, N>,
+    dofs: &[[usize; N]],
+    mass: &[ElementMass],
+    q: &[f64],
+    v: &[f64],
+    acc: Option<&[f64]>,
+    rq: &mut [f64],
+) {
+    match elements.lanes() {
         Some(lanes) => {
             if let Some(a) = acc {
-                add_inertia_forces(&beam.element_dofs, mass, a, rq);
+                add_inertia_forces(dofs, mass, a, rq);
             }
-            lanes.add_forces(&beam.element_dofs, q, v, rq);
+            lanes.add_forces(dofs, q, v, rq);
         }
-        None => element_forces(&beam.elements, &beam.element_dofs, mass, q, v, acc, rq),
+        None => element_forces(elements, dofs, mass, q, v, acc, rq),
     }
 }
 
@@ -630,20 +639,21 @@ fn element_forces<E: BeamElement<N>, const N: usize>(
     }
 }
 
-/// Adds c_K K_e + c_D C_e of every element of `beam` to the iteration matrix `values` at the
+/// Adds c_K K_e + c_D C_e of every element of a beam to the iteration matrix `values` at the
 /// value indices `maps`, by the batched kernel where the beam has its data, else element by
 /// element, in one thread.
-fn beam_tangents(
-    beam: &super::Beam,
-    maps: &[[usize; 64]],
+fn beam_tangents<E: BeamElement<N> + LaneKernel<N>, const N: usize, const NN: usize>(
+    elements: &BeamElements<E, N>,
+    dofs: &[[usize; N]],
+    maps: &[[usize; NN]],
     q: &[f64],
     v: &[f64],
     c: MatrixCoefficients,
     values: &mut [f64],
 ) {
-    match beam.elements.lanes() {
-        Some(lanes) => lanes.add_tangents(&beam.element_dofs, maps, q, c.stiffness, c.damping, values),
-        None => element_tangents(&beam.elements, &beam.element_dofs, maps, q, v, c, values),
+    match elements.lanes() {
+        Some(lanes) => lanes.add_tangents(dofs, maps, q, c.stiffness, c.damping, values),
+        None => element_tangents(elements, dofs, maps, q, v, c, values),
     }
 }
 

@@ -1,9 +1,10 @@
 //! A beam of the assembled system: its reference geometry, its elements and where their
 //! coordinates are.
 
-use crate::element::ancf_beam_2d::lanes::ElementLanes;
 use crate::element::ancf_beam_2d::AncfBeam2d;
+use crate::element::ancf_cable_3d::AncfCable3d;
 use crate::element::hermite::HermiteShape;
+use crate::element::lanes::{ElementLanes, LaneKernel};
 use crate::geometry::BeamGeometry;
 use crate::math::{Mat8, Vec2, Vec8};
 use crate::model::SectionSpec;
@@ -30,37 +31,35 @@ pub struct Beam {
     pub point_masses: Vec<LumpedMass>,
 }
 
-/// A beam's elements with their Gauss-point data laid out lane by lane for the batched kernel
-/// ([`ElementLanes`]); read-only, so the two cannot disagree.
+/// A beam's elements (planar beams by default, spatial cables with N = 12) with their Gauss-point
+/// data laid out lane by lane for the batched kernel ([`ElementLanes`]); read-only, so the two
+/// cannot disagree.
 #[derive(Clone, Debug)]
-pub struct BeamElements {
-    elements: Vec<AncfBeam2d>,
-    lanes: Option<ElementLanes>,
+pub struct BeamElements<E = AncfBeam2d, const N: usize = 8> {
+    elements: Vec<E>,
+    lanes: Option<ElementLanes<E, N>>,
 }
 
-impl BeamElements {
+impl<E: LaneKernel<N>, const N: usize> BeamElements<E, N> {
     /// The elements, evaluated by the batched kernel where they share their strain measures and
-    /// integration orders.
-    pub fn new(elements: Vec<AncfBeam2d>) -> Self {
+    /// integration orders (and the kernel covers them).
+    pub fn new(elements: Vec<E>) -> Self {
         let lanes = ElementLanes::new(&elements);
         BeamElements { elements, lanes }
     }
 
-    /// The elements, each evaluated by [`AncfBeam2d::evaluate`] (the reference of the batched
-    /// kernel).
-    pub fn scalar(elements: Vec<AncfBeam2d>) -> Self {
+    /// The elements, each evaluated by its own `evaluate` (the reference of the batched kernel).
+    pub fn scalar(elements: Vec<E>) -> Self {
         BeamElements { elements, lanes: None }
     }
 
     /// The batched kernel's data, None where the elements are evaluated one by one.
-    pub fn lanes(&self) -> Option<&ElementLanes> {
+    pub fn lanes(&self) -> Option<&ElementLanes<E, N>> {
         self.lanes.as_ref()
     }
 
-    /// The elements whose stress-free state lies the share `s` of the way from their start shape
-    /// to their reference shape ([`AncfBeam2d::formed`]), evaluated as these are.
-    pub fn formed(&self, s: f64) -> Self {
-        let elements = self.elements.iter().map(|e| e.formed(s)).collect();
+    /// The elements `formed` makes of these, evaluated as these are.
+    fn with(&self, elements: Vec<E>) -> Self {
         match self.lanes {
             Some(_) => Self::new(elements),
             None => Self::scalar(elements),
@@ -68,9 +67,31 @@ impl BeamElements {
     }
 }
 
-impl std::ops::Deref for BeamElements {
-    type Target = [AncfBeam2d];
-    fn deref(&self) -> &[AncfBeam2d] {
+impl BeamElements {
+    /// The elements whose stress-free state lies the share `s` of the way from their start shape
+    /// to their reference shape ([`AncfBeam2d::formed`]), evaluated as these are.
+    pub fn formed(&self, s: f64) -> Self {
+        self.with(self.elements.iter().map(|e| e.formed(s)).collect())
+    }
+}
+
+impl BeamElements<AncfCable3d, 12> {
+    /// The elements whose stress-free state lies the share `s` of the way from their start shape
+    /// to their reference shape ([`AncfCable3d::formed`]), evaluated as these are.
+    pub fn formed(&self, s: f64) -> Self {
+        self.with(self.elements.iter().map(|e| e.formed(s)).collect())
+    }
+}
+
+impl<E: LaneKernel<N>, const N: usize> FromIterator<E> for BeamElements<E, N> {
+    fn from_iter<I: IntoIterator<Item = E>>(elements: I) -> Self {
+        Self::new(elements.into_iter().collect())
+    }
+}
+
+impl<E, const N: usize> std::ops::Deref for BeamElements<E, N> {
+    type Target = [E];
+    fn deref(&self) -> &[E] {
         &self.elements
     }
 }

@@ -152,7 +152,7 @@ impl System {
             beam.elements = beam.elements.formed(s);
         }
         for beam in &mut stage.spatial_beams {
-            beam.elements = beam.elements.iter().map(|e| e.formed(s)).collect();
+            beam.elements = beam.elements.formed(s);
         }
         stage
     }

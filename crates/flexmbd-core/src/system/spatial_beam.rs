@@ -9,6 +9,7 @@ use crate::geometry::{spline_through, BeamGeometry, Spline};
 use crate::math::{Vec12, Vec3};
 use crate::model::{BeamSpec, PathPoint, SectionSpec};
 use crate::system::checks::spatial_vector;
+use crate::system::BeamElements;
 
 /// A spatial beam. Node j has the coordinates first_dof + 6j … first_dof + 6j + 5: x, y, z [m],
 /// ∂x/∂s, ∂y/∂s, ∂z/∂s [1].
@@ -19,7 +20,7 @@ pub struct SpatialBeam {
     /// The map from arc length to element (of the beam's straight line laid along x).
     pub geometry: BeamGeometry,
     /// Elements in order along the beam.
-    pub elements: Vec<AncfCable3d>,
+    pub elements: BeamElements<AncfCable3d, 12>,
     /// The twelve coordinates of each element: its first node's, then its second's.
     pub element_dofs: Vec<[usize; 12]>,
     /// Index of the first coordinate of node 0.

@@ -1,5 +1,5 @@
 use super::*;
-use crate::element::test_support::{arc, props, Splitmix};
+use crate::element::test_support::{arc, graded_properties, graded_velocities, props, Splitmix, GRADED_POINTS};
 use crate::math::{gauss_legendre_unit, rotate};
 
 const EPS: f64 = f64::EPSILON;
@@ -225,17 +225,9 @@ fn graded_elements(
     let elements: Vec<AncfBeam2d> = (0..count)
         .map(|k| {
             let l = 0.4 / 512.0 * (1.0 + 0.5 * rng.next());
-            let p = BeamProperties {
-                damping_beta: beta,
-                prestrain: 1e-3 * rng.next(),
-                ..props()
-            };
-            let integration = BeamIntegration {
-                axial_points: 5,
-                bending_points: 3,
-            };
+            let p = graded_properties(rng, beta);
             let reference = if k % 2 == 0 { straight(l) } else { arc(l, 3.0 * l) };
-            AncfBeam2d::new(l, p, strain, curv, integration, &reference)
+            AncfBeam2d::new(l, p, strain, curv, GRADED_POINTS, &reference)
                 .starting_from(&random_bent(rng, l))
                 .formed(0.5)
         })
@@ -244,15 +236,7 @@ fn graded_elements(
         .iter()
         .flat_map(|el| random_bent(rng, el.length).data.0[0])
         .collect();
-    let v: Vec<f64> = elements
-        .iter()
-        .flat_map(|el| {
-            (0..8)
-                .map(|i| if i % 4 < 2 { el.length } else { 1.0 })
-                .collect::<Vec<_>>()
-        })
-        .map(|scale| scale * rng.next())
-        .collect();
+    let v = graded_velocities(rng, elements.iter().map(|el| el.length), 2);
     (elements, q, v)
 }
 

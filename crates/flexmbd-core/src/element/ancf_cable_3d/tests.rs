@@ -1,6 +1,7 @@
 use super::*;
 use crate::element::ancf_beam_2d::{AncfBeam2d, ElementForces};
-use crate::element::test_support::{arc, props, Splitmix};
+use crate::element::lanes::Portable;
+use crate::element::test_support::{arc, graded_properties, graded_velocities, props, Splitmix, GRADED_POINTS};
 use crate::math::{gauss_legendre_unit, Mat8, Vec8};
 use nalgebra::{Rotation3, Unit};
 
@@ -663,4 +664,114 @@ fn the_forces_are_exudyns_ancf_cable_at_deformed_states() {
         worst = worst.max(error);
     }
     println!("largest difference from Exudyn, relative to the largest force: {worst:e}");
+}
+
+/// `count` straight elements of graded lengths about those of a 1 m wire of 512 elements along
+/// the axes, pre-strained and stretched (so ε₀ varies by element), with deformed coordinates and
+/// velocities for each, one element after the other.
+fn graded_cables(
+    rng: &mut Splitmix,
+    strain: AxialStrain,
+    curv: CurvatureMeasure,
+    beta: f64,
+    count: usize,
+) -> (Vec<AncfCable3d>, Vec<f64>, Vec<f64>) {
+    let elements: Vec<AncfCable3d> = (0..count)
+        .map(|_| {
+            let l = (1.0 + 0.5 * rng.next()) / 512.0;
+            let p = graded_properties(rng, beta);
+            // along a coordinate axis, where r′ × r″ of the straight line is 0 to the last bit
+            let axis = ((rng.next() + 1.0) * 1.5) as usize;
+            let d = Vec3::ith(axis.min(2), rng.next().signum() * (1.0 + 1e-3 * rng.next()));
+            AncfCable3d::new(l, p, strain, curv, GRADED_POINTS, &straight(l, d))
+        })
+        .collect();
+    let q: Vec<f64> = elements
+        .iter()
+        .flat_map(|el| random_deformed(rng, el.length).data.0[0])
+        .collect();
+    let v = graded_velocities(rng, elements.iter().map(|el| el.length), 3);
+    (elements, q, v)
+}
+
+#[test]
+fn batched_forces_and_tangents_match_the_element_kernel() {
+    // As for the planar beam's batched kernel: fused multiply–adds round differently, so the
+    // kernels agree to a few units in the last place of the largest Gauss-point term, about 1e-15
+    // of the largest force component or matrix entry here; held to 1e-13 and 1e-12.
+    let mut rng = Splitmix(23);
+    let mut worst: [f64; 2] = [0.0; 2];
+    for (strain, curv) in MEASURES {
+        for beta in [0.0, 0.05] {
+            for count in [1, 3, 4, 7, 13] {
+                let (elements, q, v) = graded_cables(&mut rng, strain, curv, beta, count);
+                let dofs: Vec<[usize; 12]> = (0..count).map(|k| core::array::from_fn(|i| 12 * k + i)).collect();
+                // each element's matrix in a block of its own, row-major
+                let maps: Vec<[usize; 144]> = (0..count).map(|k| core::array::from_fn(|i| 144 * k + i)).collect();
+                let lanes = lanes::CableLanes::new(&elements).expect("straight uniform elements");
+                let mut batched = vec![vec![0.0; 12 * count]; 2];
+                lanes.add_forces(&dofs, &q, &v, &mut batched[0]);
+                lanes.add_forces_with(Portable, &dofs, &q, &v, &mut batched[1]);
+                // K alone (c_K = 1, c_D = 0) and C alone, by the SIMD and the portable operations
+                let tangents = |c_stiffness: f64, c_damping: f64| {
+                    let mut values = vec![vec![0.0; 144 * count]; 2];
+                    lanes.add_tangents(&dofs, &maps, &q, c_stiffness, c_damping, &mut values[0]);
+                    lanes.add_tangents_with(Portable, &dofs, &maps, &q, c_stiffness, c_damping, &mut values[1]);
+                    values
+                };
+                let (stiffness, damping) = (tangents(1.0, 0.0), tangents(0.0, 1.0));
+                for (k, el) in elements.iter().enumerate() {
+                    let part = |x: &[f64]| Vec12::from_column_slice(&x[12 * k..12 * k + 12]);
+                    let out = forces(el, &part(&q), &part(&v), true);
+                    for b in &batched {
+                        let err = (part(b) - out.force).amax() / out.force.amax();
+                        worst[0] = worst[0].max(err);
+                        assert!(
+                            err <= 1e-13,
+                            "{strain:?} {curv:?} β={beta} {count} elements, element {k}: {err:e}"
+                        );
+                    }
+                    let block = |values: &[f64]| Mat12::from_row_slice(&values[144 * k..144 * k + 144]);
+                    for (name, reference, values) in [("K", &out.stiffness, &stiffness), ("C", &out.damping, &damping)]
+                    {
+                        for v in values {
+                            let err = if beta == 0.0 && name == "C" {
+                                block(v).amax()
+                            } else {
+                                (block(v) - reference).amax() / reference.amax()
+                            };
+                            worst[1] = worst[1].max(err);
+                            assert!(
+                                err <= 1e-12,
+                                "{name}: {strain:?} {curv:?} β={beta} {count} elements, element {k}: {err:e}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "largest relative differences: force {:e}, matrices {:e}",
+        worst[0], worst[1]
+    );
+}
+
+#[test]
+fn curved_cables_are_evaluated_element_by_element() {
+    let l = 0.01;
+    let curved = element(
+        l,
+        &helix(l, 0.08, 0.03),
+        AxialStrain::Engineering,
+        CurvatureMeasure::Material,
+    );
+    let straight = element(
+        l,
+        &straight(l, Vec3::x()),
+        AxialStrain::Engineering,
+        CurvatureMeasure::Material,
+    );
+    assert!(lanes::CableLanes::new(std::slice::from_ref(&straight)).is_some());
+    assert!(lanes::CableLanes::new(&[straight, curved]).is_none());
 }
