@@ -191,3 +191,52 @@ def test_a_torque_fixed_in_a_free_body_turns_it_as_eulers_equations_do(follower:
         assert error < 1e-5  # generalized-α's O(h²): measured 9.9e-7 rad
     else:
         assert error > 0.05  # measured 0.083 rad
+
+
+def test_a_spatial_bodys_height_is_prescribed_and_driven_and_a_planar_bodys_z_is_refused(tmp_path):
+    # z(t) = 0.1 sin 3t prescribed, x driven at vx = 0.5 m/s (a model file's motor), y held: the centre follows
+    # them exactly and the z driver carries m(z̈ − g_z)
+    from flexmbd.io.model_file import load_model_file
+
+    path = tmp_path / "lift.toml"
+    path.write_text(
+        """
+dimension = 3
+gravity = [0.0, 0.0, -9.81]
+
+[rigid_body.box]
+mass = 2.0
+inertia = [0.01, 0.02, 0.03]
+position = [0.0, 0.0, 0.0]
+velocity = [0.5, 0.0, 0.3, 0.0, 0.0, 0.0]
+
+[joint.lift]
+type = "prescribed_motion"
+body = "box"
+y = 0.0
+z = "0.1*sin(3*t)"
+
+[joint.carry]
+type = "motor"
+body = "box"
+vx = "0.5 m/s"
+
+[solver]
+t_end = 0.5
+dt = 1e-3
+output_interval = 0.05
+""",
+        encoding="utf-8",
+    )
+    result = load_model_file(path).build().simulate(0.5, fm.SolverOptions(dt=1e-3, output_interval=0.05))
+    t, centre = result.t, result.body("box")[:, :3]
+    expected = np.column_stack([0.5 * t, np.zeros_like(t), 0.1 * np.sin(3 * t)])
+    assert np.max(np.abs(centre - expected)) < 1e-12
+    force = result.reactions["lift.z"][:, 0]
+    late = t > 0.1  # after the multipliers' start-up oscillation
+    assert np.max(np.abs(force - 2.0 * (-0.9 * np.sin(3 * t) + 9.81))[late]) < 1e-6 * 2.0 * 9.81
+    with pytest.raises(fm.ModelError, match="spatial body") as e:
+        planar = fm.Model()
+        planar.add_rigid_body("box", 1.0, 0.01, (0.0, 0.0))
+        planar.add_prescribed_motion("lift", "box", z=fm.Linear(slope=1.0))
+    assert (e.value.item, e.value.parameter) == ("lift.z", "coordinate.coordinate")

@@ -155,6 +155,7 @@ pub fn expand(spec: &PantographSpec, beams: &[BeamSpec], gravity: [f64; 2]) -> R
                     value: head_y - SPACING * i as f64,
                 },
                 BodyCoordinate::Theta => TimeFunction::Constant { value: 0.0 },
+                BodyCoordinate::Z => unreachable!("a planar pantograph's bodies have no z"),
             };
             items.joints.push(JointSpec::Prescribed {
                 name: format!("{name}.{what}"),

@@ -14,7 +14,7 @@ from flexmbd.model.handles import Beam, Contact, Joint, Load, Spring, name_of
 from flexmbd.model.markers import Marker
 from flexmbd.model.time_functions import Expression, Integral, Spline, TimeFunction, UserFunction
 
-MOTOR_RATES = {"vx": ("x", "m/s"), "vy": ("y", "m/s"), "omega": ("theta", "rad/s")}
+MOTOR_RATES = {"vx": ("x", "m/s"), "vy": ("y", "m/s"), "vz": ("z", "m/s"), "omega": ("theta", "rad/s")}
 """The rates ``add_motor`` takes: the coordinate each drives and its SI unit."""
 
 
@@ -166,18 +166,21 @@ class Connections(Declarations):
         *,
         x: TimeFunction | UserFunction | None = None,
         y: TimeFunction | UserFunction | None = None,
+        z: TimeFunction | UserFunction | None = None,
         theta: TimeFunction | UserFunction | None = None,
     ) -> list[Joint]:
-        """Prescribes x(t), y(t) [m] and/or θ(t) [rad] of a rigid body's centre of mass; one driver
-        ``name.x`` / ``name.y`` / ``name.theta`` per given function."""
-        if x is None and y is None and theta is None:
-            raise ModelError(f"driver '{name}': give at least one of x, y, theta")
-        return self._prescribe(name, body, {"x": x, "y": y, "theta": theta})
+        """Prescribes x(t), y(t), z(t) [m] of a rigid body's centre of mass (z in a spatial model) and/or its
+        θ(t) [rad] (a planar body's; a spatial body is turned by a driven revolute joint); one driver ``name.x`` /
+        ``name.y`` / ``name.z`` / ``name.theta`` per given function."""
+        functions = {"x": x, "y": y, "z": z, "theta": theta}
+        if all(f is None for f in functions.values()):
+            raise ModelError(f"driver '{name}': give at least one of x, y, z, theta")
+        return self._prescribe(name, body, functions)
 
     def _prescribe(
         self, name: str, body: str, functions: Mapping[str, TimeFunction | UserFunction | None]
     ) -> list[Joint]:
-        """One driver ``name.COORD`` per given function of the body's coordinate COORD (x, y or theta)."""
+        """One driver ``name.COORD`` per given function of the body's coordinate COORD (x, y, z or theta)."""
         names = []
         for coord, f in functions.items():
             if f is not None:
@@ -202,24 +205,27 @@ class Connections(Declarations):
         omega: TimeFunction | float | None = None,
         vx: TimeFunction | float | None = None,
         vy: TimeFunction | float | None = None,
+        vz: TimeFunction | float | None = None,
     ) -> list[Joint]:
-        """Drives a rigid body at a prescribed angular velocity ω(t) [rad/s] and/or velocity vx(t), vy(t) [m/s] of its
-        centre of mass (a motor, a linear actuator): the coordinate follows as θ(t) = θ₀ + ∫₀ᵗ ω dτ from the body's
-        initial angle θ₀ (x and y alike), integrated exactly (``Integral``). A number is a constant speed. One
-        driver ``name.theta`` / ``name.x`` / ``name.y`` per given rate. Starting at full speed needs the initial
-        velocities of that motion (``add_rigid_body(velocity=…)``, ``add_beam(velocity=…)``); a ``Ramp`` of the
-        speed starts smoothly."""
+        """Drives a rigid body at a prescribed angular velocity ω(t) [rad/s] (a planar body's; a spatial body is
+        turned by a driven revolute joint) and/or velocity vx(t), vy(t), vz(t) [m/s] of its centre of mass (a motor,
+        a linear actuator; vz in a spatial model): the coordinate follows as θ(t) = θ₀ + ∫₀ᵗ ω dτ from the body's
+        initial angle θ₀ (x, y and z alike), integrated exactly (``Integral``). A number is a constant speed. One
+        driver ``name.theta`` / ``name.x`` / ``name.y`` / ``name.z`` per given rate. Starting at full speed needs the
+        initial velocities of that motion (``add_rigid_body(velocity=…)``, ``add_beam(velocity=…)``); a ``Ramp`` of
+        the speed starts smoothly."""
         initial = self.rigid_bodies.get(str(body))
         if initial is None:
             known = sorted(self.rigid_bodies)
             raise ModelError(
                 f"motor '{name}': no rigid body named '{body}'; known: {known}", item=name, parameter="body"
             )
-        start = {"x": initial["position"][0], "y": initial["position"][1], "theta": initial["angle"]}
-        given = {"omega": omega, "vx": vx, "vy": vy}
+        position = [*initial["position"], 0.0]
+        start = {"x": position[0], "y": position[1], "z": position[2], "theta": initial["angle"]}
+        given = {"omega": omega, "vx": vx, "vy": vy, "vz": vz}
         rates = {coordinate: given[rate] for rate, (coordinate, _) in MOTOR_RATES.items()}
         if all(rate is None for rate in rates.values()):
-            raise ModelError(f"motor '{name}': give at least one of omega, vx, vy")
+            raise ModelError(f"motor '{name}': give at least one of omega, vx, vy, vz")
         angles: dict[str, TimeFunction | None] = {}
         for coord, rate in rates.items():
             if isinstance(rate, Integral | Expression | Spline) or (callable(rate) and not isinstance(rate, float)):

@@ -56,7 +56,9 @@ pub enum BodyCoordinate {
     X,
     /// y of the centre of mass [m].
     Y,
-    /// Orientation θ [rad].
+    /// z of the centre of mass [m] (a spatial body's).
+    Z,
+    /// Orientation θ [rad] (a planar body's).
     Theta,
 }
 

@@ -213,7 +213,7 @@ def _sensor(name: str, table: dict[str, Any], marker: ShortForm) -> tuple[dict[s
 def _composition(model: Model, name: str, table: dict[str, Any], forms: dict[str, ShortForm]) -> None:
     """A ``prescribed_motion`` or ``motor`` table, declared through the API (one driver per coordinate)."""
     motor = table["type"] == "motor"
-    functions = tuple(MOTOR_RATES) if motor else ("x", "y", "theta")
+    functions = tuple(MOTOR_RATES) if motor else ("x", "y", "z", "theta")
     unknown = sorted(set(table) - {"type", "body", *functions})
     if unknown:
         allowed = ", ".join(("type", "body", *functions))

@@ -216,7 +216,7 @@ def _compositions(defs: dict[str, Schema]) -> list[Schema]:
         table(
             "prescribed_motion",
             "add_prescribed_motion",
-            {"body": body, "x": function, "y": function, "theta": function},
+            {"body": body, "x": function, "y": function, "z": function, "theta": function},
             ["body"],
         ),
         table("motor", "add_motor", {"body": body, **rates}, ["body"]),

@@ -72,7 +72,7 @@ impl PartsBuilder<'_> {
         let positional = matches!(
             c,
             CoordinateSpec::Body {
-                coordinate: BodyCoordinate::X | BodyCoordinate::Y,
+                coordinate: BodyCoordinate::X | BodyCoordinate::Y | BodyCoordinate::Z,
                 ..
             }
         ) || matches!(c, CoordinateSpec::BeamNode { coordinate, .. } if coordinate.is_position());
@@ -111,6 +111,13 @@ impl PartsBuilder<'_> {
                         BodyCoordinate::X => 0,
                         BodyCoordinate::Y => 1,
                         BodyCoordinate::Theta => 2,
+                        BodyCoordinate::Z => {
+                            return Err(Error::model(
+                                item,
+                                "coordinate.coordinate",
+                                "z is a coordinate of a spatial body (dimension = 3); a planar body has x, y and theta",
+                            ))
+                        }
                     })
             }
             CoordinateSpec::BeamNode { beam, node, coordinate } => {

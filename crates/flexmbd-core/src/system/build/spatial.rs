@@ -684,6 +684,7 @@ impl SpatialParts {
                 let k = match coordinate {
                     BodyCoordinate::X => 0,
                     BodyCoordinate::Y => 1,
+                    BodyCoordinate::Z => 2,
                     BodyCoordinate::Theta => {
                         return Err(planar_only(
                             item,
