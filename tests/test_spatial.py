@@ -226,3 +226,16 @@ def test_a_wire_spinning_in_a_turned_plane_moves_as_the_planar_wire_turned():
     planar = np.column_stack([tips[2], np.zeros(len(tips[2]))])
     assert np.max(np.abs(planar[-1, :2] - (math.cos(1.5), math.sin(1.5)))) < 2e-3  # it turned ωt = 1.5 rad
     assert np.max(np.abs(tips[3] - planar @ turn.T)) < 1e-8
+
+
+def test_a_spatial_beams_nodes_are_its_positions_and_slopes_in_space():
+    # at the start the straight wire along x; at the end the last node is the tip the sensor sees, its slope a unit
+    # tangent (the wire barely stretches)
+    result = run(swinging_wire(), 0.2)
+    nodes = result.beam_nodes("wire")
+    assert nodes.shape == (len(result.state_t), 9, 6)
+    straight = np.column_stack([np.linspace(0.0, 1.0, 9), np.zeros((9, 2)), np.ones(9), np.zeros((9, 2))])
+    assert np.max(np.abs(nodes[0] - straight)) < 1e-15
+    assert result.state_t[-1] == result.t[-1]
+    assert np.array_equal(nodes[-1, -1, :3], [result.sensors[f"tip_{c}"][-1] for c in "xyz"])
+    assert abs(np.linalg.norm(nodes[-1, -1, 3:]) - 1.0) < 1e-4

@@ -107,6 +107,12 @@ def test_the_hot_spot_of_a_wire_bent_to_and_fro_in_a_turned_plane_is_on_that_pla
     cycles = fm.fatigue.count_cycles(history[window], residue="repeat")
     assert fm.fatigue.miner_damage(cycles, curve).total == pytest.approx(worst.damage, rel=1e-12)
     assert set(fatigue.to_xarray().coords) >= {"fibre_y", "fibre_z"}
+    # the run's largest stress is on the bend's plane too, at its fibre's point (y, z) of the surface
+    peak = result.max_stress()
+    assert peak.arc_length == 0.0
+    at = math.atan2(peak.fibre_z, peak.fibre_y)
+    assert abs(math.remainder(at - angle, math.pi)) <= math.radians(7.5)
+    assert math.hypot(peak.fibre_y, peak.fibre_z) == pytest.approx(0.001, rel=1e-12)
 
 
 WIRE = """

@@ -151,17 +151,23 @@ impl CompiledSystem {
         Ok(d)
     }
 
-    /// First coordinate of each node of a beam, each holding x, y [m], ∂x/∂s, ∂y/∂s: with
-    /// `distinct`, the nodes numbered along the beam (0 … elements; at a corner, the node of the
-    /// segment before it), else every segment's nodes (a corner's twice).
+    /// First coordinate of each node of a beam, each holding x, y [m], ∂x/∂s, ∂y/∂s (a spatial
+    /// beam's x, y, z, ∂x/∂s, ∂y/∂s, ∂z/∂s): with `distinct`, the nodes numbered along the beam
+    /// (0 … elements; at a corner, the node of the segment before it), else every segment's nodes
+    /// (a corner's twice).
     #[pyo3(signature = (beam, distinct=true))]
     fn node_dofs<'py>(&self, py: Python<'py>, beam: &str, distinct: bool) -> PyResult<Bound<'py, PyArray1<i64>>> {
-        let b = self.beam(beam)?;
-        let dofs: Vec<i64> = if distinct {
-            b.node_dofs().into_iter().map(|d| d as i64).collect()
-        } else {
-            (0..b.geometry.nodes()).map(|n| (b.first_dof + 4 * n) as i64).collect()
+        let (index, geometry, _) = self.any_beam(beam)?;
+        let (first, per_node) = match self.system.dimension {
+            3 => (self.system.spatial_beams[index].first_dof, 6),
+            _ => (self.system.beams[index].first_dof, 4),
         };
+        let nodes = if distinct {
+            geometry.distinct_nodes()
+        } else {
+            (0..geometry.nodes()).collect()
+        };
+        let dofs: Vec<i64> = nodes.into_iter().map(|n| (first + per_node * n) as i64).collect();
         Ok(dofs.into_pyarray(py))
     }
 

@@ -67,7 +67,7 @@ class _StateAccess:
 
     def _beam_nodes(self, q: np.ndarray, beam: str) -> np.ndarray:
         first = self._system.node_dofs(beam)
-        return q[..., first[:, None] + np.arange(4)]
+        return q[..., first[:, None] + np.arange(2 * self._system.dimension)]
 
     def centre_line(self, beam: str, points_per_element: int = 5) -> tuple[BeamPoints, np.ndarray]:
         """The points of ``stress_along``'s grid and their positions r(ξ) = S1 r_A + S2 r′_A + S3 r_B + S4 r′_B [m]
@@ -142,7 +142,7 @@ class StaticResult(_StateAccess, StressAccess):
 
     def beam_nodes(self, beam: str) -> np.ndarray:
         """Nodal coordinates (n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s [–] along the whole beam (at a polyline corner,
-        the node of the segment before it)."""
+        the node of the segment before it); of a spatial beam (n_nodes, 6): x, y, z [m], ∂x/∂s, ∂y/∂s, ∂z/∂s [–]."""
         return self._beam_nodes(self.coordinates, beam)
 
     def body(self, name: str) -> np.ndarray:
@@ -249,7 +249,8 @@ class SimulationResult(_StateAccess, StressAccess):
         return np.asarray(self.q), self.v, self.a, self.lam
 
     def beam_nodes(self, beam: str) -> np.ndarray:
-        """Nodal coordinates at the times ``state_t`` (n_states, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s."""
+        """Nodal coordinates at the times ``state_t`` (n_states, n_nodes, 4): x, y [m], ∂x/∂s, ∂y/∂s; of a spatial
+        beam (n_states, n_nodes, 6): x, y, z [m], ∂x/∂s, ∂y/∂s, ∂z/∂s."""
         return self._beam_nodes(self._states(), beam)
 
     def to_csv(self, path: str | Path) -> None:

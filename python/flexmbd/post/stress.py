@@ -61,7 +61,8 @@ BARLOW_POINTS = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
 
 class MaxStress(NamedTuple):
     """The largest stress of a run: σ [Pa] (signed), at ``time`` [s], in ``beam`` at ``element``, arc length s [m]
-    and the fibre ``fibre`` (``fibre_name``: "top" or "bottom", on a spatial beam its angle) at y = ``fibre_y`` [m]."""
+    and the fibre ``fibre`` (``fibre_name``: "top" or "bottom", on a spatial beam its angle) at y = ``fibre_y`` and
+    z = ``fibre_z`` [m] of the section (z = 0 on a planar beam)."""
 
     stress: float
     time: float
@@ -70,6 +71,7 @@ class MaxStress(NamedTuple):
     arc_length: float
     fibre: str
     fibre_y: float
+    fibre_z: float = 0.0
 
     @property
     def abs_stress(self) -> float:
@@ -357,6 +359,7 @@ class StressAccess:
             it, ip, jf = np.unravel_index(k, table.stress.shape)
             value = float(table.stress[it, ip, jf])
             if best is None or abs(value) > best.abs_stress:
+                y, z = np.append(table.fibres.reshape(len(fibres), -1)[jf], 0.0)[:2]  # z = 0 in a plane
                 best = MaxStress(
                     value,
                     float(times[it]),
@@ -364,6 +367,7 @@ class StressAccess:
                     int(table.points.element[ip]),
                     float(table.points.arc_length[ip]),
                     fibre_name(fibres[jf]),
-                    float(table.fibres.reshape(len(fibres), -1)[jf, 0]),
+                    float(y),
+                    float(z),
                 )
         return best

@@ -152,16 +152,6 @@ impl Beam {
         Vec8::from_fn(|i, _| q[dofs[i]])
     }
 
-    /// First coordinate of each node numbered along the beam (0 … elements; at a corner, the
-    /// node of the segment before it).
-    pub fn node_dofs(&self) -> Vec<usize> {
-        self.geometry
-            .distinct_nodes()
-            .into_iter()
-            .map(|n| self.first_dof + 4 * n)
-            .collect()
-    }
-
     /// The centre-line point (element, ξ) nearest to `p` [m] for the coordinates q
     /// ([`nearest_point`]).
     pub fn nearest_point(&self, p: Vec2, q: &[f64]) -> (usize, f64) {
