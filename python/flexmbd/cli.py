@@ -28,7 +28,7 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    help="Planar flexible multibody dynamics with ANCF beams.",
+    help="Planar and spatial flexible multibody dynamics with ANCF beams.",
 )
 EXIT_SOLVER, EXIT_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED = 1, 2, 130, 143
 Overrides = Annotated[
