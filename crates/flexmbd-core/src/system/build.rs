@@ -188,10 +188,10 @@ impl PartsBuilder<'_> {
     /// The marker that `m` declares, its numbers checked.
     fn resolve_marker(&self, item: &str, parameter: &str, m: &MarkerSpec) -> Result<Marker> {
         match m {
-            MarkerSpec::Ground { position, angle } => Ok(Marker::Ground {
-                position: planar_vector(item, &format!("{parameter}.position"), position)?,
-                angle: planar_angle(item, &format!("{parameter}.angle"), angle)?,
-            }),
+            MarkerSpec::Ground { position, angle } => Ok(Marker::ground(
+                planar_vector(item, &format!("{parameter}.position"), position)?,
+                planar_angle(item, &format!("{parameter}.angle"), angle)?,
+            )),
             MarkerSpec::Body { body, local, angle } => {
                 let b = &self.rigid_bodies[self.body_index(item, &format!("{parameter}.body"), body)?];
                 Ok(Marker::Rigid {

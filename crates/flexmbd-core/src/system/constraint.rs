@@ -75,8 +75,8 @@ pub enum ConstraintKind {
         a: Marker,
         /// Second marker.
         b: Marker,
-        /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
-        relative_angle: f64,
+        /// R(β) of the initial angle β from d_b to d_a, so that R(β) d_b ∥ d_a.
+        relative_rotation: Matrix2<f64>,
     },
     /// R(α) d_a × (p_b − p_a) − c₀ = 0 and d_a × R(β) d_b = 0.
     Prismatic {
@@ -86,8 +86,8 @@ pub enum ConstraintKind {
         b: Marker,
         /// Angle α of the axis from a's direction [rad].
         axis_angle: f64,
-        /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
-        relative_angle: f64,
+        /// R(β) of the initial angle β from d_b to d_a, so that R(β) d_b ∥ d_a.
+        relative_rotation: Matrix2<f64>,
         /// Initial value c₀ = R(α) d_a × (p_b − p_a) [m].
         offset: f64,
     },
@@ -200,7 +200,8 @@ impl Pair {
     }
 }
 
-fn rotation(beta: f64) -> Matrix2<f64> {
+/// R(β) = [[cos β, −sin β], [sin β, cos β]].
+pub fn rotation(beta: f64) -> Matrix2<f64> {
     let (s, c) = beta.sin_cos();
     Matrix2::new(c, -s, s, c)
 }
@@ -269,15 +270,29 @@ impl ConstraintKind {
         matches!(self, ConstraintKind::Sliding(_))
     }
 
-    /// Orientation row d_a × R(β) d_b with its gradient.
-    fn orientation(p: &Pair, beta: f64) -> (f64, Row16) {
-        let r = rotation(beta);
+    /// Orientation row d_a × R(β) d_b, its gradient (R(β) d_b)⊥ᵀ J_da, d_a⊥ᵀ R(β) J_db written
+    /// into row `row` of `jac`.
+    fn orientation(p: &Pair, r: &Matrix2<f64>, jac: &mut ConstraintJacobian, row: usize) -> f64 {
         let w = r * p.kb.direction;
-        cross_row(p.ka.direction, &p.jda(), w, &(r * p.jdb()))
+        let ga = p.ka.direction_jacobian.transpose() * Vec2::new(w.y, -w.x);
+        let gb = (r * p.kb.direction_jacobian).transpose() * perp(p.ka.direction);
+        for c in 0..p.na {
+            jac[(row, c)] = ga[c];
+        }
+        for c in 0..p.nb {
+            jac[(row, p.na + c)] = gb[c];
+        }
+        cross(p.ka.direction, w)
     }
 
-    fn orientation_hessian(p: &Pair, a: &Marker, b: &Marker, q: &[f64], beta: f64, lambda: f64) -> ConstraintHessian {
-        let r = rotation(beta);
+    fn orientation_hessian(
+        p: &Pair,
+        a: &Marker,
+        b: &Marker,
+        q: &[f64],
+        r: &Matrix2<f64>,
+        lambda: f64,
+    ) -> ConstraintHessian {
         let w = r * p.kb.direction;
         let mut h = cross_bilinear_hessian(&p.jda(), &(r * p.jdb())) * lambda;
         add_block(&mut h, &a.direction_hessian(q, Vec2::new(w.y, -w.x)), p.na, 0, lambda);
@@ -301,8 +316,14 @@ impl ConstraintKind {
                 let d = p.ka.position - p.kb.position;
                 phi[0] = d.x;
                 phi[1] = d.y;
-                let j = p.jpa() - p.jpb();
-                jac.fixed_rows_mut::<2>(0).copy_from(&j);
+                for c in 0..p.na {
+                    jac.fixed_view_mut::<2, 1>(0, c)
+                        .copy_from(&p.ka.position_jacobian.column(c));
+                }
+                for c in 0..p.nb {
+                    jac.fixed_view_mut::<2, 1>(0, p.na + c)
+                        .copy_from(&-p.kb.position_jacobian.column(c));
+                }
                 if let ConstraintKind::Revolute { drive: Some(drive), .. } = self {
                     let (ka, kb) = (a.angle(q), b.angle(q));
                     phi[2] = kb.angle - ka.angle - drive.offset - drive.function.value(t);
@@ -313,17 +334,15 @@ impl ConstraintKind {
                         jac[(2, p.na + i)] = kb.gradient[i];
                     }
                 }
-                if let ConstraintKind::Fixed { relative_angle, .. } = self {
-                    let (v, row) = Self::orientation(&p, *relative_angle);
-                    phi[2] = v;
-                    jac.set_row(2, &row.transpose());
+                if let ConstraintKind::Fixed { relative_rotation, .. } = self {
+                    phi[2] = Self::orientation(&p, relative_rotation, jac, 2);
                 }
             }
             ConstraintKind::Prismatic {
                 a,
                 b,
                 axis_angle,
-                relative_angle,
+                relative_rotation,
                 offset,
             } => {
                 let p = Pair::new(a, b, q);
@@ -333,9 +352,7 @@ impl ConstraintKind {
                 let (v, row) = cross_row(axis, &(ra * p.jda()), gap, &(p.jpb() - p.jpa()));
                 phi[0] = v - offset;
                 jac.set_row(0, &row.transpose());
-                let (v, row) = Self::orientation(&p, *relative_angle);
-                phi[1] = v;
-                jac.set_row(1, &row.transpose());
+                phi[1] = Self::orientation(&p, relative_rotation, jac, 1);
             }
             ConstraintKind::Sliding(j) => j.evaluate(q, t, phi, jac),
             ConstraintKind::Spatial(j) => j.evaluate(q, t, phi, jac),
@@ -366,16 +383,16 @@ impl ConstraintKind {
                     add_block(&mut h, &a.angle_hessian(q, lambda[2]), na, 0, -1.0);
                     add_block(&mut h, &b.angle_hessian(q, lambda[2]), nb, na, 1.0);
                 }
-                if let ConstraintKind::Fixed { relative_angle, .. } = self {
+                if let ConstraintKind::Fixed { relative_rotation, .. } = self {
                     let p = Pair::new(a, b, q);
-                    h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[2]);
+                    h += Self::orientation_hessian(&p, a, b, q, relative_rotation, lambda[2]);
                 }
             }
             ConstraintKind::Prismatic {
                 a,
                 b,
                 axis_angle,
-                relative_angle,
+                relative_rotation,
                 ..
             } => {
                 let p = Pair::new(a, b, q);
@@ -394,7 +411,7 @@ impl ConstraintKind {
                 let n = perp(axis);
                 add_block(&mut h, &a.position_hessian(q, n), p.na, 0, -lambda[0]);
                 add_block(&mut h, &b.position_hessian(q, n), p.nb, p.na, lambda[0]);
-                h += Self::orientation_hessian(&p, a, b, q, *relative_angle, lambda[1]);
+                h += Self::orientation_hessian(&p, a, b, q, relative_rotation, lambda[1]);
             }
             ConstraintKind::Sliding(j) => h = j.hessian(q, lambda),
             ConstraintKind::Spatial(j) => h = j.hessian(q, t, lambda),
@@ -448,22 +465,26 @@ impl ConstraintKind {
                 [-lambda[0], -lambda[1], drive.as_ref().map_or(0.0, |_| lambda[2])]
             }
             ConstraintKind::Sliding(_) => [-lambda[0], -lambda[1], 0.0],
-            ConstraintKind::Fixed { a, b, relative_angle } => {
+            ConstraintKind::Fixed {
+                a,
+                b,
+                relative_rotation,
+            } => {
                 let p = Pair::new(a, b, q);
-                let w = rotation(*relative_angle) * p.kb.direction;
+                let w = relative_rotation * p.kb.direction;
                 [-lambda[0], -lambda[1], lambda[2] * p.ka.direction.dot(&w)]
             }
             ConstraintKind::Prismatic {
                 a,
                 b,
                 axis_angle,
-                relative_angle,
+                relative_rotation,
                 ..
             } => {
                 let p = Pair::new(a, b, q);
                 let axis = rotate(*axis_angle, p.ka.direction);
                 let gap = p.kb.position - p.ka.position;
-                let w = rotation(*relative_angle) * p.kb.direction;
+                let w = relative_rotation * p.kb.direction;
                 let f = perp(axis) * lambda[0];
                 [
                     f.x,

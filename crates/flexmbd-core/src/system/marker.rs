@@ -21,6 +21,8 @@ pub enum Marker {
         position: Vec2,
         /// Direction angle α [rad].
         angle: f64,
+        /// Direction (cos α, sin α).
+        direction: Vec2,
     },
     /// p = R + A(θ) s, direction A(θ)(cos α, sin α), angle θ + α.
     Rigid {
@@ -92,6 +94,15 @@ fn beam_jacobian(w: &[f64; 4], xi: f64) -> MarkerJacobian {
 }
 
 impl Marker {
+    /// The fixed point `position` with direction angle `angle` α [rad].
+    pub fn ground(position: Vec2, angle: f64) -> Self {
+        Marker::Ground {
+            position,
+            angle,
+            direction: Vec2::new(angle.cos(), angle.sin()),
+        }
+    }
+
     /// Global coordinate indices the marker depends on.
     pub fn dofs(&self) -> &[usize] {
         match self {
@@ -112,10 +123,12 @@ impl Marker {
     /// Position and direction with their derivatives for the coordinates q.
     pub fn kinematics(&self, q: &[f64]) -> MarkerKinematics {
         match self {
-            Marker::Ground { position, angle } => MarkerKinematics {
+            Marker::Ground {
+                position, direction, ..
+            } => MarkerKinematics {
                 position: *position,
                 position_jacobian: MarkerJacobian::zeros(),
-                direction: Vec2::new(angle.cos(), angle.sin()),
+                direction: *direction,
                 direction_jacobian: MarkerJacobian::zeros(),
             },
             Marker::Rigid { dofs, local, angle } => {

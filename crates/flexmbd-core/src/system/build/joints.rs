@@ -8,10 +8,11 @@ use crate::error::{Error, Result};
 use crate::math::cross;
 use crate::model::{BodyCoordinate, CoordinateSpec, Friction, JointSpec, MarkerSpec};
 use crate::system::checks::{self, finite, turned_angle};
-use crate::system::constraint::{AngleDrive, Constraint, ConstraintKind};
+use crate::system::constraint::{rotation, AngleDrive, Constraint, ConstraintKind};
 use crate::system::marker::Marker;
 use crate::system::sliding::{HeldPoint, SlidingJoint};
 use crate::time_function::TimeFunction;
+use nalgebra::Matrix2;
 
 impl PartsBuilder<'_> {
     /// The welds that keep the corners of beam `beam`: the end of each segment to the start of
@@ -23,14 +24,14 @@ impl PartsBuilder<'_> {
             let name = format!("{}:corner{}", b.name, k + 1);
             let a = self.beam_marker(&name, "a", beam, (before.first_element + before.elements - 1, 1.0))?;
             let c = self.beam_marker(&name, "b", beam, (after.first_element, 0.0))?;
-            let relative_angle = self.relative_angle(&a, &c);
+            let relative_rotation = self.relative_rotation(&a, &c);
             let dofs = a.dofs().iter().chain(c.dofs()).copied().collect();
             out.push(Constraint {
                 name,
                 kind: ConstraintKind::Fixed {
                     a,
                     b: c,
-                    relative_angle,
+                    relative_rotation,
                 },
                 row: *row,
                 dofs,
@@ -43,10 +44,7 @@ impl PartsBuilder<'_> {
     /// A ground marker where marker `m` is initially: its point and, for a clamp, its direction.
     fn ground_marker_at(&self, m: &Marker) -> Marker {
         let k = m.kinematics(&self.q0);
-        Marker::Ground {
-            position: k.position,
-            angle: k.direction.y.atan2(k.direction.x),
-        }
+        Marker::ground(k.position, k.direction.y.atan2(k.direction.x))
     }
 
     /// Markers `a` and `b` of joint `item` must coincide in the initial configuration.
@@ -95,10 +93,10 @@ impl PartsBuilder<'_> {
         Ok(())
     }
 
-    /// Initial angle β from d_b to d_a [rad], so that R(β) d_b ∥ d_a.
-    fn relative_angle(&self, a: &Marker, b: &Marker) -> f64 {
+    /// R(β) of the initial angle β from d_b to d_a, so that R(β) d_b ∥ d_a.
+    fn relative_rotation(&self, a: &Marker, b: &Marker) -> Matrix2<f64> {
         let (da, db) = (a.kinematics(&self.q0).direction, b.kinematics(&self.q0).direction);
-        cross(db, da).atan2(db.dot(&da))
+        rotation(cross(db, da).atan2(db.dot(&da)))
     }
 
     /// Index of the coordinate that driver `item` prescribes.
@@ -248,8 +246,12 @@ impl PartsBuilder<'_> {
             JointSpec::Weld { a, b, .. } => {
                 let (a, b) = pair(a, b)?;
                 self.check_coincident(item, &a, &b)?;
-                let relative_angle = self.relative_angle(&a, &b);
-                ConstraintKind::Fixed { a, b, relative_angle }
+                let relative_rotation = self.relative_rotation(&a, &b);
+                ConstraintKind::Fixed {
+                    a,
+                    b,
+                    relative_rotation,
+                }
             }
             JointSpec::Clamp { at: marker, .. } | JointSpec::PinToGround { at: marker, .. } => {
                 let a = self.resolve_marker(item, "at", marker)?;
@@ -262,8 +264,12 @@ impl PartsBuilder<'_> {
                 }
                 let b = self.ground_marker_at(&a);
                 if matches!(j, JointSpec::Clamp { .. }) {
-                    let relative_angle = self.relative_angle(&a, &b);
-                    ConstraintKind::Fixed { a, b, relative_angle }
+                    let relative_rotation = self.relative_rotation(&a, &b);
+                    ConstraintKind::Fixed {
+                        a,
+                        b,
+                        relative_rotation,
+                    }
                 } else {
                     ConstraintKind::Revolute { a, b, drive: None }
                 }
@@ -283,12 +289,12 @@ impl PartsBuilder<'_> {
                 let (ka, kb) = (ma.kinematics(&self.q0), mb.kinematics(&self.q0));
                 let axis = crate::math::rotate(axis_angle, ka.direction);
                 let offset = cross(axis, kb.position - ka.position);
-                let relative_angle = self.relative_angle(&ma, &mb);
+                let relative_rotation = self.relative_rotation(&ma, &mb);
                 ConstraintKind::Prismatic {
                     a: ma,
                     b: mb,
                     axis_angle,
-                    relative_angle,
+                    relative_rotation,
                     offset,
                 }
             }

@@ -20,10 +20,7 @@ fn rigid_marker(first: usize) -> Marker {
 }
 
 fn cases() -> Vec<ConstraintKind> {
-    let ground = Marker::Ground {
-        position: Vec2::new(0.1, 0.2),
-        angle: 0.2,
-    };
+    let ground = Marker::ground(Vec2::new(0.1, 0.2), 0.2);
     vec![
         ConstraintKind::Revolute {
             a: beam_marker(0, 1.0),
@@ -44,23 +41,23 @@ fn cases() -> Vec<ConstraintKind> {
         ConstraintKind::Fixed {
             a: beam_marker(0, 0.6),
             b: rigid_marker(8),
-            relative_angle: 0.4,
+            relative_rotation: rotation(0.4),
         },
         ConstraintKind::Fixed {
             a: rigid_marker(8),
             b: beam_marker(0, 0.0),
-            relative_angle: -0.2,
+            relative_rotation: rotation(-0.2),
         },
         ConstraintKind::Fixed {
             a: beam_marker(0, 0.0),
             b: ground.clone(),
-            relative_angle: 0.1,
+            relative_rotation: rotation(0.1),
         },
         ConstraintKind::Prismatic {
             a: rigid_marker(8),
             b: ground,
             axis_angle: 0.7,
-            relative_angle: 0.1,
+            relative_rotation: rotation(0.1),
             offset: 0.01,
         },
         ConstraintKind::Prismatic {
@@ -71,7 +68,7 @@ fn cases() -> Vec<ConstraintKind> {
                 angle: 0.0,
             },
             axis_angle: -0.3,
-            relative_angle: 0.0,
+            relative_rotation: rotation(0.0),
             offset: 0.0,
         },
         ConstraintKind::Prescribed {

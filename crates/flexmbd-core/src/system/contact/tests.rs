@@ -29,10 +29,7 @@ fn contacts() -> Vec<Contact> {
     };
     vec![
         base(Obstacle::Line {
-            marker: Marker::Ground {
-                position: Vec2::new(0.0, -0.02),
-                angle: 0.0,
-            },
+            marker: Marker::ground(Vec2::new(0.0, -0.02), 0.0),
             angle: 0.0,
         }),
         base(Obstacle::Line {

@@ -170,10 +170,7 @@ fn a_cylinder_along_z_presses_a_planar_element_as_the_planar_circle() {
         name: "c".into(),
         beam: 0,
         obstacle: Obstacle::Circle {
-            marker: Marker::Ground {
-                position: Vec2::new(0.24, -0.05),
-                angle: 0.0,
-            },
+            marker: Marker::ground(Vec2::new(0.24, -0.05), 0.0),
             radius: 0.05,
         },
         stiffness: 2e5,
