@@ -600,39 +600,25 @@ fn beam_forces<E: BeamElement<N> + LaneKernel<N>, const N: usize>(
     acc: Option<&[f64]>,
     rq: &mut [f64],
 ) {
-    match elements.lanes() {
-        Some(lanes) => {
-            if let Some(a) = acc {
-                add_inertia_forces(dofs, mass, a, rq);
-            }
-            lanes.add_forces(dofs, q, v, rq);
+    if let Some(a) = acc {
+        for (dofs, m) in dofs.iter().zip(mass) {
+            scatter(&m.mul(&gather(a, dofs)), dofs, rq);
         }
-        None => element_forces(elements, dofs, mass, q, v, acc, rq),
+    }
+    match elements.lanes() {
+        Some(lanes) => lanes.add_forces(dofs, q, v, rq),
+        None => element_forces(elements, dofs, q, v, rq),
     }
 }
 
-/// rq += M_e q̈_e of every element.
-#[inline]
-fn add_inertia_forces<const N: usize>(dofs: &[[usize; N]], mass: &[ElementMass], a: &[f64], rq: &mut [f64]) {
-    for (dofs, m) in dofs.iter().zip(mass) {
-        scatter(&m.mul(&gather(a, dofs)), dofs, rq);
-    }
-}
-
-/// Adds M_e q̈_e (if `acc`) and then the elastic force f_e of every element to `rq`, element by
-/// element.
+/// Adds the elastic force f_e of every element to `rq`, element by element.
 fn element_forces<E: BeamElement<N>, const N: usize>(
     elements: &[E],
     dofs: &[[usize; N]],
-    mass: &[ElementMass],
     q: &[f64],
     v: &[f64],
-    acc: Option<&[f64]>,
     rq: &mut [f64],
 ) {
-    if let Some(a) = acc {
-        add_inertia_forces(dofs, mass, a, rq);
-    }
     let mut ef = ElementForces::<N>::default();
     for (el, dofs) in elements.iter().zip(dofs) {
         el.evaluate(&gather(q, dofs), &gather(v, dofs), false, &mut ef);
