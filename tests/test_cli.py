@@ -82,7 +82,7 @@ def test_run_writes_the_promised_files(seed_run_dir: Path):
     assert "Deformed shapes (paper Fig. 6)" in (out / "report.html").read_text(encoding="utf-8")
     for n in (2, 6, 8, 12):
         with h5py.File(out / "mesh_study" / f"elements_{n}.h5", "r") as f:
-            assert f.attrs["status"] == "completed" and f["t"][-1] == pytest.approx(0.3)
+            assert f["status"][0] == b"completed" and f["t"][-1] == pytest.approx(0.3)
     info = json.loads((out / "run.json").read_text())
     assert info["status"] == "completed" and info["overrides"][0] == "solver.t_end=0.3"
     assert [r["elements"] for r in info["mesh_study"]["runs"]] == [2, 6, 8, 12]

@@ -89,7 +89,7 @@ def test_sigkill_during_a_run_leaves_a_readable_results_file(tmp_path: Path):
             tally("kills: SIGKILL during flexmbd run", "before the simulation started: no results file")
             continue
         with h5py.File(results, "r", swmr=True) as f:
-            in_mesh_study = f.attrs["status"] == "completed"
+            in_mesh_study = f["status"][0] == b"completed"
         if in_mesh_study:  # the main run had ended: the file being written was the newest of the mesh study
             studied = list((out / "mesh_study").glob("*.h5"))
             if not studied:
@@ -105,7 +105,7 @@ def test_sigkill_during_a_run_leaves_a_readable_results_file(tmp_path: Path):
             tally("kills: SIGKILL during flexmbd run", "in the mesh study: main results complete, study file readable")
             continue
         with h5py.File(results, "r", swmr=True) as f:
-            assert f.attrs["status"] == "running" and f.attrs["format"] == "flexmbd-results"
+            assert f["status"][0] == b"running" and f.attrs["format"] == "flexmbd-results"
             assert all(f[name].shape[0] >= len(result.t) for name in ("t", "state/q", "sensors/tip_y"))
         if len(result.t):
             _check_consistent(model, result)
@@ -167,7 +167,7 @@ def test_sigterm_saves_everything_like_ctrl_c_with_exit_143(tmp_path: Path):
     assert "terminated by SIGTERM" in _one_paragraph_error(stderr)
     _, result = fm.read_results(tmp_path / "results.h5")
     with h5py.File(tmp_path / "results.h5") as f:  # closed properly: a plain open works
-        assert (f.attrs["status"], f.attrs["message"]) == ("interrupted", "terminated by SIGTERM")
+        assert (f["status"][0], f["message"][:].tobytes()) == (b"interrupted", b"terminated by SIGTERM")
     run = json.loads((tmp_path / "run.json").read_text())
     assert (run["status"], run["message"]) == ("interrupted", "terminated by SIGTERM")
     table = np.loadtxt(tmp_path / "sensors.csv", delimiter=",", skiprows=2)
@@ -182,7 +182,7 @@ def test_ctrl_c_leaves_the_reason_in_the_results_file(tmp_path: Path):
     assert process.returncode == 130, stderr
     assert "interrupted by the user (Ctrl-C)" in _one_paragraph_error(stderr)
     with h5py.File(tmp_path / "results.h5") as f:
-        assert (f.attrs["status"], f.attrs["message"]) == ("interrupted", "interrupted by the user (Ctrl-C)")
+        assert (f["status"][0], f["message"][:].tobytes()) == (b"interrupted", b"interrupted by the user (Ctrl-C)")
     tally("kills: SIGINT (Ctrl-C) during flexmbd run", "exit 130, reason recorded", "SIGINT 0.5 s into the run")
 
 

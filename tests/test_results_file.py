@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import signal
+import subprocess
+import sys
+
 import flexmbd as fm
 import h5py
 import numpy as np
@@ -59,6 +63,44 @@ def test_a_file_written_before_the_balance_was_stored_still_reads(tmp_path) -> N
     np.testing.assert_array_equal(read.energies.kinetic, result.energies.kinetic)
 
 
+def test_a_version_1_file_reads_its_status_and_statistics_from_attributes(tmp_path) -> None:
+    """Version 1 kept how the run ended in attributes (status, message, solver/stats_json)."""
+    path = tmp_path / "v1.h5"
+    result = seed_model(4).simulate(0.01, fm.SolverOptions(dt=1e-4), results_file=path)
+    with h5py.File(path, "r+") as f:
+        f.attrs.update({"version": 1, "status": "completed", "message": ""})
+        f["solver"].attrs["stats_json"] = f["solver/stats_json"][:].tobytes().decode()
+        for name in ("status", "message", "solver/stats_json"):
+            del f[name]
+    _, read = fm.read_results(path)
+    assert read.status == "completed" and read.stats == result.stats
+
+
+def test_a_run_killed_as_its_results_file_closes_leaves_a_readable_file_with_its_end(tmp_path) -> None:
+    """The end of a run (status, message, statistics) used to be written by reopening the closed file read-write, as
+    attributes cannot change in SWMR mode; a kill then left a file HDF5 marks as open for writing without SWMR, which
+    no reader opens. It is now written in SWMR mode before the file is closed: killed as it closes, the file reads
+    with the run's status and statistics."""
+    path = tmp_path / "results.h5"
+    script = (
+        "import os, signal, h5py, flexmbd as fm\n"
+        "from flexmbd.examples import seed_model\n"
+        "close = h5py.File.close\n"
+        "def kill_on_close(self):\n"
+        "    if 'results.h5' in self.filename:\n"
+        "        os.kill(os.getpid(), signal.SIGKILL)\n"
+        "    close(self)\n"
+        "h5py.File.close = kill_on_close\n"
+        f"seed_model(4).simulate(0.02, fm.SolverOptions(dt=1e-4), results_file={str(path)!r})\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
+    assert done.returncode == -signal.SIGKILL, done.stderr
+    _, read = fm.read_results(path)
+    expected = seed_model(4).simulate(0.02, fm.SolverOptions(dt=1e-4))
+    assert read.status == "completed" and read.stats["steps"] == expected.stats["steps"] == 200
+    np.testing.assert_array_equal(read.sensors["tip_y"], expected.sensors["tip_y"])
+
+
 def test_outputs_are_written_while_the_run_goes_on(tmp_path) -> None:
     """A progress callback that opens the file during the run sees outputs already written (the core hands them
     over about every 0.2 s)."""
@@ -96,7 +138,7 @@ def test_an_interrupted_run_leaves_a_valid_file(tmp_path) -> None:
     np.testing.assert_array_equal(read.t, partial.t)
     np.testing.assert_array_equal(read.sensors["tip_y"], partial.sensors["tip_y"])
     with h5py.File(path) as f:  # the file says why (it used to hold an empty message)
-        assert f.attrs["message"] == "interrupted by the user (Ctrl-C)"
+        assert f["message"][:].tobytes().decode() == "interrupted by the user (Ctrl-C)"
 
 
 def test_an_interrupt_inside_a_chunk_write_loses_no_output(tmp_path, monkeypatch) -> None:
@@ -171,7 +213,7 @@ def test_a_failed_run_leaves_a_valid_file_with_the_message(tmp_path) -> None:
     _, read = fm.read_results(path)
     assert read.status == "failed"
     with h5py.File(path) as f:
-        assert "t = " in f.attrs["message"]
+        assert "t = " in f["message"][:].tobytes().decode()
     np.testing.assert_array_equal(read.t, info.value.results.t)
     assert 0.39 < read.t[-1] < 0.41
 
@@ -202,7 +244,7 @@ def test_the_file_reads_with_h5py_alone_as_documented(tmp_path) -> None:
         tip_y = f["sensors/tip_y"][:]
         kept = f["state_recorded"][:] != 0
         q = f["state/q"][:]
-        assert f["sensors/tip_y"].attrs["unit"] == "m"
+        assert f["sensors/tip_y"].attrs["unit"] == "m" and f["status"][0].decode() == "completed"
     np.testing.assert_array_equal(t, result.t)
     np.testing.assert_array_equal(tip_y, result.sensors["tip_y"])
     np.testing.assert_array_equal(t[kept], result.state_t)

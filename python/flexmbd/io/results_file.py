@@ -1,15 +1,17 @@
 """Results files: everything a run produced in one self-describing HDF5 file, written in chunks while the run goes
 on, and the sensors as CSV. All values SI (s, m, N, Pa, J, …).
 
-Layout of ``*.h5`` (format ``flexmbd-results`` version 1):
+Layout of ``*.h5`` (format ``flexmbd-results`` version 2):
 
-- root attributes: ``format``, ``version``, ``flexmbd_version``, ``units`` = "SI", ``status`` (``running``,
-  ``completed``, ``completed_with_warnings``, ``failed``, ``interrupted``), ``message`` (the error or why the run was
-  interrupted), ``t_end`` [s];
+- root attributes: ``format``, ``version``, ``flexmbd_version``, ``units`` = "SI", ``t_end`` [s];
+- how the run ended: dataset ``status``, one fixed-length byte string (``running``, ``completed``,
+  ``completed_with_warnings``, ``failed``, ``interrupted``), and dataset ``message``, the UTF-8 bytes of the error or
+  of why the run was interrupted (empty otherwise); version 1 kept both as root attributes;
 - ``model`` attribute ``json``: the model's description (``Model.to_dict``), enough to rebuild and re-run it;
-- ``solver`` attributes ``options_json`` (the solver settings) and, when the run has ended, ``stats_json``; its
-  datasets ``step_size`` [s] (the last step before each output), ``accepted_steps`` and ``rejected_steps`` (counts
-  so far), one row per output (absent from files written before them);
+- ``solver`` attribute ``options_json`` (the solver settings); its dataset ``stats_json``, the UTF-8 bytes of the
+  run's statistics as JSON, written when the run has ended (version 1: an attribute); its datasets ``step_size`` [s]
+  (the last step before each output), ``accepted_steps`` and ``rejected_steps`` (counts so far), one row per output
+  (absent from files written before them);
 - datasets, one row per output time: ``t`` [s]; ``sensors/<column>`` (NaN where the sensor was not recorded);
   ``sensor_recorded/<sensor>`` (1 where a sensor was recorded: one with an ``output_interval`` of its own is
   recorded at some outputs only; absent from files written before it); ``reactions/<joint>`` (n, 3) = Fx, Fy [N],
@@ -29,7 +31,9 @@ of the file are those before the first ``t`` that is NaN or not greater than the
 dataset's length). A run that is killed, or whose disk fills, leaves a file with every output up to the last chunk
 written and status "running"; HDF5 marks it as still open for writing, so it opens only in SWMR mode
 (``h5py.File(path, "r", swmr=True)``; ``read_results`` does so), not with a plain ``h5py.File(path)``. A run that
-fails or is interrupted leaves a closed file with every output up to the last converged one and its status.
+fails or is interrupted leaves a closed file with every output up to the last converged one and its status. The end
+is written in SWMR mode too, the message and statistics first, then the status: a file whose status is not
+``running`` holds them.
 
 Reading never executes anything from the file: the model is the core's plain-JSON model description, checked by the
 core item by item as it is declared again, every other record is numbers or JSON; a file that is not a results file,
@@ -125,6 +129,33 @@ def _json_record(node: h5py.Group, key: str, what: str, default: str | None = No
         raise ValueError(f"the {what} ({node.name.lstrip('/')}/{key}) is not valid JSON: {e}") from None
 
 
+def _status(f: h5py.File, version: int) -> str:
+    """How the run ended: the ``status`` dataset (version 1: attribute)."""
+    if version == 1:
+        if "status" not in f.attrs:
+            raise ValueError("the status attribute is missing")
+        return _text(f.attrs["status"], "status attribute")
+    d = f.get("status")
+    if not isinstance(d, h5py.Dataset) or d.shape != (1,) or d.dtype.kind != "S":
+        raise ValueError("the status (dataset status, one byte string) is missing")
+    return _text(d[0].rstrip(b"\0"), "status")
+
+
+def _stats(f: h5py.File, version: int) -> Any:
+    """The run's statistics: the bytes of the ``solver/stats_json`` dataset (version 1: attribute), {} while the
+    run has not ended."""
+    if version == 1:
+        return _json_record(f["solver"] if "solver" in f else f, "stats_json", "solver statistics", default="{}")
+    d = f.get("solver/stats_json")
+    if not isinstance(d, h5py.Dataset) or d.ndim != 1 or d.dtype != np.uint8:
+        raise ValueError("the solver statistics (dataset solver/stats_json, bytes) are missing")
+    text = d[:].tobytes().decode("utf-8", "replace") or "{}"
+    try:
+        return json.loads(text)
+    except (json.JSONDecodeError, RecursionError) as e:
+        raise ValueError(f"the solver statistics (solver/stats_json) are not valid JSON: {e}") from None
+
+
 def _dataset(f: h5py.File, name: str, row: tuple[int, ...]) -> np.ndarray:
     """A dataset as float64, checked for its shape (n, *row)."""
     if name not in f or not isinstance(f[name], h5py.Dataset):
@@ -143,9 +174,7 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     version = f.attrs.get("version")
     if not isinstance(version, int | np.integer) or not 1 <= version <= VERSION:
         raise ValueError(f"format version {_shown(version)}: this flexmbd reads version {VERSION}")
-    if "status" not in f.attrs:
-        raise ValueError("the status attribute is missing")
-    status = _text(f.attrs["status"], "status attribute")
+    status = _status(f, int(version))
     record = _json_record(f["model"] if "model" in f else f, "json", "model record")
     try:
         model = Model.from_dict(record)
@@ -153,7 +182,7 @@ def _read(f: h5py.File, path: Path) -> tuple[Model, SimulationResult, str, float
     except (AttributeError, KeyError, TypeError, ValueError, RecursionError) as e:
         detail = f"no {e}" if isinstance(e, KeyError) else str(e)
         raise ValueError(f"the model record (model/json) does not describe a valid model: {detail}") from None
-    stats = _json_record(f["solver"] if "solver" in f else f, "stats_json", "solver statistics", default="{}")
+    stats = _stats(f, int(version))
     if not isinstance(stats, dict):
         raise ValueError("the solver statistics (solver/stats_json) are not a JSON object")
     ndof, ncon = system.ndof, system.ncon

@@ -11,7 +11,9 @@ from pathlib import Path
 
 import h5py
 
-FORMAT, VERSION = "flexmbd-results", 1
+FORMAT, VERSION = "flexmbd-results", 2
+STATUS_LENGTH = 32
+"""The ``status`` dataset's fixed length in bytes (its longest value, ``completed_with_warnings``, has 23)."""
 ENERGIES = ("kinetic", "strain", "gravity", "spring", "external_work", "dissipated", "balance")
 STATE = ("q", "v", "a", "lambda")
 STEPS = ("step_size", "accepted_steps", "rejected_steps")
@@ -30,6 +32,9 @@ UNITS = {
     "state/a": "m/s², 1/s², rad/s²",
     "state/lambda": "N for a position row, N·m for a direction or angle row",
     "state_recorded": "1 where the output kept its state (a row of state/*), 0 where not",
+    "status": "text",
+    "message": "UTF-8 text",
+    "solver/stats_json": "UTF-8 JSON",
 }
 """The ``unit`` attribute of every dataset, by name or by group (a sensor's is its column's unit); a dataset of
 several columns (reactions: F_x, F_y, M_z planar; F_x, F_y, F_z, M_x, M_y, M_z spatial) lists one unit per column,

@@ -18,6 +18,7 @@ from flexmbd.io.results_format import (
     FORMAT,
     INTERRUPTED,
     STATE,
+    STATUS_LENGTH,
     STEPS,
     UNITS,
     VERSION,
@@ -63,13 +64,17 @@ class ResultsWriter:
                     "version": VERSION,
                     "flexmbd_version": __version__,
                     "units": "SI",
-                    "status": "running",
-                    "message": "",
                     "t_end": options["t_end"],
                 }
             )
             f.create_group("model").attrs["json"] = json.dumps(model)
             f.create_group("solver").attrs["options_json"] = json.dumps(options)
+            # how the run ended, in datasets: an SWMR writer can write them, where it cannot change an attribute
+            self._sets["status"] = f.create_dataset("status", data=np.array([b"running"], dtype=f"S{STATUS_LENGTH}"))
+            for name in ("message", "solver/stats_json"):
+                self._sets[name] = f.create_dataset(name, shape=(0,), maxshape=(None,), dtype="u1", chunks=(4096,))
+            for name in ("status", "message", "solver/stats_json"):
+                self._sets[name].attrs["unit"] = UNITS[name]
             self._create("t", (), np.nan)
             for column in self._columns:
                 self._create(f"sensors/{column}", ())
@@ -183,16 +188,18 @@ class ResultsWriter:
         if self._failure:
             raise self._error()
         assert self._file is not None
-        final: h5py.File | None = None
+        message = message or (INTERRUPTED if status == "interrupted" else "")
         try:
+            # the message and statistics first, then the status that says they are there, all in SWMR mode: the
+            # file on disk stays valid whenever the process stops
+            for name, text in (("message", message), ("solver/stats_json", json.dumps(stats))):
+                if text:
+                    self._put(name, np.frombuffer(text.encode(), dtype=np.uint8), 0)
+            self._file.flush()
+            self._sets["status"][0] = status.encode()
+            self._file.flush()
             self._file.close()
-            final = h5py.File(self.path, "r+", libver="latest", locking=False)  # attributes cannot change in SWMR
-            final.attrs["status"] = status
-            final.attrs["message"] = message or (INTERRUPTED if status == "interrupted" else "")
-            final["solver"].attrs["stats_json"] = json.dumps(stats)
-            final.close()
         except WRITE_FAILURES as e:
             self._failure = hdf5_reason(e)
             abandon(self._file)
-            abandon(final)
             raise self._error() from None
