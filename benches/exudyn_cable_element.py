@@ -37,6 +37,7 @@ def right_hand_side(displacement: np.ndarray) -> np.ndarray:
     )
     mbs.Assemble()
     settings = exu.SimulationSettings()
+    settings.solutionSettings.writeSolutionToFile = False  # no solution/coordinatesSolution.txt
     solver = exu.MainSolverStatic()
     solver.InitializeSolver(mbs, settings)
     mbs.systemData.SetODE2Coordinates(list(displacement), configuration=exu.ConfigurationType.Current)
