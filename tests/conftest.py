@@ -11,6 +11,9 @@ import json
 import math
 import os
 import shutil
+import signal
+import subprocess
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -34,6 +37,12 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 settings.load_profile("flexmbd")
+
+
+def run_killed(script: str) -> None:
+    """Runs the Python ``script`` in a process of its own, which must end killed by SIGKILL (as it arranges)."""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
+    assert done.returncode == -signal.SIGKILL, done.stderr
 
 
 def keep_for_gallery(result: fm.SimulationResult, name: str) -> None:

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import signal
-import subprocess
-import sys
-
 import flexmbd as fm
 import h5py
 import numpy as np
 import pytest
+from conftest import run_killed
 from flexmbd.examples import seed_model
 
 
@@ -93,8 +90,7 @@ def test_a_run_killed_as_its_results_file_closes_leaves_a_readable_file_with_its
         "h5py.File.close = kill_on_close\n"
         f"seed_model(4).simulate(0.02, fm.SolverOptions(dt=1e-4), results_file={str(path)!r})\n"
     )
-    done = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
-    assert done.returncode == -signal.SIGKILL, done.stderr
+    run_killed(script)
     _, read = fm.read_results(path)
     expected = seed_model(4).simulate(0.02, fm.SolverOptions(dt=1e-4))
     assert read.status == "completed" and read.stats["steps"] == expected.stats["steps"] == 200

@@ -9,9 +9,6 @@ import json
 import pickle
 import re
 import shutil
-import signal
-import subprocess
-import sys
 import tempfile
 import time
 import warnings
@@ -22,6 +19,7 @@ import flexmbd as fm
 import h5py
 import numpy as np
 import pytest
+from conftest import run_killed
 from flexmbd.cli import app
 from flexmbd.study.study import load_study
 from flexmbd.study.sweep import run_study
@@ -59,8 +57,7 @@ def killed_file(tmp_path_factory) -> Path:
         "seed_model(8).simulate(50.0, fm.SolverOptions(output_interval=1e-3), progress=progress,\n"
         f"    results_file={str(path)!r})\n"
     )
-    done = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
-    assert done.returncode == -signal.SIGKILL, done.stderr
+    run_killed(script)
     return path
 
 
