@@ -231,7 +231,8 @@ def test_a_full_disk_exits_1_naming_what_was_kept(tmp_path: Path, limit: int):
     )
     assert done.returncode == 1, done.stderr
     message = _one_paragraph_error(done.stderr)
-    assert "results.h5" in message and "File too large" in message and "Kept in" in message, message
+    # the system's reason as HDF5 passes it on: "File too large", at some writes "file too large"
+    assert "results.h5" in message and "file too large" in message.lower() and "Kept in" in message, message
     assert "model.toml" in message and "run.json" in message  # written before the disk filled
     results = tmp_path / "results.h5"
     if results.exists():

@@ -10,6 +10,7 @@ import math
 import flexmbd as fm
 import numpy as np
 import pytest
+from conftest import TIGHT_NEWTON
 from scipy.spatial.transform import Rotation
 
 STEEL = fm.Material(youngs_modulus=2.1e11, density=7850.0, name="steel")
@@ -31,7 +32,8 @@ def falling_wire(dimension: int) -> fm.Model:
 
 
 def test_a_planar_contact_in_space_is_the_planar_contact():
-    options = fm.SolverOptions(dt=1e-3, output_interval=0.01)
+    # Newton converged to round-off: the two runs solve the same equations, each iterating its own way
+    options = fm.SolverOptions(dt=1e-3, output_interval=0.01, newton=TIGHT_NEWTON)
     planar = falling_wire(2).simulate(0.4, options)
     spatial = falling_wire(3).simulate(0.4, options)
     force = planar.sensors["on_drum_normal_force"]

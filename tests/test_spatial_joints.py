@@ -10,6 +10,7 @@ import math
 import flexmbd as fm
 import numpy as np
 import pytest
+from conftest import TIGHT_NEWTON
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
@@ -79,7 +80,9 @@ def slider_crank(dimension: int) -> fm.Model:
 
 def test_a_planar_slider_crank_lifted_into_space_runs_as_the_planar_one():
     # the same mechanism: the slider's travel, the guide's reaction (its y and moment about z), the rod's nodes
-    runs = {d: slider_crank(d).simulate(0.3, fm.SolverOptions(dt=5e-4, output_interval=0.01)) for d in (2, 3)}
+    # Newton converged to round-off: the two runs solve the same equations, each iterating its own way
+    options = fm.SolverOptions(dt=5e-4, output_interval=0.01, newton=TIGHT_NEWTON)
+    runs = {d: slider_crank(d).simulate(0.3, options) for d in (2, 3)}
     planar, spatial = runs[2], runs[3]
     travel = spatial.body("slider")[:, 0]
     assert np.max(np.abs(travel - planar.body("slider")[:, 0])) < 1e-6 * np.ptp(travel)

@@ -9,6 +9,7 @@ import math
 import flexmbd as fm
 import numpy as np
 import pytest
+from conftest import TIGHT_NEWTON
 from scipy.spatial.transform import Rotation
 
 ALPHA = math.radians(30.0)
@@ -39,7 +40,8 @@ def inclined_rail(mu: float, dimension: int, turn: Rotation | None = None) -> fm
 
 @pytest.mark.parametrize("mu", [0.0, 0.2])
 def test_a_block_on_a_rail_lifted_into_space_slides_as_the_planar_one(mu: float) -> None:
-    options = fm.SolverOptions(dt=1e-3, output_interval=0.01)
+    # Newton converged to round-off: the two runs solve the same equations, each iterating its own way
+    options = fm.SolverOptions(dt=1e-3, output_interval=0.01, newton=TIGHT_NEWTON)
     planar, spatial = (inclined_rail(mu, d).simulate(0.4, options) for d in (2, 3))
     # the block does not turn: θ and the Euler parameters agree, so the runs agree to Newton's tolerance; the
     # planar normal force is signed (along the left normal), the spatial one its size

@@ -9,6 +9,7 @@
 //! equations are scaled by 1/β′ (β′ = (1 − α_m)/(β h² (1 − α_f))) and the multipliers by β′,
 //! which keeps the iteration matrix well conditioned as h → 0.
 
+use super::corotation::Corotation;
 use super::newton_failure::NewtonFailure;
 use super::options::DynamicOptions;
 use super::recorder::Recorder;
@@ -107,12 +108,12 @@ const REFRESH_COST: f64 = 4.0;
 const LONGEST_RUN: usize = 64;
 
 /// The corrections k a linearly converging iteration at contraction rate θ still needs from an
-/// error e (units of the tolerance) until θ/(1 − θ)·θᵏ e ≤ 0.1, the convergence test's bound.
-fn remaining_iterations(rate: f64, error: f64) -> f64 {
+/// error e (units of the tolerance) until θ/(1 − θ)·θᵏ e ≤ b, the convergence test's bound.
+fn remaining_iterations(rate: f64, error: f64, bound: f64) -> f64 {
     if rate >= 1.0 {
         return f64::INFINITY;
     }
-    ((0.1 * (1.0 - rate) / (rate * error)).ln() / rate.ln()).max(0.0)
+    ((bound * (1.0 - rate) / (rate * error)).ln() / rate.ln()).max(0.0)
 }
 
 /// What the kept iteration matrix has cost since it was formed: the steps it served and the Newton
@@ -176,11 +177,14 @@ pub(super) struct Integrator<'a> {
     /// Steps still to form their matrix at the predictor, and the length of the next such run: a
     /// matrix carried into a step that had to be replaced within it (large steps, fast motion)
     /// starts a run, twice as long as the last one while carrying keeps failing, up to
-    /// [`LONGEST_RUN`]; a carried matrix that serves its step ends the doubling.
+    /// [`LONGEST_RUN`]; a carried matrix that serves its step in fewer residuals than
+    /// [`REFRESH_COST`] ends the doubling.
     predictor_run: usize,
     next_run: usize,
     /// Largest |λ| of the accepted states, the scale of the multipliers' tolerance.
     pub(super) multiplier_scale: f64,
+    /// The kept matrix turned with the parts ([`Corotation`]).
+    corotation: Corotation,
     /// Why the last rejected step failed.
     pub(super) failure: NewtonFailure,
     /// How far the start-up moved the initial velocities.
@@ -224,6 +228,11 @@ impl<'a> Integrator<'a> {
             next_run: 1,
             multiplier_scale: 0.0,
             failure: NewtonFailure::None,
+            corotation: if opts.newton.modified {
+                Corotation::new(system)
+            } else {
+                Corotation::default()
+            },
             start_up: StartUpCorrection::default(),
         }
     }
@@ -233,6 +242,7 @@ impl<'a> Integrator<'a> {
     /// tangents for [`Self::update_contacts`].
     fn factorize(&mut self, q: &[f64], v: &[f64], lambda: &[f64], t: f64, c: MatrixCoefficients) -> bool {
         self.stats.jacobian_evaluations += 1;
+        self.corotation.formed(q);
         if self.base_values.is_empty() {
             self.system
                 .iteration_matrix(q, v, lambda, t, 1.0, c, &mut self.values, &mut self.coupling);
@@ -431,7 +441,11 @@ impl<'a> Integrator<'a> {
                 previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
                 self.last_rate = 0.5;
             }
-            if self.lu.solve_in_place(&mut self.r).is_err() {
+            let (corotation, lu) = (&mut self.corotation, &mut self.lu);
+            if corotation
+                .solve(&next.q, &mut self.r, |r| lu.solve_in_place(r))
+                .is_err()
+            {
                 self.failure = NewtonFailure::Singular;
                 return false;
             }
@@ -476,8 +490,11 @@ impl<'a> Integrator<'a> {
                 self.newton_kappa = Some((q_error / (first_q_error * first_q_error), h));
             }
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
-            // iterates approach from one side, so a per-step error adds up over many steps
-            increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= 0.1);
+            // iterates approach from one side, so a per-step error adds up over many steps; a hundredth
+            // with a matrix kept from an earlier step, which serves many steps in a row with leftovers of
+            // one sign (about 24 on the seed model at dt = 1e-4 s, turned with the parts)
+            let bound = if refreshed_at.is_none() { 0.01 } else { 0.1 };
+            increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= bound);
             // converged with a contact closed or opened since the matrix was formed: iterate on (with a
             // new one, as the next residual sees), unless the correction is negligible (a damped contact
             // touching at the step's end has no solution in between: the iterates then flip between
@@ -508,7 +525,7 @@ impl<'a> Integrator<'a> {
             };
             // also when the iterations it still needs at its rate cost more than a new matrix (one formed
             // in this step that converges slowly is kept: the step fails and is halved)
-            let costly = !previous_error.is_infinite() && remaining_iterations(rate, error) > REFRESH_COST;
+            let costly = !previous_error.is_infinite() && remaining_iterations(rate, error, bound) > REFRESH_COST;
             if reused && (rate > 0.5 || iteration >= 3 || (costly && !increment_converged)) {
                 refresh = true;
             }
@@ -534,7 +551,9 @@ impl<'a> Integrator<'a> {
             return;
         }
         if carried {
-            if refreshed_at.is_some() {
+            // a carried matrix that took as many residuals as forming one costs has not served its
+            // step: carrying, which sometimes fails at a cost of more, is not worth trying again soon
+            if refreshed_at.is_some() || iterations as f64 >= REFRESH_COST {
                 self.predictor_run = self.next_run;
                 self.next_run = (2 * self.next_run).min(LONGEST_RUN);
             } else {

@@ -1,6 +1,7 @@
 //! Solvers: static equilibrium, generalized-α time integration (fixed or error-controlled
 //! steps) and modal analysis, on the linear algebra of [`crate::linalg`].
 
+mod corotation;
 pub mod generalized_alpha;
 pub mod modal;
 mod newton_failure;
