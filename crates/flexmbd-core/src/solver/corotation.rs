@@ -11,7 +11,10 @@
 //! by a revolute joint or a weld take their mean turn together, with the joint's position reactions: a joint's rows hold the parts' relative position
 //! exactly, and turning its two sides apart would spoil them; a group held at an angle to the
 //! ground (a clamp, a motor on the ground) does not turn, as its angle row would be spoiled by any
-//! turn. Planar models only.
+//! turn. Planar models of beams and bodies joined by revolute joints and welds only: prismatic
+//! and sliding joints, drivers, springs and contacts hold directions fixed in space, and a contact's
+//! tangents are formed afresh at an iterate, where turning would turn them wrongly (turned, the
+//! contact benchmark gained nothing: 2.117 against 2.119 iterations per step).
 
 use crate::system::constraint::ConstraintKind;
 use crate::system::marker::Marker;
@@ -64,10 +67,21 @@ impl Corotation {
     /// The pairs of `system`: every beam node's (x, y) and (x′, y′), every body's (x, y), and the
     /// reactions of the position rows of revolute joints and welds, which turn with the group of
     /// the parts they join (a beam point inside an element joins both its nodes). Empty for a
-    /// spatial model.
+    /// spatial model and for one with other joints, drivers, springs or contacts, whose rows and
+    /// tangents hold directions fixed in space or are formed afresh at an iterate (contacts).
     pub(super) fn new(system: &System) -> Self {
         let mut c = Corotation::default();
-        if !system.spatial_beams.is_empty() || !system.spatial_bodies.is_empty() {
+        let jointed = system
+            .constraints
+            .iter()
+            .all(|k| matches!(k.kind, ConstraintKind::Revolute { .. } | ConstraintKind::Fixed { .. }));
+        let planar = system.spatial_beams.is_empty() && system.spatial_bodies.is_empty();
+        if !planar
+            || !jointed
+            || system.has_contacts()
+            || !system.point_contacts.is_empty()
+            || !system.springs.is_empty()
+        {
             return c;
         }
         let mut node_of = std::collections::HashMap::new();
@@ -154,9 +168,14 @@ impl Corotation {
         c
     }
 
+    /// Whether the kept matrix is turned (a planar model of the kinds [`Corotation::new`] takes).
+    pub(super) fn turns(&self) -> bool {
+        !self.pairs.is_empty()
+    }
+
     /// Records the coordinates q a new matrix is formed at.
     pub(super) fn formed(&mut self, q: &[f64]) {
-        if !self.pairs.is_empty() {
+        if self.turns() {
             self.formed_at.clear();
             self.formed_at.extend_from_slice(q);
         }
@@ -169,7 +188,7 @@ impl Corotation {
         r: &mut [f64],
         solve: impl FnOnce(&mut [f64]) -> Result<(), E>,
     ) -> Result<(), E> {
-        if self.pairs.is_empty() || self.formed_at.len() != q.len() {
+        if !self.turns() || self.formed_at.len() != q.len() {
             return solve(r);
         }
         // turns as unit complex numbers e^{iφ}; a mean turn is the direction of their sum, and a

@@ -491,9 +491,14 @@ impl<'a> Integrator<'a> {
             }
             // the estimated remaining error must be a tenth of the tolerance: with a reused matrix the
             // iterates approach from one side, so a per-step error adds up over many steps; a hundredth
-            // with a matrix kept from an earlier step, which serves many steps in a row with leftovers of
-            // one sign (about 24 on the seed model at dt = 1e-4 s, turned with the parts)
-            let bound = if refreshed_at.is_none() { 0.01 } else { 0.1 };
+            // with a matrix kept from an earlier step and turned with the parts, which serves several
+            // times more steps in a row with leftovers of one sign (about 24 on the seed model at
+            // dt = 1e-4 s, against 5 unturned)
+            let bound = if refreshed_at.is_none() && self.corotation.turns() {
+                0.01
+            } else {
+                0.1
+            };
             increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= bound);
             // converged with a contact closed or opened since the matrix was formed: iterate on (with a
             // new one, as the next residual sees), unless the correction is negligible (a damped contact
