@@ -29,7 +29,11 @@ fn at(s: f64) -> MarkerSpec {
 /// The coordinates of every output of a pendulum pinned at s = 0 falling from rest for 0.1 s.
 fn pendulum_run(spec: &ModelSpec) -> (System, Vec<f64>) {
     let system = System::new(spec).unwrap();
-    let (res, status) = simulate(&system, &DynamicOptions::new(0.1, 1e-3), &mut |_, _| true);
+    // full Newton: the planar run's kept matrix is turned with the parts and the spatial one's is
+    // not, so modified Newton's iterates would differ within its tolerance
+    let mut options = DynamicOptions::new(0.1, 1e-3);
+    options.newton.modified = false;
+    let (res, status) = simulate(&system, &options, &mut |_, _| true);
     status.unwrap();
     (system, res.coordinates)
 }

@@ -27,7 +27,11 @@ fn pendulum(dimension: Dimension) -> (System, crate::solver::Results) {
         at: at(0.0),
     }];
     let system = System::new(&spec).unwrap();
-    let (res, status) = simulate(&system, &DynamicOptions::new(0.1, 1e-3), &mut |_, _| true);
+    // full Newton: the planar run's kept matrix is turned with the parts and the spatial one's is
+    // not, so modified Newton's iterates would differ within its tolerance
+    let mut options = DynamicOptions::new(0.1, 1e-3);
+    options.newton.modified = false;
+    let (res, status) = simulate(&system, &options, &mut |_, _| true);
     status.unwrap();
     (system, res)
 }
