@@ -8,10 +8,10 @@
 //! planar ANCF beam and a body's translational mass are turn-invariant). A beam node turns with its
 //! elements' chords r_{i+1} − r_i (which the ringing of a fine mesh turns less than a single node's
 //! slope), a body with its angle; a mean of turns e^{iφ} is the direction of their sum. Parts joined
-//! by a revolute joint or a weld take their mean turn together, with the joint's position reactions: a joint's rows hold the parts' relative position
-//! exactly, and turning its two sides apart would spoil them; a group held at an angle to the
-//! ground (a clamp, a motor on the ground) does not turn, as its angle row would be spoiled by any
-//! turn. Planar models of beams and bodies joined by revolute joints and welds only: prismatic
+//! by a revolute joint or a weld take their mean turn together, with the joint's position
+//! reactions: a joint's rows hold the parts' relative position exactly, and turning its two sides
+//! apart would spoil them; a group held at an angle to the ground (a clamp, a motor on the ground)
+//! does not turn, as its angle row would be spoiled by any turn. Planar models of beams and bodies joined by revolute joints and welds only: prismatic
 //! and sliding joints, drivers, springs and contacts hold directions fixed in space, and a contact's
 //! tangents are formed afresh at an iterate, where turning would turn them wrongly (turned, the
 //! contact benchmark gained nothing: 2.117 against 2.119 iterations per step).
@@ -254,8 +254,8 @@ impl Corotation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{JointSpec, MarkerSpec, PathPoint, RigidBodySpec};
-    use crate::system::tests::cantilever;
+    use crate::model::{JointSpec, MarkerSpec, PathPoint};
+    use crate::system::tests::{cantilever, with_tip_body};
     use crate::system::MatrixCoefficients;
     use nalgebra::{DMatrix, DVector};
 
@@ -263,27 +263,7 @@ mod tests {
     fn free_system() -> System {
         let mut spec = cantilever(6, 1.0, 2.1e11, 1e-4, 1e-9, 7850.0);
         spec.joints.clear();
-        spec.rigid_bodies.push(RigidBodySpec {
-            name: "tip".into(),
-            mass: 0.1,
-            inertia: 1e-5.into(),
-            position: [1.0, 0.0].into(),
-            angle: 0.0.into(),
-            velocity: [0.0; 3].into(),
-        });
-        spec.joints.push(JointSpec::Weld {
-            name: "weld".into(),
-            a: MarkerSpec::Beam {
-                beam: "beam".into(),
-                arc_length: 1.0,
-            },
-            b: MarkerSpec::Body {
-                body: "tip".into(),
-                local: [0.0, 0.0].into(),
-                angle: 0.0.into(),
-            },
-        });
-        System::new(&spec).unwrap()
+        System::new(&with_tip_body(spec)).unwrap()
     }
 
     fn matrix(system: &System, q: &[f64], lambda: &[f64]) -> DMatrix<f64> {

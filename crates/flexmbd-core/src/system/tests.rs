@@ -428,6 +428,11 @@ fn flexible_pendulum() -> ModelSpec {
         b,
         angle: None,
     };
+    with_tip_body(spec)
+}
+
+/// `spec` (the 1 m cantilever's beam) with a 0.1 kg body (J = 1e-5 kg·m²) welded at its tip.
+pub(crate) fn with_tip_body(mut spec: ModelSpec) -> ModelSpec {
     spec.rigid_bodies.push(RigidBodySpec {
         name: "tip".into(),
         mass: 0.1,
