@@ -394,6 +394,8 @@ impl<'a> Integrator<'a> {
         let mut refreshed_at = None;
         let mut previous_error = f64::INFINITY;
         let mut first_q_error = f64::INFINITY;
+        // the correction at the iterate the matrix (or its contact tangents) was formed at
+        let mut formed_error = f64::INFINITY;
         let mut increment_converged = false;
         let mut refresh = self.factored_for.is_none_or(|hf| (hf - h).abs() > 1e-6 * h) || !modified || self.refresh_due;
         let carried = !refresh;
@@ -499,7 +501,21 @@ impl<'a> Integrator<'a> {
             } else {
                 0.1
             };
-            increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= bound);
+            if formed_at == Some(iteration) {
+                formed_error = error;
+            }
+            // corrections within the tolerance that a matrix formed in this step, at an iterate
+            // whose correction was within it too, did not contract by half: from there Newton
+            // converges quadratically (κ ≈ 5e-9 per tolerance on the seed model), so they are the round-off of
+            // the Newton system (a tenth of the tolerance at 1e-8 on 16384 elements, where
+            // iterating on failed the step and halved it)
+            let round_off = refreshed_at.is_some()
+                && refreshed_at == formed_at
+                && !previous_error.is_infinite()
+                && formed_error <= 1.0
+                && rate >= 0.5
+                && error <= 1.0;
+            increment_converged = error <= 1e-3 || (rate < 1.0 && rate / (1.0 - rate) * error <= bound) || round_off;
             // converged with a contact closed or opened since the matrix was formed: iterate on (with a
             // new one, as the next residual sees), unless the correction is negligible (a damped contact
             // touching at the step's end has no solution in between: the iterates then flip between
