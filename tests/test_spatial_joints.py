@@ -148,7 +148,9 @@ def test_a_force_that_turns_with_a_spinning_body_pushes_its_centre_round_a_circl
         "puck", 0.5, (0.01, 0.02, 0.04), (0.0, 0.0, 0.0), angle=tuple(frame.as_rotvec()), velocity=(0, 0, 0, *w)
     )
     model.add_force("push", fm.BodyPoint("puck"), (2.0, 0.0, 0.0), follower=True)
-    result = model.simulate(1.0, fm.SolverOptions(dt=5e-4, output_interval=0.05))
+    # Newton to round-off: at the default tolerance modified Newton's leftovers add up to 1e-6 rad over the 2000
+    # steps, three times the step's own error below
+    result = model.simulate(1.0, fm.SolverOptions(dt=5e-4, output_interval=0.05, newton=TIGHT_NEWTON))
     t = result.t
     x_axis, y_axis = frame.apply([1.0, 0.0, 0.0]), frame.apply([0.0, 1.0, 0.0])
     scale = 2.0 / (0.5 * spin)
@@ -160,7 +162,7 @@ def test_a_force_that_turns_with_a_spinning_body_pushes_its_centre_round_a_circl
     assert np.max(np.abs(centre - expected)) < 1e-5 * np.max(np.abs(expected))
     for k, p in enumerate(result.body("puck")[:, 3:]):
         spun = Rotation.from_rotvec(w * t[k]) * frame
-        assert (turned(p).inv() * spun).magnitude() < 1e-6  # O(h²): 1.2e-7 rad after 4 rad of spin
+        assert (turned(p).inv() * spun).magnitude() < 1e-6  # O(h²): 3.4e-7 rad after 4 rad of spin
 
 
 def euler_equations(inertia: np.ndarray, torque: np.ndarray, t_end: float, t: np.ndarray) -> np.ndarray:

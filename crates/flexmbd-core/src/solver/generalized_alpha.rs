@@ -178,7 +178,7 @@ pub(super) struct Integrator<'a> {
     /// matrix carried into a step that had to be replaced within it (large steps, fast motion)
     /// starts a run, twice as long as the last one while carrying keeps failing, up to
     /// [`LONGEST_RUN`]; a carried matrix that serves its step in fewer residuals than
-    /// [`REFRESH_COST`] ends the doubling.
+    /// [`REFRESH_COST`], or one that had served a step before, ends the doubling.
     predictor_run: usize,
     next_run: usize,
     /// Largest |λ| of the accepted states, the scale of the multipliers' tolerance.
@@ -573,8 +573,12 @@ impl<'a> Integrator<'a> {
         }
         if carried {
             // a carried matrix that took as many residuals as forming one costs has not served its
-            // step: carrying, which sometimes fails at a cost of more, is not worth trying again soon
-            if refreshed_at.is_some() || iterations as f64 >= REFRESH_COST {
+            // step: carrying, which sometimes fails at a cost of more, is not worth trying again soon;
+            // one that had served a step before has aged instead, and is renewed as the kept matrix
+            // is (at 16384 elements a kept matrix stalls every ten steps or so, and each stall cost a
+            // second matrix at the next predictor)
+            let aged = self.matrix_use.steps >= 2;
+            if !aged && (refreshed_at.is_some() || iterations as f64 >= REFRESH_COST) {
                 self.predictor_run = self.next_run;
                 self.next_run = (2 * self.next_run).min(LONGEST_RUN);
             } else {
