@@ -31,17 +31,20 @@ def test_seed_model_steps_take_few_residuals_and_end_as_full_newton(dt: float, r
         assert np.abs(fast.sensors[sensor] - full.sensors[sensor]).max() < 1e-7
 
 
-def test_a_tolerance_at_the_round_off_floor_halves_no_step() -> None:
+@pytest.mark.parametrize("modified", [True, False])
+def test_a_tolerance_at_the_round_off_floor_halves_no_step(modified: bool) -> None:
     """64 elements, 0.2 s, with a Newton tolerance of 1e-13 relative (1e-15 m absolute): there the corrections stop
     contracting at about a tenth of the tolerance (the round-off of the Newton system, as at the default 1e-8 on
-    16384 elements), and iterating on failed 32 of the 2000 steps and halved them. Accepted at the floor, no step is
-    halved, and the tip ends where the run at 1e-12 ends, to 1e-12 m (the halved steps had moved it by 3e-10 m)."""
+    16384 elements), and iterating on failed steps and halved them: with modified Newton 32 of the 2000 steps, with
+    full Newton, which measured no contraction between its matrices, 317 (the tip moved 2e-9 m). Accepted at the
+    floor, no step is halved, and the tip ends where the run at 1e-12 ends, to 1e-12 m."""
 
     def tip(relative_tolerance: float) -> tuple[fm.SimulationResult, float]:
         newton = fm.NewtonSettings(
             relative_tolerance=relative_tolerance,
             absolute_tolerance=relative_tolerance * 1e-2,
             constraint_tolerance=1e-12,
+            modified=modified,
         )
         options = fm.SolverOptions(dt=1e-4, output_interval=1e-3, record_state=False, newton=newton)
         result = seed_model(64).simulate(0.2, options)

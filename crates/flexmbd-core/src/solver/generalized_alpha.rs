@@ -107,6 +107,27 @@ const REFRESH_COST: f64 = 4.0;
 /// again.
 const LONGEST_RUN: usize = 64;
 
+/// A kept matrix whose first correction contracted by this or more is given a third correction
+/// when the second rebounds (grows by less than [`LARGEST_REBOUND`]) before it is replaced: on
+/// 16384 elements its first correction leaves an error that it maps partly into a mode near the
+/// clamp, the second takes that back out (the same size, of opposite sign) and the third contracts
+/// by 0.01 to 0.03, where a new matrix formed at that iterate left 0.04 to 0.09 of the tolerance.
+const REBOUND_AFTER: f64 = 0.05;
+
+/// Largest growth of a kept matrix's second correction that counts as a rebound (0.84 to 1.04
+/// on 16384 elements); a larger one replaces the matrix at once.
+const LARGEST_REBOUND: f64 = 2.0;
+
+/// Whether a reused matrix is replaced after the correction of `iteration` (0 the first) that
+/// contracted by `rate`, the one before by `previous_rate`: when it contracts by less than half, at
+/// the fourth iteration, or when the iterations it still needs cost more than a new matrix
+/// (`costly`); a second correction of a matrix `kept` from an earlier step that rebounds after a
+/// first that contracted well is given a third ([`REBOUND_AFTER`]).
+fn replaced(iteration: usize, rate: f64, previous_rate: f64, costly: bool, kept: bool) -> bool {
+    let rebound = kept && iteration == 2 && previous_rate <= REBOUND_AFTER && rate < LARGEST_REBOUND;
+    !rebound && (rate > 0.5 || iteration >= 3 || costly)
+}
+
 /// The corrections k a linearly converging iteration at contraction rate θ still needs from an
 /// error e (units of the tolerance) until θ/(1 − θ)·θᵏ e ≤ b, the convergence test's bound.
 fn remaining_iterations(rate: f64, error: f64, bound: f64) -> f64 {
@@ -393,6 +414,7 @@ impl<'a> Integrator<'a> {
         let mut formed_at = None;
         let mut refreshed_at = None;
         let mut previous_error = f64::INFINITY;
+        let mut previous_rate = f64::INFINITY;
         let mut first_q_error = f64::INFINITY;
         // the correction at the iterate the matrix (or its contact tangents) was formed at
         let mut formed_error = f64::INFINITY;
@@ -429,6 +451,7 @@ impl<'a> Integrator<'a> {
                 formed_at = Some(iteration);
                 self.formed_contacts = touching;
                 previous_error = f64::INFINITY;
+                previous_rate = f64::INFINITY;
                 self.last_rate = 0.5;
             }
             if refresh {
@@ -440,8 +463,13 @@ impl<'a> Integrator<'a> {
                 refreshed_at = Some(iteration);
                 self.formed_contacts = touching;
                 refresh = !modified;
-                previous_error = f64::INFINITY; // contraction is measured afresh with the new matrix
-                self.last_rate = 0.5;
+                // modified Newton measures its contraction afresh with the new matrix; in full Newton
+                // a matrix at each iterate is the method, and the corrections' ratio its contraction
+                if modified {
+                    previous_rate = f64::INFINITY;
+                    previous_error = f64::INFINITY;
+                    self.last_rate = 0.5;
+                }
             }
             let (corotation, lu) = (&mut self.corotation, &mut self.lu);
             if corotation
@@ -547,8 +575,12 @@ impl<'a> Integrator<'a> {
             // also when the iterations it still needs at its rate cost more than a new matrix (one formed
             // in this step that converges slowly is kept: the step fails and is halved)
             let costly = !previous_error.is_infinite() && remaining_iterations(rate, error, bound) > REFRESH_COST;
-            if reused && (rate > 0.5 || iteration >= 3 || (costly && !increment_converged)) {
+            let kept = formed_at.is_none();
+            if reused && replaced(iteration, rate, previous_rate, costly && !increment_converged, kept) {
                 refresh = true;
+            }
+            if !previous_error.is_infinite() {
+                previous_rate = rate;
             }
             previous_error = error;
         }
@@ -616,5 +648,31 @@ impl<'a> Integrator<'a> {
                 ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i]) / (1.0 - g.alpha_m);
         }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::replaced;
+
+    #[test]
+    fn a_kept_matrix_whose_second_correction_rebounds_after_a_contraction_is_given_a_third() {
+        // 16384 elements from 0.35 s: the first correction contracts by 3e-3, the second rebounds (1.02)
+        assert!(!replaced(2, 1.02, 3e-3, true, true));
+        // and is replaced if the third does not converge
+        assert!(replaced(3, 0.3, 1.02, false, true));
+    }
+
+    #[test]
+    fn a_kept_matrix_that_stalls_or_diverges_is_replaced() {
+        // no contraction before the second correction to speak of
+        assert!(replaced(2, 1.02, 0.2, true, true));
+        // a second correction that grows: diverging, not a rebound
+        assert!(replaced(2, 3.0, 3e-3, true, true));
+        // a matrix formed earlier in the step (contacts) gets no third correction
+        assert!(replaced(2, 1.02, 3e-3, true, false));
+        // a slow first correction
+        assert!(replaced(1, 0.6, f64::INFINITY, false, true));
+        assert!(!replaced(1, 0.3, f64::INFINITY, false, true));
     }
 }
