@@ -339,10 +339,12 @@ impl BorderedLu {
                 }
             }
         }
+        let mut finite = true;
         for (&w, &u) in self.work.iter().zip(&self.layout.order) {
             rhs[u] = w;
+            finite &= w.is_finite();
         }
-        if rhs.iter().all(|v| v.is_finite()) {
+        if finite {
             Ok(())
         } else {
             Err(LinearSolveError::Singular)

@@ -28,19 +28,15 @@ struct Pair {
     part: usize,
 }
 
-/// An element's chord r₂ − r₁, as coordinate indices (x₁, y₁, x₂, y₂), and the parts (its nodes)
-/// that take its turn.
-#[derive(Clone, Copy, Debug)]
-struct Chord {
-    coordinates: [usize; 4],
-    nodes: [usize; 2],
-}
-
 /// The pairs a planar system turns, its parts and the groups of parts that turn together.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Corotation {
+    /// Each beam node's first coordinate: its (x, y) and (x′, y′) turn with it, node k being part k.
+    nodes: Vec<usize>,
+    /// The other pairs: bodies' positions and joints' reactions.
     pairs: Vec<Pair>,
-    chords: Vec<Chord>,
+    /// Each element's chord r₂ − r₁ as its two nodes (parts), which take its turn.
+    chords: Vec<[usize; 2]>,
     /// The bodies' angle coordinates and their parts.
     bodies: Vec<(usize, usize)>,
     /// Per part, its group: the parts joined by revolute joints and welds; per group, whether an
@@ -90,24 +86,12 @@ impl Corotation {
             for d in &beam.element_dofs {
                 let nodes = [d[0], d[4]].map(|x| {
                     *node_of.entry(x).or_insert_with(|| {
-                        c.pairs.push(Pair {
-                            i: x,
-                            j: x + 1,
-                            part: parts,
-                        });
-                        c.pairs.push(Pair {
-                            i: x + 2,
-                            j: x + 3,
-                            part: parts,
-                        });
+                        c.nodes.push(x);
                         parts += 1;
                         parts - 1
                     })
                 });
-                c.chords.push(Chord {
-                    coordinates: [d[0], d[1], d[4], d[5]],
-                    nodes,
-                });
+                c.chords.push(nodes);
             }
         }
         let mut body_of = std::collections::HashMap::new();
@@ -170,7 +154,7 @@ impl Corotation {
 
     /// Whether the kept matrix is turned (a planar model of the kinds [`Corotation::new`] takes).
     pub(super) fn turns(&self) -> bool {
-        !self.pairs.is_empty()
+        !self.nodes.is_empty() || !self.pairs.is_empty()
     }
 
     /// Records the coordinates q a new matrix is formed at.
@@ -204,13 +188,13 @@ impl Corotation {
         let before = &self.formed_at;
         self.turns.clear();
         self.turns.resize(self.group.len(), (0.0, 0.0));
-        for chord in &self.chords {
-            let [x1, y1, x2, y2] = chord.coordinates;
+        for &nodes in &self.chords {
+            let [x1, x2] = nodes.map(|k| self.nodes[k]);
             let (a, b) = (
-                (before[x2] - before[x1], before[y2] - before[y1]),
-                (q[x2] - q[x1], q[y2] - q[y1]),
+                (before[x2] - before[x1], before[x2 + 1] - before[x1 + 1]),
+                (q[x2] - q[x1], q[x2 + 1] - q[x1 + 1]),
             );
-            for k in chord.nodes {
+            for k in nodes {
                 self.turns[k].0 += a.0 * b.0 + a.1 * b.1;
                 self.turns[k].1 += a.0 * b.1 - a.1 * b.0;
             }
@@ -241,6 +225,14 @@ impl Corotation {
 
     /// Turns every pair of `x` by its part's turn, backwards for `sign` −1.
     fn rotate(&self, x: &mut [f64], sign: f64) {
+        for (&d, &(c, s)) in self.nodes.iter().zip(&self.turns) {
+            let s = sign * s;
+            let [a, b, a1, b1] = [x[d], x[d + 1], x[d + 2], x[d + 3]];
+            x[d] = c * a - s * b;
+            x[d + 1] = s * a + c * b;
+            x[d + 2] = c * a1 - s * b1;
+            x[d + 3] = s * a1 + c * b1;
+        }
         for p in &self.pairs {
             let (c, s) = self.turns[p.part];
             let s = sign * s;

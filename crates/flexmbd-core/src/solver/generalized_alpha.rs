@@ -391,17 +391,18 @@ impl<'a> Integrator<'a> {
     /// are overwritten (it holds the new state when the step is accepted); false when Newton fails.
     pub(super) fn step(&mut self, s: &State, next: &mut State, h: f64, t: f64) -> bool {
         let sys = self.system;
-        let (n, m) = (sys.ndof, sys.ncon);
+        let n = sys.ndof;
         let g = self.method;
         let (bp, gp) = g.derivatives(h);
         next.t = t;
         next.step = h;
         next.acc.copy_from_slice(&s.acc);
         next.lambda.copy_from_slice(&s.lambda);
-        for i in 0..n {
-            let a_new = (s.acc[i] - g.alpha_m * s.a[i]) / (1.0 - g.alpha_m);
-            next.q[i] = s.q[i] + h * s.v[i] + h * h * ((0.5 - g.beta) * s.a[i] + g.beta * a_new);
-            next.v[i] = s.v[i] + h * ((1.0 - g.gamma) * s.a[i] + g.gamma * a_new);
+        let (q, v) = (next.q.iter_mut().zip(&s.q), next.v.iter_mut().zip(&s.v));
+        for (((q, v), a), acc) in q.zip(v).zip(&s.a).zip(&s.acc) {
+            let a_new = (acc - g.alpha_m * a) / (1.0 - g.alpha_m);
+            *q.0 = q.1 + h * v.1 + h * h * ((0.5 - g.beta) * a + g.beta * a_new);
+            *v.0 = v.1 + h * ((1.0 - g.gamma) * a + g.gamma * a_new);
         }
         let coefficients = MatrixCoefficients {
             mass: 1.0,
@@ -430,10 +431,17 @@ impl<'a> Integrator<'a> {
                 return true;
             }
             let touching = sys.residual(&next.q, &next.v, Some(&next.acc), &next.lambda, t, 1.0, &mut self.r);
-            for x in self.r[..n].iter_mut() {
+            // the equations of motion scaled by 1/β′, and the residual's norm in the same pass
+            let (rq, rc) = self.r.split_at_mut(n);
+            let mut squares = 0.0;
+            for x in rq {
                 *x /= bp;
+                squares += *x * *x;
             }
-            self.last_residual = self.r.iter().map(|x| x * x).sum::<f64>().sqrt();
+            for x in rc.iter() {
+                squares += x * x;
+            }
+            self.last_residual = f64::sqrt(squares);
             if !self.last_residual.is_finite() {
                 self.failure = NewtonFailure::NotFinite;
                 return false;
@@ -479,16 +487,18 @@ impl<'a> Integrator<'a> {
                 self.failure = NewtonFailure::Singular;
                 return false;
             }
-            for i in 0..n {
-                let d = self.r[i];
-                next.q[i] -= d;
-                next.v[i] -= gp * d;
-                next.acc[i] -= bp * d;
+            let newton = &self.opts.newton;
+            let (dq, dl) = self.r.split_at(n);
+            let mut q_error = 0.0;
+            for (((q, v), a), &d) in next.q.iter_mut().zip(&mut next.v).zip(&mut next.acc).zip(dq) {
+                *q -= d;
+                *v -= gp * d;
+                *a -= bp * d;
+                q_error = f64::max(q_error, newton.coordinate_error(d, *q));
             }
-            for i in 0..m {
-                next.lambda[i] -= bp * self.r[n + i];
+            for (l, &d) in next.lambda.iter_mut().zip(dl) {
+                *l -= bp * d;
             }
-            let q_error = self.opts.newton.error_norm(&self.r[..n], &next.q);
             // on the first correction of a matrix formed at the predictor, Newton's contraction κ‖Δ₀‖
             // from the last such step
             let kappa_rate = match (iteration, refreshed_at, self.newton_kappa) {
@@ -643,9 +653,8 @@ impl<'a> Integrator<'a> {
         if residual > tolerance {
             return false;
         }
-        for i in 0..n {
-            next.a[i] =
-                ((1.0 - g.alpha_f) * next.acc[i] + g.alpha_f * s.acc[i] - g.alpha_m * s.a[i]) / (1.0 - g.alpha_m);
+        for (((a, acc), acc_before), a_before) in next.a.iter_mut().zip(&next.acc).zip(&s.acc).zip(&s.a) {
+            *a = ((1.0 - g.alpha_f) * acc + g.alpha_f * acc_before - g.alpha_m * a_before) / (1.0 - g.alpha_m);
         }
         true
     }

@@ -97,8 +97,13 @@ impl NewtonOptions {
     pub fn error_norm(&self, dq: &[f64], q: &[f64]) -> f64 {
         dq.iter()
             .zip(q)
-            .map(|(d, x)| d.abs() / (self.absolute_tolerance + self.relative_tolerance * x.abs()))
+            .map(|(d, x)| self.coordinate_error(*d, *x))
             .fold(0.0, f64::max)
+    }
+
+    /// |Δq| / (atol + rtol |q|): an increment Δq of a coordinate q in units of its tolerance.
+    pub fn coordinate_error(&self, dq: f64, q: f64) -> f64 {
+        dq.abs() / (self.absolute_tolerance + self.relative_tolerance * q.abs())
     }
 }
 
