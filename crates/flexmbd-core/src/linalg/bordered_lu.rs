@@ -31,6 +31,9 @@ pub const MAX_BORDER: usize = 128;
 /// O(1) where P is singular to round-off).
 pub const BACKWARD_ERROR_LIMIT: f64 = 1e-2;
 
+/// [`BorderedLu`]'s slot of an entry outside the band storage.
+const NOT_IN_BAND: u32 = u32::MAX;
+
 /// Where a stored entry of the pattern goes.
 #[derive(Clone, Copy, Debug)]
 enum Block {
@@ -171,8 +174,11 @@ fn band_width(pattern: &SparsityPattern, order: &[usize], band: usize) -> (usize
 pub struct BorderedLu {
     pattern: SparsityPattern,
     layout: BandLayout,
-    /// The block and position of each stored entry of the pattern.
-    blocks: Vec<Block>,
+    /// The band storage index of each stored entry of the pattern that lies in P ([`NOT_IN_BAND`]
+    /// for the others): 4 bytes an entry, read at every factorization.
+    band_slots: Vec<u32>,
+    /// The other entries (in B, C or D, or in P beyond a u32 index) with their blocks.
+    border_blocks: Vec<(usize, Block)>,
     p: BandLu,
     /// B, column-major (band rows × border columns), then P⁻¹B in the nonzero columns.
     right: Vec<f64>,
@@ -205,18 +211,24 @@ impl BorderedLu {
                 .map(|(r, c)| (position[r], position[c]))
                 .filter(|&(i, j)| i < nb && j < nb),
         );
-        let blocks = pattern
-            .entries()
-            .map(|(r, c)| {
-                let (i, j) = (position[r], position[c]);
-                match (i < nb, j < nb) {
-                    (true, true) => Block::Band(p.index(i, j)),
-                    (true, false) => Block::Right(i, j - nb),
-                    (false, true) => Block::Below(i - nb, j),
-                    (false, false) => Block::Corner(i - nb, j - nb),
+        let mut band_slots = Vec::with_capacity(pattern.nnz());
+        let mut border_blocks = Vec::new();
+        for (e, (r, c)) in pattern.entries().enumerate() {
+            let (i, j) = (position[r], position[c]);
+            let block = match (i < nb, j < nb) {
+                (true, true) => Block::Band(p.index(i, j)),
+                (true, false) => Block::Right(i, j - nb),
+                (false, true) => Block::Below(i - nb, j),
+                (false, false) => Block::Corner(i - nb, j - nb),
+            };
+            match block {
+                Block::Band(k) if k < NOT_IN_BAND as usize => band_slots.push(k as u32),
+                _ => {
+                    band_slots.push(NOT_IN_BAND);
+                    border_blocks.push((e, block));
                 }
-            })
-            .collect();
+            }
+        }
         let corner = SparsityPattern::new(m, (0..m).flat_map(|r| (0..m).map(move |c| (r, c))));
         let n = pattern.dim();
         BorderedLu {
@@ -229,7 +241,8 @@ impl BorderedLu {
             schur_values: vec![0.0; m * m],
             schur: DenseLu::new(&corner),
             work: vec![0.0; nb + m],
-            blocks,
+            band_slots,
+            border_blocks,
             layout,
             factored: false,
         }
@@ -239,16 +252,25 @@ impl BorderedLu {
     /// and its LU. Singular when P or S is, or when the factors of a bordered matrix fail the probe.
     pub fn factorize(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
         self.factored = false;
-        if values.iter().any(|v| !v.is_finite()) {
-            return Err(LinearSolveError::Singular);
-        }
         let nb = self.layout.band;
         let m = self.coupled.len();
         self.p.clear();
         self.right.fill(0.0);
         self.schur_values.fill(0.0);
         self.below.clear();
-        for (&block, &v) in self.blocks.iter().zip(values) {
+        let band = self.p.storage_mut();
+        let mut finite = true;
+        for (&k, &v) in self.band_slots.iter().zip(values) {
+            finite &= v.is_finite();
+            if k != NOT_IN_BAND {
+                band[k as usize] = v;
+            }
+        }
+        if !finite {
+            return Err(LinearSolveError::Singular);
+        }
+        for &(e, block) in &self.border_blocks {
+            let v = values[e];
             match block {
                 Block::Band(k) => self.p.storage_mut()[k] = v,
                 Block::Right(i, j) => self.right[j * nb + i] = v,
