@@ -459,7 +459,6 @@ impl<'a> Integrator<'a> {
                 formed_at = Some(iteration);
                 self.formed_contacts = touching;
                 previous_error = f64::INFINITY;
-                previous_rate = f64::INFINITY;
                 self.last_rate = 0.5;
             }
             if refresh {
@@ -474,7 +473,6 @@ impl<'a> Integrator<'a> {
                 // modified Newton measures its contraction afresh with the new matrix; in full Newton
                 // a matrix at each iterate is the method, and the corrections' ratio its contraction
                 if modified {
-                    previous_rate = f64::INFINITY;
                     previous_error = f64::INFINITY;
                     self.last_rate = 0.5;
                 }
@@ -589,9 +587,12 @@ impl<'a> Integrator<'a> {
             if reused && replaced(iteration, rate, previous_rate, costly && !increment_converged, kept) {
                 refresh = true;
             }
-            if !previous_error.is_infinite() {
-                previous_rate = rate;
-            }
+            // the rate measured with the same matrix, for the next correction
+            previous_rate = if previous_error.is_infinite() {
+                f64::INFINITY
+            } else {
+                rate
+            };
             previous_error = error;
         }
         // the last correction was small enough: accept if the constraints hold
