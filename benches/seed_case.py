@@ -10,8 +10,15 @@ separately).
 
 ``--tolerance TOL`` runs with error-controlled steps (dt is then the first step).
 
+``--flatness SMALL LARGE`` measures how the cost per element and step grows from SMALL to LARGE elements on a
+machine whose speed drifts by tens of percent within minutes: blocks of one LARGE run and of as many SMALL runs as
+fill the same wall time alternate (L S S L L S S L …, ``--blocks`` L blocks), so that each side averages the
+machine over the same stretch of time; each L block is set against the mean of the S blocks beside it, and the
+median of those ratios is printed with their range.
+
 Usage: python benches/seed_case.py --elements 8 --t-end 3 --dt 1e-4 [--tolerance TOL] [--csv FILE] [--compare-exudyn]
        python benches/seed_case.py --sizes [--t-end 3]
+       python benches/seed_case.py --flatness 512 16384 --t-end 1 [--blocks 4]
 """
 
 from __future__ import annotations
@@ -133,6 +140,42 @@ def sizes_table(args: argparse.Namespace) -> None:
         )
 
 
+def flatness(args: argparse.Namespace) -> None:
+    """Alternates blocks of one run of the larger mesh and of runs of the smaller one that fill the last larger
+    run's wall time; prints each block's µs per element-step and the ratios larger/smaller of neighbouring
+    blocks."""
+    small, large = args.flatness
+    models = {n: seed_model(n, axial_points=args.axial_points) for n in (small, large)}
+    options = fm.SolverOptions(dt=args.dt, rho_inf=args.rho_inf, output_interval=SAMPLE_INTERVAL, record_state=False)
+    blocks: list[tuple[int, float]] = []
+    window = 0.0
+    for n in ([large, small, small, large] * args.blocks)[: 2 * args.blocks]:
+        costs: list[float] = []
+        while not costs or (n == small and sum(costs) < window):
+            stats = models[n].simulate(args.t_end, options).stats
+            costs.append(stats["wall_time"])
+        if n == large:
+            window = costs[0]
+        steps = stats["steps"]
+        us = sum(costs) / len(costs) / steps / n * 1e6
+        print(
+            f"n={n} runs={len(costs)} us_per_element_step={us:.4f} newton_per_step="
+            f"{stats['newton_iterations'] / steps:.3f} matrices_per_step={stats['jacobian_evaluations'] / steps:.3f}",
+            flush=True,
+        )
+        blocks.append((n, us))
+    ratios = []
+    for i, (n, us) in enumerate(blocks):
+        beside = [blocks[j][1] for j in (i - 1, i + 1) if n == large and 0 <= j < len(blocks) and blocks[j][0] == small]
+        if beside:
+            ratios.append(us / (sum(beside) / len(beside)))
+    print(
+        f"flatness {small} -> {large} elements: {median(ratios):.3f}x "
+        f"(median of {len(ratios)} blocks; range {min(ratios):.3f}...{max(ratios):.3f})",
+        flush=True,
+    )
+
+
 def stress_overhead(args: argparse.Namespace, repeats: int = 7) -> None:
     """The extra wall time of stress sensors at ``args.stress_overhead`` points per element on both fibres, by
     each method: runs without and with sensors alternate, and the median of the ratios is printed."""
@@ -178,6 +221,8 @@ def parser() -> argparse.ArgumentParser:
         help="also run with stress sensors at K points per element, both fibres, and print the extra cost",
     )
     p.add_argument("--sizes", action="store_true")
+    p.add_argument("--flatness", type=int, nargs=2, metavar=("SMALL", "LARGE"))
+    p.add_argument("--blocks", type=int, default=4, help="blocks of the larger mesh with --flatness")
     p.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     return p
 
@@ -186,6 +231,9 @@ def main() -> None:
     args = parser().parse_args()
     if args.sizes:
         sizes_table(args)
+        return
+    if args.flatness:
+        flatness(args)
         return
     r = run_flexmbd(args)
     if args.json:
