@@ -51,15 +51,10 @@ def add_stress_sensors(model: fm.Model, elements: int, points_per_element: int, 
                 model.add_stress_sensor(f"sigma_e{e + 1}_p{k}_{fibre}", "FB", s, fibre, method=method)
 
 
-def run_flexmbd(args: argparse.Namespace, stress_points: int = 0, method: str = "equilibrium") -> dict:
-    """Runs the seed model as the command line says (with stress sensors by ``method`` at ``stress_points`` points
-    per element and both fibres if > 0); returns timing, counters and the sampled tip and curvature histories."""
-    elements, t_end, dt = args.elements, args.t_end, args.dt
-    model = seed_model(elements, axial_points=args.axial_points)
-    if stress_points:
-        add_stress_sensors(model, elements, stress_points, method)
-    options = fm.SolverOptions(
-        dt=dt,
+def solver_options(args: argparse.Namespace) -> fm.SolverOptions:
+    """The solver settings of the command line, with samples every SAMPLE_INTERVAL and no states kept."""
+    return fm.SolverOptions(
+        dt=args.dt,
         tolerance=args.tolerance,
         linear_solver=args.linear_solver,
         rho_inf=args.rho_inf,
@@ -67,8 +62,17 @@ def run_flexmbd(args: argparse.Namespace, stress_points: int = 0, method: str = 
         record_state=False,
         newton=fm.NewtonSettings(relative_tolerance=args.newton_tol, modified=not args.full_newton),
     )
+
+
+def run_flexmbd(args: argparse.Namespace, stress_points: int = 0, method: str = "equilibrium") -> dict:
+    """Runs the seed model as the command line says (with stress sensors by ``method`` at ``stress_points`` points
+    per element and both fibres if > 0); returns timing, counters and the sampled tip and curvature histories."""
+    elements, t_end, dt = args.elements, args.t_end, args.dt
+    model = seed_model(elements, axial_points=args.axial_points)
+    if stress_points:
+        add_stress_sensors(model, elements, stress_points, method)
     start = time.perf_counter()
-    result = model.simulate(t_end, options)
+    result = model.simulate(t_end, solver_options(args))
     wall = time.perf_counter() - start
     steps = result.stats["steps"]
     return {
@@ -146,7 +150,7 @@ def flatness(args: argparse.Namespace) -> None:
     blocks."""
     small, large = args.flatness
     models = {n: seed_model(n, axial_points=args.axial_points) for n in (small, large)}
-    options = fm.SolverOptions(dt=args.dt, rho_inf=args.rho_inf, output_interval=SAMPLE_INTERVAL, record_state=False)
+    options = solver_options(args)
     blocks: list[tuple[int, float]] = []
     window = 0.0
     for n in ([large, small, small, large] * args.blocks)[: 2 * args.blocks]:
@@ -166,8 +170,8 @@ def flatness(args: argparse.Namespace) -> None:
         blocks.append((n, us))
     ratios = []
     for i, (n, us) in enumerate(blocks):
-        beside = [blocks[j][1] for j in (i - 1, i + 1) if n == large and 0 <= j < len(blocks) and blocks[j][0] == small]
-        if beside:
+        beside = [blocks[j][1] for j in (i - 1, i + 1) if 0 <= j < len(blocks) and blocks[j][0] == small]
+        if n == large and beside:
             ratios.append(us / (sum(beside) / len(beside)))
     print(
         f"flatness {small} -> {large} elements: {median(ratios):.3f}x "
